@@ -1,0 +1,113 @@
+//! Polytropic gas spring of the hydro-gas unit (SPEC §3).
+//!
+//! Charged at full rebound: strut length `l_reb`, gas volume `Vc`, absolute pressure `pc`.
+//! - volume   `V(l) = Vc − Ap·(l_reb − l)` (must stay > 0)
+//! - pressure `p = pc·(Vc/V)^n`
+//! - force    `F_gas = (p − p_atm)·Ap`, extending the strut
+//! - potential energy, with `dE/dl = −F_gas` and E = 0 at the charge state:
+//!   `E(V) = pc·Vc·((V/Vc)^(1−n) − 1)/(n − 1) + p_atm·(V − Vc)`, which tends to
+//!   `−pc·Vc·ln(V/Vc) + p_atm·(V − Vc)` as n → 1 (computed with `expm1` so both are exact).
+
+/// Parameters of the gas spring, with the piston area precomputed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GasSpring {
+    /// piston area Ap = π·D²/4 (m²)
+    pub area: f64,
+    /// charge volume Vc (m³)
+    pub charge_volume: f64,
+    /// charge pressure pc, absolute (Pa)
+    pub charge_pressure: f64,
+    /// polytropic index n
+    pub index: f64,
+    /// atmospheric pressure (Pa)
+    pub atmospheric: f64,
+    /// strut length at the charging position l_reb (m)
+    pub charge_length: f64,
+}
+
+/// The gas volume has reached zero: the piston would bottom on the gas.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GasExhausted {
+    pub volume: f64,
+}
+
+/// State of the gas at one strut length.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GasState {
+    pub volume: f64,
+    pub pressure: f64,
+    pub force: f64,
+}
+
+impl GasSpring {
+    pub fn new(piston_diameter: f64, charge_volume: f64, charge_pressure: f64, index: f64, atmospheric: f64, charge_length: f64) -> Self {
+        GasSpring {
+            area: std::f64::consts::PI * piston_diameter * piston_diameter / 4.0,
+            charge_volume,
+            charge_pressure,
+            index,
+            atmospheric,
+            charge_length,
+        }
+    }
+
+    /// V(l) = Vc − Ap·(l_reb − l) (m³)
+    #[inline]
+    pub fn volume(&self, length: f64) -> f64 {
+        self.charge_volume - self.area * (self.charge_length - length)
+    }
+
+    /// Pressure and force at strut length l; an error once V ≤ 0.
+    #[inline]
+    pub fn state(&self, length: f64) -> Result<GasState, GasExhausted> {
+        let volume = self.volume(length);
+        if !(volume > 0.0) {
+            return Err(GasExhausted { volume });
+        }
+        let pressure = self.charge_pressure * (self.charge_volume / volume).powf(self.index);
+        Ok(GasState { volume, pressure, force: (pressure - self.atmospheric) * self.area })
+    }
+
+    /// dF_gas/dl = −n·p·Ap²/V (N/m): the gas force falls as the strut extends.
+    pub fn force_slope(&self, gas: &GasState) -> f64 {
+        -self.index * gas.pressure * self.area * self.area / gas.volume
+    }
+
+    /// Potential energy of gas and atmosphere (J), zero at the charge state.
+    pub fn potential(&self, gas: &GasState) -> f64 {
+        let x = gas.volume / self.charge_volume;
+        let n = self.index;
+        let shape = if n == 1.0 { -x.ln() } else { ((1.0 - n) * x.ln()).exp_m1() / (n - 1.0) };
+        self.charge_pressure * self.charge_volume * shape + self.atmospheric * (gas.volume - self.charge_volume)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn potential_is_minus_the_integral_of_force() {
+        for n in [1.0, 1.0 + 1e-9, 1.4, 2.0] {
+            let gs = GasSpring::new(0.09, 1.2e-3, 110e5, n, 101325.0, 0.66);
+            let h = 1e-7;
+            for l in [0.52, 0.58, 0.64, 0.70] {
+                let e = |l: f64| gs.potential(&gs.state(l).unwrap());
+                let de = (e(l + h) - e(l - h)) / (2.0 * h);
+                let f = gs.state(l).unwrap().force;
+                assert!((de + f).abs() < 1e-5 * f.abs(), "n={n} l={l}: dE/dl={de} F={f}");
+            }
+        }
+    }
+
+    #[test]
+    fn charge_state_and_exhaustion() {
+        let gs = GasSpring::new(0.09, 1.2e-3, 110e5, 1.4, 101325.0, 0.66);
+        let s = gs.state(0.66).unwrap();
+        assert_eq!(s.pressure, 110e5);
+        assert!((s.force - (110e5 - 101325.0) * gs.area).abs() < 1e-9);
+        let l0 = 0.66 - 1.2e-3 / gs.area;
+        assert!(gs.state(l0 - 1e-9).is_err());
+        assert!(gs.state(l0 + 1e-6).is_ok());
+    }
+}

@@ -1,0 +1,24 @@
+//! The physics of one road-wheel station (SPEC §2–8), with no knowledge of FMI.
+//!
+//! One module per physical element, as in the paper: the slider–crank kinematics, the gas
+//! spring, the damper, the stops, the track contact, the equations of motion, the static
+//! equilibrium, the wheel-load characteristic (and the equivalent vertical model derived
+//! from it), the road, and the ride-comfort filters. `station` assembles them.
+//! The derivation is written out in `docs/model.md`.
+
+pub mod contact;
+pub mod damper;
+pub mod gas_spring;
+pub mod kinematics;
+pub mod linear;
+pub mod params;
+pub mod ride;
+pub mod road;
+pub mod station;
+pub mod statics;
+pub mod stops;
+pub mod trailing_arm;
+pub mod wheel_load;
+
+pub use params::{Coupling, Model, ParamError, Params, RoadProfile, SolverMethod};
+pub use station::{Config, Inputs, Outputs, Station};

@@ -1,0 +1,303 @@
+//! Parameters of one station (SPEC §10) and their validation (SPEC §11).
+//!
+//! `Params` holds the values exactly as a user set them. Enumerations are kept as raw
+//! integers so that an out-of-range value set through the FMI layer can be refused with a
+//! message instead of being silently mapped. `Params::default()` is the single source of
+//! the default values; the FMI variable table reads its start values from it.
+
+use std::fmt;
+
+/// Which equations of motion run (SPEC §4, §6).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Model {
+    TrailingArm = 1,
+    EquivalentVertical = 2,
+}
+
+/// How the hull is treated (SPEC §4).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Coupling {
+    /// Hull vertical motion is a state; the station carries the hull's share of weight.
+    FreeHull = 1,
+    /// Hull motion at the pivot is an input; the station reports its loads on the hull.
+    HullDriven = 2,
+}
+
+/// Road excitation under the wheel (SPEC §7).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RoadProfile {
+    Input = 0,
+    Sine = 1,
+    Bump = 2,
+    Random = 3,
+}
+
+/// Integration method (SPEC §10, `solver.method`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SolverMethod {
+    Adaptive = 1,
+    FixedStep = 2,
+}
+
+/// Raw parameter values in SI units (angles in rad, pressures in Pa).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Params {
+    pub hull_mass: f64,
+    pub wheel_mass: f64,
+    pub wheel_radius: f64,
+    pub arm_mass: f64,
+    pub arm_length: f64,
+    pub arm_cg_distance: f64,
+    pub arm_inertia: f64,
+    pub bump_stop_angle: f64,
+    pub rebound_stop_angle: f64,
+    pub stop_stiffness: f64,
+    pub stop_damping: f64,
+    pub crank_radius: f64,
+    pub crank_angle: f64,
+    pub mount_x: f64,
+    pub mount_z: f64,
+    pub piston_diameter: f64,
+    pub charge_pressure: f64,
+    pub charge_volume: f64,
+    pub polytropic_index: f64,
+    pub atmospheric_pressure: f64,
+    pub damping_bump: f64,
+    pub damping_rebound: f64,
+    pub track_stiffness: f64,
+    pub track_damping: f64,
+    pub g: f64,
+    pub model: i32,
+    pub coupling: i32,
+    pub road_profile: i32,
+    pub road_speed: f64,
+    pub road_start: f64,
+    pub road_offset: f64,
+    pub road_amplitude: f64,
+    pub road_wavelength: f64,
+    pub road_bump_height: f64,
+    pub road_bump_length: f64,
+    pub road_iso_class: i32,
+    pub road_seed: i32,
+    pub init_hull_offset: f64,
+    pub init_hull_velocity: f64,
+    pub solver_method: i32,
+    pub solver_rel_tol: f64,
+    pub solver_fixed_step: f64,
+}
+
+impl Default for Params {
+    /// The defaults of SPEC §10.
+    fn default() -> Self {
+        Params {
+            hull_mass: 3700.0,
+            wheel_mass: 180.0,
+            wheel_radius: 0.35,
+            arm_mass: 90.0,
+            arm_length: 0.5,
+            arm_cg_distance: 0.25,
+            arm_inertia: 2.0,
+            bump_stop_angle: (-10.0f64).to_radians(),
+            rebound_stop_angle: 50.0f64.to_radians(),
+            stop_stiffness: 5e6,
+            stop_damping: 2e4,
+            crank_radius: 0.15,
+            crank_angle: -std::f64::consts::FRAC_PI_2,
+            mount_x: 0.55,
+            mount_z: 0.13,
+            piston_diameter: 0.09,
+            charge_pressure: 110e5,
+            charge_volume: 1.2e-3,
+            polytropic_index: 1.4,
+            atmospheric_pressure: 101325.0,
+            damping_bump: 1.5e5,
+            damping_rebound: 1.5e5,
+            track_stiffness: 2e6,
+            track_damping: 2e3,
+            g: 9.80665,
+            model: Model::TrailingArm as i32,
+            coupling: Coupling::FreeHull as i32,
+            road_profile: RoadProfile::Bump as i32,
+            road_speed: 5.0,
+            road_start: 2.0,
+            road_offset: 0.0,
+            road_amplitude: 0.05,
+            road_wavelength: 5.0,
+            road_bump_height: 0.1,
+            road_bump_length: 1.0,
+            road_iso_class: 4,
+            road_seed: 1,
+            init_hull_offset: 0.0,
+            init_hull_velocity: 0.0,
+            solver_method: SolverMethod::Adaptive as i32,
+            solver_rel_tol: 1e-6,
+            solver_fixed_step: 1e-4,
+        }
+    }
+}
+
+/// A refused parameter set: which variable, its value, and the rule it breaks.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParamError {
+    pub name: &'static str,
+    pub value: f64,
+    pub rule: String,
+}
+
+impl fmt::Display for ParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "parameter {} = {} is refused: {}", self.name, self.value, self.rule)
+    }
+}
+
+impl std::error::Error for ParamError {}
+
+pub(crate) fn refuse(name: &'static str, value: f64, rule: impl Into<String>) -> ParamError {
+    ParamError { name, value, rule: rule.into() }
+}
+
+/// The enumerations of a validated parameter set.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Modes {
+    pub model: Model,
+    pub coupling: Coupling,
+    pub road: RoadProfile,
+    pub solver: SolverMethod,
+}
+
+impl Params {
+    /// Every real parameter with its SPEC name, for the finiteness check.
+    fn reals(&self) -> [(&'static str, f64); 36] {
+        [
+            ("hull.mass", self.hull_mass),
+            ("wheel.mass", self.wheel_mass),
+            ("wheel.radius", self.wheel_radius),
+            ("arm.mass", self.arm_mass),
+            ("arm.length", self.arm_length),
+            ("arm.cgDistance", self.arm_cg_distance),
+            ("arm.inertia", self.arm_inertia),
+            ("arm.bumpStopAngle", self.bump_stop_angle),
+            ("arm.reboundStopAngle", self.rebound_stop_angle),
+            ("stop.stiffness", self.stop_stiffness),
+            ("stop.damping", self.stop_damping),
+            ("hsu.crankRadius", self.crank_radius),
+            ("hsu.crankAngle", self.crank_angle),
+            ("hsu.mountX", self.mount_x),
+            ("hsu.mountZ", self.mount_z),
+            ("hsu.pistonDiameter", self.piston_diameter),
+            ("hsu.chargePressure", self.charge_pressure),
+            ("hsu.chargeVolume", self.charge_volume),
+            ("hsu.polytropicIndex", self.polytropic_index),
+            ("hsu.atmosphericPressure", self.atmospheric_pressure),
+            ("hsu.dampingBump", self.damping_bump),
+            ("hsu.dampingRebound", self.damping_rebound),
+            ("track.stiffness", self.track_stiffness),
+            ("track.damping", self.track_damping),
+            ("g", self.g),
+            ("road.speed", self.road_speed),
+            ("road.start", self.road_start),
+            ("road.offset", self.road_offset),
+            ("road.amplitude", self.road_amplitude),
+            ("road.wavelength", self.road_wavelength),
+            ("road.bumpHeight", self.road_bump_height),
+            ("road.bumpLength", self.road_bump_length),
+            ("init.hullOffset", self.init_hull_offset),
+            ("init.hullVelocity", self.init_hull_velocity),
+            ("solver.relTol", self.solver_rel_tol),
+            ("solver.fixedStep", self.solver_fixed_step),
+        ]
+    }
+
+    /// The rules of SPEC §11 that concern single values and their order. The rules that
+    /// need the geometry (gas volume inside the travel, static equilibrium) are checked
+    /// when the station is built (`Station::new`).
+    pub fn validate(&self) -> Result<Modes, ParamError> {
+        for (name, v) in self.reals() {
+            if !v.is_finite() {
+                return Err(refuse(name, v, "must be a finite number"));
+            }
+        }
+        let positive = [
+            ("hull.mass", self.hull_mass, "a mass must be > 0 kg"),
+            ("wheel.mass", self.wheel_mass, "a mass must be > 0 kg"),
+            ("arm.mass", self.arm_mass, "a mass must be > 0 kg"),
+            ("arm.inertia", self.arm_inertia, "an inertia must be > 0 kg·m²"),
+            ("wheel.radius", self.wheel_radius, "a radius must be > 0 m"),
+            ("arm.length", self.arm_length, "a length must be > 0 m"),
+            ("arm.cgDistance", self.arm_cg_distance, "a length must be > 0 m"),
+            ("hsu.crankRadius", self.crank_radius, "a radius must be > 0 m"),
+            ("hsu.pistonDiameter", self.piston_diameter, "a diameter (piston area) must be > 0 m"),
+            ("hsu.chargeVolume", self.charge_volume, "a volume must be > 0 m³"),
+            ("stop.stiffness", self.stop_stiffness, "a stiffness must be > 0 N·m/rad"),
+            ("track.stiffness", self.track_stiffness, "a stiffness must be > 0 N/m"),
+            ("hsu.atmosphericPressure", self.atmospheric_pressure, "a pressure must be > 0 Pa"),
+            ("g", self.g, "gravity must be > 0 m/s²"),
+            ("road.wavelength", self.road_wavelength, "a wavelength must be > 0 m"),
+            ("road.bumpLength", self.road_bump_length, "a bump length must be > 0 m"),
+            ("solver.relTol", self.solver_rel_tol, "a tolerance must be > 0"),
+            ("solver.fixedStep", self.solver_fixed_step, "a step size must be > 0 s"),
+        ];
+        for (name, v, rule) in positive {
+            if v <= 0.0 {
+                return Err(refuse(name, v, rule));
+            }
+        }
+        let non_negative = [
+            ("stop.damping", self.stop_damping),
+            ("hsu.dampingBump", self.damping_bump),
+            ("hsu.dampingRebound", self.damping_rebound),
+            ("track.damping", self.track_damping),
+        ];
+        for (name, v) in non_negative {
+            if v < 0.0 {
+                return Err(refuse(name, v, "a damping coefficient must be >= 0"));
+            }
+        }
+        if self.road_speed < 0.0 {
+            return Err(refuse("road.speed", self.road_speed, "the speed must be >= 0 m/s"));
+        }
+        if !(1.0..=2.0).contains(&self.polytropic_index) {
+            return Err(refuse("hsu.polytropicIndex", self.polytropic_index, "must satisfy 1 <= n <= 2"));
+        }
+        if self.charge_pressure <= self.atmospheric_pressure {
+            return Err(refuse(
+                "hsu.chargePressure",
+                self.charge_pressure,
+                format!("the absolute charge pressure must exceed hsu.atmosphericPressure = {} Pa", self.atmospheric_pressure),
+            ));
+        }
+        if self.bump_stop_angle >= self.rebound_stop_angle {
+            return Err(refuse(
+                "arm.bumpStopAngle",
+                self.bump_stop_angle,
+                format!("must be < arm.reboundStopAngle = {} rad", self.rebound_stop_angle),
+            ));
+        }
+        if !(1..=8).contains(&self.road_iso_class) {
+            return Err(refuse("road.isoClass", self.road_iso_class as f64, "must be 1…8 (ISO 8608 classes A…H)"));
+        }
+        let model = match self.model {
+            1 => Model::TrailingArm,
+            2 => Model::EquivalentVertical,
+            v => return Err(refuse("model", v as f64, "must be trailingArm (1) or equivalentVertical (2)")),
+        };
+        let coupling = match self.coupling {
+            1 => Coupling::FreeHull,
+            2 => Coupling::HullDriven,
+            v => return Err(refuse("coupling", v as f64, "must be freeHull (1) or hullDriven (2)")),
+        };
+        let road = match self.road_profile {
+            0 => RoadProfile::Input,
+            1 => RoadProfile::Sine,
+            2 => RoadProfile::Bump,
+            3 => RoadProfile::Random,
+            v => return Err(refuse("road.profile", v as f64, "must be input (0), sine (1), bump (2) or random (3)")),
+        };
+        let solver = match self.solver_method {
+            1 => SolverMethod::Adaptive,
+            2 => SolverMethod::FixedStep,
+            v => return Err(refuse("solver.method", v as f64, "must be adaptive (1) or fixedStep (2)")),
+        };
+        Ok(Modes { model, coupling, road, solver })
+    }
+}

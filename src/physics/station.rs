@@ -1,0 +1,681 @@
+//! One road-wheel station: its configuration, state, integration and outputs.
+//!
+//! State vector (`NS` entries):
+//!
+//! | index | trailingArm | equivalentVertical |
+//! |---|---|---|
+//! | `Z`, `ZD` | hull z, ż (m, m/s) | hull z, ż |
+//! | `Q`, `QD` | arm θ, θ̇ (rad, rad/s) | unsprung z_u, ż_u (m, m/s) |
+//! | `E_DISS` | work dissipated so far (J) | same |
+//! | `W_EXT` | work done on the station by prescribed motions (J) | same |
+//! | `RIDE..RIDE+11` | ride filter states (`ride.rs`) | same |
+//! | `I_AW2`, `I_AW4`, `I_AP` | ∫aw² dt, ∫aw⁴ dt, ∫y_ap² dt | same |
+//!
+//! In hullDriven, z and ż are reset to the inputs `hull.zIn`, `hull.vIn` at every
+//! communication point and follow `z̈ = hull.aIn` in between: the constant-acceleration
+//! extrapolation of SPEC §4.
+//!
+//! Heights: with the road at 0 the wheel centre sits at `z_w0 = R − M·g/k_t` and the pivot
+//! at `h_P = z_w0 + L·sin θ_s`; so the wheel centre is at `z + h_P − L·sin θ` and
+//! `hull.z`, `wheel.z` are measured from the static position (SPEC §5).
+
+use super::contact::{Contact, ContactLoad};
+use super::damper::Damper;
+use super::gas_spring::{GasSpring, GasState};
+use super::kinematics::{Geometry, Pose};
+use super::params::{refuse, Coupling, Model, Modes, ParamError, Params, RoadProfile, SolverMethod};
+use super::ride::{RideFilters, RIDE_STATES};
+use super::road::{Road, RoadInput};
+use super::statics::static_angle;
+use super::stops::{StopLoad, Stops};
+use super::trailing_arm::Inertia;
+use super::wheel_load::{wheel_load, WheelLoadPoint};
+use crate::solver::{rk4_advance, Dopri5, OdeSystem, SolverError};
+
+pub const Z: usize = 0;
+pub const Q: usize = 1;
+pub const ZD: usize = 2;
+pub const QD: usize = 3;
+pub const E_DISS: usize = 4;
+pub const W_EXT: usize = 5;
+pub const RIDE: usize = 6;
+pub const I_AW2: usize = RIDE + RIDE_STATES;
+pub const I_AW4: usize = I_AW2 + 1;
+pub const I_AP: usize = I_AW2 + 2;
+/// Number of states.
+pub const NS: usize = I_AP + 1;
+
+/// The prescribed hull motion at P (hullDriven).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct HullInput {
+    pub z: f64,
+    pub v: f64,
+    pub a: f64,
+}
+
+/// Everything the importer feeds in.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Inputs {
+    pub road: RoadInput,
+    pub hull: HullInput,
+}
+
+/// Values fixed by the parameters (SPEC §5, §6): the calculated parameters.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StaticState {
+    /// θ_s (rad)
+    pub arm_angle: f64,
+    /// gas pressure at θ_s, absolute (Pa)
+    pub gas_pressure: f64,
+    pub gas_volume: f64,
+    pub strut_length: f64,
+    pub strut_force: f64,
+    /// M·g (N)
+    pub wheel_load: f64,
+    /// M·g/k_t (m)
+    pub contact_deflection: f64,
+    /// wheel-centre height with the road at 0 (m)
+    pub wheel_height: f64,
+    /// pivot height with the road at 0 and z = 0 (m)
+    pub pivot_height: f64,
+    /// sin θ_s, cos θ_s
+    pub sin: f64,
+    pub cos: f64,
+}
+
+/// The equivalent vertical model (SPEC §6).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Equivalent {
+    /// k_eq (N/m)
+    pub stiffness: f64,
+    /// c_eq in bump and rebound (N·s/m)
+    pub damping_bump: f64,
+    pub damping_rebound: f64,
+    /// √(k_eq/M_s)/2π (Hz)
+    pub natural_frequency: f64,
+}
+
+/// The station's immutable description, built and checked from `Params`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Config {
+    pub params: Params,
+    pub modes: Modes,
+    pub geometry: Geometry,
+    pub gas: GasSpring,
+    pub damper: Damper,
+    pub stops: Stops,
+    pub contact: Contact,
+    pub inertia: Inertia,
+    pub road: Road,
+    pub ride: RideFilters,
+    pub g: f64,
+    pub wheel_radius: f64,
+    pub statics: StaticState,
+    pub equivalent: Equivalent,
+}
+
+/// A step that could not be completed physically.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Breakdown {
+    /// the gas volume would reach zero (m³ at the failing evaluation)
+    GasExhausted { volume: f64 },
+}
+
+/// Why `advance` stopped short.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepFailure {
+    /// last time reached with a valid state (s)
+    pub last_good_time: f64,
+    pub reason: SolverError<Breakdown>,
+}
+
+impl std::fmt::Display for StepFailure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self.reason {
+            SolverError::Rejected { t, reason: Breakdown::GasExhausted { volume } } => write!(
+                f,
+                "the HSU gas volume would reach zero near t = {t} s (V = {volume} m³): the wheel is driven through the gas spring; last good time {} s",
+                self.last_good_time
+            ),
+            SolverError::StepTooSmall { t, h } => write!(f, "the solver step fell to {h} s at t = {t} s; last good time {} s", self.last_good_time),
+            SolverError::NonFinite { t } => write!(f, "the state became non-finite at t = {t} s; last good time {} s", self.last_good_time),
+        }
+    }
+}
+
+/// All forces and motions at one instant.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Evaluation {
+    pub z: f64,
+    pub zd: f64,
+    pub zdd: f64,
+    /// θ or z_u
+    pub q: f64,
+    pub qd: f64,
+    pub qdd: f64,
+    /// wheel centre height (m) and its rate
+    pub wheel_height: f64,
+    pub wheel_rate: f64,
+    pub strut_length: f64,
+    pub strut_velocity: f64,
+    pub gas_pressure: f64,
+    pub gas_volume: f64,
+    pub strut_force: f64,
+    pub stop: StopLoad,
+    pub contact: ContactLoad,
+    pub penetration: f64,
+    pub road_z: f64,
+    pub road_dz: f64,
+    pub hull_force: f64,
+    pub hull_force_x: f64,
+    pub hull_moment: f64,
+    /// power dissipated (W) and power fed in by prescribed motions (W)
+    pub dissipation: f64,
+    pub external_power: f64,
+}
+
+/// The outputs of SPEC §10 at one communication point.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Outputs {
+    pub hull_z: f64,
+    pub hull_v: f64,
+    pub hull_a: f64,
+    pub arm_angle: f64,
+    pub arm_angular_velocity: f64,
+    pub wheel_z: f64,
+    pub wheel_travel: f64,
+    pub hsu_length: f64,
+    pub hsu_velocity: f64,
+    pub hsu_gas_pressure: f64,
+    pub hsu_gas_volume: f64,
+    pub hsu_force: f64,
+    pub hsu_wheel_rate: f64,
+    pub track_force: f64,
+    pub track_in_contact: bool,
+    pub stop_torque: f64,
+    pub road_z: f64,
+    pub road_dz: f64,
+    pub hull_force: f64,
+    pub hull_force_x: f64,
+    pub hull_moment: f64,
+    pub ride_aw: f64,
+    pub ride_aw_rms: f64,
+    pub ride_vdv: f64,
+    pub ride_absorbed_power: f64,
+    pub energy_mechanical: f64,
+    pub energy_dissipated: f64,
+    pub energy_external_work: f64,
+}
+
+impl Config {
+    /// Check the parameters (SPEC §11) and derive the static state and the equivalent model.
+    pub fn new(params: &Params) -> Result<Config, ParamError> {
+        let modes = params.validate()?;
+        let p = params;
+        if modes.road == RoadProfile::Random {
+            return Err(refuse("road.profile", 3.0, "random (ISO 8608) roads are not available in this version of the FMU; use input, sine or bump"));
+        }
+        let geometry = Geometry::new(p.arm_length, p.arm_cg_distance, p.crank_radius, p.crank_angle, [p.mount_x, p.mount_z]);
+        let charge_length = geometry.strut_length(p.rebound_stop_angle);
+        let gas = GasSpring::new(p.piston_diameter, p.charge_volume, p.charge_pressure, p.polytropic_index, p.atmospheric_pressure, charge_length);
+        let shortest = geometry.min_length_over(p.bump_stop_angle, p.rebound_stop_angle);
+        let v_min = gas.volume(shortest);
+        if v_min <= 0.0 {
+            return Err(refuse(
+                "hsu.chargeVolume",
+                p.charge_volume,
+                format!(
+                    "the gas volume reaches 0 inside the arm's travel (V = {v_min:.6e} m³ at the shortest strut, {shortest:.6} m); increase the charge volume or reduce the piston area or crank radius"
+                ),
+            ));
+        }
+        let stops = Stops { bump_angle: p.bump_stop_angle, rebound_angle: p.rebound_stop_angle, stiffness: p.stop_stiffness, damping: p.stop_damping };
+        let inertia = Inertia::new(p.hull_mass, p.wheel_mass, p.arm_mass, p.arm_inertia, p.arm_length, p.arm_cg_distance);
+        let g = p.g;
+        let theta = static_angle(&geometry, &gas, &stops, &inertia, g).map_err(|e| {
+            refuse(
+                "hsu.chargePressure",
+                p.charge_pressure,
+                format!(
+                    "no static equilibrium: the gas spring and stops cannot carry the wheel load M·g = {:.1} N at any arm angle of the physically possible travel ({:.2}° … {:.2}°, gas volume > 0)",
+                    e.wheel_load,
+                    e.lowest.to_degrees(),
+                    e.highest.to_degrees()
+                ),
+            )
+        })?;
+        let pose = geometry.pose(theta);
+        let gas_state = gas.state(pose.length).map_err(|_| refuse("hsu.chargeVolume", p.charge_volume, "the gas volume is not positive at the static arm angle"))?;
+        let wheel_load_n = inertia.total * g;
+        let deflection = wheel_load_n / p.track_stiffness;
+        let wheel_height = p.wheel_radius - deflection;
+        let statics = StaticState {
+            arm_angle: theta,
+            gas_pressure: gas_state.pressure,
+            gas_volume: gas_state.volume,
+            strut_length: pose.length,
+            strut_force: gas_state.force,
+            wheel_load: wheel_load_n,
+            contact_deflection: deflection,
+            wheel_height,
+            pivot_height: wheel_height + p.arm_length * pose.sin,
+            sin: pose.sin,
+            cos: pose.cos,
+        };
+        let point = wheel_load(&geometry, &gas, &inertia, g, theta).map_err(|_| refuse("hsu.chargeVolume", p.charge_volume, "gas volume not positive at θs"))?;
+        let ratio = pose.ratio / (p.arm_length * pose.cos);
+        let equivalent = Equivalent {
+            stiffness: point.rate,
+            damping_bump: p.damping_bump * ratio * ratio,
+            damping_rebound: p.damping_rebound * ratio * ratio,
+            natural_frequency: (point.rate / p.hull_mass).sqrt() / (2.0 * std::f64::consts::PI),
+        };
+        if modes.model == Model::EquivalentVertical && !(equivalent.stiffness > 0.0) {
+            return Err(refuse("model", 2.0, format!("the equivalent vertical stiffness at θs is {} N/m, not positive", equivalent.stiffness)));
+        }
+        Ok(Config {
+            params: *p,
+            modes,
+            geometry,
+            gas,
+            damper: Damper { bump: p.damping_bump, rebound: p.damping_rebound },
+            stops,
+            contact: Contact { stiffness: p.track_stiffness, damping: p.track_damping },
+            inertia,
+            road: Road {
+                profile: modes.road,
+                speed: p.road_speed,
+                start: p.road_start,
+                offset: p.road_offset,
+                amplitude: p.road_amplitude,
+                wavelength: p.road_wavelength,
+                bump_height: p.road_bump_height,
+                bump_length: p.road_bump_length,
+            },
+            ride: RideFilters::default(),
+            g,
+            wheel_radius: p.wheel_radius,
+            statics,
+            equivalent,
+        })
+    }
+
+    /// The static wheel-load characteristic at arm angle θ (SPEC §6).
+    pub fn wheel_load_at(&self, theta: f64) -> Option<WheelLoadPoint> {
+        wheel_load(&self.geometry, &self.gas, &self.inertia, self.g, theta).ok()
+    }
+
+    /// Wheel travel from static, positive in bump: `L·(sin θ_s − sin θ)` (m).
+    pub fn wheel_travel(&self, theta: f64) -> f64 {
+        self.geometry.arm_length * (self.statics.sin - theta.sin())
+    }
+
+    fn driven(&self) -> bool {
+        self.modes.coupling == Coupling::HullDriven
+    }
+
+    /// All forces and accelerations at (t, y).
+    #[inline]
+    pub fn evaluate(&self, t: f64, y: &[f64; NS], inputs: &Inputs) -> Result<Evaluation, Breakdown> {
+        match self.modes.model {
+            Model::TrailingArm => self.evaluate_arm(t, y, inputs),
+            Model::EquivalentVertical => Ok(self.evaluate_equivalent(t, y, inputs)),
+        }
+    }
+
+    fn evaluate_arm(&self, t: f64, y: &[f64; NS], inputs: &Inputs) -> Result<Evaluation, Breakdown> {
+        let (z, zd, theta, omega) = (y[Z], y[ZD], y[Q], y[QD]);
+        let pose: Pose = self.geometry.pose(theta);
+        let gas: GasState = self.gas.state(pose.length).map_err(|e| Breakdown::GasExhausted { volume: e.volume })?;
+        let l_dot = pose.ratio * omega;
+        let strut_force = gas.force + self.damper.force(l_dot);
+        let stop = self.stops.load(theta, omega);
+        let big_l = self.geometry.arm_length;
+        let wheel_height = z + self.statics.pivot_height - big_l * pose.sin;
+        let wheel_rate = zd - big_l * pose.cos * omega;
+        let (road_z, road_dz) = self.road.at(t, &inputs.road);
+        let penetration = road_z + self.wheel_radius - wheel_height;
+        let contact = self.contact.load(penetration, road_dz - wheel_rate);
+        let fc = contact.force;
+        let m = &self.inertia;
+        let q_theta = strut_force * pose.ratio + self.g * m.first_moment * pose.cos - fc * big_l * pose.cos + stop.torque;
+        let (zdd, qdd) = if self.driven() {
+            (inputs.hull.a, m.driven_acceleration(pose.cos, inputs.hull.a, q_theta))
+        } else {
+            m.free_accelerations(pose.cos, pose.sin, omega, fc - m.total * self.g, q_theta)
+        };
+        let (hull_force, hull_force_x) = m.hull_force(pose.cos, pose.sin, omega, qdd, zdd, fc, self.g);
+        let damper_power = -self.damper.force(l_dot) * l_dot;
+        let external_power = fc * road_dz + if self.driven() { -hull_force * zd } else { 0.0 };
+        Ok(Evaluation {
+            z,
+            zd,
+            zdd,
+            q: theta,
+            qd: omega,
+            qdd,
+            wheel_height,
+            wheel_rate,
+            strut_length: pose.length,
+            strut_velocity: l_dot,
+            gas_pressure: gas.pressure,
+            gas_volume: gas.volume,
+            strut_force,
+            stop,
+            contact,
+            penetration,
+            road_z,
+            road_dz,
+            hull_force,
+            hull_force_x,
+            hull_moment: -(strut_force * pose.ratio + stop.torque),
+            dissipation: damper_power + contact.dissipation + stop.dissipation,
+            external_power,
+        })
+    }
+
+    /// The equivalent vertical model: hull z and unsprung z_u joined by a linear spring k_eq
+    /// preloaded with M_s·g and the asymmetric damper c_eq, and the same contact:
+    /// `M_s·z̈ = F_s − M_s·g`, `m_u·z̈_u = F_c − m_u·g − F_s`, where, with the compression
+    /// `x = z_u − z`, `F_s = M_s·g + k_eq·x + c_eq·ẋ` (c_eq in bump while ẋ > 0).
+    fn evaluate_equivalent(&self, t: f64, y: &[f64; NS], inputs: &Inputs) -> Evaluation {
+        let (z, zd, zu, zud) = (y[Z], y[ZD], y[Q], y[QD]);
+        let eq = &self.equivalent;
+        let m = &self.inertia;
+        let x = zu - z;
+        let xd = zud - zd;
+        let c = if xd > 0.0 { eq.damping_bump } else { eq.damping_rebound };
+        let spring = m.hull * self.g + eq.stiffness * x + c * xd;
+        let wheel_height = self.statics.wheel_height + zu;
+        let (road_z, road_dz) = self.road.at(t, &inputs.road);
+        let penetration = road_z + self.wheel_radius - wheel_height;
+        let contact = self.contact.load(penetration, road_dz - zud);
+        let zdd = if self.driven() { inputs.hull.a } else { (spring - m.hull * self.g) / m.hull };
+        let qdd = (contact.force - m.unsprung * self.g - spring) / m.unsprung;
+        let s = &self.statics;
+        let external_power = contact.force * road_dz + if self.driven() { -spring * zd } else { 0.0 };
+        Evaluation {
+            z,
+            zd,
+            zdd,
+            q: zu,
+            qd: zud,
+            qdd,
+            wheel_height,
+            wheel_rate: zud,
+            strut_length: s.strut_length,
+            strut_velocity: 0.0,
+            gas_pressure: s.gas_pressure,
+            gas_volume: s.gas_volume,
+            strut_force: s.strut_force,
+            stop: StopLoad::default(),
+            contact,
+            penetration,
+            road_z,
+            road_dz,
+            hull_force: spring,
+            hull_force_x: 0.0,
+            // the equivalent spring stands at the wheel's static position x_W = −L·cos θ_s
+            hull_moment: -self.geometry.arm_length * s.cos * spring,
+            dissipation: c * xd * xd + contact.dissipation,
+            external_power,
+        }
+    }
+
+    /// Mechanical energy (J): kinetic + gravity + gas + contact spring + stop spring
+    /// (+ the equivalent spring). In hullDriven the hull's own mass is not part of the
+    /// station: the hull's work enters through `energy.externalWork`.
+    pub fn mechanical_energy(&self, y: &[f64; NS], ev: &Evaluation) -> f64 {
+        let m = &self.inertia;
+        let hull = if self.driven() { 0.0 } else { m.hull };
+        let g = self.g;
+        let (z, zd, q, qd) = (y[Z], y[ZD], y[Q], y[QD]);
+        match self.modes.model {
+            Model::TrailingArm => {
+                let (s, c) = q.sin_cos();
+                let kinetic = 0.5 * (hull + m.unsprung) * zd * zd + 0.5 * m.pivot_inertia * qd * qd - m.first_moment * c * zd * qd;
+                let gravity = g * ((hull + m.unsprung) * z - m.first_moment * s);
+                let gas = self.gas.state(ev.strut_length).map(|st| self.gas.potential(&st)).unwrap_or(f64::INFINITY);
+                kinetic + gravity + gas + ev.contact.energy + ev.stop.energy
+            }
+            Model::EquivalentVertical => {
+                let kinetic = 0.5 * hull * zd * zd + 0.5 * m.unsprung * qd * qd;
+                let gravity = g * (hull * z + m.unsprung * q);
+                let k = self.equivalent.stiffness;
+                let stretch = (q - z) + m.hull * g / k;
+                kinetic + gravity + 0.5 * k * stretch * stretch + ev.contact.energy
+            }
+        }
+    }
+}
+
+/// The system the integrator sees: configuration plus the current inputs.
+struct System<'a> {
+    config: &'a Config,
+    inputs: &'a Inputs,
+}
+
+impl OdeSystem<NS> for System<'_> {
+    type Error = Breakdown;
+    #[inline]
+    fn derivative(&self, t: f64, y: &[f64; NS], dy: &mut [f64; NS]) -> Result<(), Breakdown> {
+        let ev = self.config.evaluate(t, y, self.inputs)?;
+        dy[Z] = y[ZD];
+        dy[Q] = y[QD];
+        dy[ZD] = ev.zdd;
+        dy[QD] = ev.qdd;
+        dy[E_DISS] = ev.dissipation;
+        dy[W_EXT] = ev.external_power;
+        let (ride_x, ride_dx) = (&y[RIDE..RIDE + RIDE_STATES], &mut dy[RIDE..RIDE + RIDE_STATES]);
+        let (aw, yap) = self.config.ride.derivative(ride_x, ev.zdd, ride_dx);
+        let aw2 = aw * aw;
+        dy[I_AW2] = aw2;
+        dy[I_AW4] = aw2 * aw2;
+        dy[I_AP] = yap * yap;
+        Ok(())
+    }
+}
+
+/// A running station: configuration, inputs, time, state and integrator.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Station {
+    pub config: Config,
+    pub inputs: Inputs,
+    start_time: f64,
+    time: f64,
+    y: [f64; NS],
+    solver: Dopri5<NS>,
+    fixed_step: Option<f64>,
+    evaluations: u64,
+}
+
+/// Nominal magnitudes of the states, for the absolute tolerances.
+fn nominal(model: Model) -> [f64; NS] {
+    let mut n = [1.0; NS];
+    n[Z] = 0.01;
+    n[ZD] = 0.1;
+    n[Q] = if model == Model::TrailingArm { 0.01 } else { 0.01 };
+    n[QD] = if model == Model::TrailingArm { 0.1 } else { 0.1 };
+    n[E_DISS] = 100.0;
+    n[W_EXT] = 100.0;
+    // filter states carry acceleration divided by ω² of their sections: keep them loose but
+    // controlled through their outputs' integrals.
+    for i in RIDE..RIDE + RIDE_STATES {
+        n[i] = 1e-3;
+    }
+    n[I_AW2] = 1.0;
+    n[I_AW4] = 1.0;
+    n[I_AP] = 1.0;
+    n
+}
+
+impl Station {
+    /// Build a station at its static equilibrium (SPEC §5) at `start_time`, with the road
+    /// and hull inputs as given, and the relative tolerance of the adaptive solver.
+    pub fn new(params: &Params, inputs: Inputs, start_time: f64, tolerance: Option<f64>) -> Result<Station, ParamError> {
+        let config = Config::new(params)?;
+        let rtol = match tolerance {
+            Some(t) if !(t.is_finite() && t > 0.0) => return Err(refuse("tolerance", t, "the fmi2SetupExperiment tolerance must be a finite number > 0")),
+            Some(t) => t,
+            None => params.solver_rel_tol,
+        };
+        let mut atol = nominal(config.modes.model);
+        for a in atol.iter_mut() {
+            *a *= rtol;
+        }
+        let h_max = config.road.feature_time().min(0.02);
+        let mut y = [0.0; NS];
+        let (zr0, _) = config.road.at(start_time, &inputs.road);
+        let p = &config.params;
+        if config.modes.coupling == Coupling::HullDriven {
+            y[Z] = inputs.hull.z;
+            y[ZD] = inputs.hull.v;
+        } else {
+            y[Z] = zr0 + p.init_hull_offset;
+            y[ZD] = p.init_hull_velocity;
+        }
+        match config.modes.model {
+            Model::TrailingArm => y[Q] = config.statics.arm_angle,
+            Model::EquivalentVertical => {
+                // the station moves as a rigid body with the hull's offset and velocity
+                y[Q] = if config.modes.coupling == Coupling::HullDriven { zr0 } else { y[Z] };
+                y[QD] = if config.modes.coupling == Coupling::HullDriven { 0.0 } else { y[ZD] };
+            }
+        }
+        let fixed_step = (config.modes.solver == SolverMethod::FixedStep).then_some(p.solver_fixed_step);
+        let mut station = Station { config, inputs, start_time, time: start_time, y, solver: Dopri5::new(rtol, atol, h_max), fixed_step, evaluations: 0 };
+        // refuse a start that is already impossible (for instance an offset through the gas)
+        station.config.evaluate(start_time, &station.y, &station.inputs).map_err(|Breakdown::GasExhausted { volume }| {
+            refuse("init.hullOffset", p.init_hull_offset, format!("the initial state drives the gas volume to {volume} m³"))
+        })?;
+        station.y[E_DISS] = 0.0;
+        let _ = &mut station;
+        Ok(station)
+    }
+
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    pub fn start_time(&self) -> f64 {
+        self.start_time
+    }
+
+    pub fn state(&self) -> &[f64; NS] {
+        &self.y
+    }
+
+    /// Replace the mechanical state (tests, linearisation checks).
+    pub fn set_mechanical_state(&mut self, z: f64, q: f64, zd: f64, qd: f64) {
+        self.y[Z] = z;
+        self.y[Q] = q;
+        self.y[ZD] = zd;
+        self.y[QD] = qd;
+        self.solver.invalidate();
+    }
+
+    /// Counters of the adaptive solver, and RK4 evaluations.
+    pub fn work(&self) -> (crate::solver::StepStats, u64) {
+        (self.solver.stats, self.evaluations)
+    }
+
+    /// New inputs at the current communication point.
+    pub fn set_inputs(&mut self, inputs: Inputs) {
+        if inputs != self.inputs {
+            self.inputs = inputs;
+            self.solver.invalidate();
+        }
+        if self.config.modes.coupling == Coupling::HullDriven && (self.y[Z] != inputs.hull.z || self.y[ZD] != inputs.hull.v) {
+            self.y[Z] = inputs.hull.z;
+            self.y[ZD] = inputs.hull.v;
+            self.solver.invalidate();
+        }
+    }
+
+    /// Advance to exactly `t_end`. On failure the station stays at its last good time.
+    pub fn advance(&mut self, t_end: f64) -> Result<(), StepFailure> {
+        if self.config.modes.coupling == Coupling::HullDriven {
+            let inputs = self.inputs;
+            self.set_inputs(inputs);
+        }
+        let mut t = self.time;
+        let mut y = self.y;
+        let sys = System { config: &self.config, inputs: &self.inputs };
+        let result = match self.fixed_step {
+            None => {
+                let mut solver = self.solver;
+                let r = solver.advance(&sys, &mut t, &mut y, t_end);
+                if r.is_ok() {
+                    self.solver = solver;
+                }
+                r
+            }
+            Some(h) => rk4_advance(&sys, &mut t, &mut y, t_end, h).map(|n| self.evaluations += n),
+        };
+        match result {
+            Ok(()) => {
+                self.time = t_end;
+                self.y = y;
+                Ok(())
+            }
+            Err(reason) => Err(StepFailure { last_good_time: self.time, reason }),
+        }
+    }
+
+    /// The outputs of SPEC §10 at the current time and inputs.
+    pub fn outputs(&self) -> Outputs {
+        let c = &self.config;
+        let y = &self.y;
+        let ev = match c.evaluate(self.time, y, &self.inputs) {
+            Ok(ev) => ev,
+            // unreachable for an accepted state; report NaN rather than a plausible value
+            Err(_) => Evaluation { z: f64::NAN, ..Evaluation::default() },
+        };
+        let (aw, _) = c.ride.outputs(&y[RIDE..RIDE + RIDE_STATES]);
+        let elapsed = self.time - self.start_time;
+        let mean = |integral: f64| if elapsed > 0.0 { integral / elapsed } else { 0.0 };
+        let s = &c.statics;
+        let (theta, omega, travel, wheel_z, rate) = match c.modes.model {
+            Model::TrailingArm => {
+                let travel = c.wheel_travel(y[Q]);
+                (y[Q], y[QD], travel, y[Z] + travel, c.wheel_load_at(y[Q]).map_or(f64::NAN, |p| p.rate))
+            }
+            Model::EquivalentVertical => (s.arm_angle, 0.0, y[Q] - y[Z], y[Q], c.equivalent.stiffness),
+        };
+        Outputs {
+            hull_z: y[Z],
+            hull_v: y[ZD],
+            hull_a: ev.zdd,
+            arm_angle: theta,
+            arm_angular_velocity: omega,
+            wheel_z,
+            wheel_travel: travel,
+            hsu_length: ev.strut_length,
+            hsu_velocity: ev.strut_velocity,
+            hsu_gas_pressure: ev.gas_pressure,
+            hsu_gas_volume: ev.gas_volume,
+            hsu_force: ev.strut_force,
+            hsu_wheel_rate: rate,
+            track_force: ev.contact.force,
+            track_in_contact: ev.contact.force > 0.0,
+            stop_torque: ev.stop.torque,
+            road_z: ev.road_z,
+            road_dz: ev.road_dz,
+            hull_force: ev.hull_force,
+            hull_force_x: ev.hull_force_x,
+            hull_moment: ev.hull_moment,
+            ride_aw: aw,
+            ride_aw_rms: mean(y[I_AW2]).sqrt(),
+            ride_vdv: y[I_AW4].powf(0.25),
+            ride_absorbed_power: mean(y[I_AP]),
+            energy_mechanical: c.mechanical_energy(y, &ev),
+            energy_dissipated: y[E_DISS],
+            energy_external_work: y[W_EXT],
+        }
+    }
+
+    /// The full evaluation at the current point (for tests and diagnostics).
+    pub fn evaluation(&self) -> Result<Evaluation, Breakdown> {
+        self.config.evaluate(self.time, &self.y, &self.inputs)
+    }
+}

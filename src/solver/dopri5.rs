@@ -1,0 +1,287 @@
+//! Dormand–Prince 5(4) (Dormand & Prince 1980; Hairer, Nørsett & Wanner, *Solving ODE I*,
+//! §II.4–5) with first-same-as-last and the PI step-size controller of Hairer's DOPRI5.
+//!
+//! The error of a step is `err = √(1/N·Σ (h·Σ e_j k_j,i / sc_i)²)`, with
+//! `sc_i = atol_i + rtol·max(|y_i|, |y_new,i|)`; a step is accepted when `err ≤ 1`, and the
+//! next step is `h·min(10, max(0.2, 0.9·err^(−0.17)·err_prev^(0.04)))`.
+
+use super::{OdeSystem, SolverError};
+
+const C2: f64 = 1.0 / 5.0;
+const C3: f64 = 3.0 / 10.0;
+const C4: f64 = 4.0 / 5.0;
+const C5: f64 = 8.0 / 9.0;
+const A21: f64 = 1.0 / 5.0;
+const A31: f64 = 3.0 / 40.0;
+const A32: f64 = 9.0 / 40.0;
+const A41: f64 = 44.0 / 45.0;
+const A42: f64 = -56.0 / 15.0;
+const A43: f64 = 32.0 / 9.0;
+const A51: f64 = 19372.0 / 6561.0;
+const A52: f64 = -25360.0 / 2187.0;
+const A53: f64 = 64448.0 / 6561.0;
+const A54: f64 = -212.0 / 729.0;
+const A61: f64 = 9017.0 / 3168.0;
+const A62: f64 = -355.0 / 33.0;
+const A63: f64 = 46732.0 / 5247.0;
+const A64: f64 = 49.0 / 176.0;
+const A65: f64 = -5103.0 / 18656.0;
+const A71: f64 = 35.0 / 384.0;
+const A73: f64 = 500.0 / 1113.0;
+const A74: f64 = 125.0 / 192.0;
+const A75: f64 = -2187.0 / 6784.0;
+const A76: f64 = 11.0 / 84.0;
+const E1: f64 = 71.0 / 57600.0;
+const E3: f64 = -71.0 / 16695.0;
+const E4: f64 = 71.0 / 1920.0;
+const E5: f64 = -17253.0 / 339200.0;
+const E6: f64 = 22.0 / 525.0;
+const E7: f64 = -1.0 / 40.0;
+
+const SAFETY: f64 = 0.9;
+const BETA: f64 = 0.04;
+const EXPO: f64 = 0.2 - BETA * 0.75;
+const GROW_MAX: f64 = 10.0;
+const SHRINK_MAX: f64 = 0.2;
+
+/// Counters of the work done.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct StepStats {
+    pub accepted: u64,
+    pub rejected: u64,
+    pub evaluations: u64,
+}
+
+/// The stepper: tolerances, the step size carried to the next call, and the FSAL stage.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Dopri5<const N: usize> {
+    pub rtol: f64,
+    pub atol: [f64; N],
+    /// largest step allowed (s)
+    pub h_max: f64,
+    /// next step size to try; 0 before the first step
+    h: f64,
+    err_prev: f64,
+    /// derivative at the current point, valid when `fsal` is true
+    k1: [f64; N],
+    fsal: bool,
+    pub stats: StepStats,
+}
+
+impl<const N: usize> Dopri5<N> {
+    pub fn new(rtol: f64, atol: [f64; N], h_max: f64) -> Self {
+        Dopri5 { rtol, atol, h_max, h: 0.0, err_prev: 1e-4, k1: [0.0; N], fsal: false, stats: StepStats::default() }
+    }
+
+    /// The system changed at the current point (new inputs): re-evaluate the first stage.
+    pub fn invalidate(&mut self) {
+        self.fsal = false;
+    }
+
+    /// Next step size the controller will try (s).
+    pub fn step_size(&self) -> f64 {
+        self.h
+    }
+
+    fn norm(&self, y: &[f64; N], v: &[f64; N]) -> f64 {
+        let mut s = 0.0;
+        for i in 0..N {
+            let sc = self.atol[i] + self.rtol * y[i].abs();
+            s += (v[i] / sc).powi(2);
+        }
+        (s / N as f64).sqrt()
+    }
+
+    /// A starting step from the size of the solution and its derivatives (Hairer's HINIT).
+    fn initial_step<S: OdeSystem<N>>(&mut self, sys: &S, t: f64, y: &[f64; N]) -> Result<f64, S::Error> {
+        let d0 = self.norm(y, y);
+        let d1 = self.norm(y, &self.k1);
+        let mut h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
+        h0 = h0.min(self.h_max);
+        let mut y1 = [0.0; N];
+        for i in 0..N {
+            y1[i] = y[i] + h0 * self.k1[i];
+        }
+        let mut f1 = [0.0; N];
+        sys.derivative(t + h0, &y1, &mut f1)?;
+        self.stats.evaluations += 1;
+        let mut diff = [0.0; N];
+        for i in 0..N {
+            diff[i] = f1[i] - self.k1[i];
+        }
+        let d2 = self.norm(y, &diff) / h0;
+        let h1 = if d1.max(d2) <= 1e-15 { (h0 * 1e-3).max(1e-6) } else { (0.01 / d1.max(d2)).powf(0.2) };
+        Ok((100.0 * h0).min(h1).min(self.h_max))
+    }
+
+    /// Advance (t, y) to exactly `t_end`. On error, (t, y) hold the last accepted point.
+    pub fn advance<S: OdeSystem<N>>(&mut self, sys: &S, t: &mut f64, y: &mut [f64; N], t_end: f64) -> Result<(), SolverError<S::Error>> {
+        if !self.fsal {
+            sys.derivative(*t, y, &mut self.k1).map_err(|reason| SolverError::Rejected { t: *t, reason })?;
+            self.stats.evaluations += 1;
+            self.fsal = true;
+        }
+        if self.h <= 0.0 {
+            self.h = self.initial_step(sys, *t, y).map_err(|reason| SolverError::Rejected { t: *t, reason })?;
+        }
+        let (mut k2, mut k3, mut k4, mut k5, mut k6, mut k7) = ([0.0; N], [0.0; N], [0.0; N], [0.0; N], [0.0; N], [0.0; N]);
+        let mut ys = [0.0; N];
+        let mut y_new = [0.0; N];
+        let mut last_failure = None;
+        while *t < t_end {
+            let remaining = t_end - *t;
+            let natural = self.h.min(self.h_max);
+            // Land exactly: take the rest in one step if it is within 1% of a full step.
+            let clamped = natural * 1.01 >= remaining;
+            let h = if clamped { remaining } else { natural };
+            if h <= 16.0 * f64::EPSILON * t.abs().max(1.0) {
+                if let Some(reason) = last_failure {
+                    return Err(SolverError::Rejected { t: *t, reason });
+                }
+                return Err(SolverError::StepTooSmall { t: *t, h });
+            }
+            let k1 = self.k1;
+            let stages = (|| {
+                for i in 0..N {
+                    ys[i] = y[i] + h * A21 * k1[i];
+                }
+                sys.derivative(*t + C2 * h, &ys, &mut k2)?;
+                for i in 0..N {
+                    ys[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i]);
+                }
+                sys.derivative(*t + C3 * h, &ys, &mut k3)?;
+                for i in 0..N {
+                    ys[i] = y[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
+                }
+                sys.derivative(*t + C4 * h, &ys, &mut k4)?;
+                for i in 0..N {
+                    ys[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
+                }
+                sys.derivative(*t + C5 * h, &ys, &mut k5)?;
+                for i in 0..N {
+                    ys[i] = y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
+                }
+                sys.derivative(*t + h, &ys, &mut k6)?;
+                for i in 0..N {
+                    y_new[i] = y[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
+                }
+                sys.derivative(*t + h, &y_new, &mut k7)
+            })();
+            match stages {
+                Err(reason) => {
+                    // A stage left the physical domain: shrink hard and retry.
+                    self.stats.rejected += 1;
+                    self.stats.evaluations += 6;
+                    last_failure = Some(reason);
+                    self.h = h * 0.25;
+                    continue;
+                }
+                Ok(()) => self.stats.evaluations += 6,
+            }
+            let mut s = 0.0;
+            for i in 0..N {
+                let e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+                let sc = self.atol[i] + self.rtol * y[i].abs().max(y_new[i].abs());
+                s += (e / sc).powi(2);
+            }
+            let err = (s / N as f64).sqrt();
+            if !err.is_finite() {
+                self.stats.rejected += 1;
+                self.h = h * 0.25;
+                continue;
+            }
+            let fac = err.powf(EXPO);
+            if err <= 1.0 {
+                let grow = (1.0 / (fac / SAFETY * self.err_prev.powf(-BETA))).clamp(SHRINK_MAX, GROW_MAX);
+                self.err_prev = err.max(1e-4);
+                if !y_new.iter().all(|v| v.is_finite()) {
+                    return Err(SolverError::NonFinite { t: *t + h });
+                }
+                *y = y_new;
+                self.k1 = k7;
+                *t = if clamped { t_end } else { *t + h };
+                self.stats.accepted += 1;
+                last_failure = None;
+                // A step shortened to land on t_end may only lower the natural step size.
+                // A step shortened to land on t_end only lowers the natural step size when
+                // the controller asks for a smaller step than the one just taken.
+                self.h = if !clamped { h * grow } else if grow < 1.0 { self.h.min(h * grow) } else { self.h };
+            } else {
+                self.stats.rejected += 1;
+                self.h = h / (fac / SAFETY).min(1.0 / SHRINK_MAX);
+            }
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// y'' = −y as a first-order system: y = (cos t, −sin t).
+    struct Oscillator;
+    impl OdeSystem<2> for Oscillator {
+        type Error = ();
+        fn derivative(&self, _t: f64, y: &[f64; 2], dy: &mut [f64; 2]) -> Result<(), ()> {
+            dy[0] = y[1];
+            dy[1] = -y[0];
+            Ok(())
+        }
+    }
+
+    #[test]
+    fn holds_the_requested_tolerance() {
+        for rtol in [1e-4, 1e-6, 1e-8, 1e-10] {
+            let mut s = Dopri5::new(rtol, [rtol; 2], 1.0);
+            let (mut t, mut y) = (0.0, [1.0, 0.0]);
+            let mut worst: f64 = 0.0;
+            for k in 1..=100 {
+                s.advance(&Oscillator, &mut t, &mut y, 0.1 * k as f64).unwrap();
+                assert_eq!(t, 0.1 * k as f64);
+                worst = worst.max((y[0] - t.cos()).abs()).max((y[1] + t.sin()).abs());
+            }
+            // global error over ten periods stays within a small multiple of the tolerance
+            assert!(worst < 20.0 * rtol, "rtol {rtol}: global error {worst}");
+            assert!(worst > 1e-4 * rtol, "rtol {rtol}: suspiciously exact, {worst}");
+        }
+    }
+
+    #[test]
+    fn converges_at_fifth_order_with_fixed_steps() {
+        // Force fixed steps by a huge tolerance and an h_max: the error must fall as h⁵.
+        let err = |h: f64| {
+            let mut s = Dopri5::new(1e3, [1e3; 2], h);
+            let (mut t, mut y) = (0.0, [1.0, 0.0]);
+            s.advance(&Oscillator, &mut t, &mut y, 2.0).unwrap();
+            (y[0] - 2.0f64.cos()).abs()
+        };
+        let (e1, e2) = (err(0.04), err(0.02));
+        let order = (e1 / e2).log2();
+        assert!((order - 5.0).abs() < 0.3, "observed order {order}");
+    }
+
+    #[test]
+    fn state_copies_and_resumes_bit_for_bit() {
+        let mut a = Dopri5::new(1e-8, [1e-8; 2], 1.0);
+        let (mut t, mut y) = (0.0, [1.0, 0.0]);
+        a.advance(&Oscillator, &mut t, &mut y, 1.0).unwrap();
+        let (mut b, mut tb, mut yb) = (a, t, y);
+        a.advance(&Oscillator, &mut t, &mut y, 3.0).unwrap();
+        b.advance(&Oscillator, &mut tb, &mut yb, 3.0).unwrap();
+        assert_eq!(y, yb);
+        assert_eq!(a, b);
+    }
+
+    #[test]
+    fn short_landing_steps_do_not_shrink_the_natural_step() {
+        let mut s = Dopri5::new(1e-6, [1e-6; 2], 10.0);
+        let (mut t, mut y) = (0.0, [1.0, 0.0]);
+        s.advance(&Oscillator, &mut t, &mut y, 1.0).unwrap();
+        let natural = s.step_size();
+        for k in 1..=50 {
+            s.advance(&Oscillator, &mut t, &mut y, 1.0 + 1e-4 * k as f64).unwrap();
+        }
+        assert!(s.step_size() >= 0.5 * natural, "{} vs {}", s.step_size(), natural);
+    }
+}

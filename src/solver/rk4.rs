@@ -1,0 +1,66 @@
+//! Classical Runge–Kutta of order 4 at a fixed step; the last step is shortened to land
+//! exactly on `t_end`.
+
+use super::{OdeSystem, SolverError};
+
+/// Advance (t, y) to exactly `t_end` with steps of at most `h`. Returns the number of
+/// right-hand-side evaluations. On error, (t, y) hold the last completed step.
+pub fn rk4_advance<const N: usize, S: OdeSystem<N>>(sys: &S, t: &mut f64, y: &mut [f64; N], t_end: f64, h: f64) -> Result<u64, SolverError<S::Error>> {
+    let (mut k1, mut k2, mut k3, mut k4, mut ys) = ([0.0; N], [0.0; N], [0.0; N], [0.0; N], [0.0; N]);
+    let mut evaluations = 0;
+    while *t < t_end {
+        let remaining = t_end - *t;
+        let last = h * (1.0 + 1e-9) >= remaining;
+        let dt = if last { remaining } else { h };
+        let fail = |reason| SolverError::Rejected { t: *t, reason };
+        sys.derivative(*t, y, &mut k1).map_err(fail)?;
+        for i in 0..N {
+            ys[i] = y[i] + 0.5 * dt * k1[i];
+        }
+        sys.derivative(*t + 0.5 * dt, &ys, &mut k2).map_err(fail)?;
+        for i in 0..N {
+            ys[i] = y[i] + 0.5 * dt * k2[i];
+        }
+        sys.derivative(*t + 0.5 * dt, &ys, &mut k3).map_err(fail)?;
+        for i in 0..N {
+            ys[i] = y[i] + dt * k3[i];
+        }
+        sys.derivative(*t + dt, &ys, &mut k4).map_err(fail)?;
+        evaluations += 4;
+        for i in 0..N {
+            ys[i] = y[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        }
+        if !ys.iter().all(|v| v.is_finite()) {
+            return Err(SolverError::NonFinite { t: *t + dt });
+        }
+        *y = ys;
+        *t = if last { t_end } else { *t + dt };
+    }
+    Ok(evaluations)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    struct Decay;
+    impl OdeSystem<1> for Decay {
+        type Error = ();
+        fn derivative(&self, _t: f64, y: &[f64; 1], dy: &mut [f64; 1]) -> Result<(), ()> {
+            dy[0] = -y[0];
+            Ok(())
+        }
+    }
+
+    #[test]
+    fn converges_at_fourth_order_and_lands_exactly() {
+        let err = |h: f64| {
+            let (mut t, mut y) = (0.0, [1.0]);
+            rk4_advance(&Decay, &mut t, &mut y, 1.05, h).unwrap();
+            assert_eq!(t, 1.05);
+            (y[0] - (-1.05f64).exp()).abs()
+        };
+        let order = (err(0.1) / err(0.05)).log2();
+        assert!((order - 4.0).abs() < 0.25, "observed order {order}");
+    }
+}

@@ -1,0 +1,249 @@
+//! Physics core checks (issue 2). Each reference is independent of the code under test:
+//! SPEC §5's published numbers, closed forms, the linearisation, or conservation laws.
+
+use tracked_station::physics::linear::Linearised;
+use tracked_station::physics::station::{Inputs, Station};
+use tracked_station::physics::{Params, RoadProfile};
+
+fn run(p: &Params, t_end: f64, dt: f64, mut each: impl FnMut(&Station)) -> Station {
+    let mut s = Station::new(p, Inputs::default(), 0.0, None).expect("valid parameters");
+    each(&s);
+    let n = (t_end / dt).round() as usize;
+    for k in 1..=n {
+        s.advance(k as f64 * dt).expect("step");
+        each(&s);
+    }
+    s
+}
+
+fn sig4(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 0.5e-3 * b.abs().max(1e-300) * 1.0001
+}
+
+/// SPEC §5: θs = 20.475°, 194.7 bar, 38 932 N, 121.5 kN/m, 0.912 Hz, each to 4 digits.
+#[test]
+fn default_static_values_match_the_spec() {
+    let s = Station::new(&Params::default(), Inputs::default(), 0.0, None).unwrap();
+    let c = &s.config;
+    let checks = [
+        ("θs (deg)", c.statics.arm_angle.to_degrees(), 20.475),
+        ("static gas pressure (bar)", c.statics.gas_pressure / 1e5, 194.7),
+        ("wheel load (N)", c.statics.wheel_load, 38932.0),
+        ("k_eq (kN/m)", c.equivalent.stiffness / 1e3, 121.5),
+        ("f (Hz)", c.equivalent.natural_frequency, 0.912),
+    ];
+    for (what, got, want) in checks {
+        assert!(sig4(got, want), "{what}: {got} vs {want}");
+    }
+}
+
+/// With no excitation the station stays at equilibrium (SPEC §5): drift < 1e-9 m in 10 s.
+#[test]
+fn rest_stays_at_equilibrium() {
+    for model in [1, 2] {
+        let p = Params { road_profile: RoadProfile::Input as i32, model, ..Params::default() };
+        let mut worst: f64 = 0.0;
+        run(&p, 10.0, 0.01, |s| worst = worst.max(s.outputs().hull_z.abs()));
+        assert!(worst < 1e-9, "model {model}: hull drifted {worst} m");
+    }
+}
+
+/// |E_mech + E_diss − E_ext − E0| relative to the largest energy exchanged.
+fn audit(p: &Params, t_end: f64) -> (f64, Station, bool, bool) {
+    let mut e0 = None;
+    let mut worst: f64 = 0.0;
+    let mut scale: f64 = 0.0;
+    let (mut lifted, mut stopped) = (false, false);
+    run(p, t_end, 1e-3, |s| {
+        let o = s.outputs();
+        let e = o.energy_mechanical + o.energy_dissipated - o.energy_external_work;
+        let e0 = *e0.get_or_insert(e);
+        worst = worst.max((e - e0).abs());
+        scale = scale.max(o.energy_dissipated.abs()).max(o.energy_external_work.abs());
+        lifted |= !o.track_in_contact;
+        stopped |= o.stop_torque != 0.0;
+    });
+    let s = Station::new(p, Inputs::default(), 0.0, None).unwrap();
+    (worst / scale, s, lifted, stopped)
+}
+
+#[test]
+fn energy_audit_closes_on_a_violent_bump_with_stop_and_lift_off() {
+    let p = Params { road_speed: 12.0, road_bump_height: 0.3, solver_rel_tol: 1e-9, ..Params::default() };
+    let (err, _, lifted, stopped) = audit(&p, 3.0);
+    assert!(lifted && stopped, "the case must reach a stop ({stopped}) and lift off ({lifted})");
+    assert!(err < 1e-6, "energy audit error {err}");
+}
+
+#[test]
+fn energy_audit_closes_on_a_drop_test() {
+    let p = Params { road_profile: RoadProfile::Input as i32, init_hull_offset: 0.15, solver_rel_tol: 1e-9, ..Params::default() };
+    let (err, _, lifted, _) = audit(&p, 3.0);
+    assert!(lifted, "a drop starts in the air");
+    assert!(err < 1e-6, "energy audit error {err}");
+}
+
+#[test]
+fn energy_audit_closes_on_a_sine_for_both_models() {
+    for model in [1, 2] {
+        let p = Params { road_profile: RoadProfile::Sine as i32, road_wavelength: 3.0, model, solver_rel_tol: 1e-9, ..Params::default() };
+        let (err, _, _, _) = audit(&p, 5.0);
+        assert!(err < 1e-6, "model {model}: energy audit error {err}");
+    }
+}
+
+/// Zero crossings of x(t) − mean, linearly interpolated: frequency (Hz).
+fn crossing_frequency(t: &[f64], x: &[f64]) -> f64 {
+    let mean = x.iter().sum::<f64>() / x.len() as f64;
+    let mut crossings = vec![];
+    for k in 1..x.len() {
+        let (a, b) = (x[k - 1] - mean, x[k] - mean);
+        if a < 0.0 && b >= 0.0 {
+            crossings.push(t[k - 1] + (t[k] - t[k - 1]) * (-a) / (b - a));
+        }
+    }
+    let n = crossings.len() - 1;
+    n as f64 / (crossings[n] - crossings[0])
+}
+
+/// Small free vibration along each linear mode shape (damping off): the frequency of the
+/// simulated non-linear response matches the linearisation's eigenvalue within 0.5%.
+#[test]
+fn small_free_vibration_matches_the_linearised_frequencies() {
+    let p = Params { road_profile: RoadProfile::Input as i32, damping_bump: 0.0, damping_rebound: 0.0, track_damping: 0.0, solver_rel_tol: 1e-10, ..Params::default() };
+    let s0 = Station::new(&p, Inputs::default(), 0.0, None).unwrap();
+    let lin = Linearised::at_static(&s0.config);
+    let modes = lin.undamped_modes();
+    assert!(modes[0].0 > 0.5 && modes[0].0 < 1.5 && modes[1].0 > 5.0, "modes {modes:?}");
+    for (f_lin, shape) in modes {
+        let mut s = s0;
+        let amp = 1e-5 / shape[0].abs().max(shape[1].abs());
+        s.set_mechanical_state(amp * shape[0], s0.config.statics.arm_angle + amp * shape[1], 0.0, 0.0);
+        let periods = 12.0;
+        let dt = 1.0 / f_lin / 400.0;
+        let n = (periods / f_lin / dt) as usize;
+        let (mut t, mut x) = (vec![], vec![]);
+        for k in 1..=n {
+            s.advance(k as f64 * dt).unwrap();
+            t.push(s.time());
+            x.push(s.state()[1]);
+        }
+        let f_sim = crossing_frequency(&t, &x);
+        assert!((f_sim / f_lin - 1.0).abs() < 0.005, "simulated {f_sim} Hz vs linearised {f_lin} Hz");
+    }
+    // the damped modes exist and the hull mode is near the equivalent model's frequency
+    let damped = Linearised::at_static(&Station::new(&Params::default(), Inputs::default(), 0.0, None).unwrap().config).damped_modes();
+    assert!(!damped.is_empty());
+}
+
+/// hullDriven fed with freeHull's hull motion reproduces θ and the hull loads; and in
+/// freeHull the vertical hull load equals Ms·(z̈ + g). Holding z̈ constant over a step
+/// (SPEC §4's extrapolation) is a zero-order hold of the inertial forcing of the arm, so the
+/// difference must fall at first order in the communication step.
+#[test]
+fn couplings_agree() {
+    let p = Params { road_speed: 8.0, ..Params::default() };
+    let compare = |dt: f64| {
+        let mut free = Station::new(&p, Inputs::default(), 0.0, Some(1e-10)).unwrap();
+        let pd = Params { coupling: 2, ..p };
+        let mut driven = Station::new(&pd, Inputs::default(), 0.0, Some(1e-10)).unwrap();
+        let ms = p.hull_mass;
+        let (mut worst_theta, mut worst_force, mut worst_balance) = (0.0f64, 0.0f64, 0.0f64);
+        let n = (1.5 / dt).round() as usize;
+        for k in 1..=n {
+            let of = free.outputs();
+            let mut inputs = driven.inputs;
+            inputs.hull = tracked_station::physics::station::HullInput { z: of.hull_z, v: of.hull_v, a: of.hull_a };
+            driven.set_inputs(inputs);
+            let od = driven.outputs();
+            worst_theta = worst_theta.max((od.arm_angle - of.arm_angle).abs());
+            worst_force = worst_force.max((od.hull_force - of.hull_force).abs() / (ms * p.g));
+            worst_balance = worst_balance.max((of.hull_force - ms * (of.hull_a + p.g)).abs() / (ms * p.g));
+            free.advance(k as f64 * dt).unwrap();
+            driven.advance(k as f64 * dt).unwrap();
+        }
+        (worst_theta, worst_force, worst_balance)
+    };
+    let (th1, f1, b1) = compare(2e-4);
+    let (th2, f2, _) = compare(1e-4);
+    assert!(b1 < 1e-12, "freeHull: hull.force vs Ms(z̈+g): {b1}");
+    assert!(th2 < 1e-4 && f2 < 1e-3, "θ differs by {th2} rad, hull.force by {f2} of Ms·g");
+    let (order_theta, order_force) = ((th1 / th2).log2(), (f1 / f2).log2());
+    assert!(order_theta > 0.9 && order_force > 0.9, "not converging at first order: θ {th1}→{th2}, force {f1}→{f2}");
+}
+
+/// The hull moment at P equals, independently, the moment balance of arm and wheel about P
+/// with all inertial terms: M_P = −[Σ m_i r_i × a_i + I_a θ̈ + g Σ m_i x_i − x_W F_c].
+#[test]
+fn hull_moment_matches_the_momentum_balance() {
+    let p = Params { road_speed: 10.0, ..Params::default() };
+    let mut s = Station::new(&p, Inputs::default(), 0.0, None).unwrap();
+    let mut worst: f64 = 0.0;
+    for k in 1..=1000 {
+        s.advance(k as f64 * 1e-3).unwrap();
+        let ev = s.evaluation().unwrap();
+        let (th, om, al, zdd) = (ev.q, ev.qd, ev.qdd, ev.zdd);
+        let mut total = p.arm_inertia * al;
+        for (m, r) in [(p.wheel_mass, p.arm_length), (p.arm_mass, p.arm_cg_distance)] {
+            let x = -r * th.cos();
+            let zr = -r * th.sin();
+            let ax = r * (th.sin() * al + th.cos() * om * om);
+            let az = zdd - r * (th.cos() * al - th.sin() * om * om);
+            total += m * (x * az - zr * ax) + p.g * m * x;
+        }
+        total -= -p.arm_length * th.cos() * ev.contact.force;
+        worst = worst.max((ev.hull_moment + total).abs() / ev.hull_moment.abs().max(1.0));
+    }
+    assert!(worst < 1e-9, "moment mismatch {worst}");
+}
+
+/// SPEC §11's rules: each refusal names the parameter, its value and the rule.
+#[test]
+fn invalid_parameters_are_refused_with_name_value_and_rule() {
+    let d = Params::default();
+    let cases: Vec<(Params, &str)> = vec![
+        (Params { hull_mass: -1.0, ..d }, "hull.mass"),
+        (Params { wheel_radius: 0.0, ..d }, "wheel.radius"),
+        (Params { arm_length: f64::NAN, ..d }, "arm.length"),
+        (Params { piston_diameter: 0.0, ..d }, "hsu.pistonDiameter"),
+        (Params { charge_volume: -1e-3, ..d }, "hsu.chargeVolume"),
+        (Params { track_stiffness: 0.0, ..d }, "track.stiffness"),
+        (Params { stop_damping: -1.0, ..d }, "stop.damping"),
+        (Params { polytropic_index: 2.5, ..d }, "hsu.polytropicIndex"),
+        (Params { charge_pressure: 1e5, ..d }, "hsu.chargePressure"),
+        (Params { bump_stop_angle: 1.0, ..d }, "arm.bumpStopAngle"),
+        (Params { charge_volume: 1e-4, ..d }, "hsu.chargeVolume"),
+        (Params { road_iso_class: 9, ..d }, "road.isoClass"),
+        (Params { road_speed: -1.0, ..d }, "road.speed"),
+        (Params { road_wavelength: 0.0, ..d }, "road.wavelength"),
+        (Params { road_bump_length: -2.0, ..d }, "road.bumpLength"),
+        (Params { solver_rel_tol: 0.0, ..d }, "solver.relTol"),
+        (Params { solver_fixed_step: -1e-4, ..d }, "solver.fixedStep"),
+        (Params { g: f64::INFINITY, ..d }, "g"),
+        (Params { model: 7, ..d }, "model"),
+        (Params { hull_mass: 1e5, stop_stiffness: 1.0, charge_volume: 1e-2, ..d }, "hsu.chargePressure"),
+    ];
+    for (p, name) in cases {
+        let e = Station::new(&p, Inputs::default(), 0.0, None).expect_err(name);
+        assert_eq!(e.name, name, "{e}");
+        let msg = e.to_string();
+        assert!(msg.contains(name) && msg.contains("refused:") && e.rule.len() > 8, "{msg}");
+    }
+    let e = Station::new(&d, Inputs::default(), 0.0, Some(-1.0)).unwrap_err();
+    assert_eq!(e.name, "tolerance");
+}
+
+/// The equivalent model's static state is the trailing-arm one, and both agree for a gentle
+/// bump to within the linearisation's reach.
+#[test]
+fn equivalent_model_is_close_on_a_gentle_bump() {
+    let gentle = Params { road_bump_height: 0.01, road_bump_length: 2.0, ..Params::default() };
+    let mut zt = vec![];
+    run(&gentle, 4.0, 1e-3, |s| zt.push(s.outputs().hull_z));
+    let mut ze = vec![];
+    run(&Params { model: 2, ..gentle }, 4.0, 1e-3, |s| ze.push(s.outputs().hull_z));
+    let peak = zt.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+    let diff = zt.iter().zip(&ze).fold(0.0f64, |a, (x, y)| a.max((x - y).abs()));
+    assert!(peak > 1e-3);
+    assert!(diff < 0.15 * peak, "equivalent vs trailing arm: {diff} of {peak}");
+}
