@@ -11,3 +11,4 @@
 
 pub mod physics;
 pub mod solver;
+pub mod fmi;

@@ -481,12 +481,12 @@ impl OdeSystem<NS> for System<'_> {
 pub struct Station {
     pub config: Config,
     pub inputs: Inputs,
-    start_time: f64,
-    time: f64,
-    y: [f64; NS],
-    solver: Dopri5<NS>,
-    fixed_step: Option<f64>,
-    evaluations: u64,
+    pub(crate) start_time: f64,
+    pub(crate) time: f64,
+    pub(crate) y: [f64; NS],
+    pub(crate) solver: Dopri5<NS>,
+    pub(crate) fixed_step: Option<f64>,
+    pub(crate) evaluations: u64,
 }
 
 /// Nominal magnitudes of the states, for the absolute tolerances.
@@ -579,7 +579,9 @@ impl Station {
         (self.solver.stats, self.evaluations)
     }
 
-    /// New inputs at the current communication point.
+    /// New inputs at the current communication point. In hullDriven this restarts the
+    /// constant-acceleration extrapolation from `hull.zIn`, `hull.vIn`; without new inputs
+    /// the extrapolation simply continues over the next step.
     pub fn set_inputs(&mut self, inputs: Inputs) {
         if inputs != self.inputs {
             self.inputs = inputs;
@@ -594,10 +596,6 @@ impl Station {
 
     /// Advance to exactly `t_end`. On failure the station stays at its last good time.
     pub fn advance(&mut self, t_end: f64) -> Result<(), StepFailure> {
-        if self.config.modes.coupling == Coupling::HullDriven {
-            let inputs = self.inputs;
-            self.set_inputs(inputs);
-        }
         let mut t = self.time;
         let mut y = self.y;
         let sys = System { config: &self.config, inputs: &self.inputs };

@@ -60,11 +60,11 @@ pub struct Dopri5<const N: usize> {
     /// largest step allowed (s)
     pub h_max: f64,
     /// next step size to try; 0 before the first step
-    h: f64,
-    err_prev: f64,
+    pub(crate) h: f64,
+    pub(crate) err_prev: f64,
     /// derivative at the current point, valid when `fsal` is true
-    k1: [f64; N],
-    fsal: bool,
+    pub(crate) k1: [f64; N],
+    pub(crate) fsal: bool,
     pub stats: StepStats,
 }
 

@@ -1,0 +1,81 @@
+//! `documentation/_main.html`, written from the variable table.
+
+use tracked_station::fmi::model_description::guid;
+use tracked_station::fmi::variables::{Kind, ENUMERATIONS, VARIABLES};
+
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+}
+
+fn table(title: &str, causality: &str) -> String {
+    let mut h = format!("<h2>{title}</h2>\n<table>\n<tr><th>name</th><th>vr</th><th>type</th><th>unit</th><th>start</th><th>description</th></tr>\n");
+    for (vr, v) in VARIABLES.iter().enumerate().filter(|(_, v)| v.causality() == causality) {
+        let ty = match v.kind {
+            Kind::EnumParameter { declared_type, .. } => {
+                let items = ENUMERATIONS.iter().find(|(n, _)| *n == declared_type).map(|(_, i)| *i).unwrap_or(&[]);
+                let list: Vec<String> = items.iter().map(|(n, k, _)| format!("{n} = {k}")).collect();
+                format!("enumeration ({})", list.join(", "))
+            }
+            _ => format!("{:?}", v.base_type()),
+        };
+        let unit = match (v.unit, v.display_unit) {
+            (Some(u), Some(d)) => format!("{u} (shown in {d})"),
+            (Some(u), None) => u.to_string(),
+            _ => String::new(),
+        };
+        h += &format!(
+            "<tr><td><code>{}</code></td><td>{vr}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            esc(v.name),
+            esc(&ty),
+            esc(&unit),
+            esc(&v.start().unwrap_or_default()),
+            esc(v.description)
+        );
+    }
+    h + "</table>\n"
+}
+
+pub fn page() -> String {
+    let mut h = String::from(
+        r#"<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>TrackedStation FMU</title>
+<style>body{font-family:sans-serif;max-width:70em;margin:2em auto;line-height:1.4}table{border-collapse:collapse}td,th{border:1px solid #bbb;padding:.2em .5em;text-align:left;vertical-align:top}code{white-space:nowrap}</style>
+</head><body>
+<h1>TrackedStation</h1>
+<p>Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas
+suspension unit (HSU), after Banerjee, Balamurugan and Krishnakumar, <i>Ride dynamics mathematical
+model for a single station representation of tracked vehicle</i>, Journal of Terramechanics 53
+(2014) 47&ndash;58. FMI 2.0 co-simulation; all values in SI units (angles in rad, pressures in Pa,
+absolute).</p>
+<h2>Model</h2>
+<ul>
+<li>Plane model, x forward, z up, positions relative to the road-arm pivot P. Hull vertical
+displacement <i>z</i> and arm angle <i>&theta;</i> (positive when the wheel swings down) are the
+coordinates of the trailing-arm model (<code>model = trailingArm</code>).</li>
+<li>HSU as a slider&ndash;crank: crank point B on the arm, cylinder pin A on the hull, strut length
+l(&theta;) = |B &minus; A|. Polytropic gas spring charged at full rebound
+(p = p<sub>c</sub>&middot;(V<sub>c</sub>/V)<sup>n</sup>, V = V<sub>c</sub> &minus; A<sub>p</sub>&middot;(l<sub>reb</sub> &minus; l)),
+asymmetric viscous damper along the strut, rubber bump and rebound stops on &theta;, unilateral
+track contact (the wheel can lift off).</li>
+<li>Equations of motion from Lagrange's equations with the mass matrix
+[[M, &minus;S&middot;cos&theta;], [&minus;S&middot;cos&theta;, J<sub>p</sub>]]. With <code>coupling = hullDriven</code>
+the hull motion at P is an input (held at constant acceleration over a step) and the station
+reports its loads on the hull (<code>hull.force</code>, <code>hull.forceX</code>, <code>hull.moment</code>).</li>
+<li><code>model = equivalentVertical</code>: the classic 2-DOF quarter vehicle with the equivalent vertical
+rate k<sub>eq</sub> and damping c<sub>eq</sub> derived from the trailing-arm kinematics at the static state.</li>
+<li>The FMU starts at the static equilibrium computed at fmi2ExitInitializationMode.</li>
+<li>Ride outputs: ISO 2631-1 Wk weighted acceleration, its r.m.s. and VDV; the vertical absorbed
+power (6-watt criterion). Energy audit: mechanical energy + dissipated work &minus; external work
+stays constant.</li>
+<li>Solver: adaptive Dormand&ndash;Prince 5(4) driven by the fmi2SetupExperiment tolerance (else
+<code>solver.relTol</code>), or RK4 at <code>solver.fixedStep</code>. Communication steps of any size.</li>
+</ul>
+"#,
+    );
+    h += &table("Parameters", "parameter");
+    h += &table("Inputs", "input");
+    h += &table("Calculated parameters", "calculatedParameter");
+    h += &table("Outputs", "output");
+    h += &format!("<p>GUID {}.</p>\n</body></html>\n", guid());
+    h
+}

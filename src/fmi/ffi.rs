@@ -1,0 +1,714 @@
+//! The C ABI of FMI 2.0 co-simulation: the only `unsafe` code of the crate.
+//!
+//! Every export null-checks its pointers (and builds no slice when a count is 0), turns
+//! them into slices and strings, runs the call inside `catch_unwind` so that no panic
+//! crosses the boundary, and maps the result to an `fmi2Status`. All semantics live in the
+//! safe `Instance`.
+
+#![allow(unsafe_code)]
+#![allow(non_snake_case, non_camel_case_types)]
+
+use super::instance::{Failure, Instance, Snapshot, Status, StatusKind};
+use super::model_description::guid;
+use super::state_machine::Function;
+use libc::{c_char, c_int, c_uint, c_void, size_t};
+use std::ffi::{CStr, CString};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+pub type fmi2Component = *mut c_void;
+pub type fmi2ComponentEnvironment = *mut c_void;
+pub type fmi2FMUstate = *mut c_void;
+pub type fmi2ValueReference = c_uint;
+pub type fmi2Real = f64;
+pub type fmi2Integer = c_int;
+pub type fmi2Boolean = c_int;
+pub type fmi2String = *const c_char;
+pub type fmi2Byte = c_char;
+pub type fmi2Status = c_int;
+
+/// `fmi2CallbackLogger`: the message is a printf format, followed by its arguments.
+pub type fmi2CallbackLogger = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...);
+
+/// `fmi2CallbackFunctions`, received by pointer.
+#[repr(C)]
+pub struct fmi2CallbackFunctions {
+    pub logger: Option<fmi2CallbackLogger>,
+    pub allocateMemory: Option<unsafe extern "C" fn(size_t, size_t) -> *mut c_void>,
+    pub freeMemory: Option<unsafe extern "C" fn(*mut c_void)>,
+    pub stepFinished: Option<unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2Status)>,
+    pub componentEnvironment: fmi2ComponentEnvironment,
+}
+
+const INSTANCE_MAGIC: u64 = 0x5472_6b53_7461_7469; // "TrkStati"
+const STATE_MAGIC: u64 = 0x5472_6b53_7461_7465; // "TrkState"
+
+/// What fmi2Component points to.
+struct Handle {
+    magic: u64,
+    instance: Instance,
+}
+
+/// What fmi2FMUstate points to.
+struct StateBox {
+    magic: u64,
+    snapshot: Snapshot,
+}
+
+/// The importer's logger and environment, carried into the safe sink.
+struct Logger {
+    callback: fmi2CallbackLogger,
+    environment: fmi2ComponentEnvironment,
+    name: CString,
+}
+
+// SAFETY: the environment pointer is only handed back to the importer's own callback; FMI
+// lets an instance be used from any thread as long as calls to it are not concurrent.
+unsafe impl Send for Logger {}
+
+/// The message as a printf format that prints itself: `%` doubled; `#` doubled because
+/// FMI reads `#r12#` as a variable reference; NUL bytes dropped.
+pub fn escape(message: &str) -> CString {
+    let mut s = String::with_capacity(message.len() + 8);
+    for ch in message.chars() {
+        match ch {
+            '%' => s.push_str("%%"),
+            '#' => s.push_str("##"),
+            '\0' => {}
+            c => s.push(c),
+        }
+    }
+    CString::new(s).unwrap_or_default()
+}
+
+impl Logger {
+    fn emit(&self, status: Status, category: &str, message: &str) {
+        let category = CString::new(category).unwrap_or_default();
+        let message = escape(message);
+        // SAFETY: the callback comes from the importer's fmi2CallbackFunctions; all string
+        // arguments are valid NUL-terminated strings that outlive the call, and the format
+        // has no conversion left, so no variadic argument is read.
+        unsafe { (self.callback)(self.environment, self.name.as_ptr(), status as c_int, category.as_ptr(), message.as_ptr()) }
+    }
+}
+
+fn sink(logger: Logger) -> super::instance::LogSink {
+    Box::new(move |status: Status, category: &str, message: &str| logger.emit(status, category, message))
+}
+
+/// The instance behind a component pointer, or None for NULL or a pointer that is not one
+/// of ours (a freed or foreign instance, recognised by its magic number).
+///
+/// # Safety
+/// `c` must be NULL or a pointer returned by `fmi2Instantiate` and not yet freed.
+unsafe fn instance<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
+    if c.is_null() {
+        return None;
+    }
+    // SAFETY: per the contract above, c points to a live Handle.
+    let h = unsafe { &mut *(c as *mut Handle) };
+    (h.magic == INSTANCE_MAGIC).then_some(&mut h.instance)
+}
+
+fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
+    p.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| p.downcast_ref::<String>().cloned()).unwrap_or_else(|| "unknown panic".into())
+}
+
+#[cfg(feature = "panic-injection")]
+fn maybe_panic(f: Function) {
+    if std::env::var("TRACKEDSTATION_PANIC_AT").map_or(false, |v| v == f.c_name()) {
+        panic!("injected panic in {}", f.c_name());
+    }
+}
+
+#[cfg(not(feature = "panic-injection"))]
+fn maybe_panic(_: Function) {}
+
+/// Run `body` on the instance under the state machine, catching panics.
+///
+/// # Safety
+/// As for [`instance`].
+unsafe fn call(c: fmi2Component, f: Function, body: impl FnOnce(&mut Instance) -> Result<Status, Failure>) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    let Some(inst) = (unsafe { instance(c) }) else {
+        return Status::Error as fmi2Status;
+    };
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        maybe_panic(f);
+        inst.run(f, body)
+    }));
+    match result {
+        Ok(Ok(status)) => status as fmi2Status,
+        Ok(Err(status)) => status as fmi2Status,
+        Err(p) => {
+            let text = format!("{}: internal error ({}); the instance can only be freed", f.c_name(), panic_text(&*p));
+            let _ = catch_unwind(AssertUnwindSafe(|| inst.poison(&text)));
+            Status::Fatal as fmi2Status
+        }
+    }
+}
+
+fn ok(r: Result<(), Failure>) -> Result<Status, Failure> {
+    r.map(|()| Status::Ok)
+}
+
+fn null_argument(what: &str) -> Failure {
+    Failure { status: Status::Error, message: format!("{what} is NULL") }
+}
+
+/// A slice from a C array, or an error naming the argument when it is NULL with n > 0.
+///
+/// # Safety
+/// `p` must be NULL or point to `n` valid elements.
+unsafe fn slice<'a, T>(p: *const T, n: size_t, what: &str) -> Result<&'a [T], Failure> {
+    if n == 0 {
+        return Ok(&[]);
+    }
+    if p.is_null() {
+        return Err(null_argument(what));
+    }
+    // SAFETY: p points to n elements per the contract.
+    Ok(unsafe { std::slice::from_raw_parts(p, n) })
+}
+
+/// # Safety
+/// `p` must be NULL or point to `n` writable elements.
+unsafe fn slice_mut<'a, T>(p: *mut T, n: size_t, what: &str) -> Result<&'a mut [T], Failure> {
+    if n == 0 {
+        return Ok(&mut []);
+    }
+    if p.is_null() {
+        return Err(null_argument(what));
+    }
+    // SAFETY: p points to n writable elements per the contract.
+    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
+}
+
+// ---- functions without an instance -------------------------------------------------------
+
+/// # Safety
+/// None: returns a static string.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+/// # Safety
+/// None: returns a static string.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetVersion() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+/// # Safety
+/// String arguments must be NULL or NUL-terminated; `functions` must be NULL or point to
+/// an `fmi2CallbackFunctions` whose logger, if set, has the FMI signature.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instanceName: fmi2String,
+    fmuType: c_int,
+    fmuGUID: fmi2String,
+    _fmuResourceLocation: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    loggingOn: fmi2Boolean,
+) -> fmi2Component {
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        if functions.is_null() {
+            return std::ptr::null_mut();
+        }
+        // SAFETY: non-null, and points to the importer's struct per the contract.
+        let f = unsafe { &*functions };
+        let name = if instanceName.is_null() {
+            None
+        } else {
+            // SAFETY: non-null NUL-terminated string per the contract.
+            Some(unsafe { CStr::from_ptr(instanceName) }.to_string_lossy().into_owned())
+        };
+        let shown = name.clone().filter(|n| !n.is_empty()).unwrap_or_else(|| "TrackedStation".into());
+        let make_sink = || {
+            f.logger.map(|callback| sink(Logger { callback, environment: f.componentEnvironment, name: CString::new(shown.clone()).unwrap_or_default() }))
+        };
+        let refuse = |message: String| {
+            if let Some(s) = make_sink() {
+                s(Status::Error, "logStatusError", &format!("fmi2Instantiate: {message}"));
+            }
+            std::ptr::null_mut()
+        };
+        let Some(name) = name.filter(|n| !n.is_empty()) else {
+            return refuse("the instance name is NULL or empty".into());
+        };
+        if fmuType != 1 {
+            return refuse(format!("fmuType = {fmuType} is refused: this FMU supports co-simulation (fmi2CoSimulation = 1) only"));
+        }
+        if fmuGUID.is_null() {
+            return refuse("fmuGUID is NULL".into());
+        }
+        // SAFETY: non-null NUL-terminated string per the contract.
+        let given = unsafe { CStr::from_ptr(fmuGUID) }.to_string_lossy();
+        if given != guid() {
+            return refuse(format!("fmuGUID {given} does not match this binary's {}", guid()));
+        }
+        let instance = Instance::new(name, loggingOn != 0, make_sink());
+        Box::into_raw(Box::new(Handle { magic: INSTANCE_MAGIC, instance })) as fmi2Component
+    }));
+    result.unwrap_or(std::ptr::null_mut())
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance; it is invalid after this call.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    // SAFETY: forwarded contract.
+    if unsafe { instance(c) }.is_none() {
+        return;
+    }
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: c is a live Handle made by Box::into_raw in fmi2Instantiate.
+        let mut h = unsafe { Box::from_raw(c as *mut Handle) };
+        h.magic = 0;
+        drop(h);
+    }));
+}
+
+// ---- life cycle --------------------------------------------------------------------------
+
+/// # Safety
+/// `c` must be NULL or a live instance; `categories` must be NULL or hold
+/// `nCategories` NULL or NUL-terminated strings.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, loggingOn: fmi2Boolean, nCategories: size_t, categories: *const fmi2String) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        call(c, Function::SetDebugLogging, |inst| {
+            let raw = slice(categories, nCategories, "categories[]")?;
+            let mut names = Vec::with_capacity(raw.len());
+            for &p in raw {
+                if p.is_null() {
+                    return Err(null_argument("a category name"));
+                }
+                names.push(CStr::from_ptr(p).to_string_lossy().into_owned());
+            }
+            let refs: Vec<&str> = names.iter().map(String::as_str).collect();
+            ok(inst.set_debug_logging(loggingOn != 0, &refs))
+        })
+    }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetupExperiment(c: fmi2Component, toleranceDefined: fmi2Boolean, tolerance: fmi2Real, startTime: fmi2Real, stopTimeDefined: fmi2Boolean, stopTime: fmi2Real) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        call(c, Function::SetupExperiment, |inst| {
+            ok(inst.setup_experiment((toleranceDefined != 0).then_some(tolerance), startTime, (stopTimeDefined != 0).then_some(stopTime)))
+        })
+    }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe { call(c, Function::EnterInitializationMode, |inst| ok(inst.enter_initialization_mode())) }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe { call(c, Function::ExitInitializationMode, |inst| ok(inst.exit_initialization_mode())) }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe { call(c, Function::Terminate, |inst| ok(inst.terminate())) }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe { call(c, Function::Reset, |inst| ok(inst.reset())) }
+}
+
+// ---- getters and setters -----------------------------------------------------------------
+
+/// # Safety
+/// `c` must be NULL or a live instance; `vr` and `value` must be NULL or hold `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: size_t, value: *mut fmi2Real) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe { call(c, Function::GetReal, |inst| ok(inst.get_real(slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?))) }
+}
+
+/// # Safety
+/// As for fmi2GetReal.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: size_t, value: *mut fmi2Integer) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe { call(c, Function::GetInteger, |inst| ok(inst.get_integer(slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?))) }
+}
+
+/// # Safety
+/// As for fmi2GetReal.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: size_t, value: *mut fmi2Boolean) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        call(c, Function::GetBoolean, |inst| {
+            let vrs = slice(vr, nvr, "vr[]")?;
+            let out = slice_mut(value, nvr, "value[]")?;
+            let mut b = vec![false; vrs.len()];
+            inst.get_boolean(vrs, &mut b)?;
+            for (o, v) in out.iter_mut().zip(b) {
+                *o = v as fmi2Boolean;
+            }
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// # Safety
+/// As for fmi2GetReal.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: size_t, value: *mut fmi2String) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        call(c, Function::GetString, |_| {
+            let vrs = slice(vr, nvr, "vr[]")?;
+            slice_mut(value, nvr, "value[]")?;
+            match vrs.first() {
+                None => Ok(Status::Ok),
+                Some(v) => Err(Failure { status: Status::Error, message: format!("value reference {v} is not a String: this FMU has no String variables") }),
+            }
+        })
+    }
+}
+
+/// # Safety
+/// As for fmi2GetReal, with `value` read.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: size_t, value: *const fmi2Real) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe { call(c, Function::SetReal, |inst| ok(inst.set_real(slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?))) }
+}
+
+/// # Safety
+/// As for fmi2SetReal.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: size_t, value: *const fmi2Integer) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe { call(c, Function::SetInteger, |inst| ok(inst.set_integer(slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?))) }
+}
+
+/// # Safety
+/// As for fmi2SetReal.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: size_t, value: *const fmi2Boolean) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        call(c, Function::SetBoolean, |inst| {
+            let vrs = slice(vr, nvr, "vr[]")?;
+            slice(value, nvr, "value[]")?;
+            ok(inst.set_boolean(vrs))
+        })
+    }
+}
+
+/// # Safety
+/// As for fmi2SetReal.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: size_t, value: *const fmi2String) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        call(c, Function::SetString, |_| {
+            let vrs = slice(vr, nvr, "vr[]")?;
+            slice(value, nvr, "value[]")?;
+            match vrs.first() {
+                None => Ok(Status::Ok),
+                Some(v) => Err(Failure { status: Status::Error, message: format!("value reference {v} is not a String: this FMU has no String variables") }),
+            }
+        })
+    }
+}
+
+// ---- FMU state ---------------------------------------------------------------------------
+
+/// The snapshot behind an FMU-state pointer, if it is one of ours.
+///
+/// # Safety
+/// `s` must be NULL or a pointer made by this library and not yet freed.
+unsafe fn state_box<'a>(s: fmi2FMUstate) -> Option<&'a mut StateBox> {
+    if s.is_null() {
+        return None;
+    }
+    // SAFETY: per the contract, s points to a live StateBox.
+    let b = unsafe { &mut *(s as *mut StateBox) };
+    (b.magic == STATE_MAGIC).then_some(b)
+}
+
+/// Store `snap` into `*target`, reusing a state given back by the importer.
+///
+/// # Safety
+/// `target` must be non-NULL and writable; `*target` NULL or one of ours.
+unsafe fn store(target: *mut fmi2FMUstate, snapshot: Snapshot) -> Result<Status, Failure> {
+    // SAFETY: target is non-null and writable per the contract.
+    unsafe {
+        match state_box(*target) {
+            Some(b) => b.snapshot = snapshot,
+            None if (*target).is_null() => *target = Box::into_raw(Box::new(StateBox { magic: STATE_MAGIC, snapshot })) as fmi2FMUstate,
+            None => return Err(Failure { status: Status::Error, message: "*FMUstate is neither NULL nor an FMU state of this FMU".into() }),
+        }
+    }
+    Ok(Status::Ok)
+}
+
+fn foreign_state() -> Failure {
+    Failure { status: Status::Error, message: "FMUstate is NULL or not an FMU state of this FMU".into() }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance; `FMUstate` NULL or writable, `*FMUstate` NULL or ours.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        call(c, Function::GetFMUstate, |inst| {
+            if FMUstate.is_null() {
+                return Err(null_argument("FMUstate"));
+            }
+            store(FMUstate, inst.snapshot())
+        })
+    }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance; `FMUstate` NULL or ours.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        call(c, Function::SetFMUstate, |inst| {
+            let b = state_box(FMUstate).ok_or_else(foreign_state)?;
+            inst.restore(&b.snapshot);
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance; `FMUstate` NULL or writable, `*FMUstate` NULL or ours.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        call(c, Function::FreeFMUstate, |_| {
+            if FMUstate.is_null() {
+                return Err(null_argument("FMUstate"));
+            }
+            if (*FMUstate).is_null() {
+                return Ok(Status::Ok);
+            }
+            state_box(*FMUstate).ok_or_else(foreign_state)?.magic = 0;
+            drop(Box::from_raw(*FMUstate as *mut StateBox));
+            *FMUstate = std::ptr::null_mut();
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance; `FMUstate` NULL or ours; `size` NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut size_t) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        call(c, Function::SerializedFMUstateSize, |_| {
+            let b = state_box(FMUstate).ok_or_else(foreign_state)?;
+            if size.is_null() {
+                return Err(null_argument("size"));
+            }
+            *size = Instance::serialize(&b.snapshot).len();
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance; `FMUstate` NULL or ours; `serializedState` NULL or
+/// `size` writable bytes.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate, serializedState: *mut fmi2Byte, size: size_t) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        call(c, Function::SerializeFMUstate, |_| {
+            let b = state_box(FMUstate).ok_or_else(foreign_state)?;
+            let bytes = Instance::serialize(&b.snapshot);
+            if size != bytes.len() {
+                return Err(Failure { status: Status::Error, message: format!("size = {size} bytes, but the serialized state takes {} (fmi2SerializedFMUstateSize)", bytes.len()) });
+            }
+            let out = slice_mut(serializedState as *mut u8, size, "serializedState")?;
+            out.copy_from_slice(&bytes);
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance; `serializedState` NULL or `size` readable bytes;
+/// `FMUstate` NULL or writable, `*FMUstate` NULL or ours.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, serializedState: *const fmi2Byte, size: size_t, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        call(c, Function::DeSerializeFMUstate, |_| {
+            if FMUstate.is_null() {
+                return Err(null_argument("FMUstate"));
+            }
+            let bytes = slice(serializedState as *const u8, size, "serializedState")?;
+            let snapshot = Instance::deserialize(bytes)?;
+            store(FMUstate, snapshot)
+        })
+    }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: fmi2Component,
+    _vUnknown_ref: *const fmi2ValueReference,
+    _nUnknown: size_t,
+    _vKnown_ref: *const fmi2ValueReference,
+    _nKnown: size_t,
+    _dvKnown: *const fmi2Real,
+    _dvUnknown: *mut fmi2Real,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        call(c, Function::GetDirectionalDerivative, |_| {
+            Err(Failure { status: Status::Error, message: "not provided by this FMU (providesDirectionalDerivative = false)".into() })
+        })
+    }
+}
+
+// ---- co-simulation -----------------------------------------------------------------------
+
+/// # Safety
+/// `c` must be NULL or a live instance; the arrays NULL or `nvr` elements long.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(c: fmi2Component, vr: *const fmi2ValueReference, nvr: size_t, order: *const fmi2Integer, value: *const fmi2Real) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        call(c, Function::SetRealInputDerivatives, |inst| {
+            inst.set_real_input_derivatives(slice(vr, nvr, "vr[]")?, slice(order, nvr, "order[]")?, slice(value, nvr, "value[]")?)
+        })
+    }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _nvr: size_t, _order: *const fmi2Integer, _value: *mut fmi2Real) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        call(c, Function::GetRealOutputDerivatives, |_| {
+            Err(Failure { status: Status::Error, message: "output derivatives are not provided (maxOutputDerivativeOrder = 0)".into() })
+        })
+    }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DoStep(c: fmi2Component, currentCommunicationPoint: fmi2Real, communicationStepSize: fmi2Real, _noSetFMUStatePriorToCurrentPoint: fmi2Boolean) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe { call(c, Function::DoStep, |inst| ok(inst.do_step(currentCommunicationPoint, communicationStepSize))) }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+    // SAFETY: forwarded contract. (Allowed only in StepInProgress, which never occurs.)
+    unsafe { call(c, Function::CancelStep, |_| Ok(Status::Ok)) }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance; `value` NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: c_int, value: *mut fmi2Status) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        call(c, Function::GetStatus, |inst| {
+            if value.is_null() {
+                return Err(null_argument("value"));
+            }
+            *value = inst.get_status(StatusKind::from_c(s))? as fmi2Status;
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance; `value` NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: c_int, value: *mut fmi2Real) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        call(c, Function::GetRealStatus, |inst| {
+            if value.is_null() {
+                return Err(null_argument("value"));
+            }
+            *value = inst.get_real_status(StatusKind::from_c(s))?;
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, s: c_int, _value: *mut fmi2Integer) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        call(c, Function::GetIntegerStatus, |_| {
+            Err(Failure { status: Status::Error, message: format!("status kind {:?} is not an Integer status: this FMU has none", StatusKind::from_c(s)) })
+        })
+    }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance; `value` NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: c_int, value: *mut fmi2Boolean) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        call(c, Function::GetBooleanStatus, |inst| {
+            if value.is_null() {
+                return Err(null_argument("value"));
+            }
+            *value = inst.get_boolean_status(StatusKind::from_c(s))? as fmi2Boolean;
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: c_int, _value: *mut fmi2String) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        call(c, Function::GetStringStatus, |_| {
+            Err(Failure { status: Status::Error, message: format!("status kind {:?} is not a String status: this FMU never returns fmi2Pending", StatusKind::from_c(s)) })
+        })
+    }
+}

@@ -1,0 +1,508 @@
+//! One FMU instance in safe Rust: the FMI semantics of every call, with the state machine
+//! checked in `run`. The C ABI (`ffi`) only converts pointers and calls these methods.
+
+use super::model_description::LOG_CATEGORIES;
+use super::serialize;
+use super::state_machine::{Function, State};
+use super::variables::{by_vr, vr_of, BaseType, Kind, Variable};
+use crate::physics::station::{Inputs, Outputs, Station};
+use crate::physics::Params;
+
+/// fmi2Status
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+#[repr(i32)]
+pub enum Status {
+    Ok = 0,
+    Warning = 1,
+    Discard = 2,
+    Error = 3,
+    Fatal = 4,
+}
+
+/// A call that did not succeed: its status and the reason, already in words.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Failure {
+    pub status: Status,
+    pub message: String,
+}
+
+fn error(message: impl Into<String>) -> Failure {
+    Failure { status: Status::Error, message: message.into() }
+}
+
+/// Where messages go: (status, category, message). Built by the FFI layer around the
+/// importer's logger callback.
+pub type LogSink = Box<dyn Fn(Status, &str, &str) + Send>;
+
+/// Everything an FMU state holds: the instance minus its name and logger.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Snapshot {
+    pub state: State,
+    pub params: Params,
+    pub inputs: Inputs,
+    /// inputs set since they were last handed to the station
+    pub inputs_changed: bool,
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    pub tolerance: Option<f64>,
+    pub station: Option<Station>,
+    pub last_successful_time: f64,
+}
+
+impl Snapshot {
+    fn fresh() -> Self {
+        Snapshot {
+            state: State::Instantiated,
+            params: Params::default(),
+            inputs: Inputs::default(),
+            inputs_changed: false,
+            start_time: 0.0,
+            stop_time: None,
+            tolerance: None,
+            station: None,
+            last_successful_time: 0.0,
+        }
+    }
+}
+
+/// FMI status kinds (fmi2StatusKind).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StatusKind {
+    DoStepStatus,
+    PendingStatus,
+    LastSuccessfulTime,
+    Terminated,
+    Unknown(i32),
+}
+
+impl StatusKind {
+    pub fn from_c(k: i32) -> Self {
+        match k {
+            0 => StatusKind::DoStepStatus,
+            1 => StatusKind::PendingStatus,
+            2 => StatusKind::LastSuccessfulTime,
+            3 => StatusKind::Terminated,
+            other => StatusKind::Unknown(other),
+        }
+    }
+}
+
+pub struct Instance {
+    pub name: String,
+    logging_on: bool,
+    /// enabled categories, one bit per entry of LOG_CATEGORIES
+    categories: u32,
+    sink: Option<LogSink>,
+    pub core: Snapshot,
+}
+
+/// Relative tolerance on the communication point (s per s of time).
+const TIME_TOLERANCE: f64 = 1e-9;
+
+impl Instance {
+    pub fn new(name: String, logging_on: bool, sink: Option<LogSink>) -> Self {
+        Instance { name, logging_on, categories: u32::MAX, sink, core: Snapshot::fresh() }
+    }
+
+    pub fn state(&self) -> State {
+        self.core.state
+    }
+
+    /// Send a message: statuses other than OK always reach the importer (they are not
+    /// debug logging); OK messages (category logEvents) only while debug logging is on
+    /// and the category is enabled.
+    pub fn log(&self, status: Status, message: &str) {
+        let category = match status {
+            Status::Ok => "logEvents",
+            Status::Warning => "logStatusWarning",
+            Status::Discard => "logStatusDiscard",
+            Status::Error => "logStatusError",
+            Status::Fatal => "logStatusFatal",
+        };
+        if status == Status::Ok {
+            let bit = LOG_CATEGORIES.iter().position(|(c, _)| *c == category).unwrap_or(0);
+            if !self.logging_on || self.categories & (1 << bit) == 0 {
+                return;
+            }
+        }
+        if let Some(sink) = &self.sink {
+            sink(status, category, message);
+        }
+    }
+
+    /// Run one FMI call: check the state machine, run the body, log a failure and move to
+    /// the state the standard prescribes (Error after fmi2Error, Fatal after fmi2Fatal).
+    pub fn run<T>(&mut self, f: Function, body: impl FnOnce(&mut Self) -> Result<T, Failure>) -> Result<T, Status> {
+        if !f.allows(self.core.state) {
+            let msg = format!("{}: illegal call in state {:?}", f.c_name(), self.core.state);
+            self.log(Status::Error, &msg);
+            if self.core.state != State::Fatal {
+                self.core.state = State::Error;
+            }
+            return Err(Status::Error);
+        }
+        match body(self) {
+            Ok(v) => Ok(v),
+            Err(fail) => {
+                self.log(fail.status, &format!("{}: {}", f.c_name(), fail.message));
+                match fail.status {
+                    Status::Error => self.core.state = State::Error,
+                    Status::Fatal => self.core.state = State::Fatal,
+                    _ => {}
+                }
+                Err(fail.status)
+            }
+        }
+    }
+
+    /// Mark the instance fatal (after a caught panic).
+    pub fn poison(&mut self, what: &str) {
+        self.core.state = State::Fatal;
+        self.log(Status::Fatal, what);
+    }
+
+    // ---- logging ---------------------------------------------------------------------
+
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), Failure> {
+        let mut mask = 0u32;
+        for c in categories {
+            match LOG_CATEGORIES.iter().position(|(n, _)| n == c) {
+                Some(_) if *c == "logAll" => mask = u32::MAX,
+                Some(i) => mask |= 1 << i,
+                None => {
+                    let known: Vec<&str> = LOG_CATEGORIES.iter().map(|(n, _)| *n).collect();
+                    return Err(error(format!("unknown log category \"{c}\"; the FMU declares {}", known.join(", "))));
+                }
+            }
+        }
+        self.logging_on = on;
+        self.categories = if categories.is_empty() { u32::MAX } else { mask };
+        Ok(())
+    }
+
+    // ---- life cycle ------------------------------------------------------------------
+
+    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<(), Failure> {
+        if !start.is_finite() {
+            return Err(error(format!("startTime = {start} must be a finite number")));
+        }
+        if let Some(t) = tolerance {
+            if !(t.is_finite() && t > 0.0) {
+                return Err(error(format!("tolerance = {t} is refused: it must be a finite number > 0")));
+            }
+        }
+        if let Some(s) = stop {
+            if !(s.is_finite() && s >= start) {
+                return Err(error(format!("stopTime = {s} is refused: it must be finite and >= startTime = {start}")));
+            }
+        }
+        self.core.tolerance = tolerance;
+        self.core.start_time = start;
+        self.core.stop_time = stop;
+        self.core.last_successful_time = start;
+        Ok(())
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Result<(), Failure> {
+        self.core.state = State::InitializationMode;
+        self.core.station = None;
+        Ok(())
+    }
+
+    /// Build the station from the current parameters and inputs (validates, SPEC §11).
+    fn build(&self) -> Result<Station, Failure> {
+        Station::new(&self.core.params, self.core.inputs, self.core.start_time, self.core.tolerance).map_err(|e| error(e.to_string()))
+    }
+
+    /// The station for reading calculated parameters and outputs; in Initialization Mode it
+    /// is (re)built from the values set so far.
+    fn station(&mut self) -> Result<&mut Station, Failure> {
+        if self.core.station.is_none() {
+            self.core.station = Some(self.build()?);
+            self.core.inputs_changed = false;
+        }
+        let core = &mut self.core;
+        let st = core.station.as_mut().expect("built above");
+        if core.inputs_changed {
+            st.set_inputs(core.inputs);
+            core.inputs_changed = false;
+        }
+        Ok(st)
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Result<(), Failure> {
+        let station = self.build()?;
+        self.core.station = Some(station);
+        self.core.inputs_changed = false;
+        self.core.state = State::StepComplete;
+        self.core.last_successful_time = self.core.start_time;
+        let s = &station.config.statics;
+        self.log(
+            Status::Ok,
+            &format!(
+                "initialised at t = {} s: static arm angle {:.4}°, gas pressure {:.2} bar, wheel load {:.1} N",
+                self.core.start_time,
+                s.arm_angle.to_degrees(),
+                s.gas_pressure / 1e5,
+                s.wheel_load
+            ),
+        );
+        Ok(())
+    }
+
+    pub fn terminate(&mut self) -> Result<(), Failure> {
+        self.core.state = State::Terminated;
+        Ok(())
+    }
+
+    pub fn reset(&mut self) -> Result<(), Failure> {
+        self.core = Snapshot::fresh();
+        self.log(Status::Ok, "reset to the instantiated state with default values");
+        Ok(())
+    }
+
+    // ---- values ----------------------------------------------------------------------
+
+    fn variable(vr: u32, want: BaseType, call: &str) -> Result<&'static Variable, Failure> {
+        let v = by_vr(vr).ok_or_else(|| error(format!("unknown value reference {vr}")))?;
+        if v.base_type() != want {
+            return Err(error(format!("value reference {vr} ({}) is of type {:?}, not {want:?} ({call})", v.name, v.base_type())));
+        }
+        Ok(v)
+    }
+
+    fn outputs(&mut self) -> Result<Outputs, Failure> {
+        Ok(self.station()?.outputs())
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
+        let mut outputs: Option<Outputs> = None;
+        for (k, &vr) in vrs.iter().enumerate() {
+            let v = Self::variable(vr, BaseType::Real, "fmi2GetReal")?;
+            values[k] = match v.kind {
+                Kind::RealParameter { get, .. } => get(&self.core.params),
+                Kind::RealInput { get, .. } => get(&self.core.inputs),
+                Kind::RealCalculated(get) => get(&self.station()?.config),
+                Kind::RealOutput(get) => {
+                    if outputs.is_none() {
+                        outputs = Some(self.outputs()?);
+                    }
+                    get(outputs.as_ref().expect("set above"))
+                }
+                _ => unreachable!("type checked"),
+            };
+        }
+        Ok(())
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Failure> {
+        for (k, &vr) in vrs.iter().enumerate() {
+            let v = Self::variable(vr, BaseType::Integer, "fmi2GetInteger")?;
+            values[k] = match v.kind {
+                Kind::IntegerParameter { get, .. } | Kind::EnumParameter { get, .. } => get(&self.core.params),
+                _ => unreachable!("type checked"),
+            };
+        }
+        Ok(())
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<(), Failure> {
+        let mut outputs: Option<Outputs> = None;
+        for (k, &vr) in vrs.iter().enumerate() {
+            let v = Self::variable(vr, BaseType::Boolean, "fmi2GetBoolean")?;
+            if let Kind::BooleanOutput(get) = v.kind {
+                if outputs.is_none() {
+                    outputs = Some(self.outputs()?);
+                }
+                values[k] = get(outputs.as_ref().expect("set above"));
+            }
+        }
+        Ok(())
+    }
+
+    fn check_fixed(&self, v: &Variable) -> Result<(), Failure> {
+        if matches!(self.core.state, State::Instantiated | State::InitializationMode) {
+            Ok(())
+        } else {
+            Err(error(format!("{} is a fixed parameter: it can only be set before fmi2ExitInitializationMode (state {:?})", v.name, self.core.state)))
+        }
+    }
+
+    /// Current time of the instance (s).
+    fn now(&self) -> f64 {
+        self.core.station.as_ref().map_or(self.core.start_time, |s| s.time())
+    }
+
+    fn inputs_set(&mut self) {
+        self.core.inputs_changed = true;
+        if self.core.state == State::InitializationMode || self.core.state == State::Instantiated {
+            // the initial state depends on the inputs (SPEC §5): rebuild on the next read
+            self.core.station = None;
+        }
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Failure> {
+        for (&vr, &x) in vrs.iter().zip(values) {
+            let v = Self::variable(vr, BaseType::Real, "fmi2SetReal")?;
+            match v.kind {
+                Kind::RealParameter { set, .. } => {
+                    self.check_fixed(v)?;
+                    set(&mut self.core.params, x);
+                    self.core.station = None;
+                }
+                Kind::RealInput { set, .. } => {
+                    set(&mut self.core.inputs, x);
+                    if Some(vr) == vr_of("road.zIn") {
+                        let now = self.now();
+                        let road = &mut self.core.inputs.road;
+                        // a derivative given at this communication point stays; an older one ends
+                        if road.derivative.is_some() && road.since != now {
+                            road.derivative = None;
+                        }
+                        road.since = now;
+                    }
+                    self.inputs_set();
+                }
+                _ => return Err(error(format!("{} is a {} and cannot be set", v.name, v.causality()))),
+            }
+        }
+        Ok(())
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Failure> {
+        for (&vr, &x) in vrs.iter().zip(values) {
+            let v = Self::variable(vr, BaseType::Integer, "fmi2SetInteger")?;
+            match v.kind {
+                Kind::IntegerParameter { set, .. } | Kind::EnumParameter { set, .. } => {
+                    self.check_fixed(v)?;
+                    set(&mut self.core.params, x);
+                    self.core.station = None;
+                }
+                _ => unreachable!("type checked"),
+            }
+        }
+        Ok(())
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[u32]) -> Result<(), Failure> {
+        match vrs.first() {
+            None => Ok(()),
+            Some(&vr) => {
+                let v = Self::variable(vr, BaseType::Boolean, "fmi2SetBoolean")?;
+                Err(error(format!("{} is an output and cannot be set", v.name)))
+            }
+        }
+    }
+
+    pub fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Result<Status, Failure> {
+        let mut status = Status::Ok;
+        for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
+            let v = Self::variable(vr, BaseType::Real, "fmi2SetRealInputDerivatives")?;
+            if !matches!(v.kind, Kind::RealInput { .. }) {
+                return Err(error(format!("{} is not an input", v.name)));
+            }
+            if order < 1 {
+                return Err(error(format!("derivative order {order} of {} must be >= 1", v.name)));
+            }
+            if v.name == "road.zIn" && order == 1 {
+                let now = self.now();
+                let road = &mut self.core.inputs.road;
+                road.derivative = Some(x);
+                road.since = now;
+                self.inputs_set();
+            } else {
+                self.log(Status::Warning, &format!("fmi2SetRealInputDerivatives: the order-{order} derivative of {} is not used by the model and is ignored", v.name));
+                status = Status::Warning;
+            }
+        }
+        Ok(status)
+    }
+
+    // ---- stepping --------------------------------------------------------------------
+
+    pub fn do_step(&mut self, tc: f64, h: f64) -> Result<(), Failure> {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(error(format!("communicationStepSize = {h} is refused: it must be a finite number > 0")));
+        }
+        if !tc.is_finite() {
+            return Err(error(format!("currentCommunicationPoint = {tc} must be finite")));
+        }
+        let t = self.now();
+        if (tc - t).abs() > TIME_TOLERANCE * t.abs().max(1.0) {
+            return Err(error(format!("currentCommunicationPoint = {tc} s does not match the FMU's time {t} s")));
+        }
+        let mut t_end = tc + h;
+        if let Some(stop) = self.core.stop_time {
+            if t_end > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
+                return Err(error(format!("the step to {t_end} s goes past the stopTime {stop} s set in fmi2SetupExperiment")));
+            }
+            t_end = t_end.min(stop);
+        }
+        for v in super::variables::VARIABLES {
+            if let Kind::RealInput { get, .. } = v.kind {
+                let x = get(&self.core.inputs);
+                if !x.is_finite() {
+                    return Err(error(format!("input {} = {x} is not a finite number; the step is refused and the state is unchanged at t = {t} s", v.name)));
+                }
+            }
+        }
+        if let Some(d) = self.core.inputs.road.derivative {
+            if !d.is_finite() {
+                return Err(error(format!("the derivative of road.zIn = {d} is not a finite number; the step is refused and the state is unchanged at t = {t} s")));
+            }
+        }
+        let station = self.station()?;
+        match station.advance(t_end) {
+            Ok(()) => {
+                self.core.last_successful_time = t_end;
+                Ok(())
+            }
+            Err(fail) => {
+                self.core.state = State::StepFailed;
+                self.core.last_successful_time = fail.last_good_time;
+                Err(Failure { status: Status::Discard, message: fail.to_string() })
+            }
+        }
+    }
+
+    pub fn get_real_status(&self, kind: StatusKind) -> Result<f64, Failure> {
+        match kind {
+            StatusKind::LastSuccessfulTime => Ok(self.core.last_successful_time),
+            other => Err(error(format!("status kind {other:?} is not a Real status"))),
+        }
+    }
+
+    pub fn get_boolean_status(&self, kind: StatusKind) -> Result<bool, Failure> {
+        match kind {
+            // the slave never ends the simulation on its own
+            StatusKind::Terminated => Ok(false),
+            other => Err(error(format!("status kind {other:?} is not a Boolean status"))),
+        }
+    }
+
+    pub fn get_status(&self, kind: StatusKind) -> Result<Status, Failure> {
+        match kind {
+            StatusKind::DoStepStatus => Ok(if self.core.state == State::StepFailed { Status::Discard } else { Status::Ok }),
+            other => Err(error(format!("status kind {other:?} is not available: this FMU never returns fmi2Pending"))),
+        }
+    }
+
+    // ---- FMU state -------------------------------------------------------------------
+
+    pub fn snapshot(&self) -> Snapshot {
+        self.core
+    }
+
+    pub fn restore(&mut self, s: &Snapshot) {
+        self.core = *s;
+        self.log(Status::Ok, &format!("FMU state restored at t = {} s", self.now()));
+    }
+
+    pub fn serialize(s: &Snapshot) -> Vec<u8> {
+        serialize::encode(s)
+    }
+
+    pub fn deserialize(bytes: &[u8]) -> Result<Snapshot, Failure> {
+        serialize::decode(bytes).map_err(|e| error(format!("serialized FMU state refused: {e}")))
+    }
+}

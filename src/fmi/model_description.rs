@@ -1,0 +1,244 @@
+//! `modelDescription.xml`, written with quick-xml from the variable table.
+//!
+//! The GUID is a 128-bit FNV-1a hash of the document written without it, so it changes
+//! exactly when the interface changes.
+
+use super::variables::{BaseType, Kind, Variable, ENUMERATIONS, VARIABLES};
+use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
+use quick_xml::Writer;
+use std::sync::OnceLock;
+
+pub const MODEL_NAME: &str = "TrackedStation";
+pub const FMI_VERSION: &str = "2.0";
+
+/// Units: name, base-unit exponents, optional display unit (name, factor).
+const UNITS: &[(&str, &[(&str, &str)], Option<(&str, &str)>)] = &[
+    ("kg", &[("kg", "1")], None),
+    ("m", &[("m", "1")], None),
+    ("m/s", &[("m", "1"), ("s", "-1")], None),
+    ("m/s2", &[("m", "1"), ("s", "-2")], None),
+    ("m3", &[("m", "3")], None),
+    ("s", &[("s", "1")], None),
+    ("Hz", &[("s", "-1")], None),
+    ("rad", &[("rad", "1")], Some(("deg", "57.29577951308232"))),
+    ("rad/s", &[("rad", "1"), ("s", "-1")], None),
+    ("kg.m2", &[("kg", "1"), ("m", "2")], None),
+    ("N", &[("kg", "1"), ("m", "1"), ("s", "-2")], None),
+    ("N/m", &[("kg", "1"), ("s", "-2")], None),
+    ("N.s/m", &[("kg", "1"), ("s", "-1")], None),
+    ("N.m", &[("kg", "1"), ("m", "2"), ("s", "-2")], None),
+    ("N.m/rad", &[("kg", "1"), ("m", "2"), ("s", "-2"), ("rad", "-1")], None),
+    ("N.m.s/rad", &[("kg", "1"), ("m", "2"), ("s", "-1"), ("rad", "-1")], None),
+    ("Pa", &[("kg", "1"), ("m", "-1"), ("s", "-2")], Some(("bar", "1e-05"))),
+    ("J", &[("kg", "1"), ("m", "2"), ("s", "-2")], None),
+    ("W", &[("kg", "1"), ("m", "2"), ("s", "-3")], None),
+    // s^-1.75 has no integer base-unit exponents in FMI 2.0: declared without BaseUnit
+    ("m/s1.75", &[], None),
+];
+
+/// Log categories declared in the model description.
+pub const LOG_CATEGORIES: &[(&str, &str)] = &[
+    ("logEvents", "initialisation, steps, resets and state handling"),
+    ("logStatusWarning", "messages with status fmi2Warning"),
+    ("logStatusDiscard", "messages with status fmi2Discard (a step that could not be completed)"),
+    ("logStatusError", "messages with status fmi2Error (refused calls, parameters and inputs)"),
+    ("logStatusFatal", "messages with status fmi2Fatal"),
+    ("logAll", "all of the above"),
+];
+
+fn start<'a>(name: &'a str, attrs: &[(&'a str, &'a str)]) -> BytesStart<'a> {
+    let mut e = BytesStart::new(name);
+    for (k, v) in attrs {
+        e.push_attribute((*k, *v));
+    }
+    e
+}
+
+fn element(w: &mut Writer<Vec<u8>>, name: &str, attrs: &[(&str, &str)]) {
+    w.write_event(Event::Empty(start(name, attrs))).expect("in-memory write");
+}
+
+fn open(w: &mut Writer<Vec<u8>>, name: &str, attrs: &[(&str, &str)]) {
+    w.write_event(Event::Start(start(name, attrs))).expect("in-memory write");
+}
+
+fn close(w: &mut Writer<Vec<u8>>, name: &str) {
+    w.write_event(Event::End(BytesEnd::new(name))).expect("in-memory write");
+}
+
+/// 1-based index of a variable in ModelVariables.
+fn index_of(name: &str) -> usize {
+    VARIABLES.iter().position(|v| v.name == name).expect("dependency names a variable of the table") + 1
+}
+
+fn write_variable(w: &mut Writer<Vec<u8>>, vr: usize, v: &Variable) {
+    let vr_text = vr.to_string();
+    let mut attrs = vec![("name", v.name), ("valueReference", vr_text.as_str()), ("description", v.description), ("causality", v.causality()), ("variability", v.variability())];
+    if let Some(i) = v.initial() {
+        attrs.push(("initial", i));
+    }
+    open(w, "ScalarVariable", &attrs);
+    let start_text = v.start();
+    let bound = |x: f64| if v.base_type() == BaseType::Integer { format!("{}", x as i64) } else { format!("{x:?}") };
+    let (min_text, max_text) = (v.min.map(bound), v.max.map(bound));
+    let mut a: Vec<(&str, &str)> = vec![];
+    let tag = match (v.base_type(), v.kind) {
+        (_, Kind::EnumParameter { declared_type, .. }) => {
+            a.push(("declaredType", declared_type));
+            "Enumeration"
+        }
+        (BaseType::Real, _) => "Real",
+        (BaseType::Integer, _) => "Integer",
+        (BaseType::Boolean, _) => "Boolean",
+    };
+    if let Some(u) = v.unit {
+        a.push(("unit", u));
+    }
+    if let Some(d) = v.display_unit {
+        a.push(("displayUnit", d));
+    }
+    if let Some(m) = &min_text {
+        a.push(("min", m));
+    }
+    if let Some(m) = &max_text {
+        a.push(("max", m));
+    }
+    if let Some(s) = &start_text {
+        a.push(("start", s));
+    }
+    element(w, tag, &a);
+    close(w, "ScalarVariable");
+}
+
+fn document(guid: Option<&str>) -> String {
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))).expect("in-memory write");
+    let mut root = vec![
+        ("fmiVersion", FMI_VERSION),
+        ("modelName", MODEL_NAME),
+        ("description", "Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas suspension (after Banerjee, Balamurugan and Krishnakumar, J. Terramechanics 53, 2014)"),
+        ("generationTool", concat!("TrackedStation build_fmu ", env!("CARGO_PKG_VERSION"))),
+        ("version", env!("CARGO_PKG_VERSION")),
+        ("variableNamingConvention", "structured"),
+        ("numberOfEventIndicators", "0"),
+    ];
+    if let Some(g) = guid {
+        root.insert(2, ("guid", g));
+    }
+    open(&mut w, "fmiModelDescription", &root);
+    element(
+        &mut w,
+        "CoSimulation",
+        &[
+            ("modelIdentifier", MODEL_NAME),
+            ("needsExecutionTool", "false"),
+            ("canHandleVariableCommunicationStepSize", "true"),
+            ("canInterpolateInputs", "true"),
+            ("maxOutputDerivativeOrder", "0"),
+            ("canRunAsynchronuously", "false"),
+            ("canBeInstantiatedOnlyOncePerProcess", "false"),
+            ("canNotUseMemoryManagementFunctions", "true"),
+            ("canGetAndSetFMUstate", "true"),
+            ("canSerializeFMUstate", "true"),
+            ("providesDirectionalDerivative", "false"),
+        ],
+    );
+    open(&mut w, "UnitDefinitions", &[]);
+    for (name, base, display) in UNITS {
+        open(&mut w, "Unit", &[("name", name)]);
+        if !base.is_empty() {
+            element(&mut w, "BaseUnit", base);
+        }
+        if let Some((d, f)) = display {
+            element(&mut w, "DisplayUnit", &[("name", d), ("factor", f)]);
+        }
+        close(&mut w, "Unit");
+    }
+    close(&mut w, "UnitDefinitions");
+    open(&mut w, "TypeDefinitions", &[]);
+    for (name, items) in ENUMERATIONS {
+        open(&mut w, "SimpleType", &[("name", name)]);
+        open(&mut w, "Enumeration", &[]);
+        for (item, value, description) in items.iter() {
+            let v = value.to_string();
+            element(&mut w, "Item", &[("name", item), ("value", &v), ("description", description)]);
+        }
+        close(&mut w, "Enumeration");
+        close(&mut w, "SimpleType");
+    }
+    close(&mut w, "TypeDefinitions");
+    open(&mut w, "LogCategories", &[]);
+    for (name, description) in LOG_CATEGORIES {
+        element(&mut w, "Category", &[("name", name), ("description", description)]);
+    }
+    close(&mut w, "LogCategories");
+    element(&mut w, "DefaultExperiment", &[("startTime", "0"), ("stopTime", "10"), ("tolerance", "1e-06"), ("stepSize", "0.001")]);
+    open(&mut w, "ModelVariables", &[]);
+    for (vr, v) in VARIABLES.iter().enumerate() {
+        write_variable(&mut w, vr, v);
+    }
+    close(&mut w, "ModelVariables");
+    open(&mut w, "ModelStructure", &[]);
+    open(&mut w, "Outputs", &[]);
+    for (k, v) in VARIABLES.iter().enumerate() {
+        if v.causality() == "output" {
+            let index = (k + 1).to_string();
+            let mut deps: Vec<usize> = v.depends_on.iter().map(|n| index_of(n)).collect();
+            deps.sort_unstable();
+            let deps_text = deps.iter().map(|d| d.to_string()).collect::<Vec<_>>().join(" ");
+            let kinds = vec!["dependent"; deps.len()].join(" ");
+            element(&mut w, "Unknown", &[("index", &index), ("dependencies", &deps_text), ("dependenciesKind", &kinds)]);
+        }
+    }
+    close(&mut w, "Outputs");
+    open(&mut w, "InitialUnknowns", &[]);
+    for (k, v) in VARIABLES.iter().enumerate() {
+        if matches!(v.causality(), "output" | "calculatedParameter") {
+            let index = (k + 1).to_string();
+            element(&mut w, "Unknown", &[("index", &index)]);
+        }
+    }
+    close(&mut w, "InitialUnknowns");
+    close(&mut w, "ModelStructure");
+    close(&mut w, "fmiModelDescription");
+    let mut text = String::from_utf8(w.into_inner()).expect("XML is UTF-8");
+    text.push('\n');
+    text
+}
+
+/// 64-bit FNV-1a from a given offset basis.
+fn fnv1a(bytes: &[u8], basis: u64) -> u64 {
+    bytes.iter().fold(basis, |h, b| (h ^ *b as u64).wrapping_mul(0x100_0000_01b3))
+}
+
+/// `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}` from the document without a GUID.
+fn guid_of(text: &str) -> String {
+    let a = fnv1a(text.as_bytes(), 0xcbf2_9ce4_8422_2325);
+    let b = fnv1a(text.as_bytes(), 0x6c62_272e_07bb_0142);
+    let hex = format!("{a:016x}{b:016x}");
+    format!("{{{}-{}-{}-{}-{}}}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32])
+}
+
+struct Generated {
+    guid: String,
+    xml: String,
+}
+
+fn generated() -> &'static Generated {
+    static CELL: OnceLock<Generated> = OnceLock::new();
+    CELL.get_or_init(|| {
+        let guid = guid_of(&document(None));
+        let xml = document(Some(&guid));
+        Generated { guid, xml }
+    })
+}
+
+/// The GUID that fmi2Instantiate expects.
+pub fn guid() -> &'static str {
+    &generated().guid
+}
+
+/// The full `modelDescription.xml`.
+pub fn model_description() -> &'static str {
+    &generated().xml
+}

@@ -1,0 +1,231 @@
+//! The serialized FMU state.
+//!
+//! Layout (little endian): magic `TSFMUST\0` (8 bytes), format version (u32), total length
+//! (u64), the GUID of the model description (38 bytes), the payload, and a 64-bit FNV-1a
+//! checksum of everything before it. Parameters and inputs are written through the variable
+//! table, so a new variable is serialized without touching this file. The station's
+//! configuration is rebuilt from the parameters (a deterministic computation) and its
+//! dynamic part (time, states, integrator) is written bit for bit.
+
+use super::instance::Snapshot;
+use super::model_description::guid;
+use super::state_machine::State;
+use super::variables::{Kind, VARIABLES};
+use crate::physics::station::{Config, Station, NS};
+use crate::physics::Params;
+use crate::physics::station::Inputs;
+use crate::solver::{Dopri5, StepStats};
+
+const MAGIC: &[u8; 8] = b"TSFMUST\0";
+const VERSION: u32 = 1;
+const HEADER: usize = 8 + 4 + 8 + 38;
+
+fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, b| (h ^ *b as u64).wrapping_mul(0x100_0000_01b3))
+}
+
+struct Out(Vec<u8>);
+
+impl Out {
+    fn u64(&mut self, v: u64) {
+        self.0.extend_from_slice(&v.to_le_bytes());
+    }
+    fn f64(&mut self, v: f64) {
+        self.u64(v.to_bits());
+    }
+    fn i32(&mut self, v: i32) {
+        self.0.extend_from_slice(&v.to_le_bytes());
+    }
+    fn bool(&mut self, v: bool) {
+        self.0.push(v as u8);
+    }
+    fn opt(&mut self, v: Option<f64>) {
+        self.bool(v.is_some());
+        self.f64(v.unwrap_or(0.0));
+    }
+}
+
+struct In<'a> {
+    bytes: &'a [u8],
+    at: usize,
+}
+
+impl In<'_> {
+    fn take(&mut self, n: usize) -> Result<&[u8], String> {
+        let end = self.at.checked_add(n).filter(|&e| e <= self.bytes.len()).ok_or("truncated payload")?;
+        let s = &self.bytes[self.at..end];
+        self.at = end;
+        Ok(s)
+    }
+    fn u64(&mut self) -> Result<u64, String> {
+        Ok(u64::from_le_bytes(self.take(8)?.try_into().expect("8 bytes")))
+    }
+    fn f64(&mut self) -> Result<f64, String> {
+        Ok(f64::from_bits(self.u64()?))
+    }
+    fn i32(&mut self) -> Result<i32, String> {
+        Ok(i32::from_le_bytes(self.take(4)?.try_into().expect("4 bytes")))
+    }
+    fn bool(&mut self) -> Result<bool, String> {
+        match self.take(1)?[0] {
+            0 => Ok(false),
+            1 => Ok(true),
+            b => Err(format!("invalid boolean byte {b}")),
+        }
+    }
+    fn opt(&mut self) -> Result<Option<f64>, String> {
+        let some = self.bool()?;
+        let v = self.f64()?;
+        Ok(some.then_some(v))
+    }
+}
+
+const STATES: [State; 9] = [
+    State::Instantiated,
+    State::InitializationMode,
+    State::StepComplete,
+    State::StepInProgress,
+    State::StepFailed,
+    State::StepCanceled,
+    State::Terminated,
+    State::Error,
+    State::Fatal,
+];
+
+pub fn encode(s: &Snapshot) -> Vec<u8> {
+    let mut o = Out(Vec::with_capacity(2048));
+    o.0.extend_from_slice(MAGIC);
+    o.0.extend_from_slice(&VERSION.to_le_bytes());
+    o.u64(0); // length, patched below
+    o.0.extend_from_slice(guid().as_bytes());
+    o.i32(STATES.iter().position(|x| *x == s.state).expect("known state") as i32);
+    for v in VARIABLES {
+        match v.kind {
+            Kind::RealParameter { get, .. } => o.f64(get(&s.params)),
+            Kind::IntegerParameter { get, .. } | Kind::EnumParameter { get, .. } => o.i32(get(&s.params)),
+            Kind::RealInput { get, .. } => o.f64(get(&s.inputs)),
+            _ => {}
+        }
+    }
+    o.opt(s.inputs.road.derivative);
+    o.f64(s.inputs.road.since);
+    o.bool(s.inputs_changed);
+    o.f64(s.start_time);
+    o.opt(s.stop_time);
+    o.opt(s.tolerance);
+    o.f64(s.last_successful_time);
+    o.bool(s.station.is_some());
+    if let Some(st) = &s.station {
+        for v in VARIABLES {
+            if let Kind::RealInput { get, .. } = v.kind {
+                o.f64(get(&st.inputs));
+            }
+        }
+        o.opt(st.inputs.road.derivative);
+        o.f64(st.inputs.road.since);
+        o.f64(st.start_time);
+        o.f64(st.time);
+        st.y.iter().for_each(|x| o.f64(*x));
+        let d = &st.solver;
+        o.f64(d.rtol);
+        d.atol.iter().for_each(|x| o.f64(*x));
+        o.f64(d.h_max);
+        o.f64(d.h);
+        o.f64(d.err_prev);
+        d.k1.iter().for_each(|x| o.f64(*x));
+        o.bool(d.fsal);
+        o.u64(d.stats.accepted);
+        o.u64(d.stats.rejected);
+        o.u64(d.stats.evaluations);
+        o.opt(st.fixed_step);
+        o.u64(st.evaluations);
+    }
+    let len = (o.0.len() + 8) as u64;
+    o.0[12..20].copy_from_slice(&len.to_le_bytes());
+    let sum = fnv1a(&o.0);
+    o.u64(sum);
+    o.0
+}
+
+pub fn decode(bytes: &[u8]) -> Result<Snapshot, String> {
+    if bytes.len() < HEADER + 8 {
+        return Err(format!("{} bytes is too short for a TrackedStation FMU state", bytes.len()));
+    }
+    if &bytes[0..8] != MAGIC {
+        return Err("not a TrackedStation FMU state (bad magic)".into());
+    }
+    let version = u32::from_le_bytes(bytes[8..12].try_into().expect("4 bytes"));
+    if version != VERSION {
+        return Err(format!("format version {version}, this FMU reads version {VERSION}"));
+    }
+    let len = u64::from_le_bytes(bytes[12..20].try_into().expect("8 bytes"));
+    if len != bytes.len() as u64 {
+        return Err(format!("length field says {len} bytes, {} given", bytes.len()));
+    }
+    let (body, sum) = bytes.split_at(bytes.len() - 8);
+    if fnv1a(body) != u64::from_le_bytes(sum.try_into().expect("8 bytes")) {
+        return Err("checksum mismatch (corrupted bytes)".into());
+    }
+    if &bytes[20..HEADER] != guid().as_bytes() {
+        return Err("the state was saved by an FMU with another model description (GUID differs)".into());
+    }
+    let mut r = In { bytes: body, at: HEADER };
+    let state = *STATES.get(r.i32()? as usize).ok_or("invalid FMI state")?;
+    let mut params = Params::default();
+    let mut inputs = Inputs::default();
+    for v in VARIABLES {
+        match v.kind {
+            Kind::RealParameter { set, .. } => set(&mut params, r.f64()?),
+            Kind::IntegerParameter { set, .. } | Kind::EnumParameter { set, .. } => set(&mut params, r.i32()?),
+            Kind::RealInput { set, .. } => set(&mut inputs, r.f64()?),
+            _ => {}
+        }
+    }
+    inputs.road.derivative = r.opt()?;
+    inputs.road.since = r.f64()?;
+    let inputs_changed = r.bool()?;
+    let start_time = r.f64()?;
+    let stop_time = r.opt()?;
+    let tolerance = r.opt()?;
+    let last_successful_time = r.f64()?;
+    let station = if r.bool()? {
+        let config = Config::new(&params).map_err(|e| format!("its parameters are refused: {e}"))?;
+        let mut st_inputs = Inputs::default();
+        for v in VARIABLES {
+            if let Kind::RealInput { set, .. } = v.kind {
+                set(&mut st_inputs, r.f64()?);
+            }
+        }
+        st_inputs.road.derivative = r.opt()?;
+        st_inputs.road.since = r.f64()?;
+        let st_start = r.f64()?;
+        let time = r.f64()?;
+        let mut y = [0.0; NS];
+        for x in y.iter_mut() {
+            *x = r.f64()?;
+        }
+        let rtol = r.f64()?;
+        let mut atol = [0.0; NS];
+        for x in atol.iter_mut() {
+            *x = r.f64()?;
+        }
+        let h_max = r.f64()?;
+        let mut solver = Dopri5::new(rtol, atol, h_max);
+        solver.h = r.f64()?;
+        solver.err_prev = r.f64()?;
+        for x in solver.k1.iter_mut() {
+            *x = r.f64()?;
+        }
+        solver.fsal = r.bool()?;
+        solver.stats = StepStats { accepted: r.u64()?, rejected: r.u64()?, evaluations: r.u64()? };
+        let fixed_step = r.opt()?;
+        let evaluations = r.u64()?;
+        Some(Station { config, inputs: st_inputs, start_time: st_start, time, y, solver, fixed_step, evaluations })
+    } else {
+        None
+    };
+    if r.at != body.len() {
+        return Err(format!("{} unexpected bytes after the payload", body.len() - r.at));
+    }
+    Ok(Snapshot { state, params, inputs, inputs_changed, start_time, stop_time, tolerance, station, last_successful_time })
+}

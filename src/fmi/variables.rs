@@ -1,0 +1,297 @@
+//! The one variable table. Name, value reference (the row's position), type, causality,
+//! variability, unit and description live here; `modelDescription.xml` is generated from
+//! it, get/set dispatch goes through it, and start values are read from
+//! `Params::default()` and `Inputs::default()` through the same accessors.
+
+use crate::physics::station::{Config, Inputs, Outputs};
+use crate::physics::Params;
+
+/// How a variable is read and written.
+#[derive(Clone, Copy)]
+pub enum Kind {
+    RealParameter { get: fn(&Params) -> f64, set: fn(&mut Params, f64) },
+    IntegerParameter { get: fn(&Params) -> i32, set: fn(&mut Params, i32) },
+    /// an enumeration parameter with its declared type (a `TypeDefinitions` entry)
+    EnumParameter { get: fn(&Params) -> i32, set: fn(&mut Params, i32), declared_type: &'static str },
+    RealInput { get: fn(&Inputs) -> f64, set: fn(&mut Inputs, f64) },
+    RealCalculated(fn(&Config) -> f64),
+    RealOutput(fn(&Outputs) -> f64),
+    BooleanOutput(fn(&Outputs) -> bool),
+}
+
+/// FMI base type of a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BaseType {
+    Real,
+    Integer,
+    Boolean,
+}
+
+/// One row of the table.
+#[derive(Clone, Copy)]
+pub struct Variable {
+    pub name: &'static str,
+    pub kind: Kind,
+    pub unit: Option<&'static str>,
+    pub display_unit: Option<&'static str>,
+    pub description: &'static str,
+    /// for outputs: the inputs they depend on directly (names)
+    pub depends_on: &'static [&'static str],
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+}
+
+impl Variable {
+    pub fn base_type(&self) -> BaseType {
+        match self.kind {
+            Kind::RealParameter { .. } | Kind::RealInput { .. } | Kind::RealCalculated(_) | Kind::RealOutput(_) => BaseType::Real,
+            Kind::IntegerParameter { .. } | Kind::EnumParameter { .. } => BaseType::Integer,
+            Kind::BooleanOutput(_) => BaseType::Boolean,
+        }
+    }
+
+    pub fn causality(&self) -> &'static str {
+        match self.kind {
+            Kind::RealParameter { .. } | Kind::IntegerParameter { .. } | Kind::EnumParameter { .. } => "parameter",
+            Kind::RealInput { .. } => "input",
+            Kind::RealCalculated(_) => "calculatedParameter",
+            Kind::RealOutput(_) | Kind::BooleanOutput(_) => "output",
+        }
+    }
+
+    pub fn variability(&self) -> &'static str {
+        match self.kind {
+            Kind::RealParameter { .. } | Kind::IntegerParameter { .. } | Kind::EnumParameter { .. } | Kind::RealCalculated(_) => "fixed",
+            Kind::RealInput { .. } | Kind::RealOutput(_) => "continuous",
+            // FMI 2.0 allows no continuous Boolean
+            Kind::BooleanOutput(_) => "discrete",
+        }
+    }
+
+    /// The `initial` attribute (FMI 2.0 §2.2.7): exact for parameters, calculated for
+    /// calculated parameters and outputs; inputs take none.
+    pub fn initial(&self) -> Option<&'static str> {
+        match self.kind {
+            Kind::RealParameter { .. } | Kind::IntegerParameter { .. } | Kind::EnumParameter { .. } => Some("exact"),
+            Kind::RealInput { .. } => None,
+            _ => Some("calculated"),
+        }
+    }
+
+    /// Start value as text, from the physics defaults.
+    pub fn start(&self) -> Option<String> {
+        let p = Params::default();
+        let i = Inputs::default();
+        match self.kind {
+            Kind::RealParameter { get, .. } => Some(real_text(get(&p))),
+            Kind::IntegerParameter { get, .. } | Kind::EnumParameter { get, .. } => Some(get(&p).to_string()),
+            Kind::RealInput { get, .. } => Some(real_text(get(&i))),
+            _ => None,
+        }
+    }
+}
+
+/// Shortest text that reads back to the same f64.
+pub fn real_text(v: f64) -> String {
+    format!("{v:?}")
+}
+
+macro_rules! real_param {
+    ($name:literal, $field:ident, $unit:expr, $display:expr, $desc:literal) => {
+        real_param!($name, $field, $unit, $display, $desc, None, None)
+    };
+    ($name:literal, $field:ident, $unit:expr, $display:expr, $desc:literal, $min:expr, $max:expr) => {
+        Variable {
+            name: $name,
+            kind: Kind::RealParameter { get: |p| p.$field, set: |p, v| p.$field = v },
+            unit: $unit,
+            display_unit: $display,
+            description: $desc,
+            depends_on: &[],
+            min: $min,
+            max: $max,
+        }
+    };
+}
+
+macro_rules! enum_param {
+    ($name:literal, $field:ident, $ty:literal, $desc:literal) => {
+        Variable {
+            name: $name,
+            kind: Kind::EnumParameter { get: |p| p.$field, set: |p, v| p.$field = v, declared_type: $ty },
+            unit: None,
+            display_unit: None,
+            description: $desc,
+            depends_on: &[],
+            min: None,
+            max: None,
+        }
+    };
+}
+
+macro_rules! int_param {
+    ($name:literal, $field:ident, $desc:literal, $min:expr, $max:expr) => {
+        Variable {
+            name: $name,
+            kind: Kind::IntegerParameter { get: |p| p.$field, set: |p, v| p.$field = v },
+            unit: None,
+            display_unit: None,
+            description: $desc,
+            depends_on: &[],
+            min: $min,
+            max: $max,
+        }
+    };
+}
+
+macro_rules! input {
+    ($name:literal, $($path:ident).+, $unit:literal, $desc:literal) => {
+        Variable {
+            name: $name,
+            kind: Kind::RealInput { get: |i| i.$($path).+, set: |i, v| i.$($path).+ = v },
+            unit: Some($unit),
+            display_unit: None,
+            description: $desc,
+            depends_on: &[],
+            min: None,
+            max: None,
+        }
+    };
+}
+
+macro_rules! calculated {
+    ($name:literal, $get:expr, $unit:literal, $display:expr, $desc:literal) => {
+        Variable { name: $name, kind: Kind::RealCalculated($get), unit: Some($unit), display_unit: $display, description: $desc, depends_on: &[], min: None, max: None }
+    };
+}
+
+macro_rules! output {
+    ($name:literal, $field:ident, $unit:expr, $display:expr, $deps:expr, $desc:literal) => {
+        Variable { name: $name, kind: Kind::RealOutput(|o| o.$field), unit: $unit, display_unit: $display, description: $desc, depends_on: $deps, min: None, max: None }
+    };
+}
+
+const DEG: Option<&str> = Some("deg");
+const BAR: Option<&str> = Some("bar");
+const ROAD: &[&str] = &["road.zIn", "road.dzIn"];
+const HULL_ROAD: &[&str] = &["road.zIn", "road.dzIn", "hull.zIn", "hull.vIn", "hull.aIn"];
+const CONTACT: &[&str] = &["road.zIn", "road.dzIn", "hull.zIn", "hull.vIn"];
+
+/// Every variable of SPEC §10, in value-reference order.
+pub static VARIABLES: &[Variable] = &[
+    real_param!("hull.mass", hull_mass, Some("kg"), None, "sprung-mass share of this station"),
+    real_param!("wheel.mass", wheel_mass, Some("kg"), None, "road wheel with hub (point mass at the wheel centre)"),
+    real_param!("wheel.radius", wheel_radius, Some("m"), None, "road-wheel radius R"),
+    real_param!("arm.mass", arm_mass, Some("kg"), None, "road-arm mass"),
+    real_param!("arm.length", arm_length, Some("m"), None, "pivot to wheel centre, L"),
+    real_param!("arm.cgDistance", arm_cg_distance, Some("m"), None, "pivot to arm centre of mass, Lc"),
+    real_param!("arm.inertia", arm_inertia, Some("kg.m2"), None, "arm moment of inertia about its centre of mass"),
+    real_param!("arm.bumpStopAngle", bump_stop_angle, Some("rad"), DEG, "arm angle below which the bump stop acts"),
+    real_param!("arm.reboundStopAngle", rebound_stop_angle, Some("rad"), DEG, "arm angle above which the rebound stop acts; also the HSU charging position"),
+    real_param!("stop.stiffness", stop_stiffness, Some("N.m/rad"), None, "rubber stop stiffness on the arm angle"),
+    real_param!("stop.damping", stop_damping, Some("N.m.s/rad"), None, "rubber stop damping on the arm angle"),
+    real_param!("hsu.crankRadius", crank_radius, Some("m"), None, "pivot to crank point B, r"),
+    real_param!("hsu.crankAngle", crank_angle, Some("rad"), DEG, "angle of the crank PB from the arm, gamma"),
+    real_param!("hsu.mountX", mount_x, Some("m"), None, "HSU cylinder mount A, x from the pivot (forward)"),
+    real_param!("hsu.mountZ", mount_z, Some("m"), None, "HSU cylinder mount A, z from the pivot (up)"),
+    real_param!("hsu.pistonDiameter", piston_diameter, Some("m"), None, "piston diameter D"),
+    real_param!("hsu.chargePressure", charge_pressure, Some("Pa"), BAR, "absolute gas charging pressure at full rebound"),
+    real_param!("hsu.chargeVolume", charge_volume, Some("m3"), None, "gas volume at full rebound"),
+    real_param!("hsu.polytropicIndex", polytropic_index, None, None, "polytropic index n of the gas", Some(1.0), Some(2.0)),
+    real_param!("hsu.atmosphericPressure", atmospheric_pressure, Some("Pa"), BAR, "atmospheric pressure acting on the piston's rod side"),
+    real_param!("hsu.dampingBump", damping_bump, Some("N.s/m"), None, "equivalent viscous damping along the strut while it shortens"),
+    real_param!("hsu.dampingRebound", damping_rebound, Some("N.s/m"), None, "equivalent viscous damping along the strut while it lengthens"),
+    real_param!("track.stiffness", track_stiffness, Some("N/m"), None, "radial stiffness of road-wheel rubber and track pad"),
+    real_param!("track.damping", track_damping, Some("N.s/m"), None, "damping of road-wheel rubber and track pad"),
+    real_param!("g", g, Some("m/s2"), None, "gravitational acceleration"),
+    enum_param!("model", model, "Model", "equations of motion: trailing arm or equivalent vertical spring"),
+    enum_param!("coupling", coupling, "Coupling", "hull as a free mass, or hull motion given as input"),
+    enum_param!("road.profile", road_profile, "RoadProfile", "road excitation under the wheel"),
+    real_param!("road.speed", road_speed, Some("m/s"), None, "vehicle speed"),
+    real_param!("road.start", road_start, Some("m"), None, "distance to the start of the profile"),
+    real_param!("road.offset", road_offset, Some("m"), None, "station position ahead of the vehicle reference point"),
+    real_param!("road.amplitude", road_amplitude, Some("m"), None, "sine road amplitude"),
+    real_param!("road.wavelength", road_wavelength, Some("m"), None, "sine road wavelength"),
+    real_param!("road.bumpHeight", road_bump_height, Some("m"), None, "height of the (1 - cos) bump"),
+    real_param!("road.bumpLength", road_bump_length, Some("m"), None, "length of the (1 - cos) bump"),
+    int_param!("road.isoClass", road_iso_class, "ISO 8608 road class of the random road, 1 to 8 = A to H", Some(1.0), Some(8.0)),
+    int_param!("road.seed", road_seed, "seed of the random road's phases (SplitMix64)", None, None),
+    real_param!("init.hullOffset", init_hull_offset, Some("m"), None, "initial hull displacement from equilibrium (the station moves with it)"),
+    real_param!("init.hullVelocity", init_hull_velocity, Some("m/s"), None, "initial hull velocity (the station moves with it)"),
+    enum_param!("solver.method", solver_method, "SolverMethod", "integration method"),
+    real_param!("solver.relTol", solver_rel_tol, None, None, "relative tolerance of the adaptive solver when fmi2SetupExperiment gives none"),
+    real_param!("solver.fixedStep", solver_fixed_step, Some("s"), None, "step of the fixed-step RK4 solver"),
+    input!("road.zIn", road.z, "m", "road height under the wheel when road.profile = input"),
+    input!("road.dzIn", road.dz, "m/s", "rate of road.zIn (used by the contact damping)"),
+    input!("hull.zIn", hull.z, "m", "hull vertical displacement at the pivot when coupling = hullDriven"),
+    input!("hull.vIn", hull.v, "m/s", "hull vertical velocity at the pivot when coupling = hullDriven"),
+    input!("hull.aIn", hull.a, "m/s2", "hull vertical acceleration at the pivot when coupling = hullDriven"),
+    calculated!("static.armAngle", |c| c.statics.arm_angle, "rad", DEG, "static arm angle theta_s"),
+    calculated!("static.gasPressure", |c| c.statics.gas_pressure, "Pa", BAR, "absolute gas pressure at theta_s"),
+    calculated!("static.wheelLoad", |c| c.statics.wheel_load, "N", None, "static wheel load M g"),
+    calculated!("equiv.stiffness", |c| c.equivalent.stiffness, "N/m", None, "equivalent vertical wheel rate k_eq at theta_s"),
+    calculated!("equiv.dampingBump", |c| c.equivalent.damping_bump, "N.s/m", None, "equivalent vertical damping in bump"),
+    calculated!("equiv.dampingRebound", |c| c.equivalent.damping_rebound, "N.s/m", None, "equivalent vertical damping in rebound"),
+    calculated!("equiv.naturalFrequency", |c| c.equivalent.natural_frequency, "Hz", None, "hull natural frequency of the equivalent model, sqrt(k_eq/Ms)/2pi"),
+    output!("hull.z", hull_z, Some("m"), None, &["hull.zIn"], "hull (sprung mass CG) vertical displacement from static"),
+    output!("hull.v", hull_v, Some("m/s"), None, &["hull.vIn"], "hull vertical velocity"),
+    output!("hull.a", hull_a, Some("m/s2"), None, HULL_ROAD, "hull vertical acceleration"),
+    output!("arm.angle", arm_angle, Some("rad"), DEG, &[], "arm angle theta"),
+    output!("arm.angularVelocity", arm_angular_velocity, Some("rad/s"), None, &[], "arm angular velocity"),
+    output!("wheel.z", wheel_z, Some("m"), None, &["hull.zIn"], "wheel centre vertical displacement from static"),
+    output!("wheel.travel", wheel_travel, Some("m"), None, &["hull.zIn"], "wheel centre relative to the hull from static, positive in bump"),
+    output!("hsu.length", hsu_length, Some("m"), None, &[], "strut length l"),
+    output!("hsu.velocity", hsu_velocity, Some("m/s"), None, &[], "strut velocity"),
+    output!("hsu.gasPressure", hsu_gas_pressure, Some("Pa"), BAR, &[], "absolute gas pressure"),
+    output!("hsu.gasVolume", hsu_gas_volume, Some("m3"), None, &[], "gas volume"),
+    output!("hsu.force", hsu_force, Some("N"), None, &[], "strut force F_s (gas + damper), positive extending"),
+    output!("hsu.wheelRate", hsu_wheel_rate, Some("N/m"), None, &[], "slope of the static vertical wheel-load curve at the current arm angle"),
+    output!("track.force", track_force, Some("N"), None, CONTACT, "contact force on the wheel, upward"),
+    Variable {
+        name: "track.inContact",
+        kind: Kind::BooleanOutput(|o| o.track_in_contact),
+        unit: None,
+        display_unit: None,
+        description: "true while the contact force is positive",
+        depends_on: CONTACT,
+        min: None,
+        max: None,
+    },
+    output!("stop.torque", stop_torque, Some("N.m"), None, &[], "stop torque on the arm, positive in the +theta sense"),
+    output!("road.z", road_z, Some("m"), None, &["road.zIn"], "road height actually applied"),
+    output!("road.dz", road_dz, Some("m/s"), None, ROAD, "road rate actually applied"),
+    output!("hull.force", hull_force, Some("N"), None, HULL_ROAD, "vertical load of the station on the hull at the pivot"),
+    output!("hull.forceX", hull_force_x, Some("N"), None, HULL_ROAD, "horizontal load of the station on the hull at the pivot"),
+    output!("hull.moment", hull_moment, Some("N.m"), None, HULL_ROAD, "moment of the station on the hull about the pivot, nose-up positive"),
+    output!("ride.aw", ride_aw, Some("m/s2"), None, &[], "hull acceleration weighted with ISO 2631-1 Wk"),
+    output!("ride.awRms", ride_aw_rms, Some("m/s2"), None, &[], "running r.m.s. of ride.aw since the start"),
+    output!("ride.vdv", ride_vdv, Some("m/s1.75"), None, &[], "vibration dose value of ride.aw since the start"),
+    output!("ride.absorbedPower", ride_absorbed_power, Some("W"), None, &[], "vertical absorbed power (6-watt criterion), running mean since the start"),
+    output!("energy.mechanical", energy_mechanical, Some("J"), None, CONTACT, "kinetic + gravity + gas + contact + stop energy"),
+    output!("energy.dissipated", energy_dissipated, Some("J"), None, &[], "work dissipated by the damper, the contact and the stops"),
+    output!("energy.externalWork", energy_external_work, Some("J"), None, &[], "work done on the station by the road (and in hullDriven by the hull)"),
+];
+
+/// Items of an enumeration type: (name, value, description).
+pub type EnumItems = &'static [(&'static str, i32, &'static str)];
+
+/// The enumeration types of SPEC §10.
+pub static ENUMERATIONS: &[(&str, EnumItems)] = &[
+    ("Model", &[("trailingArm", 1, "2-DOF model on the real trailing-arm kinematics"), ("equivalentVertical", 2, "2-DOF quarter vehicle with the equivalent vertical spring")]),
+    ("Coupling", &[("freeHull", 1, "hull vertical motion is a state"), ("hullDriven", 2, "hull motion at the pivot is an input")]),
+    (
+        "RoadProfile",
+        &[("input", 0, "road.zIn"), ("sine", 1, "sine road"), ("bump", 2, "(1 - cos) bump"), ("random", 3, "ISO 8608 random road")],
+    ),
+    ("SolverMethod", &[("adaptive", 1, "error-controlled Dormand-Prince 5(4)"), ("fixedStep", 2, "classical RK4 at solver.fixedStep")]),
+];
+
+/// The row of a value reference.
+pub fn by_vr(vr: u32) -> Option<&'static Variable> {
+    VARIABLES.get(vr as usize)
+}
+
+/// The value reference of a name.
+pub fn vr_of(name: &str) -> Option<u32> {
+    VARIABLES.iter().position(|v| v.name == name).map(|i| i as u32)
+}
