@@ -137,7 +137,7 @@ impl std::fmt::Display for StepFailure {
                 "the HSU gas volume would reach zero near t = {t} s (V = {volume} m³): the wheel is driven through the gas spring; last good time {} s",
                 self.last_good_time
             ),
-            SolverError::StepTooSmall { t, h } => write!(f, "the solver step fell to {h} s at t = {t} s; last good time {} s", self.last_good_time),
+            SolverError::StepTooSmall { t, h } => write!(f, "the solver step fell to {h:.3e} s at t = {t} s without meeting the tolerance: the excitation is beyond what the model can follow; last good time {} s", self.last_good_time),
             SolverError::NonFinite { t } => write!(f, "the state became non-finite at t = {t} s; last good time {} s", self.last_good_time),
         }
     }

@@ -1,0 +1,128 @@
+//! In-process driver of the C ABI for the Rust tests: instantiates through fmi2Instantiate
+//! with a logger that records every message.
+
+#![allow(dead_code)]
+
+use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::sync::Mutex;
+use tracked_station::fmi::ffi::*;
+use tracked_station::fmi::model_description::guid;
+use tracked_station::fmi::variables::vr_of;
+
+pub type Log = Mutex<Vec<(i32, String, String)>>;
+
+/// Records (status, category, message). The FMU passes its message as a printf format with
+/// no conversions; it is stored as received.
+unsafe extern "C" fn record(env: *mut c_void, _name: *const c_char, status: c_int, category: *const c_char, message: *const c_char) {
+    let log = unsafe { &*(env as *const Log) };
+    let cat = unsafe { CStr::from_ptr(category) }.to_string_lossy().into_owned();
+    let msg = unsafe { CStr::from_ptr(message) }.to_string_lossy().into_owned();
+    log.lock().unwrap().push((status, cat, msg));
+}
+
+/// The logger as FMI declares it. A variadic function cannot be defined in stable Rust;
+/// on the x86-64 System V ABI a non-variadic function with the fixed arguments is called
+/// correctly through a variadic pointer (the callee never reads the variadic part).
+pub fn logger() -> fmi2CallbackLogger {
+    unsafe { std::mem::transmute::<unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char), fmi2CallbackLogger>(record) }
+}
+
+pub struct Fmu {
+    pub c: fmi2Component,
+    pub log: Box<Log>,
+    _callbacks: Box<fmi2CallbackFunctions>,
+}
+
+pub const OK: i32 = 0;
+pub const WARNING: i32 = 1;
+pub const DISCARD: i32 = 2;
+pub const ERROR: i32 = 3;
+pub const FATAL: i32 = 4;
+
+pub fn vr(name: &str) -> u32 {
+    vr_of(name).unwrap_or_else(|| panic!("no variable {name}"))
+}
+
+impl Fmu {
+    pub fn instantiate_with(name: &str, guid_text: &str) -> (fmi2Component, Box<Log>, Box<fmi2CallbackFunctions>) {
+        let log: Box<Log> = Box::new(Mutex::new(vec![]));
+        let callbacks = Box::new(fmi2CallbackFunctions {
+            logger: Some(logger()),
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: &*log as *const Log as *mut c_void,
+        });
+        let n = CString::new(name).unwrap();
+        let g = CString::new(guid_text).unwrap();
+        let c = unsafe { fmi2Instantiate(n.as_ptr(), 1, g.as_ptr(), std::ptr::null(), &*callbacks, 0, 1) };
+        (c, log, callbacks)
+    }
+
+    pub fn new() -> Fmu {
+        let (c, log, cb) = Self::instantiate_with("test", guid());
+        assert!(!c.is_null());
+        Fmu { c, log, _callbacks: cb }
+    }
+
+    /// Instantiate, set parameters, initialise at t = 0 with a tolerance.
+    pub fn started(reals: &[(&str, f64)], ints: &[(&str, i32)], tolerance: Option<f64>) -> Fmu {
+        let f = Fmu::new();
+        assert_eq!(f.setup(tolerance, 0.0, None), OK);
+        for (n, v) in reals {
+            assert_eq!(f.set_real(n, *v), OK, "set {n}");
+        }
+        for (n, v) in ints {
+            assert_eq!(f.set_int(n, *v), OK, "set {n}");
+        }
+        assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
+        assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, OK, "{:?}", f.messages());
+        f
+    }
+
+    pub fn setup(&self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> i32 {
+        unsafe { fmi2SetupExperiment(self.c, tolerance.is_some() as i32, tolerance.unwrap_or(0.0), start, stop.is_some() as i32, stop.unwrap_or(0.0)) }
+    }
+
+    pub fn set_real(&self, name: &str, v: f64) -> i32 {
+        let r = vr(name);
+        unsafe { fmi2SetReal(self.c, &r, 1, &v) }
+    }
+
+    pub fn set_int(&self, name: &str, v: i32) -> i32 {
+        let r = vr(name);
+        unsafe { fmi2SetInteger(self.c, &r, 1, &v) }
+    }
+
+    pub fn real(&self, name: &str) -> f64 {
+        let r = vr(name);
+        let mut v = f64::NAN;
+        assert_eq!(unsafe { fmi2GetReal(self.c, &r, 1, &mut v) }, OK, "get {name}: {:?}", self.messages());
+        v
+    }
+
+    pub fn reals(&self, names: &[&str]) -> Vec<f64> {
+        let vrs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
+        let mut v = vec![f64::NAN; vrs.len()];
+        assert_eq!(unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) }, OK);
+        v
+    }
+
+    pub fn step(&self, t: f64, h: f64) -> i32 {
+        unsafe { fmi2DoStep(self.c, t, h, 1) }
+    }
+
+    pub fn messages(&self) -> Vec<(i32, String, String)> {
+        self.log.lock().unwrap().clone()
+    }
+
+    pub fn last_message(&self) -> String {
+        self.messages().last().map(|m| m.2.clone()).unwrap_or_default()
+    }
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        unsafe { fmi2FreeInstance(self.c) }
+    }
+}

@@ -1,0 +1,245 @@
+//! The FMU through its C ABI, in process (issue 3; issue 6 extends these).
+
+mod common;
+
+use common::*;
+use std::ffi::CString;
+use tracked_station::fmi::ffi::*;
+use tracked_station::fmi::model_description::{guid, model_description};
+
+/// The committed model description is the one the variable table generates.
+#[test]
+fn committed_model_description_matches_the_table() {
+    let committed = include_str!("../modelDescription/modelDescription.xml");
+    assert!(committed == model_description(), "modelDescription/modelDescription.xml drifted: run `cargo run -p build_fmu -- --update-model-description`");
+    assert!(committed.contains(guid()));
+}
+
+#[test]
+fn static_values_through_the_abi() {
+    let f = Fmu::started(&[], &[], None);
+    assert!((f.real("static.armAngle").to_degrees() - 20.475).abs() < 5e-4);
+    assert!((f.real("static.gasPressure") / 1e5 - 194.7).abs() < 0.05);
+    assert!((f.real("equiv.naturalFrequency") - 0.912).abs() < 5e-4);
+    assert_eq!(f.real("hull.z"), 0.0);
+}
+
+#[test]
+fn instantiate_refuses_wrong_guid_empty_name_null_callbacks_and_model_exchange() {
+    let (c, log, _cb) = Fmu::instantiate_with("x", "{00000000-0000-0000-0000-000000000000}");
+    assert!(c.is_null());
+    assert!(log.lock().unwrap().iter().any(|m| m.0 == ERROR && m.2.contains("does not match")));
+    let (c, log, _cb) = Fmu::instantiate_with("", guid());
+    assert!(c.is_null());
+    assert!(log.lock().unwrap().iter().any(|m| m.2.contains("instance name")));
+    let g = CString::new(guid()).unwrap();
+    let n = CString::new("a").unwrap();
+    assert!(unsafe { fmi2Instantiate(n.as_ptr(), 1, g.as_ptr(), std::ptr::null(), std::ptr::null(), 0, 0) }.is_null());
+    let f = Fmu::new();
+    let cb = fmi2CallbackFunctions { logger: Some(logger()), allocateMemory: None, freeMemory: None, stepFinished: None, componentEnvironment: &*f.log as *const Log as *mut _ };
+    assert!(unsafe { fmi2Instantiate(n.as_ptr(), 0, g.as_ptr(), std::ptr::null(), &cb, 0, 0) }.is_null());
+    assert!(f.last_message().contains("co-simulation"));
+    unsafe { fmi2FreeInstance(std::ptr::null_mut()) };
+}
+
+#[test]
+fn illegal_calls_are_errors_with_a_message() {
+    let f = Fmu::new();
+    assert_eq!(f.step(0.0, 0.001), ERROR);
+    assert!(f.last_message().contains("illegal call"), "{:?}", f.messages());
+    // after fmi2Error only reset, free and the state functions are allowed
+    assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, ERROR);
+    assert_eq!(unsafe { fmi2Reset(f.c) }, OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, OK);
+    assert_eq!(f.step(0.0, 0.001), OK);
+}
+
+#[test]
+fn null_and_unknown_arguments() {
+    let f = Fmu::started(&[], &[], None);
+    let mut v = 0.0;
+    assert_eq!(unsafe { fmi2GetReal(std::ptr::null_mut(), &0, 1, &mut v) }, ERROR);
+    assert_eq!(unsafe { fmi2GetReal(f.c, std::ptr::null(), 0, std::ptr::null_mut()) }, OK);
+    assert_eq!(unsafe { fmi2GetReal(f.c, std::ptr::null(), 1, &mut v) }, ERROR);
+    assert!(f.last_message().contains("vr[] is NULL"));
+    assert_eq!(unsafe { fmi2Reset(f.c) }, OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
+    let bad = 100_000u32;
+    assert_eq!(unsafe { fmi2GetReal(f.c, &bad, 1, &mut v) }, ERROR);
+    assert!(f.last_message().contains("unknown value reference 100000"));
+    assert_eq!(unsafe { fmi2Reset(f.c) }, OK);
+    let vr_int = vr("road.isoClass");
+    assert_eq!(unsafe { fmi2SetReal(f.c, &vr_int, 1, &1.0) }, ERROR);
+    assert!(f.last_message().contains("road.isoClass"));
+}
+
+#[test]
+fn refused_parameter_names_itself_and_reset_allows_a_retry() {
+    let f = Fmu::new();
+    assert_eq!(f.setup(None, 0.0, None), OK);
+    assert_eq!(f.set_real("hsu.polytropicIndex", 2.5), OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, ERROR);
+    let m = f.last_message();
+    assert!(m.contains("hsu.polytropicIndex") && m.contains("2.5") && m.contains("1 <= n <= 2"), "{m}");
+    assert_eq!(unsafe { fmi2Reset(f.c) }, OK);
+    assert_eq!(f.set_real("hsu.polytropicIndex", 1.3), OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, OK);
+    // a fixed parameter cannot change after initialisation
+    assert_eq!(f.set_real("hull.mass", 3000.0), ERROR);
+    assert!(f.last_message().contains("fixed parameter"));
+}
+
+#[test]
+fn non_finite_input_is_refused_and_the_state_is_unchanged() {
+    let f = Fmu::started(&[], &[("road.profile", 0)], None);
+    assert_eq!(f.step(0.0, 0.01), OK);
+    let before = f.reals(&["hull.z", "arm.angle", "energy.mechanical"]);
+    assert_eq!(f.set_real("road.zIn", f64::NAN), OK);
+    assert_eq!(f.step(0.01, 0.01), ERROR);
+    assert!(f.last_message().contains("road.zIn") && f.last_message().contains("not a finite"));
+    let mut t = 0.0;
+    assert_eq!(unsafe { fmi2GetRealStatus(f.c, 2, &mut t) }, OK_OR_STATUS_NOT_ALLOWED);
+    let after = f.reals(&["hull.z", "arm.angle"]);
+    assert_eq!(before[..2], after[..]);
+}
+
+/// fmi2GetRealStatus is not allowed in the Error state (FMI 2.0 table): the call is refused.
+const OK_OR_STATUS_NOT_ALLOWED: i32 = ERROR;
+
+#[test]
+fn communication_point_and_stop_time_are_checked() {
+    let f = Fmu::new();
+    assert_eq!(f.setup(None, 0.0, Some(0.05)), OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, OK);
+    assert_eq!(f.step(0.0, 0.03), OK);
+    assert_eq!(f.step(0.03, 0.02), OK, "the last step lands on the stop time");
+    assert_eq!(f.step(0.05, 0.01), ERROR);
+    assert!(f.last_message().contains("stopTime"));
+    let g = Fmu::started(&[], &[], None);
+    assert_eq!(g.step(0.5, 0.01), ERROR);
+    assert!(g.last_message().contains("does not match"));
+}
+
+#[test]
+fn a_step_beyond_physics_is_a_discard_with_the_last_good_time_and_state_recovery() {
+    // A 1 km step in the road: the contact force and the gas stiffen beyond anything the
+    // solver can follow, so the step cannot be completed physically. (Road steps of up to
+    // 50 m are followed: they launch the vehicle.)
+    let f = Fmu::started(&[], &[("road.profile", 0)], None);
+    for k in 0..10 {
+        assert_eq!(f.step(k as f64 * 0.01, 0.01), OK);
+    }
+    let mut saved: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(f.c, &mut saved) }, OK);
+    assert_eq!(f.set_real("road.zIn", 1e3), OK);
+    let mut status = OK;
+    let mut t = 0.1;
+    while status == OK && t < 1.0 {
+        status = f.step(t, 0.01);
+        t += 0.01;
+    }
+    assert_eq!(status, DISCARD, "{:?}", f.messages());
+    assert!(f.last_message().contains("last good time"), "{}", f.last_message());
+    let mut last = -1.0;
+    assert_eq!(unsafe { fmi2GetRealStatus(f.c, 2, &mut last) }, OK);
+    assert!((last - 0.1).abs() < 1e-12, "last successful time {last}");
+    assert!(f.real("hsu.gasVolume") > 0.0);
+    assert_eq!(unsafe { fmi2SetFMUstate(f.c, saved) }, OK);
+    assert_eq!(f.set_real("road.zIn", 0.0), OK);
+    assert_eq!(f.step(0.1, 0.01), OK);
+    assert_eq!(unsafe { fmi2FreeFMUstate(f.c, &mut saved) }, OK);
+    assert!(saved.is_null());
+}
+
+fn trajectory(f: &Fmu, t0: f64, n: usize) -> Vec<Vec<f64>> {
+    (0..n)
+        .map(|k| {
+            assert_eq!(f.step(t0 + k as f64 * 0.01, 0.01), OK);
+            f.reals(&["hull.z", "hull.a", "arm.angle", "track.force", "ride.awRms", "energy.dissipated"])
+        })
+        .collect()
+}
+
+#[test]
+fn fmu_state_get_set_and_serialize_reproduce_bit_for_bit() {
+    let f = Fmu::started(&[("road.speed", 8.0)], &[], None);
+    trajectory(&f, 0.0, 30);
+    let mut s: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(f.c, &mut s) }, OK);
+    let first = trajectory(&f, 0.3, 50);
+    assert_eq!(unsafe { fmi2SetFMUstate(f.c, s) }, OK);
+    assert_eq!(trajectory(&f, 0.3, 50), first);
+
+    let mut size = 0usize;
+    assert_eq!(unsafe { fmi2SerializedFMUstateSize(f.c, s, &mut size) }, OK);
+    let mut bytes = vec![0 as fmi2Byte; size];
+    assert_eq!(unsafe { fmi2SerializeFMUstate(f.c, s, bytes.as_mut_ptr(), size) }, OK);
+    let g = Fmu::new();
+    let mut s2: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(unsafe { fmi2DeSerializeFMUstate(g.c, bytes.as_ptr(), size, &mut s2) }, OK);
+    assert_eq!(unsafe { fmi2SetFMUstate(g.c, s2) }, OK);
+    assert_eq!(trajectory(&g, 0.3, 50), first);
+
+    for corrupt in [size / 2, size - 1, 30] {
+        let mut b = bytes.clone();
+        b[corrupt] ^= 0x10;
+        let mut s3: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(unsafe { fmi2DeSerializeFMUstate(g.c, b.as_ptr(), size, &mut s3) }, ERROR);
+        assert!(g.last_message().contains("refused"), "{}", g.last_message());
+        assert_eq!(unsafe { fmi2Reset(g.c) }, OK);
+    }
+    let mut s4: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(unsafe { fmi2DeSerializeFMUstate(g.c, bytes.as_ptr(), size - 9, &mut s4) }, ERROR);
+    assert_eq!(unsafe { fmi2FreeFMUstate(f.c, &mut s) }, OK);
+    assert_eq!(unsafe { fmi2FreeFMUstate(g.c, &mut s2) }, OK);
+}
+
+#[test]
+fn logger_receives_escaped_formats_and_debug_logging_is_filtered() {
+    let f = Fmu::new();
+    let cat = CString::new("50% #3 %s").unwrap();
+    let cats = [cat.as_ptr()];
+    assert_eq!(unsafe { fmi2SetDebugLogging(f.c, 1, 1, cats.as_ptr()) }, ERROR);
+    let m = f.last_message();
+    assert!(m.contains("50%% ##3 %%s"), "format as received: {m}");
+    assert_eq!(unsafe { fmi2Reset(f.c) }, OK);
+    // debug (logEvents) messages only while logging is on
+    assert_eq!(unsafe { fmi2SetDebugLogging(f.c, 0, 0, std::ptr::null()) }, OK);
+    let n = f.messages().len();
+    assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, OK);
+    assert_eq!(f.messages().len(), n, "{:?}", f.messages());
+    assert_eq!(unsafe { fmi2Reset(f.c) }, OK);
+    assert_eq!(unsafe { fmi2SetDebugLogging(f.c, 1, 0, std::ptr::null()) }, OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, OK);
+    assert!(f.messages().iter().any(|m| m.1 == "logEvents" && m.2.contains("initialised")));
+}
+
+/// Input derivatives: a ramp given as value + derivative at coarse steps drives the road as
+/// the exact ramp; held without derivative it is a staircase.
+#[test]
+fn road_input_derivative_is_used_over_the_step() {
+    let run = |with_derivative: bool| {
+        let f = Fmu::started(&[], &[("road.profile", 0)], None);
+        let rate = 0.05;
+        let vz = vr("road.zIn");
+        let mut t = 0.0;
+        for _ in 0..20 {
+            assert_eq!(f.set_real("road.zIn", rate * t), OK);
+            if with_derivative {
+                assert_eq!(unsafe { fmi2SetRealInputDerivatives(f.c, &vz, 1, &1, &rate) }, OK);
+            }
+            assert_eq!(f.step(t, 0.05), OK);
+            t += 0.05;
+        }
+        f.real("road.z")
+    };
+    let (ramp, stairs) = (run(true), run(false));
+    assert!((ramp - 0.05).abs() < 1e-12, "extrapolated road at t = 1 s: {ramp}");
+    assert!((stairs - 0.0475).abs() < 1e-12, "held road at t = 1 s: {stairs}");
+}
