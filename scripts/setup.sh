@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Set up a fresh checkout: the pinned Python packages in .venv, and dist/TrackedStation.fmu.
+# Idempotent: packages are reinstalled only when requirements.txt changes.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+command -v cargo >/dev/null || { echo "setup: a Rust toolchain (cargo) is needed: https://rustup.rs" >&2; exit 1; }
+PYTHON=${PYTHON:-python3}
+stamp=.venv/.requirements-$(sha256sum requirements.txt | cut -c1-16)
+if [ ! -f "$stamp" ]; then
+  echo "setup: installing the pinned Python packages into .venv" >&2
+  "$PYTHON" -m venv .venv
+  .venv/bin/python -m pip install --quiet --disable-pip-version-check -r requirements.txt
+  rm -f .venv/.requirements-*
+  touch "$stamp"
+fi
+
+echo "setup: building dist/TrackedStation.fmu" >&2
+cargo run --release --quiet -p build_fmu
