@@ -209,3 +209,18 @@ def test_libcosim_steps_the_fmu_to_the_same_answer(fmu_path):
     station.close()
     assert abs(ours[0]) > 1e-4, "the bump has moved the hull"
     assert np.allclose(cosim, ours, rtol=1e-12, atol=1e-15), (cosim, ours)
+
+
+def test_readme_example_runs(fmu_path, monkeypatch):
+    """The fmpy example of the README, executed as written."""
+    text = (ROOT / "README.md").read_text()
+    code = re.search(r"```python\n(.*?)```", text, re.S).group(1)
+    monkeypatch.chdir(ROOT)
+    namespace = {}
+    exec(compile(code, "README.md", "exec"), namespace)
+    r = namespace["result"]
+    assert r["time"][-1] == pytest.approx(6.0)
+    assert 0.01 < r["ride.awRms"][-1] < 5.0
+    # 1 Hz is just above the 0.9 Hz hull resonance: the hull moves more than the road
+    settled = r["time"] > 3.0
+    assert np.abs(r["hull.z"][settled]).max() > 0.03
