@@ -166,7 +166,13 @@ fn trajectory(f: &Fmu, t0: f64, n: usize) -> Vec<Vec<f64>> {
 
 #[test]
 fn fmu_state_get_set_and_serialize_reproduce_bit_for_bit() {
-    let f = Fmu::started(&[("road.speed", 8.0)], &[], None);
+    fmu_state_case(&[("road.speed", 8.0)], &[]);
+    // the random road's table is rebuilt from its window on deserialisation
+    fmu_state_case(&[("road.speed", 15.0)], &[("road.profile", 3), ("road.isoClass", 5)]);
+}
+
+fn fmu_state_case(reals: &[(&str, f64)], ints: &[(&str, i32)]) {
+    let f = Fmu::started(reals, ints, None);
     trajectory(&f, 0.0, 30);
     let mut s: fmi2FMUstate = std::ptr::null_mut();
     assert_eq!(unsafe { fmi2GetFMUstate(f.c, &mut s) }, OK);

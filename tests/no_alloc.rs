@@ -35,6 +35,7 @@ fn stepping_does_not_allocate() {
         Params { model: 2, road_profile: 1, ..Params::default() },
         Params { coupling: 2, ..Params::default() },
         Params { solver_method: 2, ..Params::default() },
+        Params { road_profile: 3, road_speed: 15.0, ..Params::default() },
     ];
     for p in cases {
         let mut s = Station::new(&p, Inputs::default(), 0.0, None).unwrap();

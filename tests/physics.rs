@@ -84,6 +84,13 @@ fn energy_audit_closes_on_a_drop_test() {
 }
 
 #[test]
+fn energy_audit_closes_on_a_random_road() {
+    let p = Params { road_profile: RoadProfile::Random as i32, road_iso_class: 5, road_speed: 10.0, solver_rel_tol: 1e-9, ..Params::default() };
+    let (err, _, _, _) = audit(&p, 5.0);
+    assert!(err < 1e-6, "energy audit error {err}");
+}
+
+#[test]
 fn energy_audit_closes_on_a_sine_for_both_models() {
     for model in [1, 2] {
         let p = Params { road_profile: RoadProfile::Sine as i32, road_wavelength: 3.0, model, solver_rel_tol: 1e-9, ..Params::default() };
@@ -116,7 +123,7 @@ fn small_free_vibration_matches_the_linearised_frequencies() {
     let modes = lin.undamped_modes();
     assert!(modes[0].0 > 0.5 && modes[0].0 < 1.5 && modes[1].0 > 5.0, "modes {modes:?}");
     for (f_lin, shape) in modes {
-        let mut s = s0;
+        let mut s = s0.clone();
         let amp = 1e-5 / shape[0].abs().max(shape[1].abs());
         s.set_mechanical_state(amp * shape[0], s0.config.statics.arm_angle + amp * shape[1], 0.0, 0.0);
         let periods = 12.0;

@@ -35,7 +35,7 @@ fn error(message: impl Into<String>) -> Failure {
 pub type LogSink = Box<dyn Fn(Status, &str, &str) + Send>;
 
 /// Everything an FMU state holds: the instance minus its name and logger.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Snapshot {
     pub state: State,
     pub params: Params,
@@ -232,11 +232,11 @@ impl Instance {
 
     pub fn exit_initialization_mode(&mut self) -> Result<(), Failure> {
         let station = self.build()?;
+        let s = station.config.statics;
         self.core.station = Some(station);
         self.core.inputs_changed = false;
         self.core.state = State::StepComplete;
         self.core.last_successful_time = self.core.start_time;
-        let s = &station.config.statics;
         self.log(
             Status::Ok,
             &format!(
@@ -490,11 +490,11 @@ impl Instance {
     // ---- FMU state -------------------------------------------------------------------
 
     pub fn snapshot(&self) -> Snapshot {
-        self.core
+        self.core.clone()
     }
 
     pub fn restore(&mut self, s: &Snapshot) {
-        self.core = *s;
+        self.core = s.clone();
         self.log(Status::Ok, &format!("FMU state restored at t = {} s", self.now()));
     }
 

@@ -14,6 +14,7 @@ use super::variables::{Kind, VARIABLES};
 use crate::physics::station::{Config, Station, NS};
 use crate::physics::Params;
 use crate::physics::station::Inputs;
+use crate::physics::random_road::RandomRoad;
 use crate::solver::{Dopri5, StepStats};
 
 const MAGIC: &[u8; 8] = b"TSFMUST\0";
@@ -139,6 +140,10 @@ pub fn encode(s: &Snapshot) -> Vec<u8> {
         o.u64(d.stats.evaluations);
         o.opt(st.fixed_step);
         o.u64(st.evaluations);
+        let (first, next) = st.random.as_ref().map_or((0, 0), |r| r.window());
+        o.bool(st.random.is_some());
+        o.u64(first as u64);
+        o.u64(next as u64);
     }
     let len = (o.0.len() + 8) as u64;
     o.0[12..20].copy_from_slice(&len.to_le_bytes());
@@ -220,7 +225,17 @@ pub fn decode(bytes: &[u8]) -> Result<Snapshot, String> {
         solver.stats = StepStats { accepted: r.u64()?, rejected: r.u64()?, evaluations: r.u64()? };
         let fixed_step = r.opt()?;
         let evaluations = r.u64()?;
-        Some(Station { config, inputs: st_inputs, start_time: st_start, time, y, solver, fixed_step, evaluations })
+        let has_random = r.bool()?;
+        let (first, next) = (r.u64()? as i64, r.u64()? as i64);
+        if has_random != (config.modes.road == crate::physics::RoadProfile::Random) || next < first || next - first > crate::physics::random_road::CAPACITY as i64 {
+            return Err("inconsistent random-road window".into());
+        }
+        let random = has_random.then(|| {
+            let mut table = RandomRoad::new(params.road_iso_class, params.road_seed);
+            table.restore_window(first, next);
+            table
+        });
+        Some(Station { config, inputs: st_inputs, start_time: st_start, time, y, solver, fixed_step, evaluations, random })
     } else {
         None
     };

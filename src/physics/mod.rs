@@ -12,6 +12,7 @@ pub mod gas_spring;
 pub mod kinematics;
 pub mod linear;
 pub mod params;
+pub mod random_road;
 pub mod ride;
 pub mod road;
 pub mod station;

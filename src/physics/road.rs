@@ -11,6 +11,7 @@
 //! extended linearly with the derivative given by fmi2SetRealInputDerivatives when set.
 
 use super::params::RoadProfile;
+use super::random_road::{RandomRoad, FEATURE_LENGTH};
 use std::f64::consts::PI;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -39,9 +40,10 @@ pub struct RoadInput {
 }
 
 impl Road {
-    /// Ground height and its rate at time t (m, m/s).
+    /// Ground height and its rate at time t (m, m/s). `random` is the tabulated random
+    /// road, present when the profile is random.
     #[inline]
-    pub fn at(&self, t: f64, input: &RoadInput) -> (f64, f64) {
+    pub fn at(&self, t: f64, input: &RoadInput, random: Option<&RandomRoad>) -> (f64, f64) {
         match self.profile {
             RoadProfile::Input => match input.derivative {
                 Some(d) => (input.z + d * (t - input.since), d),
@@ -65,8 +67,14 @@ impl Road {
                 let (sn, cs) = (k * s).sin_cos();
                 (0.5 * self.bump_height * (1.0 - cs), self.speed * 0.5 * self.bump_height * k * sn)
             }
-            // Refused when the station is built (see `Station::new`); never reached.
-            RoadProfile::Random => (0.0, 0.0),
+            RoadProfile::Random => {
+                let s = self.distance(t);
+                if s < 0.0 {
+                    return (0.0, 0.0);
+                }
+                let (z, dz) = random.map_or_else(|| (f64::NAN, f64::NAN), |r| r.at(s));
+                (z, self.speed * dz)
+            }
         }
     }
 
@@ -82,7 +90,8 @@ impl Road {
         let length = match self.profile {
             RoadProfile::Sine => self.wavelength / 4.0,
             RoadProfile::Bump => self.bump_length / 4.0,
-            _ => return f64::INFINITY,
+            RoadProfile::Random => FEATURE_LENGTH,
+            RoadProfile::Input => return f64::INFINITY,
         };
         if self.speed > 0.0 { length / self.speed } else { f64::INFINITY }
     }
@@ -100,15 +109,15 @@ mod tests {
     fn bump_shape_and_rate() {
         let r = road(RoadProfile::Bump);
         let i = RoadInput::default();
-        assert_eq!(r.at(0.39, &i), (0.0, 0.0));
+        assert_eq!(r.at(0.39, &i, None), (0.0, 0.0));
         // crest at s = 0.5 m, t = 0.5 s
-        let (z, dz) = r.at(0.5, &i);
+        let (z, dz) = r.at(0.5, &i, None);
         assert!((z - 0.1).abs() < 1e-15 && dz.abs() < 1e-12);
-        assert_eq!(r.at(0.61, &i), (0.0, 0.0));
+        assert_eq!(r.at(0.61, &i, None), (0.0, 0.0));
         let h = 1e-7;
         for t in [0.42, 0.47, 0.55, 0.58] {
-            let fd = (r.at(t + h, &i).0 - r.at(t - h, &i).0) / (2.0 * h);
-            assert!((fd - r.at(t, &i).1).abs() < 1e-6);
+            let fd = (r.at(t + h, &i, None).0 - r.at(t - h, &i, None).0) / (2.0 * h);
+            assert!((fd - r.at(t, &i, None).1).abs() < 1e-6);
         }
     }
 
@@ -118,8 +127,8 @@ mod tests {
         let i = RoadInput::default();
         let h = 1e-7;
         for t in [0.5, 0.77, 1.3] {
-            let fd = (r.at(t + h, &i).0 - r.at(t - h, &i).0) / (2.0 * h);
-            assert!((fd - r.at(t, &i).1).abs() < 1e-6);
+            let fd = (r.at(t + h, &i, None).0 - r.at(t - h, &i, None).0) / (2.0 * h);
+            assert!((fd - r.at(t, &i, None).1).abs() < 1e-6);
         }
     }
 
@@ -127,8 +136,8 @@ mod tests {
     fn input_uses_its_derivative_when_given() {
         let r = road(RoadProfile::Input);
         let mut i = RoadInput { z: 0.1, dz: 0.3, derivative: None, since: 1.0 };
-        assert_eq!(r.at(1.5, &i), (0.1, 0.3));
+        assert_eq!(r.at(1.5, &i, None), (0.1, 0.3));
         i.derivative = Some(2.0);
-        assert_eq!(r.at(1.5, &i), (1.1, 2.0));
+        assert_eq!(r.at(1.5, &i, None), (1.1, 2.0));
     }
 }

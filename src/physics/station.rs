@@ -24,6 +24,7 @@ use super::damper::Damper;
 use super::gas_spring::{GasSpring, GasState};
 use super::kinematics::{Geometry, Pose};
 use super::params::{refuse, Coupling, Model, Modes, ParamError, Params, RoadProfile, SolverMethod};
+use super::random_road::RandomRoad;
 use super::ride::{RideFilters, RIDE_STATES};
 use super::road::{Road, RoadInput};
 use super::statics::static_angle;
@@ -212,9 +213,6 @@ impl Config {
     pub fn new(params: &Params) -> Result<Config, ParamError> {
         let modes = params.validate()?;
         let p = params;
-        if modes.road == RoadProfile::Random {
-            return Err(refuse("road.profile", 3.0, "random (ISO 8608) roads are not available in this version of the FMU; use input, sine or bump"));
-        }
         let geometry = Geometry::new(p.arm_length, p.arm_cg_distance, p.crank_radius, p.crank_angle, [p.mount_x, p.mount_z]);
         let charge_length = geometry.strut_length(p.rebound_stop_angle);
         let gas = GasSpring::new(p.piston_diameter, p.charge_volume, p.charge_pressure, p.polytropic_index, p.atmospheric_pressure, charge_length);
@@ -316,14 +314,15 @@ impl Config {
 
     /// All forces and accelerations at (t, y).
     #[inline]
-    pub fn evaluate(&self, t: f64, y: &[f64; NS], inputs: &Inputs) -> Result<Evaluation, Breakdown> {
+    pub fn evaluate(&self, t: f64, y: &[f64; NS], inputs: &Inputs, random: Option<&RandomRoad>) -> Result<Evaluation, Breakdown> {
+        let road = self.road.at(t, &inputs.road, random);
         match self.modes.model {
-            Model::TrailingArm => self.evaluate_arm(t, y, inputs),
-            Model::EquivalentVertical => Ok(self.evaluate_equivalent(t, y, inputs)),
+            Model::TrailingArm => self.evaluate_arm(y, inputs, road),
+            Model::EquivalentVertical => Ok(self.evaluate_equivalent(y, inputs, road)),
         }
     }
 
-    fn evaluate_arm(&self, t: f64, y: &[f64; NS], inputs: &Inputs) -> Result<Evaluation, Breakdown> {
+    fn evaluate_arm(&self, y: &[f64; NS], inputs: &Inputs, (road_z, road_dz): (f64, f64)) -> Result<Evaluation, Breakdown> {
         let (z, zd, theta, omega) = (y[Z], y[ZD], y[Q], y[QD]);
         let pose: Pose = self.geometry.pose(theta);
         let gas: GasState = self.gas.state(pose.length).map_err(|e| Breakdown::GasExhausted { volume: e.volume })?;
@@ -333,7 +332,6 @@ impl Config {
         let big_l = self.geometry.arm_length;
         let wheel_height = z + self.statics.pivot_height - big_l * pose.sin;
         let wheel_rate = zd - big_l * pose.cos * omega;
-        let (road_z, road_dz) = self.road.at(t, &inputs.road);
         let penetration = road_z + self.wheel_radius - wheel_height;
         let contact = self.contact.load(penetration, road_dz - wheel_rate);
         let fc = contact.force;
@@ -378,7 +376,7 @@ impl Config {
     /// preloaded with M_s·g and the asymmetric damper c_eq, and the same contact:
     /// `M_s·z̈ = F_s − M_s·g`, `m_u·z̈_u = F_c − m_u·g − F_s`, where, with the compression
     /// `x = z_u − z`, `F_s = M_s·g + k_eq·x + c_eq·ẋ` (c_eq in bump while ẋ > 0).
-    fn evaluate_equivalent(&self, t: f64, y: &[f64; NS], inputs: &Inputs) -> Evaluation {
+    fn evaluate_equivalent(&self, y: &[f64; NS], inputs: &Inputs, (road_z, road_dz): (f64, f64)) -> Evaluation {
         let (z, zd, zu, zud) = (y[Z], y[ZD], y[Q], y[QD]);
         let eq = &self.equivalent;
         let m = &self.inertia;
@@ -387,7 +385,6 @@ impl Config {
         let c = if xd > 0.0 { eq.damping_bump } else { eq.damping_rebound };
         let spring = m.hull * self.g + eq.stiffness * x + c * xd;
         let wheel_height = self.statics.wheel_height + zu;
-        let (road_z, road_dz) = self.road.at(t, &inputs.road);
         let penetration = road_z + self.wheel_radius - wheel_height;
         let contact = self.contact.load(penetration, road_dz - zud);
         let zdd = if self.driven() { inputs.hull.a } else { (spring - m.hull * self.g) / m.hull };
@@ -453,13 +450,14 @@ impl Config {
 struct System<'a> {
     config: &'a Config,
     inputs: &'a Inputs,
+    random: Option<&'a RandomRoad>,
 }
 
 impl OdeSystem<NS> for System<'_> {
     type Error = Breakdown;
     #[inline]
     fn derivative(&self, t: f64, y: &[f64; NS], dy: &mut [f64; NS]) -> Result<(), Breakdown> {
-        let ev = self.config.evaluate(t, y, self.inputs)?;
+        let ev = self.config.evaluate(t, y, self.inputs, self.random)?;
         dy[Z] = y[ZD];
         dy[Q] = y[QD];
         dy[ZD] = ev.zdd;
@@ -477,7 +475,7 @@ impl OdeSystem<NS> for System<'_> {
 }
 
 /// A running station: configuration, inputs, time, state and integrator.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Station {
     pub config: Config,
     pub inputs: Inputs,
@@ -487,6 +485,8 @@ pub struct Station {
     pub(crate) solver: Dopri5<NS>,
     pub(crate) fixed_step: Option<f64>,
     pub(crate) evaluations: u64,
+    /// the tabulated random road (profile random only)
+    pub(crate) random: Option<RandomRoad>,
 }
 
 /// Nominal magnitudes of the states, for the absolute tolerances.
@@ -525,7 +525,13 @@ impl Station {
         }
         let h_max = config.road.feature_time().min(0.02);
         let mut y = [0.0; NS];
-        let (zr0, _) = config.road.at(start_time, &inputs.road);
+        let random = (config.modes.road == RoadProfile::Random).then(|| {
+            let mut r = RandomRoad::new(params.road_iso_class, params.road_seed);
+            let s0 = config.road.distance(start_time);
+            r.ensure(s0, s0);
+            r
+        });
+        let (zr0, _) = config.road.at(start_time, &inputs.road, random.as_ref());
         let p = &config.params;
         if config.modes.coupling == Coupling::HullDriven {
             y[Z] = inputs.hull.z;
@@ -543,13 +549,11 @@ impl Station {
             }
         }
         let fixed_step = (config.modes.solver == SolverMethod::FixedStep).then_some(p.solver_fixed_step);
-        let mut station = Station { config, inputs, start_time, time: start_time, y, solver: Dopri5::new(rtol, atol, h_max), fixed_step, evaluations: 0 };
+        let station = Station { config, inputs, start_time, time: start_time, y, solver: Dopri5::new(rtol, atol, h_max), fixed_step, evaluations: 0, random };
         // refuse a start that is already impossible (for instance an offset through the gas)
-        station.config.evaluate(start_time, &station.y, &station.inputs).map_err(|Breakdown::GasExhausted { volume }| {
+        station.config.evaluate(start_time, &station.y, &station.inputs, station.random.as_ref()).map_err(|Breakdown::GasExhausted { volume }| {
             refuse("init.hullOffset", p.init_hull_offset, format!("the initial state drives the gas volume to {volume} m³"))
         })?;
-        station.y[E_DISS] = 0.0;
-        let _ = &mut station;
         Ok(station)
     }
 
@@ -595,36 +599,47 @@ impl Station {
     }
 
     /// Advance to exactly `t_end`. On failure the station stays at its last good time.
+    ///
+    /// With a random road the interval is cut where the road table's window ends, and the
+    /// table is extended before each piece, outside the right-hand side.
     pub fn advance(&mut self, t_end: f64) -> Result<(), StepFailure> {
         let mut t = self.time;
         let mut y = self.y;
-        let sys = System { config: &self.config, inputs: &self.inputs };
-        let result = match self.fixed_step {
-            None => {
-                let mut solver = self.solver;
-                let r = solver.advance(&sys, &mut t, &mut y, t_end);
-                if r.is_ok() {
-                    self.solver = solver;
+        let mut solver = self.solver;
+        let mut evaluations = self.evaluations;
+        while t < t_end {
+            let mut t_stop = t_end;
+            if let Some(table) = self.random.as_mut() {
+                let road = &self.config.road;
+                let s0 = road.distance(t);
+                let reach = RandomRoad::reach(s0);
+                if road.distance(t_end) > reach {
+                    t_stop = (t + (reach - s0.max(0.0)) / road.speed).min(t_end);
                 }
-                r
+                table.ensure(s0, road.distance(t_stop));
             }
-            Some(h) => rk4_advance(&sys, &mut t, &mut y, t_end, h).map(|n| self.evaluations += n),
-        };
-        match result {
-            Ok(()) => {
-                self.time = t_end;
-                self.y = y;
-                Ok(())
+            let sys = System { config: &self.config, inputs: &self.inputs, random: self.random.as_ref() };
+            let result = match self.fixed_step {
+                None => solver.advance(&sys, &mut t, &mut y, t_stop),
+                Some(h) => rk4_advance(&sys, &mut t, &mut y, t_stop, h).map(|n| evaluations += n),
+            };
+            if let Err(reason) = result {
+                return Err(StepFailure { last_good_time: self.time, reason });
             }
-            Err(reason) => Err(StepFailure { last_good_time: self.time, reason }),
+            t = t_stop;
         }
+        self.time = t_end;
+        self.y = y;
+        self.solver = solver;
+        self.evaluations = evaluations;
+        Ok(())
     }
 
     /// The outputs of SPEC §10 at the current time and inputs.
     pub fn outputs(&self) -> Outputs {
         let c = &self.config;
         let y = &self.y;
-        let ev = match c.evaluate(self.time, y, &self.inputs) {
+        let ev = match c.evaluate(self.time, y, &self.inputs, self.random.as_ref()) {
             Ok(ev) => ev,
             // unreachable for an accepted state; report NaN rather than a plausible value
             Err(_) => Evaluation { z: f64::NAN, ..Evaluation::default() },
@@ -674,6 +689,6 @@ impl Station {
 
     /// The full evaluation at the current point (for tests and diagnostics).
     pub fn evaluation(&self) -> Result<Evaluation, Breakdown> {
-        self.config.evaluate(self.time, &self.y, &self.inputs)
+        self.config.evaluate(self.time, &self.y, &self.inputs, self.random.as_ref())
     }
 }
