@@ -89,28 +89,32 @@ impl StatusKind {
 
 pub struct Instance {
     pub name: String,
-    logging_on: bool,
     /// enabled categories, one bit per entry of LOG_CATEGORIES
     categories: u32,
     sink: Option<LogSink>,
     pub core: Snapshot,
 }
 
+/// Bits of every declared category (logEvents is bit 0).
+const ALL_CATEGORIES: u32 = (1 << LOG_CATEGORIES.len() as u32) - 1;
+
 /// Relative tolerance on the communication point (s per s of time).
 const TIME_TOLERANCE: f64 = 1e-9;
 
 impl Instance {
+    /// With `logging_on` false (fmi2Instantiate's loggingOn) debug messages (logEvents) are
+    /// off and the status categories (warnings, discards, errors, fatal) on: they are not
+    /// debug logging, and a refused call should say why.
     pub fn new(name: String, logging_on: bool, sink: Option<LogSink>) -> Self {
-        Instance { name, logging_on, categories: u32::MAX, sink, core: Snapshot::fresh() }
+        let categories = if logging_on { ALL_CATEGORIES } else { ALL_CATEGORIES & !1 };
+        Instance { name, categories, sink, core: Snapshot::fresh() }
     }
 
     pub fn state(&self) -> State {
         self.core.state
     }
 
-    /// Send a message: statuses other than OK always reach the importer (they are not
-    /// debug logging); OK messages (category logEvents) only while debug logging is on
-    /// and the category is enabled.
+    /// Send a message if its category is enabled (see `set_debug_logging`).
     pub fn log(&self, status: Status, message: &str) {
         let category = match status {
             Status::Ok => "logEvents",
@@ -119,11 +123,9 @@ impl Instance {
             Status::Error => "logStatusError",
             Status::Fatal => "logStatusFatal",
         };
-        if status == Status::Ok {
-            let bit = LOG_CATEGORIES.iter().position(|(c, _)| *c == category).unwrap_or(0);
-            if !self.logging_on || self.categories & (1 << bit) == 0 {
-                return;
-            }
+        let bit = LOG_CATEGORIES.iter().position(|(c, _)| *c == category).unwrap_or(0);
+        if self.categories & (1 << bit) == 0 {
+            return;
         }
         if let Some(sink) = &self.sink {
             sink(status, category, message);
@@ -163,11 +165,14 @@ impl Instance {
 
     // ---- logging ---------------------------------------------------------------------
 
+    /// FMI 2.0 §2.1.5: `loggingOn` applies to the listed categories, or to all of them when
+    /// none is listed (`logAll` stands for all). So fmi2SetDebugLogging(fmi2False, 0, NULL)
+    /// silences the instance completely.
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), Failure> {
         let mut mask = 0u32;
         for c in categories {
             match LOG_CATEGORIES.iter().position(|(n, _)| n == c) {
-                Some(_) if *c == "logAll" => mask = u32::MAX,
+                Some(_) if *c == "logAll" => mask = ALL_CATEGORIES,
                 Some(i) => mask |= 1 << i,
                 None => {
                     let known: Vec<&str> = LOG_CATEGORIES.iter().map(|(n, _)| *n).collect();
@@ -175,8 +180,14 @@ impl Instance {
                 }
             }
         }
-        self.logging_on = on;
-        self.categories = if categories.is_empty() { u32::MAX } else { mask };
+        if categories.is_empty() {
+            mask = ALL_CATEGORIES;
+        }
+        if on {
+            self.categories |= mask;
+        } else {
+            self.categories &= !mask;
+        }
         Ok(())
     }
 

@@ -678,9 +678,11 @@ impl Station {
             hull_force_x: ev.hull_force_x,
             hull_moment: ev.hull_moment,
             ride_aw: aw,
-            ride_aw_rms: mean(y[I_AW2]).sqrt(),
-            ride_vdv: y[I_AW4].powf(0.25),
-            ride_absorbed_power: mean(y[I_AP]),
+            // the quadratures of squares can dip a rounding error below zero (DOPRI5 has a
+            // negative weight): clamp them, they are non-negative by definition
+            ride_aw_rms: mean(y[I_AW2].max(0.0)).sqrt(),
+            ride_vdv: y[I_AW4].max(0.0).powf(0.25),
+            ride_absorbed_power: mean(y[I_AP].max(0.0)),
             energy_mechanical: c.mechanical_energy(y, &ev),
             energy_dissipated: y[E_DISS],
             energy_external_work: y[W_EXT],
