@@ -47,7 +47,7 @@ fn main() {
     if committed != xml {
         if update {
             fs::create_dir_all(committed_path.parent().unwrap()).unwrap_or_else(|e| fail(e));
-            fs::write(&committed_path, xml).unwrap_or_else(|e| fail(e));
+            fs::write(&committed_path, &xml).unwrap_or_else(|e| fail(e));
             eprintln!("build_fmu: updated {}", committed_path.display());
         } else {
             fail(format!(

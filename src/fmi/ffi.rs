@@ -113,15 +113,30 @@ fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
     p.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| p.downcast_ref::<String>().cloned()).unwrap_or_else(|| "unknown panic".into())
 }
 
+/// Test-only (feature `panic-injection`): the entry point that panics on its next calls.
 #[cfg(feature = "panic-injection")]
-fn maybe_panic(f: Function) {
-    if std::env::var("TRACKEDSTATION_PANIC_AT").map_or(false, |v| v == f.c_name()) {
-        panic!("injected panic in {}", f.c_name());
+static PANIC_AT: std::sync::Mutex<Option<String>> = std::sync::Mutex::new(None);
+
+/// Make the named entry point (`"fmi2DoStep"`, …) panic from now on, or none.
+#[cfg(feature = "panic-injection")]
+pub fn inject_panic(at: Option<&str>) {
+    *PANIC_AT.lock().unwrap_or_else(|e| e.into_inner()) = at.map(str::to_owned);
+}
+
+#[cfg(feature = "panic-injection")]
+fn maybe_panic_named(name: &str) {
+    let hit = PANIC_AT.lock().unwrap_or_else(|e| e.into_inner()).as_deref() == Some(name);
+    if hit {
+        panic!("injected panic in {name}");
     }
 }
 
 #[cfg(not(feature = "panic-injection"))]
-fn maybe_panic(_: Function) {}
+fn maybe_panic_named(_: &str) {}
+
+fn maybe_panic(f: Function) {
+    maybe_panic_named(&f.c_name());
+}
 
 /// Run `body` on the instance under the state machine, catching panics.
 ///
@@ -213,6 +228,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
     loggingOn: fmi2Boolean,
 ) -> fmi2Component {
     let result = catch_unwind(AssertUnwindSafe(|| {
+        maybe_panic_named("fmi2Instantiate");
         if functions.is_null() {
             return std::ptr::null_mut();
         }
@@ -262,10 +278,12 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     if unsafe { instance(c) }.is_none() {
         return;
     }
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: c is a live Handle made by Box::into_raw in fmi2Instantiate.
-        let mut h = unsafe { Box::from_raw(c as *mut Handle) };
-        h.magic = 0;
+    // SAFETY: c is a live Handle made by Box::into_raw in fmi2Instantiate.
+    let mut h = unsafe { Box::from_raw(c as *mut Handle) };
+    h.magic = 0;
+    // a panic while dropping is caught; the memory is released either way by the unwinding
+    let _ = catch_unwind(AssertUnwindSafe(move || {
+        maybe_panic_named("fmi2FreeInstance");
         drop(h);
     }));
 }

@@ -219,26 +219,22 @@ fn guid_of(text: &str) -> String {
     format!("{{{}-{}-{}-{}-{}}}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32])
 }
 
-struct Generated {
-    guid: String,
-    xml: String,
-}
-
-fn generated() -> &'static Generated {
-    static CELL: OnceLock<Generated> = OnceLock::new();
-    CELL.get_or_init(|| {
-        let guid = guid_of(&document(None));
-        let xml = document(Some(&guid));
-        Generated { guid, xml }
-    })
-}
+/// The GUID, held inline: a static that owned heap memory would leak it at every dlclose
+/// of the library (statics are not dropped on unload).
+static GUID: OnceLock<[u8; 38]> = OnceLock::new();
 
 /// The GUID that fmi2Instantiate expects.
 pub fn guid() -> &'static str {
-    &generated().guid
+    let bytes = GUID.get_or_init(|| {
+        let text = guid_of(&document(None));
+        let mut b = [0u8; 38];
+        b.copy_from_slice(text.as_bytes());
+        b
+    });
+    std::str::from_utf8(bytes).expect("the GUID is ASCII")
 }
 
-/// The full `modelDescription.xml`.
-pub fn model_description() -> &'static str {
-    &generated().xml
+/// The full `modelDescription.xml` (generated on each call; the packager and tests use it).
+pub fn model_description() -> String {
+    document(Some(guid()))
 }

@@ -1,0 +1,79 @@
+//! Panics never cross the C boundary (issue 6, item 9). Built with the test-only feature:
+//!     cargo test --release --features panic-injection --test panics
+//! Each entry point is made to panic in turn: the call returns fmi2Fatal (or NULL for
+//! fmi2Instantiate), the process lives on, and another instance is unaffected.
+
+#![cfg(feature = "panic-injection")]
+
+mod common;
+
+use common::*;
+use tracked_station::fmi::ffi::*;
+use tracked_station::fmi::model_description::guid;
+
+type Call = fn(&Fmu) -> i32;
+
+fn entry_points() -> Vec<(&'static str, Call)> {
+    vec![
+        ("fmi2SetDebugLogging", |f| unsafe { fmi2SetDebugLogging(f.c, 1, 0, std::ptr::null()) }),
+        ("fmi2GetReal", |f| {
+            let (r, mut v) = (vr("hull.z"), 0.0);
+            unsafe { fmi2GetReal(f.c, &r, 1, &mut v) }
+        }),
+        ("fmi2GetInteger", |f| {
+            let (r, mut v) = (vr("road.seed"), 0);
+            unsafe { fmi2GetInteger(f.c, &r, 1, &mut v) }
+        }),
+        ("fmi2GetBoolean", |f| {
+            let (r, mut v) = (vr("track.inContact"), 0);
+            unsafe { fmi2GetBoolean(f.c, &r, 1, &mut v) }
+        }),
+        ("fmi2SetReal", |f| f.set_real("road.zIn", 0.0)),
+        ("fmi2DoStep", |f| f.step(0.0, 0.01)),
+        ("fmi2GetFMUstate", |f| {
+            let mut s: fmi2FMUstate = std::ptr::null_mut();
+            unsafe { fmi2GetFMUstate(f.c, &mut s) }
+        }),
+        ("fmi2GetRealStatus", |f| {
+            let mut t = 0.0;
+            unsafe { fmi2GetRealStatus(f.c, 2, &mut t) }
+        }),
+        ("fmi2SetRealInputDerivatives", |f| {
+            let (r, o, v) = (vr("road.zIn"), 1, 0.0);
+            unsafe { fmi2SetRealInputDerivatives(f.c, &r, 1, &o, &v) }
+        }),
+        ("fmi2Terminate", |f| unsafe { fmi2Terminate(f.c) }),
+        ("fmi2Reset", |f| unsafe { fmi2Reset(f.c) }),
+    ]
+}
+
+#[test]
+fn a_panic_in_any_entry_point_is_contained() {
+    std::panic::set_hook(Box::new(|_| {})); // keep the expected panics quiet
+    let other = Fmu::started(&[], &[], None);
+    let mut t_other = 0.0;
+    for (name, call) in entry_points() {
+        let f = Fmu::started(&[], &[("road.profile", 0)], None);
+        inject_panic(Some(name));
+        let status = call(&f);
+        inject_panic(None);
+        assert_eq!(status, FATAL, "{name}");
+        assert!(f.last_message().contains("internal error") && f.last_message().contains(name), "{name}: {}", f.last_message());
+        // the poisoned instance refuses further work, and can be freed
+        assert_eq!(f.step(0.0, 0.01), ERROR);
+        // the other instance is unaffected
+        assert_eq!(other.step(t_other, 0.01), OK);
+        t_other += 0.01;
+    }
+    // instantiate and free instance
+    inject_panic(Some("fmi2Instantiate"));
+    let (c, _log, _cb) = Fmu::instantiate_with("x", guid());
+    inject_panic(None);
+    assert!(c.is_null());
+    let f = Fmu::new();
+    inject_panic(Some("fmi2FreeInstance"));
+    drop(f); // fmi2FreeInstance panics inside, caught
+    inject_panic(None);
+    assert_eq!(other.step(t_other, 0.01), OK);
+    let _ = std::panic::take_hook();
+}
