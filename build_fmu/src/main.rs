@@ -3,7 +3,11 @@
 //! ```text
 //! cargo run --release -p build_fmu                              # build and package
 //! cargo run --release -p build_fmu -- --update-model-description  # also rewrite modelDescription/
+//! cargo run --release -p build_fmu -- --portable   # link against glibc 2.17 with cargo-zigbuild
 //! ```
+//!
+//! `--portable` needs `cargo-zigbuild` (crates.io) and `ziglang` (PyPI) on the PATH; the
+//! binary then requires at most GLIBC_2.14 instead of GLIBC_2.34 (docs/reliability.md).
 //!
 //! The committed `modelDescription/modelDescription.xml` must equal what the variable table
 //! generates; the packager refuses to package a drifted copy unless asked to update it.
@@ -27,18 +31,31 @@ fn fail(msg: impl std::fmt::Display) -> ! {
 
 fn main() {
     let update = std::env::args().any(|a| a == "--update-model-description");
+    let portable = std::env::args().any(|a| a == "--portable");
     let root = root();
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let target = std::env::var("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|_| root.join("target"));
+    let (args, so): (Vec<String>, PathBuf) = if portable {
+        let dir = target.join("portable");
+        (
+            ["zigbuild", "--release", "--lib", "-p", "tracked_station", "--target", "x86_64-unknown-linux-gnu.2.17", "--target-dir"]
+                .iter()
+                .map(|s| s.to_string())
+                .chain([dir.display().to_string()])
+                .collect(),
+            dir.join("x86_64-unknown-linux-gnu").join("release").join("libtracked_station.so"),
+        )
+    } else {
+        (["build", "--release", "--lib", "-p", "tracked_station"].iter().map(|s| s.to_string()).collect(), target.join("release").join("libtracked_station.so"))
+    };
     let status = Command::new(&cargo)
-        .args(["build", "--release", "--lib", "-p", "tracked_station"])
+        .args(&args)
         .current_dir(&root)
         .status()
         .unwrap_or_else(|e| fail(format!("cannot run {cargo}: {e}")));
     if !status.success() {
-        fail("cargo build of the library failed");
+        fail(format!("cargo {} failed", args[0]));
     }
-    let target = std::env::var("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|_| root.join("target"));
-    let so = target.join("release").join("libtracked_station.so");
     let binary = fs::read(&so).unwrap_or_else(|e| fail(format!("cannot read {}: {e}", so.display())));
 
     let xml = model_description();
