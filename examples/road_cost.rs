@@ -46,5 +46,21 @@ fn main() {
     println!("direct sum: {:.1} ns per evaluation (median of 31)", e * 1e9);
     println!("table:      {:.1} ns per evaluation (median of 31)", t * 1e9);
     println!("ratio:      {:.0}x", e / t);
-    println!("table fill: {:.2} µs per metre of road (40 nodes)", per_metre * 1e6);
+    println!("table fill: {:.2} µs per metre of road ({:.0} nodes)", per_metre * 1e6, 1.0 / tracked_station::physics::random_road::SPACING);
+    // accuracy, class H (the roughest), 10⁵ points
+    let mut h = RandomRoad::new(8, 3);
+    let mut worst: f64 = 0.0;
+    let mut s = 1.0;
+    let mut n = 0;
+    while n < 100_000 {
+        let hi = RandomRoad::reach(s).min(s + 20.0);
+        h.ensure(s, hi);
+        for _ in 0..1000 {
+            let x = s + (hi - s) * (splitmix64(&mut state) >> 11) as f64 / (1u64 << 53) as f64;
+            worst = worst.max((h.at(x).0 - h.exact(x).0).abs());
+            n += 1;
+        }
+        s = hi;
+    }
+    println!("table error, class H, 10^5 points: {:.3} µm at most", worst * 1e6);
 }

@@ -104,7 +104,7 @@ def test_load_run_free_unload_200_times(fmu_path, tmp_path):
         del lib
         _ctypes.dlclose(handle)
         with open("/proc/self/maps") as fh:
-            assert "TrackedStation.so" not in fh.read(), "the library stayed mapped"
+            assert so not in fh.read(), "the library stayed mapped"
         first = first or list(values)
         assert list(values) == first, f"cycle {cycle}"
         rss.append(rss_kib())

@@ -18,7 +18,7 @@ use crate::physics::random_road::RandomRoad;
 use crate::solver::{Dopri5, StepStats};
 
 const MAGIC: &[u8; 8] = b"TSFMUST\0";
-const VERSION: u32 = 1;
+const VERSION: u32 = 2;
 const HEADER: usize = 8 + 4 + 8 + 38;
 
 fn fnv1a(bytes: &[u8]) -> u64 {
@@ -126,6 +126,7 @@ pub fn encode(s: &Snapshot) -> Vec<u8> {
         o.f64(st.inputs.road.since);
         o.f64(st.start_time);
         o.f64(st.time);
+        o.f64(st.t_int);
         st.y.iter().for_each(|x| o.f64(*x));
         let d = &st.solver;
         o.f64(d.rtol);
@@ -138,6 +139,10 @@ pub fn encode(s: &Snapshot) -> Vec<u8> {
         o.u64(d.stats.accepted);
         o.u64(d.stats.rejected);
         o.u64(d.stats.evaluations);
+        o.bool(d.dense_enabled);
+        d.dense.iter().flatten().for_each(|x| o.f64(*x));
+        o.f64(d.t_old);
+        o.f64(d.h_last);
         o.opt(st.fixed_step);
         o.u64(st.evaluations);
         let (first, next) = st.random.as_ref().map_or((0, 0), |r| r.window());
@@ -205,6 +210,7 @@ pub fn decode(bytes: &[u8]) -> Result<Snapshot, String> {
         st_inputs.road.since = r.f64()?;
         let st_start = r.f64()?;
         let time = r.f64()?;
+        let t_int = r.f64()?;
         let mut y = [0.0; NS];
         for x in y.iter_mut() {
             *x = r.f64()?;
@@ -223,6 +229,14 @@ pub fn decode(bytes: &[u8]) -> Result<Snapshot, String> {
         }
         solver.fsal = r.bool()?;
         solver.stats = StepStats { accepted: r.u64()?, rejected: r.u64()?, evaluations: r.u64()? };
+        solver.dense_enabled = r.bool()?;
+        for row in solver.dense.iter_mut() {
+            for x in row.iter_mut() {
+                *x = r.f64()?;
+            }
+        }
+        solver.t_old = r.f64()?;
+        solver.h_last = r.f64()?;
         let fixed_step = r.opt()?;
         let evaluations = r.u64()?;
         let has_random = r.bool()?;
@@ -235,7 +249,7 @@ pub fn decode(bytes: &[u8]) -> Result<Snapshot, String> {
             table.restore_window(first, next);
             table
         });
-        Some(Station { config, inputs: st_inputs, start_time: st_start, time, y, solver, fixed_step, evaluations, random })
+        Some(Station { config, inputs: st_inputs, start_time: st_start, time, t_int, y, solver, fixed_step, evaluations, random })
     } else {
         None
     };

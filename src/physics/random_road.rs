@@ -8,12 +8,15 @@
 //! `w(s) = ½·(1 − cos(π·s/1 m))` for s < 1 m. Rate `ż_r = v·dz_r/ds`.
 //!
 //! Evaluation. A direct sum costs 500 cosines per call. Instead the sum Σ and its first two
-//! derivatives are tabulated at nodes s_j = j·h (h = 2.5 cm) and interpolated with quintic
-//! Hermite polynomials, whose error is at most `h⁶/46080·max|Σ⁽⁶⁾|`: below 0.2 µm even for
-//! class H (where the sixth derivative peaks near 3·10⁷ m/m⁶). Nodes are streamed into a
+//! derivatives are tabulated at nodes s_j = j·h (h = 3 cm) and interpolated with quintic
+//! Hermite polynomials, whose error is at most `h⁶/46080·max|Σ⁽⁶⁾|`: below 0.5 µm even for
+//! class H (where the sixth derivative peaks near 3·10⁷ m/m⁶; 0.37 µm measured over 10⁵
+//! points). Nodes are streamed into a
 //! fixed ring buffer ahead of the integration (never inside the right-hand side): each node
 //! advances every harmonic by a rotation, and the rotations restart from exact `sin_cos`
-//! values every 64 nodes, so that a node's value depends on its index only. The table is
+//! values every 256 nodes, so that a node's value depends on its index only. (The rotation
+//! and the sums compile to packed SSE2; 2.5 cm → 3 cm spacing and reseeding every 256
+//! instead of 64 nodes cut the fill from 31 to 20 µs per metre of road.) The table is
 //! therefore a cache: a saved and restored state, or a serialized one, gives the same bits.
 
 use std::f64::consts::PI;
@@ -23,11 +26,11 @@ const N_MIN: f64 = 0.05;
 const N_MAX: f64 = 5.0;
 const N0: f64 = 0.1;
 /// node spacing (m)
-pub const SPACING: f64 = 0.025;
-/// nodes held in the ring buffer (25.6 m of road)
+pub const SPACING: f64 = 0.03;
+/// nodes held in the ring buffer (30.7 m of road)
 pub const CAPACITY: usize = 1024;
-/// nodes between exact re-seeds of the rotations
-const RESEED: i64 = 64;
+/// nodes between exact re-seeds of the rotations (rounding drift stays near 256 ulp)
+const RESEED: i64 = 256;
 /// shortest wavelength over four (m), for the integrator's largest step
 pub const FEATURE_LENGTH: f64 = 1.0 / N_MAX / 4.0;
 

@@ -312,6 +312,12 @@ impl Config {
         self.modes.coupling == Coupling::HullDriven
     }
 
+    /// True when no input enters the equations (freeHull on a built-in road): the integrator
+    /// may then step across communication points (dense output).
+    pub fn dense(&self) -> bool {
+        self.modes.coupling == Coupling::FreeHull && self.modes.road != RoadProfile::Input
+    }
+
     /// All forces and accelerations at (t, y).
     #[inline]
     pub fn evaluate(&self, t: f64, y: &[f64; NS], inputs: &Inputs, random: Option<&RandomRoad>) -> Result<Evaluation, Breakdown> {
@@ -480,7 +486,10 @@ pub struct Station {
     pub config: Config,
     pub inputs: Inputs,
     pub(crate) start_time: f64,
+    /// communication time: the outputs are those of this instant
     pub(crate) time: f64,
+    /// time of the integrator's state `y`: equal to `time`, or ahead of it in dense mode
+    pub(crate) t_int: f64,
     pub(crate) y: [f64; NS],
     pub(crate) solver: Dopri5<NS>,
     pub(crate) fixed_step: Option<f64>,
@@ -549,7 +558,11 @@ impl Station {
             }
         }
         let fixed_step = (config.modes.solver == SolverMethod::FixedStep).then_some(p.solver_fixed_step);
-        let station = Station { config, inputs, start_time, time: start_time, y, solver: Dopri5::new(rtol, atol, h_max), fixed_step, evaluations: 0, random };
+        let mut solver = Dopri5::new(rtol, atol, h_max);
+        if config.dense() && fixed_step.is_none() {
+            solver = solver.with_dense_output();
+        }
+        let station = Station { config, inputs, start_time, time: start_time, t_int: start_time, y, solver, fixed_step, evaluations: 0, random };
         // refuse a start that is already impossible (for instance an offset through the gas)
         station.config.evaluate(start_time, &station.y, &station.inputs, station.random.as_ref()).map_err(|Breakdown::GasExhausted { volume }| {
             refuse("init.hullOffset", p.init_hull_offset, format!("the initial state drives the gas volume to {volume} m³"))
@@ -565,12 +578,19 @@ impl Station {
         self.start_time
     }
 
-    pub fn state(&self) -> &[f64; NS] {
-        &self.y
+    /// The state at the communication time (interpolated when the integrator is ahead).
+    pub fn state(&self) -> [f64; NS] {
+        if self.t_int > self.time {
+            self.solver.interpolate(self.time)
+        } else {
+            self.y
+        }
     }
 
     /// Replace the mechanical state (tests, linearisation checks).
     pub fn set_mechanical_state(&mut self, z: f64, q: f64, zd: f64, qd: f64) {
+        self.y = self.state();
+        self.t_int = self.time;
         self.y[Z] = z;
         self.y[Q] = q;
         self.y[ZD] = zd;
@@ -603,6 +623,9 @@ impl Station {
     /// With a random road the interval is cut where the road table's window ends, and the
     /// table is extended before each piece, outside the right-hand side.
     pub fn advance(&mut self, t_end: f64) -> Result<(), StepFailure> {
+        if self.solver.dense_enabled && self.fixed_step.is_none() {
+            return self.advance_dense(t_end);
+        }
         let mut t = self.time;
         let mut y = self.y;
         let mut solver = self.solver;
@@ -629,16 +652,59 @@ impl Station {
             t = t_stop;
         }
         self.time = t_end;
+        self.t_int = t_end;
         self.y = y;
         self.solver = solver;
         self.evaluations = evaluations;
         Ok(())
     }
 
+    /// Dense mode (the model does not depend on the inputs): the integrator takes its own
+    /// steps, past the communication point when it wants, and the outputs at the
+    /// communication point come from its continuous extension.
+    fn advance_dense(&mut self, t_end: f64) -> Result<(), StepFailure> {
+        // Work in place; a failure rolls back to the state at the communication time (160
+        // bytes) rather than to a copy of the whole integrator (4 KB per step).
+        let before = self.state();
+        let (t0, evaluations) = (self.time, self.solver.stats);
+        let mut t = self.t_int;
+        let mut y = self.y;
+        let solver = &mut self.solver;
+        while t < t_end {
+            let mut target = t_end;
+            if let Some(table) = self.random.as_mut() {
+                let road = &self.config.road;
+                // the last step may pass its target by one largest step
+                let margin = road.speed * solver.h_max;
+                let s0 = road.distance(t);
+                let reach = RandomRoad::reach(s0);
+                if road.distance(t_end) + margin > reach {
+                    target = (t + (reach - margin - s0.max(0.0)) / road.speed).min(t_end);
+                }
+                table.ensure(s0, road.distance(target) + margin);
+            }
+            let sys = System { config: &self.config, inputs: &self.inputs, random: self.random.as_ref() };
+            if let Err(reason) = solver.advance_past(&sys, &mut t, &mut y, target) {
+                // the station reads as it was at t0; only restoring an FMU state or a
+                // reset continues from here (fmi2DoStep is refused after fmi2Discard)
+                solver.invalidate();
+                solver.stats = evaluations;
+                self.y = before;
+                self.t_int = t0;
+                return Err(StepFailure { last_good_time: t0, reason });
+            }
+        }
+        self.time = t_end;
+        self.t_int = t;
+        self.y = y;
+        Ok(())
+    }
+
     /// The outputs of SPEC §10 at the current time and inputs.
     pub fn outputs(&self) -> Outputs {
         let c = &self.config;
-        let y = &self.y;
+        let now = self.state();
+        let y = &now;
         let ev = match c.evaluate(self.time, y, &self.inputs, self.random.as_ref()) {
             Ok(ev) => ev,
             // unreachable for an accepted state; report NaN rather than a plausible value
@@ -691,6 +757,6 @@ impl Station {
 
     /// The full evaluation at the current point (for tests and diagnostics).
     pub fn evaluation(&self) -> Result<Evaluation, Breakdown> {
-        self.config.evaluate(self.time, &self.y, &self.inputs, self.random.as_ref())
+        self.config.evaluate(self.time, &self.state(), &self.inputs, self.random.as_ref())
     }
 }

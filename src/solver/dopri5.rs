@@ -38,6 +38,14 @@ const E5: f64 = -17253.0 / 339200.0;
 const E6: f64 = 22.0 / 525.0;
 const E7: f64 = -1.0 / 40.0;
 
+// Dense output (Hairer's CONTD5): the continuous extension of order 4.
+const D1: f64 = -12715105075.0 / 11282082432.0;
+const D3: f64 = 87487479700.0 / 32700410799.0;
+const D4: f64 = -10690763975.0 / 1880347072.0;
+const D5: f64 = 701980252875.0 / 199316789632.0;
+const D6: f64 = -1453857185.0 / 822651844.0;
+const D7: f64 = 69997945.0 / 29380423.0;
+
 const SAFETY: f64 = 0.9;
 const BETA: f64 = 0.04;
 const EXPO: f64 = 0.2 - BETA * 0.75;
@@ -66,11 +74,48 @@ pub struct Dopri5<const N: usize> {
     pub(crate) k1: [f64; N],
     pub(crate) fsal: bool,
     pub stats: StepStats,
+    /// continuous extension of the last accepted step, when `dense_enabled`
+    pub(crate) dense_enabled: bool,
+    pub(crate) dense: [[f64; N]; 5],
+    pub(crate) t_old: f64,
+    pub(crate) h_last: f64,
 }
 
 impl<const N: usize> Dopri5<N> {
     pub fn new(rtol: f64, atol: [f64; N], h_max: f64) -> Self {
-        Dopri5 { rtol, atol, h_max, h: 0.0, err_prev: 1e-4, k1: [0.0; N], fsal: false, stats: StepStats::default() }
+        Dopri5 {
+            rtol,
+            atol,
+            h_max,
+            h: 0.0,
+            err_prev: 1e-4,
+            k1: [0.0; N],
+            fsal: false,
+            stats: StepStats::default(),
+            dense_enabled: false,
+            dense: [[0.0; N]; 5],
+            t_old: 0.0,
+            h_last: 0.0,
+        }
+    }
+
+    /// Keep the continuous extension of every accepted step (for `interpolate`).
+    pub fn with_dense_output(mut self) -> Self {
+        self.dense_enabled = true;
+        self
+    }
+
+    /// The solution at t inside the last accepted step [t_old, t_old + h_last], from the
+    /// order-4 continuous extension: `y(t_old + θh) = r1 + θ(r2 + (1−θ)(r3 + θ(r4 + (1−θ)r5)))`.
+    pub fn interpolate(&self, t: f64) -> [f64; N] {
+        let theta = if self.h_last > 0.0 { (t - self.t_old) / self.h_last } else { 1.0 };
+        let theta1 = 1.0 - theta;
+        let r = &self.dense;
+        let mut y = [0.0; N];
+        for i in 0..N {
+            y[i] = r[0][i] + theta * (r[1][i] + theta1 * (r[2][i] + theta * (r[3][i] + theta1 * r[4][i])));
+        }
+        y
     }
 
     /// The system changed at the current point (new inputs): re-evaluate the first stage.
@@ -116,6 +161,17 @@ impl<const N: usize> Dopri5<N> {
 
     /// Advance (t, y) to exactly `t_end`. On error, (t, y) hold the last accepted point.
     pub fn advance<S: OdeSystem<N>>(&mut self, sys: &S, t: &mut f64, y: &mut [f64; N], t_end: f64) -> Result<(), SolverError<S::Error>> {
+        self.run(sys, t, y, t_end, true)
+    }
+
+    /// Take natural steps until t ≥ `t_target` (the last step may pass it); read the
+    /// solution at `t_target` with `interpolate`. Needs `with_dense_output`.
+    pub fn advance_past<S: OdeSystem<N>>(&mut self, sys: &S, t: &mut f64, y: &mut [f64; N], t_target: f64) -> Result<(), SolverError<S::Error>> {
+        debug_assert!(self.dense_enabled);
+        self.run(sys, t, y, t_target, false)
+    }
+
+    fn run<S: OdeSystem<N>>(&mut self, sys: &S, t: &mut f64, y: &mut [f64; N], t_end: f64, land: bool) -> Result<(), SolverError<S::Error>> {
         if !self.fsal {
             sys.derivative(*t, y, &mut self.k1).map_err(|reason| SolverError::Rejected { t: *t, reason })?;
             self.stats.evaluations += 1;
@@ -132,7 +188,7 @@ impl<const N: usize> Dopri5<N> {
             let remaining = t_end - *t;
             let natural = self.h.min(self.h_max);
             // Land exactly: take the rest in one step if it is within 1% of a full step.
-            let clamped = natural * 1.01 >= remaining;
+            let clamped = land && natural * 1.01 >= remaining;
             let h = if clamped { remaining } else { natural };
             if h <= 16.0 * f64::EPSILON * t.abs().max(1.0) {
                 if let Some(reason) = last_failure {
@@ -196,6 +252,19 @@ impl<const N: usize> Dopri5<N> {
                 self.err_prev = err.max(1e-4);
                 if !y_new.iter().all(|v| v.is_finite()) {
                     return Err(SolverError::NonFinite { t: *t + h });
+                }
+                if self.dense_enabled {
+                    for i in 0..N {
+                        let ydiff = y_new[i] - y[i];
+                        let bspl = h * k1[i] - ydiff;
+                        self.dense[0][i] = y[i];
+                        self.dense[1][i] = ydiff;
+                        self.dense[2][i] = bspl;
+                        self.dense[3][i] = ydiff - h * k7[i] - bspl;
+                        self.dense[4][i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
+                    }
+                    self.t_old = *t;
+                    self.h_last = h;
                 }
                 *y = y_new;
                 self.k1 = k7;
@@ -271,6 +340,22 @@ mod tests {
         b.advance(&Oscillator, &mut tb, &mut yb, 3.0).unwrap();
         assert_eq!(y, yb);
         assert_eq!(a, b);
+    }
+
+    #[test]
+    fn dense_output_is_accurate_between_steps() {
+        let mut s = Dopri5::new(1e-8, [1e-8; 2], 1.0).with_dense_output();
+        let (mut t, mut y) = (0.0, [1.0, 0.0]);
+        let mut worst: f64 = 0.0;
+        for k in 1..=400 {
+            let target = 0.01 * k as f64;
+            s.advance_past(&Oscillator, &mut t, &mut y, target).unwrap();
+            assert!(t >= target);
+            let yi = s.interpolate(target);
+            worst = worst.max((yi[0] - target.cos()).abs()).max((yi[1] + target.sin()).abs());
+        }
+        assert!(worst < 1e-7, "dense output error {worst}");
+        assert!(s.stats.accepted < 200, "steps are not tied to the output grid: {}", s.stats.accepted);
     }
 
     #[test]
