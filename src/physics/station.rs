@@ -507,10 +507,12 @@ fn nominal(model: Model) -> [f64; NS] {
     n[QD] = if model == Model::TrailingArm { 0.1 } else { 0.1 };
     n[E_DISS] = 100.0;
     n[W_EXT] = 100.0;
-    // filter states carry acceleration divided by ω² of their sections: keep them loose but
-    // controlled through their outputs' integrals.
+    // Filter states carry acceleration divided by ω or ω² of their sections (1e-4…1e-2 for
+    // 1 m/s²). A nominal of 1e-2 controls them to what ride.aw needs (tests: Wk and awRms
+    // within 1 %); 1e-3 made them, not the mechanics, set the step size on rough roads
+    // (21 % more steps on class D at 10 m/s, measured).
     for i in RIDE..RIDE + RIDE_STATES {
-        n[i] = 1e-3;
+        n[i] = 1e-2;
     }
     n[I_AW2] = 1.0;
     n[I_AW4] = 1.0;
