@@ -249,3 +249,31 @@ fn road_input_derivative_is_used_over_the_step() {
     assert!((ramp - 0.05).abs() < 1e-12, "extrapolated road at t = 1 s: {ramp}");
     assert!((stairs - 0.0475).abs() < 1e-12, "held road at t = 1 s: {stairs}");
 }
+
+/// Every output computed with only the groups its table row declares equals the full
+/// computation, bit for bit (a wrong tier would read NaN or a stale value).
+#[test]
+fn each_output_tier_computes_its_output() {
+    use tracked_station::fmi::variables::{Kind, VARIABLES};
+    use tracked_station::physics::station::{HullInput, Inputs, Station};
+    use tracked_station::physics::Params;
+    for (model, coupling, profile) in [(1, 1, 2), (2, 1, 1), (1, 2, 0), (2, 2, 3), (1, 1, 3)] {
+        let p = Params { model, coupling, road_profile: profile, road_start: 0.0, road_speed: 9.0, ..Params::default() };
+        let mut s = Station::new(&p, Inputs::default(), 0.0, None).unwrap();
+        for k in 1..=300 {
+            let mut i = s.inputs;
+            i.hull = HullInput { z: 1e-4 * k as f64, v: 0.01, a: 0.3 };
+            i.road.z = 2e-4 * k as f64;
+            s.set_inputs(i);
+            s.advance(k as f64 * 1e-3).unwrap();
+        }
+        let full = s.outputs();
+        for v in VARIABLES {
+            if let Kind::RealOutput(get) = v.kind {
+                let part = s.outputs_for(v.needs);
+                assert!(get(&full).is_finite(), "{} not finite", v.name);
+                assert_eq!(get(&part).to_bits(), get(&full).to_bits(), "{} with {:?}", v.name, v.needs);
+            }
+        }
+    }
+}

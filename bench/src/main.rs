@@ -165,12 +165,62 @@ fn peak_rss_kib() -> u64 {
     s.lines().find(|l| l.starts_with("VmHWM:")).and_then(|l| l.split_whitespace().nth(1)).and_then(|x| x.parse().ok()).unwrap_or(0)
 }
 
+/// Work against precision: the default bump, 4 s at 1 ms steps, reading hull.z every step,
+/// at each tolerance; writes `fmu_<tol>.csv` (time, hull.z) and the median CPU seconds.
+fn work_precision(api: Api, dir: &str, reps: usize) {
+    std::fs::create_dir_all(dir).unwrap();
+    let mut lines = vec![];
+    for tol in [1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-12] {
+        let run = |record: bool| {
+            let cb = Callbacks { logger: std::ptr::null(), allocate: std::ptr::null(), free: std::ptr::null(), step_finished: std::ptr::null(), env: std::ptr::null_mut() };
+            let name = CString::new("wp").unwrap();
+            let g = CString::new(guid()).unwrap();
+            let vr = vr_of("hull.z").unwrap();
+            let mut rows = Vec::with_capacity(if record { 4001 } else { 0 });
+            let t0 = cpu_seconds();
+            let c = unsafe { (api.instantiate)(name.as_ptr(), 1, g.as_ptr(), std::ptr::null(), &cb, 0, 0) };
+            unsafe {
+                (api.setup)(c, 1, tol, 0.0, 0, 0.0);
+                (api.enter)(c);
+                (api.exit)(c);
+                let mut z = 0.0;
+                for k in 0..4000 {
+                    (api.do_step)(c, k as f64 * H, H, 1);
+                    (api.get_real)(c, &vr, 1, &mut z);
+                    if record {
+                        rows.push(((k + 1) as f64 * H, z));
+                    }
+                }
+                (api.free)(c);
+            }
+            (cpu_seconds() - t0, rows)
+        };
+        let (_, rows) = run(true);
+        let cpu = median((0..reps).map(|_| run(false).0).collect());
+        let csv: String = rows.iter().map(|(t, z)| format!("{t:.3},{z:.17e}\n")).collect();
+        std::fs::write(format!("{dir}/fmu_{tol:e}.csv"), format!("time,hull.z\n{csv}")).unwrap();
+        lines.push(format!("{{\"tolerance\":{tol:e},\"cpu_s\":{cpu:.6e}}}"));
+        println!("tolerance {tol:e}: {:.3} ms CPU (median of {reps})", cpu * 1e3);
+    }
+    std::fs::write(format!("{dir}/fmu_times.json"), format!("[{}]\n", lines.join(","))).unwrap();
+}
+
+fn cpu_seconds() -> f64 {
+    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+    unsafe { libc::clock_gettime(libc::CLOCK_PROCESS_CPUTIME_ID, &mut ts) };
+    ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let path = args.iter().skip(1).find(|a| a.ends_with(".so")).cloned().unwrap_or_else(|| concat!(env!("CARGO_MANIFEST_DIR"), "/../target/release/libtracked_station.so").into());
     let json = args.iter().position(|a| a == "--json").map(|i| args[i + 1].clone());
     let reps: usize = std::env::var("BENCH_REPS").ok().and_then(|s| s.parse().ok()).unwrap_or(11);
     let api = load(&path);
+    if let Some(i) = args.iter().position(|a| a == "--work-precision") {
+        work_precision(api, &args[i + 1], reps);
+        return;
+    }
     let rss0 = peak_rss_kib();
     let mut out = vec![];
     for s in [Scenario { name: "bump", random: false }, Scenario { name: "randomD10", random: true }] {

@@ -5,7 +5,7 @@ use super::model_description::LOG_CATEGORIES;
 use super::serialize;
 use super::state_machine::{Function, State};
 use super::variables::{by_vr, vr_of, BaseType, Kind, Variable};
-use crate::physics::station::{Inputs, Outputs, Station};
+use crate::physics::station::{Inputs, Needs, Outputs, Station};
 use crate::physics::Params;
 
 /// fmi2Status
@@ -282,12 +282,14 @@ impl Instance {
         Ok(v)
     }
 
-    fn outputs(&mut self) -> Result<Outputs, Failure> {
-        Ok(self.station()?.outputs())
+    fn outputs(&mut self, needs: Needs) -> Result<Outputs, Failure> {
+        Ok(self.station()?.outputs_for(needs))
     }
 
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
         let mut outputs: Option<Outputs> = None;
+        // compute only the output groups asked for in this call
+        let needs = vrs.iter().filter_map(|&vr| by_vr(vr)).fold(Needs::NONE, |n, v| n.union(v.needs));
         for (k, &vr) in vrs.iter().enumerate() {
             let v = Self::variable(vr, BaseType::Real, "fmi2GetReal")?;
             values[k] = match v.kind {
@@ -296,7 +298,7 @@ impl Instance {
                 Kind::RealCalculated(get) => get(&self.station()?.config),
                 Kind::RealOutput(get) => {
                     if outputs.is_none() {
-                        outputs = Some(self.outputs()?);
+                        outputs = Some(self.outputs(needs)?);
                     }
                     get(outputs.as_ref().expect("set above"))
                 }
@@ -323,7 +325,7 @@ impl Instance {
             let v = Self::variable(vr, BaseType::Boolean, "fmi2GetBoolean")?;
             if let Kind::BooleanOutput(get) = v.kind {
                 if outputs.is_none() {
-                    outputs = Some(self.outputs()?);
+                    outputs = Some(self.outputs(Needs::FORCES)?);
                 }
                 values[k] = get(outputs.as_ref().expect("set above"));
             }

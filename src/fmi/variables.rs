@@ -3,7 +3,7 @@
 //! it, get/set dispatch goes through it, and start values are read from
 //! `Params::default()` and `Inputs::default()` through the same accessors.
 
-use crate::physics::station::{Config, Inputs, Outputs};
+use crate::physics::station::{Config, Inputs, Needs, Outputs};
 use crate::physics::Params;
 
 /// How a variable is read and written.
@@ -39,6 +39,8 @@ pub struct Variable {
     pub depends_on: &'static [&'static str],
     pub min: Option<f64>,
     pub max: Option<f64>,
+    /// for outputs: what must be computed to read it
+    pub needs: Needs,
 }
 
 impl Variable {
@@ -110,6 +112,7 @@ macro_rules! real_param {
             depends_on: &[],
             min: $min,
             max: $max,
+            needs: Needs::NONE,
         }
     };
 }
@@ -125,6 +128,7 @@ macro_rules! enum_param {
             depends_on: &[],
             min: None,
             max: None,
+            needs: Needs::NONE,
         }
     };
 }
@@ -140,6 +144,7 @@ macro_rules! int_param {
             depends_on: &[],
             min: $min,
             max: $max,
+            needs: Needs::NONE,
         }
     };
 }
@@ -155,19 +160,23 @@ macro_rules! input {
             depends_on: &[],
             min: None,
             max: None,
+            needs: Needs::NONE,
         }
     };
 }
 
 macro_rules! calculated {
     ($name:literal, $get:expr, $unit:literal, $display:expr, $desc:literal) => {
-        Variable { name: $name, kind: Kind::RealCalculated($get), unit: Some($unit), display_unit: $display, description: $desc, depends_on: &[], min: None, max: None }
+        Variable { name: $name, kind: Kind::RealCalculated($get), unit: Some($unit), display_unit: $display, description: $desc, depends_on: &[], min: None, max: None, needs: Needs::NONE }
     };
 }
 
 macro_rules! output {
     ($name:literal, $field:ident, $unit:expr, $display:expr, $deps:expr, $desc:literal) => {
-        Variable { name: $name, kind: Kind::RealOutput(|o| o.$field), unit: $unit, display_unit: $display, description: $desc, depends_on: $deps, min: None, max: None }
+        output!($name, $field, $unit, $display, $deps, $desc, Needs::FORCES)
+    };
+    ($name:literal, $field:ident, $unit:expr, $display:expr, $deps:expr, $desc:literal, $needs:expr) => {
+        Variable { name: $name, kind: Kind::RealOutput(|o| o.$field), unit: $unit, display_unit: $display, description: $desc, depends_on: $deps, min: None, max: None, needs: $needs }
     };
 }
 
@@ -233,19 +242,19 @@ pub static VARIABLES: &[Variable] = &[
     calculated!("equiv.dampingBump", |c| c.equivalent.damping_bump, "N.s/m", None, "equivalent vertical damping in bump"),
     calculated!("equiv.dampingRebound", |c| c.equivalent.damping_rebound, "N.s/m", None, "equivalent vertical damping in rebound"),
     calculated!("equiv.naturalFrequency", |c| c.equivalent.natural_frequency, "Hz", None, "hull natural frequency of the equivalent model, sqrt(k_eq/Ms)/2pi"),
-    output!("hull.z", hull_z, Some("m"), None, &["hull.zIn"], "hull (sprung mass CG) vertical displacement from static"),
-    output!("hull.v", hull_v, Some("m/s"), None, &["hull.vIn"], "hull vertical velocity"),
+    output!("hull.z", hull_z, Some("m"), None, &["hull.zIn"], "hull (sprung mass CG) vertical displacement from static", Needs::NONE),
+    output!("hull.v", hull_v, Some("m/s"), None, &["hull.vIn"], "hull vertical velocity", Needs::NONE),
     output!("hull.a", hull_a, Some("m/s2"), None, HULL_ROAD, "hull vertical acceleration"),
-    output!("arm.angle", arm_angle, Some("rad"), DEG, &[], "arm angle theta"),
-    output!("arm.angularVelocity", arm_angular_velocity, Some("rad/s"), None, &[], "arm angular velocity"),
-    output!("wheel.z", wheel_z, Some("m"), None, &["hull.zIn"], "wheel centre vertical displacement from static"),
-    output!("wheel.travel", wheel_travel, Some("m"), None, &["hull.zIn"], "wheel centre relative to the hull from static, positive in bump"),
+    output!("arm.angle", arm_angle, Some("rad"), DEG, &[], "arm angle theta", Needs::NONE),
+    output!("arm.angularVelocity", arm_angular_velocity, Some("rad/s"), None, &[], "arm angular velocity", Needs::NONE),
+    output!("wheel.z", wheel_z, Some("m"), None, &["hull.zIn"], "wheel centre vertical displacement from static", Needs::NONE),
+    output!("wheel.travel", wheel_travel, Some("m"), None, &["hull.zIn"], "wheel centre relative to the hull from static, positive in bump", Needs::NONE),
     output!("hsu.length", hsu_length, Some("m"), None, &[], "strut length l"),
     output!("hsu.velocity", hsu_velocity, Some("m/s"), None, &[], "strut velocity"),
     output!("hsu.gasPressure", hsu_gas_pressure, Some("Pa"), BAR, &[], "absolute gas pressure"),
     output!("hsu.gasVolume", hsu_gas_volume, Some("m3"), None, &[], "gas volume"),
     output!("hsu.force", hsu_force, Some("N"), None, &[], "strut force F_s (gas + damper), positive extending"),
-    output!("hsu.wheelRate", hsu_wheel_rate, Some("N/m"), None, &[], "slope of the static vertical wheel-load curve at the current arm angle"),
+    output!("hsu.wheelRate", hsu_wheel_rate, Some("N/m"), None, &[], "slope of the static vertical wheel-load curve at the current arm angle", Needs::RATE),
     output!("track.force", track_force, Some("N"), None, CONTACT, "contact force on the wheel, upward"),
     Variable {
         name: "track.inContact",
@@ -256,6 +265,7 @@ pub static VARIABLES: &[Variable] = &[
         depends_on: CONTACT,
         min: None,
         max: None,
+        needs: Needs::FORCES,
     },
     output!("stop.torque", stop_torque, Some("N.m"), None, &[], "stop torque on the arm, positive in the +theta sense"),
     output!("road.z", road_z, Some("m"), None, &["road.zIn"], "road height actually applied"),
@@ -263,13 +273,13 @@ pub static VARIABLES: &[Variable] = &[
     output!("hull.force", hull_force, Some("N"), None, HULL_ROAD, "vertical load of the station on the hull at the pivot"),
     output!("hull.forceX", hull_force_x, Some("N"), None, HULL_ROAD, "horizontal load of the station on the hull at the pivot"),
     output!("hull.moment", hull_moment, Some("N.m"), None, HULL_ROAD, "moment of the station on the hull about the pivot, nose-up positive"),
-    output!("ride.aw", ride_aw, Some("m/s2"), None, &[], "hull acceleration weighted with ISO 2631-1 Wk"),
-    output!("ride.awRms", ride_aw_rms, Some("m/s2"), None, &[], "running r.m.s. of ride.aw since the start"),
-    output!("ride.vdv", ride_vdv, Some("m/s1.75"), None, &[], "vibration dose value of ride.aw since the start"),
-    output!("ride.absorbedPower", ride_absorbed_power, Some("W"), None, &[], "vertical absorbed power (6-watt criterion), running mean since the start"),
-    output!("energy.mechanical", energy_mechanical, Some("J"), None, CONTACT, "kinetic + gravity + gas + contact + stop energy"),
-    output!("energy.dissipated", energy_dissipated, Some("J"), None, &[], "work dissipated by the damper, the contact and the stops"),
-    output!("energy.externalWork", energy_external_work, Some("J"), None, &[], "work done on the station by the road (and in hullDriven by the hull)"),
+    output!("ride.aw", ride_aw, Some("m/s2"), None, &[], "hull acceleration weighted with ISO 2631-1 Wk", Needs::NONE),
+    output!("ride.awRms", ride_aw_rms, Some("m/s2"), None, &[], "running r.m.s. of ride.aw since the start", Needs::NONE),
+    output!("ride.vdv", ride_vdv, Some("m/s1.75"), None, &[], "vibration dose value of ride.aw since the start", Needs::NONE),
+    output!("ride.absorbedPower", ride_absorbed_power, Some("W"), None, &[], "vertical absorbed power (6-watt criterion), running mean since the start", Needs::NONE),
+    output!("energy.mechanical", energy_mechanical, Some("J"), None, CONTACT, "kinetic + gravity + gas + contact + stop energy", Needs::ENERGY),
+    output!("energy.dissipated", energy_dissipated, Some("J"), None, &[], "work dissipated by the damper, the contact and the stops", Needs::NONE),
+    output!("energy.externalWork", energy_external_work, Some("J"), None, &[], "work done on the station by the road (and in hullDriven by the hull)", Needs::NONE),
 ];
 
 /// Items of an enumeration type: (name, value, description).

@@ -175,6 +175,26 @@ pub struct Evaluation {
     pub external_power: f64,
 }
 
+/// Which groups of outputs to compute (see `Station::outputs_for`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Needs {
+    pub forces: bool,
+    pub rate: bool,
+    pub energy: bool,
+}
+
+impl Needs {
+    pub const NONE: Needs = Needs { forces: false, rate: false, energy: false };
+    pub const FORCES: Needs = Needs { forces: true, rate: false, energy: false };
+    pub const RATE: Needs = Needs { forces: false, rate: true, energy: false };
+    pub const ENERGY: Needs = Needs { forces: false, rate: false, energy: true };
+    pub const ALL: Needs = Needs { forces: true, rate: true, energy: true };
+
+    pub fn union(self, o: Needs) -> Needs {
+        Needs { forces: self.forces || o.forces, rate: self.rate || o.rate, energy: self.energy || o.energy }
+    }
+}
+
 /// The outputs of SPEC §10 at one communication point.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Outputs {
@@ -704,13 +724,37 @@ impl Station {
 
     /// The outputs of SPEC §10 at the current time and inputs.
     pub fn outputs(&self) -> Outputs {
+        self.outputs_for(Needs::ALL)
+    }
+
+    /// The outputs, computing only what `needs` asks for: the state-only outputs always;
+    /// the force evaluation (accelerations, strut, contact, stop, road and hull loads), the
+    /// wheel rate and the mechanical energy on request. Outputs not asked for read NaN.
+    pub fn outputs_for(&self, needs: Needs) -> Outputs {
         let c = &self.config;
         let now = self.state();
         let y = &now;
-        let ev = match c.evaluate(self.time, y, &self.inputs, self.random.as_ref()) {
-            Ok(ev) => ev,
-            // unreachable for an accepted state; report NaN rather than a plausible value
-            Err(_) => Evaluation { z: f64::NAN, ..Evaluation::default() },
+        let unset = Evaluation {
+            zdd: f64::NAN,
+            strut_length: f64::NAN,
+            strut_velocity: f64::NAN,
+            gas_pressure: f64::NAN,
+            gas_volume: f64::NAN,
+            strut_force: f64::NAN,
+            stop: StopLoad { torque: f64::NAN, energy: f64::NAN, dissipation: f64::NAN },
+            contact: ContactLoad { force: f64::NAN, energy: f64::NAN, dissipation: f64::NAN },
+            road_z: f64::NAN,
+            road_dz: f64::NAN,
+            hull_force: f64::NAN,
+            hull_force_x: f64::NAN,
+            hull_moment: f64::NAN,
+            ..Evaluation::default()
+        };
+        let ev = if needs.forces || needs.energy {
+            // an accepted state always evaluates; NaN rather than a plausible value otherwise
+            c.evaluate(self.time, y, &self.inputs, self.random.as_ref()).unwrap_or(unset)
+        } else {
+            unset
         };
         let (aw, _) = c.ride.outputs(&y[RIDE..RIDE + RIDE_STATES]);
         let elapsed = self.time - self.start_time;
@@ -719,7 +763,8 @@ impl Station {
         let (theta, omega, travel, wheel_z, rate) = match c.modes.model {
             Model::TrailingArm => {
                 let travel = c.wheel_travel(y[Q]);
-                (y[Q], y[QD], travel, y[Z] + travel, c.wheel_load_at(y[Q]).map_or(f64::NAN, |p| p.rate))
+                let rate = if needs.rate { c.wheel_load_at(y[Q]).map_or(f64::NAN, |p| p.rate) } else { f64::NAN };
+                (y[Q], y[QD], travel, y[Z] + travel, rate)
             }
             Model::EquivalentVertical => (s.arm_angle, 0.0, y[Q] - y[Z], y[Q], c.equivalent.stiffness),
         };
@@ -751,7 +796,7 @@ impl Station {
             ride_aw_rms: mean(y[I_AW2].max(0.0)).sqrt(),
             ride_vdv: y[I_AW4].max(0.0).powf(0.25),
             ride_absorbed_power: mean(y[I_AP].max(0.0)),
-            energy_mechanical: c.mechanical_energy(y, &ev),
+            energy_mechanical: if needs.energy { c.mechanical_energy(y, &ev) } else { f64::NAN },
             energy_dissipated: y[E_DISS],
             energy_external_work: y[W_EXT],
         }

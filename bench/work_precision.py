@@ -1,0 +1,218 @@
+"""Work against precision on the default bump (4 s, hull.z every 1 ms):
+the FMU at several tolerances (native harness, C ABI, fmi2GetReal every step), scipy's
+solve_ivp RK45 (what Matlab's ode45, the paper's tool, is) on the same trailing-arm equations
+written in numpy, and the MuJoCo multibody model at several fixed steps.
+
+    .venv/bin/python bench/work_precision.py [--out bench/results]
+
+Error: max |hull.z − reference| over the 1 ms grid, relative to the peak |hull.z|; the
+reference is the FMU at tolerance 1e-12, checked against MuJoCo at 10 µs. CPU: process time,
+median of repetitions. Writes work_precision.json and work_precision.png.
+"""
+
+import argparse
+import json
+import math
+import pathlib
+import subprocess
+import sys
+import time
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "mbd"))
+import station_mbd  # noqa: E402
+
+P = station_mbd.DEFAULTS
+T_END = 4.0
+GRID = np.round(np.arange(1, 4001) * 1e-3, 3)
+
+
+def ride_filters():
+    """(A, B, C) of the Wk and absorbed-power filters of SPEC §8, from their transfer
+    functions (scipy.signal.tf2ss), stacked: input hull.a (m/s²)."""
+    from scipy import signal
+
+    w = lambda f: 2 * math.pi * f  # noqa: E731
+    w1, w2, w3, w4, w5, w6 = w(0.4), w(100.0), w(12.5), w(12.5), w(2.37), w(3.35)
+    q1 = 1 / math.sqrt(2)
+    num, den = np.array([1.0]), np.array([1.0])
+    for n_, d_ in [([1, 0, 0], [1, w1 / q1, w1**2]), ([w2**2], [1, w2 / q1, w2**2]), ([1 / w3, 1], [1 / w4**2, 1 / (0.63 * w4), 1]),
+                   (np.array([1 / w5**2, 1 / (0.91 * w5), 1]) * (w5 / w6) ** 2, [1 / w6**2, 1 / (0.91 * w6), 1])]:
+        num, den = np.polymul(num, n_), np.polymul(den, d_)
+    a1, b1, c1, _ = signal.tf2ss(num, den)
+    a2, b2, c2, _ = signal.tf2ss(np.polymul([14.5, 0], [1, 44]) / 0.3048, np.polymul([1, 63], [1, 24, 750]))
+    A = np.block([[a1, np.zeros((a1.shape[0], a2.shape[0]))], [np.zeros((a2.shape[0], a1.shape[0])), a2]])
+    return A, np.concatenate([b1[:, 0], b2[:, 0]]), c1[0], c2[0]
+
+
+def paper_equations(with_filters=False):
+    """The 2-DOF trailing-arm equations (SPEC §3–4) as a numpy right-hand side; with
+    `with_filters`, also the ride filters and their integrals (the FMU's ride states)."""
+    Ms, mw, ma, Ia = P["hull.mass"], P["wheel.mass"], P["arm.mass"], P["arm.inertia"]
+    L, Lc, R = P["arm.length"], P["arm.cgDistance"], P["wheel.radius"]
+    r, gam, Ax, Az = P["hsu.crankRadius"], P["hsu.crankAngle"], P["hsu.mountX"], P["hsu.mountZ"]
+    Ap = math.pi * P["hsu.pistonDiameter"] ** 2 / 4
+    pc, Vc, n, patm = P["hsu.chargePressure"], P["hsu.chargeVolume"], P["hsu.polytropicIndex"], P["hsu.atmosphericPressure"]
+    kt, ct, kst, cst, g = P["track.stiffness"], P["track.damping"], P["stop.stiffness"], P["stop.damping"], P["g"]
+    thb, thr = P["arm.bumpStopAngle"], P["arm.reboundStopAngle"]
+    mu, M = mw + ma, Ms + mw + ma
+    S, Jp = mw * L + ma * Lc, mw * L * L + ma * Lc * Lc + Ia
+
+    def strut(th):
+        bx, bz = -r * math.cos(th + gam), -r * math.sin(th + gam)
+        dbx, dbz = r * math.sin(th + gam), -r * math.cos(th + gam)
+        dx, dz = bx - Ax, bz - Az
+        l = math.hypot(dx, dz)
+        return l, (dx * dbx + dz * dbz) / l
+
+    l_reb = strut(thr)[0]
+
+    def gas_force(l):
+        V = Vc - Ap * (l_reb - l)
+        return (pc * (Vc / V) ** n - patm) * Ap
+
+    # static state, as SPEC §5
+    from scipy.optimize import brentq
+
+    def f_static(th):
+        l, lp = strut(th)
+        return gas_force(l) * lp + g * S * math.cos(th) - M * g * L * math.cos(th)
+
+    ths = brentq(f_static, thb, thr, xtol=1e-15)
+    zw0 = R - M * g / kt
+    hp = zw0 + L * math.sin(ths)
+    s_start, speed, bl, bh = P["road.start"], P["road.speed"], P["road.bumpLength"], P["road.bumpHeight"]
+
+    def rhs(t, y):
+        z, th, zd, om = y[0], y[1], y[2], y[3]
+        s = speed * t - s_start
+        if 0.0 <= s <= bl:
+            k = 2 * math.pi / bl
+            zr, dzr = 0.5 * bh * (1 - math.cos(k * s)), speed * 0.5 * bh * k * math.sin(k * s)
+        else:
+            zr = dzr = 0.0
+        l, lp = strut(th)
+        ldot = lp * om
+        c = P["hsu.dampingBump"] if ldot < 0 else P["hsu.dampingRebound"]
+        fs = gas_force(l) - c * ldot
+        sn, cs = math.sin(th), math.cos(th)
+        delta = zr + R - (z + hp - L * sn)
+        fc = max(0.0, kt * delta + ct * (dzr - (zd - L * cs * om))) if delta > 0 else 0.0
+        tau = 0.0
+        if th < thb:
+            tau = max(0.0, kst * (thb - th) - cst * om)
+        elif th > thr:
+            tau = -max(0.0, kst * (th - thr) + cst * om)
+        qz = fc - M * g - S * sn * om * om
+        qt = fs * lp + g * S * cs - fc * L * cs + tau
+        det = M * Jp - (S * cs) ** 2
+        zdd = (Jp * qz + S * cs * qt) / det
+        mech = [zd, om, zdd, (S * cs * qz + M * qt) / det]
+        if not with_filters:
+            return mech
+        xf = y[4:15]
+        dxf = FA @ xf + FB * zdd
+        aw, yap = FC1 @ xf[:8], FC2 @ xf[8:]
+        return np.concatenate([mech, dxf, [aw * aw, aw**4, yap * yap]])
+
+    FA, FB, FC1, FC2 = ride_filters()
+    return rhs, ths
+
+
+def timed(fn, reps):
+    times, out = [], None
+    for _ in range(reps):
+        t0 = time.process_time()
+        out = fn()
+        times.append(time.process_time() - t0)
+    return float(np.median(times)), out
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", default=str(ROOT / "bench" / "results"))
+    parser.add_argument("--reps", type=int, default=5)
+    args = parser.parse_args()
+    out = pathlib.Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    traj = out / "trajectories"
+    subprocess.run([str(ROOT / "target" / "release" / "bench"), "--work-precision", str(traj)], check=True, env={"BENCH_REPS": str(args.reps), "PATH": "/usr/bin:/bin"})
+    fmu_times = json.loads((traj / "fmu_times.json").read_text())
+    files = {float(f.stem[4:]): f for f in traj.glob("fmu_*.csv")}
+    load = lambda tol: np.loadtxt(files[min(files, key=lambda k: abs(math.log(k / tol)))], delimiter=",", skiprows=1)[:, 1]  # noqa: E731
+    ref = load(1e-12)
+    peak = np.abs(ref).max()
+    err = lambda z: float(np.abs(z - ref).max() / peak)  # noqa: E731
+    results = {"fmu": [], "scipy_rk45": [], "scipy_rk45_with_ride_filters": [], "mujoco": []}
+    for row in fmu_times:
+        if row["tolerance"] > 1e-12:
+            results["fmu"].append({"setting": row["tolerance"], "cpu_s": row["cpu_s"], "error": err(load(row["tolerance"]))})
+    rhs, ths = paper_equations()
+    y0 = [0.0, ths, 0.0, 0.0]
+    for rtol in [1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9]:
+        cpu, sol = timed(lambda: solve_ivp(rhs, (0.0, T_END), y0, method="RK45", rtol=rtol, atol=rtol * 1e-2, t_eval=GRID), max(1, args.reps // 2))
+        results["scipy_rk45"].append({"setting": rtol, "cpu_s": cpu, "error": err(sol.y[0])})
+        print(f"scipy RK45 rtol {rtol:.0e}: {cpu * 1e3:9.1f} ms, error {results['scipy_rk45'][-1]['error']:.2e}")
+    rhs_f, _ = paper_equations(with_filters=True)
+    y0f = np.concatenate([y0, np.zeros(14)])
+    for rtol in [1e-3, 1e-5, 1e-7, 1e-9]:
+        cpu, sol = timed(lambda: solve_ivp(rhs_f, (0.0, T_END), y0f, method="RK45", rtol=rtol, atol=rtol * 1e-2, t_eval=GRID), 1)
+        results["scipy_rk45_with_ride_filters"].append({"setting": rtol, "cpu_s": cpu, "error": err(sol.y[0])})
+        print(f"scipy RK45 + ride filters rtol {rtol:.0e}: {cpu * 1e3:9.1f} ms, error {results['scipy_rk45_with_ride_filters'][-1]['error']:.2e}")
+    for dt in [1e-3, 5e-4, 2e-4, 1e-4, 5e-5, 2e-5, 1e-5]:
+        def run():
+            return station_mbd.ArmMBD({}, dt).simulate(T_END, 1e-3)
+
+        cpu, rows = timed(run, 1)
+        results["mujoco"].append({"setting": dt, "cpu_s": cpu, "error": err(rows[1:, 1])})
+        print(f"MuJoCo dt {dt:.0e}: {cpu * 1e3:9.1f} ms, error {results['mujoco'][-1]['error']:.2e}")
+    for r in results["fmu"]:
+        print(f"FMU tol {r['setting']:.0e}: {r['cpu_s'] * 1e3:9.2f} ms, error {r['error']:.2e}")
+
+    def fmu_cpu_at(error):
+        """Cheapest FMU run with an error at most `error`."""
+        ok = [r["cpu_s"] for r in results["fmu"] if r["error"] <= error]
+        return min(ok) if ok else None
+
+    ratios = {}
+    for peer in ("scipy_rk45", "scipy_rk45_with_ride_filters", "mujoco"):
+        ratios[peer] = []
+        for r in results[peer]:
+            f = fmu_cpu_at(r["error"])
+            ratios[peer].append({"setting": r["setting"], "error": r["error"], "peer_cpu_s": r["cpu_s"], "fmu_cpu_s": f, "ratio": (r["cpu_s"] / f) if f else None})
+    results["ratios"] = ratios
+    results["reference_vs_mujoco_1e-5"] = results["mujoco"][-1]["error"]
+    (out / "work_precision.json").write_text(json.dumps(results, indent=2) + "\n")
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(8, 5.5))
+    for key, label, m in [
+        ("fmu", "FMU, 20 states (tolerance 1e-3 … 1e-10)", "o"),
+        ("scipy_rk45", "scipy RK45, the 4 mechanical states (rtol 1e-3 … 1e-9)", "s"),
+        ("scipy_rk45_with_ride_filters", "scipy RK45, mechanics + ride filters, 18 states", "D"),
+        ("mujoco", "MuJoCo MBD, RK4 (dt 1 ms … 10 µs)", "^"),
+    ]:
+        e = [max(r["error"], 1e-16) for r in results[key]]
+        c = [r["cpu_s"] for r in results[key]]
+        ax.loglog(e, c, marker=m, lw=1.5, label=label)
+    ax.set_xlabel("max error of hull.z / peak hull.z (reference: FMU at 1e-12)")
+    ax.set_ylabel("CPU time for 4 s of simulated time (s)")
+    ax.set_title("Work against precision, default bump (outputs every 1 ms)")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out / "work_precision.png", dpi=110)
+    for peer, rows in ratios.items():
+        for r in rows:
+            print(f"{peer} setting {r['setting']:.0e}: error {r['error']:.1e}, {r['peer_cpu_s'] * 1e3:.1f} ms vs FMU {('%.2f ms' % (r['fmu_cpu_s'] * 1e3)) if r['fmu_cpu_s'] else 'n/a'} → ratio {('%.0f' % r['ratio']) if r['ratio'] else 'n/a'}")
+
+
+if __name__ == "__main__":
+    main()
