@@ -10,9 +10,10 @@ use std::time::Instant;
 use tracked_station::physics::random_road::{splitmix64, RandomRoad};
 
 fn main() {
-    let mut road = RandomRoad::new(4, 1);
-    let span = RandomRoad::reach(0.0);
-    road.ensure(0.0, span);
+    let t_build = Instant::now();
+    let road = RandomRoad::new(4, 1);
+    let build = t_build.elapsed().as_secs_f64();
+    let span = 1000.0;
     let mut state = 99u64;
     let points: Vec<f64> = (0..20_000).map(|_| 1.0 + (span - 1.0) * (splitmix64(&mut state) >> 11) as f64 / (1u64 << 53) as f64).collect();
     let (mut exact, mut table) = (vec![], vec![]);
@@ -28,16 +29,6 @@ fn main() {
         }
         table.push(t0.elapsed().as_secs_f64() / points.len() as f64);
     }
-    // streaming cost: nodes generated per metre of road
-    let mut fresh = RandomRoad::new(4, 1);
-    let t0 = Instant::now();
-    let mut s = 0.0;
-    while s < 1000.0 {
-        let hi = RandomRoad::reach(s).min(s + 10.0);
-        fresh.ensure(s, hi);
-        s = hi;
-    }
-    let per_metre = t0.elapsed().as_secs_f64() / 1000.0;
     let median = |v: &mut Vec<f64>| {
         v.sort_by(|a, b| a.partial_cmp(b).unwrap());
         v[v.len() / 2]
@@ -46,21 +37,13 @@ fn main() {
     println!("direct sum: {:.1} ns per evaluation (median of 31)", e * 1e9);
     println!("table:      {:.1} ns per evaluation (median of 31)", t * 1e9);
     println!("ratio:      {:.0}x", e / t);
-    println!("table fill: {:.2} µs per metre of road ({:.0} nodes)", per_metre * 1e6, 1.0 / tracked_station::physics::random_road::SPACING);
-    // accuracy, class H (the roughest), 10⁵ points
-    let mut h = RandomRoad::new(8, 3);
+    println!("table build: {:.1} ms once per road (4096 nodes of one period)", build * 1e3);
+    // accuracy, class H (the roughest), 10⁵ points over 200 km
+    let h = RandomRoad::new(8, 3);
     let mut worst: f64 = 0.0;
-    let mut s = 1.0;
-    let mut n = 0;
-    while n < 100_000 {
-        let hi = RandomRoad::reach(s).min(s + 20.0);
-        h.ensure(s, hi);
-        for _ in 0..1000 {
-            let x = s + (hi - s) * (splitmix64(&mut state) >> 11) as f64 / (1u64 << 53) as f64;
-            worst = worst.max((h.at(x).0 - h.exact(x).0).abs());
-            n += 1;
-        }
-        s = hi;
+    for _ in 0..100_000 {
+        let x = 2e5 * (splitmix64(&mut state) >> 11) as f64 / (1u64 << 53) as f64;
+        worst = worst.max((h.at(x).0 - h.exact(x).0).abs());
     }
     println!("table error, class H, 10^5 points: {:.3} µm at most", worst * 1e6);
 }

@@ -167,7 +167,7 @@ fn trajectory(f: &Fmu, t0: f64, n: usize) -> Vec<Vec<f64>> {
 #[test]
 fn fmu_state_get_set_and_serialize_reproduce_bit_for_bit() {
     fmu_state_case(&[("road.speed", 8.0)], &[]);
-    // the random road's table is rebuilt from its window on deserialisation
+    // the random road's table is rebuilt from class and seed on deserialisation
     fmu_state_case(&[("road.speed", 15.0)], &[("road.profile", 3), ("road.isoClass", 5)]);
 }
 

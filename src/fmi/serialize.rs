@@ -18,7 +18,7 @@ use crate::physics::random_road::RandomRoad;
 use crate::solver::{Dopri5, StepStats};
 
 const MAGIC: &[u8; 8] = b"TSFMUST\0";
-const VERSION: u32 = 2;
+const VERSION: u32 = 3;
 const HEADER: usize = 8 + 4 + 8 + 38;
 
 fn fnv1a(bytes: &[u8]) -> u64 {
@@ -145,10 +145,7 @@ pub fn encode(s: &Snapshot) -> Vec<u8> {
         o.f64(d.h_last);
         o.opt(st.fixed_step);
         o.u64(st.evaluations);
-        let (first, next) = st.random.as_ref().map_or((0, 0), |r| r.window());
         o.bool(st.random.is_some());
-        o.u64(first as u64);
-        o.u64(next as u64);
     }
     let len = (o.0.len() + 8) as u64;
     o.0[12..20].copy_from_slice(&len.to_le_bytes());
@@ -240,15 +237,11 @@ pub fn decode(bytes: &[u8]) -> Result<Snapshot, String> {
         let fixed_step = r.opt()?;
         let evaluations = r.u64()?;
         let has_random = r.bool()?;
-        let (first, next) = (r.u64()? as i64, r.u64()? as i64);
-        if has_random != (config.modes.road == crate::physics::RoadProfile::Random) || next < first || next - first > crate::physics::random_road::CAPACITY as i64 {
-            return Err("inconsistent random-road window".into());
+        if has_random != (config.modes.road == crate::physics::RoadProfile::Random) {
+            return Err("random-road table inconsistent with road.profile".into());
         }
-        let random = has_random.then(|| {
-            let mut table = RandomRoad::new(params.road_iso_class, params.road_seed);
-            table.restore_window(first, next);
-            table
-        });
+        // the table is a pure function of class and seed: rebuilt, not stored
+        let random = has_random.then(|| RandomRoad::new(params.road_iso_class, params.road_seed));
         Some(Station { config, inputs: st_inputs, start_time: st_start, time, t_int, y, solver, fixed_step, evaluations, random })
     } else {
         None

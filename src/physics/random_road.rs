@@ -7,17 +7,15 @@
 //! two's-complement integer), mapped to [0, 1) as `(x >> 11)·2⁻⁵³`. Fade-in
 //! `w(s) = ½·(1 − cos(π·s/1 m))` for s < 1 m. Rate `ż_r = v·dz_r/ds`.
 //!
-//! Evaluation. A direct sum costs 500 cosines per call. Instead the sum Σ and its first two
-//! derivatives are tabulated at nodes s_j = j·h (h = 3 cm) and interpolated with quintic
-//! Hermite polynomials, whose error is at most `h⁶/46080·max|Σ⁽⁶⁾|`: below 0.5 µm even for
-//! class H (where the sixth derivative peaks near 3·10⁷ m/m⁶; 0.37 µm measured over 10⁵
-//! points). Nodes are streamed into a
-//! fixed ring buffer ahead of the integration (never inside the right-hand side): each node
-//! advances every harmonic by a rotation, and the rotations restart from exact `sin_cos`
-//! values every 256 nodes, so that a node's value depends on its index only. (The rotation
-//! and the sums compile to packed SSE2; 2.5 cm → 3 cm spacing and reseeding every 256
-//! instead of 64 nodes cut the fill from 31 to 20 µs per metre of road.) The table is
-//! therefore a cache: a saved and restored state, or a serialized one, gives the same bits.
+//! Evaluation. A direct sum costs 500 cosines per call. The harmonics are equally spaced,
+//! `n_i = n_0 + i·Δn`, so at the nodes `s_j = j·h` with `h = 1/(M·Δn)` (M = 4096, h = 2.47 cm)
+//! `Σ_i a_i·e^{i(2π n_i s_j + φ_i)} = e^{i·2π n_0 s_j} · F[j mod M]`, where
+//! `F[j] = Σ_i a_i·e^{iφ_i}·e^{i·2π·i·j/M}` is periodic in j. F and the matching tables for
+//! the first two derivatives are computed once per road (a few ms); a node then costs one
+//! complex multiplication by its carrier, and the profile between nodes is the quintic
+//! Hermite interpolant of (Σ, Σ', Σ''), whose error is at most `h⁶/46080·max|Σ⁽⁶⁾|`: below
+//! 0.2 µm even for class H (sixth derivative near 3·10⁷ m/m⁶). Nothing depends on where the
+//! road was read before: the table is a pure function of class and seed.
 
 use std::f64::consts::PI;
 
@@ -25,12 +23,10 @@ pub const HARMONICS: usize = 500;
 const N_MIN: f64 = 0.05;
 const N_MAX: f64 = 5.0;
 const N0: f64 = 0.1;
-/// node spacing (m)
-pub const SPACING: f64 = 0.03;
-/// nodes held in the ring buffer (30.7 m of road)
-pub const CAPACITY: usize = 1024;
-/// nodes between exact re-seeds of the rotations (rounding drift stays near 256 ulp)
-const RESEED: i64 = 256;
+/// nodes per period of the harmonic comb
+pub const PERIOD_NODES: usize = 4096;
+/// node spacing h = 1/(M·Δn) (m)
+pub const SPACING: f64 = HARMONICS as f64 / ((N_MAX - N_MIN) * PERIOD_NODES as f64);
 /// shortest wavelength over four (m), for the integrator's largest step
 pub const FEATURE_LENGTH: f64 = 1.0 / N_MAX / 4.0;
 
@@ -48,24 +44,18 @@ pub fn class_psd(class: i32) -> f64 {
     16e-6 * 4f64.powi(class - 1)
 }
 
-/// The road's harmonics and the table of its sum.
+/// The road's harmonics and the periodic node tables of its sum.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RandomRoad {
     amplitude: [f64; HARMONICS],
     /// wavenumber 2π·n_i (rad/m)
     wavenumber: [f64; HARMONICS],
     phase: [f64; HARMONICS],
-    /// rotation per node, cos and sin of 2π·n_i·h
-    step_cos: [f64; HARMONICS],
-    step_sin: [f64; HARMONICS],
-    /// running rotation state at node `gen_next`
-    cos: [f64; HARMONICS],
-    sin: [f64; HARMONICS],
-    gen_next: i64,
-    /// ring of (Σ, Σ', Σ'') at nodes [first, next)
-    ring: Box<[[f64; 3]; CAPACITY]>,
-    first: i64,
-    next: i64,
+    /// carrier wavenumber 2π·n_0 and its rotation over one node
+    carrier: f64,
+    carrier_step: (f64, f64),
+    /// (re, im) of F, F', F'' at each node of one period
+    table: Box<[[f64; 6]; PERIOD_NODES]>,
 }
 
 impl RandomRoad {
@@ -77,23 +67,49 @@ impl RandomRoad {
             amplitude: [0.0; HARMONICS],
             wavenumber: [0.0; HARMONICS],
             phase: [0.0; HARMONICS],
-            step_cos: [0.0; HARMONICS],
-            step_sin: [0.0; HARMONICS],
-            cos: [0.0; HARMONICS],
-            sin: [0.0; HARMONICS],
-            gen_next: i64::MIN,
-            ring: Box::new([[0.0; 3]; CAPACITY]),
-            first: 0,
-            next: 0,
+            carrier: 2.0 * PI * (N_MIN + 0.5 * dn),
+            carrier_step: (0.0, 0.0),
+            table: Box::new([[0.0; 6]; PERIOD_NODES]),
         };
         for i in 0..HARMONICS {
             let n = N_MIN + (i as f64 + 0.5) * dn;
             r.amplitude[i] = (2.0 * g0 * (n / N0).powi(-2) * dn).sqrt();
             r.wavenumber[i] = 2.0 * PI * n;
             r.phase[i] = 2.0 * PI * ((splitmix64(&mut state) >> 11) as f64 * (1.0 / (1u64 << 53) as f64));
-            let (s, c) = (r.wavenumber[i] * SPACING).sin_cos();
-            r.step_cos[i] = c;
-            r.step_sin[i] = s;
+        }
+        let (sn, cs) = (r.carrier * SPACING).sin_cos();
+        r.carrier_step = (cs, sn);
+        // F[j] = Σ_i a_i e^{iφ_i} e^{i 2π i j / M}, and with factors (i k_i), (−k_i²) for the
+        // derivatives (k_i the full wavenumber of harmonic i). The rotations e^{i2πij/M} run
+        // as recurrences restarted exactly every 256 nodes.
+        let mut rot = [(0.0f64, 0.0f64); HARMONICS];
+        let mut step = [(0.0f64, 0.0f64); HARMONICS];
+        for (i, st) in step.iter_mut().enumerate() {
+            let (s, c) = (2.0 * PI * i as f64 / PERIOD_NODES as f64).sin_cos();
+            *st = (c, s);
+        }
+        for j in 0..PERIOD_NODES {
+            if j % 256 == 0 {
+                for (i, ro) in rot.iter_mut().enumerate() {
+                    let (s, c) = (2.0 * PI * ((i * j) % PERIOD_NODES) as f64 / PERIOD_NODES as f64 + r.phase[i]).sin_cos();
+                    *ro = (c, s);
+                }
+            }
+            let mut acc = [0.0; 6];
+            for i in 0..HARMONICS {
+                let (c, s) = rot[i];
+                let (a, k) = (r.amplitude[i], r.wavenumber[i]);
+                acc[0] += a * c;
+                acc[1] += a * s;
+                // i·k·(c + i s) = −k s + i k c
+                acc[2] -= a * k * s;
+                acc[3] += a * k * c;
+                acc[4] -= a * k * k * c;
+                acc[5] -= a * k * k * s;
+                let (sc, ss) = step[i];
+                rot[i] = (c * sc - s * ss, s * sc + c * ss);
+            }
+            r.table[j] = acc;
         }
         r
     }
@@ -115,109 +131,23 @@ impl RandomRoad {
         fade(s, z, dz)
     }
 
-    /// Set the rotation state to node j by exact evaluation.
-    fn seed_at(&mut self, j: i64) {
-        let s = j as f64 * SPACING;
-        for i in 0..HARMONICS {
-            let (sn, cs) = (self.wavenumber[i] * s + self.phase[i]).sin_cos();
-            self.cos[i] = cs;
-            self.sin[i] = sn;
-        }
-        self.gen_next = j;
+    /// (Σ, Σ', Σ'') at node j given its carrier (cos, sin).
+    #[inline]
+    fn node(&self, j: i64, (c, s): (f64, f64)) -> [f64; 3] {
+        let f = &self.table[j.rem_euclid(PERIOD_NODES as i64) as usize];
+        [c * f[0] - s * f[1], c * f[2] - s * f[3], c * f[4] - s * f[5]]
     }
 
-    /// (Σ, Σ', Σ'') at node j, advancing the rotation state to j + 1. Node values depend on
-    /// j only: the rotation restarts exactly at multiples of RESEED.
-    fn generate(&mut self, j: i64) -> [f64; 3] {
-        if j != self.gen_next || j % RESEED == 0 {
-            let base = j.div_euclid(RESEED) * RESEED;
-            self.seed_at(base);
-            while self.gen_next < j {
-                self.rotate();
-            }
-        }
-        let (mut z, mut dz, mut ddz) = (0.0, 0.0, 0.0);
-        for i in 0..HARMONICS {
-            let a = self.amplitude[i];
-            let k = self.wavenumber[i];
-            z += a * self.cos[i];
-            dz -= a * k * self.sin[i];
-            ddz -= a * k * k * self.cos[i];
-        }
-        self.rotate();
-        [z, dz, ddz]
-    }
-
-    fn rotate(&mut self) {
-        for i in 0..HARMONICS {
-            let (c, s) = (self.cos[i], self.sin[i]);
-            self.cos[i] = c * self.step_cos[i] - s * self.step_sin[i];
-            self.sin[i] = s * self.step_cos[i] + c * self.step_sin[i];
-        }
-        self.gen_next += 1;
-    }
-
-    /// Node index range needed for distances [s_lo, s_hi].
-    fn span(s_lo: f64, s_hi: f64) -> (i64, i64) {
-        ((s_lo.max(0.0) / SPACING).floor() as i64, (s_hi.max(0.0) / SPACING).floor() as i64 + 1)
-    }
-
-    /// Largest distance that can be tabulated from s_lo in one window (m).
-    pub fn reach(s_lo: f64) -> f64 {
-        let (j0, _) = Self::span(s_lo, s_lo);
-        // one node of margin against rounding in the caller's distance
-        (j0 + CAPACITY as i64 - 3) as f64 * SPACING
-    }
-
-    /// Make the table cover [s_lo, s_hi] (s_hi ≤ reach(s_lo)).
-    pub fn ensure(&mut self, s_lo: f64, s_hi: f64) {
-        let (j0, j1) = Self::span(s_lo, s_hi);
-        debug_assert!(j1 - j0 < CAPACITY as i64);
-        if j0 < self.first || j0 > self.next {
-            // a jump (or the first use): start the window at j0
-            self.first = j0;
-            self.next = j0;
-        }
-        while self.next <= j1 {
-            self.push();
-        }
-    }
-
-    fn push(&mut self) {
-        let node = self.generate(self.next);
-        self.ring[self.next.rem_euclid(CAPACITY as i64) as usize] = node;
-        self.next += 1;
-        if self.next - self.first > CAPACITY as i64 {
-            self.first = self.next - CAPACITY as i64;
-        }
-    }
-
-    /// The window's node range, for the FMU state.
-    pub fn window(&self) -> (i64, i64) {
-        (self.first, self.next)
-    }
-
-    /// Rebuild a window (after deserialisation): node values depend on their index only.
-    pub fn restore_window(&mut self, first: i64, next: i64) {
-        self.first = first;
-        self.next = first;
-        while self.next < next {
-            self.push();
-        }
-    }
-
-    /// z_r(s) and dz_r/ds from the table (s inside the window, s ≥ 0).
+    /// z_r(s) and dz_r/ds (s ≥ 0).
     #[inline]
     pub fn at(&self, s: f64) -> (f64, f64) {
         let x = s / SPACING;
-        let j = x.floor() as i64;
-        if j < self.first || j + 1 >= self.next {
-            // outside the window: exact (never on the hot path; keeps a wrong window correct)
-            return self.exact(s);
-        }
-        let p = &self.ring[(j.rem_euclid(CAPACITY as i64)) as usize];
-        let q = &self.ring[((j + 1).rem_euclid(CAPACITY as i64)) as usize];
-        let t = x - j as f64;
+        let j = x.floor();
+        let (sn, cs) = (self.carrier * (j * SPACING)).sin_cos();
+        let p = self.node(j as i64, (cs, sn));
+        let (sc, ss) = self.carrier_step;
+        let q = self.node(j as i64 + 1, (cs * sc - sn * ss, sn * sc + cs * ss));
+        let t = x - j;
         let h = SPACING;
         let (p0, m0, c0) = (p[0], h * p[1], h * h * p[2]);
         let (p1, m1, c1) = (q[0], h * q[1], h * h * q[2]);
@@ -266,30 +196,21 @@ mod tests {
         assert_eq!(splitmix64(&mut s), 0x6E78_9E6A_A1B9_65F4);
     }
 
-    /// Table against the exact sum: 10⁵ random points within 1 µm (class H, the worst, and D).
+    /// Table against the exact sum: 10⁵ random points within 1 µm (class H, the worst, and
+    /// D), spread over 200 km so that the periodic table and the carrier are exercised far out.
     #[test]
     fn table_matches_the_exact_profile_within_a_micrometre() {
         for class in [4, 8] {
-            let mut road = RandomRoad::new(class, 7);
+            let road = RandomRoad::new(class, 7);
             let mut state = 12345u64;
-            let mut worst: f64 = 0.0;
-            let mut worst_rate: f64 = 0.0;
-            let mut s = 0.0;
-            let mut count = 0;
-            while count < 100_000 {
-                // walk forward in windows, sampling each at random points
-                let hi = RandomRoad::reach(s).min(s + 20.0);
-                road.ensure(s, hi);
-                for _ in 0..1000 {
-                    let u = (splitmix64(&mut state) >> 11) as f64 / (1u64 << 53) as f64;
-                    let x = s + u * (hi - s);
-                    let (z, dz) = road.at(x);
-                    let (ze, dze) = road.exact(x);
-                    worst = worst.max((z - ze).abs());
-                    worst_rate = worst_rate.max((dz - dze).abs());
-                    count += 1;
-                }
-                s = hi;
+            let (mut worst, mut worst_rate) = (0.0f64, 0.0f64);
+            for _ in 0..100_000 {
+                let u = (splitmix64(&mut state) >> 11) as f64 / (1u64 << 53) as f64;
+                let x = u * 2e5;
+                let (z, dz) = road.at(x);
+                let (ze, dze) = road.exact(x);
+                worst = worst.max((z - ze).abs());
+                worst_rate = worst_rate.max((dz - dze).abs());
             }
             assert!(worst < 1e-6, "class {class}: table error {worst} m");
             assert!(worst_rate < 1e-4, "class {class}: slope error {worst_rate}");
@@ -297,14 +218,16 @@ mod tests {
     }
 
     #[test]
-    fn node_values_do_not_depend_on_the_path() {
-        let mut a = RandomRoad::new(4, 1);
-        let mut b = RandomRoad::new(4, 1);
-        a.ensure(0.0, 20.0);
-        a.ensure(20.0, 40.0);
-        b.ensure(30.0, 40.0);
-        for x in [30.01, 33.3, 39.97] {
-            assert_eq!(a.at(x), b.at(x));
+    fn nodes_are_the_exact_sum() {
+        let road = RandomRoad::new(6, 3);
+        for j in [0i64, 1, 255, 256, 4095, 4096, 123_457] {
+            let s = j as f64 * SPACING;
+            let (z, dz) = road.at(s);
+            let (ze, dze) = road.exact_sum(s);
+            let w = if s < 1.0 { 0.0 } else { 1.0 };
+            if w == 1.0 {
+                assert!((z - ze).abs() < 1e-12 && (dz - dze).abs() < 1e-9, "node {j}: {z} vs {ze}");
+            }
         }
     }
 }

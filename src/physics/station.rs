@@ -556,12 +556,7 @@ impl Station {
         }
         let h_max = config.road.feature_time().min(0.02);
         let mut y = [0.0; NS];
-        let random = (config.modes.road == RoadProfile::Random).then(|| {
-            let mut r = RandomRoad::new(params.road_iso_class, params.road_seed);
-            let s0 = config.road.distance(start_time);
-            r.ensure(s0, s0);
-            r
-        });
+        let random = (config.modes.road == RoadProfile::Random).then(|| RandomRoad::new(params.road_iso_class, params.road_seed));
         let (zr0, _) = config.road.at(start_time, &inputs.road, random.as_ref());
         let p = &config.params;
         if config.modes.coupling == Coupling::HullDriven {
@@ -641,9 +636,6 @@ impl Station {
     }
 
     /// Advance to exactly `t_end`. On failure the station stays at its last good time.
-    ///
-    /// With a random road the interval is cut where the road table's window ends, and the
-    /// table is extended before each piece, outside the right-hand side.
     pub fn advance(&mut self, t_end: f64) -> Result<(), StepFailure> {
         if self.solver.dense_enabled && self.fixed_step.is_none() {
             return self.advance_dense(t_end);
@@ -652,26 +644,13 @@ impl Station {
         let mut y = self.y;
         let mut solver = self.solver;
         let mut evaluations = self.evaluations;
-        while t < t_end {
-            let mut t_stop = t_end;
-            if let Some(table) = self.random.as_mut() {
-                let road = &self.config.road;
-                let s0 = road.distance(t);
-                let reach = RandomRoad::reach(s0);
-                if road.distance(t_end) > reach {
-                    t_stop = (t + (reach - s0.max(0.0)) / road.speed).min(t_end);
-                }
-                table.ensure(s0, road.distance(t_stop));
-            }
-            let sys = System { config: &self.config, inputs: &self.inputs, random: self.random.as_ref() };
-            let result = match self.fixed_step {
-                None => solver.advance(&sys, &mut t, &mut y, t_stop),
-                Some(h) => rk4_advance(&sys, &mut t, &mut y, t_stop, h).map(|n| evaluations += n),
-            };
-            if let Err(reason) = result {
-                return Err(StepFailure { last_good_time: self.time, reason });
-            }
-            t = t_stop;
+        let sys = System { config: &self.config, inputs: &self.inputs, random: self.random.as_ref() };
+        let result = match self.fixed_step {
+            None => solver.advance(&sys, &mut t, &mut y, t_end),
+            Some(h) => rk4_advance(&sys, &mut t, &mut y, t_end, h).map(|n| evaluations += n),
+        };
+        if let Err(reason) = result {
+            return Err(StepFailure { last_good_time: self.time, reason });
         }
         self.time = t_end;
         self.t_int = t_end;
@@ -692,21 +671,9 @@ impl Station {
         let mut t = self.t_int;
         let mut y = self.y;
         let solver = &mut self.solver;
-        while t < t_end {
-            let mut target = t_end;
-            if let Some(table) = self.random.as_mut() {
-                let road = &self.config.road;
-                // the last step may pass its target by one largest step
-                let margin = road.speed * solver.h_max;
-                let s0 = road.distance(t);
-                let reach = RandomRoad::reach(s0);
-                if road.distance(t_end) + margin > reach {
-                    target = (t + (reach - margin - s0.max(0.0)) / road.speed).min(t_end);
-                }
-                table.ensure(s0, road.distance(target) + margin);
-            }
+        if t < t_end {
             let sys = System { config: &self.config, inputs: &self.inputs, random: self.random.as_ref() };
-            if let Err(reason) = solver.advance_past(&sys, &mut t, &mut y, target) {
+            if let Err(reason) = solver.advance_past(&sys, &mut t, &mut y, t_end) {
                 // the station reads as it was at t0; only restoring an FMU state or a
                 // reset continues from here (fmi2DoStep is refused after fmi2Discard)
                 solver.invalidate();
