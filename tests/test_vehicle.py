@@ -1,0 +1,75 @@
+"""Full-vehicle co-simulation checks (issue 8): 2 × 7 TrackedStation FMUs in hullDriven
+under a bounce–pitch hull, stepped by the fmpy master of vehicle/vehicle.py.
+
+References: N single-station freeHull runs of the FMU (pitch locked, uniform road), the
+kinematic delay x/v between stations, and the vehicle's energy audit."""
+
+import pathlib
+import sys
+
+import numpy as np
+import pytest
+
+from fmu_driver import Station
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "vehicle"))
+from vehicle import Vehicle, simulate  # noqa: E402
+
+BUMP = {"road.profile": 2, "road.start": 4.0}
+
+
+def test_locked_pitch_on_a_uniform_road_reproduces_single_stations_at_first_order(fmu_path):
+    veh = Vehicle(lock_pitch=True)
+    t_end = 1.6
+    single = Station(fmu_path, params={**BUMP, "road.speed": 8.0}, tolerance=1e-8).run(["hull.z"], t_end, 5e-4)
+    errors = []
+    for h in [2e-3, 1e-3, 5e-4]:
+        rows = simulate(veh, BUMP, 8.0, t_end, h, tolerance=1e-8, uniform_road=True)
+        t = np.array([r["t"] for r in rows])
+        z = np.array([r["z"] for r in rows])
+        ref = np.interp(t, single[:, 0], single[:, 1])
+        errors.append(np.abs(z - ref).max())
+        assert all(abs(r["phi"]) == 0.0 for r in rows)
+    peak = np.abs(single[:, 1]).max()
+    # the scheme holds the pivot acceleration over each step: first order, 0.3 % of the
+    # hull's peak at 0.5 ms (measured 0.6 % at 1 ms)
+    assert errors[-1] < 5e-3 * peak, errors
+    orders = np.log2(np.array(errors[:-1]) / np.array(errors[1:]))
+    assert (orders > 0.8).all() and (orders < 1.3).all(), f"errors {errors}, observed orders {orders}"
+
+
+def test_pitch_appears_with_the_delay_of_the_station_offsets():
+    """The front wheel meets the bump at (start − x_front)/v and lifts the nose; the rear
+    wheel meets it (x_front − x_rear)/v later and pushes the nose down."""
+    veh = Vehicle()
+    speed = 8.0
+    rows = simulate(veh, BUMP, speed, 1.6, 1e-3, record=("road.z", "track.force"))
+    t = np.array([r["t"] for r in rows])
+    x = rows[0]["x"][:7]
+    road = np.array([r["stations"][:7, 0] for r in rows])
+    onset = np.array([t[np.argmax(road[:, k] > 0.0)] for k in range(7)])
+    expected = (BUMP["road.start"] - x) / speed
+    assert np.allclose(onset, expected, atol=1.01e-3), (onset, expected)
+    phi = np.array([r["phi"] for r in rows])
+    phidd = np.array([r["acc_phi"] for r in rows])
+    assert np.abs(phi[t < expected[0]]).max() < 1e-12, "no pitch before the front wheel meets the bump"
+    first = (t > expected[0]) & (t < expected[0] + 1.0 / speed)
+    assert phidd[first].max() > 0.1, "the front wheel's bump lifts the nose"
+    rear = (t > expected[-1]) & (t < expected[-1] + 1.0 / speed)
+    assert phidd[rear].min() < -0.1, "the rear wheel's bump pushes the nose down"
+    assert t[np.argmin(phidd)] > expected[-1], "the strongest nose-down push comes with the rear wheel"
+
+
+def test_vehicle_energy_audit_closes_at_first_order():
+    """Hull energy + stations' mechanical energy + dissipated work − road work − pitch work of
+    the station moments stays constant: on a random road to 1e-5 of the energy exchanged,
+    and on a bump with a residual that halves with the step (the interface's held loads)."""
+    veh = Vehicle()
+    rows = simulate(veh, {"road.profile": 3, "road.isoClass": 4, "road.start": 2.0}, 8.0, 1.5, 1e-3)
+    assert max(abs(r["energy"]) for r in rows) < 1e-5 * rows[-1]["exchanged"]
+    residual = []
+    for h in [2e-3, 1e-3]:
+        rows = simulate(veh, BUMP, 8.0, 2.0, h)
+        residual.append(max(abs(r["energy"]) for r in rows))
+    assert residual[-1] < 1e-5 * rows[-1]["exchanged"], residual
+    assert 1.6 < residual[0] / residual[1] < 2.6, residual

@@ -1,0 +1,250 @@
+"""Full-vehicle co-simulation: an in-plane hull (bounce and pitch) on two tracks of
+TrackedStation instances in `coupling = hullDriven`, stepped by a master written with fmpy's
+low-level API.
+
+    .venv/bin/python vehicle/vehicle.py [--road bump|random] [--h 0.001] [--out out/vehicle]
+
+Coupling scheme (docs/vehicle.md): at each communication point t_n the master knows the hull
+state (z, ż, φ, φ̇). Each station i at x_i (forward of the CG) and z_i (pivot below the CG)
+receives its pivot motion z_Pi = z + x_i·φ, v_Pi = ż + x_i·φ̇ and an acceleration guess; it
+returns its loads (F_z, F_x, M) at P_i, which depend directly on the pivot acceleration (the
+arm's inertia). The master measures that dependence by setting hull.aIn twice (the FMU
+declares the direct feedthrough), solves the hull's two equations together with it for a
+consistent (z̈, φ̈), hands each station its consistent pivot acceleration, and steps everyone
+over [t_n, t_n + h] with the accelerations held, as the stations extrapolate. The hull is
+advanced with the same constant accelerations. The scheme is first order in h.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import pathlib
+import shutil
+
+import numpy as np
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+FMU = str(ROOT / "dist" / "TrackedStation.fmu")
+G = 9.80665
+
+
+@dataclasses.dataclass
+class Vehicle:
+    """A tracked vehicle in the vertical plane. Defaults: a 7-station main battle tank with
+    road-wheel pivots about 0.78 m apart, each station carrying 3 700 kg of hull on one track
+    side (51.8 t of hull on 14 stations)."""
+
+    stations_per_side: int = 7
+    pitch_m: float = 0.78  # pivot spacing (m)
+    pivot_below_cg: float = 0.6  # z_i = −0.6 m
+    hull_mass_per_station: float = 3700.0
+    pitch_inertia: float | None = None  # kg·m²; default from a box of the hull's length
+    driver_x: float = 2.6  # driver's seat forward of the CG (m)
+    lock_pitch: bool = False
+
+    def positions(self) -> np.ndarray:
+        n = self.stations_per_side
+        return (np.arange(n)[::-1] - (n - 1) / 2) * self.pitch_m  # front first, centred on the CG
+
+    @property
+    def mass(self) -> float:
+        return 2 * self.stations_per_side * self.hull_mass_per_station
+
+    @property
+    def inertia(self) -> float:
+        if self.pitch_inertia is not None:
+            return self.pitch_inertia
+        length = self.stations_per_side * self.pitch_m + 1.5
+        return self.mass * (length**2 + 2.2**2) / 12
+
+
+class Master:
+    OUT = ["hull.force", "hull.forceX", "hull.moment"]
+
+    def __init__(self, vehicle: Vehicle, road: dict, speed: float, tolerance: float = 1e-6, fmu_path: str = FMU, uniform_road: bool = False):
+        self.v = vehicle
+        self.md = read_model_description(fmu_path)
+        self.vr = {var.name: var.valueReference for var in self.md.modelVariables}
+        self.dir = extract(fmu_path)
+        self.zp = -vehicle.pivot_below_cg
+        self.stations = []
+        self.road, self.speed, self.tolerance, self.uniform = road, speed, tolerance, uniform_road
+        # The CG sits where the stations' static loads balance in pitch: each returns a
+        # nose-down moment (its wheel load acts behind the pivot), so the CG lies behind the
+        # pivots' centroid by −M/F_z of one station.
+        probe = self.instance(0, 0.0)
+        fz, fx, mom = probe.getReal([self.vr[n] for n in self.OUT])
+        probe.terminate()
+        probe.freeInstance()
+        shift = -(mom - self.zp * fx) / fz
+        self.x = np.concatenate([vehicle.positions(), vehicle.positions()]) + shift  # left, right track
+        for k, xi in enumerate(self.x):
+            self.stations.append(self.instance(k, xi))
+        self.vin = [self.vr[n] for n in ("hull.zIn", "hull.vIn", "hull.aIn")]
+        self.vout = [self.vr[n] for n in self.OUT]
+        self.t = 0.0
+        self.q = np.zeros(4)  # z, ż, φ, φ̇ of the CG, from static
+        self.acc = np.zeros(2)  # z̈, φ̈
+        self.pitch_work = 0.0  # ∫ φ̇·Σ(M_i − z_P·F_x,i) dt: station moments on the pitching hull
+        self.interface_work = 0.0  # ∫ Σ F_z,i·v_P,i dt: station loads on the hull at the pivots
+
+    def instance(self, k, xi):
+        fmu_path = FMU
+        if True:
+            fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir, modelIdentifier="TrackedStation", instanceName=f"station{k}")
+            fmu.instantiate()
+            fmu.setupExperiment(tolerance=self.tolerance, startTime=0.0)
+            offset = 0.0 if self.uniform else float(xi)  # uniform: the same road under every station
+            params = {"coupling": 2, "road.speed": self.speed, "road.offset": offset, "hull.mass": self.v.hull_mass_per_station, **self.road}
+            for name, value in params.items():
+                if isinstance(value, int) and not isinstance(value, bool) and name in ("coupling", "road.profile", "road.isoClass", "road.seed", "model"):
+                    fmu.setInteger([self.vr[name]], [value])
+                else:
+                    fmu.setReal([self.vr[name]], [float(value)])
+            fmu.enterInitializationMode()
+            fmu.exitInitializationMode()
+            return fmu
+
+    def pivot(self, k):
+        z, zd, phi, phid = self.q
+        return z + self.x[k] * phi, zd + self.x[k] * phid
+
+    def loads(self, k, a):
+        zp, vp = self.pivot(k)
+        self.stations[k].setReal(self.vin, [zp, vp, a])
+        return np.array(self.stations[k].getReal(self.vout))
+
+    def solve_accelerations(self):
+        """(z̈, φ̈) consistent with the stations' loads, from each station's loads at the
+        guess and their measured sensitivity to its pivot acceleration."""
+        v = self.v
+        guess = self.acc
+        rows_f, rows_d = [], []
+        for k in range(len(self.stations)):
+            a0 = guess[0] + self.x[k] * guess[1]
+            f0 = self.loads(k, a0)
+            f1 = self.loads(k, a0 + 1.0)
+            rows_f.append(f0 - (f1 - f0) * a0)  # loads at zero pivot acceleration
+            rows_d.append(f1 - f0)  # d(F_z, F_x, M)/da (linear in a)
+        F, D = np.array(rows_f), np.array(rows_d)
+        x, zp = self.x, self.zp
+        # M z̈ = Σ (F_z + D_z (z̈ + x φ̈)) − M g
+        # J φ̈ = Σ x (F_z + D_z a) − zp (F_x + D_x a) + (M + D_M a),  a = z̈ + x φ̈
+        moment_f = x * F[:, 0] - zp * F[:, 1] + F[:, 2]
+        moment_d = x * D[:, 0] - zp * D[:, 1] + D[:, 2]
+        A = np.array([[v.mass - D[:, 0].sum(), -(D[:, 0] * x).sum()], [-moment_d.sum(), v.inertia - (moment_d * x).sum()]])
+        b = np.array([F[:, 0].sum() - v.mass * G, moment_f.sum()])
+        if v.lock_pitch:
+            acc = np.array([b[0] / A[0, 0], 0.0])
+        else:
+            acc = np.linalg.solve(A, b)
+        self.acc = acc
+        a_pivot = acc[0] + x * acc[1]
+        loads = F + D * a_pivot[:, None]
+        return acc, loads
+
+    def step(self, h):
+        acc, loads = self.solve_accelerations()
+        for k, fmu in enumerate(self.stations):
+            zp, vp = self.pivot(k)
+            fmu.setReal(self.vin, [zp, vp, acc[0] + self.x[k] * acc[1]])
+            fmu.doStep(currentCommunicationPoint=self.t, communicationStepSize=h)
+        z, zd, phi, phid = self.q
+        # the work of the held loads over the step (accelerations constant within it)
+        dphi = h * phid + 0.5 * h * h * acc[1]
+        dz_pivot = h * zd + 0.5 * h * h * acc[0] + self.x * dphi
+        self.pitch_work += dphi * (loads[:, 2] - self.zp * loads[:, 1]).sum()
+        self.interface_work += (loads[:, 0] * dz_pivot).sum()
+        self.q = np.array([z + h * zd + 0.5 * h * h * acc[0], zd + h * acc[0], phi + h * phid + 0.5 * h * h * acc[1], phid + h * acc[1]])
+        self.t += h
+        return acc, loads
+
+    def station_values(self, names):
+        vrs = [self.vr[n] for n in names]
+        return np.array([fmu.getReal(vrs) for fmu in self.stations])
+
+    def energy(self):
+        """The whole vehicle's audit: hull kinetic + gravity energy + the stations' mechanical
+        energy + all dissipated work − the road's work − the pitch work of the station
+        moments. A station's energy.externalWork holds the road's work and the hull's
+        vertical work on it (−∫F_z·v_P), so the road's work is W_ext + ∫F_z·v_P."""
+        v = self.v
+        z, zd, phi, phid = self.q
+        hull = 0.5 * v.mass * zd**2 + 0.5 * v.inertia * phid**2 + v.mass * G * z
+        st = self.station_values(["energy.mechanical", "energy.dissipated", "energy.externalWork"])
+        road_work = st[:, 2].sum() + self.interface_work
+        return hull + st[:, 0].sum() + st[:, 1].sum() - road_work - self.pitch_work
+
+    def exchanged(self):
+        """Scale of the energy audit: dissipated plus the magnitude of the road's work."""
+        st = self.station_values(["energy.dissipated", "energy.externalWork"])
+        return st[:, 0].sum() + abs(st[:, 1].sum() + self.interface_work)
+
+    def close(self):
+        for fmu in self.stations:
+            fmu.terminate()
+            fmu.freeInstance()
+        shutil.rmtree(self.dir, ignore_errors=True)
+
+
+def simulate(vehicle, road, speed, t_end, h, record=("hull.z", "track.force"), tolerance=1e-6, uniform_road=False):
+    m = Master(vehicle, road, speed, tolerance, uniform_road=uniform_road)
+    rows = []
+    n = int(round(t_end / h))
+    e0 = m.energy()
+    for _ in range(n):
+        acc, loads = m.step(h)
+        z, zd, phi, phid = m.q
+        st = m.station_values(list(record))
+        driver_acc = acc[0] + vehicle.driver_x * acc[1]
+        rows.append({"t": m.t, "x": m.x, "z": z, "phi": phi, "acc_z": acc[0], "acc_phi": acc[1], "driver_acc": driver_acc, "loads": loads, "stations": st, "energy": m.energy() - e0, "exchanged": m.exchanged()})
+    m.close()
+    return rows
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--road", choices=["bump", "random"], default="bump")
+    parser.add_argument("--h", type=float, default=1e-3)
+    parser.add_argument("--out", default=str(ROOT / "docs" / "figures"))
+    args = parser.parse_args()
+    figure(pathlib.Path(args.out), args.h)
+
+
+def figure(out: pathlib.Path, h: float):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    veh = Vehicle()
+    cases = [
+        ("0.1 m bump at 8 m/s", {"road.profile": 2, "road.start": 4.0}, 8.0, 4.0),
+        ("class D random road at 10 m/s", {"road.profile": 3, "road.isoClass": 4, "road.start": 4.0}, 10.0, 6.0),
+    ]
+    fig, axes = plt.subplots(3, 2, figsize=(12, 8), sharex="col")
+    for col, (title, road, speed, t_end) in enumerate(cases):
+        rows = simulate(veh, road, speed, t_end, h)
+        t = np.array([r["t"] for r in rows])
+        axes[0, col].plot(t, 1e3 * np.array([r["z"] for r in rows]))
+        axes[1, col].plot(t, np.degrees([r["phi"] for r in rows]), color="C1")
+        axes[2, col].plot(t, [r["driver_acc"] for r in rows], color="C3")
+        axes[0, col].set_title(title)
+        axes[2, col].set_xlabel("time (s)")
+    axes[0, 0].set_ylabel("hull bounce at CG (mm)")
+    axes[1, 0].set_ylabel("hull pitch, nose up + (deg)")
+    axes[2, 0].set_ylabel(f"vertical acc. at driver, {veh.driver_x} m ahead of CG (m/s²)")
+    for a in axes.flat:
+        a.grid(alpha=0.3)
+    fig.suptitle("Full vehicle: 2 × 7 TrackedStation FMUs (hullDriven) under a bounce–pitch hull, fmpy master, 1 ms steps")
+    fig.tight_layout()
+    out.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out / "vehicle.png", dpi=110)
+    print(f"wrote {out / 'vehicle.png'}")
+
+
+if __name__ == "__main__":
+    main()
