@@ -223,6 +223,30 @@ fn main() {
     }
     let rss0 = peak_rss_kib();
     let mut out = vec![];
+    // the peer: a trivial C FMU's doStep through the same kind of pointer, in the same run
+    let trivial_ns = args.iter().position(|a| a == "--trivial").map(|i| {
+        let p = CString::new(args[i + 1].as_str()).unwrap();
+        let h = unsafe { libc::dlopen(p.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
+        assert!(!h.is_null(), "dlopen trivial FMU");
+        let sym = |n: &str| unsafe { libc::dlsym(h, CString::new(n).unwrap().as_ptr()) };
+        let inst: unsafe extern "C" fn(*const c_char, c_int, *const c_char, *const c_char, *const Callbacks, c_int, c_int) -> Component = unsafe { std::mem::transmute(sym("fmi2Instantiate")) };
+        let step: unsafe extern "C" fn(Component, f64, f64, c_int) -> c_int = unsafe { std::mem::transmute(sym("fmi2DoStep")) };
+        let c = unsafe { inst(c"t".as_ptr(), 1, c"g".as_ptr(), std::ptr::null(), std::ptr::null(), 0, 0) };
+        median(
+            (0..reps)
+                .map(|_| {
+                    let t0 = Instant::now();
+                    for k in 0..STEPS * 10 {
+                        unsafe { step(c, k as f64 * H, H, 1) };
+                    }
+                    t0.elapsed().as_nanos() as f64 / (STEPS * 10) as f64
+                })
+                .collect(),
+        )
+    });
+    if let Some(ns) = trivial_ns {
+        println!("trivial C FMU: {ns:.1} ns per doStep (native loop, same run)");
+    }
     for s in [Scenario { name: "bump", random: false }, Scenario { name: "randomD10", random: true }] {
         single(api, s); // warm-up
         let per_step = median((0..reps).map(|_| single(api, s)).collect());
@@ -248,6 +272,7 @@ fn main() {
     let peak = peak_rss_kib();
     println!("peak resident memory {:.1} MiB ({:.1} MiB before the runs; 14 + 14 instances at most alive)", peak as f64 / 1024.0, rss0 as f64 / 1024.0);
     if let Some(j) = json {
-        std::fs::write(j, format!("{{\"runs\":[{}],\"peak_rss_kib\":{peak},\"reps\":{reps}}}\n", out.join(","))).unwrap();
+        let trivial = trivial_ns.map_or("null".to_string(), |v| format!("{v:.2}"));
+        std::fs::write(j, format!("{{\"runs\":[{}],\"peak_rss_kib\":{peak},\"reps\":{reps},\"trivial_ns_per_step\":{trivial}}}\n", out.join(","))).unwrap();
     }
 }
