@@ -1,18 +1,27 @@
 //! The right-hand side and the step do not allocate: a counting global allocator watches
 //! `Station::advance` over bumps, stops, lift-off and both models and solvers.
 
+mod common;
+
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::cell::Cell;
 use tracked_station::physics::station::{Inputs, Station};
 use tracked_station::physics::Params;
 
 struct Counting;
 
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+thread_local! {
+    /// allocations made by this thread (tests run on parallel threads)
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn allocations() -> usize {
+    ALLOCATIONS.with(|c| c.get())
+}
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        ALLOCATIONS.with(|c| c.set(c.get() + 1));
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
@@ -26,9 +35,9 @@ static GLOBAL: Counting = Counting;
 #[test]
 fn stepping_does_not_allocate() {
     // the counter sees allocations
-    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    let before = allocations();
     std::hint::black_box(vec![0u8; 64]);
-    assert!(ALLOCATIONS.load(Ordering::SeqCst) > before);
+    assert!(allocations() > before);
     let cases = [
         Params::default(),
         Params { road_speed: 12.0, road_bump_height: 0.3, ..Params::default() },
@@ -40,12 +49,38 @@ fn stepping_does_not_allocate() {
     for p in cases {
         let mut s = Station::new(&p, Inputs::default(), 0.0, None).unwrap();
         s.advance(0.001).unwrap();
-        let before = ALLOCATIONS.load(Ordering::SeqCst);
+        let before = allocations();
         for k in 2..=2000 {
             s.advance(k as f64 * 1e-3).unwrap();
             std::hint::black_box(s.outputs());
         }
-        let after = ALLOCATIONS.load(Ordering::SeqCst);
+        let after = allocations();
         assert_eq!(after - before, 0, "{} allocations while stepping {p:?}", after - before);
+    }
+}
+
+/// The same through the C ABI: fmi2DoStep and fmi2GetReal of every output allocate nothing,
+/// in dense mode (bump), with inputs changing every step (hullDriven), and on a random road.
+#[test]
+fn fmi_do_step_and_get_real_do_not_allocate() {
+    use tracked_station::fmi::ffi::{fmi2DoStep, fmi2GetReal, fmi2SetReal};
+    use tracked_station::fmi::variables::{Kind, VARIABLES};
+    let outputs: Vec<u32> = VARIABLES.iter().enumerate().filter(|(_, v)| matches!(v.kind, Kind::RealOutput(_))).map(|(i, _)| i as u32).collect();
+    let mut values = vec![0.0; outputs.len()];
+    for ints in [vec![], vec![("coupling", 2), ("road.profile", 0)], vec![("road.profile", 3)]] {
+        let f = common::Fmu::started(&[], &ints, None);
+        let zin = common::vr("hull.aIn");
+        unsafe { fmi2DoStep(f.c, 0.0, 1e-3, 1) };
+        let before = allocations();
+        for k in 1..2000 {
+            let a = (k as f64 * 0.01).sin();
+            unsafe {
+                assert_eq!(fmi2SetReal(f.c, &zin, 1, &a), 0);
+                assert_eq!(fmi2DoStep(f.c, k as f64 * 1e-3, 1e-3, 1), 0);
+                assert_eq!(fmi2GetReal(f.c, outputs.as_ptr(), outputs.len(), values.as_mut_ptr()), 0);
+            }
+        }
+        let after = allocations();
+        assert_eq!(after - before, 0, "{} allocations through the C ABI with {ints:?}", after - before);
     }
 }

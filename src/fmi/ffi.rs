@@ -135,7 +135,7 @@ fn maybe_panic_named(name: &str) {
 fn maybe_panic_named(_: &str) {}
 
 fn maybe_panic(f: Function) {
-    maybe_panic_named(&f.c_name());
+    maybe_panic_named(f.c_name());
 }
 
 /// Run `body` on the instance under the state machine, catching panics.

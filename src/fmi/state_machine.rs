@@ -89,9 +89,42 @@ impl Function {
         self.allowed() & state as u16 != 0
     }
 
-    /// The C name, for messages.
-    pub fn c_name(self) -> String {
-        format!("fmi2{self:?}")
+    /// The C name, for messages (static: the hot path must not allocate).
+    pub fn c_name(self) -> &'static str {
+        use Function::*;
+        match self {
+            SetDebugLogging => "fmi2SetDebugLogging",
+            FreeInstance => "fmi2FreeInstance",
+            SetupExperiment => "fmi2SetupExperiment",
+            EnterInitializationMode => "fmi2EnterInitializationMode",
+            ExitInitializationMode => "fmi2ExitInitializationMode",
+            Terminate => "fmi2Terminate",
+            Reset => "fmi2Reset",
+            GetReal => "fmi2GetReal",
+            GetInteger => "fmi2GetInteger",
+            GetBoolean => "fmi2GetBoolean",
+            GetString => "fmi2GetString",
+            SetReal => "fmi2SetReal",
+            SetInteger => "fmi2SetInteger",
+            SetBoolean => "fmi2SetBoolean",
+            SetString => "fmi2SetString",
+            GetFMUstate => "fmi2GetFMUstate",
+            SetFMUstate => "fmi2SetFMUstate",
+            FreeFMUstate => "fmi2FreeFMUstate",
+            SerializedFMUstateSize => "fmi2SerializedFMUstateSize",
+            SerializeFMUstate => "fmi2SerializeFMUstate",
+            DeSerializeFMUstate => "fmi2DeSerializeFMUstate",
+            GetDirectionalDerivative => "fmi2GetDirectionalDerivative",
+            SetRealInputDerivatives => "fmi2SetRealInputDerivatives",
+            GetRealOutputDerivatives => "fmi2GetRealOutputDerivatives",
+            DoStep => "fmi2DoStep",
+            CancelStep => "fmi2CancelStep",
+            GetStatus => "fmi2GetStatus",
+            GetRealStatus => "fmi2GetRealStatus",
+            GetIntegerStatus => "fmi2GetIntegerStatus",
+            GetBooleanStatus => "fmi2GetBooleanStatus",
+            GetStringStatus => "fmi2GetStringStatus",
+        }
     }
 }
 
@@ -109,5 +142,12 @@ mod tests {
         assert!(!Function::Terminate.allows(State::Instantiated));
         assert!(Function::SetReal.allows(State::Instantiated));
         assert!(!Function::GetReal.allows(State::Instantiated));
+    }
+
+    #[test]
+    fn names_are_the_c_names() {
+        for f in [Function::DoStep, Function::SetupExperiment, Function::GetRealStatus, Function::DeSerializeFMUstate] {
+            assert_eq!(f.c_name(), format!("fmi2{f:?}"));
+        }
     }
 }
