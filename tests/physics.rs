@@ -254,3 +254,24 @@ fn equivalent_model_is_close_on_a_gentle_bump() {
     assert!(peak > 1e-3);
     assert!(diff < 0.15 * peak, "equivalent vs trailing arm: {diff} of {peak}");
 }
+
+/// The wheel-rate curve is the slope of the wheel-load curve (central differences of the
+/// load against the wheel travel), over the whole travel, at 90, 110 and 130 bar; and the
+/// static load equals M·g at θs.
+#[test]
+fn wheel_rate_is_the_slope_of_the_wheel_load_curve() {
+    for pc in [90e5, 110e5, 130e5] {
+        let p = Params { charge_pressure: pc, ..Params::default() };
+        let c = Station::new(&p, Inputs::default(), 0.0, None).unwrap().config;
+        let s = c.wheel_load_at(c.statics.arm_angle).unwrap();
+        assert!((s.load / c.statics.wheel_load - 1.0).abs() < 1e-10, "static load {} vs M g {}", s.load, c.statics.wheel_load);
+        let h = 1e-6;
+        for k in 0..=40 {
+            let th = p.bump_stop_angle + (p.rebound_stop_angle - p.bump_stop_angle) * k as f64 / 40.0;
+            let (a, b) = (c.wheel_load_at(th - h).unwrap(), c.wheel_load_at(th + h).unwrap());
+            let slope = (b.load - a.load) / (c.wheel_travel(th + h) - c.wheel_travel(th - h));
+            let rate = c.wheel_load_at(th).unwrap().rate;
+            assert!((slope / rate - 1.0).abs() < 1e-6, "{pc} Pa, θ = {th}: {slope} vs {rate}");
+        }
+    }
+}

@@ -224,3 +224,15 @@ def test_readme_example_runs(fmu_path, monkeypatch):
     # 1 Hz is just above the 0.9 Hz hull resonance: the hull moves more than the road
     settled = r["time"] > 3.0
     assert np.abs(r["hull.z"][settled]).max() > 0.03
+
+
+def test_the_setup_experiment_tolerance_drives_the_solver(fmu_path):
+    """Tighter tolerances in fmi2SetupExperiment give smaller errors against a 1e-11 run."""
+    names = ["hull.z", "arm.angle"]
+    ref = Station(fmu_path, tolerance=1e-11).run(names, 2.0, 1e-3)
+    errors = []
+    for tol in [1e-3, 1e-5, 1e-7, 1e-9]:
+        r = Station(fmu_path, tolerance=tol).run(names, 2.0, 1e-3)
+        errors.append(np.abs(r[:, 1] - ref[:, 1]).max())
+    assert errors[0] > 10 * errors[-1], errors
+    assert all(b < a * 1.5 for a, b in zip(errors, errors[1:])), errors
