@@ -11,7 +11,8 @@
 //! `n_i = n_0 + i·Δn`, so at the nodes `s_j = j·h` with `h = 1/(M·Δn)` (M = 4096, h = 2.47 cm)
 //! `Σ_i a_i·e^{i(2π n_i s_j + φ_i)} = e^{i·2π n_0 s_j} · F[j mod M]`, where
 //! `F[j] = Σ_i a_i·e^{iφ_i}·e^{i·2π·i·j/M}` is periodic in j. F and the matching tables for
-//! the first two derivatives are computed once per road (a few ms); a node then costs one
+//! the first two derivatives are inverse DFTs of the coefficients zero-padded to M points,
+//! computed once per road with a radix-2 FFT (well under a millisecond); a node then costs one
 //! complex multiplication by its carrier, and the profile between nodes is the quintic
 //! Hermite interpolant of (Σ, Σ', Σ''), whose error is at most `h⁶/46080·max|Σ⁽⁶⁾|`: below
 //! 0.2 µm even for class H (sixth derivative near 3·10⁷ m/m⁶). Nothing depends on where the
@@ -79,37 +80,32 @@ impl RandomRoad {
         }
         let (sn, cs) = (r.carrier * SPACING).sin_cos();
         r.carrier_step = (cs, sn);
-        // F[j] = Σ_i a_i e^{iφ_i} e^{i 2π i j / M}, and with factors (i k_i), (−k_i²) for the
-        // derivatives (k_i the full wavenumber of harmonic i). The rotations e^{i2πij/M} run
-        // as recurrences restarted exactly every 256 nodes.
-        let mut rot = [(0.0f64, 0.0f64); HARMONICS];
-        let mut step = [(0.0f64, 0.0f64); HARMONICS];
-        for (i, st) in step.iter_mut().enumerate() {
-            let (s, c) = (2.0 * PI * i as f64 / PERIOD_NODES as f64).sin_cos();
-            *st = (c, s);
+        // F[j] = Σ_i c_i e^{i 2π i j / M} with c_i = a_i e^{iφ_i}, and with factors (i k_i) and
+        // (−k_i²) for the derivatives: inverse DFTs of the coefficients zero-padded to M points.
+        let mut planes = [[vec![0.0; PERIOD_NODES], vec![0.0; PERIOD_NODES]], [vec![0.0; PERIOD_NODES], vec![0.0; PERIOD_NODES]], [vec![0.0; PERIOD_NODES], vec![0.0; PERIOD_NODES]]];
+        for i in 0..HARMONICS {
+            let (sn, cs) = r.phase[i].sin_cos();
+            let (a, k) = (r.amplitude[i], r.wavenumber[i]);
+            let (re, im) = (a * cs, a * sn);
+            planes[0][0][i] = re;
+            planes[0][1][i] = im;
+            // i·k·(re + i im) = −k im + i k re
+            planes[1][0][i] = -k * im;
+            planes[1][1][i] = k * re;
+            planes[2][0][i] = -k * k * re;
+            planes[2][1][i] = -k * k * im;
+        }
+        let twiddles: Vec<(f64, f64)> = (0..PERIOD_NODES / 2)
+            .map(|k| {
+                let (s, c) = (2.0 * PI * k as f64 / PERIOD_NODES as f64).sin_cos();
+                (c, s)
+            })
+            .collect();
+        for [re, im] in planes.iter_mut() {
+            inverse_dft(re, im, &twiddles);
         }
         for j in 0..PERIOD_NODES {
-            if j % 256 == 0 {
-                for (i, ro) in rot.iter_mut().enumerate() {
-                    let (s, c) = (2.0 * PI * ((i * j) % PERIOD_NODES) as f64 / PERIOD_NODES as f64 + r.phase[i]).sin_cos();
-                    *ro = (c, s);
-                }
-            }
-            let mut acc = [0.0; 6];
-            for i in 0..HARMONICS {
-                let (c, s) = rot[i];
-                let (a, k) = (r.amplitude[i], r.wavenumber[i]);
-                acc[0] += a * c;
-                acc[1] += a * s;
-                // i·k·(c + i s) = −k s + i k c
-                acc[2] -= a * k * s;
-                acc[3] += a * k * c;
-                acc[4] -= a * k * k * c;
-                acc[5] -= a * k * k * s;
-                let (sc, ss) = step[i];
-                rot[i] = (c * sc - s * ss, s * sc + c * ss);
-            }
-            r.table[j] = acc;
+            r.table[j] = [planes[0][0][j], planes[0][1][j], planes[1][0][j], planes[1][1][j], planes[2][0][j], planes[2][1][j]];
         }
         r
     }
@@ -169,6 +165,41 @@ impl RandomRoad {
         let z = h0 * p0 + h1 * m0 + h2 * c0 + h3 * c1 + h4 * m1 + h5 * p1;
         let dz = (d0 * p0 + d1 * m0 + d2 * c0 + d3 * c1 + d4 * m1 + d5 * p1) / h;
         fade(s, z, dz)
+    }
+}
+
+/// Unnormalised inverse DFT in place, `x_j ← Σ_i x_i e^{+i2πij/n}` (radix-2, n a power of
+/// two), with `twiddles[k] = e^{i2πk/n}` for k < n/2.
+fn inverse_dft(re: &mut [f64], im: &mut [f64], twiddles: &[(f64, f64)]) {
+    let n = re.len();
+    let mut j = 0;
+    for i in 1..n {
+        let mut bit = n >> 1;
+        while j & bit != 0 {
+            j ^= bit;
+            bit >>= 1;
+        }
+        j |= bit;
+        if i < j {
+            re.swap(i, j);
+            im.swap(i, j);
+        }
+    }
+    let mut len = 2;
+    while len <= n {
+        let stride = n / len;
+        for start in (0..n).step_by(len) {
+            for k in 0..len / 2 {
+                let (wc, ws) = twiddles[k * stride];
+                let (a, b) = (start + k, start + k + len / 2);
+                let (vr, vi) = (re[b] * wc - im[b] * ws, re[b] * ws + im[b] * wc);
+                re[b] = re[a] - vr;
+                im[b] = im[a] - vi;
+                re[a] += vr;
+                im[a] += vi;
+            }
+        }
+        len <<= 1;
     }
 }
 
