@@ -44,7 +44,7 @@ def ride_filters():
         num, den = np.polymul(num, n_), np.polymul(den, d_)
     a1, b1, c1, _ = signal.tf2ss(num, den)
     a2, b2, c2, _ = signal.tf2ss(np.polymul([14.5, 0], [1, 44]) / 0.3048, np.polymul([1, 63], [1, 24, 750]))
-    A = np.block([[a1, np.zeros((a1.shape[0], a2.shape[0]))], [np.zeros((a2.shape[0], a1.shape[0])), a2]])
+    A = np.block([[a1, np.zeros((a1.shape[0], a2.shape[0]))], [np.zeros((a2.shape[0], a1.shape[0])), a2]]).real
     return A, np.concatenate([b1[:, 0], b2[:, 0]]), c1[0], c2[0]
 
 
