@@ -217,6 +217,24 @@ fn main() {
     let json = args.iter().position(|a| a == "--json").map(|i| args[i + 1].clone());
     let reps: usize = std::env::var("BENCH_REPS").ok().and_then(|s| s.parse().ok()).unwrap_or(11);
     let api = load(&path);
+    if args.iter().any(|a| a == "--interface-floor") {
+        // fmi2DoStep steps that need no integration step (dense mode, tiny h) + fmi2GetReal
+        let inst = Instance::new(api, Scenario { name: "bump", random: false }, 0.0);
+        let vr = vr_of("hull.z").unwrap();
+        let mut z = 0.0;
+        let n = 1_000_000;
+        let h = 1e-9;
+        inst.step(0.0, 0.01);
+        let t0 = Instant::now();
+        for k in 0..n {
+            unsafe {
+                (api.do_step)(inst.c, 0.01 + k as f64 * h, h, 1);
+                (api.get_real)(inst.c, &vr, 1, &mut z);
+            }
+        }
+        println!("interface floor: {:.1} ns per doStep + getReal(hull.z) without an integration step", t0.elapsed().as_nanos() as f64 / n as f64);
+        return;
+    }
     if let Some(i) = args.iter().position(|a| a == "--work-precision") {
         work_precision(api, &args[i + 1], reps);
         return;

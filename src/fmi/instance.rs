@@ -95,6 +95,18 @@ pub struct Instance {
     pub core: Snapshot,
 }
 
+/// The input rows of the variable table (a contiguous run; checked by a test).
+fn inputs() -> &'static [Variable] {
+    use std::sync::OnceLock;
+    static RANGE: OnceLock<(usize, usize)> = OnceLock::new();
+    let (a, b) = *RANGE.get_or_init(|| {
+        let first = super::variables::VARIABLES.iter().position(|v| matches!(v.kind, Kind::RealInput { .. })).unwrap_or(0);
+        let n = super::variables::VARIABLES[first..].iter().take_while(|v| matches!(v.kind, Kind::RealInput { .. })).count();
+        (first, first + n)
+    });
+    &super::variables::VARIABLES[a..b]
+}
+
 /// Bits of every declared category (logEvents is bit 0).
 const ALL_CATEGORIES: u32 = (1 << LOG_CATEGORIES.len() as u32) - 1;
 
@@ -451,7 +463,7 @@ impl Instance {
             }
             t_end = t_end.min(stop);
         }
-        for v in super::variables::VARIABLES {
+        for v in inputs() {
             if let Kind::RealInput { get, .. } = v.kind {
                 let x = get(&self.core.inputs);
                 if !x.is_finite() {

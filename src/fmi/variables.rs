@@ -305,3 +305,16 @@ pub fn by_vr(vr: u32) -> Option<&'static Variable> {
 pub fn vr_of(name: &str) -> Option<u32> {
     VARIABLES.iter().position(|v| v.name == name).map(|i| i as u32)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The inputs stand together in the table (fmi2DoStep checks that run only).
+    #[test]
+    fn inputs_are_contiguous() {
+        let idx: Vec<usize> = VARIABLES.iter().enumerate().filter(|(_, v)| matches!(v.kind, Kind::RealInput { .. })).map(|(i, _)| i).collect();
+        assert_eq!(idx.len(), 5);
+        assert!(idx.windows(2).all(|w| w[1] == w[0] + 1));
+    }
+}

@@ -666,12 +666,12 @@ impl Station {
     fn advance_dense(&mut self, t_end: f64) -> Result<(), StepFailure> {
         // Work in place; a failure rolls back to the state at the communication time (160
         // bytes) rather than to a copy of the whole integrator (4 KB per step).
-        let before = self.state();
         let (t0, evaluations) = (self.time, self.solver.stats);
         let mut t = self.t_int;
         let mut y = self.y;
-        let solver = &mut self.solver;
         if t < t_end {
+            let before = self.state();
+            let solver = &mut self.solver;
             let sys = System { config: &self.config, inputs: &self.inputs, random: self.random.as_ref() };
             if let Err(reason) = solver.advance_past(&sys, &mut t, &mut y, t_end) {
                 // the station reads as it was at t0; only restoring an FMU state or a
@@ -701,7 +701,7 @@ impl Station {
         let c = &self.config;
         let now = self.state();
         let y = &now;
-        let unset = Evaluation {
+        let unset = || Evaluation {
             zdd: f64::NAN,
             strut_length: f64::NAN,
             strut_velocity: f64::NAN,
@@ -719,9 +719,9 @@ impl Station {
         };
         let ev = if needs.forces || needs.energy {
             // an accepted state always evaluates; NaN rather than a plausible value otherwise
-            c.evaluate(self.time, y, &self.inputs, self.random.as_ref()).unwrap_or(unset)
+            c.evaluate(self.time, y, &self.inputs, self.random.as_ref()).unwrap_or_else(|_| unset())
         } else {
-            unset
+            unset()
         };
         let (aw, _) = c.ride.outputs(&y[RIDE..RIDE + RIDE_STATES]);
         let elapsed = self.time - self.start_time;
@@ -761,7 +761,7 @@ impl Station {
             // the quadratures of squares can dip a rounding error below zero (DOPRI5 has a
             // negative weight): clamp them, they are non-negative by definition
             ride_aw_rms: mean(y[I_AW2].max(0.0)).sqrt(),
-            ride_vdv: y[I_AW4].max(0.0).powf(0.25),
+            ride_vdv: y[I_AW4].max(0.0).sqrt().sqrt(),
             ride_absorbed_power: mean(y[I_AP].max(0.0)),
             energy_mechanical: if needs.energy { c.mechanical_energy(y, &ev) } else { f64::NAN },
             energy_dissipated: y[E_DISS],
