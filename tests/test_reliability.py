@@ -11,6 +11,7 @@ import textwrap
 import numpy as np
 import pytest
 from fmpy import extract, read_model_description
+from fmpy.fmi1 import printLogMessage
 from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 
 from fmu_driver import Station
@@ -131,6 +132,23 @@ def test_logger_through_fmpy_keeps_percent_and_escapes_hash(fmu_path):
     callbacks.allocateMemory = defaultCallbacks.allocateMemory
     callbacks.freeMemory = defaultCallbacks.freeMemory
     addLoggerProxy(ctypes.byref(callbacks))
+    try:
+        _logger_through_proxy(fmu_path, md, callbacks, received)
+    finally:
+        # fmpy's proxy keeps ONE global Python target: point it back at fmpy's own printer,
+        # held for the whole process, before this test's logger is freed. (Without this, a
+        # later FMU on fmpy's default callbacks that logs calls a freed thunk: it crashed
+        # the test run once.)
+        restore = fmi2CallbackFunctions()
+        restore.logger = fmi2CallbackLoggerTYPE(printLogMessage)
+        addLoggerProxy(ctypes.byref(restore))
+        _KEEP_ALIVE.append(restore)
+
+
+_KEEP_ALIVE = []
+
+
+def _logger_through_proxy(fmu_path, md, callbacks, received):
     fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu_path), modelIdentifier="TrackedStation", instanceName="logged")
     fmu.instantiate(callbacks=callbacks, loggingOn=True)
     with pytest.raises(Exception):

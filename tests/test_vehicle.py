@@ -72,4 +72,12 @@ def test_vehicle_energy_audit_closes_at_first_order():
         rows = simulate(veh, BUMP, 8.0, 2.0, h)
         residual.append(max(abs(r["energy"]) for r in rows))
     assert residual[-1] < 1e-5 * rows[-1]["exchanged"], residual
-    assert 1.6 < residual[0] / residual[1] < 2.6, residual
+    # At the default tolerance the stations' own integration error (~1e-7 of the exchange)
+    # hides the interface's; at 1e-9 the interface's held loads remain, first order in h
+    # (measured 1.0e-3 J at 2 ms, 5.0e-4 J at 1 ms).
+    held = []
+    for h in [2e-3, 1e-3]:
+        rows = simulate(veh, BUMP, 8.0, 2.0, h, tolerance=1e-9)
+        held.append(max(abs(r["energy"]) for r in rows))
+    assert held[-1] < 1e-8 * rows[-1]["exchanged"], held
+    assert 1.6 < held[0] / held[1] < 2.6, held

@@ -15,10 +15,11 @@ use crate::physics::station::{Config, Station, NS};
 use crate::physics::Params;
 use crate::physics::station::Inputs;
 use crate::physics::random_road::RandomRoad;
+use crate::physics::ride::{RideState, RideTrack};
 use crate::solver::{Dopri5, StepStats};
 
 const MAGIC: &[u8; 8] = b"TSFMUST\0";
-const VERSION: u32 = 3;
+const VERSION: u32 = 4;
 const HEADER: usize = 8 + 4 + 8 + 38;
 
 fn fnv1a(bytes: &[u8]) -> u64 {
@@ -145,6 +146,15 @@ pub fn encode(s: &Snapshot) -> Vec<u8> {
         o.f64(d.h_last);
         o.opt(st.fixed_step);
         o.u64(st.evaluations);
+        let rd = &st.ride;
+        for x in [&rd.start, &rd.end] {
+            x.modes.iter().for_each(|m| {
+                o.f64(m.re);
+                o.f64(m.im)
+            });
+            [x.aw2, x.aw4, x.ap2].iter().for_each(|v| o.f64(*v));
+        }
+        [rd.t_start, rd.t_end, rd.h].iter().chain(rd.input.iter()).for_each(|v| o.f64(*v));
         o.bool(st.random.is_some());
     }
     let len = (o.0.len() + 8) as u64;
@@ -236,13 +246,30 @@ pub fn decode(bytes: &[u8]) -> Result<Snapshot, String> {
         solver.h_last = r.f64()?;
         let fixed_step = r.opt()?;
         let evaluations = r.u64()?;
+        let mut ride_states = [RideState::REST; 2];
+        for x in ride_states.iter_mut() {
+            for m in x.modes.iter_mut() {
+                *m = nalgebra::Complex::new(r.f64()?, r.f64()?);
+            }
+            x.aw2 = r.f64()?;
+            x.aw4 = r.f64()?;
+            x.ap2 = r.f64()?;
+        }
+        let mut ride = RideTrack::at_rest(0.0, RideState::REST);
+        (ride.start, ride.end) = (ride_states[0], ride_states[1]);
+        ride.t_start = r.f64()?;
+        ride.t_end = r.f64()?;
+        ride.h = r.f64()?;
+        for v in ride.input.iter_mut() {
+            *v = r.f64()?;
+        }
         let has_random = r.bool()?;
         if has_random != (config.modes.road == crate::physics::RoadProfile::Random) {
             return Err("random-road table inconsistent with road.profile".into());
         }
         // the table is a pure function of class and seed: rebuilt, not stored
         let random = has_random.then(|| RandomRoad::new(params.road_iso_class, params.road_seed));
-        Some(Station { config, inputs: st_inputs, start_time: st_start, time, t_int, y, solver, fixed_step, evaluations, random })
+        Some(Station { config, inputs: st_inputs, start_time: st_start, time, t_int, y, solver, fixed_step, evaluations, random, ride })
     } else {
         None
     };

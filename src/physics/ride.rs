@@ -1,4 +1,4 @@
-//! Ride-comfort filters run as continuous states with the model (SPEC §8).
+//! Ride-comfort filters driven by the hull acceleration (SPEC §8).
 //!
 //! ISO 2631-1:1997 Annex A, weighting Wk (vertical, seated), the product of
 //! - high-pass band limit `H_h = s²/(s² + ω1·s/Q1 + ω1²)`
@@ -15,12 +15,30 @@
 //! ft/s² through `H(s) = 14.5·s·(s + 44)/((s + 63)·(s² + 24·s + 750))`; the power is the
 //! running mean of the squared output, in W.
 //!
-//! Each second-order section `(b2·s² + b1·s + b0)/(s² + a1·s + a0)` is realised in
-//! controllable canonical form: `x1' = x2`, `x2' = −a0·x1 − a1·x2 + u`,
-//! `y = (b0 − b2·a0)·x1 + (b1 − b2·a1)·x2 + b2·u`. Both cascades end in a strictly proper
-//! section, so their outputs depend on the filter states only.
+//! Each second-order section `(b2·s² + b1·s + b0)/(s² + a1·s + a0)` is kept for the
+//! transfer functions (and, as `derivative`, in controllable canonical form as an
+//! independent realisation for the tests).
+//!
+//! How they are integrated: both cascades are strictly proper with distinct poles, so each
+//! is the sum of its partial fractions, `H(s) = Σ_k r_k/(s − λ_k)`: modal states
+//! `ξ_k' = λ_k·ξ_k + a` with output `Σ_k Re(r_k·ξ_k)` (a conjugate pair is one complex state
+//! counted twice). The Wk band limit at 100 Hz (λ = −444 ± 444i s⁻¹) is stiff for an explicit
+//! method: integrated with the mechanics it held DOPRI5's step near 5 ms at rest. Instead
+//! the modes are advanced exactly over each accepted step of the mechanics, with the hull
+//! acceleration over the step given as a cubic in σ = (t − t0)/h (the derivative of the
+//! solver's continuous extension of ż), by exponential time differencing:
+//!
+//! `ξ(t0 + h) = e^{λh}·ξ(t0) + h·Σ_j j!·d_j·φ_{j+1}(λh)`, for `a = Σ_j d_j·σ^j`,
+//!
+//! with `φ_0(z) = e^z`, `φ_{k+1}(z) = (φ_k(z) − 1/k!)/z` — exact for the cubic input, stable
+//! for any step. The running integrals ∫aw², ∫aw⁴, ∫y_ap² use the end-corrected trapezoidal
+//! rule `∫f ≈ h/2·(f0 + f1) + h²/12·(f0' − f1')` (order 4), with f' from the modal
+//! derivatives.
 
+use nalgebra::Complex;
 use std::f64::consts::{PI, SQRT_2};
+
+type C = Complex<f64>;
 
 /// One second-order section.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -41,12 +59,6 @@ impl Biquad {
         (self.b0 - self.b2 * self.a0) * x[0] + (self.b1 - self.b2 * self.a1) * x[1] + self.b2 * u
     }
 
-    /// Output only (for outputs between steps).
-    #[inline]
-    fn output(&self, x: &[f64], u: f64) -> f64 {
-        (self.b0 - self.b2 * self.a0) * x[0] + (self.b1 - self.b2 * self.a1) * x[1] + self.b2 * u
-    }
-
     /// Complex gain at s = jω, as (re, im).
     pub fn gain(&self, omega: f64) -> (f64, f64) {
         let num = (self.b0 - self.b2 * omega * omega, self.b1 * omega);
@@ -56,8 +68,150 @@ impl Biquad {
     }
 }
 
-/// Number of filter states: Wk (8) and absorbed power (1 + 2).
-pub const RIDE_STATES: usize = 11;
+/// Number of modes: Wk (4 conjugate pairs) and absorbed power (a real pole and a pair).
+pub const MODES: usize = 6;
+const WK_MODES: usize = 4;
+
+/// One partial fraction: `ξ' = λ·ξ + u`, contributing `weight·Re(residue·ξ)` to the output
+/// (weight 2 for a conjugate pair, 1 for a real pole).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Mode {
+    pub pole: C,
+    pub residue: C,
+    pub weight: f64,
+}
+
+/// Partial fractions of a cascade of monic-denominator sections `num_k(s)/den_k(s)` (each
+/// given by its numerator coefficients, highest power first, and its poles), scaled by
+/// `gain`: `r_k = gain·Π num(λ_k) / Π_{j≠k}(λ_k − λ_j)`. Poles must be distinct.
+fn partial_fractions<const M: usize>(sections: &[(Vec<f64>, Vec<C>)], gain: f64) -> [Mode; M] {
+    let poles: Vec<C> = sections.iter().flat_map(|(_, p)| p.iter().copied()).collect();
+    let numerator = |s: C| sections.iter().map(|(n, _)| n.iter().fold(C::new(0.0, 0.0), |acc, &c| acc * s + c)).product::<C>();
+    let mut modes = [Mode { pole: C::new(0.0, 0.0), residue: C::new(0.0, 0.0), weight: 0.0 }; M];
+    let mut m = 0;
+    for (k, &p) in poles.iter().enumerate() {
+        if p.im < 0.0 {
+            continue; // the conjugate of a pair already counted
+        }
+        let den: C = poles.iter().enumerate().filter(|&(j, _)| j != k).map(|(_, &q)| p - q).product();
+        modes[m] = Mode { pole: p, residue: numerator(p) * gain / den, weight: if p.im > 0.0 { 2.0 } else { 1.0 } };
+        m += 1;
+    }
+    assert_eq!(m, M, "mode count");
+    modes
+}
+
+/// Poles of `s² + a1·s + a0`.
+fn quadratic_poles(a1: f64, a0: f64) -> Vec<C> {
+    let disc = a1 * a1 - 4.0 * a0;
+    if disc < 0.0 {
+        let im = (-disc).sqrt() / 2.0;
+        vec![C::new(-a1 / 2.0, im), C::new(-a1 / 2.0, -im)]
+    } else {
+        let r = disc.sqrt();
+        vec![C::new((-a1 + r) / 2.0, 0.0), C::new((-a1 - r) / 2.0, 0.0)]
+    }
+}
+
+const INV_FACT: [f64; 19] = {
+    let mut f = [1.0; 19];
+    let mut k = 1;
+    while k < 19 {
+        f[k] = f[k - 1] / k as f64;
+        k += 1;
+    }
+    f
+};
+
+/// φ_0(z) … φ_4(z). For |z| < 1 φ_4 from its Taylor series `Σ z^n/(n+4)!` and the stable
+/// downward recursion `φ_k = 1/k! + z·φ_{k+1}`; otherwise e^z and the upward recursion.
+#[inline]
+fn phi(z: C) -> [C; 5] {
+    if z.norm_sqr() < 1.0 { phi_series(z) } else { phi_recursion(z) }
+}
+
+#[inline]
+fn phi_series(z: C) -> [C; 5] {
+    let mut p4 = C::new(INV_FACT[18], 0.0);
+    for n in (0..14).rev() {
+        p4 = p4 * z + INV_FACT[n + 4];
+    }
+    let p3 = p4 * z + INV_FACT[3];
+    let p2 = p3 * z + INV_FACT[2];
+    let p1 = p2 * z + 1.0;
+    [p1 * z + 1.0, p1, p2, p3, p4]
+}
+
+#[inline]
+fn phi_recursion(z: C) -> [C; 5] {
+    let e = z.exp();
+    let zi = z.inv();
+    let p1 = (e - 1.0) * zi;
+    let p2 = (p1 - 1.0) * zi;
+    let p3 = (p2 - INV_FACT[2]) * zi;
+    [e, p1, p2, p3, (p3 - INV_FACT[3]) * zi]
+}
+
+/// The filters' state: the modal states and the running integrals.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RideState {
+    pub modes: [C; MODES],
+    /// ∫aw² dt, ∫aw⁴ dt, ∫y_ap² dt
+    pub aw2: f64,
+    pub aw4: f64,
+    pub ap2: f64,
+}
+
+impl RideState {
+    pub const REST: RideState = RideState { modes: [C::new(0.0, 0.0); MODES], aw2: 0.0, aw4: 0.0, ap2: 0.0 };
+}
+
+/// The filters over the last accepted step of the mechanics: the states at its start and
+/// end, and the acceleration cubic that drove them, so that the states can be read at any
+/// instant inside it (dense output).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RideTrack {
+    pub start: RideState,
+    pub end: RideState,
+    pub t_start: f64,
+    pub t_end: f64,
+    pub h: f64,
+    /// the hull acceleration over the step: `d0 + d1·σ + d2·σ² + d3·σ³` (m/s²)
+    pub input: [f64; 4],
+}
+
+impl RideTrack {
+    /// Filters at `state` at time t (no step yet).
+    pub fn at_rest(t: f64, state: RideState) -> RideTrack {
+        RideTrack { start: state, end: state, t_start: t, t_end: t, h: 0.0, input: [0.0; 4] }
+    }
+
+    /// One more accepted step [t0, t1] of length h (t1 = t0 + h, or the exact landing time).
+    #[inline]
+    pub fn push(&mut self, f: &RideFilters, t0: f64, h: f64, t1: f64, input: [f64; 4]) {
+        debug_assert!(t0 == self.t_end, "steps are contiguous: {t0} vs {}", self.t_end);
+        self.start = self.end;
+        self.end = f.advance(&self.start, h, &input);
+        self.t_start = t0;
+        self.t_end = t1;
+        self.h = h;
+        self.input = input;
+    }
+
+    /// The filters at time t inside the last step (its end, when t is the end).
+    pub fn at(&self, f: &RideFilters, t: f64) -> RideState {
+        if t >= self.t_end || self.h <= 0.0 {
+            return self.end;
+        }
+        if t <= self.t_start {
+            return self.start;
+        }
+        let theta = (t - self.t_start) / self.h;
+        let d = &self.input;
+        let part = [d[0], d[1] * theta, d[2] * theta * theta, d[3] * theta * theta * theta];
+        f.advance(&self.start, theta * self.h, &part)
+    }
+}
 
 /// The two filter cascades of SPEC §8.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -68,6 +222,8 @@ pub struct RideFilters {
     pub ap_pole: f64,
     pub ap_gain: f64,
     pub ap: Biquad,
+    /// both cascades in modal form (`modes()`), used to integrate them
+    pub modal: [Mode; MODES],
 }
 
 /// m/s² to ft/s²
@@ -79,7 +235,7 @@ impl Default for RideFilters {
         let (w1, w2, w3, w4, w5, w6) = (w(0.4), w(100.0), w(12.5), w(12.5), w(2.37), w(3.35));
         let q1 = 1.0 / SQRT_2;
         let (q4, q5, q6) = (0.63, 0.91, 0.91);
-        RideFilters {
+        let mut f = RideFilters {
             wk: [
                 Biquad { b2: 0.0, b1: w4 * w4 / w3, b0: w4 * w4, a1: w4 / q4, a0: w4 * w4 },
                 Biquad { b2: 1.0, b1: w5 / q5, b0: w5 * w5, a1: w6 / q6, a0: w6 * w6 },
@@ -89,14 +245,17 @@ impl Default for RideFilters {
             ap_pole: 63.0,
             ap_gain: 14.5,
             ap: Biquad { b2: 0.0, b1: 1.0, b0: 44.0, a1: 24.0, a0: 750.0 },
-        }
+            modal: [Mode { pole: C::new(0.0, 0.0), residue: C::new(0.0, 0.0), weight: 0.0 }; MODES],
+        };
+        f.modal = f.modes();
+        f
     }
 }
 
 impl RideFilters {
-    /// Derivatives of the filter states for hull acceleration `a` (m/s²);
-    /// returns (aw, y_ap): the weighted acceleration and the absorbed-power filter output.
-    #[inline]
+    /// Derivatives of the cascade states (controllable canonical form, 11 states) for hull
+    /// acceleration `a` (m/s²); returns (aw, y_ap). An independent realisation of the same
+    /// transfer functions, kept for the tests of the modal form.
     pub fn derivative(&self, x: &[f64], a: f64, dx: &mut [f64]) -> (f64, f64) {
         let mut u = a;
         for (k, sec) in self.wk.iter().enumerate() {
@@ -110,9 +269,71 @@ impl RideFilters {
         (aw, y)
     }
 
-    /// (aw, y_ap) from the states alone (both cascades are strictly proper).
-    pub fn outputs(&self, x: &[f64]) -> (f64, f64) {
-        (self.wk[3].output(&x[6..8], 0.0), self.ap.output(&x[9..11], 0.0))
+    /// The modal form of both cascades (Wk first, then the absorbed-power filter with the
+    /// m/s² → ft/s² conversion folded into its residues).
+    pub fn modes(&self) -> [Mode; MODES] {
+        let wk: Vec<(Vec<f64>, Vec<C>)> = self.wk.iter().map(|b| (vec![b.b2, b.b1, b.b0], quadratic_poles(b.a1, b.a0))).collect();
+        let wk: [Mode; WK_MODES] = partial_fractions(&wk, 1.0);
+        let ap_first = (vec![self.ap_gain, 0.0], vec![C::new(-self.ap_pole, 0.0)]);
+        let ap_second = (vec![self.ap.b2, self.ap.b1, self.ap.b0], quadratic_poles(self.ap.a1, self.ap.a0));
+        let ap: [Mode; MODES - WK_MODES] = partial_fractions(&[ap_first, ap_second], 1.0 / FOOT);
+        let mut all = [wk[0]; MODES];
+        all[..WK_MODES].copy_from_slice(&wk);
+        all[WK_MODES..].copy_from_slice(&ap);
+        all
+    }
+
+    /// (aw, y_ap) of a filter state.
+    #[inline]
+    pub fn outputs(&self, x: &RideState) -> (f64, f64) {
+        let (mut aw, mut ap) = (0.0, 0.0);
+        for (k, m) in self.modal.iter().enumerate() {
+            let v = m.weight * (m.residue * x.modes[k]).re;
+            if k < WK_MODES {
+                aw += v;
+            } else {
+                ap += v;
+            }
+        }
+        (aw, ap)
+    }
+
+    /// (aw, y_ap) and their time derivatives, for hull acceleration `a` at that instant.
+    #[inline]
+    fn outputs_and_rates(&self, x: &[C; MODES], a: f64) -> [f64; 4] {
+        let mut o = [0.0; 4];
+        for (k, m) in self.modal.iter().enumerate() {
+            let v = m.weight * (m.residue * x[k]).re;
+            let dv = m.weight * (m.residue * (m.pole * x[k] + a)).re;
+            let j = if k < WK_MODES { 0 } else { 2 };
+            o[j] += v;
+            o[j + 1] += dv;
+        }
+        o
+    }
+
+    /// The filters after a time h driven by `a(t0 + σh) = d0 + d1·σ + d2·σ² + d3·σ³`:
+    /// exact for the modes (exponential time differencing), order 4 for the integrals.
+    #[inline]
+    pub fn advance(&self, x: &RideState, h: f64, d: &[f64; 4]) -> RideState {
+        let mut modes = [C::new(0.0, 0.0); MODES];
+        for (k, m) in self.modal.iter().enumerate() {
+            let p = phi(m.pole * h);
+            let forced = p[1] * d[0] + p[2] * d[1] + p[3] * (2.0 * d[2]) + p[4] * (6.0 * d[3]);
+            modes[k] = p[0] * x.modes[k] + forced * h;
+        }
+        let a1 = d[0] + d[1] + d[2] + d[3];
+        let [aw0, daw0, ap0, dap0] = self.outputs_and_rates(&x.modes, d[0]);
+        let [aw1, daw1, ap1, dap1] = self.outputs_and_rates(&modes, a1);
+        // end-corrected trapezoid: h/2·(f0 + f1) + h²/12·(f0' − f1')
+        let rule = |f0: f64, df0: f64, f1: f64, df1: f64| 0.5 * h * (f0 + f1) + h * h / 12.0 * (df0 - df1);
+        let (s0, s1) = (aw0 * aw0, aw1 * aw1);
+        RideState {
+            modes,
+            aw2: x.aw2 + rule(s0, 2.0 * aw0 * daw0, s1, 2.0 * aw1 * daw1),
+            aw4: x.aw4 + rule(s0 * s0, 4.0 * s0 * aw0 * daw0, s1 * s1, 4.0 * s1 * aw1 * daw1),
+            ap2: x.ap2 + rule(ap0 * ap0, 2.0 * ap0 * dap0, ap1 * ap1, 2.0 * ap1 * dap1),
+        }
     }
 
     /// |Wk(j2πf)|
@@ -153,5 +374,119 @@ mod tests {
         let f = RideFilters::default();
         assert!(f.wk_magnitude(1e-6) < 1e-9);
         assert!(f.absorbed_power_magnitude(1e-6) < 1e-6);
+    }
+
+    /// The modal form has the transfer functions of the cascades (products of the sections'
+    /// gains): both ways of writing the filters agree to rounding from 0.05 to 500 Hz.
+    #[test]
+    fn modal_form_has_the_cascade_transfer_functions() {
+        let f = RideFilters::default();
+        for k in 0..=80 {
+            let freq = 0.05 * 10f64.powf(k as f64 / 20.0);
+            let s = C::new(0.0, 2.0 * PI * freq);
+            let modal = |range: std::ops::Range<usize>| -> C {
+                f.modal[range].iter().map(|m| if m.weight == 2.0 { m.residue / (s - m.pole) + m.residue.conj() / (s - m.pole.conj()) } else { m.residue / (s - m.pole) }).sum()
+            };
+            let wk = modal(0..WK_MODES).norm();
+            let ap = modal(WK_MODES..MODES).norm() * FOOT;
+            assert!((wk - f.wk_magnitude(freq)).abs() <= 1e-12 * f.wk_magnitude(freq).max(1e-6), "{freq} Hz: {wk} vs {}", f.wk_magnitude(freq));
+            assert!((ap - f.absorbed_power_magnitude(freq)).abs() <= 1e-12 * f.absorbed_power_magnitude(freq).max(1e-6), "{freq} Hz: {ap}");
+        }
+    }
+
+    /// φ functions: the Taylor branch and the recursion branch meet continuously at |z| = 1,
+    /// and φ_1 matches (e^z − 1)/z where that is accurate.
+    #[test]
+    fn phi_branches_agree() {
+        for arg in [0.0, 0.7, 1.6, 2.4, 3.1, -2.0] {
+            let z = C::from_polar(1.0, arg);
+            let (a, b) = (phi_series(z), phi_recursion(z));
+            for k in 0..5 {
+                assert!((a[k] - b[k]).norm() < 1e-13 * a[k].norm(), "φ_{k} at arg {arg}: {} vs {}", a[k], b[k]);
+            }
+        }
+        let z = C::new(-0.3, 0.2);
+        assert!((phi(z)[1] - (z.exp() - 1.0) / z).norm() < 1e-15);
+        assert!((phi(z)[0] - z.exp()).norm() < 1e-15);
+    }
+
+    /// Exponential time differencing against the cascade in canonical form (an independent
+    /// realisation) integrated by RK4 at 1 µs: the modes driven by a sequence of cubic
+    /// inputs over steps from 1 ms to 80 ms (the 100 Hz section is far outside RK4's
+    /// stability at the long ones) give the same aw and y_ap.
+    #[test]
+    fn exact_update_matches_a_fine_reference() {
+        let f = RideFilters::default();
+        let mut x = RideState::REST;
+        let mut canon = [0.0; 11];
+        let mut worst: f64 = 0.0;
+        let mut scale: f64 = 0.0;
+        let mut seed = 12345u64;
+        let mut rnd = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        let mut a_prev = 0.0;
+        for h in [0.001, 0.08, 0.003, 0.02, 0.05, 0.0007, 0.04, 0.01] {
+            // a continuous cubic input: starts where the last one ended
+            let d = [a_prev, 20.0 * rnd(), 20.0 * rnd(), 20.0 * rnd()];
+            a_prev = d.iter().sum();
+            x = f.advance(&x, h, &d);
+            let n = (h / 1e-6).round() as usize;
+            let dt = h / n as f64;
+            let a = |sg: f64| d[0] + sg * (d[1] + sg * (d[2] + sg * d[3]));
+            let rhs = |xc: &[f64; 11], sg: f64| {
+                let mut dx = [0.0; 11];
+                f.derivative(xc, a(sg), &mut dx);
+                dx
+            };
+            for i in 0..n {
+                let sg = i as f64 / n as f64;
+                let ds = 1.0 / n as f64;
+                let k1 = rhs(&canon, sg);
+                let y2: [f64; 11] = std::array::from_fn(|j| canon[j] + 0.5 * dt * k1[j]);
+                let k2 = rhs(&y2, sg + 0.5 * ds);
+                let y3: [f64; 11] = std::array::from_fn(|j| canon[j] + 0.5 * dt * k2[j]);
+                let k3 = rhs(&y3, sg + 0.5 * ds);
+                let y4: [f64; 11] = std::array::from_fn(|j| canon[j] + dt * k3[j]);
+                let k4 = rhs(&y4, sg + ds);
+                canon = std::array::from_fn(|j| canon[j] + dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]));
+            }
+            let mut dx = [0.0; 11];
+            let (aw_ref, ap_ref) = f.derivative(&canon, a(1.0), &mut dx);
+            let (aw, ap) = f.outputs(&x);
+            scale = scale.max(aw_ref.abs()).max(ap_ref.abs());
+            worst = worst.max((aw - aw_ref).abs()).max((ap - ap_ref).abs());
+        }
+        assert!(scale > 1.0, "the test drives the filters: {scale}");
+        assert!(worst < 1e-9 * scale, "modal ETD vs RK4 reference: {worst} (scale {scale})");
+    }
+
+    /// The integrals: a steady sine through the modes gives ∫aw² close to the closed form
+    /// |Wk|²·A²/2·T, with steps of 2 ms.
+    #[test]
+    fn running_integral_of_a_sine() {
+        let f = RideFilters::default();
+        let (freq, amp) = (4.0, 1.0);
+        let w = 2.0 * PI * freq;
+        let h = 0.002;
+        let mut x = RideState::REST;
+        let mut t = 0.0;
+        let mut at_10 = RideState::REST;
+        while t < 20.0 - 1e-9 {
+            // the cubic Taylor polynomial of sin(w·t) over the step, made to interpolate the ends
+            let (s0, c0) = (w * t).sin_cos();
+            let (s1, c1) = (w * (t + h)).sin_cos();
+            let (y0, y1, m0, m1) = (amp * s0, amp * s1, amp * w * c0 * h, amp * w * c1 * h);
+            let d = [y0, m0, 3.0 * (y1 - y0) - 2.0 * m0 - m1, 2.0 * (y0 - y1) + m0 + m1];
+            x = f.advance(&x, h, &d);
+            t += h;
+            if (t - 10.0).abs() < 1e-9 {
+                at_10 = x;
+            }
+        }
+        let measured = (x.aw2 - at_10.aw2) / 10.0;
+        let expected = (f.wk_magnitude(freq) * amp).powi(2) / 2.0;
+        assert!((measured / expected - 1.0).abs() < 1e-4, "mean aw² {measured} vs {expected}");
     }
 }

@@ -14,6 +14,9 @@ use super::params::RoadProfile;
 use super::random_road::{RandomRoad, FEATURE_LENGTH};
 use std::f64::consts::PI;
 
+/// The longest step the integrator takes anywhere (s).
+pub const MAX_STEP: f64 = 0.5;
+
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Road {
     pub profile: RoadProfile,
@@ -84,6 +87,30 @@ impl Road {
         self.speed * t + self.offset - self.start
     }
 
+    /// The integrator's step cap from time t on, and the next breakpoint (where the profile
+    /// starts, or a bump ends), on which the integrator lands: no feature of the road can
+    /// fall between two stages. Flat stretches (before the start, after a bump) and the
+    /// input profile only have the general cap `MAX_STEP`.
+    pub fn segment(&self, t: f64) -> (f64, f64) {
+        if self.profile == RoadProfile::Input || !(self.speed > 0.0) {
+            return (MAX_STEP, f64::INFINITY);
+        }
+        // a time within rounding of a breakpoint counts as past it (it may have been
+        // reached as a communication point computed differently)
+        let before = |tb: f64| t < tb - 64.0 * f64::EPSILON * tb.abs().max(1.0);
+        let t_start = (self.start - self.offset) / self.speed;
+        if before(t_start) {
+            return (MAX_STEP, t_start);
+        }
+        match self.profile {
+            RoadProfile::Bump => {
+                let t_end = t_start + self.bump_length / self.speed;
+                if before(t_end) { (self.feature_time().min(MAX_STEP), t_end) } else { (MAX_STEP, f64::INFINITY) }
+            }
+            _ => (self.feature_time().min(MAX_STEP), f64::INFINITY),
+        }
+    }
+
     /// The shortest time over which the profile changes shape (s), used to bound the
     /// integrator's step so that no feature of the road can fall between two stages.
     pub fn feature_time(&self) -> f64 {
@@ -130,6 +157,17 @@ mod tests {
             let fd = (r.at(t + h, &i, None).0 - r.at(t - h, &i, None).0) / (2.0 * h);
             assert!((fd - r.at(t, &i, None).1).abs() < 1e-6);
         }
+    }
+
+    #[test]
+    fn segments_land_on_the_bump_and_free_the_step_after_it() {
+        let r = road(RoadProfile::Bump);
+        assert_eq!(r.segment(0.0), (MAX_STEP, 0.4));
+        assert_eq!(r.segment(0.4), (0.05, 0.6000000000000001));
+        assert_eq!(r.segment(0.61), (MAX_STEP, f64::INFINITY));
+        assert_eq!(r.segment(0.6), (MAX_STEP, f64::INFINITY), "within rounding of the breakpoint");
+        assert_eq!(road(RoadProfile::Input).segment(0.0), (MAX_STEP, f64::INFINITY));
+        assert_eq!(road(RoadProfile::Sine).segment(1.0), (0.25, f64::INFINITY));
     }
 
     #[test]

@@ -8,8 +8,10 @@
 //! | `Q`, `QD` | arm θ, θ̇ (rad, rad/s) | unsprung z_u, ż_u (m, m/s) |
 //! | `E_DISS` | work dissipated so far (J) | same |
 //! | `W_EXT` | work done on the station by prescribed motions (J) | same |
-//! | `RIDE..RIDE+11` | ride filter states (`ride.rs`) | same |
-//! | `I_AW2`, `I_AW4`, `I_AP` | ∫aw² dt, ∫aw⁴ dt, ∫y_ap² dt | same |
+//!
+//! The ride filters (`ride.rs`) are not in this vector: they are linear, and one of their
+//! sections is stiff, so they are advanced exactly over each accepted step of these states
+//! (`RideTrack`), driven by the hull acceleration over the step.
 //!
 //! In hullDriven, z and ż are reset to the inputs `hull.zIn`, `hull.vIn` at every
 //! communication point and follow `z̈ = hull.aIn` in between: the constant-acceleration
@@ -25,13 +27,13 @@ use super::gas_spring::{GasSpring, GasState};
 use super::kinematics::{Geometry, Pose};
 use super::params::{refuse, Coupling, Model, Modes, ParamError, Params, RoadProfile, SolverMethod};
 use super::random_road::RandomRoad;
-use super::ride::{RideFilters, RIDE_STATES};
+use super::ride::{RideFilters, RideState, RideTrack};
 use super::road::{Road, RoadInput};
 use super::statics::static_angle;
 use super::stops::{StopLoad, Stops};
 use super::trailing_arm::Inertia;
 use super::wheel_load::{wheel_load, WheelLoadPoint};
-use crate::solver::{rk4_advance, Dopri5, OdeSystem, SolverError};
+use crate::solver::{rk4_advance, Accepted, Dopri5, OdeSystem, SolverError};
 
 pub const Z: usize = 0;
 pub const Q: usize = 1;
@@ -39,12 +41,8 @@ pub const ZD: usize = 2;
 pub const QD: usize = 3;
 pub const E_DISS: usize = 4;
 pub const W_EXT: usize = 5;
-pub const RIDE: usize = 6;
-pub const I_AW2: usize = RIDE + RIDE_STATES;
-pub const I_AW4: usize = I_AW2 + 1;
-pub const I_AP: usize = I_AW2 + 2;
 /// Number of states.
-pub const NS: usize = I_AP + 1;
+pub const NS: usize = W_EXT + 1;
 
 /// The prescribed hull motion at P (hullDriven).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -181,17 +179,20 @@ pub struct Needs {
     pub forces: bool,
     pub rate: bool,
     pub energy: bool,
+    /// the ride outputs (the filters read between two steps of the mechanics)
+    pub ride: bool,
 }
 
 impl Needs {
-    pub const NONE: Needs = Needs { forces: false, rate: false, energy: false };
-    pub const FORCES: Needs = Needs { forces: true, rate: false, energy: false };
-    pub const RATE: Needs = Needs { forces: false, rate: true, energy: false };
-    pub const ENERGY: Needs = Needs { forces: false, rate: false, energy: true };
-    pub const ALL: Needs = Needs { forces: true, rate: true, energy: true };
+    pub const NONE: Needs = Needs { forces: false, rate: false, energy: false, ride: false };
+    pub const FORCES: Needs = Needs { forces: true, rate: false, energy: false, ride: false };
+    pub const RATE: Needs = Needs { forces: false, rate: true, energy: false, ride: false };
+    pub const ENERGY: Needs = Needs { forces: false, rate: false, energy: true, ride: false };
+    pub const RIDE: Needs = Needs { forces: false, rate: false, energy: false, ride: true };
+    pub const ALL: Needs = Needs { forces: true, rate: true, energy: true, ride: true };
 
     pub fn union(self, o: Needs) -> Needs {
-        Needs { forces: self.forces || o.forces, rate: self.rate || o.rate, energy: self.energy || o.energy }
+        Needs { forces: self.forces || o.forces, rate: self.rate || o.rate, energy: self.energy || o.energy, ride: self.ride || o.ride }
     }
 }
 
@@ -472,6 +473,13 @@ impl Config {
     }
 }
 
+/// True when a breakpoint comes before `t_end` by more than rounding: the integrator lands
+/// on it first. A breakpoint within rounding of `t_end` merges with it (otherwise the step
+/// after it would be a few ulps long).
+fn lands_before(breakpoint: f64, t_end: f64) -> bool {
+    breakpoint < t_end - 64.0 * f64::EPSILON * t_end.abs().max(1.0)
+}
+
 /// The system the integrator sees: configuration plus the current inputs.
 struct System<'a> {
     config: &'a Config,
@@ -490,12 +498,6 @@ impl OdeSystem<NS> for System<'_> {
         dy[QD] = ev.qdd;
         dy[E_DISS] = ev.dissipation;
         dy[W_EXT] = ev.external_power;
-        let (ride_x, ride_dx) = (&y[RIDE..RIDE + RIDE_STATES], &mut dy[RIDE..RIDE + RIDE_STATES]);
-        let (aw, yap) = self.config.ride.derivative(ride_x, ev.zdd, ride_dx);
-        let aw2 = aw * aw;
-        dy[I_AW2] = aw2;
-        dy[I_AW4] = aw2 * aw2;
-        dy[I_AP] = yap * yap;
         Ok(())
     }
 }
@@ -516,6 +518,8 @@ pub struct Station {
     pub(crate) evaluations: u64,
     /// the tabulated random road (profile random only)
     pub(crate) random: Option<RandomRoad>,
+    /// the ride filters over the last step of the integrator
+    pub(crate) ride: RideTrack,
 }
 
 /// Nominal magnitudes of the states, for the absolute tolerances.
@@ -527,16 +531,6 @@ fn nominal(model: Model) -> [f64; NS] {
     n[QD] = if model == Model::TrailingArm { 0.1 } else { 0.1 };
     n[E_DISS] = 100.0;
     n[W_EXT] = 100.0;
-    // Filter states carry acceleration divided by ω or ω² of their sections (1e-4…1e-2 for
-    // 1 m/s²). A nominal of 1e-2 controls them to what ride.aw needs (tests: Wk and awRms
-    // within 1 %); 1e-3 made them, not the mechanics, set the step size on rough roads
-    // (21 % more steps on class D at 10 m/s, measured).
-    for i in RIDE..RIDE + RIDE_STATES {
-        n[i] = 1e-2;
-    }
-    n[I_AW2] = 1.0;
-    n[I_AW4] = 1.0;
-    n[I_AP] = 1.0;
     n
 }
 
@@ -554,7 +548,7 @@ impl Station {
         for a in atol.iter_mut() {
             *a *= rtol;
         }
-        let h_max = config.road.feature_time().min(0.02);
+        let h_max = config.road.segment(start_time).0;
         let mut y = [0.0; NS];
         let random = (config.modes.road == RoadProfile::Random).then(|| RandomRoad::new(params.road_iso_class, params.road_seed));
         let (zr0, _) = config.road.at(start_time, &inputs.road, random.as_ref());
@@ -579,7 +573,8 @@ impl Station {
         if config.dense() && fixed_step.is_none() {
             solver = solver.with_dense_output();
         }
-        let station = Station { config, inputs, start_time, time: start_time, t_int: start_time, y, solver, fixed_step, evaluations: 0, random };
+        let ride = RideTrack::at_rest(start_time, RideState::REST);
+        let station = Station { config, inputs, start_time, time: start_time, t_int: start_time, y, solver, fixed_step, evaluations: 0, random, ride };
         // refuse a start that is already impossible (for instance an offset through the gas)
         station.config.evaluate(start_time, &station.y, &station.inputs, station.random.as_ref()).map_err(|Breakdown::GasExhausted { volume }| {
             refuse("init.hullOffset", p.init_hull_offset, format!("the initial state drives the gas volume to {volume} m³"))
@@ -607,6 +602,7 @@ impl Station {
     /// Replace the mechanical state (tests, linearisation checks).
     pub fn set_mechanical_state(&mut self, z: f64, q: f64, zd: f64, qd: f64) {
         self.y = self.state();
+        self.ride = RideTrack::at_rest(self.time, self.ride_state());
         self.t_int = self.time;
         self.y[Z] = z;
         self.y[Q] = q;
@@ -635,7 +631,16 @@ impl Station {
         }
     }
 
+    /// The ride filters at the communication time.
+    pub fn ride_state(&self) -> RideState {
+        self.ride.at(&self.config.ride, self.time)
+    }
+
     /// Advance to exactly `t_end`. On failure the station stays at its last good time.
+    ///
+    /// The integrator lands on the road's breakpoints (the start of a profile, the end of a
+    /// bump) and its step is capped by the road's shortest feature only where the road has
+    /// features (`Road::segment`).
     pub fn advance(&mut self, t_end: f64) -> Result<(), StepFailure> {
         if self.solver.dense_enabled && self.fixed_step.is_none() {
             return self.advance_dense(t_end);
@@ -644,10 +649,30 @@ impl Station {
         let mut y = self.y;
         let mut solver = self.solver;
         let mut evaluations = self.evaluations;
+        let mut ride = self.ride;
+        let filters = &self.config.ride;
         let sys = System { config: &self.config, inputs: &self.inputs, random: self.random.as_ref() };
         let result = match self.fixed_step {
-            None => solver.advance(&sys, &mut t, &mut y, t_end),
-            Some(h) => rk4_advance(&sys, &mut t, &mut y, t_end, h).map(|n| evaluations += n),
+            None => {
+                let mut on_step = |a: &Accepted<'_, NS>| ride.push(filters, a.t, a.h, a.t_new, a.derivative_cubic(ZD));
+                let mut result = Ok(());
+                while t < t_end {
+                    let (cap, breakpoint) = self.config.road.segment(t);
+                    solver.h_max = cap;
+                    let target = if lands_before(breakpoint, t_end) { breakpoint } else { t_end };
+                    result = solver.advance(&sys, &mut t, &mut y, target, &mut on_step);
+                    if result.is_err() {
+                        break;
+                    }
+                }
+                result
+            }
+            Some(h) => rk4_advance(&sys, &mut t, &mut y, t_end, h, &mut |t0, dt, t1, k1, mid, k4| {
+                // the quadratic through the stage derivatives of ż at the start, middle and end
+                let (a0, am, a1) = (k1[ZD], mid[ZD], k4[ZD]);
+                ride.push(filters, t0, dt, t1, [a0, -3.0 * a0 + 4.0 * am - a1, 2.0 * a0 - 4.0 * am + 2.0 * a1, 0.0])
+            })
+            .map(|n| evaluations += n),
         };
         if let Err(reason) = result {
             return Err(StepFailure { last_good_time: self.time, reason });
@@ -657,6 +682,7 @@ impl Station {
         self.y = y;
         self.solver = solver;
         self.evaluations = evaluations;
+        self.ride = ride;
         Ok(())
     }
 
@@ -664,22 +690,42 @@ impl Station {
     /// steps, past the communication point when it wants, and the outputs at the
     /// communication point come from its continuous extension.
     fn advance_dense(&mut self, t_end: f64) -> Result<(), StepFailure> {
-        // Work in place; a failure rolls back to the state at the communication time (160
-        // bytes) rather than to a copy of the whole integrator (4 KB per step).
+        // Work in place; a failure rolls back to the state at the communication time (48
+        // bytes and the filters) rather than to a copy of the whole integrator.
         let (t0, evaluations) = (self.time, self.solver.stats);
         let mut t = self.t_int;
         let mut y = self.y;
         if t < t_end {
             let before = self.state();
-            let solver = &mut self.solver;
-            let sys = System { config: &self.config, inputs: &self.inputs, random: self.random.as_ref() };
-            if let Err(reason) = solver.advance_past(&sys, &mut t, &mut y, t_end) {
+            let ride_before = self.ride;
+            let result = {
+                let Station { config, inputs, random, solver, ride, .. } = &mut *self;
+                let sys = System { config, inputs, random: random.as_ref() };
+                let filters = &config.ride;
+                let mut on_step = |a: &Accepted<'_, NS>| ride.push(filters, a.t, a.h, a.t_new, a.derivative_cubic(ZD));
+                let mut result = Ok(());
+                while t < t_end {
+                    let (cap, breakpoint) = config.road.segment(t);
+                    solver.h_max = cap;
+                    result = if lands_before(breakpoint, t_end) {
+                        solver.advance(&sys, &mut t, &mut y, breakpoint, &mut on_step)
+                    } else {
+                        solver.advance_past(&sys, &mut t, &mut y, t_end, breakpoint.max(t_end), &mut on_step)
+                    };
+                    if result.is_err() {
+                        break;
+                    }
+                }
+                result
+            };
+            if let Err(reason) = result {
                 // the station reads as it was at t0; only restoring an FMU state or a
                 // reset continues from here (fmi2DoStep is refused after fmi2Discard)
-                solver.invalidate();
-                solver.stats = evaluations;
+                self.solver.invalidate();
+                self.solver.stats = evaluations;
                 self.y = before;
                 self.t_int = t0;
+                self.ride = RideTrack::at_rest(t0, ride_before.at(&self.config.ride, t0));
                 return Err(StepFailure { last_good_time: t0, reason });
             }
         }
@@ -723,7 +769,9 @@ impl Station {
         } else {
             unset()
         };
-        let (aw, _) = c.ride.outputs(&y[RIDE..RIDE + RIDE_STATES]);
+        let ride = if needs.ride { Some(self.ride_state()) } else { None };
+        let (aw, _) = ride.map_or((f64::NAN, f64::NAN), |r| c.ride.outputs(&r));
+        let (aw2, aw4, ap2) = ride.map_or((f64::NAN, f64::NAN, f64::NAN), |r| (r.aw2, r.aw4, r.ap2));
         let elapsed = self.time - self.start_time;
         let mean = |integral: f64| if elapsed > 0.0 { integral / elapsed } else { 0.0 };
         let s = &c.statics;
@@ -758,11 +806,11 @@ impl Station {
             hull_force_x: ev.hull_force_x,
             hull_moment: ev.hull_moment,
             ride_aw: aw,
-            // the quadratures of squares can dip a rounding error below zero (DOPRI5 has a
-            // negative weight): clamp them, they are non-negative by definition
-            ride_aw_rms: mean(y[I_AW2].max(0.0)).sqrt(),
-            ride_vdv: y[I_AW4].max(0.0).sqrt().sqrt(),
-            ride_absorbed_power: mean(y[I_AP].max(0.0)),
+            // the end-corrected trapezoid can dip a rounding error below zero: clamp, the
+            // integrals of squares are non-negative by definition
+            ride_aw_rms: mean(aw2.max(0.0)).sqrt(),
+            ride_vdv: aw4.max(0.0).sqrt().sqrt(),
+            ride_absorbed_power: mean(ap2.max(0.0)),
             energy_mechanical: if needs.energy { c.mechanical_energy(y, &ev) } else { f64::NAN },
             energy_dissipated: y[E_DISS],
             energy_external_work: y[W_EXT],

@@ -60,6 +60,35 @@ pub struct StepStats {
     pub evaluations: u64,
 }
 
+/// One accepted step, for observers that integrate something alongside (the ride filters).
+pub struct Accepted<'a, const N: usize> {
+    pub t: f64,
+    pub h: f64,
+    /// end of the step (exactly the landing time when the step landed)
+    pub t_new: f64,
+    pub y: &'a [f64; N],
+    /// stages k1, k3, k4, k5, k6, k7 (k2 has weight 0 in the solution and the extension)
+    pub k: [&'a [f64; N]; 6],
+    pub y_new: &'a [f64; N],
+}
+
+impl<const N: usize> Accepted<'_, N> {
+    /// The derivative of component `i` over the step as the cubic `d0 + d1·σ + d2·σ² + d3·σ³`
+    /// in σ = (t − t0)/h: the time derivative of the order-4 continuous extension
+    /// `r1 + σ·r2 + σ(1−σ)·r3 + σ²(1−σ)·r4 + σ²(1−σ)²·r5`. It equals k1 at σ = 0 and k7
+    /// at σ = 1, and its integral over the step is exactly `y_new − y`.
+    pub fn derivative_cubic(&self, i: usize) -> [f64; 4] {
+        let h = self.h;
+        let [k1, k3, k4, k5, k6, k7] = self.k;
+        let ydiff = self.y_new[i] - self.y[i];
+        let r3 = h * k1[i] - ydiff;
+        let r4 = ydiff - h * k7[i] - r3;
+        let r5 = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
+        // y = r1 + σ(r2 + r3) + σ²(r4 + r5 − r3) − σ³(r4 + 2r5) + σ⁴r5, with r2 + r3 = h·k1
+        [k1[i], 2.0 * (r4 + r5 - r3) / h, -3.0 * (r4 + 2.0 * r5) / h, 4.0 * r5 / h]
+    }
+}
+
 /// The stepper: tolerances, the step size carried to the next call, and the FSAL stage.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Dopri5<const N: usize> {
@@ -160,18 +189,22 @@ impl<const N: usize> Dopri5<N> {
     }
 
     /// Advance (t, y) to exactly `t_end`. On error, (t, y) hold the last accepted point.
-    pub fn advance<S: OdeSystem<N>>(&mut self, sys: &S, t: &mut f64, y: &mut [f64; N], t_end: f64) -> Result<(), SolverError<S::Error>> {
-        self.run(sys, t, y, t_end, true)
+    /// `on_step` sees every accepted step.
+    pub fn advance<S: OdeSystem<N>, O: FnMut(&Accepted<'_, N>)>(&mut self, sys: &S, t: &mut f64, y: &mut [f64; N], t_end: f64, on_step: &mut O) -> Result<(), SolverError<S::Error>> {
+        self.run(sys, t, y, t_end, t_end, on_step)
     }
 
-    /// Take natural steps until t ≥ `t_target` (the last step may pass it); read the
-    /// solution at `t_target` with `interpolate`. Needs `with_dense_output`.
-    pub fn advance_past<S: OdeSystem<N>>(&mut self, sys: &S, t: &mut f64, y: &mut [f64; N], t_target: f64) -> Result<(), SolverError<S::Error>> {
-        debug_assert!(self.dense_enabled);
-        self.run(sys, t, y, t_target, false)
+    /// Take natural steps until t ≥ `t_target` (the last step may pass it, but never
+    /// `barrier`: a step that would cross it lands on it); read the solution at `t_target`
+    /// with `interpolate`. Needs `with_dense_output`.
+    pub fn advance_past<S: OdeSystem<N>, O: FnMut(&Accepted<'_, N>)>(&mut self, sys: &S, t: &mut f64, y: &mut [f64; N], t_target: f64, barrier: f64, on_step: &mut O) -> Result<(), SolverError<S::Error>> {
+        debug_assert!(self.dense_enabled && barrier >= t_target);
+        self.run(sys, t, y, t_target, barrier, on_step)
     }
 
-    fn run<S: OdeSystem<N>>(&mut self, sys: &S, t: &mut f64, y: &mut [f64; N], t_end: f64, land: bool) -> Result<(), SolverError<S::Error>> {
+    /// Steps until t ≥ `t_end`, never crossing `land_at` (≥ `t_end`): a step within 1 % of
+    /// reaching it is stretched or shortened to land on it exactly.
+    fn run<S: OdeSystem<N>, O: FnMut(&Accepted<'_, N>)>(&mut self, sys: &S, t: &mut f64, y: &mut [f64; N], t_end: f64, land_at: f64, on_step: &mut O) -> Result<(), SolverError<S::Error>> {
         if !self.fsal {
             sys.derivative(*t, y, &mut self.k1).map_err(|reason| SolverError::Rejected { t: *t, reason })?;
             self.stats.evaluations += 1;
@@ -185,10 +218,10 @@ impl<const N: usize> Dopri5<N> {
         let mut y_new = [0.0; N];
         let mut last_failure = None;
         while *t < t_end {
-            let remaining = t_end - *t;
+            let remaining = land_at - *t;
             let natural = self.h.min(self.h_max);
             // Land exactly: take the rest in one step if it is within 1% of a full step.
-            let clamped = land && natural * 1.01 >= remaining;
+            let clamped = natural * 1.01 >= remaining;
             let h = if clamped { remaining } else { natural };
             if h <= 16.0 * f64::EPSILON * t.abs().max(1.0) {
                 if let Some(reason) = last_failure {
@@ -266,13 +299,14 @@ impl<const N: usize> Dopri5<N> {
                     self.t_old = *t;
                     self.h_last = h;
                 }
+                let t_new = if clamped { land_at } else { *t + h };
+                on_step(&Accepted { t: *t, h, t_new, y: &*y, k: [&k1, &k3, &k4, &k5, &k6, &k7], y_new: &y_new });
                 *y = y_new;
                 self.k1 = k7;
-                *t = if clamped { t_end } else { *t + h };
+                *t = t_new;
                 self.stats.accepted += 1;
                 last_failure = None;
-                // A step shortened to land on t_end may only lower the natural step size.
-                // A step shortened to land on t_end only lowers the natural step size when
+                // A step shortened to land only lowers the natural step size when
                 // the controller asks for a smaller step than the one just taken.
                 self.h = if !clamped { h * grow } else if grow < 1.0 { self.h.min(h * grow) } else { self.h };
             } else {
@@ -306,7 +340,7 @@ mod tests {
             let (mut t, mut y) = (0.0, [1.0, 0.0]);
             let mut worst: f64 = 0.0;
             for k in 1..=100 {
-                s.advance(&Oscillator, &mut t, &mut y, 0.1 * k as f64).unwrap();
+                s.advance(&Oscillator, &mut t, &mut y, 0.1 * k as f64, &mut |_| {}).unwrap();
                 assert_eq!(t, 0.1 * k as f64);
                 worst = worst.max((y[0] - t.cos()).abs()).max((y[1] + t.sin()).abs());
             }
@@ -322,7 +356,7 @@ mod tests {
         let err = |h: f64| {
             let mut s = Dopri5::new(1e3, [1e3; 2], h);
             let (mut t, mut y) = (0.0, [1.0, 0.0]);
-            s.advance(&Oscillator, &mut t, &mut y, 2.0).unwrap();
+            s.advance(&Oscillator, &mut t, &mut y, 2.0, &mut |_| {}).unwrap();
             (y[0] - 2.0f64.cos()).abs()
         };
         let (e1, e2) = (err(0.04), err(0.02));
@@ -334,10 +368,10 @@ mod tests {
     fn state_copies_and_resumes_bit_for_bit() {
         let mut a = Dopri5::new(1e-8, [1e-8; 2], 1.0);
         let (mut t, mut y) = (0.0, [1.0, 0.0]);
-        a.advance(&Oscillator, &mut t, &mut y, 1.0).unwrap();
+        a.advance(&Oscillator, &mut t, &mut y, 1.0, &mut |_| {}).unwrap();
         let (mut b, mut tb, mut yb) = (a, t, y);
-        a.advance(&Oscillator, &mut t, &mut y, 3.0).unwrap();
-        b.advance(&Oscillator, &mut tb, &mut yb, 3.0).unwrap();
+        a.advance(&Oscillator, &mut t, &mut y, 3.0, &mut |_| {}).unwrap();
+        b.advance(&Oscillator, &mut tb, &mut yb, 3.0, &mut |_| {}).unwrap();
         assert_eq!(y, yb);
         assert_eq!(a, b);
     }
@@ -349,7 +383,7 @@ mod tests {
         let mut worst: f64 = 0.0;
         for k in 1..=400 {
             let target = 0.01 * k as f64;
-            s.advance_past(&Oscillator, &mut t, &mut y, target).unwrap();
+            s.advance_past(&Oscillator, &mut t, &mut y, target, f64::INFINITY, &mut |_| {}).unwrap();
             assert!(t >= target);
             let yi = s.interpolate(target);
             worst = worst.max((yi[0] - target.cos()).abs()).max((yi[1] + target.sin()).abs());
@@ -358,14 +392,50 @@ mod tests {
         assert!(s.stats.accepted < 200, "steps are not tied to the output grid: {}", s.stats.accepted);
     }
 
+    /// The derivative cubic of each step reproduces the derivative (−sin t for y0 = cos t)
+    /// inside the step, and integrates to the step's increment exactly.
+    #[test]
+    fn derivative_cubic_follows_the_derivative() {
+        let mut s = Dopri5::new(1e-9, [1e-9; 2], 1.0);
+        let (mut t, mut y) = (0.0, [1.0, 0.0]);
+        let mut worst: f64 = 0.0;
+        let mut worst_integral: f64 = 0.0;
+        s.advance(&Oscillator, &mut t, &mut y, 5.0, &mut |a: &Accepted<'_, 2>| {
+            let d = a.derivative_cubic(0);
+            for j in 0..=10 {
+                let sg = j as f64 / 10.0;
+                let u = d[0] + sg * (d[1] + sg * (d[2] + sg * d[3]));
+                worst = worst.max((u + (a.t + sg * a.h).sin()).abs());
+            }
+            let integral = a.h * (d[0] + d[1] / 2.0 + d[2] / 3.0 + d[3] / 4.0);
+            worst_integral = worst_integral.max((integral - (a.y_new[0] - a.y[0])).abs());
+        })
+        .unwrap();
+        assert!(worst < 1e-6, "derivative cubic error {worst}");
+        assert!(worst_integral < 1e-15, "integral mismatch {worst_integral}");
+    }
+
+    /// A barrier is never crossed: the step that would cross it lands on it.
+    #[test]
+    fn steps_land_on_a_barrier() {
+        let mut s = Dopri5::new(1e-6, [1e-6; 2], 10.0).with_dense_output();
+        let (mut t, mut y) = (0.0, [1.0, 0.0]);
+        let mut ends = vec![];
+        s.advance_past(&Oscillator, &mut t, &mut y, 0.5, 0.7371, &mut |a: &Accepted<'_, 2>| ends.push(a.t_new)).unwrap();
+        assert!(t >= 0.5 && t <= 0.7371);
+        s.advance_past(&Oscillator, &mut t, &mut y, 0.7371, 0.7371, &mut |a: &Accepted<'_, 2>| ends.push(a.t_new)).unwrap();
+        assert_eq!(t, 0.7371);
+        assert!(ends.iter().all(|&e| e <= 0.7371));
+    }
+
     #[test]
     fn short_landing_steps_do_not_shrink_the_natural_step() {
         let mut s = Dopri5::new(1e-6, [1e-6; 2], 10.0);
         let (mut t, mut y) = (0.0, [1.0, 0.0]);
-        s.advance(&Oscillator, &mut t, &mut y, 1.0).unwrap();
+        s.advance(&Oscillator, &mut t, &mut y, 1.0, &mut |_| {}).unwrap();
         let natural = s.step_size();
         for k in 1..=50 {
-            s.advance(&Oscillator, &mut t, &mut y, 1.0 + 1e-4 * k as f64).unwrap();
+            s.advance(&Oscillator, &mut t, &mut y, 1.0 + 1e-4 * k as f64, &mut |_| {}).unwrap();
         }
         assert!(s.step_size() >= 0.5 * natural, "{} vs {}", s.step_size(), natural);
     }

@@ -14,7 +14,7 @@
 mod dopri5;
 mod rk4;
 
-pub use dopri5::{Dopri5, StepStats};
+pub use dopri5::{Accepted, Dopri5, StepStats};
 pub use rk4::rk4_advance;
 
 /// An ODE `y' = f(t, y)` with `N` states. The error type lets a right-hand side refuse a

@@ -5,7 +5,9 @@ use super::{OdeSystem, SolverError};
 
 /// Advance (t, y) to exactly `t_end` with steps of at most `h`. Returns the number of
 /// right-hand-side evaluations. On error, (t, y) hold the last completed step.
-pub fn rk4_advance<const N: usize, S: OdeSystem<N>>(sys: &S, t: &mut f64, y: &mut [f64; N], t_end: f64, h: f64) -> Result<u64, SolverError<S::Error>> {
+/// `on_step(t, dt, t_new, k1, (k2 + k3)/2, k4)` sees every completed step: the stage
+/// derivatives at its start, middle and end.
+pub fn rk4_advance<const N: usize, S: OdeSystem<N>, O: FnMut(f64, f64, f64, &[f64; N], &[f64; N], &[f64; N])>(sys: &S, t: &mut f64, y: &mut [f64; N], t_end: f64, h: f64, on_step: &mut O) -> Result<u64, SolverError<S::Error>> {
     let (mut k1, mut k2, mut k3, mut k4, mut ys) = ([0.0; N], [0.0; N], [0.0; N], [0.0; N], [0.0; N]);
     let mut evaluations = 0;
     while *t < t_end {
@@ -33,8 +35,14 @@ pub fn rk4_advance<const N: usize, S: OdeSystem<N>>(sys: &S, t: &mut f64, y: &mu
         if !ys.iter().all(|v| v.is_finite()) {
             return Err(SolverError::NonFinite { t: *t + dt });
         }
+        let t_new = if last { t_end } else { *t + dt };
+        let mut mid = [0.0; N];
+        for i in 0..N {
+            mid[i] = 0.5 * (k2[i] + k3[i]);
+        }
+        on_step(*t, dt, t_new, &k1, &mid, &k4);
         *y = ys;
-        *t = if last { t_end } else { *t + dt };
+        *t = t_new;
     }
     Ok(evaluations)
 }
@@ -56,7 +64,7 @@ mod tests {
     fn converges_at_fourth_order_and_lands_exactly() {
         let err = |h: f64| {
             let (mut t, mut y) = (0.0, [1.0]);
-            rk4_advance(&Decay, &mut t, &mut y, 1.05, h).unwrap();
+            rk4_advance(&Decay, &mut t, &mut y, 1.05, h, &mut |_, _, _, _, _, _| {}).unwrap();
             assert_eq!(t, 1.05);
             (y[0] - (-1.05f64).exp()).abs()
         };

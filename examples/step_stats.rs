@@ -1,0 +1,18 @@
+//! Integrator work for 4 s of the default bump at 1 ms communication steps, per tolerance:
+//!     cargo run --release --example step_stats
+use tracked_station::physics::station::{Inputs, Station};
+use tracked_station::physics::Params;
+
+fn main() {
+    for tol in [1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10] {
+        let mut s = Station::new(&Params::default(), Inputs::default(), 0.0, Some(tol)).unwrap();
+        let t0 = std::time::Instant::now();
+        for k in 1..=4000 {
+            s.advance(k as f64 * 1e-3).unwrap();
+            std::hint::black_box(s.outputs_for(Default::default()).hull_z);
+        }
+        let el = t0.elapsed();
+        let (stats, _) = s.work();
+        println!("tol {tol:e}: {stats:?}  {:.3} ms", el.as_secs_f64() * 1e3);
+    }
+}
