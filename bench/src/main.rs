@@ -222,7 +222,7 @@ fn main() {
         let inst = Instance::new(api, Scenario { name: "bump", random: false }, 0.0);
         let vr = vr_of("hull.z").unwrap();
         let mut z = 0.0;
-        let n = 1_000_000;
+        let n: usize = std::env::var("FLOOR_N").ok().and_then(|s| s.parse().ok()).unwrap_or(1_000_000);
         let h = 1e-9;
         inst.step(0.0, 0.01);
         let t0 = Instant::now();
@@ -233,6 +233,25 @@ fn main() {
             }
         }
         println!("interface floor: {:.1} ns per doStep + getReal(hull.z) without an integration step", t0.elapsed().as_nanos() as f64 / n as f64);
+        return;
+    }
+    if args.iter().any(|a| a == "--lifecycle") {
+        // fmi2Instantiate … fmi2ExitInitializationMode + fmi2FreeInstance, no step
+        let n: usize = std::env::var("LIFE_N").ok().and_then(|s| s.parse().ok()).unwrap_or(2000);
+        let name = CString::new("life").unwrap();
+        let g = CString::new(guid()).unwrap();
+        let cb = Callbacks { logger: std::ptr::null(), allocate: std::ptr::null(), free: std::ptr::null(), step_finished: std::ptr::null(), env: std::ptr::null_mut() };
+        let t0 = Instant::now();
+        for _ in 0..n {
+            unsafe {
+                let c = (api.instantiate)(name.as_ptr(), 1, g.as_ptr(), std::ptr::null(), &cb, 0, 0);
+                (api.setup)(c, 1, 1e-6, 0.0, 0, 0.0);
+                (api.enter)(c);
+                (api.exit)(c);
+                (api.free)(c);
+            }
+        }
+        println!("lifecycle: {:.1} µs per instantiate + initialise + free", t0.elapsed().as_secs_f64() * 1e6 / n as f64);
         return;
     }
     if let Some(i) = args.iter().position(|a| a == "--work-precision") {

@@ -167,7 +167,7 @@ fn ok(r: Result<(), Failure>) -> Result<Status, Failure> {
 }
 
 fn null_argument(what: &str) -> Failure {
-    Failure { status: Status::Error, message: format!("{what} is NULL") }
+    Failure::new(Status::Error, format!("{what} is NULL"))
 }
 
 /// A slice from a C array, or an error naming the argument when it is NULL with n > 0.
@@ -404,7 +404,7 @@ pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueRef
             slice_mut(value, nvr, "value[]")?;
             match vrs.first() {
                 None => Ok(Status::Ok),
-                Some(v) => Err(Failure { status: Status::Error, message: format!("value reference {v} is not a String: this FMU has no String variables") }),
+                Some(v) => Err(Failure::new(Status::Error, format!("value reference {v} is not a String: this FMU has no String variables"))),
             }
         })
     }
@@ -451,7 +451,7 @@ pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueRef
             slice(value, nvr, "value[]")?;
             match vrs.first() {
                 None => Ok(Status::Ok),
-                Some(v) => Err(Failure { status: Status::Error, message: format!("value reference {v} is not a String: this FMU has no String variables") }),
+                Some(v) => Err(Failure::new(Status::Error, format!("value reference {v} is not a String: this FMU has no String variables"))),
             }
         })
     }
@@ -482,14 +482,14 @@ unsafe fn store(target: *mut fmi2FMUstate, snapshot: Snapshot) -> Result<Status,
         match state_box(*target) {
             Some(b) => b.snapshot = snapshot,
             None if (*target).is_null() => *target = Box::into_raw(Box::new(StateBox { magic: STATE_MAGIC, snapshot })) as fmi2FMUstate,
-            None => return Err(Failure { status: Status::Error, message: "*FMUstate is neither NULL nor an FMU state of this FMU".into() }),
+            None => return Err(Failure::new(Status::Error, "*FMUstate is neither NULL nor an FMU state of this FMU")),
         }
     }
     Ok(Status::Ok)
 }
 
 fn foreign_state() -> Failure {
-    Failure { status: Status::Error, message: "FMUstate is NULL or not an FMU state of this FMU".into() }
+    Failure::new(Status::Error, "FMUstate is NULL or not an FMU state of this FMU")
 }
 
 /// # Safety
@@ -570,7 +570,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, FMUstate: fmi2F
             let b = state_box(FMUstate).ok_or_else(foreign_state)?;
             let bytes = Instance::serialize(&b.snapshot);
             if size != bytes.len() {
-                return Err(Failure { status: Status::Error, message: format!("size = {size} bytes, but the serialized state takes {} (fmi2SerializedFMUstateSize)", bytes.len()) });
+                return Err(Failure::new(Status::Error, format!("size = {size} bytes, but the serialized state takes {} (fmi2SerializedFMUstateSize)", bytes.len())));
             }
             let out = slice_mut(serializedState as *mut u8, size, "serializedState")?;
             out.copy_from_slice(&bytes);
@@ -612,7 +612,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     // SAFETY: forwarded contract.
     unsafe {
         call(c, Function::GetDirectionalDerivative, |_| {
-            Err(Failure { status: Status::Error, message: "not provided by this FMU (providesDirectionalDerivative = false)".into() })
+            Err(Failure::new(Status::Error, "not provided by this FMU (providesDirectionalDerivative = false)"))
         })
     }
 }
@@ -638,7 +638,7 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(c: fmi2Component, _vr: *co
     // SAFETY: forwarded contract.
     unsafe {
         call(c, Function::GetRealOutputDerivatives, |_| {
-            Err(Failure { status: Status::Error, message: "output derivatives are not provided (maxOutputDerivativeOrder = 0)".into() })
+            Err(Failure::new(Status::Error, "output derivatives are not provided (maxOutputDerivativeOrder = 0)"))
         })
     }
 }
@@ -698,7 +698,7 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, s: c_int, _value
     // SAFETY: forwarded contract.
     unsafe {
         call(c, Function::GetIntegerStatus, |_| {
-            Err(Failure { status: Status::Error, message: format!("status kind {:?} is not an Integer status: this FMU has none", StatusKind::from_c(s)) })
+            Err(Failure::new(Status::Error, format!("status kind {:?} is not an Integer status: this FMU has none", StatusKind::from_c(s))))
         })
     }
 }
@@ -726,7 +726,7 @@ pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: c_int, _value:
     // SAFETY: forwarded contract.
     unsafe {
         call(c, Function::GetStringStatus, |_| {
-            Err(Failure { status: Status::Error, message: format!("status kind {:?} is not a String status: this FMU never returns fmi2Pending", StatusKind::from_c(s)) })
+            Err(Failure::new(Status::Error, format!("status kind {:?} is not a String status: this FMU never returns fmi2Pending", StatusKind::from_c(s))))
         })
     }
 }

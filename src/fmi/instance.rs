@@ -19,15 +19,34 @@ pub enum Status {
     Fatal = 4,
 }
 
-/// A call that did not succeed: its status and the reason, already in words.
+/// A call that did not succeed: its status and the reason, already in words. Boxed, so
+/// that `Result<(), Failure>` is one word on the fast paths that never fail.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Failure {
+pub struct Failure(Box<FailureText>);
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct FailureText {
     pub status: Status,
     pub message: String,
 }
 
+impl Failure {
+    #[cold]
+    pub fn new(status: Status, message: impl Into<String>) -> Failure {
+        Failure(Box::new(FailureText { status, message: message.into() }))
+    }
+}
+
+impl std::ops::Deref for Failure {
+    type Target = FailureText;
+    fn deref(&self) -> &FailureText {
+        &self.0
+    }
+}
+
+#[cold]
 fn error(message: impl Into<String>) -> Failure {
-    Failure { status: Status::Error, message: message.into() }
+    Failure::new(Status::Error, message)
 }
 
 /// Where messages go: (status, category, message). Built by the FFI layer around the
@@ -239,10 +258,10 @@ impl Instance {
 
     /// The station for reading calculated parameters and outputs; in Initialization Mode it
     /// is (re)built from the values set so far.
+    #[inline]
     fn station(&mut self) -> Result<&mut Station, Failure> {
         if self.core.station.is_none() {
-            self.core.station = Some(self.build()?);
-            self.core.inputs_changed = false;
+            self.build_station()?;
         }
         let core = &mut self.core;
         let st = core.station.as_mut().expect("built above");
@@ -284,6 +303,13 @@ impl Instance {
         Ok(())
     }
 
+    #[cold]
+    fn build_station(&mut self) -> Result<(), Failure> {
+        self.core.station = Some(self.build()?);
+        self.core.inputs_changed = false;
+        Ok(())
+    }
+
     // ---- values ----------------------------------------------------------------------
 
     fn variable(vr: u32, want: BaseType, call: &str) -> Result<&'static Variable, Failure> {
@@ -300,17 +326,18 @@ impl Instance {
 
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
         let mut outputs: Option<Outputs> = None;
-        // compute only the output groups asked for in this call
-        let needs = vrs.iter().filter_map(|&vr| by_vr(vr)).fold(Needs::NONE, |n, v| n.union(v.needs));
+        // compute only the output groups asked for in this call (none for state outputs)
+        let needs = || vrs.iter().filter_map(|&vr| by_vr(vr)).fold(Needs::NONE, |n, v| n.union(v.needs));
         for (k, &vr) in vrs.iter().enumerate() {
             let v = Self::variable(vr, BaseType::Real, "fmi2GetReal")?;
             values[k] = match v.kind {
                 Kind::RealParameter { get, .. } => get(&self.core.params),
                 Kind::RealInput { get, .. } => get(&self.core.inputs),
                 Kind::RealCalculated(get) => get(&self.station()?.config),
+                Kind::RealOutput(_) if v.state.is_some() => self.station()?.component(v.state.expect("checked")),
                 Kind::RealOutput(get) => {
                     if outputs.is_none() {
-                        outputs = Some(self.outputs(needs)?);
+                        outputs = Some(self.outputs(needs())?);
                     }
                     get(outputs.as_ref().expect("set above"))
                 }
@@ -463,11 +490,13 @@ impl Instance {
             }
             t_end = t_end.min(stop);
         }
-        for v in inputs() {
-            if let Kind::RealInput { get, .. } = v.kind {
-                let x = get(&self.core.inputs);
-                if !x.is_finite() {
-                    return Err(error(format!("input {} = {x} is not a finite number; the step is refused and the state is unchanged at t = {t} s", v.name)));
+        if !self.core.inputs.all_finite() {
+            for v in inputs() {
+                if let Kind::RealInput { get, .. } = v.kind {
+                    let x = get(&self.core.inputs);
+                    if !x.is_finite() {
+                        return Err(error(format!("input {} = {x} is not a finite number; the step is refused and the state is unchanged at t = {t} s", v.name)));
+                    }
                 }
             }
         }
@@ -485,7 +514,7 @@ impl Instance {
             Err(fail) => {
                 self.core.state = State::StepFailed;
                 self.core.last_successful_time = fail.last_good_time;
-                Err(Failure { status: Status::Discard, message: fail.to_string() })
+                Err(Failure::new(Status::Discard, fail.to_string()))
             }
         }
     }

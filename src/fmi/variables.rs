@@ -3,7 +3,7 @@
 //! it, get/set dispatch goes through it, and start values are read from
 //! `Params::default()` and `Inputs::default()` through the same accessors.
 
-use crate::physics::station::{Config, Inputs, Needs, Outputs};
+use crate::physics::station::{self, Config, Inputs, Needs, Outputs};
 use crate::physics::Params;
 
 /// How a variable is read and written.
@@ -41,6 +41,9 @@ pub struct Variable {
     pub max: Option<f64>,
     /// for outputs: what must be computed to read it
     pub needs: Needs,
+    /// for outputs that are a state of the integrator in every model (hull.z, hull.v and
+    /// the energy integrals): its index, read without computing the other outputs
+    pub state: Option<usize>,
 }
 
 impl Variable {
@@ -113,6 +116,7 @@ macro_rules! real_param {
             min: $min,
             max: $max,
             needs: Needs::NONE,
+            state: None,
         }
     };
 }
@@ -129,6 +133,7 @@ macro_rules! enum_param {
             min: None,
             max: None,
             needs: Needs::NONE,
+            state: None,
         }
     };
 }
@@ -145,6 +150,7 @@ macro_rules! int_param {
             min: $min,
             max: $max,
             needs: Needs::NONE,
+            state: None,
         }
     };
 }
@@ -161,13 +167,14 @@ macro_rules! input {
             min: None,
             max: None,
             needs: Needs::NONE,
+            state: None,
         }
     };
 }
 
 macro_rules! calculated {
     ($name:literal, $get:expr, $unit:literal, $display:expr, $desc:literal) => {
-        Variable { name: $name, kind: Kind::RealCalculated($get), unit: Some($unit), display_unit: $display, description: $desc, depends_on: &[], min: None, max: None, needs: Needs::NONE }
+        Variable { name: $name, kind: Kind::RealCalculated($get), unit: Some($unit), display_unit: $display, description: $desc, depends_on: &[], min: None, max: None, needs: Needs::NONE, state: None }
     };
 }
 
@@ -176,7 +183,14 @@ macro_rules! output {
         output!($name, $field, $unit, $display, $deps, $desc, Needs::FORCES)
     };
     ($name:literal, $field:ident, $unit:expr, $display:expr, $deps:expr, $desc:literal, $needs:expr) => {
-        Variable { name: $name, kind: Kind::RealOutput(|o| o.$field), unit: $unit, display_unit: $display, description: $desc, depends_on: $deps, min: None, max: None, needs: $needs }
+        Variable { name: $name, kind: Kind::RealOutput(|o| o.$field), unit: $unit, display_unit: $display, description: $desc, depends_on: $deps, min: None, max: None, needs: $needs, state: None }
+    };
+}
+
+/// An output that is the integrator's state component `$state`.
+macro_rules! state_output {
+    ($name:literal, $field:ident, $unit:expr, $deps:expr, $desc:literal, $state:expr) => {
+        Variable { name: $name, kind: Kind::RealOutput(|o| o.$field), unit: $unit, display_unit: None, description: $desc, depends_on: $deps, min: None, max: None, needs: Needs::NONE, state: Some($state) }
     };
 }
 
@@ -242,8 +256,8 @@ pub static VARIABLES: &[Variable] = &[
     calculated!("equiv.dampingBump", |c| c.equivalent.damping_bump, "N.s/m", None, "equivalent vertical damping in bump"),
     calculated!("equiv.dampingRebound", |c| c.equivalent.damping_rebound, "N.s/m", None, "equivalent vertical damping in rebound"),
     calculated!("equiv.naturalFrequency", |c| c.equivalent.natural_frequency, "Hz", None, "hull natural frequency of the equivalent model, sqrt(k_eq/Ms)/2pi"),
-    output!("hull.z", hull_z, Some("m"), None, &["hull.zIn"], "hull (sprung mass CG) vertical displacement from static", Needs::NONE),
-    output!("hull.v", hull_v, Some("m/s"), None, &["hull.vIn"], "hull vertical velocity", Needs::NONE),
+    state_output!("hull.z", hull_z, Some("m"), &["hull.zIn"], "hull (sprung mass CG) vertical displacement from static", station::Z),
+    state_output!("hull.v", hull_v, Some("m/s"), &["hull.vIn"], "hull vertical velocity", station::ZD),
     output!("hull.a", hull_a, Some("m/s2"), None, HULL_ROAD, "hull vertical acceleration"),
     output!("arm.angle", arm_angle, Some("rad"), DEG, &[], "arm angle theta", Needs::NONE),
     output!("arm.angularVelocity", arm_angular_velocity, Some("rad/s"), None, &[], "arm angular velocity", Needs::NONE),
@@ -266,6 +280,7 @@ pub static VARIABLES: &[Variable] = &[
         min: None,
         max: None,
         needs: Needs::FORCES,
+        state: None,
     },
     output!("stop.torque", stop_torque, Some("N.m"), None, &[], "stop torque on the arm, positive in the +theta sense"),
     output!("road.z", road_z, Some("m"), None, &["road.zIn"], "road height actually applied"),
@@ -278,8 +293,8 @@ pub static VARIABLES: &[Variable] = &[
     output!("ride.vdv", ride_vdv, Some("m/s1.75"), None, &[], "vibration dose value of ride.aw since the start", Needs::RIDE),
     output!("ride.absorbedPower", ride_absorbed_power, Some("W"), None, &[], "vertical absorbed power (6-watt criterion), running mean since the start", Needs::RIDE),
     output!("energy.mechanical", energy_mechanical, Some("J"), None, CONTACT, "kinetic + gravity + gas + contact + stop energy", Needs::ENERGY),
-    output!("energy.dissipated", energy_dissipated, Some("J"), None, &[], "work dissipated by the damper, the contact and the stops", Needs::NONE),
-    output!("energy.externalWork", energy_external_work, Some("J"), None, &[], "work done on the station by the road (and in hullDriven by the hull)", Needs::NONE),
+    state_output!("energy.dissipated", energy_dissipated, Some("J"), &[], "work dissipated by the damper, the contact and the stops", station::E_DISS),
+    state_output!("energy.externalWork", energy_external_work, Some("J"), &[], "work done on the station by the road (and in hullDriven by the hull)", station::W_EXT),
 ];
 
 /// Items of an enumeration type: (name, value, description).

@@ -9,7 +9,8 @@
 //! The search domain is the physically possible travel: cos θ > 0 (the arm trails), the
 //! strut between its two dead centres on the branch that contains the stops (l' > 0), and
 //! gas volume > 0. f is sampled on a grid to bracket the stable roots; the root nearest to
-//! the stops' travel is refined by Newton's method safeguarded by bisection.
+//! the stops' travel (inside it when there is one, then the lowest) is refined by Newton's
+//! method safeguarded by bisection.
 
 use super::gas_spring::GasSpring;
 use super::kinematics::Geometry;
@@ -65,21 +66,35 @@ pub fn static_angle(geom: &Geometry, gas: &GasSpring, stops: &Stops, inertia: &I
     let target = |a: f64| {
         if a < stops.bump_angle { stops.bump_angle - a } else if a > stops.rebound_angle { a - stops.rebound_angle } else { 0.0 }
     };
-    let mut best: Option<(f64, f64, f64)> = None; // (distance to the travel, a, b)
-    let mut prev = (at(0), torque(geom, gas, stops, inertia, g, at(0)));
-    for k in 1..=SAMPLES {
-        let a = at(k);
-        let cur = (a, torque(geom, gas, stops, inertia, g, a));
-        if let (Some((fa, _)), Some((fb, _))) = (prev.1, cur.1) {
-            if fa > 0.0 && fb <= 0.0 {
-                let d = target(0.5 * (prev.0 + cur.0));
-                if best.map_or(true, |(bd, _, _)| d < bd) {
-                    best = Some((d, prev.0, cur.0));
+    // The scan keeps the stable bracket nearest to the stops' travel, the lowest first
+    // among equals. A bracket whose midpoint lies inside the travel (distance 0) cannot be
+    // beaten, and its ends lie within one grid interval of the travel: scan those grid
+    // points first (a quarter of the grid for the default travel) and the whole grid only
+    // when they hold no such bracket. Same grid, same answer as the full scan.
+    let scan = |from: usize, to: usize, inside_only: bool| {
+        let mut best: Option<(f64, f64, f64)> = None; // (distance to the travel, a, b)
+        let mut prev = (at(from), torque(geom, gas, stops, inertia, g, at(from)));
+        for k in from + 1..=to {
+            let a = at(k);
+            let cur = (a, torque(geom, gas, stops, inertia, g, a));
+            if let (Some((fa, _)), Some((fb, _))) = (prev.1, cur.1) {
+                if fa > 0.0 && fb <= 0.0 {
+                    let d = target(0.5 * (prev.0 + cur.0));
+                    if (!inside_only || d == 0.0) && best.map_or(true, |(bd, _, _)| d < bd) {
+                        best = Some((d, prev.0, cur.0));
+                        if inside_only {
+                            break;
+                        }
+                    }
                 }
             }
+            prev = cur;
         }
-        prev = cur;
-    }
+        best
+    };
+    let index = |angle: f64| ((angle - lo - margin) / (hi - lo - 2.0 * margin) * SAMPLES as f64).clamp(0.0, SAMPLES as f64);
+    let (k_lo, k_hi) = (index(stops.bump_angle).floor() as usize, index(stops.rebound_angle).ceil() as usize);
+    let best = scan(k_lo, k_hi, true).or_else(|| scan(0, SAMPLES, false));
     let (_, mut a, mut b) = best.ok_or(fail)?;
     // Safeguarded Newton on [a, b] with f(a) > 0 ≥ f(b).
     let mut x = 0.5 * (a + b);

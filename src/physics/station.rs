@@ -59,6 +59,15 @@ pub struct Inputs {
     pub hull: HullInput,
 }
 
+impl Inputs {
+    /// True when every real input is a finite number.
+    #[inline]
+    pub fn all_finite(&self) -> bool {
+        let (r, h) = (&self.road, &self.hull);
+        [r.z, r.dz, h.z, h.v, h.a].iter().all(|x| x.is_finite())
+    }
+}
+
 /// Values fixed by the parameters (SPEC §5, §6): the calculated parameters.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StaticState {
@@ -599,6 +608,12 @@ impl Station {
         }
     }
 
+    /// One state component at the communication time.
+    #[inline]
+    pub fn component(&self, i: usize) -> f64 {
+        if self.t_int > self.time { self.solver.interpolate_component(self.time, i) } else { self.y[i] }
+    }
+
     /// Replace the mechanical state (tests, linearisation checks).
     pub fn set_mechanical_state(&mut self, z: f64, q: f64, zd: f64, qd: f64) {
         self.y = self.state();
@@ -641,10 +656,20 @@ impl Station {
     /// The integrator lands on the road's breakpoints (the start of a profile, the end of a
     /// bump) and its step is capped by the road's shortest feature only where the road has
     /// features (`Road::segment`).
+    #[inline]
     pub fn advance(&mut self, t_end: f64) -> Result<(), StepFailure> {
         if self.solver.dense_enabled && self.fixed_step.is_none() {
+            if self.t_int >= t_end {
+                // inside the last step: only the communication time moves
+                self.time = t_end;
+                return Ok(());
+            }
             return self.advance_dense(t_end);
         }
+        self.advance_landing(t_end)
+    }
+
+    fn advance_landing(&mut self, t_end: f64) -> Result<(), StepFailure> {
         let mut t = self.time;
         let mut y = self.y;
         let mut solver = self.solver;

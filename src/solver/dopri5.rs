@@ -147,6 +147,15 @@ impl<const N: usize> Dopri5<N> {
         y
     }
 
+    /// Component `i` of `interpolate(t)`.
+    #[inline]
+    pub fn interpolate_component(&self, t: f64, i: usize) -> f64 {
+        let theta = if self.h_last > 0.0 { (t - self.t_old) / self.h_last } else { 1.0 };
+        let theta1 = 1.0 - theta;
+        let r = &self.dense;
+        r[0][i] + theta * (r[1][i] + theta1 * (r[2][i] + theta * (r[3][i] + theta1 * r[4][i])))
+    }
+
     /// The system changed at the current point (new inputs): re-evaluate the first stage.
     pub fn invalidate(&mut self) {
         self.fsal = false;
