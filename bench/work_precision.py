@@ -6,8 +6,12 @@ written in numpy, and the MuJoCo multibody model at several fixed steps.
     .venv/bin/python bench/work_precision.py [--out bench/results]
 
 Error: max |hull.z − reference| over the 1 ms grid, relative to the peak |hull.z|; the
-reference is the FMU at tolerance 1e-12, checked against MuJoCo at 10 µs. CPU: process time,
-median of repetitions. Writes work_precision.json and work_precision.png.
+reference is the FMU at tolerance 1e-12, checked against MuJoCo at 10 µs. CPU: process time
+of a whole run, set-up included on both sides (the FMU from fmi2Instantiate to
+fmi2FreeInstance; scipy from building the equations and the static state to the solution).
+The machine is shared, so the FMU and scipy are timed in alternating rounds, and each
+ratio is the median over the rounds of the ratio measured within a round.
+Writes work_precision.json and work_precision.png.
 """
 
 import argparse
@@ -118,7 +122,8 @@ def paper_equations(with_filters=False):
         aw, yap = FC1 @ xf[:8], FC2 @ xf[8:]
         return np.concatenate([mech, dxf, [aw * aw, aw**4, yap * yap]])
 
-    FA, FB, FC1, FC2 = ride_filters()
+    if with_filters:
+        FA, FB, FC1, FC2 = ride_filters()
     return rhs, ths
 
 
@@ -131,38 +136,79 @@ def timed(fn, reps):
     return float(np.median(times)), out
 
 
+def fmu_round(reps):
+    """One timing round of the FMU at every tolerance (native harness, C ABI)."""
+    env = {"BENCH_REPS": str(reps), "PATH": "/usr/bin:/bin", "WP_TIMES_ONLY": "1"}
+    d = ROOT / "bench" / "results" / "trajectories"
+    subprocess.run([str(ROOT / "target" / "release" / "bench"), "--work-precision", str(d)], check=True, env=env)
+    return {row["tolerance"]: row["cpu_s"] for row in json.loads((d / "fmu_times.json").read_text())}
+
+
+def scipy_run(rtol, with_filters):
+    """A whole scipy run: the equations and static state, then solve_ivp on the 1 ms grid."""
+    rhs, ths = paper_equations(with_filters)
+    y0 = [0.0, ths, 0.0, 0.0] + ([0.0] * 14 if with_filters else [])
+    return solve_ivp(rhs, (0.0, T_END), y0, method="RK45", rtol=rtol, atol=rtol * 1e-2, t_eval=GRID)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", default=str(ROOT / "bench" / "results"))
     parser.add_argument("--reps", type=int, default=5)
+    parser.add_argument("--rounds", type=int, default=5, help="alternating FMU/scipy timing rounds")
+    parser.add_argument("--no-mujoco", action="store_true", help="skip the MuJoCo runs (a minute)")
     args = parser.parse_args()
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     traj = out / "trajectories"
-    subprocess.run([str(ROOT / "target" / "release" / "bench"), "--work-precision", str(traj)], check=True, env={"BENCH_REPS": str(args.reps), "PATH": "/usr/bin:/bin"})
-    fmu_times = json.loads((traj / "fmu_times.json").read_text())
+    # trajectories (errors) once; the timings come from the rounds below
+    subprocess.run([str(ROOT / "target" / "release" / "bench"), "--work-precision", str(traj)], check=True, env={"BENCH_REPS": "1", "PATH": "/usr/bin:/bin"})
     files = {float(f.stem[4:]): f for f in traj.glob("fmu_*.csv")}
     load = lambda tol: np.loadtxt(files[min(files, key=lambda k: abs(math.log(k / tol)))], delimiter=",", skiprows=1)[:, 1]  # noqa: E731
     ref = load(1e-12)
     peak = np.abs(ref).max()
     err = lambda z: float(np.abs(z - ref).max() / peak)  # noqa: E731
-    results = {"fmu": [], "scipy_rk45": [], "scipy_rk45_with_ride_filters": [], "mujoco": []}
-    for row in fmu_times:
-        if row["tolerance"] > 1e-12:
-            results["fmu"].append({"setting": row["tolerance"], "cpu_s": row["cpu_s"], "error": err(load(row["tolerance"]))})
-    rhs, ths = paper_equations()
-    y0 = [0.0, ths, 0.0, 0.0]
-    for rtol in [1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9]:
-        cpu, sol = timed(lambda: solve_ivp(rhs, (0.0, T_END), y0, method="RK45", rtol=rtol, atol=rtol * 1e-2, t_eval=GRID), max(1, args.reps // 2))
-        results["scipy_rk45"].append({"setting": rtol, "cpu_s": cpu, "error": err(sol.y[0])})
-        print(f"scipy RK45 rtol {rtol:.0e}: {cpu * 1e3:9.1f} ms, error {results['scipy_rk45'][-1]['error']:.2e}")
-    rhs_f, _ = paper_equations(with_filters=True)
-    y0f = np.concatenate([y0, np.zeros(14)])
-    for rtol in [1e-3, 1e-5, 1e-7, 1e-9]:
-        cpu, sol = timed(lambda: solve_ivp(rhs_f, (0.0, T_END), y0f, method="RK45", rtol=rtol, atol=rtol * 1e-2, t_eval=GRID), 1)
-        results["scipy_rk45_with_ride_filters"].append({"setting": rtol, "cpu_s": cpu, "error": err(sol.y[0])})
-        print(f"scipy RK45 + ride filters rtol {rtol:.0e}: {cpu * 1e3:9.1f} ms, error {results['scipy_rk45_with_ride_filters'][-1]['error']:.2e}")
-    for dt in [1e-3, 5e-4, 2e-4, 1e-4, 5e-5, 2e-5, 1e-5]:
+    fmu_error = {tol: err(load(tol)) for tol in sorted(files) if tol > 1e-12}
+    scipy_settings = [1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9]
+    filter_settings = [1e-3, 1e-5, 1e-7, 1e-9]
+    scipy_error = {r: err(scipy_run(r, False).y[0]) for r in scipy_settings}
+    filter_error = {r: err(scipy_run(r, True).y[0]) for r in filter_settings}
+    rounds = []
+    for k in range(args.rounds):
+        fmu = fmu_round(args.reps)
+        sc = {}
+        for rtol in scipy_settings:
+            t0 = time.process_time()
+            scipy_run(rtol, False)
+            sc[rtol] = time.process_time() - t0
+        fl = {}
+        if k < 2:  # 0.2 s per run: two rounds
+            for rtol in filter_settings:
+                t0 = time.process_time()
+                scipy_run(rtol, True)
+                fl[rtol] = time.process_time() - t0
+        rounds.append({"fmu": fmu, "scipy_rk45": sc, "scipy_rk45_with_ride_filters": fl})
+        print(f"round {k + 1}: FMU 1e-4 {fmu[1e-4] * 1e3:.3f} ms, scipy 1e-3 {sc[1e-3] * 1e3:.1f} ms")
+
+    def cheapest_fmu(fmu_times, error):
+        """Cheapest FMU run (in one round) with an error at most `error`."""
+        ok = [fmu_times[t] for t, e in fmu_error.items() if e <= error]
+        return min(ok) if ok else None
+
+    med = lambda v: float(np.median(v)) if v else None  # noqa: E731
+    results = {"fmu": [{"setting": t, "error": e, "cpu_s": med([r["fmu"][t] for r in rounds])} for t, e in fmu_error.items()], "rounds": len(rounds)}
+    ratios = {}
+    for peer, errors in (("scipy_rk45", scipy_error), ("scipy_rk45_with_ride_filters", filter_error)):
+        results[peer], ratios[peer] = [], []
+        for rtol, e in errors.items():
+            peer_cpu = [r[peer][rtol] for r in rounds if rtol in r[peer]]
+            per_round = [r[peer][rtol] / cheapest_fmu(r["fmu"], e) for r in rounds if rtol in r[peer] and cheapest_fmu(r["fmu"], e)]
+            fmu_cpu = [cheapest_fmu(r["fmu"], e) for r in rounds if rtol in r[peer] and cheapest_fmu(r["fmu"], e)]
+            results[peer].append({"setting": rtol, "error": e, "cpu_s": med(peer_cpu)})
+            ratios[peer].append({"setting": rtol, "error": e, "peer_cpu_s": med(peer_cpu), "fmu_cpu_s": med(fmu_cpu), "ratio": med(per_round), "ratio_min": min(per_round) if per_round else None, "ratio_max": max(per_round) if per_round else None})
+    results["mujoco"] = []
+    fmu_med = {r["setting"]: r["cpu_s"] for r in results["fmu"]}
+    for dt in [] if args.no_mujoco else [1e-3, 5e-4, 2e-4, 1e-4, 5e-5, 2e-5, 1e-5]:
         def run():
             return station_mbd.ArmMBD({}, dt).simulate(T_END, 1e-3)
 
@@ -170,21 +216,14 @@ def main():
         results["mujoco"].append({"setting": dt, "cpu_s": cpu, "error": err(rows[1:, 1])})
         print(f"MuJoCo dt {dt:.0e}: {cpu * 1e3:9.1f} ms, error {results['mujoco'][-1]['error']:.2e}")
     for r in results["fmu"]:
-        print(f"FMU tol {r['setting']:.0e}: {r['cpu_s'] * 1e3:9.2f} ms, error {r['error']:.2e}")
-
-    def fmu_cpu_at(error):
-        """Cheapest FMU run with an error at most `error`."""
-        ok = [r["cpu_s"] for r in results["fmu"] if r["error"] <= error]
-        return min(ok) if ok else None
-
-    ratios = {}
-    for peer in ("scipy_rk45", "scipy_rk45_with_ride_filters", "mujoco"):
-        ratios[peer] = []
-        for r in results[peer]:
-            f = fmu_cpu_at(r["error"])
-            ratios[peer].append({"setting": r["setting"], "error": r["error"], "peer_cpu_s": r["cpu_s"], "fmu_cpu_s": f, "ratio": (r["cpu_s"] / f) if f else None})
+        print(f"FMU tol {r['setting']:.0e}: {r['cpu_s'] * 1e3:9.3f} ms, error {r['error']:.2e}")
+    ratios["mujoco"] = []
+    for r in results["mujoco"]:
+        ok = [fmu_med[t] for t, e in fmu_error.items() if e <= r["error"]]
+        f = min(ok) if ok else None
+        ratios["mujoco"].append({"setting": r["setting"], "error": r["error"], "peer_cpu_s": r["cpu_s"], "fmu_cpu_s": f, "ratio": (r["cpu_s"] / f) if f else None})
     results["ratios"] = ratios
-    results["reference_vs_mujoco_1e-5"] = results["mujoco"][-1]["error"]
+    results["reference_vs_mujoco_1e-5"] = results["mujoco"][-1]["error"] if results["mujoco"] else None
     (out / "work_precision.json").write_text(json.dumps(results, indent=2) + "\n")
 
     import matplotlib
@@ -194,7 +233,7 @@ def main():
 
     fig, ax = plt.subplots(figsize=(8, 5.5))
     for key, label, m in [
-        ("fmu", "FMU, 20 states (tolerance 1e-3 … 1e-10)", "o"),
+        ("fmu", "FMU (tolerance 1e-3 … 1e-10)", "o"),
         ("scipy_rk45", "scipy RK45, the 4 mechanical states (rtol 1e-3 … 1e-9)", "s"),
         ("scipy_rk45_with_ride_filters", "scipy RK45, mechanics + ride filters, 18 states", "D"),
         ("mujoco", "MuJoCo MBD, RK4 (dt 1 ms … 10 µs)", "^"),
@@ -211,7 +250,8 @@ def main():
     fig.savefig(out / "work_precision.png", dpi=110)
     for peer, rows in ratios.items():
         for r in rows:
-            print(f"{peer} setting {r['setting']:.0e}: error {r['error']:.1e}, {r['peer_cpu_s'] * 1e3:.1f} ms vs FMU {('%.2f ms' % (r['fmu_cpu_s'] * 1e3)) if r['fmu_cpu_s'] else 'n/a'} → ratio {('%.0f' % r['ratio']) if r['ratio'] else 'n/a'}")
+            spread = f" (rounds {r['ratio_min']:.0f}–{r['ratio_max']:.0f})" if r.get("ratio_min") else ""
+            print(f"{peer} setting {r['setting']:.0e}: error {r['error']:.1e}, {r['peer_cpu_s'] * 1e3:.1f} ms vs FMU {('%.3f ms' % (r['fmu_cpu_s'] * 1e3)) if r['fmu_cpu_s'] else 'n/a'} → ratio {('%.0f' % r['ratio']) if r['ratio'] else 'n/a'}{spread}")
 
 
 if __name__ == "__main__":

@@ -170,7 +170,10 @@ fn peak_rss_kib() -> u64 {
 fn work_precision(api: Api, dir: &str, reps: usize) {
     std::fs::create_dir_all(dir).unwrap();
     let mut lines = vec![];
-    for tol in [1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-12] {
+    let all = vec![1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6, 1e-6, 3e-7, 1e-7, 3e-8, 1e-8, 3e-9, 1e-9, 1e-10, 1e-12];
+    // WP_TOLS=3e-4,1e-6: only these (for profiling one run)
+    let tols: Vec<f64> = std::env::var("WP_TOLS").map(|s| s.split(',').filter_map(|x| x.parse().ok()).collect()).unwrap_or(all);
+    for tol in tols {
         let run = |record: bool| {
             let cb = Callbacks { logger: std::ptr::null(), allocate: std::ptr::null(), free: std::ptr::null(), step_finished: std::ptr::null(), env: std::ptr::null_mut() };
             let name = CString::new("wp").unwrap();
@@ -195,12 +198,17 @@ fn work_precision(api: Api, dir: &str, reps: usize) {
             }
             (cpu_seconds() - t0, rows)
         };
-        let (_, rows) = run(true);
+        // WP_TIMES_ONLY: timings alone (the script interleaves them with its peers' runs)
+        if std::env::var_os("WP_TIMES_ONLY").is_none() {
+            let (_, rows) = run(true);
+            let csv: String = rows.iter().map(|(t, z)| format!("{t:.3},{z:.17e}\n")).collect();
+            std::fs::write(format!("{dir}/fmu_{tol:e}.csv"), format!("time,hull.z\n{csv}")).unwrap();
+        }
         let cpu = median((0..reps).map(|_| run(false).0).collect());
-        let csv: String = rows.iter().map(|(t, z)| format!("{t:.3},{z:.17e}\n")).collect();
-        std::fs::write(format!("{dir}/fmu_{tol:e}.csv"), format!("time,hull.z\n{csv}")).unwrap();
         lines.push(format!("{{\"tolerance\":{tol:e},\"cpu_s\":{cpu:.6e}}}"));
-        println!("tolerance {tol:e}: {:.3} ms CPU (median of {reps})", cpu * 1e3);
+        if std::env::var_os("WP_TIMES_ONLY").is_none() {
+            println!("tolerance {tol:e}: {:.3} ms CPU (median of {reps})", cpu * 1e3);
+        }
     }
     std::fs::write(format!("{dir}/fmu_times.json"), format!("[{}]\n", lines.join(","))).unwrap();
 }

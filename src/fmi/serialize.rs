@@ -152,7 +152,7 @@ pub fn encode(s: &Snapshot) -> Vec<u8> {
                 o.f64(m.re);
                 o.f64(m.im)
             });
-            [x.aw2, x.aw4, x.ap2].iter().for_each(|v| o.f64(*v));
+            [x.aw2, x.aw4, x.ap2, x.a].iter().chain(x.rates.iter()).for_each(|v| o.f64(*v));
         }
         [rd.t_start, rd.t_end, rd.h].iter().chain(rd.input.iter()).for_each(|v| o.f64(*v));
         o.bool(st.random.is_some());
@@ -254,6 +254,10 @@ pub fn decode(bytes: &[u8]) -> Result<Snapshot, String> {
             x.aw2 = r.f64()?;
             x.aw4 = r.f64()?;
             x.ap2 = r.f64()?;
+            x.a = r.f64()?;
+            for v in x.rates.iter_mut() {
+                *v = r.f64()?;
+            }
         }
         let mut ride = RideTrack::at_rest(0.0, RideState::REST);
         (ride.start, ride.end) = (ride_states[0], ride_states[1]);

@@ -144,7 +144,14 @@ fn phi_series(z: C) -> [C; 5] {
 
 #[inline]
 fn phi_recursion(z: C) -> [C; 5] {
-    let e = z.exp();
+    // e^z: one sin_cos (num-complex's exp takes sin and cos apart); 0 below e^-40
+    let e = if z.re < -40.0 {
+        C::new(0.0, 0.0)
+    } else {
+        let (s, c) = z.im.sin_cos();
+        let r = z.re.exp();
+        C::new(r * c, r * s)
+    };
     let zi = z.inv();
     let p1 = (e - 1.0) * zi;
     let p2 = (p1 - 1.0) * zi;
@@ -160,10 +167,15 @@ pub struct RideState {
     pub aw2: f64,
     pub aw4: f64,
     pub ap2: f64,
+    /// the hull acceleration at this state's instant and (aw, aw', y_ap, y_ap') there, as
+    /// computed by the step that ended here (the next step reuses them when its
+    /// acceleration starts from the same value)
+    pub a: f64,
+    pub rates: [f64; 4],
 }
 
 impl RideState {
-    pub const REST: RideState = RideState { modes: [C::new(0.0, 0.0); MODES], aw2: 0.0, aw4: 0.0, ap2: 0.0 };
+    pub const REST: RideState = RideState { modes: [C::new(0.0, 0.0); MODES], aw2: 0.0, aw4: 0.0, ap2: 0.0, a: 0.0, rates: [0.0; 4] };
 }
 
 /// The filters over the last accepted step of the mechanics: the states at its start and
@@ -323,8 +335,10 @@ impl RideFilters {
             modes[k] = p[0] * x.modes[k] + forced * h;
         }
         let a1 = d[0] + d[1] + d[2] + d[3];
-        let [aw0, daw0, ap0, dap0] = self.outputs_and_rates(&x.modes, d[0]);
-        let [aw1, daw1, ap1, dap1] = self.outputs_and_rates(&modes, a1);
+        let start = if x.a == d[0] { x.rates } else { self.outputs_and_rates(&x.modes, d[0]) };
+        let [aw0, daw0, ap0, dap0] = start;
+        let end = self.outputs_and_rates(&modes, a1);
+        let [aw1, daw1, ap1, dap1] = end;
         // end-corrected trapezoid: h/2·(f0 + f1) + h²/12·(f0' − f1')
         let rule = |f0: f64, df0: f64, f1: f64, df1: f64| 0.5 * h * (f0 + f1) + h * h / 12.0 * (df0 - df1);
         let (s0, s1) = (aw0 * aw0, aw1 * aw1);
@@ -333,6 +347,8 @@ impl RideFilters {
             aw2: x.aw2 + rule(s0, 2.0 * aw0 * daw0, s1, 2.0 * aw1 * daw1),
             aw4: x.aw4 + rule(s0 * s0, 4.0 * s0 * aw0 * daw0, s1 * s1, 4.0 * s1 * aw1 * daw1),
             ap2: x.ap2 + rule(ap0 * ap0, 2.0 * ap0 * dap0, ap1 * ap1, 2.0 * ap1 * dap1),
+            a: a1,
+            rates: end,
         }
     }
 
