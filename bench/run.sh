@@ -11,8 +11,10 @@ echo "== native harness (C ABI, dlopen) ==" >&2
 ./target/release/bench target/release/libtracked_station.so --trivial bench/results/Trivial.so --json bench/results/native.json
 echo "== random road: direct sum against the table ==" >&2
 cargo run --release -q --example road_cost | tee bench/results/road_cost.txt
-echo "== work against precision (FMU, scipy RK45, MuJoCo) ==" >&2
+echo "== work against precision (FMU, scipy RK45, MuJoCo), outputs every 1 ms ==" >&2
 .venv/bin/python bench/work_precision.py --out bench/results
+echo "== work against precision, outputs every 10 ms (FMU, scipy RK45) ==" >&2
+.venv/bin/python bench/work_precision.py --out bench/results --grid-ms 10 --no-mujoco --name work_precision_10ms
 echo "== the FMI floor (fmpy) ==" >&2
 .venv/bin/python bench/fmi_floor.py --out bench/results
 echo "== design sweep throughput, 1 and 2 workers ==" >&2

@@ -31,6 +31,7 @@ import station_mbd  # noqa: E402
 
 P = station_mbd.DEFAULTS
 T_END = 4.0
+GRID_MS = 1.0  # output interval, set by --grid-ms
 GRID = np.round(np.arange(1, 4001) * 1e-3, 3)
 
 
@@ -138,7 +139,7 @@ def timed(fn, reps):
 
 def fmu_round(reps):
     """One timing round of the FMU at every tolerance (native harness, C ABI)."""
-    env = {"BENCH_REPS": str(reps), "PATH": "/usr/bin:/bin", "WP_TIMES_ONLY": "1"}
+    env = {"BENCH_REPS": str(reps), "PATH": "/usr/bin:/bin", "WP_TIMES_ONLY": "1", "WP_GRID_MS": str(GRID_MS)}
     d = ROOT / "bench" / "results" / "trajectories"
     subprocess.run([str(ROOT / "target" / "release" / "bench"), "--work-precision", str(d)], check=True, env=env)
     return {row["tolerance"]: row["cpu_s"] for row in json.loads((d / "fmu_times.json").read_text())}
@@ -157,12 +158,20 @@ def main():
     parser.add_argument("--reps", type=int, default=5)
     parser.add_argument("--rounds", type=int, default=5, help="alternating FMU/scipy timing rounds")
     parser.add_argument("--no-mujoco", action="store_true", help="skip the MuJoCo runs (a minute)")
+    parser.add_argument("--grid-ms", type=float, default=1.0, help="output interval of both sides (ms)")
+    parser.add_argument("--name", default="work_precision", help="stem of the json and png written")
     args = parser.parse_args()
+    global GRID, GRID_MS
+    GRID_MS = args.grid_ms
+    n = int(round(T_END / (GRID_MS * 1e-3)))
+    GRID = np.round(np.arange(1, n + 1) * GRID_MS * 1e-3, 6)
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     traj = out / "trajectories"
     # trajectories (errors) once; the timings come from the rounds below
-    subprocess.run([str(ROOT / "target" / "release" / "bench"), "--work-precision", str(traj)], check=True, env={"BENCH_REPS": "1", "PATH": "/usr/bin:/bin"})
+    for old in traj.glob("fmu_*.csv"):
+        old.unlink()
+    subprocess.run([str(ROOT / "target" / "release" / "bench"), "--work-precision", str(traj)], check=True, env={"BENCH_REPS": "1", "PATH": "/usr/bin:/bin", "WP_GRID_MS": str(GRID_MS)})
     files = {float(f.stem[4:]): f for f in traj.glob("fmu_*.csv")}
     load = lambda tol: np.loadtxt(files[min(files, key=lambda k: abs(math.log(k / tol)))], delimiter=",", skiprows=1)[:, 1]  # noqa: E731
     ref = load(1e-12)
@@ -213,7 +222,7 @@ def main():
             return station_mbd.ArmMBD({}, dt).simulate(T_END, 1e-3)
 
         cpu, rows = timed(run, 1)
-        results["mujoco"].append({"setting": dt, "cpu_s": cpu, "error": err(rows[1:, 1])})
+        results["mujoco"].append({"setting": dt, "cpu_s": cpu, "error": err(rows[1:, 1][int(round(GRID_MS)) - 1 :: int(round(GRID_MS))])})
         print(f"MuJoCo dt {dt:.0e}: {cpu * 1e3:9.1f} ms, error {results['mujoco'][-1]['error']:.2e}")
     for r in results["fmu"]:
         print(f"FMU tol {r['setting']:.0e}: {r['cpu_s'] * 1e3:9.3f} ms, error {r['error']:.2e}")
@@ -224,7 +233,8 @@ def main():
         ratios["mujoco"].append({"setting": r["setting"], "error": r["error"], "peer_cpu_s": r["cpu_s"], "fmu_cpu_s": f, "ratio": (r["cpu_s"] / f) if f else None})
     results["ratios"] = ratios
     results["reference_vs_mujoco_1e-5"] = results["mujoco"][-1]["error"] if results["mujoco"] else None
-    (out / "work_precision.json").write_text(json.dumps(results, indent=2) + "\n")
+    results["grid_ms"] = GRID_MS
+    (out / f"{args.name}.json").write_text(json.dumps(results, indent=2) + "\n")
 
     import matplotlib
 
@@ -243,11 +253,11 @@ def main():
         ax.loglog(e, c, marker=m, lw=1.5, label=label)
     ax.set_xlabel("max error of hull.z / peak hull.z (reference: FMU at 1e-12)")
     ax.set_ylabel("CPU time for 4 s of simulated time (s)")
-    ax.set_title("Work against precision, default bump (outputs every 1 ms)")
+    ax.set_title(f"Work against precision, default bump (outputs every {GRID_MS:g} ms)")
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(out / "work_precision.png", dpi=110)
+    fig.savefig(out / f"{args.name}.png", dpi=110)
     for peer, rows in ratios.items():
         for r in rows:
             spread = f" (rounds {r['ratio_min']:.0f}–{r['ratio_max']:.0f})" if r.get("ratio_min") else ""

@@ -4,7 +4,7 @@ use tracked_station::physics::station::{Inputs, Station};
 use tracked_station::physics::Params;
 
 fn main() {
-    for tol in [1e-3, 3e-4, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10] {
+    for tol in [1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6, 1e-6, 3e-7, 1e-7, 3e-8, 1e-8, 3e-9, 1e-9, 1e-10] {
         let t_new = std::time::Instant::now();
         let mut s = Station::new(&Params::default(), Inputs::default(), 0.0, Some(tol)).unwrap();
         let setup = t_new.elapsed();

@@ -165,11 +165,14 @@ fn peak_rss_kib() -> u64 {
     s.lines().find(|l| l.starts_with("VmHWM:")).and_then(|l| l.split_whitespace().nth(1)).and_then(|x| x.parse().ok()).unwrap_or(0)
 }
 
-/// Work against precision: the default bump, 4 s at 1 ms steps, reading hull.z every step,
+/// Work against precision: the default bump, 4 s at 1 ms steps (WP_GRID_MS), reading hull.z every step,
 /// at each tolerance; writes `fmu_<tol>.csv` (time, hull.z) and the median CPU seconds.
 fn work_precision(api: Api, dir: &str, reps: usize) {
     std::fs::create_dir_all(dir).unwrap();
     let mut lines = vec![];
+    // WP_GRID_MS: the output (communication) interval, 1 ms unless given
+    let grid = std::env::var("WP_GRID_MS").ok().and_then(|s| s.parse::<f64>().ok()).unwrap_or(1.0) * 1e-3;
+    let points = (4.0 / grid).round() as usize;
     let all = vec![1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6, 1e-6, 3e-7, 1e-7, 3e-8, 1e-8, 3e-9, 1e-9, 1e-10, 1e-12];
     // WP_TOLS=3e-4,1e-6: only these (for profiling one run)
     let tols: Vec<f64> = std::env::var("WP_TOLS").map(|s| s.split(',').filter_map(|x| x.parse().ok()).collect()).unwrap_or(all);
@@ -179,7 +182,7 @@ fn work_precision(api: Api, dir: &str, reps: usize) {
             let name = CString::new("wp").unwrap();
             let g = CString::new(guid()).unwrap();
             let vr = vr_of("hull.z").unwrap();
-            let mut rows = Vec::with_capacity(if record { 4001 } else { 0 });
+            let mut rows = Vec::with_capacity(if record { points + 1 } else { 0 });
             let t0 = cpu_seconds();
             let c = unsafe { (api.instantiate)(name.as_ptr(), 1, g.as_ptr(), std::ptr::null(), &cb, 0, 0) };
             unsafe {
@@ -187,11 +190,11 @@ fn work_precision(api: Api, dir: &str, reps: usize) {
                 (api.enter)(c);
                 (api.exit)(c);
                 let mut z = 0.0;
-                for k in 0..4000 {
-                    (api.do_step)(c, k as f64 * H, H, 1);
+                for k in 0..points {
+                    (api.do_step)(c, k as f64 * grid, grid, 1);
                     (api.get_real)(c, &vr, 1, &mut z);
                     if record {
-                        rows.push(((k + 1) as f64 * H, z));
+                        rows.push(((k + 1) as f64 * grid, z));
                     }
                 }
                 (api.free)(c);

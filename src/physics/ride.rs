@@ -132,8 +132,22 @@ fn phi(z: C) -> [C; 5] {
 
 #[inline]
 fn phi_series(z: C) -> [C; 5] {
-    let mut p4 = C::new(INV_FACT[18], 0.0);
-    for n in (0..14).rev() {
+    // terms n = 0 … N of Σ z^n/(n+4)!, N by |z| so that the first term left out is below
+    // 1e-17·φ_4: |z| < 0.1 → 8, < 0.3 → 11, < 1 → 14
+    let r2 = z.norm_sqr();
+    if r2 < 0.01 {
+        phi_series_to::<8>(z)
+    } else if r2 < 0.09 {
+        phi_series_to::<11>(z)
+    } else {
+        phi_series_to::<14>(z)
+    }
+}
+
+#[inline(always)]
+fn phi_series_to<const LAST: usize>(z: C) -> [C; 5] {
+    let mut p4 = C::new(INV_FACT[LAST + 4], 0.0);
+    for n in (0..LAST).rev() {
         p4 = p4 * z + INV_FACT[n + 4];
     }
     let p3 = p4 * z + INV_FACT[3];
@@ -424,6 +438,20 @@ mod tests {
         let z = C::new(-0.3, 0.2);
         assert!((phi(z)[1] - (z.exp() - 1.0) / z).norm() < 1e-15);
         assert!((phi(z)[0] - z.exp()).norm() < 1e-15);
+    }
+
+    /// The shortened series agree with the full one (14 terms) to rounding.
+    #[test]
+    fn shortened_series_are_exact_to_rounding() {
+        for r in [0.0999, 0.2999, 0.05, 0.2, 0.6, 0.999] {
+            for arg in [0.0, 1.0, 2.2, 3.14] {
+                let z = C::from_polar(r, arg);
+                let (a, b) = (phi_series(z), phi_series_to::<14>(z));
+                for k in 0..5 {
+                    assert!((a[k] - b[k]).norm() <= 4e-16 * b[k].norm(), "φ_{k}({z}): {} vs {}", a[k], b[k]);
+                }
+            }
+        }
     }
 
     /// Exponential time differencing against the cascade in canonical form (an independent

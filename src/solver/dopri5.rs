@@ -47,7 +47,7 @@ const D6: f64 = -1453857185.0 / 822651844.0;
 const D7: f64 = 69997945.0 / 29380423.0;
 
 const SAFETY: f64 = 0.9;
-const BETA: f64 = 0.08;
+const BETA: f64 = 0.04;
 const EXPO: f64 = 0.2 - BETA * 0.75;
 const GROW_MAX: f64 = 10.0;
 const SHRINK_MAX: f64 = 0.2;
