@@ -49,6 +49,13 @@ fn error(message: impl Into<String>) -> Failure {
     Failure::new(Status::Error, message)
 }
 
+/// An fmi2Error whose message is formatted out of line (keeps the hot paths' frames small).
+#[cold]
+#[inline(never)]
+fn error_with(message: impl FnOnce() -> String) -> Failure {
+    Failure::new(Status::Error, message())
+}
+
 /// Where messages go: (status, category, message). Built by the FFI layer around the
 /// importer's logger callback.
 pub type LogSink = Box<dyn Fn(Status, &str, &str) + Send>;
@@ -313,9 +320,9 @@ impl Instance {
     // ---- values ----------------------------------------------------------------------
 
     fn variable(vr: u32, want: BaseType, call: &str) -> Result<&'static Variable, Failure> {
-        let v = by_vr(vr).ok_or_else(|| error(format!("unknown value reference {vr}")))?;
+        let v = by_vr(vr).ok_or_else(|| error_with(|| format!("unknown value reference {vr}")))?;
         if v.base_type() != want {
-            return Err(error(format!("value reference {vr} ({}) is of type {:?}, not {want:?} ({call})", v.name, v.base_type())));
+            return Err(error_with(|| format!("value reference {vr} ({}) is of type {:?}, not {want:?} ({call})", v.name, v.base_type())));
         }
         Ok(v)
     }
@@ -325,6 +332,22 @@ impl Instance {
     }
 
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
+        // fast path: parameters, inputs and the outputs that are integrator states
+        for (k, &vr) in vrs.iter().enumerate() {
+            let v = Self::variable(vr, BaseType::Real, "fmi2GetReal")?;
+            values[k] = match (v.kind, v.state) {
+                (Kind::RealOutput(_), Some(i)) => self.station()?.component(i),
+                (Kind::RealParameter { get, .. }, _) => get(&self.core.params),
+                (Kind::RealInput { get, .. }, _) => get(&self.core.inputs),
+                _ => return self.get_real_computed(vrs, values),
+            };
+        }
+        Ok(())
+    }
+
+    /// fmi2GetReal when outputs computed from the state are asked for.
+    #[inline(never)]
+    fn get_real_computed(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
         let mut outputs: Option<Outputs> = None;
         // compute only the output groups asked for in this call (none for state outputs)
         let needs = || vrs.iter().filter_map(|&vr| by_vr(vr)).fold(Needs::NONE, |n, v| n.union(v.needs));
@@ -474,19 +497,19 @@ impl Instance {
 
     pub fn do_step(&mut self, tc: f64, h: f64) -> Result<(), Failure> {
         if !(h.is_finite() && h > 0.0) {
-            return Err(error(format!("communicationStepSize = {h} is refused: it must be a finite number > 0")));
+            return Err(error_with(|| format!("communicationStepSize = {h} is refused: it must be a finite number > 0")));
         }
         if !tc.is_finite() {
-            return Err(error(format!("currentCommunicationPoint = {tc} must be finite")));
+            return Err(error_with(|| format!("currentCommunicationPoint = {tc} must be finite")));
         }
         let t = self.now();
         if (tc - t).abs() > TIME_TOLERANCE * t.abs().max(1.0) {
-            return Err(error(format!("currentCommunicationPoint = {tc} s does not match the FMU's time {t} s")));
+            return Err(error_with(|| format!("currentCommunicationPoint = {tc} s does not match the FMU's time {t} s")));
         }
         let mut t_end = tc + h;
         if let Some(stop) = self.core.stop_time {
             if t_end > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
-                return Err(error(format!("the step to {t_end} s goes past the stopTime {stop} s set in fmi2SetupExperiment")));
+                return Err(error_with(|| format!("the step to {t_end} s goes past the stopTime {stop} s set in fmi2SetupExperiment")));
             }
             t_end = t_end.min(stop);
         }
@@ -495,14 +518,14 @@ impl Instance {
                 if let Kind::RealInput { get, .. } = v.kind {
                     let x = get(&self.core.inputs);
                     if !x.is_finite() {
-                        return Err(error(format!("input {} = {x} is not a finite number; the step is refused and the state is unchanged at t = {t} s", v.name)));
+                        return Err(error_with(|| format!("input {} = {x} is not a finite number; the step is refused and the state is unchanged at t = {t} s", v.name)));
                     }
                 }
             }
         }
         if let Some(d) = self.core.inputs.road.derivative {
             if !d.is_finite() {
-                return Err(error(format!("the derivative of road.zIn = {d} is not a finite number; the step is refused and the state is unchanged at t = {t} s")));
+                return Err(error_with(|| format!("the derivative of road.zIn = {d} is not a finite number; the step is refused and the state is unchanged at t = {t} s")));
             }
         }
         let station = self.station()?;
