@@ -29,8 +29,8 @@ pub struct NoEquilibrium {
 
 /// f(θ) and f'(θ); `None` where the gas volume is not positive.
 fn torque(geom: &Geometry, gas: &GasSpring, stops: &Stops, inertia: &Inertia, g: f64, theta: f64) -> Option<(f64, f64)> {
-    let (n, dn, _) = arm_torque(geom, gas, inertia, g, theta).ok()?;
-    let (s, c) = theta.sin_cos();
+    let at = arm_torque(geom, gas, inertia, g, theta).ok()?;
+    let (n, dn, s, c) = (at.torque, at.slope, at.sin, at.cos);
     let w = inertia.total * g * geom.arm_length;
     let (tau, dtau) = stops.static_torque(theta);
     Some((n - w * c + tau, dn + w * s + dtau))

@@ -27,19 +27,27 @@ pub struct WheelLoadPoint {
 }
 
 /// N(θ) = F_gas·l' + g·S·cos θ and its derivative N'(θ).
-pub(crate) fn arm_torque(geom: &Geometry, gas: &GasSpring, inertia: &Inertia, g: f64, theta: f64) -> Result<(f64, f64, f64), GasExhausted> {
+pub(crate) fn arm_torque(geom: &Geometry, gas: &GasSpring, inertia: &Inertia, g: f64, theta: f64) -> Result<ArmTorque, GasExhausted> {
     let pose = geom.pose(theta);
     let state = gas.state(pose.length)?;
     let n = state.force * pose.ratio + g * inertia.first_moment * pose.cos;
     let dn = gas.force_slope(&state) * pose.ratio * pose.ratio + state.force * geom.ratio_derivative(&pose)
         - g * inertia.first_moment * pose.sin;
-    Ok((n, dn, state.pressure))
+    Ok(ArmTorque { torque: n, slope: dn, pressure: state.pressure, sin: pose.sin, cos: pose.cos })
+}
+
+/// N(θ), N'(θ), the gas pressure, and sin θ, cos θ (so that callers need no second sin_cos).
+pub(crate) struct ArmTorque {
+    pub torque: f64,
+    pub slope: f64,
+    pub pressure: f64,
+    pub sin: f64,
+    pub cos: f64,
 }
 
 /// Wheel load and wheel rate at arm angle θ.
 pub fn wheel_load(geom: &Geometry, gas: &GasSpring, inertia: &Inertia, g: f64, theta: f64) -> Result<WheelLoadPoint, GasExhausted> {
-    let (n, dn, pressure) = arm_torque(geom, gas, inertia, g, theta)?;
-    let (s, c) = theta.sin_cos();
+    let ArmTorque { torque: n, slope: dn, pressure, sin: s, cos: c } = arm_torque(geom, gas, inertia, g, theta)?;
     let l = geom.arm_length;
     let load = n / (l * c);
     let dload = (dn * c + n * s) / (l * c * c);
