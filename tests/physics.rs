@@ -275,3 +275,61 @@ fn wheel_rate_is_the_slope_of_the_wheel_load_curve() {
         }
     }
 }
+
+/// The ride filters are advanced exactly over each integrator step and read between steps
+/// (ride.rs). In dense mode the integrator's steps do not depend on the communication grid,
+/// so the ride outputs at t = 0.05 k read with 1 ms and with 50 ms communication steps come
+/// from the same steps and must agree to rounding; and the filters must see the bump.
+#[test]
+fn ride_outputs_do_not_depend_on_the_communication_grid() {
+    let p = Params { road_speed: 8.0, road_bump_height: 0.15, ..Params::default() };
+    let mut fine = vec![];
+    run(&p, 3.0, 1e-3, |s| {
+        let k = (s.time() / 0.05).round();
+        if (s.time() - 0.05 * k).abs() < 1e-9 {
+            fine.push(s.outputs());
+        }
+    });
+    let mut coarse = vec![];
+    run(&p, 3.0, 0.05, |s| coarse.push(s.outputs()));
+    assert_eq!(fine.len(), coarse.len());
+    let peak = coarse.iter().map(|o| o.ride_aw.abs()).fold(0.0, f64::max);
+    assert!(peak > 1.0, "the bump drives the Wk filter: peak |aw| = {peak}");
+    for (a, b) in fine.iter().zip(&coarse) {
+        for (x, y) in [(a.ride_aw, b.ride_aw), (a.ride_aw_rms, b.ride_aw_rms), (a.ride_vdv, b.ride_vdv), (a.ride_absorbed_power, b.ride_absorbed_power)] {
+            assert!((x - y).abs() <= 1e-9 * y.abs().max(1e-3), "{x} vs {y}");
+        }
+    }
+}
+
+/// The same ride outputs through two independent paths: DOPRI5 at tolerance 1e-10 with the
+/// filters read between its steps, and RK4 at fixed steps with the filters advanced over
+/// each RK4 step from its stage accelerations. RK4 converges to DOPRI5's values (measured:
+/// awRms 1.1e-5 → 2.7e-6 apart at 0.1 → 0.05 ms).
+#[test]
+fn ride_outputs_agree_between_the_adaptive_and_the_fixed_step_paths() {
+    let p = Params { road_speed: 8.0, road_bump_height: 0.15, ..Params::default() };
+    let adaptive = {
+        let mut s = Station::new(&p, Inputs::default(), 0.0, Some(1e-10)).unwrap();
+        s.advance(2.0).unwrap();
+        s.outputs()
+    };
+    let fixed = |h: f64| {
+        let q = Params { solver_method: 2, solver_fixed_step: h, ..p };
+        let mut s = Station::new(&q, Inputs::default(), 0.0, None).unwrap();
+        for k in 1..=200 {
+            s.advance(0.01 * k as f64).unwrap();
+        }
+        s.outputs()
+    };
+    let (coarse, fine) = (fixed(1e-4), fixed(5e-5));
+    assert!(adaptive.ride_aw_rms > 1.0, "the bump is felt: awRms {}", adaptive.ride_aw_rms);
+    let pick = |o: &tracked_station::physics::station::Outputs| [o.ride_aw_rms, o.ride_vdv, o.ride_absorbed_power, o.ride_aw];
+    for (k, name) in ["awRms", "vdv", "absorbedPower", "aw"].iter().enumerate() {
+        let reference = pick(&adaptive)[k];
+        let scale = if *name == "aw" { 1.0 } else { reference };
+        let (e1, e2) = ((pick(&coarse)[k] - reference).abs() / scale, (pick(&fine)[k] - reference).abs() / scale);
+        assert!(e2 < 3e-6, "ride.{name}: RK4 at 0.05 ms is {e2:e} (relative) from DOPRI5");
+        assert!(e2 < e1 / 2.5 || e2 < 1e-9, "ride.{name}: RK4 does not converge to DOPRI5 ({e1:e} → {e2:e})");
+    }
+}
