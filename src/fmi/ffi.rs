@@ -162,6 +162,35 @@ unsafe fn call(c: fmi2Component, f: Function, body: impl FnOnce(&mut Instance) -
     }
 }
 
+/// As `call`, trying `fast` first: it returns None when the call needs the general path
+/// (any check that fails, any work to do). Both run under the same panic guard.
+///
+/// # Safety
+/// As for [`instance`].
+#[inline]
+unsafe fn call_fast(c: fmi2Component, f: Function, fast: impl FnOnce(&mut Instance) -> Option<Status>, body: impl FnOnce(&mut Instance) -> Result<Status, Failure>) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    let Some(inst) = (unsafe { instance(c) }) else {
+        return Status::Error as fmi2Status;
+    };
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        maybe_panic(f);
+        match fast(inst) {
+            Some(status) => Ok(status),
+            None => inst.run(f, body),
+        }
+    }));
+    match result {
+        Ok(Ok(status)) => status as fmi2Status,
+        Ok(Err(status)) => status as fmi2Status,
+        Err(p) => {
+            let text = format!("{}: internal error ({}); the instance can only be freed", f.c_name(), panic_text(&*p));
+            let _ = catch_unwind(AssertUnwindSafe(|| inst.poison(&text)));
+            Status::Fatal as fmi2Status
+        }
+    }
+}
+
 fn ok(r: Result<(), Failure>) -> Result<Status, Failure> {
     r.map(|()| Status::Ok)
 }
@@ -363,7 +392,17 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: size_t, value: *mut fmi2Real) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { call(c, Function::GetReal, |inst| ok(inst.get_real(slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?))) }
+    unsafe {
+        call_fast(
+            c,
+            Function::GetReal,
+            |inst| match (slice(vr, nvr, "vr[]"), slice_mut(value, nvr, "value[]")) {
+                (Ok(vrs), Ok(values)) => inst.get_real_fast(vrs, values),
+                _ => None,
+            },
+            |inst| ok(inst.get_real(slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?)),
+        )
+    }
 }
 
 /// # Safety
@@ -648,7 +687,14 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(c: fmi2Component, _vr: *co
 #[no_mangle]
 pub unsafe extern "C" fn fmi2DoStep(c: fmi2Component, currentCommunicationPoint: fmi2Real, communicationStepSize: fmi2Real, _noSetFMUStatePriorToCurrentPoint: fmi2Boolean) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { call(c, Function::DoStep, |inst| ok(inst.do_step(currentCommunicationPoint, communicationStepSize))) }
+    unsafe {
+        call_fast(
+            c,
+            Function::DoStep,
+            |inst| inst.do_step_fast(currentCommunicationPoint, communicationStepSize),
+            |inst| ok(inst.do_step(currentCommunicationPoint, communicationStepSize)),
+        )
+    }
 }
 
 /// # Safety

@@ -542,6 +542,42 @@ impl Instance {
         }
     }
 
+    /// fmi2DoStep when nothing can go wrong and nothing needs computing: a step that ends
+    /// inside the integrator's last step (dense mode), with every check of `do_step`
+    /// passing. None sends the call down the general path, which repeats the checks and
+    /// reports what failed.
+    #[inline]
+    pub fn do_step_fast(&mut self, tc: f64, h: f64) -> Option<Status> {
+        if self.core.state != State::StepComplete || self.core.inputs_changed || !(h.is_finite() && h > 0.0) || !tc.is_finite() {
+            return None;
+        }
+        let t_end = tc + h;
+        if self.core.stop_time.is_some_and(|stop| t_end > stop) || !self.core.inputs.all_finite() || self.core.inputs.road.derivative.is_some_and(|d| !d.is_finite()) {
+            return None;
+        }
+        let st = self.core.station.as_mut()?;
+        let t = st.time();
+        if (tc - t).abs() > TIME_TOLERANCE * t.abs().max(1.0) || !st.advance_within_step(t_end) {
+            return None;
+        }
+        self.core.last_successful_time = t_end;
+        Some(Status::Ok)
+    }
+
+    /// fmi2GetReal of outputs that are integrator states only (hull.z, hull.v, the energy
+    /// integrals), in a state that allows it; None otherwise (the general path).
+    #[inline]
+    pub fn get_real_fast(&self, vrs: &[u32], values: &mut [f64]) -> Option<Status> {
+        if !Function::GetReal.allows(self.core.state) || self.core.inputs_changed {
+            return None;
+        }
+        let st = self.core.station.as_ref()?;
+        for (k, &vr) in vrs.iter().enumerate() {
+            values[k] = st.component(by_vr(vr)?.state?);
+        }
+        Some(Status::Ok)
+    }
+
     pub fn get_real_status(&self, kind: StatusKind) -> Result<f64, Failure> {
         match kind {
             StatusKind::LastSuccessfulTime => Ok(self.core.last_successful_time),

@@ -669,6 +669,17 @@ impl Station {
         self.advance_landing(t_end)
     }
 
+    /// Move the communication time to `t_end` when that needs no integration (dense mode,
+    /// `t_end` inside the last step); false otherwise, nothing changed.
+    #[inline]
+    pub fn advance_within_step(&mut self, t_end: f64) -> bool {
+        let inside = self.solver.dense_enabled && self.fixed_step.is_none() && self.t_int >= t_end && t_end >= self.time;
+        if inside {
+            self.time = t_end;
+        }
+        inside
+    }
+
     fn advance_landing(&mut self, t_end: f64) -> Result<(), StepFailure> {
         let mut t = self.time;
         let mut y = self.y;
