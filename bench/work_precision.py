@@ -248,6 +248,8 @@ def main():
         ("scipy_rk45_with_ride_filters", "scipy RK45, mechanics + ride filters, 18 states", "D"),
         ("mujoco", "MuJoCo MBD, RK4 (dt 1 ms … 10 µs)", "^"),
     ]:
+        if not results[key]:
+            continue
         e = [max(r["error"], 1e-16) for r in results[key]]
         c = [r["cpu_s"] for r in results[key]]
         ax.loglog(e, c, marker=m, lw=1.5, label=label)
