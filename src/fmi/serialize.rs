@@ -272,7 +272,7 @@ pub fn decode(bytes: &[u8]) -> Result<Snapshot, String> {
             return Err("random-road table inconsistent with road.profile".into());
         }
         // the table is a pure function of class and seed: rebuilt, not stored
-        let random = has_random.then(|| RandomRoad::new(params.road_iso_class, params.road_seed));
+        let random = has_random.then(|| Box::new(RandomRoad::new(params.road_iso_class, params.road_seed)));
         Some(Station { config, inputs: st_inputs, start_time: st_start, time, t_int, y, solver, fixed_step, evaluations, random, ride })
     } else {
         None

@@ -526,7 +526,8 @@ pub struct Station {
     pub(crate) fixed_step: Option<f64>,
     pub(crate) evaluations: u64,
     /// the tabulated random road (profile random only)
-    pub(crate) random: Option<RandomRoad>,
+    /// boxed: its 12 KB of harmonics would otherwise make every move of a station a 14 KB copy
+    pub(crate) random: Option<Box<RandomRoad>>,
     /// the ride filters over the last step of the integrator
     pub(crate) ride: RideTrack,
 }
@@ -559,8 +560,8 @@ impl Station {
         }
         let h_max = config.road.segment(start_time).0;
         let mut y = [0.0; NS];
-        let random = (config.modes.road == RoadProfile::Random).then(|| RandomRoad::new(params.road_iso_class, params.road_seed));
-        let (zr0, _) = config.road.at(start_time, &inputs.road, random.as_ref());
+        let random = (config.modes.road == RoadProfile::Random).then(|| Box::new(RandomRoad::new(params.road_iso_class, params.road_seed)));
+        let (zr0, _) = config.road.at(start_time, &inputs.road, random.as_deref());
         let p = &config.params;
         if config.modes.coupling == Coupling::HullDriven {
             y[Z] = inputs.hull.z;
@@ -585,7 +586,7 @@ impl Station {
         let ride = RideTrack::at_rest(start_time, RideState::REST);
         let station = Station { config, inputs, start_time, time: start_time, t_int: start_time, y, solver, fixed_step, evaluations: 0, random, ride };
         // refuse a start that is already impossible (for instance an offset through the gas)
-        station.config.evaluate(start_time, &station.y, &station.inputs, station.random.as_ref()).map_err(|Breakdown::GasExhausted { volume }| {
+        station.config.evaluate(start_time, &station.y, &station.inputs, station.random.as_deref()).map_err(|Breakdown::GasExhausted { volume }| {
             refuse("init.hullOffset", p.init_hull_offset, format!("the initial state drives the gas volume to {volume} m³"))
         })?;
         Ok(station)
@@ -687,7 +688,7 @@ impl Station {
         let mut evaluations = self.evaluations;
         let mut ride = self.ride;
         let filters = &self.config.ride;
-        let sys = System { config: &self.config, inputs: &self.inputs, random: self.random.as_ref() };
+        let sys = System { config: &self.config, inputs: &self.inputs, random: self.random.as_deref() };
         let result = match self.fixed_step {
             None => {
                 let mut on_step = |a: &Accepted<'_, NS>| ride.push(filters, a.t, a.h, a.t_new, a.derivative_cubic(ZD));
@@ -736,7 +737,7 @@ impl Station {
             let ride_before = self.ride;
             let result = {
                 let Station { config, inputs, random, solver, ride, .. } = &mut *self;
-                let sys = System { config, inputs, random: random.as_ref() };
+                let sys = System { config, inputs, random: random.as_deref() };
                 let filters = &config.ride;
                 let mut on_step = |a: &Accepted<'_, NS>| ride.push(filters, a.t, a.h, a.t_new, a.derivative_cubic(ZD));
                 let mut result = Ok(());
@@ -801,7 +802,7 @@ impl Station {
         };
         let ev = if needs.forces || needs.energy {
             // an accepted state always evaluates; NaN rather than a plausible value otherwise
-            c.evaluate(self.time, y, &self.inputs, self.random.as_ref()).unwrap_or_else(|_| unset())
+            c.evaluate(self.time, y, &self.inputs, self.random.as_deref()).unwrap_or_else(|_| unset())
         } else {
             unset()
         };
@@ -855,6 +856,6 @@ impl Station {
 
     /// The full evaluation at the current point (for tests and diagnostics).
     pub fn evaluation(&self) -> Result<Evaluation, Breakdown> {
-        self.config.evaluate(self.time, &self.state(), &self.inputs, self.random.as_ref())
+        self.config.evaluate(self.time, &self.state(), &self.inputs, self.random.as_deref())
     }
 }
