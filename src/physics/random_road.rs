@@ -12,8 +12,10 @@
 //! `Σ_i a_i·e^{i(2π n_i s_j + φ_i)} = e^{i·2π n_0 s_j} · F[j mod M]`, where
 //! `F[j] = Σ_i a_i·e^{iφ_i}·e^{i·2π·i·j/M}` is periodic in j. F and the matching tables for
 //! the first two derivatives are inverse DFTs of the coefficients zero-padded to M points,
-//! computed once per road with a radix-2 FFT (well under a millisecond); a node then costs one
-//! complex multiplication by its carrier, and the profile between nodes is the quintic
+//! computed once per road with a radix-2 FFT (well under a millisecond). The carrier's phase
+//! is split as `e^{i·2π n_0 s_j} = e^{i·k0·m·P}·e^{i·k0·r·h}` (j = m·M + r, P = M·h): the
+//! second factor is folded into the tables, the first tabulated per period, so a node costs
+//! one complex multiplication and no sine; the profile between nodes is the quintic
 //! Hermite interpolant of (Σ, Σ', Σ''), whose error is at most `h⁶/46080·max|Σ⁽⁶⁾|`: below
 //! 0.2 µm even for class H (sixth derivative near 3·10⁷ m/m⁶). Nothing depends on where the
 //! road was read before: the table is a pure function of class and seed.
@@ -52,11 +54,31 @@ pub struct RandomRoad {
     /// wavenumber 2π·n_i (rad/m)
     wavenumber: [f64; HARMONICS],
     phase: [f64; HARMONICS],
-    /// carrier wavenumber 2π·n_0 and its rotation over one node
+    /// carrier wavenumber 2π·n_0
     carrier: f64,
-    carrier_step: (f64, f64),
-    /// (re, im) of F, F', F'' at each node of one period
+    /// (re, im) of e^{i·k0·r·h}·F, ·F', ·F'' at each node r of one period (the carrier's
+    /// phase within the period folded in)
     table: Box<[[f64; 6]; PERIOD_NODES]>,
+    /// e^{i·k0·m·P} (cos, sin) for the first PERIODS periods m of length P = M·h
+    periods: Box<[(f64, f64); PERIODS]>,
+}
+
+/// Periods whose carrier phase is tabulated (≈ 101 km of road); beyond, one sin_cos per node.
+const PERIODS: usize = 1024;
+
+/// e^{iθ·n} for n = 0 … out.len()−1: exact every 32 entries, rotations by e^{iθ} between
+/// (rounding below 32 ulp).
+fn phases(theta: f64, out: &mut [(f64, f64)]) {
+    let (s1, c1) = theta.sin_cos();
+    for n in 0..out.len() {
+        out[n] = if n % 32 == 0 {
+            let (s, c) = (theta * n as f64).sin_cos();
+            (c, s)
+        } else {
+            let (c, s) = out[n - 1];
+            (c * c1 - s * s1, s * c1 + c * s1)
+        };
+    }
 }
 
 impl RandomRoad {
@@ -69,8 +91,8 @@ impl RandomRoad {
             wavenumber: [0.0; HARMONICS],
             phase: [0.0; HARMONICS],
             carrier: 2.0 * PI * (N_MIN + 0.5 * dn),
-            carrier_step: (0.0, 0.0),
             table: Box::new([[0.0; 6]; PERIOD_NODES]),
+            periods: Box::new([(1.0, 0.0); PERIODS]),
         };
         for i in 0..HARMONICS {
             let n = N_MIN + (i as f64 + 0.5) * dn;
@@ -78,8 +100,6 @@ impl RandomRoad {
             r.wavenumber[i] = 2.0 * PI * n;
             r.phase[i] = 2.0 * PI * ((splitmix64(&mut state) >> 11) as f64 * (1.0 / (1u64 << 53) as f64));
         }
-        let (sn, cs) = (r.carrier * SPACING).sin_cos();
-        r.carrier_step = (cs, sn);
         // F[j] = Σ_i c_i e^{i 2π i j / M} with c_i = a_i e^{iφ_i}, and with factors (i k_i) and
         // (−k_i²) for the derivatives: inverse DFTs of the coefficients zero-padded to M points.
         let mut planes = [[vec![0.0; PERIOD_NODES], vec![0.0; PERIOD_NODES]], [vec![0.0; PERIOD_NODES], vec![0.0; PERIOD_NODES]], [vec![0.0; PERIOD_NODES], vec![0.0; PERIOD_NODES]]];
@@ -104,9 +124,17 @@ impl RandomRoad {
         for [re, im] in planes.iter_mut() {
             inverse_dft(re, im, &twiddles);
         }
+        let mut node_phase = vec![(1.0, 0.0); PERIOD_NODES];
+        phases(r.carrier * SPACING, &mut node_phase);
         for j in 0..PERIOD_NODES {
-            r.table[j] = [planes[0][0][j], planes[0][1][j], planes[1][0][j], planes[1][1][j], planes[2][0][j], planes[2][1][j]];
+            let (c, sn) = node_phase[j];
+            let rot = |re: f64, im: f64| (c * re - sn * im, sn * re + c * im);
+            let (a0, a1) = rot(planes[0][0][j], planes[0][1][j]);
+            let (b0, b1) = rot(planes[1][0][j], planes[1][1][j]);
+            let (c0, c1) = rot(planes[2][0][j], planes[2][1][j]);
+            r.table[j] = [a0, a1, b0, b1, c0, c1];
         }
+        phases(r.carrier * SPACING * PERIOD_NODES as f64, &mut r.periods[..]);
         r
     }
 
@@ -127,10 +155,19 @@ impl RandomRoad {
         fade(s, z, dz)
     }
 
-    /// (Σ, Σ', Σ'') at node j given its carrier (cos, sin).
+    /// (Σ, Σ', Σ'') at node j = m·M + r: the tabulated row r times the period's carrier
+    /// phase e^{i·k0·m·P}.
     #[inline]
-    fn node(&self, j: i64, (c, s): (f64, f64)) -> [f64; 3] {
-        let f = &self.table[j.rem_euclid(PERIOD_NODES as i64) as usize];
+    fn node(&self, j: i64) -> [f64; 3] {
+        let (m, r) = (j.div_euclid(PERIOD_NODES as i64), j.rem_euclid(PERIOD_NODES as i64) as usize);
+        let (c, s) = match self.periods.get(m as usize) {
+            Some(&p) if m >= 0 => p,
+            _ => {
+                let (s, c) = (self.carrier * (m as f64 * PERIOD_NODES as f64 * SPACING)).sin_cos();
+                (c, s)
+            }
+        };
+        let f = &self.table[r];
         [c * f[0] - s * f[1], c * f[2] - s * f[3], c * f[4] - s * f[5]]
     }
 
@@ -139,10 +176,8 @@ impl RandomRoad {
     pub fn at(&self, s: f64) -> (f64, f64) {
         let x = s / SPACING;
         let j = x.floor();
-        let (sn, cs) = (self.carrier * (j * SPACING)).sin_cos();
-        let p = self.node(j as i64, (cs, sn));
-        let (sc, ss) = self.carrier_step;
-        let q = self.node(j as i64 + 1, (cs * sc - sn * ss, sn * sc + cs * ss));
+        let p = self.node(j as i64);
+        let q = self.node(j as i64 + 1);
         let t = x - j;
         let h = SPACING;
         let (p0, m0, c0) = (p[0], h * p[1], h * h * p[2]);
