@@ -175,7 +175,8 @@ impl RandomRoad {
     #[inline]
     pub fn at(&self, s: f64) -> (f64, f64) {
         let x = s / SPACING;
-        let j = x.floor();
+        // floor by truncation where x ≥ 0 (a conversion instead of a libm call on baseline x86-64)
+        let j = if x >= 0.0 { (x as i64) as f64 } else { x.floor() };
         let p = self.node(j as i64);
         let q = self.node(j as i64 + 1);
         let t = x - j;
