@@ -156,7 +156,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", default=str(ROOT / "bench" / "results"))
     parser.add_argument("--reps", type=int, default=5)
-    parser.add_argument("--rounds", type=int, default=5, help="alternating FMU/scipy timing rounds")
+    parser.add_argument("--rounds", type=int, default=7, help="alternating FMU/scipy timing rounds")
     parser.add_argument("--no-mujoco", action="store_true", help="skip the MuJoCo runs (a minute)")
     parser.add_argument("--grid-ms", type=float, default=1.0, help="output interval of both sides (ms)")
     parser.add_argument("--name", default="work_precision", help="stem of the json and png written")
