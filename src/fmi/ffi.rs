@@ -144,22 +144,7 @@ fn maybe_panic(f: Function) {
 /// As for [`instance`].
 unsafe fn call(c: fmi2Component, f: Function, body: impl FnOnce(&mut Instance) -> Result<Status, Failure>) -> fmi2Status {
     // SAFETY: forwarded contract.
-    let Some(inst) = (unsafe { instance(c) }) else {
-        return Status::Error as fmi2Status;
-    };
-    let result = catch_unwind(AssertUnwindSafe(|| {
-        maybe_panic(f);
-        inst.run(f, body)
-    }));
-    match result {
-        Ok(Ok(status)) => status as fmi2Status,
-        Ok(Err(status)) => status as fmi2Status,
-        Err(p) => {
-            let text = format!("{}: internal error ({}); the instance can only be freed", f.c_name(), panic_text(&*p));
-            let _ = catch_unwind(AssertUnwindSafe(|| inst.poison(&text)));
-            Status::Fatal as fmi2Status
-        }
-    }
+    unsafe { call_fast(c, f, |_| None, body) }
 }
 
 /// As `call`, trying `fast` first: it returns None when the call needs the general path

@@ -660,9 +660,8 @@ impl Station {
     #[inline]
     pub fn advance(&mut self, t_end: f64) -> Result<(), StepFailure> {
         if self.solver.dense_enabled && self.fixed_step.is_none() {
-            if self.t_int >= t_end {
-                // inside the last step: only the communication time moves
-                self.time = t_end;
+            // inside the last step only the communication time moves
+            if self.advance_within_step(t_end) {
                 return Ok(());
             }
             return self.advance_dense(t_end);
