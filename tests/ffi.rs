@@ -143,7 +143,7 @@ fn a_step_beyond_physics_is_a_discard_with_the_last_good_time_and_state_recovery
         t += 0.01;
     }
     assert_eq!(status, DISCARD, "{:?}", f.messages());
-    assert!(f.last_message().contains("last good time"), "{}", f.last_message());
+    assert!(f.last_message().contains("last successful time"), "{}", f.last_message());
     let mut last = -1.0;
     assert_eq!(unsafe { fmi2GetRealStatus(f.c, 2, &mut last) }, OK);
     assert!((last - 0.1).abs() < 1e-12, "last successful time {last}");

@@ -228,16 +228,17 @@ fn invalid_parameters_are_refused_with_name_value_and_rule() {
         (Params { solver_fixed_step: -1e-4, ..d }, "solver.fixedStep"),
         (Params { g: f64::INFINITY, ..d }, "g"),
         (Params { model: 7, ..d }, "model"),
-        (Params { hull_mass: 1e5, stop_stiffness: 1.0, charge_volume: 1e-2, ..d }, "hsu.chargePressure"),
+        // an overload that neither the gas nor the bump stop can carry names the load
+        (Params { hull_mass: 1e5, stop_stiffness: 1.0, charge_volume: 1e-2, ..d }, "hull.mass"),
     ];
     for (p, name) in cases {
         let e = Station::new(&p, Inputs::default(), 0.0, None).expect_err(name);
-        assert_eq!(e.name, name, "{e}");
+        assert_eq!(e.names(), [name], "{e}");
         let msg = e.to_string();
-        assert!(msg.contains(name) && msg.contains("refused:") && e.rule.len() > 8, "{msg}");
+        assert!(msg.contains(name) && msg.contains("refused:") && e.first().rule.len() > 8, "{msg}");
     }
     let e = Station::new(&d, Inputs::default(), 0.0, Some(-1.0)).unwrap_err();
-    assert_eq!(e.name, "tolerance");
+    assert_eq!(e.names(), ["tolerance"]);
 }
 
 /// The equivalent model's static state is the trailing-arm one, and both agree for a gentle

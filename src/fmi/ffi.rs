@@ -333,7 +333,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(c: fmi2Component, toleranceDefined:
     // SAFETY: forwarded contract.
     unsafe {
         call(c, Function::SetupExperiment, |inst| {
-            ok(inst.setup_experiment((toleranceDefined != 0).then_some(tolerance), startTime, (stopTimeDefined != 0).then_some(stopTime)))
+            inst.setup_experiment((toleranceDefined != 0).then_some(tolerance), startTime, (stopTimeDefined != 0).then_some(stopTime))
         })
     }
 }
@@ -351,7 +351,7 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { call(c, Function::ExitInitializationMode, |inst| ok(inst.exit_initialization_mode())) }
+    unsafe { call(c, Function::ExitInitializationMode, |inst| inst.exit_initialization_mode()) }
 }
 
 /// # Safety
@@ -405,14 +405,7 @@ pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueRe
     // SAFETY: forwarded contract.
     unsafe {
         call(c, Function::GetBoolean, |inst| {
-            let vrs = slice(vr, nvr, "vr[]")?;
-            let out = slice_mut(value, nvr, "value[]")?;
-            let mut b = vec![false; vrs.len()];
-            inst.get_boolean(vrs, &mut b)?;
-            for (o, v) in out.iter_mut().zip(b) {
-                *o = v as fmi2Boolean;
-            }
-            Ok(Status::Ok)
+            ok(inst.get_boolean(slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?))
         })
     }
 }
@@ -539,8 +532,7 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstat
     unsafe {
         call(c, Function::SetFMUstate, |inst| {
             let b = state_box(FMUstate).ok_or_else(foreign_state)?;
-            inst.restore(&b.snapshot);
-            Ok(Status::Ok)
+            ok(inst.restore(&b.snapshot))
         })
     }
 }
@@ -728,9 +720,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: c_int, value: *m
 pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, s: c_int, _value: *mut fmi2Integer) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call(c, Function::GetIntegerStatus, |_| {
-            Err(Failure::new(Status::Error, format!("status kind {:?} is not an Integer status: this FMU has none", StatusKind::from_c(s))))
-        })
+        call(c, Function::GetIntegerStatus, |inst| inst.get_integer_status(StatusKind::from_c(s)).map(|_| Status::Ok))
     }
 }
 
@@ -756,8 +746,6 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: c_int, value:
 pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: c_int, _value: *mut fmi2String) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call(c, Function::GetStringStatus, |_| {
-            Err(Failure::new(Status::Error, format!("status kind {:?} is not a String status: this FMU never returns fmi2Pending", StatusKind::from_c(s))))
-        })
+        call(c, Function::GetStringStatus, |inst| inst.get_string_status(StatusKind::from_c(s)).map(|()| Status::Ok))
     }
 }

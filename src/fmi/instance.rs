@@ -5,8 +5,10 @@ use super::model_description::LOG_CATEGORIES;
 use super::serialize;
 use super::state_machine::{Function, State};
 use super::variables::{by_vr, vr_of, BaseType, Kind, Variable};
+use crate::physics::num::G;
+use crate::physics::params::{fixed_step_resolution, REL_TOL_RANGE};
 use crate::physics::station::{Inputs, Needs, Outputs, Station};
-use crate::physics::Params;
+use crate::physics::{Params, SolverMethod};
 
 /// fmi2Status
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -76,6 +78,30 @@ pub struct Snapshot {
 }
 
 impl Snapshot {
+    /// A restored state must be one this FMU could have saved: finite, its times in order,
+    /// its station built from its own parameters (`Station::check_consistent`). The
+    /// serialized form's checksum guards against corrupted bytes; none of this detects a
+    /// deliberately forged state that is self-consistent.
+    pub fn check(&self) -> Result<(), String> {
+        let times = [self.start_time, self.last_successful_time];
+        if !times.iter().all(|t| t.is_finite()) || self.stop_time.is_some_and(|t| !t.is_finite()) {
+            return Err("its times are not finite".into());
+        }
+        let (lo, hi) = REL_TOL_RANGE;
+        if self.tolerance.is_some_and(|t| !(lo..=hi).contains(&t)) {
+            return Err("its tolerance lies outside the accepted range".into());
+        }
+        if let Some(st) = &self.station {
+            if st.config.params != self.params {
+                return Err("its station was built from other parameters than the state holds".into());
+            }
+            st.check_consistent(self.tolerance)?;
+        } else if matches!(self.state, State::StepComplete | State::StepFailed | State::Terminated) {
+            return Err(format!("state {:?} without an initialised station", self.state));
+        }
+        Ok(())
+    }
+
     fn fresh() -> Self {
         Snapshot {
             state: State::Instantiated,
@@ -138,6 +164,29 @@ const ALL_CATEGORIES: u32 = (1 << LOG_CATEGORIES.len() as u32) - 1;
 
 /// Relative tolerance on the communication point (s per s of time).
 const TIME_TOLERANCE: f64 = 1e-9;
+
+/// "an output", "a parameter": the causality with its article.
+fn article(causality: &str) -> String {
+    let vowel = causality.starts_with(['a', 'e', 'i', 'o', 'u']);
+    format!("{} {causality}", if vowel { "an" } else { "a" })
+}
+
+/// fmi2Discard for a status kind that a status function does not provide (FMI 2.0 §2.1.3).
+#[cold]
+fn status_unavailable(kind: StatusKind, of: &str, provided: &str) -> Failure {
+    let name = match kind {
+        StatusKind::DoStepStatus => "fmi2DoStepStatus".to_string(),
+        StatusKind::PendingStatus => "fmi2PendingStatus".to_string(),
+        StatusKind::LastSuccessfulTime => "fmi2LastSuccessfulTime".to_string(),
+        StatusKind::Terminated => "fmi2Terminated".to_string(),
+        StatusKind::Unknown(k) => format!("{k} (not an fmi2StatusKind)"),
+    };
+    let why = match kind {
+        StatusKind::PendingStatus => " (no step is ever pending: canRunAsynchronuously = false)",
+        _ => "",
+    };
+    Failure::new(Status::Discard, format!("status kind {name} is not provided as {} status{why}; this function provides {provided}", article(of)))
+}
 
 impl Instance {
     /// With `logging_on` false (fmi2Instantiate's loggingOn) debug messages (logEvents) are
@@ -231,25 +280,36 @@ impl Instance {
 
     // ---- life cycle ------------------------------------------------------------------
 
-    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<(), Failure> {
+    /// A tolerance outside `REL_TOL_RANGE` is clamped into it with a warning: importers pass
+    /// their own default tolerance, and refusing it would make the FMU unusable there.
+    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<Status, Failure> {
         if !start.is_finite() {
-            return Err(error(format!("startTime = {start} must be a finite number")));
+            return Err(error(format!("startTime = {} is refused: it must be a finite number", G(start))));
         }
+        let mut status = Status::Ok;
+        let mut tolerance = tolerance;
         if let Some(t) = tolerance {
             if !(t.is_finite() && t > 0.0) {
-                return Err(error(format!("tolerance = {t} is refused: it must be a finite number > 0")));
+                return Err(error(format!("tolerance = {} is refused: it must be a finite number > 0", G(t))));
+            }
+            let (lo, hi) = REL_TOL_RANGE;
+            let clamped = t.clamp(lo, hi);
+            if clamped != t {
+                self.log(Status::Warning, &format!("fmi2SetupExperiment: tolerance = {} lies outside the range the solver accepts, [{}, {}]; {} is used", G(t), G(lo), G(hi), G(clamped)));
+                status = Status::Warning;
+                tolerance = Some(clamped);
             }
         }
         if let Some(s) = stop {
             if !(s.is_finite() && s >= start) {
-                return Err(error(format!("stopTime = {s} is refused: it must be finite and >= startTime = {start}")));
+                return Err(error(format!("stopTime = {} is refused: it must be finite and >= startTime = {}", G(s), G(start))));
             }
         }
         self.core.tolerance = tolerance;
         self.core.start_time = start;
         self.core.stop_time = stop;
         self.core.last_successful_time = start;
-        Ok(())
+        Ok(status)
     }
 
     pub fn enter_initialization_mode(&mut self) -> Result<(), Failure> {
@@ -260,7 +320,13 @@ impl Instance {
 
     /// Build the station from the current parameters and inputs (validates, SPEC §11).
     fn build(&self) -> Result<Station, Failure> {
-        Station::new(&self.core.params, self.core.inputs, self.core.start_time, self.core.tolerance).map_err(|e| error(e.to_string()))
+        let station = Station::new(&self.core.params, self.core.inputs, self.core.start_time, self.core.tolerance).map_err(|e| error(e.to_string()))?;
+        if let Some(stop) = self.core.stop_time.filter(|_| self.core.params.solver_method == SolverMethod::FixedStep as i32) {
+            if let Some(e) = fixed_step_resolution(self.core.params.solver_fixed_step, stop.abs().max(self.core.start_time.abs())) {
+                return Err(error(e.to_string()));
+            }
+        }
+        Ok(station)
     }
 
     /// The station for reading calculated parameters and outputs; in Initialization Mode it
@@ -279,9 +345,12 @@ impl Instance {
         Ok(st)
     }
 
-    pub fn exit_initialization_mode(&mut self) -> Result<(), Failure> {
+    /// Build and check the station (every refused parameter and input at once); then
+    /// fmi2Warning with the plausibility warnings, if any (`Config::warnings`).
+    pub fn exit_initialization_mode(&mut self) -> Result<Status, Failure> {
         let station = self.build()?;
         let s = station.config.statics;
+        let warnings = station.config.warnings();
         self.core.station = Some(station);
         self.core.inputs_changed = false;
         self.core.state = State::StepComplete;
@@ -290,13 +359,16 @@ impl Instance {
             Status::Ok,
             &format!(
                 "initialised at t = {} s: static arm angle {:.4}°, gas pressure {:.2} bar, wheel load {:.1} N",
-                self.core.start_time,
+                G(self.core.start_time),
                 s.arm_angle.to_degrees(),
                 s.gas_pressure / 1e5,
                 s.wheel_load
             ),
         );
-        Ok(())
+        for w in &warnings {
+            self.log(Status::Warning, &format!("fmi2ExitInitializationMode: {w}"));
+        }
+        Ok(if warnings.is_empty() { Status::Ok } else { Status::Warning })
     }
 
     pub fn terminate(&mut self) -> Result<(), Failure> {
@@ -381,7 +453,8 @@ impl Instance {
         Ok(())
     }
 
-    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<(), Failure> {
+    /// Booleans as fmi2Boolean (0/1) integers, written in place (no allocation).
+    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Failure> {
         let mut outputs: Option<Outputs> = None;
         for (k, &vr) in vrs.iter().enumerate() {
             let v = Self::variable(vr, BaseType::Boolean, "fmi2GetBoolean")?;
@@ -389,7 +462,7 @@ impl Instance {
                 if outputs.is_none() {
                     outputs = Some(self.outputs(Needs::FORCES)?);
                 }
-                values[k] = get(outputs.as_ref().expect("set above"));
+                values[k] = get(outputs.as_ref().expect("set above")) as i32;
             }
         }
         Ok(())
@@ -416,7 +489,22 @@ impl Instance {
         }
     }
 
+    /// Every value reference is checked before any value is written: a call with one bad
+    /// reference changes nothing.
+    fn check_settable(&self, vrs: &[u32], want: BaseType, call: &str) -> Result<(), Failure> {
+        for &vr in vrs {
+            let v = Self::variable(vr, want, call)?;
+            match v.kind {
+                Kind::RealParameter { .. } | Kind::IntegerParameter { .. } | Kind::EnumParameter { .. } => self.check_fixed(v)?,
+                Kind::RealInput { .. } => {}
+                _ => return Err(error(format!("{} is {} and cannot be set", v.name, article(v.causality())))),
+            }
+        }
+        Ok(())
+    }
+
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Failure> {
+        self.check_settable(vrs, BaseType::Real, "fmi2SetReal")?;
         for (&vr, &x) in vrs.iter().zip(values) {
             let v = Self::variable(vr, BaseType::Real, "fmi2SetReal")?;
             match v.kind {
@@ -438,13 +526,14 @@ impl Instance {
                     }
                     self.inputs_set();
                 }
-                _ => return Err(error(format!("{} is a {} and cannot be set", v.name, v.causality()))),
+                _ => unreachable!("checked by check_settable"),
             }
         }
         Ok(())
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Failure> {
+        self.check_settable(vrs, BaseType::Integer, "fmi2SetInteger")?;
         for (&vr, &x) in vrs.iter().zip(values) {
             let v = Self::variable(vr, BaseType::Integer, "fmi2SetInteger")?;
             match v.kind {
@@ -471,6 +560,16 @@ impl Instance {
 
     pub fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Result<Status, Failure> {
         let mut status = Status::Ok;
+        // all checked before any is written
+        for (&vr, &order) in vrs.iter().zip(orders) {
+            let v = Self::variable(vr, BaseType::Real, "fmi2SetRealInputDerivatives")?;
+            if !matches!(v.kind, Kind::RealInput { .. }) {
+                return Err(error(format!("{} is {}, not an input", v.name, article(v.causality()))));
+            }
+            if order < 1 {
+                return Err(error(format!("derivative order {order} of {} must be >= 1", v.name)));
+            }
+        }
         for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
             let v = Self::variable(vr, BaseType::Real, "fmi2SetRealInputDerivatives")?;
             if !matches!(v.kind, Kind::RealInput { .. }) {
@@ -497,35 +596,45 @@ impl Instance {
 
     pub fn do_step(&mut self, tc: f64, h: f64) -> Result<(), Failure> {
         if !(h.is_finite() && h > 0.0) {
-            return Err(error_with(|| format!("communicationStepSize = {h} is refused: it must be a finite number > 0")));
+            return Err(error_with(|| format!("communicationStepSize = {} is refused: it must be a finite number > 0", G(h))));
         }
         if !tc.is_finite() {
-            return Err(error_with(|| format!("currentCommunicationPoint = {tc} must be finite")));
+            return Err(error_with(|| format!("currentCommunicationPoint = {} is refused: it must be finite", G(tc))));
         }
         let t = self.now();
         if (tc - t).abs() > TIME_TOLERANCE * t.abs().max(1.0) {
-            return Err(error_with(|| format!("currentCommunicationPoint = {tc} s does not match the FMU's time {t} s")));
+            return Err(error_with(|| format!("currentCommunicationPoint = {} s does not match the FMU's time {} s", G(tc), G(t))));
         }
         let mut t_end = tc + h;
         if let Some(stop) = self.core.stop_time {
             if t_end > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
-                return Err(error_with(|| format!("the step to {t_end} s goes past the stopTime {stop} s set in fmi2SetupExperiment")));
+                return Err(error_with(|| format!("the step to {} s goes past the stopTime {} s set in fmi2SetupExperiment", G(t_end), G(stop))));
             }
             t_end = t_end.min(stop);
+        }
+        if t_end <= t {
+            return Err(error_with(|| {
+                format!(
+                    "communicationStepSize = {} s does not advance time: at t = {} s the spacing of doubles is {} s, so t + h = t; the step is refused and the state is unchanged",
+                    G(h),
+                    G(t),
+                    G(crate::physics::params::ulp(t))
+                )
+            }));
         }
         if !self.core.inputs.all_finite() {
             for v in inputs() {
                 if let Kind::RealInput { get, .. } = v.kind {
                     let x = get(&self.core.inputs);
                     if !x.is_finite() {
-                        return Err(error_with(|| format!("input {} = {x} is not a finite number; the step is refused and the state is unchanged at t = {t} s", v.name)));
+                        return Err(error_with(|| format!("input {} = {} is not a finite number; the step is refused and the state is unchanged at t = {} s", v.name, G(x), G(t))));
                     }
                 }
             }
         }
         if let Some(d) = self.core.inputs.road.derivative {
             if !d.is_finite() {
-                return Err(error_with(|| format!("the derivative of road.zIn = {d} is not a finite number; the step is refused and the state is unchanged at t = {t} s")));
+                return Err(error_with(|| format!("the derivative of road.zIn = {} is not a finite number; the step is refused and the state is unchanged at t = {} s", G(d), G(t))));
             }
         }
         let station = self.station()?;
@@ -537,7 +646,7 @@ impl Instance {
             Err(fail) => {
                 self.core.state = State::StepFailed;
                 self.core.last_successful_time = fail.last_good_time;
-                Err(Failure::new(Status::Discard, fail.to_string()))
+                Err(Failure::new(Status::Discard, fail.message))
             }
         }
     }
@@ -578,10 +687,13 @@ impl Instance {
         Some(Status::Ok)
     }
 
+    // FMI 2.0 §2.1.3 (co-simulation status inquiries): a kind the slave cannot provide is
+    // answered with fmi2Discard, and the instance stays usable.
+
     pub fn get_real_status(&self, kind: StatusKind) -> Result<f64, Failure> {
         match kind {
             StatusKind::LastSuccessfulTime => Ok(self.core.last_successful_time),
-            other => Err(error(format!("status kind {other:?} is not a Real status"))),
+            other => Err(status_unavailable(other, "Real", "fmi2LastSuccessfulTime")),
         }
     }
 
@@ -589,15 +701,23 @@ impl Instance {
         match kind {
             // the slave never ends the simulation on its own
             StatusKind::Terminated => Ok(false),
-            other => Err(error(format!("status kind {other:?} is not a Boolean status"))),
+            other => Err(status_unavailable(other, "Boolean", "fmi2Terminated")),
         }
     }
 
     pub fn get_status(&self, kind: StatusKind) -> Result<Status, Failure> {
         match kind {
             StatusKind::DoStepStatus => Ok(if self.core.state == State::StepFailed { Status::Discard } else { Status::Ok }),
-            other => Err(error(format!("status kind {other:?} is not available: this FMU never returns fmi2Pending"))),
+            other => Err(status_unavailable(other, "fmi2Status", "fmi2DoStepStatus")),
         }
+    }
+
+    pub fn get_integer_status(&self, kind: StatusKind) -> Result<i32, Failure> {
+        Err(status_unavailable(kind, "Integer", "none"))
+    }
+
+    pub fn get_string_status(&self, kind: StatusKind) -> Result<(), Failure> {
+        Err(status_unavailable(kind, "String", "none"))
     }
 
     // ---- FMU state -------------------------------------------------------------------
@@ -606,9 +726,13 @@ impl Instance {
         self.core.clone()
     }
 
-    pub fn restore(&mut self, s: &Snapshot) {
+    /// Restore an FMU state after checking it (`Snapshot::check`); a refused one leaves the
+    /// instance as it was.
+    pub fn restore(&mut self, s: &Snapshot) -> Result<(), Failure> {
+        s.check().map_err(|e| error(format!("FMU state refused: {e}")))?;
         self.core = s.clone();
-        self.log(Status::Ok, &format!("FMU state restored at t = {} s", self.now()));
+        self.log(Status::Ok, &format!("FMU state restored at t = {} s", G(self.now())));
+        Ok(())
     }
 
     pub fn serialize(s: &Snapshot) -> Vec<u8> {
@@ -616,6 +740,8 @@ impl Instance {
     }
 
     pub fn deserialize(bytes: &[u8]) -> Result<Snapshot, Failure> {
-        serialize::decode(bytes).map_err(|e| error(format!("serialized FMU state refused: {e}")))
+        let snapshot = serialize::decode(bytes).map_err(|e| error(format!("serialized FMU state refused: {e}")))?;
+        snapshot.check().map_err(|e| error(format!("serialized FMU state refused: {e}")))?;
+        Ok(snapshot)
     }
 }

@@ -19,7 +19,7 @@ use crate::physics::ride::{RideState, RideTrack};
 use crate::solver::{Dopri5, StepStats};
 
 const MAGIC: &[u8; 8] = b"TSFMUST\0";
-const VERSION: u32 = 4;
+const VERSION: u32 = 5;
 const HEADER: usize = 8 + 4 + 8 + 38;
 
 fn fnv1a(bytes: &[u8]) -> u64 {
@@ -156,6 +156,8 @@ pub fn encode(s: &Snapshot) -> Vec<u8> {
         }
         [rd.t_start, rd.t_end, rd.h].iter().chain(rd.input.iter()).for_each(|v| o.f64(*v));
         o.bool(st.random.is_some());
+        o.f64(st.audit0);
+        o.f64(st.dissipated);
     }
     let len = (o.0.len() + 8) as u64;
     o.0[12..20].copy_from_slice(&len.to_le_bytes());
@@ -273,7 +275,11 @@ pub fn decode(bytes: &[u8]) -> Result<Snapshot, String> {
         }
         // the table is a pure function of class and seed: rebuilt, not stored
         let random = has_random.then(|| Box::new(RandomRoad::new(params.road_iso_class, params.road_seed)));
-        Some(Station { config, inputs: st_inputs, start_time: st_start, time, t_int, y, solver, fixed_step, evaluations, random, ride })
+        let audit0 = r.f64()?;
+        let dissipated = r.f64()?;
+        let station = Station { config, inputs: st_inputs, start_time: st_start, time, t_int, y, solver, fixed_step, evaluations, random, ride, audit0, dissipated };
+        station.check_consistent(tolerance)?;
+        Some(station)
     } else {
         None
     };

@@ -57,7 +57,8 @@ impl GasSpring {
         self.charge_volume - self.area * (self.charge_length - length)
     }
 
-    /// Pressure and force at strut length l; an error once V ≤ 0.
+    /// Pressure and force at strut length l; an error once V ≤ 0 (or so near 0 that the
+    /// pressure is not a finite number).
     #[inline]
     pub fn state(&self, length: f64) -> Result<GasState, GasExhausted> {
         let volume = self.volume(length);
@@ -66,7 +67,12 @@ impl GasSpring {
         }
         // (V_c/V)^n as e^(n·ln(V_c/V)): a third cheaper than powf here, within 1e-15
         let pressure = self.charge_pressure * (self.index * (self.charge_volume / volume).ln()).exp();
-        Ok(GasState { volume, pressure, force: (pressure - self.atmospheric) * self.area })
+        let force = (pressure - self.atmospheric) * self.area;
+        if !force.is_finite() {
+            // a volume so close to 0 that the pressure overflows: as good as exhausted
+            return Err(GasExhausted { volume });
+        }
+        Ok(GasState { volume, pressure, force })
     }
 
     /// dF_gas/dl = −n·p·Ap²/V (N/m): the gas force falls as the strut extends.

@@ -14,7 +14,7 @@
 //! (stops are open at θ_s for the defaults; the damper coefficient is the bump one).
 
 use super::station::Config;
-use nalgebra::{Matrix2, Matrix4};
+use nalgebra::{Complex, Matrix2, Matrix4};
 
 /// Linearised matrices and their modal data.
 #[derive(Clone, Copy, Debug)]
@@ -84,5 +84,113 @@ impl Linearised {
             .collect();
         modes.sort_by(|x, y| x.0.partial_cmp(&y.0).unwrap());
         modes
+    }
+}
+
+/// The fastest modes of the linearised station, for the stability of a fixed-step
+/// integrator: the eigenvalues of the first-order system `ẋ = A·x` at the static state
+/// with the contact closed, for the station as it rests (`stops = false`: a stop is
+/// included only if the static state lies on it) and with a stop engaged (`stops = true`).
+///
+/// - trailing arm, freeHull: q = (z, θ), `M0·q̈ + C·q̇ + K·q = 0` as in `Linearised`;
+/// - hullDriven: z is prescribed, so only θ: `J_p·θ̈ + C_θθ·θ̇ + K_θθ·θ = 0`;
+/// - equivalent vertical: q = (z, z_u), `M = diag(M_s, m_u)`,
+///   `K = [[k_eq, −k_eq], [−k_eq, k_eq + k_t]]`, `C` likewise with c_eq and c_t (no stops);
+///   hullDriven keeps z_u alone.
+///
+/// The damper enters with the larger of its bump and rebound coefficients.
+pub fn eigenvalues(c: &Config, stops: bool) -> Vec<Complex<f64>> {
+    use super::params::{Coupling, Model};
+    let driven = c.modes.coupling == Coupling::HullDriven;
+    let (mass, mut stiffness, mut damping) = match c.modes.model {
+        Model::TrailingArm => {
+            let mut lin = Linearised::at_static(c);
+            let c_max = c.damper.bump.max(c.damper.rebound);
+            let ratio = c.geometry.pose(c.statics.arm_angle).ratio;
+            lin.damping[(1, 1)] += (c_max - c.damper.bump) * ratio * ratio;
+            (lin.mass, lin.stiffness, lin.damping)
+        }
+        Model::EquivalentVertical => {
+            let e = &c.equivalent;
+            let (k, ce) = (e.stiffness, e.damping_bump.max(e.damping_rebound));
+            let (kt, ct) = (c.contact.stiffness, c.contact.damping);
+            (
+                Matrix2::new(c.inertia.hull, 0.0, 0.0, c.inertia.unsprung),
+                Matrix2::new(k, -k, -k, k + kt),
+                Matrix2::new(ce, -ce, -ce, ce + ct),
+            )
+        }
+    };
+    let theta = c.statics.arm_angle;
+    let on_stop = theta <= c.stops.bump_angle || theta >= c.stops.rebound_angle;
+    if c.modes.model == Model::TrailingArm && (stops || on_stop) {
+        stiffness[(1, 1)] += c.stops.stiffness;
+        damping[(1, 1)] += c.stops.damping;
+    }
+    if driven {
+        // the second coordinate alone
+        let (m, k, d) = (mass[(1, 1)], stiffness[(1, 1)], damping[(1, 1)]);
+        let a = Matrix2::new(0.0, 1.0, -k / m, -d / m);
+        return a.complex_eigenvalues().iter().copied().collect();
+    }
+    let minv = mass.try_inverse().expect("mass matrix invertible");
+    let (mk, mc) = (-minv * stiffness, -minv * damping);
+    let mut a = Matrix4::zeros();
+    a[(0, 2)] = 1.0;
+    a[(1, 3)] = 1.0;
+    for i in 0..2 {
+        for j in 0..2 {
+            a[(2 + i, j)] = mk[(i, j)];
+            a[(2 + i, 2 + j)] = mc[(i, j)];
+        }
+    }
+    a.complex_eigenvalues().iter().copied().collect()
+}
+
+/// |R(z)| for the classical RK4's stability function `R(z) = 1 + z + z²/2 + z³/6 + z⁴/24`.
+pub fn rk4_amplification(z: Complex<f64>) -> f64 {
+    (1.0 + z * (1.0 + z * (0.5 + z * (1.0 / 6.0 + z / 24.0)))).norm()
+}
+
+/// The largest step h for which RK4 keeps every eigenvalue λ stable, |R(h·λ)| ≤ 1, found
+/// along each ray h·λ from the origin (a scan at 0.005 of |hλ|, refined by bisection).
+/// Eigenvalues with Re λ ≥ 0 (a statically unstable or undamped rigid mode) and λ = 0
+/// impose no limit. On the negative real axis the limit is |hλ| = 2.785, on the imaginary
+/// axis 2√2.
+pub fn rk4_stable_step(eigenvalues: &[Complex<f64>]) -> f64 {
+    let mut h_max = f64::INFINITY;
+    for &lambda in eigenvalues {
+        let r = lambda.norm();
+        if !(r > 0.0) || lambda.re >= 0.0 {
+            continue;
+        }
+        let dir = lambda / r;
+        let unstable = |s: f64| rk4_amplification(dir * s) > 1.0 + 1e-12;
+        let mut hi = 0.005;
+        while hi < 3.5 && !unstable(hi) {
+            hi += 0.005;
+        }
+        let mut lo = hi - 0.005;
+        for _ in 0..60 {
+            let mid = 0.5 * (lo + hi);
+            if unstable(mid) { hi = mid } else { lo = mid }
+        }
+        h_max = h_max.min(lo / r);
+    }
+    h_max
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The classical boundaries of RK4's stability region.
+    #[test]
+    fn rk4_stability_limits_on_the_axes() {
+        let real = rk4_stable_step(&[Complex::new(-1.0, 0.0)]);
+        assert!((real - 2.785_293_563).abs() < 1e-6, "{real}");
+        let imag = rk4_stable_step(&[Complex::new(-1e-9, 1.0)]);
+        assert!((imag - 2.0 * std::f64::consts::SQRT_2).abs() < 1e-5, "{imag}");
+        assert_eq!(rk4_stable_step(&[Complex::new(0.0, 3.0), Complex::new(1.0, 0.0)]), f64::INFINITY);
     }
 }

@@ -11,6 +11,7 @@ pub mod damper;
 pub mod gas_spring;
 pub mod kinematics;
 pub mod linear;
+pub mod num;
 pub mod params;
 pub mod random_road;
 pub mod ride;
@@ -21,5 +22,5 @@ pub mod stops;
 pub mod trailing_arm;
 pub mod wheel_load;
 
-pub use params::{Coupling, Model, ParamError, Params, RoadProfile, SolverMethod};
+pub use params::{Coupling, Model, ParamError, Params, Refusal, RoadProfile, SolverMethod};
 pub use station::{Config, Inputs, Outputs, Station};

@@ -5,6 +5,7 @@
 //! message instead of being silently mapped. `Params::default()` is the single source of
 //! the default values; the FMI variable table reads its start values from it.
 
+use super::num::G;
 use std::fmt;
 
 /// Which equations of motion run (SPEC §4, §6).
@@ -136,24 +137,103 @@ impl Default for Params {
     }
 }
 
-/// A refused parameter set: which variable, its value, and the rule it breaks.
+/// A refused parameter: which variable, its value, and the rule it breaks.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ParamError {
+    /// "parameter", or "input" for an input checked at initialisation
+    pub what: &'static str,
     pub name: &'static str,
     pub value: f64,
     pub rule: String,
 }
 
+impl ParamError {
+    /// A refused input value (checked with the parameters at initialisation).
+    pub fn input(name: &'static str, value: f64, rule: impl Into<String>) -> ParamError {
+        ParamError { what: "input", name, value, rule: rule.into() }
+    }
+}
+
 impl fmt::Display for ParamError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "parameter {} = {} is refused: {}", self.name, self.value, self.rule)
+        write!(f, "{} {} = {} is refused: {}", self.what, self.name, G(self.value), self.rule)
     }
 }
 
 impl std::error::Error for ParamError {}
 
 pub(crate) fn refuse(name: &'static str, value: f64, rule: impl Into<String>) -> ParamError {
-    ParamError { name, value, rule: rule.into() }
+    ParamError { what: "parameter", name, value, rule: rule.into() }
+}
+
+/// Every parameter refused in one validation, in the order of the variable table's rules.
+/// Never empty.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Refusal(pub Vec<ParamError>);
+
+impl Refusal {
+    /// The first refused parameter.
+    pub fn first(&self) -> &ParamError {
+        &self.0[0]
+    }
+
+    /// The names of the refused parameters.
+    pub fn names(&self) -> Vec<&'static str> {
+        self.0.iter().map(|e| e.name).collect()
+    }
+}
+
+impl From<ParamError> for Refusal {
+    fn from(e: ParamError) -> Refusal {
+        Refusal(vec![e])
+    }
+}
+
+impl fmt::Display for Refusal {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if let [one] = self.0.as_slice() {
+            return write!(f, "{one}");
+        }
+        write!(f, "{} parameters are refused:", self.0.len())?;
+        for e in &self.0 {
+            write!(f, "\n  {} {} = {}: {}", e.what, e.name, G(e.value), e.rule)?;
+        }
+        Ok(())
+    }
+}
+
+impl std::error::Error for Refusal {}
+
+/// The accepted range of the adaptive solver's relative tolerance (`solver.relTol` and the
+/// fmi2SetupExperiment tolerance). Below 1e-12 the error estimates of a 5th-order step
+/// drown in the rounding of double precision (the absolute tolerances, nominal × rtol,
+/// reach 1e-14 m); above 1e-2 the step control no longer resolves the wheel-hop mode and
+/// the solution is not an approximation of the model any more.
+pub const REL_TOL_RANGE: (f64, f64) = (1e-12, 1e-2);
+
+/// The smallest `solver.fixedStep` (s): 10⁷ RK4 steps per simulated second, about a second
+/// of CPU per simulated second. The model's fastest modes (a stop or the track at extreme
+/// stiffness) stay below 10⁵ rad/s, which RK4 resolves with steps of 10⁻⁶ s; a smaller
+/// step buys nothing but run time.
+pub const MIN_FIXED_STEP: f64 = 1e-7;
+
+/// A fixed step must advance time by at least this many units in the last place of the
+/// largest time of the run: below that, the rounding of t + h makes the steps unequal
+/// by more than 0.1 % and, far enough below, time stops advancing.
+pub const MIN_STEP_ULPS: f64 = 1024.0;
+
+/// The spacing of doubles at t (one unit in the last place).
+pub fn ulp(t: f64) -> f64 {
+    let a = t.abs().max(f64::MIN_POSITIVE);
+    f64::from_bits(a.to_bits() + 1) - a
+}
+
+/// The time-resolution rule for a fixed step over a run reaching |t| = `t_max`.
+pub fn fixed_step_resolution(step: f64, t_max: f64) -> Option<ParamError> {
+    let floor = MIN_STEP_ULPS * ulp(t_max);
+    (step < floor).then(|| {
+        refuse("solver.fixedStep", step, format!("at t = {} s the spacing of doubles is {} s; a fixed step must be at least {} times that ({} s), or time stops advancing", G(t_max), G(ulp(t_max)), MIN_STEP_ULPS, G(floor)))
+    })
 }
 
 /// The enumerations of a validated parameter set.
@@ -208,13 +288,17 @@ impl Params {
         ]
     }
 
-    /// The rules of SPEC §11 that concern single values and their order. The rules that
-    /// need the geometry (gas volume inside the travel, static equilibrium) are checked
-    /// when the station is built (`Station::new`).
-    pub fn validate(&self) -> Result<Modes, ParamError> {
+    /// The rules of SPEC §11 that concern single values and their order, all of them: every
+    /// refused parameter is reported, not only the first. The rules that need the geometry
+    /// (stops inside the mechanism's travel, gas volume inside the travel, static
+    /// equilibrium) are checked when the station is built (`Config::new`), once these pass.
+    pub fn validate(&self) -> Result<Modes, Refusal> {
+        let mut errors = vec![];
+        let mut bad = |e: ParamError| errors.push(e);
+        let finite = |name: &str| self.reals().iter().any(|(n, v)| *n == name && v.is_finite());
         for (name, v) in self.reals() {
             if !v.is_finite() {
-                return Err(refuse(name, v, "must be a finite number"));
+                bad(refuse(name, v, "must be a finite number"));
             }
         }
         let positive = [
@@ -234,12 +318,10 @@ impl Params {
             ("g", self.g, "gravity must be > 0 m/s²"),
             ("road.wavelength", self.road_wavelength, "a wavelength must be > 0 m"),
             ("road.bumpLength", self.road_bump_length, "a bump length must be > 0 m"),
-            ("solver.relTol", self.solver_rel_tol, "a tolerance must be > 0"),
-            ("solver.fixedStep", self.solver_fixed_step, "a step size must be > 0 s"),
         ];
         for (name, v, rule) in positive {
             if v <= 0.0 {
-                return Err(refuse(name, v, rule));
+                bad(refuse(name, v, rule));
             }
         }
         let non_negative = [
@@ -250,54 +332,83 @@ impl Params {
         ];
         for (name, v) in non_negative {
             if v < 0.0 {
-                return Err(refuse(name, v, "a damping coefficient must be >= 0"));
+                bad(refuse(name, v, "a damping coefficient must be >= 0"));
             }
         }
         if self.road_speed < 0.0 {
-            return Err(refuse("road.speed", self.road_speed, "the speed must be >= 0 m/s"));
+            bad(refuse("road.speed", self.road_speed, "the speed must be >= 0 m/s"));
         }
-        if !(1.0..=2.0).contains(&self.polytropic_index) {
-            return Err(refuse("hsu.polytropicIndex", self.polytropic_index, "must satisfy 1 <= n <= 2"));
+        if finite("hsu.polytropicIndex") && !(1.0..=2.0).contains(&self.polytropic_index) {
+            bad(refuse("hsu.polytropicIndex", self.polytropic_index, "must satisfy 1 <= n <= 2"));
         }
-        if self.charge_pressure <= self.atmospheric_pressure {
-            return Err(refuse(
+        if self.charge_pressure <= self.atmospheric_pressure && self.atmospheric_pressure > 0.0 && finite("hsu.atmosphericPressure") {
+            bad(refuse(
                 "hsu.chargePressure",
                 self.charge_pressure,
-                format!("the absolute charge pressure must exceed hsu.atmosphericPressure = {} Pa", self.atmospheric_pressure),
+                format!("the absolute charge pressure must exceed hsu.atmosphericPressure = {} Pa (pressures are in Pa: 110 bar is 1.1e7)", G(self.atmospheric_pressure)),
             ));
         }
-        if self.bump_stop_angle >= self.rebound_stop_angle {
-            return Err(refuse(
-                "arm.bumpStopAngle",
-                self.bump_stop_angle,
-                format!("must be < arm.reboundStopAngle = {} rad", self.rebound_stop_angle),
+        if self.bump_stop_angle >= self.rebound_stop_angle && finite("arm.reboundStopAngle") {
+            bad(refuse("arm.bumpStopAngle", self.bump_stop_angle, format!("must be < arm.reboundStopAngle = {} rad", G(self.rebound_stop_angle))));
+        }
+        // each solver's setting is held to its range only where that solver runs
+        let (lo, hi) = REL_TOL_RANGE;
+        if !finite("solver.relTol") {
+        } else if !(self.solver_rel_tol > 0.0) {
+            bad(refuse("solver.relTol", self.solver_rel_tol, "a tolerance must be > 0"));
+        } else if self.solver_method == SolverMethod::Adaptive as i32 && !(lo..=hi).contains(&self.solver_rel_tol) {
+            bad(refuse("solver.relTol", self.solver_rel_tol, format!("the relative tolerance must lie in [{}, {}]", G(lo), G(hi))));
+        }
+        if !finite("solver.fixedStep") {
+        } else if !(self.solver_fixed_step > 0.0) {
+            bad(refuse("solver.fixedStep", self.solver_fixed_step, "a step size must be > 0 s"));
+        } else if self.solver_method == SolverMethod::FixedStep as i32 && self.solver_fixed_step < MIN_FIXED_STEP {
+            bad(refuse(
+                "solver.fixedStep",
+                self.solver_fixed_step,
+                format!("a fixed step must be >= {} s (10⁷ steps per simulated second; the model's fastest modes need no smaller step)", G(MIN_FIXED_STEP)),
             ));
         }
         if !(1..=8).contains(&self.road_iso_class) {
-            return Err(refuse("road.isoClass", self.road_iso_class as f64, "must be 1…8 (ISO 8608 classes A…H)"));
+            bad(refuse("road.isoClass", self.road_iso_class as f64, "must be 1…8 (ISO 8608 classes A…H)"));
         }
         let model = match self.model {
-            1 => Model::TrailingArm,
-            2 => Model::EquivalentVertical,
-            v => return Err(refuse("model", v as f64, "must be trailingArm (1) or equivalentVertical (2)")),
+            1 => Some(Model::TrailingArm),
+            2 => Some(Model::EquivalentVertical),
+            v => {
+                bad(refuse("model", v as f64, "must be trailingArm (1) or equivalentVertical (2)"));
+                None
+            }
         };
         let coupling = match self.coupling {
-            1 => Coupling::FreeHull,
-            2 => Coupling::HullDriven,
-            v => return Err(refuse("coupling", v as f64, "must be freeHull (1) or hullDriven (2)")),
+            1 => Some(Coupling::FreeHull),
+            2 => Some(Coupling::HullDriven),
+            v => {
+                bad(refuse("coupling", v as f64, "must be freeHull (1) or hullDriven (2)"));
+                None
+            }
         };
         let road = match self.road_profile {
-            0 => RoadProfile::Input,
-            1 => RoadProfile::Sine,
-            2 => RoadProfile::Bump,
-            3 => RoadProfile::Random,
-            v => return Err(refuse("road.profile", v as f64, "must be input (0), sine (1), bump (2) or random (3)")),
+            0 => Some(RoadProfile::Input),
+            1 => Some(RoadProfile::Sine),
+            2 => Some(RoadProfile::Bump),
+            3 => Some(RoadProfile::Random),
+            v => {
+                bad(refuse("road.profile", v as f64, "must be input (0), sine (1), bump (2) or random (3)"));
+                None
+            }
         };
         let solver = match self.solver_method {
-            1 => SolverMethod::Adaptive,
-            2 => SolverMethod::FixedStep,
-            v => return Err(refuse("solver.method", v as f64, "must be adaptive (1) or fixedStep (2)")),
+            1 => Some(SolverMethod::Adaptive),
+            2 => Some(SolverMethod::FixedStep),
+            v => {
+                bad(refuse("solver.method", v as f64, "must be adaptive (1) or fixedStep (2)"));
+                None
+            }
         };
-        Ok(Modes { model, coupling, road, solver })
+        match (model, coupling, road, solver) {
+            (Some(model), Some(coupling), Some(road), Some(solver)) if errors.is_empty() => Ok(Modes { model, coupling, road, solver }),
+            _ => Err(Refusal(errors)),
+        }
     }
 }

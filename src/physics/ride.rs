@@ -235,8 +235,56 @@ impl RideTrack {
         let theta = (t - self.t_start) / self.h;
         let d = &self.input;
         let part = [d[0], d[1] * theta, d[2] * theta * theta, d[3] * theta * theta * theta];
-        f.advance(&self.start, theta * self.h, &part)
+        let mut x = f.advance(&self.start, theta * self.h, &part);
+        // the running integrals inside the step follow the step's own interpolant, so that
+        // they grow monotonically from the start's values to the end's
+        let r0 = f.start_rates(&self.start, d[0]);
+        let [daw2, daw4, dap2] = integrals(self.h, &r0, &self.end.rates, theta);
+        x.aw2 = (self.start.aw2 + daw2).min(self.end.aw2);
+        x.aw4 = (self.start.aw4 + daw4).min(self.end.aw4);
+        x.ap2 = (self.start.ap2 + dap2).min(self.end.ap2);
+        x
     }
+}
+
+/// The running integrals' increments over the first fraction θ of a step of length h:
+/// `∫aw² dt`, `∫aw⁴ dt`, `∫y_ap² dt`, each signal taken as the cubic Hermite interpolant q
+/// of its values and rates at the step's ends (`[f, f', g, g']` at the start and the end),
+/// and q², q⁴ integrated exactly. Of order 4 like the end-corrected trapezoid, and, unlike
+/// it, the integral of a square: never negative, and non-decreasing in θ.
+#[inline]
+pub fn integrals(h: f64, start: &[f64; 4], end: &[f64; 4], theta: f64) -> [f64; 3] {
+    let hermite = |f0: f64, df0: f64, f1: f64, df1: f64| {
+        let (d0, d1) = (h * df0, h * df1);
+        [f0, d0, -3.0 * f0 - 2.0 * d0 + 3.0 * f1 - d1, 2.0 * f0 + d0 - 2.0 * f1 + d1]
+    };
+    let square = |q: &[f64; 4]| {
+        let mut p = [0.0; 7];
+        for i in 0..4 {
+            for j in 0..4 {
+                p[i + j] += q[i] * q[j];
+            }
+        }
+        p
+    };
+    // ∫₀^θ Σ c_k σ^k dσ by Horner's rule
+    fn integral<const M: usize>(c: &[f64; M], theta: f64) -> f64 {
+        let mut acc = 0.0;
+        for k in (0..M).rev() {
+            acc = acc * theta + c[k] / (k + 1) as f64;
+        }
+        (acc * theta).max(0.0)
+    }
+    let q = hermite(start[0], start[1], end[0], end[1]);
+    let q2 = square(&q);
+    let mut q4 = [0.0; 13];
+    for i in 0..7 {
+        for j in 0..7 {
+            q4[i + j] += q2[i] * q2[j];
+        }
+    }
+    let y = hermite(start[2], start[3], end[2], end[3]);
+    [h * integral(&q2, theta), h * integral(&q4, theta), h * integral(&square(&y), theta)]
 }
 
 /// The two filter cascades of SPEC §8.
@@ -349,21 +397,17 @@ impl RideFilters {
             modes[k] = p[0] * x.modes[k] + forced * h;
         }
         let a1 = d[0] + d[1] + d[2] + d[3];
-        let start = if x.a == d[0] { x.rates } else { self.outputs_and_rates(&x.modes, d[0]) };
-        let [aw0, daw0, ap0, dap0] = start;
+        let start = self.start_rates(x, d[0]);
         let end = self.outputs_and_rates(&modes, a1);
-        let [aw1, daw1, ap1, dap1] = end;
-        // end-corrected trapezoid: h/2·(f0 + f1) + h²/12·(f0' − f1')
-        let rule = |f0: f64, df0: f64, f1: f64, df1: f64| 0.5 * h * (f0 + f1) + h * h / 12.0 * (df0 - df1);
-        let (s0, s1) = (aw0 * aw0, aw1 * aw1);
-        RideState {
-            modes,
-            aw2: x.aw2 + rule(s0, 2.0 * aw0 * daw0, s1, 2.0 * aw1 * daw1),
-            aw4: x.aw4 + rule(s0 * s0, 4.0 * s0 * aw0 * daw0, s1 * s1, 4.0 * s1 * aw1 * daw1),
-            ap2: x.ap2 + rule(ap0 * ap0, 2.0 * ap0 * dap0, ap1 * ap1, 2.0 * ap1 * dap1),
-            a: a1,
-            rates: end,
-        }
+        let [aw2, aw4, ap2] = integrals(h, &start, &end, 1.0);
+        RideState { modes, aw2: x.aw2 + aw2, aw4: x.aw4 + aw4, ap2: x.ap2 + ap2, a: a1, rates: end }
+    }
+
+    /// (aw, aw', y_ap, y_ap') at a state where the hull acceleration is `a`: the ones the
+    /// step that ended there computed, when it ended with the same acceleration.
+    #[inline]
+    fn start_rates(&self, x: &RideState, a: f64) -> [f64; 4] {
+        if x.a == a { x.rates } else { self.outputs_and_rates(&x.modes, a) }
     }
 
     /// |Wk(j2πf)|

@@ -25,6 +25,10 @@ pub struct NoEquilibrium {
     pub wheel_load: f64,
     pub lowest: f64,
     pub highest: f64,
+    /// true when the load wins at the bump stop (the static torque pushes the arm into
+    /// bump there): the station is overloaded for its HSU; false when the gas wins
+    /// everywhere
+    pub overloaded: bool,
 }
 
 /// f(θ) and f'(θ); `None` where the gas volume is not positive.
@@ -59,7 +63,8 @@ pub fn travel_limits(geom: &Geometry, stops: &Stops) -> (f64, f64) {
 /// θ_s, the static arm angle (rad).
 pub fn static_angle(geom: &Geometry, gas: &GasSpring, stops: &Stops, inertia: &Inertia, g: f64) -> Result<f64, NoEquilibrium> {
     let (lo, hi) = travel_limits(geom, stops);
-    let fail = NoEquilibrium { wheel_load: inertia.total * g, lowest: lo, highest: hi };
+    let overloaded = torque(geom, gas, stops, inertia, g, stops.bump_angle).is_none_or(|(f, _)| f < 0.0);
+    let fail = NoEquilibrium { wheel_load: inertia.total * g, lowest: lo, highest: hi, overloaded };
     const SAMPLES: usize = 2000;
     let margin = 1e-9;
     let at = |k: usize| lo + margin + (hi - lo - 2.0 * margin) * k as f64 / SAMPLES as f64;

@@ -25,7 +25,8 @@ use super::contact::{Contact, ContactLoad};
 use super::damper::Damper;
 use super::gas_spring::{GasSpring, GasState};
 use super::kinematics::{Geometry, Pose};
-use super::params::{refuse, Coupling, Model, Modes, ParamError, Params, RoadProfile, SolverMethod};
+use super::num::G;
+use super::params::{refuse, Coupling, Model, Modes, ParamError, Params, Refusal, RoadProfile, SolverMethod};
 use super::random_road::RandomRoad;
 use super::ride::{RideFilters, RideState, RideTrack};
 use super::road::{Road, RoadInput};
@@ -120,7 +121,29 @@ pub struct Config {
     pub wheel_radius: f64,
     pub statics: StaticState,
     pub equivalent: Equivalent,
+    /// RK4's stability limits for the linearised station, with `solver.method = fixedStep`
+    pub rk4_limits: Option<Rk4Limits>,
 }
+
+/// The largest stable RK4 step (s) for the fastest linearised modes (`linear::eigenvalues`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Rk4Limits {
+    /// the station as it rests on the track (the wheel-hop mode bounds it)
+    pub resting: f64,
+    /// with a stop engaged (trailing arm only; `resting` otherwise)
+    pub stops: f64,
+}
+
+/// The static gas pressure range (absolute, Pa) outside which fmi2ExitInitializationMode
+/// warns: hydro-gas units work at some 50–300 bar static; below 20 bar a unit carries
+/// almost nothing (a charge pressure given in bar rather than Pa, or far too low), above
+/// 400 bar it is past the pressure its seals and cylinder are built for.
+pub const GAS_PRESSURE_RANGE: (f64, f64) = (20e5, 400e5);
+
+/// Internal steps (accepted or rejected) one fmi2DoStep may take. A sane run needs far
+/// fewer per call: 1 000 s of a class-H road at 20 m/s at the tightest tolerance takes
+/// about 2·10⁶; 10⁷ steps are a few seconds of CPU.
+pub const STEP_BUDGET: u64 = 10_000_000;
 
 /// A step that could not be completed physically.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -131,23 +154,30 @@ pub enum Breakdown {
 
 /// Why `advance` stopped short.
 #[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Stop {
+    /// the integrator (or the model inside it) failed
+    Solver(SolverError<Breakdown>),
+    /// RK4 is diverging: the energy audit is off by `residual` (J) against `exchanged`, the
+    /// energy that has flowed so far, at t
+    EnergyDrift { t: f64, residual: f64, exchanged: f64 },
+    /// the step needs more internal steps than `STEP_BUDGET` (`needed`, when known before
+    /// starting: then no work was done)
+    Budget { t: f64, needed: Option<f64> },
+}
+
+/// Why `advance` stopped short, and where the station stands.
+#[derive(Clone, Debug, PartialEq)]
 pub struct StepFailure {
-    /// last time reached with a valid state (s)
+    /// last time reached with a valid state (s): the station's time after the failure
     pub last_good_time: f64,
-    pub reason: SolverError<Breakdown>,
+    pub reason: Stop,
+    /// the reason in words, naming the setting to change where a setting is the cause
+    pub message: String,
 }
 
 impl std::fmt::Display for StepFailure {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self.reason {
-            SolverError::Rejected { t, reason: Breakdown::GasExhausted { volume } } => write!(
-                f,
-                "the HSU gas volume would reach zero near t = {t} s (V = {volume} m³): the wheel is driven through the gas spring; last good time {} s",
-                self.last_good_time
-            ),
-            SolverError::StepTooSmall { t, h } => write!(f, "the solver step fell to {h:.3e} s at t = {t} s without meeting the tolerance: the excitation is beyond what the model can follow; last good time {} s", self.last_good_time),
-            SolverError::NonFinite { t } => write!(f, "the state became non-finite at t = {t} s; last good time {} s", self.last_good_time),
-        }
+        f.write_str(&self.message)
     }
 }
 
@@ -238,12 +268,50 @@ pub struct Outputs {
     pub energy_external_work: f64,
 }
 
+/// The stops must lie inside the mechanism's travel: between the strut's two dead centres
+/// (where l' = 0 and the slider–crank locks), with the arm trailing (|θ| < 90°). Each stop
+/// outside it is named with the limit it passes.
+fn check_travel(geometry: &Geometry, p: &Params) -> Result<(), Refusal> {
+    use std::f64::consts::{FRAC_PI_2, PI};
+    let (short, long) = geometry.dead_centres();
+    let (bump, rebound) = (p.bump_stop_angle, p.rebound_stop_angle);
+    let mut errors = vec![];
+    // the branch of the mechanism is the one where the strut lengthens in rebound (l' > 0)
+    // at the bump stop; the dead centres nearest above and below bound it
+    let ratio_bump = geometry.pose(bump).ratio;
+    if !(bump > -FRAC_PI_2) {
+        errors.push(refuse("arm.bumpStopAngle", bump, "must be > −90° (−1.5708 rad): the arm trails its pivot"));
+    } else if !(ratio_bump > 0.0) {
+        errors.push(refuse(
+            "arm.bumpStopAngle",
+            bump,
+            format!("at {:.2}° the strut shortens as the wheel rebounds (dl/dθ = {} m/rad): the stop lies beyond a dead centre of the slider–crank", bump.to_degrees(), G(ratio_bump)),
+        ));
+    }
+    let next_dead_centre = [short, long]
+        .iter()
+        .flat_map(|&a| (-2..=2).map(move |k| a + 2.0 * PI * k as f64))
+        .filter(|&a| a > bump)
+        .fold(f64::INFINITY, f64::min);
+    let upper = next_dead_centre.min(FRAC_PI_2);
+    if errors.is_empty() && !(rebound < upper) {
+        let what = if upper < FRAC_PI_2 { "the strut's dead centre" } else { "90° (the arm trails its pivot)" };
+        errors.push(refuse(
+            "arm.reboundStopAngle",
+            rebound,
+            format!("must be below {what} at {:.2}° ({} rad): the stops' travel from arm.bumpStopAngle = {:.2}° must stay inside the mechanism's travel", upper.to_degrees(), G(upper), bump.to_degrees()),
+        ));
+    }
+    if errors.is_empty() { Ok(()) } else { Err(Refusal(errors)) }
+}
+
 impl Config {
     /// Check the parameters (SPEC §11) and derive the static state and the equivalent model.
-    pub fn new(params: &Params) -> Result<Config, ParamError> {
+    pub fn new(params: &Params) -> Result<Config, Refusal> {
         let modes = params.validate()?;
         let p = params;
         let geometry = Geometry::new(p.arm_length, p.arm_cg_distance, p.crank_radius, p.crank_angle, [p.mount_x, p.mount_z]);
+        check_travel(&geometry, p)?;
         let charge_length = geometry.strut_length(p.rebound_stop_angle);
         let gas = GasSpring::new(p.piston_diameter, p.charge_volume, p.charge_pressure, p.polytropic_index, p.atmospheric_pressure, charge_length);
         let shortest = geometry.min_length_over(p.bump_stop_angle, p.rebound_stop_angle);
@@ -253,27 +321,40 @@ impl Config {
                 "hsu.chargeVolume",
                 p.charge_volume,
                 format!(
-                    "the gas volume reaches 0 inside the arm's travel (V = {v_min:.6e} m³ at the shortest strut, {shortest:.6} m); increase the charge volume or reduce the piston area or crank radius"
+                    "the gas volume reaches 0 inside the arm's travel (V = {} m³ at the shortest strut, {} m); increase the charge volume or reduce the piston area or crank radius",
+                    G(v_min),
+                    G(shortest)
                 ),
-            ));
+            )
+            .into());
         }
         let stops = Stops { bump_angle: p.bump_stop_angle, rebound_angle: p.rebound_stop_angle, stiffness: p.stop_stiffness, damping: p.stop_damping };
         let inertia = Inertia::new(p.hull_mass, p.wheel_mass, p.arm_mass, p.arm_inertia, p.arm_length, p.arm_cg_distance);
         let g = p.g;
         let theta = static_angle(&geometry, &gas, &stops, &inertia, g).map_err(|e| {
-            refuse(
-                "hsu.chargePressure",
-                p.charge_pressure,
-                format!(
-                    "no static equilibrium: the gas spring and stops cannot carry the wheel load M·g = {:.1} N at any arm angle of the physically possible travel ({:.2}° … {:.2}°, gas volume > 0)",
-                    e.wheel_load,
-                    e.lowest.to_degrees(),
-                    e.highest.to_degrees()
-                ),
-            )
+            let travel = format!("{:.2}° … {:.2}°", e.lowest.to_degrees(), e.highest.to_degrees());
+            if e.overloaded {
+                refuse(
+                    "hull.mass",
+                    p.hull_mass,
+                    format!(
+                        "no static equilibrium: the wheel load M·g = {} N (hull.mass + wheel.mass + arm.mass) is more than the gas spring and the bump stop can carry anywhere in the mechanism's travel ({travel}); lower hull.mass, or raise hsu.chargePressure or stop.stiffness",
+                        G(e.wheel_load),
+                    ),
+                )
+            } else {
+                refuse(
+                    "hsu.chargePressure",
+                    p.charge_pressure,
+                    format!(
+                        "no static equilibrium: the gas spring pushes the arm past the rebound stop under the wheel load M·g = {} N at every arm angle of the mechanism's travel ({travel}); lower hsu.chargePressure or raise stop.stiffness",
+                        G(e.wheel_load),
+                    ),
+                )
+            }
         })?;
         let pose = geometry.pose(theta);
-        let gas_state = gas.state(pose.length).map_err(|_| refuse("hsu.chargeVolume", p.charge_volume, "the gas volume is not positive at the static arm angle"))?;
+        let gas_state = gas.state(pose.length).map_err(|_| Refusal::from(refuse("hsu.chargeVolume", p.charge_volume, "the gas volume is not positive at the static arm angle")))?;
         let wheel_load_n = inertia.total * g;
         let deflection = wheel_load_n / p.track_stiffness;
         let wheel_height = p.wheel_radius - deflection;
@@ -290,7 +371,7 @@ impl Config {
             sin: pose.sin,
             cos: pose.cos,
         };
-        let point = wheel_load(&geometry, &gas, &inertia, g, theta).map_err(|_| refuse("hsu.chargeVolume", p.charge_volume, "gas volume not positive at θs"))?;
+        let point = wheel_load(&geometry, &gas, &inertia, g, theta).map_err(|_| Refusal::from(refuse("hsu.chargeVolume", p.charge_volume, "gas volume not positive at θs")))?;
         let ratio = pose.ratio / (p.arm_length * pose.cos);
         let equivalent = Equivalent {
             stiffness: point.rate,
@@ -299,9 +380,9 @@ impl Config {
             natural_frequency: (point.rate / p.hull_mass).sqrt() / (2.0 * std::f64::consts::PI),
         };
         if modes.model == Model::EquivalentVertical && !(equivalent.stiffness > 0.0) {
-            return Err(refuse("model", 2.0, format!("the equivalent vertical stiffness at θs is {} N/m, not positive", equivalent.stiffness)));
+            return Err(refuse("model", 2.0, format!("the equivalent vertical stiffness at θs is {} N/m, not positive", G(equivalent.stiffness))).into());
         }
-        Ok(Config {
+        let mut config = Config {
             params: *p,
             modes,
             geometry,
@@ -325,7 +406,77 @@ impl Config {
             wheel_radius: p.wheel_radius,
             statics,
             equivalent,
-        })
+            rk4_limits: None,
+        };
+        if modes.solver == SolverMethod::FixedStep {
+            let resting = super::linear::rk4_stable_step(&super::linear::eigenvalues(&config, false));
+            let stops = if modes.model == Model::TrailingArm { super::linear::rk4_stable_step(&super::linear::eigenvalues(&config, true)) } else { resting };
+            config.rk4_limits = Some(Rk4Limits { resting, stops });
+            if p.solver_fixed_step > resting {
+                return Err(refuse(
+                    "solver.fixedStep",
+                    p.solver_fixed_step,
+                    format!(
+                        "RK4 is unstable at this step: the station's fastest linearised mode at rest (the wheel hop on the track, track.stiffness = {} N/m) allows steps up to {} s",
+                        G(p.track_stiffness),
+                        G(resting)
+                    ),
+                )
+                .into());
+            }
+        }
+        Ok(config)
+    }
+
+    /// Plausibility warnings for a valid station (fmi2ExitInitializationMode returns
+    /// fmi2Warning with them): a static state resting on a stop, a static gas pressure
+    /// outside `GAS_PRESSURE_RANGE`, a fixed step beyond RK4's limit with a stop engaged.
+    pub fn warnings(&self) -> Vec<String> {
+        let mut w = vec![];
+        let s = &self.statics;
+        let p = &self.params;
+        let deg = s.arm_angle.to_degrees();
+        {
+            if s.arm_angle <= self.stops.bump_angle {
+                w.push(format!(
+                    "the static equilibrium rests on the bump stop: static arm angle {deg:.2}° ≤ arm.bumpStopAngle = {:.2}°, static gas pressure {:.1} bar. The HSU cannot carry the wheel load M·g = {} N by itself. Likely causes: hsu.chargePressure too low (it is in Pa, absolute: 110 bar is 1.1e7, not 110e3), or hull.mass = {} kg too heavy for the unit",
+                    self.stops.bump_angle.to_degrees(),
+                    s.gas_pressure / 1e5,
+                    G(s.wheel_load),
+                    G(p.hull_mass)
+                ));
+            } else if s.arm_angle >= self.stops.rebound_angle {
+                w.push(format!(
+                    "the static equilibrium rests on the rebound stop: static arm angle {deg:.2}° ≥ arm.reboundStopAngle = {:.2}°: the gas spring lifts the station off its travel. Likely causes: hsu.chargePressure = {} Pa too high for the load, or hull.mass = {} kg too light (a unit value in kg vs t?)",
+                    self.stops.rebound_angle.to_degrees(),
+                    G(p.charge_pressure),
+                    G(p.hull_mass)
+                ));
+            }
+        }
+        let (lo, hi) = GAS_PRESSURE_RANGE;
+        if !(lo..=hi).contains(&s.gas_pressure) {
+            w.push(format!(
+                "the static gas pressure {:.1} bar lies outside the working range of hydro-gas units, {:.0}–{:.0} bar: check hsu.chargePressure = {} Pa (absolute, in Pa), hsu.chargeVolume = {} m³ and hull.mass = {} kg",
+                s.gas_pressure / 1e5,
+                lo / 1e5,
+                hi / 1e5,
+                G(p.charge_pressure),
+                G(p.charge_volume),
+                G(p.hull_mass)
+            ));
+        }
+        if let Some(l) = self.rk4_limits {
+            if p.solver_fixed_step > l.stops {
+                w.push(format!(
+                    "solver.fixedStep = {} s is stable at rest but not with a stop engaged (stop.stiffness = {} N·m/rad allows up to {} s): RK4 will diverge if the arm reaches a stop; a Discard then names this setting",
+                    G(p.solver_fixed_step),
+                    G(p.stop_stiffness),
+                    G(l.stops)
+                ));
+            }
+        }
+        w
     }
 
     /// The static wheel-load characteristic at arm angle θ (SPEC §6).
@@ -530,31 +681,59 @@ pub struct Station {
     pub(crate) random: Option<Box<RandomRoad>>,
     /// the ride filters over the last step of the integrator
     pub(crate) ride: RideTrack,
+    /// the energy audit's value at the start, `E_mech + E_diss − W_ext` (J)
+    pub(crate) audit0: f64,
+    /// the largest `energy.dissipated` reported so far (J): the output never decreases
+    /// although the integrator's estimate of it may dip by a rounding of its local error
+    pub(crate) dissipated: f64,
 }
 
 /// Nominal magnitudes of the states, for the absolute tolerances.
-fn nominal(model: Model) -> [f64; NS] {
+fn nominal() -> [f64; NS] {
     let mut n = [1.0; NS];
     n[Z] = 0.01;
     n[ZD] = 0.1;
-    n[Q] = if model == Model::TrailingArm { 0.01 } else { 0.01 };
-    n[QD] = if model == Model::TrailingArm { 0.1 } else { 0.1 };
+    n[Q] = 0.01;
+    n[QD] = 0.1;
     n[E_DISS] = 100.0;
     n[W_EXT] = 100.0;
     n
 }
 
+/// The energy audit of RK4 flags divergence when its residual exceeds this fraction of the
+/// energy exchanged (`Station::exchanged`). A stable RK4 step keeps the residual below
+/// 10⁻³ of it even through stop impacts and lift-off (measured: tests/hardening.rs); a
+/// diverging mode grows it without bound within a few periods.
+pub const DRIFT_LIMIT: f64 = 0.05;
+
 impl Station {
     /// Build a station at its static equilibrium (SPEC §5) at `start_time`, with the road
     /// and hull inputs as given, and the relative tolerance of the adaptive solver.
-    pub fn new(params: &Params, inputs: Inputs, start_time: f64, tolerance: Option<f64>) -> Result<Station, ParamError> {
-        let config = Config::new(params)?;
-        let rtol = match tolerance {
-            Some(t) if !(t.is_finite() && t > 0.0) => return Err(refuse("tolerance", t, "the fmi2SetupExperiment tolerance must be a finite number > 0")),
-            Some(t) => t,
-            None => params.solver_rel_tol,
+    pub fn new(params: &Params, inputs: Inputs, start_time: f64, tolerance: Option<f64>) -> Result<Station, Refusal> {
+        let mut refused = vec![];
+        let named = [("road.zIn", inputs.road.z), ("road.dzIn", inputs.road.dz), ("hull.zIn", inputs.hull.z), ("hull.vIn", inputs.hull.v), ("hull.aIn", inputs.hull.a)];
+        for (name, x) in named {
+            if !x.is_finite() {
+                refused.push(ParamError::input(name, x, "an input must be a finite number"));
+            }
+        }
+        if let Some(d) = inputs.road.derivative.filter(|d| !d.is_finite()) {
+            refused.push(ParamError::input("road.zIn", d, "its derivative (fmi2SetRealInputDerivatives) must be a finite number"));
+        }
+        let (lo, hi) = super::params::REL_TOL_RANGE;
+        if let Some(t) = tolerance.filter(|t| !(lo..=hi).contains(t)) {
+            refused.push(refuse("tolerance", t, format!("the fmi2SetupExperiment tolerance must lie in [{}, {}]", G(lo), G(hi))));
+        }
+        let config = match Config::new(params) {
+            Ok(c) if refused.is_empty() => c,
+            Ok(_) => return Err(Refusal(refused)),
+            Err(Refusal(mut more)) => {
+                more.extend(refused);
+                return Err(Refusal(more));
+            }
         };
-        let mut atol = nominal(config.modes.model);
+        let rtol = tolerance.unwrap_or(params.solver_rel_tol);
+        let mut atol = nominal();
         for a in atol.iter_mut() {
             *a *= rtol;
         }
@@ -579,16 +758,23 @@ impl Station {
             }
         }
         let fixed_step = (config.modes.solver == SolverMethod::FixedStep).then_some(p.solver_fixed_step);
+        if let Some(e) = fixed_step.and_then(|h| super::params::fixed_step_resolution(h, start_time)) {
+            return Err(e.into());
+        }
         let mut solver = Dopri5::new(rtol, atol, h_max);
         if config.dense() && fixed_step.is_none() {
             solver = solver.with_dense_output();
         }
         let ride = RideTrack::at_rest(start_time, RideState::REST);
-        let station = Station { config, inputs, start_time, time: start_time, t_int: start_time, y, solver, fixed_step, evaluations: 0, random, ride };
+        let mut station = Station { config, inputs, start_time, time: start_time, t_int: start_time, y, solver, fixed_step, evaluations: 0, random, ride, audit0: 0.0, dissipated: 0.0 };
         // refuse a start that is already impossible (for instance an offset through the gas)
-        station.config.evaluate(start_time, &station.y, &station.inputs, station.random.as_deref()).map_err(|Breakdown::GasExhausted { volume }| {
-            refuse("init.hullOffset", p.init_hull_offset, format!("the initial state drives the gas volume to {volume} m³"))
+        let ev = station.config.evaluate(start_time, &station.y, &station.inputs, station.random.as_deref()).map_err(|e| {
+            let volume = match e {
+                Breakdown::GasExhausted { volume } => volume,
+            };
+            refuse("init.hullOffset", p.init_hull_offset, format!("the initial state drives the gas volume to {} m³", G(volume)))
         })?;
+        station.audit0 = station.config.mechanical_energy(&station.y, &ev);
         Ok(station)
     }
 
@@ -615,6 +801,12 @@ impl Station {
         if self.t_int > self.time { self.solver.interpolate_component(self.time, i) } else { self.y[i] }
     }
 
+    /// `energy.dissipated` at the communication time: never below what was reported before.
+    #[inline]
+    pub fn dissipated(&self) -> f64 {
+        self.component(E_DISS).max(self.dissipated)
+    }
+
     /// Replace the mechanical state (tests, linearisation checks).
     pub fn set_mechanical_state(&mut self, z: f64, q: f64, zd: f64, qd: f64) {
         self.y = self.state();
@@ -636,6 +828,23 @@ impl Station {
     /// constant-acceleration extrapolation from `hull.zIn`, `hull.vIn`; without new inputs
     /// the extrapolation simply continues over the next step.
     pub fn set_inputs(&mut self, inputs: Inputs) {
+        // RK4's energy audit judges the integration only: the energy that new inputs move
+        // at the communication point (a road height that jumps, a hull reset) is the
+        // importer's, and rebases the audit
+        let audit_before = if self.fixed_step.is_some() { self.audit_energy() } else { None };
+        self.apply_inputs(inputs);
+        if let (Some(before), Some(after)) = (audit_before, audit_before.and_then(|_| self.audit_energy())) {
+            self.audit0 += after - before;
+        }
+    }
+
+    /// Mechanical energy at the current state and inputs (RK4 mode: y is at `time`).
+    fn audit_energy(&self) -> Option<f64> {
+        let ev = self.config.evaluate(self.time, &self.y, &self.inputs, self.random.as_deref()).ok()?;
+        Some(self.config.mechanical_energy(&self.y, &ev))
+    }
+
+    fn apply_inputs(&mut self, inputs: Inputs) {
         if inputs != self.inputs {
             self.inputs = inputs;
             self.solver.invalidate();
@@ -652,35 +861,154 @@ impl Station {
         self.ride.at(&self.config.ride, self.time)
     }
 
-    /// Advance to exactly `t_end`. On failure the station stays at its last good time.
+    /// True when the state at the communication time is one the model can evaluate: every
+    /// component finite and, for the trailing arm, a gas volume > 0 with a finite pressure.
+    /// An accepted step always ends in such a state; the continuous extension between two
+    /// steps may not (a loose tolerance through an impact), and `advance` then integrates
+    /// to the communication point exactly instead.
+    #[inline]
+    pub fn valid_now(&self) -> bool {
+        let y = self.state();
+        if !y.iter().all(|x| x.is_finite()) {
+            return false;
+        }
+        match self.config.modes.model {
+            Model::TrailingArm => self.config.gas.state(self.config.geometry.strut_length(y[Q])).is_ok(),
+            Model::EquivalentVertical => true,
+        }
+    }
+
+    /// Dense mode: the adaptive integrator steps across communication points.
+    #[inline]
+    fn dense_mode(&self) -> bool {
+        self.solver.dense_enabled && self.fixed_step.is_none()
+    }
+
+    /// Advance to exactly `t_end`. On failure the station stays at its last good time:
+    /// the time before the call, or, when the work budget ran out, the time reached
+    /// (`StepFailure::last_good_time` says which).
     ///
     /// The integrator lands on the road's breakpoints (the start of a profile, the end of a
     /// bump) and its step is capped by the road's shortest feature only where the road has
     /// features (`Road::segment`).
     #[inline]
     pub fn advance(&mut self, t_end: f64) -> Result<(), StepFailure> {
-        if self.solver.dense_enabled && self.fixed_step.is_none() {
-            // inside the last step only the communication time moves
-            if self.advance_within_step(t_end) {
-                return Ok(());
-            }
-            return self.advance_dense(t_end);
+        if self.advance_within_step(t_end) {
+            return Ok(());
         }
-        self.advance_landing(t_end)
+        if let Some(fail) = self.too_much_work(t_end) {
+            return Err(fail);
+        }
+        let mut budget = STEP_BUDGET;
+        if self.dense_mode() { self.advance_dense(t_end, &mut budget) } else { self.advance_landing(t_end, &mut budget) }?;
+        self.dissipated = self.dissipated();
+        Ok(())
     }
 
     /// Move the communication time to `t_end` when that needs no integration (dense mode,
-    /// `t_end` inside the last step); false otherwise, nothing changed.
+    /// `t_end` inside the last step, and the state there valid); false otherwise, nothing
+    /// changed.
     #[inline]
     pub fn advance_within_step(&mut self, t_end: f64) -> bool {
-        let inside = self.solver.dense_enabled && self.fixed_step.is_none() && self.t_int >= t_end && t_end >= self.time;
-        if inside {
-            self.time = t_end;
+        if !(self.dense_mode() && self.t_int >= t_end && t_end >= self.time) {
+            return false;
         }
-        inside
+        let before = self.time;
+        self.time = t_end;
+        if !self.valid_now() {
+            self.time = before;
+            return false;
+        }
+        self.dissipated = self.dissipated();
+        true
     }
 
-    fn advance_landing(&mut self, t_end: f64) -> Result<(), StepFailure> {
+    /// A step that cannot fit in the work budget, known before any work: the lower bound of
+    /// the internal steps it needs (the communication step over the fixed step, or over
+    /// the adaptive solver's largest step) exceeds `STEP_BUDGET`.
+    fn too_much_work(&self, t_end: f64) -> Option<StepFailure> {
+        let span = t_end - self.time;
+        let needed = span / self.fixed_step.unwrap_or(super::road::MAX_STEP);
+        (needed > STEP_BUDGET as f64).then(|| self.failure(self.time, Stop::Budget { t: self.time, needed: Some(needed) }))
+    }
+
+    /// A failure at `last_good_time`, in words that name the setting to change.
+    #[cold]
+    #[inline(never)]
+    fn failure(&self, last_good_time: f64, reason: Stop) -> StepFailure {
+        let p = &self.config.params;
+        let setting = match self.fixed_step {
+            Some(h) => format!("solver.fixedStep = {} s", G(h)),
+            None => format!("the tolerance {} (solver.relTol, or the fmi2SetupExperiment tolerance)", G(self.solver.rtol)),
+        };
+        let fixed_limit = || match self.config.rk4_limits {
+            Some(l) => format!(" (RK4's linearised limits: {} s at rest, {} s with a stop engaged)", G(l.resting), G(l.stops)),
+            None => String::new(),
+        };
+        let last = format!("last successful time {} s", G(last_good_time));
+        let message = match reason {
+            Stop::Solver(SolverError::Rejected { t, reason: Breakdown::GasExhausted { volume } }) => {
+                let hint = match self.fixed_step {
+                    Some(_) => format!("or {setting} is too coarse to follow the motion{}", fixed_limit()),
+                    None if self.solver.rtol > 1e-4 => format!("or {setting} is too loose to follow the impact: tighten it"),
+                    None => "check road.speed and the road's heights against the unit's travel".to_string(),
+                };
+                format!("the HSU gas volume would reach zero near t = {} s (V = {} m³): the wheel is driven through the gas spring, {hint}; {last}", G(t), G(volume))
+            }
+            Stop::Solver(SolverError::StepTooSmall { t, h }) => match self.fixed_step {
+                Some(_) => format!("at t = {} s the step {} s no longer advances time (the spacing of doubles there is {} s): {setting} is too small for times this large; {last}", G(t), G(h), G(super::params::ulp(t))),
+                None if self.solver.rtol < 1e-9 => format!(
+                    "the adaptive step fell to {} s at t = {} s without meeting {setting}: the tolerance is tighter than double precision can hold on this excitation; loosen it (1e-6 suits this model); {last}",
+                    G(h),
+                    G(t)
+                ),
+                None => format!(
+                    "the adaptive step fell to {} s at t = {} s without meeting {setting}: the excitation is beyond what the model can follow ({}); {last}",
+                    G(h),
+                    G(t),
+                    match self.config.modes.road {
+                        RoadProfile::Input => format!("the road input road.zIn = {} m, road.dzIn = {} m/s", G(self.inputs.road.z), G(self.inputs.road.dz)),
+                        _ => format!("road.speed = {} m/s over this profile", G(p.road_speed)),
+                    }
+                ),
+            },
+            Stop::Solver(SolverError::NonFinite { t }) => match self.fixed_step {
+                Some(_) => format!("the state became non-finite at t = {} s: RK4 diverged at {setting}; reduce solver.fixedStep{}; {last}", G(t), fixed_limit()),
+                None => format!("the state became non-finite at t = {} s with {setting}; {last}", G(t)),
+            },
+            Stop::Solver(SolverError::Budget { t }) | Stop::Budget { t, needed: None } => format!(
+                "fmi2DoStep stopped at t = {} s after {} internal steps, the most one call may take: with {setting} this stretch needs steps of about {} s; use shorter communication steps{}; {last}",
+                G(t),
+                STEP_BUDGET,
+                G(self.solver.step_size()),
+                if self.fixed_step.is_some() { ", or a larger solver.fixedStep" } else { ", or loosen the tolerance" }
+            ),
+            Stop::Budget { t, needed: Some(n) } => format!(
+                "the communication step from t = {} s needs at least {} internal steps ({setting}{}), more than the {} one fmi2DoStep may take: use shorter communication steps; {last}",
+                G(t),
+                G(n.ceil()),
+                if self.fixed_step.is_none() { format!(", at most {} s each", G(super::road::MAX_STEP)) } else { String::new() },
+                STEP_BUDGET
+            ),
+            Stop::EnergyDrift { t, residual, exchanged } => format!(
+                "RK4 is diverging at t = {} s: the energy audit is off by {} J against {} J exchanged so far; reduce solver.fixedStep (now {} s){}; {last}",
+                G(t),
+                G(residual),
+                G(exchanged),
+                G(p.solver_fixed_step),
+                fixed_limit()
+            ),
+        };
+        StepFailure { last_good_time, reason, message }
+    }
+
+    /// The energy scale the RK4 audit is judged against (J): the energy dissipated and fed
+    /// in so far, plus the static contact energy M·g·δ_s, the station's own scale at rest.
+    fn exchanged(&self, y: &[f64; NS]) -> f64 {
+        y[E_DISS].abs() + y[W_EXT].abs() + self.config.statics.wheel_load * self.config.statics.contact_deflection
+    }
+
+    fn advance_landing(&mut self, t_end: f64, budget: &mut u64) -> Result<(), StepFailure> {
         let mut t = self.time;
         let mut y = self.y;
         let mut solver = self.solver;
@@ -696,22 +1024,56 @@ impl Station {
                     let (cap, breakpoint) = self.config.road.segment(t);
                     solver.h_max = cap;
                     let target = if lands_before(breakpoint, t_end) { breakpoint } else { t_end };
-                    result = solver.advance(&sys, &mut t, &mut y, target, &mut on_step);
+                    result = solver.advance_budgeted(&sys, &mut t, &mut y, target, &mut on_step, budget);
                     if result.is_err() {
                         break;
                     }
                 }
                 result
             }
-            Some(h) => rk4_advance(&sys, &mut t, &mut y, t_end, h, &mut |t0, dt, t1, k1, mid, k4| {
-                // the quadratic through the stage derivatives of ż at the start, middle and end
-                let (a0, am, a1) = (k1[ZD], mid[ZD], k4[ZD]);
-                ride.push(filters, t0, dt, t1, [a0, -3.0 * a0 + 4.0 * am - a1, 2.0 * a0 - 4.0 * am + 2.0 * a1, 0.0])
-            })
+            Some(h) => rk4_advance(
+                &sys,
+                &mut t,
+                &mut y,
+                t_end,
+                h,
+                &mut |t0, dt, t1, k1, mid, k4| {
+                    // the quadratic through the stage derivatives of ż at the start, middle and end
+                    let (a0, am, a1) = (k1[ZD], mid[ZD], k4[ZD]);
+                    ride.push(filters, t0, dt, t1, [a0, -3.0 * a0 + 4.0 * am - a1, 2.0 * a0 - 4.0 * am + 2.0 * a1, 0.0])
+                },
+                budget,
+            )
             .map(|n| evaluations += n),
         };
-        if let Err(reason) = result {
-            return Err(StepFailure { last_good_time: self.time, reason });
+        match result {
+            Ok(()) => {}
+            Err(SolverError::Budget { t: reached }) => {
+                // keep the progress: the state at `reached` is an accepted one
+                self.time = reached;
+                self.t_int = reached;
+                self.y = y;
+                self.solver = solver;
+                self.evaluations = evaluations;
+                self.ride = ride;
+                self.dissipated = self.dissipated();
+                return Err(self.failure(reached, Stop::Solver(SolverError::Budget { t: reached })));
+            }
+            Err(reason) => return Err(self.failure(self.time, Stop::Solver(reason))),
+        }
+        if self.fixed_step.is_some() {
+            // RK4's last stage is not evaluated at its result: check the state there, and
+            // that the energy audit still balances
+            match self.config.evaluate(t_end, &y, &self.inputs, self.random.as_deref()) {
+                Err(reason) => return Err(self.failure(self.time, Stop::Solver(SolverError::Rejected { t: t_end, reason }))),
+                Ok(ev) => {
+                    let residual = self.config.mechanical_energy(&y, &ev) + y[E_DISS] - y[W_EXT] - self.audit0;
+                    let exchanged = self.exchanged(&y);
+                    if !(residual.abs() <= DRIFT_LIMIT * exchanged) {
+                        return Err(self.failure(self.time, Stop::EnergyDrift { t: t_end, residual, exchanged }));
+                    }
+                }
+            }
         }
         self.time = t_end;
         self.t_int = t_end;
@@ -722,52 +1084,123 @@ impl Station {
         Ok(())
     }
 
+    /// Go back to the communication time with the integrator restarted there (after a
+    /// failure, or when the continuous extension cannot be used).
+    fn restart_at(&mut self, t0: f64, y0: [f64; NS], ride0: RideState) {
+        self.solver.invalidate();
+        self.y = y0;
+        self.t_int = t0;
+        self.time = t0;
+        self.ride = RideTrack::at_rest(t0, ride0);
+    }
+
     /// Dense mode (the model does not depend on the inputs): the integrator takes its own
     /// steps, past the communication point when it wants, and the outputs at the
-    /// communication point come from its continuous extension.
-    fn advance_dense(&mut self, t_end: f64) -> Result<(), StepFailure> {
+    /// communication point come from its continuous extension. Where the extension at
+    /// `t_end` is not a valid state, the step is redone from the communication time,
+    /// landing on `t_end`.
+    fn advance_dense(&mut self, t_end: f64, budget: &mut u64) -> Result<(), StepFailure> {
         // Work in place; a failure rolls back to the state at the communication time (48
         // bytes and the filters) rather than to a copy of the whole integrator.
-        let (t0, evaluations) = (self.time, self.solver.stats);
+        let (t0, stats) = (self.time, self.solver.stats);
+        let before = self.state();
+        let ride_before = self.ride_state();
         let mut t = self.t_int;
         let mut y = self.y;
-        if t < t_end {
-            let before = self.state();
-            let ride_before = self.ride;
-            let result = {
-                let Station { config, inputs, random, solver, ride, .. } = &mut *self;
-                let sys = System { config, inputs, random: random.as_deref() };
-                let filters = &config.ride;
-                let mut on_step = |a: &Accepted<'_, NS>| ride.push(filters, a.t, a.h, a.t_new, a.derivative_cubic(ZD));
-                let mut result = Ok(());
-                while t < t_end {
-                    let (cap, breakpoint) = config.road.segment(t);
-                    solver.h_max = cap;
-                    result = if lands_before(breakpoint, t_end) {
-                        solver.advance(&sys, &mut t, &mut y, breakpoint, &mut on_step)
-                    } else {
-                        solver.advance_past(&sys, &mut t, &mut y, t_end, breakpoint.max(t_end), &mut on_step)
-                    };
-                    if result.is_err() {
-                        break;
-                    }
+        let mut loops = 0u64;
+        let result = {
+            let Station { config, inputs, random, solver, ride, .. } = &mut *self;
+            let sys = System { config, inputs, random: random.as_deref() };
+            let filters = &config.ride;
+            let mut on_step = |a: &Accepted<'_, NS>| ride.push(filters, a.t, a.h, a.t_new, a.derivative_cubic(ZD));
+            let mut result = Ok(());
+            while t < t_end {
+                loops += 1;
+                if loops > STEP_BUDGET {
+                    result = Err(SolverError::Budget { t });
+                    break;
                 }
-                result
-            };
-            if let Err(reason) = result {
+                let (cap, breakpoint) = config.road.segment(t);
+                solver.h_max = cap;
+                result = if lands_before(breakpoint, t_end) {
+                    solver.advance_budgeted(&sys, &mut t, &mut y, breakpoint, &mut on_step, budget)
+                } else {
+                    solver.advance_past(&sys, &mut t, &mut y, t_end, breakpoint.max(t_end), &mut on_step, budget)
+                };
+                if result.is_err() {
+                    break;
+                }
+            }
+            result
+        };
+        match result {
+            Ok(()) => {}
+            Err(SolverError::Budget { t: reached }) => {
+                // keep the progress: (t, y) is the last accepted point, the filters are there
+                self.time = reached;
+                self.t_int = reached;
+                self.y = y;
+                self.dissipated = self.dissipated();
+                return Err(self.failure(reached, Stop::Solver(SolverError::Budget { t: reached })));
+            }
+            Err(reason) => {
                 // the station reads as it was at t0; only restoring an FMU state or a
                 // reset continues from here (fmi2DoStep is refused after fmi2Discard)
-                self.solver.invalidate();
-                self.solver.stats = evaluations;
-                self.y = before;
-                self.t_int = t0;
-                self.ride = RideTrack::at_rest(t0, ride_before.at(&self.config.ride, t0));
-                return Err(StepFailure { last_good_time: t0, reason });
+                self.restart_at(t0, before, ride_before);
+                self.solver.stats = stats;
+                return Err(self.failure(t0, Stop::Solver(reason)));
             }
         }
         self.time = t_end;
         self.t_int = t;
         self.y = y;
+        if !self.valid_now() {
+            self.restart_at(t0, before, ride_before);
+            return self.advance_landing(t_end, budget);
+        }
+        Ok(())
+    }
+
+    /// Check a station restored from an FMU state against its own parameters: finite
+    /// times, states and integrator data, in order; the solver settings those the
+    /// parameters (and `tolerance`, the fmi2SetupExperiment one) give; a state the model
+    /// can evaluate. Guards against accidents (and the serialized state's checksum against
+    /// corrupted bytes); a deliberately forged state that passes these is not detected.
+    pub fn check_consistent(&self, tolerance: Option<f64>) -> Result<(), String> {
+        let p = &self.config.params;
+        let d = &self.solver;
+        let r = &self.ride;
+        let ride_values = |x: &RideState| x.modes.iter().flat_map(|m| [m.re, m.im]).chain([x.aw2, x.aw4, x.ap2, x.a]).chain(x.rates).collect::<Vec<f64>>();
+        let finite = [self.start_time, self.time, self.t_int, self.audit0, self.dissipated, d.rtol, d.h_max, d.h, d.err_prev, d.t_old, d.h_last, r.t_start, r.t_end, r.h]
+            .into_iter()
+            .chain(self.y)
+            .chain(d.atol)
+            .chain(d.k1)
+            .chain(d.dense.iter().flatten().copied())
+            .chain(r.input)
+            .chain(ride_values(&r.start))
+            .chain(ride_values(&r.end))
+            .all(|x| x.is_finite());
+        if !finite {
+            return Err("the state holds a non-finite number".into());
+        }
+        if !(self.start_time <= self.time && self.time <= self.t_int) {
+            return Err(format!("its times are out of order (start {}, time {}, integrator {})", G(self.start_time), G(self.time), G(self.t_int)));
+        }
+        let rtol = tolerance.unwrap_or(p.solver_rel_tol);
+        let fixed = (self.config.modes.solver == SolverMethod::FixedStep).then_some(p.solver_fixed_step);
+        let dense = self.config.dense() && fixed.is_none();
+        let mut atol = nominal();
+        atol.iter_mut().for_each(|a| *a *= rtol);
+        if d.rtol != rtol || d.atol != atol || self.fixed_step != fixed || d.dense_enabled != dense {
+            return Err("its solver settings do not match its parameters".into());
+        }
+        if !(self.y[E_DISS] >= -1e-9 * self.exchanged(&self.y) && self.dissipated >= 0.0) {
+            return Err("its dissipated energy is negative".into());
+        }
+        if !self.valid_now() || self.evaluation().is_err() {
+            return Err("its state is outside what the model can evaluate (gas volume not positive)".into());
+        }
         Ok(())
     }
 
@@ -848,7 +1281,7 @@ impl Station {
             ride_vdv: aw4.max(0.0).sqrt().sqrt(),
             ride_absorbed_power: mean(ap2.max(0.0)),
             energy_mechanical: if needs.energy { c.mechanical_energy(y, &ev) } else { f64::NAN },
-            energy_dissipated: y[E_DISS],
+            energy_dissipated: self.dissipated(),
             energy_external_work: y[W_EXT],
         }
     }

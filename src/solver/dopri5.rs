@@ -200,20 +200,27 @@ impl<const N: usize> Dopri5<N> {
     /// Advance (t, y) to exactly `t_end`. On error, (t, y) hold the last accepted point.
     /// `on_step` sees every accepted step.
     pub fn advance<S: OdeSystem<N>, O: FnMut(&Accepted<'_, N>)>(&mut self, sys: &S, t: &mut f64, y: &mut [f64; N], t_end: f64, on_step: &mut O) -> Result<(), SolverError<S::Error>> {
-        self.run(sys, t, y, t_end, t_end, on_step)
+        self.run(sys, t, y, t_end, t_end, on_step, &mut u64::MAX.clone())
+    }
+
+    /// As `advance`, attempting at most `*budget` steps (accepted or rejected, each one
+    /// decrements it); past it, `SolverError::Budget` with (t, y) at the last accepted point.
+    pub fn advance_budgeted<S: OdeSystem<N>, O: FnMut(&Accepted<'_, N>)>(&mut self, sys: &S, t: &mut f64, y: &mut [f64; N], t_end: f64, on_step: &mut O, budget: &mut u64) -> Result<(), SolverError<S::Error>> {
+        self.run(sys, t, y, t_end, t_end, on_step, budget)
     }
 
     /// Take natural steps until t ≥ `t_target` (the last step may pass it, but never
     /// `barrier`: a step that would cross it lands on it); read the solution at `t_target`
     /// with `interpolate`. Needs `with_dense_output`.
-    pub fn advance_past<S: OdeSystem<N>, O: FnMut(&Accepted<'_, N>)>(&mut self, sys: &S, t: &mut f64, y: &mut [f64; N], t_target: f64, barrier: f64, on_step: &mut O) -> Result<(), SolverError<S::Error>> {
+    pub fn advance_past<S: OdeSystem<N>, O: FnMut(&Accepted<'_, N>)>(&mut self, sys: &S, t: &mut f64, y: &mut [f64; N], t_target: f64, barrier: f64, on_step: &mut O, budget: &mut u64) -> Result<(), SolverError<S::Error>> {
         debug_assert!(self.dense_enabled && barrier >= t_target);
-        self.run(sys, t, y, t_target, barrier, on_step)
+        self.run(sys, t, y, t_target, barrier, on_step, budget)
     }
 
     /// Steps until t ≥ `t_end`, never crossing `land_at` (≥ `t_end`): a step within 1 % of
     /// reaching it is stretched or shortened to land on it exactly.
-    fn run<S: OdeSystem<N>, O: FnMut(&Accepted<'_, N>)>(&mut self, sys: &S, t: &mut f64, y: &mut [f64; N], t_end: f64, land_at: f64, on_step: &mut O) -> Result<(), SolverError<S::Error>> {
+    #[allow(clippy::too_many_arguments)]
+    fn run<S: OdeSystem<N>, O: FnMut(&Accepted<'_, N>)>(&mut self, sys: &S, t: &mut f64, y: &mut [f64; N], t_end: f64, land_at: f64, on_step: &mut O, budget: &mut u64) -> Result<(), SolverError<S::Error>> {
         if !self.fsal {
             sys.derivative(*t, y, &mut self.k1).map_err(|reason| SolverError::Rejected { t: *t, reason })?;
             self.stats.evaluations += 1;
@@ -232,7 +239,13 @@ impl<const N: usize> Dopri5<N> {
             // Land exactly: take the rest in one step if it is within 1% of a full step.
             let clamped = natural * 1.01 >= remaining;
             let h = if clamped { remaining } else { natural };
-            if h <= 16.0 * f64::EPSILON * t.abs().max(1.0) {
+            if *budget == 0 {
+                return Err(SolverError::Budget { t: *t });
+            }
+            *budget -= 1;
+            // A controller step below the resolution of time has failed; a landing step may
+            // be that short (the rest of a short communication step), but must move time.
+            if (!clamped && h <= 16.0 * f64::EPSILON * t.abs().max(1.0)) || *t + h <= *t {
                 if let Some(reason) = last_failure {
                     return Err(SolverError::Rejected { t: *t, reason });
                 }
@@ -392,7 +405,7 @@ mod tests {
         let mut worst: f64 = 0.0;
         for k in 1..=400 {
             let target = 0.01 * k as f64;
-            s.advance_past(&Oscillator, &mut t, &mut y, target, f64::INFINITY, &mut |_| {}).unwrap();
+            s.advance_past(&Oscillator, &mut t, &mut y, target, f64::INFINITY, &mut |_| {}, &mut u64::MAX.clone()).unwrap();
             assert!(t >= target);
             let yi = s.interpolate(target);
             worst = worst.max((yi[0] - target.cos()).abs()).max((yi[1] + target.sin()).abs());
@@ -430,9 +443,9 @@ mod tests {
         let mut s = Dopri5::new(1e-6, [1e-6; 2], 10.0).with_dense_output();
         let (mut t, mut y) = (0.0, [1.0, 0.0]);
         let mut ends = vec![];
-        s.advance_past(&Oscillator, &mut t, &mut y, 0.5, 0.7371, &mut |a: &Accepted<'_, 2>| ends.push(a.t_new)).unwrap();
+        s.advance_past(&Oscillator, &mut t, &mut y, 0.5, 0.7371, &mut |a: &Accepted<'_, 2>| ends.push(a.t_new), &mut u64::MAX.clone()).unwrap();
         assert!(t >= 0.5 && t <= 0.7371);
-        s.advance_past(&Oscillator, &mut t, &mut y, 0.7371, 0.7371, &mut |a: &Accepted<'_, 2>| ends.push(a.t_new)).unwrap();
+        s.advance_past(&Oscillator, &mut t, &mut y, 0.7371, 0.7371, &mut |a: &Accepted<'_, 2>| ends.push(a.t_new), &mut u64::MAX.clone()).unwrap();
         assert_eq!(t, 0.7371);
         assert!(ends.iter().all(|&e| e <= 0.7371));
     }

@@ -33,4 +33,6 @@ pub enum SolverError<E> {
     Rejected { t: f64, reason: E },
     /// The state became non-finite at t.
     NonFinite { t: f64 },
+    /// The work budget of the call ran out at t (the last accepted point).
+    Budget { t: f64 },
 }

@@ -7,13 +7,23 @@ use super::{OdeSystem, SolverError};
 /// right-hand-side evaluations. On error, (t, y) hold the last completed step.
 /// `on_step(t, dt, t_new, k1, (k2 + k3)/2, k4)` sees every completed step: the stage
 /// derivatives at its start, middle and end.
-pub fn rk4_advance<const N: usize, S: OdeSystem<N>, O: FnMut(f64, f64, f64, &[f64; N], &[f64; N], &[f64; N])>(sys: &S, t: &mut f64, y: &mut [f64; N], t_end: f64, h: f64, on_step: &mut O) -> Result<u64, SolverError<S::Error>> {
+/// At most `*budget` steps are taken (each decrements it); past it, `SolverError::Budget`.
+/// A step that no longer moves time (h below the spacing of doubles at t) is
+/// `SolverError::StepTooSmall`.
+pub fn rk4_advance<const N: usize, S: OdeSystem<N>, O: FnMut(f64, f64, f64, &[f64; N], &[f64; N], &[f64; N])>(sys: &S, t: &mut f64, y: &mut [f64; N], t_end: f64, h: f64, on_step: &mut O, budget: &mut u64) -> Result<u64, SolverError<S::Error>> {
     let (mut k1, mut k2, mut k3, mut k4, mut ys) = ([0.0; N], [0.0; N], [0.0; N], [0.0; N], [0.0; N]);
     let mut evaluations = 0;
     while *t < t_end {
         let remaining = t_end - *t;
         let last = h * (1.0 + 1e-9) >= remaining;
         let dt = if last { remaining } else { h };
+        if !last && *t + dt <= *t {
+            return Err(SolverError::StepTooSmall { t: *t, h: dt });
+        }
+        if *budget == 0 {
+            return Err(SolverError::Budget { t: *t });
+        }
+        *budget -= 1;
         let fail = |reason| SolverError::Rejected { t: *t, reason };
         sys.derivative(*t, y, &mut k1).map_err(fail)?;
         for i in 0..N {
@@ -64,7 +74,7 @@ mod tests {
     fn converges_at_fourth_order_and_lands_exactly() {
         let err = |h: f64| {
             let (mut t, mut y) = (0.0, [1.0]);
-            rk4_advance(&Decay, &mut t, &mut y, 1.05, h, &mut |_, _, _, _, _, _| {}).unwrap();
+            rk4_advance(&Decay, &mut t, &mut y, 1.05, h, &mut |_, _, _, _, _, _| {}, &mut u64::MAX.clone()).unwrap();
             assert_eq!(t, 1.05);
             (y[0] - (-1.05f64).exp()).abs()
         };
