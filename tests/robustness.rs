@@ -8,6 +8,7 @@ use common::*;
 use std::ffi::CString;
 use std::sync::{Arc, Mutex};
 use tracked_station::fmi::ffi::*;
+use tracked_station::physics::num::G;
 
 /// States a test can reach: I instantiated, N initialization mode, C step complete,
 /// F step failed, T terminated, E error.
@@ -205,7 +206,9 @@ fn every_parameter_rule_is_refused_through_the_abi() {
         ("solver.relTol", 0.0, "> 0"),
         ("solver.fixedStep", 0.0, "> 0"),
         ("g", 0.0, "> 0"),
-        ("hull.mass", 1e9, "no static equilibrium"),
+        ("hull.mass", 1e9, "must lie in [1, 1000000] kg"),
+        ("arm.length", 3e-311, "must lie in [0.001, 10] m"),
+        ("solver.relTol", 0.5, "must lie in [1e-12, 0.01]"),
     ];
     let ints: Vec<(&str, i32, &str)> = vec![
         ("road.isoClass", 0, "1…8"),
@@ -221,11 +224,8 @@ fn every_parameter_rule_is_refused_through_the_abi() {
         assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
         assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, ERROR, "{name} = {shown} accepted");
         let m = f.last_message();
-        let expected_name = if rule == "no static equilibrium" { "hsu.chargePressure" } else { name };
-        assert!(m.contains(expected_name) && m.contains(rule), "{name} = {shown}: {m}");
-        if expected_name == name {
-            assert!(m.contains(&shown), "{name}: the value {shown} is not in: {m}");
-        }
+        assert!(m.contains(name) && m.contains(rule), "{name} = {shown}: {m}");
+        assert!(m.contains(&format!("{name} = {shown}")), "{name}: the value {shown} is not in: {m}");
         assert_eq!(unsafe { fmi2Reset(f.c) }, OK);
         assert_eq!(f.setup(None, 0.0, None), OK);
         assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
@@ -234,7 +234,7 @@ fn every_parameter_rule_is_refused_through_the_abi() {
     };
     let f = Fmu::new();
     for (name, v, rule) in reals {
-        check(&f, name, format!("{v}"), rule, &|f| assert_eq!(f.set_real(name, v), OK));
+        check(&f, name, G(v).to_string(), rule, &|f| assert_eq!(f.set_real(name, v), OK));
     }
     for (name, v, rule) in ints {
         check(&f, name, format!("{v}"), rule, &|f| assert_eq!(f.set_int(name, v), OK));

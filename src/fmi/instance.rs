@@ -408,7 +408,7 @@ impl Instance {
         for (k, &vr) in vrs.iter().enumerate() {
             let v = Self::variable(vr, BaseType::Real, "fmi2GetReal")?;
             values[k] = match (v.kind, v.state) {
-                (Kind::RealOutput(_), Some(i)) => self.station()?.component(i),
+                (Kind::RealOutput(_), Some(i)) => self.station()?.output_component(i),
                 (Kind::RealParameter { get, .. }, _) => get(&self.core.params),
                 (Kind::RealInput { get, .. }, _) => get(&self.core.inputs),
                 _ => return self.get_real_computed(vrs, values),
@@ -429,7 +429,7 @@ impl Instance {
                 Kind::RealParameter { get, .. } => get(&self.core.params),
                 Kind::RealInput { get, .. } => get(&self.core.inputs),
                 Kind::RealCalculated(get) => get(&self.station()?.config),
-                Kind::RealOutput(_) if v.state.is_some() => self.station()?.component(v.state.expect("checked")),
+                Kind::RealOutput(_) if v.state.is_some() => self.station()?.output_component(v.state.expect("checked")),
                 Kind::RealOutput(get) => {
                     if outputs.is_none() {
                         outputs = Some(self.outputs(needs())?);
@@ -438,6 +438,12 @@ impl Instance {
                 }
                 _ => unreachable!("type checked"),
             };
+            if !values[k].is_finite() {
+                // never reached by a state that `Station::valid_now` accepts; kept so that no
+                // non-finite value can ever be returned with fmi2OK
+                let (name, x, t) = (v.name, values[k], self.now());
+                return Err(error_with(|| format!("{name} = {} at t = {} s is not a finite number; the model cannot evaluate it for these parameters", G(x), G(t))));
+            }
         }
         Ok(())
     }
@@ -682,7 +688,7 @@ impl Instance {
         }
         let st = self.core.station.as_ref()?;
         for (k, &vr) in vrs.iter().enumerate() {
-            values[k] = st.component(by_vr(vr)?.state?);
+            values[k] = st.output_component(by_vr(vr)?.state?);
         }
         Some(Status::Ok)
     }

@@ -5,6 +5,6 @@
 pub mod ffi;
 pub mod instance;
 pub mod model_description;
-mod serialize;
+pub mod serialize;
 pub mod state_machine;
 pub mod variables;

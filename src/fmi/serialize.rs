@@ -94,6 +94,18 @@ const STATES: [State; 9] = [
     State::Fatal,
 ];
 
+/// Rewrite the length field and the checksum of a (possibly edited) serialized state, so
+/// that a fuzzer's mutations reach the payload checks behind them. For testing tools.
+pub fn reseal(bytes: &mut Vec<u8>) {
+    if bytes.len() < HEADER {
+        return;
+    }
+    let len = (bytes.len() + 8) as u64;
+    bytes[12..20].copy_from_slice(&len.to_le_bytes());
+    let sum = fnv1a(bytes);
+    bytes.extend_from_slice(&sum.to_le_bytes());
+}
+
 pub fn encode(s: &Snapshot) -> Vec<u8> {
     let mut o = Out(Vec::with_capacity(2048));
     o.0.extend_from_slice(MAGIC);

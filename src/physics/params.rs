@@ -222,6 +222,53 @@ pub const MIN_FIXED_STEP: f64 = 1e-7;
 /// by more than 0.1 % and, far enough below, time stops advancing.
 pub const MIN_STEP_ULPS: f64 = 1024.0;
 
+/// The range each real parameter must lie in: physical signs and orders (SPEC §11) first,
+/// then bounds that keep every quantity the model computes a finite number in double
+/// precision. They are wide: a hundred times beyond any tracked vehicle in both directions
+/// (a 1 mm to 10 m arm, 1 kg to 1000 t of hull), so that only a mistaken or corrupted value
+/// is refused. Units as the variable table's (SI).
+pub const RANGES: [(&str, f64, f64, &str); 34] = [
+    ("hull.mass", 1.0, 1e6, "kg"),
+    ("wheel.mass", 0.1, 1e5, "kg"),
+    ("wheel.radius", 1e-3, 10.0, "m"),
+    ("arm.mass", 0.1, 1e5, "kg"),
+    ("arm.length", 1e-3, 10.0, "m"),
+    ("arm.cgDistance", 1e-3, 10.0, "m"),
+    ("arm.inertia", 1e-4, 1e5, "kg·m²"),
+    ("arm.bumpStopAngle", -1.5707963267948966, 1.5707963267948966, "rad"),
+    ("arm.reboundStopAngle", -1.5707963267948966, 1.5707963267948966, "rad"),
+    ("stop.stiffness", 1.0, 1e12, "N·m/rad"),
+    ("stop.damping", 0.0, 1e9, "N·m·s/rad"),
+    ("hsu.crankRadius", 1e-3, 10.0, "m"),
+    ("hsu.crankAngle", -6.283185307179586, 6.283185307179586, "rad"),
+    ("hsu.mountX", -10.0, 10.0, "m"),
+    ("hsu.mountZ", -10.0, 10.0, "m"),
+    ("hsu.pistonDiameter", 1e-3, 1.0, "m"),
+    ("hsu.chargePressure", 1e3, 1e10, "Pa"),
+    ("hsu.chargeVolume", 1e-7, 1.0, "m³"),
+    ("hsu.atmosphericPressure", 1e3, 1e6, "Pa"),
+    ("hsu.dampingBump", 0.0, 1e9, "N·s/m"),
+    ("hsu.dampingRebound", 0.0, 1e9, "N·s/m"),
+    ("track.stiffness", 100.0, 1e12, "N/m"),
+    ("track.damping", 0.0, 1e9, "N·s/m"),
+    ("g", 0.1, 100.0, "m/s²"),
+    ("road.speed", 0.0, 200.0, "m/s"),
+    ("road.start", -1e7, 1e7, "m"),
+    ("road.offset", -1e7, 1e7, "m"),
+    ("road.amplitude", -10.0, 10.0, "m"),
+    ("road.wavelength", 1e-3, 1e6, "m"),
+    ("road.bumpHeight", -10.0, 10.0, "m"),
+    ("road.bumpLength", 1e-3, 1e6, "m"),
+    ("init.hullOffset", -10.0, 10.0, "m"),
+    ("init.hullVelocity", -100.0, 100.0, "m/s"),
+    ("solver.fixedStep", MIN_FIXED_STEP, 10.0, "s"),
+];
+
+/// The range of a real parameter (`RANGES`), if it has one.
+pub fn range_of(name: &str) -> Option<(f64, f64)> {
+    RANGES.iter().find(|r| r.0 == name).map(|r| (r.1, r.2))
+}
+
 /// The spacing of doubles at t (one unit in the last place).
 pub fn ulp(t: f64) -> f64 {
     let a = t.abs().max(f64::MIN_POSITIVE);
@@ -351,6 +398,14 @@ impl Params {
         if self.bump_stop_angle >= self.rebound_stop_angle && finite("arm.reboundStopAngle") {
             bad(refuse("arm.bumpStopAngle", self.bump_stop_angle, format!("must be < arm.reboundStopAngle = {} rad", G(self.rebound_stop_angle))));
         }
+        // the ranges, for the values no sharper rule above has refused already
+        for (name, v) in self.reals() {
+            let Some(&(_, lo, hi, unit)) = RANGES.iter().find(|r| r.0 == name) else { continue };
+            if v.is_finite() && !errors.iter().any(|e| e.name == name) && !(lo..=hi).contains(&v) && !(name == "solver.fixedStep") {
+                errors.push(refuse(name, v, format!("must lie in [{}, {}] {unit}, the range this model is built for", G(lo), G(hi))));
+            }
+        }
+        let mut bad = |e: ParamError| errors.push(e);
         // each solver's setting is held to its range only where that solver runs
         let (lo, hi) = REL_TOL_RANGE;
         if !finite("solver.relTol") {

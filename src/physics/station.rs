@@ -801,11 +801,20 @@ impl Station {
         if self.t_int > self.time { self.solver.interpolate_component(self.time, i) } else { self.y[i] }
     }
 
+    /// The output that state component `i` is read as: the component itself, except the
+    /// dissipated energy, which never decreases (`dissipated`).
+    #[inline]
+    pub fn output_component(&self, i: usize) -> f64 {
+        let x = self.component(i);
+        if i == E_DISS { x.max(self.dissipated) } else { x }
+    }
+
     /// `energy.dissipated` at the communication time: never below what was reported before.
     #[inline]
     pub fn dissipated(&self) -> f64 {
         self.component(E_DISS).max(self.dissipated)
     }
+
 
     /// Replace the mechanical state (tests, linearisation checks).
     pub fn set_mechanical_state(&mut self, z: f64, q: f64, zd: f64, qd: f64) {

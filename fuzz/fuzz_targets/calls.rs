@@ -1,0 +1,14 @@
+//! libFuzzer target: FMI call sequences and values through the C ABI, decided by the
+//! fuzzer's bytes (the shared harness, `tests/fuzzing/harness.rs`). A finding panics.
+#![no_main]
+
+#[path = "../../tests/common/mod.rs"]
+mod common;
+#[path = "../../tests/fuzzing/harness.rs"]
+mod harness;
+
+libfuzzer_sys::fuzz_target!(|data: &[u8]| {
+    let mut tally = harness::Tally::default();
+    harness::execution(&mut harness::Rng::Bytes(data), &mut tally);
+    assert!(tally.findings.is_empty(), "{:#?}", tally.findings);
+});
