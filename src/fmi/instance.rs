@@ -667,7 +667,7 @@ impl Instance {
             return None;
         }
         let t_end = tc + h;
-        if self.core.stop_time.is_some_and(|stop| t_end > stop) || !self.core.inputs.all_finite() || self.core.inputs.road.derivative.is_some_and(|d| !d.is_finite()) {
+        if t_end <= tc || self.core.stop_time.is_some_and(|stop| t_end > stop) || !self.core.inputs.all_finite() || self.core.inputs.road.derivative.is_some_and(|d| !d.is_finite()) {
             return None;
         }
         let st = self.core.station.as_mut()?;
