@@ -4,7 +4,7 @@ use tracked_station::physics::station::{Inputs, Station};
 use tracked_station::physics::Params;
 
 fn main() {
-    let random = std::env::args().nth(1).map_or(true, |a| a != "bump");
+    let random = std::env::args().nth(1).is_none_or(|a| a != "bump");
     let p = if random { Params { road_profile: 3, road_iso_class: 4, road_speed: 10.0, ..Params::default() } } else { Params::default() };
     let mut s = Station::new(&p, Inputs::default(), 0.0, Some(1e-6)).unwrap();
     for k in 1..=10_000 {

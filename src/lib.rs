@@ -8,7 +8,10 @@
 
 #![deny(unsafe_code)]
 #![deny(unsafe_op_in_unsafe_fn)]
+// `!(x > 0.0)` is how this crate refuses NaN along with the values out of a rule: the
+// negated comparison is deliberate wherever it appears.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod fmi;
 pub mod physics;
 pub mod solver;
-pub mod fmi;

@@ -12,6 +12,9 @@ use tracked_station::physics::linear::{eigenvalues, rk4_stable_step};
 use tracked_station::physics::station::{Stop, STEP_BUDGET};
 use tracked_station::physics::{Inputs, Params, Station};
 
+type Reals = Vec<(&'static str, f64)>;
+type Ints = Vec<(&'static str, i32)>;
+
 /// Every Real output of the table.
 fn output_names() -> Vec<&'static str> {
     VARIABLES.iter().filter(|v| v.causality() == "output" && v.base_type() == BaseType::Real).map(|v| v.name).collect()
@@ -153,7 +156,7 @@ fn tolerances_outside_the_range_are_refused_or_clamped() {
 #[test]
 fn no_output_is_non_finite_with_ok() {
     let names = output_names();
-    let cases: Vec<(Vec<(&str, f64)>, Vec<(&str, i32)>, Option<f64>)> = vec![
+    let cases: Vec<(Reals, Ints, Option<f64>)> = vec![
         (vec![("road.bumpHeight", 0.3), ("road.speed", 12.0)], vec![], Some(1e-2)),
         (vec![("road.speed", 20.0)], vec![("road.profile", 3), ("road.isoClass", 7)], Some(1e-2)),
         (vec![("road.amplitude", 0.05), ("road.wavelength", 1.0), ("road.speed", 11.0)], vec![("road.profile", 1)], Some(1e-2)),
@@ -278,7 +281,7 @@ fn a_stable_rk4_step_keeps_the_energy_audit() {
 /// 177 communication points.)
 #[test]
 fn doses_never_decrease() {
-    let cases: Vec<(Vec<(&str, f64)>, Vec<(&str, i32)>)> = vec![
+    let cases: Vec<(Reals, Ints)> = vec![
         (vec![], vec![]),
         (vec![("road.bumpHeight", 0.3), ("road.speed", 12.0)], vec![]),
         (vec![("road.speed", 10.0)], vec![("road.profile", 3)]),
@@ -373,7 +376,7 @@ fn every_refused_parameter_is_reported_at_once() {
     let (f, s) = init_with(&[("hull.mass", -1.0), ("track.stiffness", 0.0), ("hsu.polytropicIndex", 3.0)], &[("road.isoClass", 9)], None, 0.0, None);
     assert_eq!(s, ERROR);
     let m = f.last_message();
-    assert!(m.contains("4 parameters are refused"), "{m}");
+    assert!(m.contains("4 values are refused"), "{m}");
     for part in ["hull.mass = -1", "track.stiffness = 0", "hsu.polytropicIndex = 3", "road.isoClass = 9"] {
         assert!(m.contains(part), "{part} missing: {m}");
     }
@@ -412,6 +415,23 @@ fn messages_print_numbers_compactly() {
     let (r, x) = (vr("hull.z"), 1.0);
     assert_eq!(unsafe { fmi2SetReal(f.c, &r, 1, &x) }, ERROR);
     assert!(f.last_message().contains("hull.z is an output"), "{}", f.last_message());
+}
+
+/// A Discard caused by the integrator's settings names the setting: the tightest accepted
+/// tolerance on a class-H road at 20 m/s cannot be held in double precision.
+#[test]
+fn a_too_tight_tolerance_on_a_rough_road_is_named() {
+    let f = Fmu::started(&[("road.speed", 20.0), ("solver.relTol", 1e-12)], &[("road.profile", 3), ("road.isoClass", 8)], None);
+    let mut status = OK;
+    let mut t = 0.0;
+    while status == OK && t < 100.0 {
+        status = f.step(t, 1.0);
+        t += 1.0;
+    }
+    assert_eq!(status, DISCARD);
+    let m = f.last_message();
+    assert!(m.contains("tolerance 1e-12") && m.contains("loosen it"), "{m}");
+    assert!(last_successful_time(&f) > 0.0);
 }
 
 // ---- 8. plausibility warnings --------------------------------------------------------------
@@ -520,4 +540,12 @@ fn restored_states_are_checked_against_their_parameters() {
     // tolerance no longer matches it
     assert_eq!(deserialize(&f, &edited(&bytes, 1e-6, 1e-4)), ERROR);
     assert!(f.last_message().contains("solver settings do not match"), "{}", f.last_message());
+    assert_eq!(unsafe { fmi2Reset(f.c) }, OK);
+    // the FMI state Fatal (index 8), in which no FMU state can be saved: restoring it would
+    // leave the importer unable to free its FMU states (found by the fuzzer as a leak)
+    let mut fatal = bytes[..bytes.len() - 8].to_vec();
+    fatal[58..62].copy_from_slice(&8i32.to_le_bytes());
+    tracked_station::fmi::serialize::reseal(&mut fatal);
+    assert_eq!(deserialize(&f, &fatal), ERROR);
+    assert!(f.last_message().contains("no FMU state can be saved"), "{}", f.last_message());
 }

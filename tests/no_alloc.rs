@@ -59,17 +59,20 @@ fn stepping_does_not_allocate() {
     }
 }
 
-/// The same through the C ABI: fmi2DoStep and fmi2GetReal of every output allocate nothing,
+/// The same through the C ABI: fmi2DoStep, fmi2GetReal of every output and fmi2GetBoolean
+/// of track.inContact allocate nothing,
 /// in dense mode (bump), with inputs changing every step (hullDriven), and on a random road.
 #[test]
 fn fmi_do_step_and_get_real_do_not_allocate() {
-    use tracked_station::fmi::ffi::{fmi2DoStep, fmi2GetReal, fmi2SetReal};
+    use tracked_station::fmi::ffi::{fmi2DoStep, fmi2GetBoolean, fmi2GetReal, fmi2SetReal};
     use tracked_station::fmi::variables::{Kind, VARIABLES};
     let outputs: Vec<u32> = VARIABLES.iter().enumerate().filter(|(_, v)| matches!(v.kind, Kind::RealOutput(_))).map(|(i, _)| i as u32).collect();
     let mut values = vec![0.0; outputs.len()];
     for ints in [vec![], vec![("coupling", 2), ("road.profile", 0)], vec![("road.profile", 3)]] {
         let f = common::Fmu::started(&[], &ints, None);
         let zin = common::vr("hull.aIn");
+        let contact = common::vr("track.inContact");
+        let mut in_contact = 0;
         unsafe { fmi2DoStep(f.c, 0.0, 1e-3, 1) };
         let before = allocations();
         for k in 1..2000 {
@@ -78,6 +81,7 @@ fn fmi_do_step_and_get_real_do_not_allocate() {
                 assert_eq!(fmi2SetReal(f.c, &zin, 1, &a), 0);
                 assert_eq!(fmi2DoStep(f.c, k as f64 * 1e-3, 1e-3, 1), 0);
                 assert_eq!(fmi2GetReal(f.c, outputs.as_ptr(), outputs.len(), values.as_mut_ptr()), 0);
+                assert_eq!(fmi2GetBoolean(f.c, &contact, 1, &mut in_contact), 0);
             }
         }
         let after = allocations();

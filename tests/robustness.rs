@@ -81,9 +81,7 @@ fn calls() -> Vec<(&'static str, &'static str, Call)> {
             let mut s: fmi2FMUstate = std::ptr::null_mut();
             unsafe { fmi2FreeFMUstate(f.c, &mut s) }
         }),
-        ("GetDirectionalDerivative", "NCFTE", |f| unsafe {
-            fmi2GetDirectionalDerivative(f.c, std::ptr::null(), 0, std::ptr::null(), 0, std::ptr::null(), std::ptr::null_mut())
-        }),
+        ("GetDirectionalDerivative", "NCFTE", |f| unsafe { fmi2GetDirectionalDerivative(f.c, std::ptr::null(), 0, std::ptr::null(), 0, std::ptr::null(), std::ptr::null_mut()) }),
         ("SetRealInputDerivatives", "INC", |f| {
             let (r, o, v) = (vr("road.zIn"), 1, 0.0);
             unsafe { fmi2SetRealInputDerivatives(f.c, &r, 1, &o, &v) }
@@ -206,7 +204,7 @@ fn every_parameter_rule_is_refused_through_the_abi() {
         ("solver.relTol", 0.0, "> 0"),
         ("solver.fixedStep", 0.0, "> 0"),
         ("g", 0.0, "> 0"),
-        ("hull.mass", 1e9, "must lie in [1, 1000000] kg"),
+        ("hull.mass", 1e9, "must lie in [1, 1e6] kg"),
         ("arm.length", 3e-311, "must lie in [0.001, 10] m"),
         ("solver.relTol", 0.5, "must lie in [1e-12, 0.01]"),
     ];
@@ -297,9 +295,12 @@ unsafe impl Send for Sendable {}
 
 const OUT: [&str; 5] = ["hull.z", "hull.a", "arm.angle", "track.force", "ride.awRms"];
 
-fn params_of(k: usize) -> (Vec<(&'static str, f64)>, Vec<(&'static str, i32)>) {
+/// Real and integer parameter values by name.
+type Settings = (Vec<(&'static str, f64)>, Vec<(&'static str, i32)>);
+
+fn params_of(k: usize) -> Settings {
     let reals = vec![("hsu.chargePressure", 90e5 + 5e5 * k as f64), ("road.speed", 4.0 + k as f64)];
-    let ints = vec![("road.profile", if k % 3 == 0 { 3 } else { (k % 3) as i32 }), ("model", 1 + (k % 4 == 3) as i32)];
+    let ints = vec![("road.profile", if k.is_multiple_of(3) { 3 } else { (k % 3) as i32 }), ("model", 1 + (k % 4 == 3) as i32)];
     (reals, ints)
 }
 
@@ -320,7 +321,8 @@ fn alone(k: usize, steps: usize) -> Vec<Vec<f64>> {
 #[test]
 fn twelve_instances_on_four_threads() {
     let steps = 400;
-    let queue: Arc<Mutex<Vec<(usize, usize, Sendable, Vec<Vec<f64>>)>>> = Arc::new(Mutex::new(
+    type Job = (usize, usize, Sendable, Vec<Vec<f64>>);
+    let queue: Arc<Mutex<Vec<Job>>> = Arc::new(Mutex::new(
         (0..12)
             .map(|k| {
                 let (r, i) = params_of(k);

@@ -36,6 +36,7 @@ struct Api {
 unsafe impl Send for Api {}
 unsafe impl Sync for Api {}
 
+#[allow(clippy::missing_transmute_annotations)] // each symbol becomes the type of its field
 fn load(path: &str) -> Api {
     let p = CString::new(path).unwrap();
     let h = unsafe { libc::dlopen(p.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
@@ -277,7 +278,8 @@ fn main() {
         let h = unsafe { libc::dlopen(p.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
         assert!(!h.is_null(), "dlopen trivial FMU");
         let sym = |n: &str| unsafe { libc::dlsym(h, CString::new(n).unwrap().as_ptr()) };
-        let inst: unsafe extern "C" fn(*const c_char, c_int, *const c_char, *const c_char, *const Callbacks, c_int, c_int) -> Component = unsafe { std::mem::transmute(sym("fmi2Instantiate")) };
+        let inst: unsafe extern "C" fn(*const c_char, c_int, *const c_char, *const c_char, *const Callbacks, c_int, c_int) -> Component =
+            unsafe { std::mem::transmute(sym("fmi2Instantiate")) };
         let step: unsafe extern "C" fn(Component, f64, f64, c_int) -> c_int = unsafe { std::mem::transmute(sym("fmi2DoStep")) };
         let c = unsafe { inst(c"t".as_ptr(), 1, c"g".as_ptr(), std::ptr::null(), std::ptr::null(), 0, 0) };
         median(

@@ -48,11 +48,7 @@ fn main() {
     } else {
         (["build", "--release", "--lib", "-p", "tracked_station"].iter().map(|s| s.to_string()).collect(), target.join("release").join("libtracked_station.so"))
     };
-    let status = Command::new(&cargo)
-        .args(&args)
-        .current_dir(&root)
-        .status()
-        .unwrap_or_else(|e| fail(format!("cannot run {cargo}: {e}")));
+    let status = Command::new(&cargo).args(&args).current_dir(&root).status().unwrap_or_else(|e| fail(format!("cannot run {cargo}: {e}")));
     if !status.success() {
         fail(format!("cargo {} failed", args[0]));
     }
@@ -67,10 +63,7 @@ fn main() {
             fs::write(&committed_path, &xml).unwrap_or_else(|e| fail(e));
             eprintln!("build_fmu: updated {}", committed_path.display());
         } else {
-            fail(format!(
-                "{} differs from what the variable table generates; rerun with --update-model-description and commit it",
-                committed_path.display()
-            ));
+            fail(format!("{} differs from what the variable table generates; rerun with --update-model-description and commit it", committed_path.display()));
         }
     }
 

@@ -95,8 +95,10 @@ fn sink(logger: Logger) -> super::instance::LogSink {
     Box::new(move |status: Status, category: &str, message: &str| logger.emit(status, category, message))
 }
 
-/// The instance behind a component pointer, or None for NULL or a pointer that is not one
-/// of ours (a freed or foreign instance, recognised by its magic number).
+/// The instance behind a component pointer, or None for NULL. The magic number catches a
+/// live pointer of the wrong kind (an FMU state passed as the component); it cannot make a
+/// freed or foreign pointer safe: reading one is undefined behaviour, which FMI leaves to
+/// the importer (a component is valid from fmi2Instantiate to fmi2FreeInstance).
 ///
 /// # Safety
 /// `c` must be NULL or a pointer returned by `fmi2Instantiate` and not yet freed.
@@ -255,9 +257,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             Some(unsafe { CStr::from_ptr(instanceName) }.to_string_lossy().into_owned())
         };
         let shown = name.clone().filter(|n| !n.is_empty()).unwrap_or_else(|| "TrackedStation".into());
-        let make_sink = || {
-            f.logger.map(|callback| sink(Logger { callback, environment: f.componentEnvironment, name: CString::new(shown.clone()).unwrap_or_default() }))
-        };
+        let make_sink = || f.logger.map(|callback| sink(Logger { callback, environment: f.componentEnvironment, name: CString::new(shown.clone()).unwrap_or_default() }));
         let refuse = |message: String| {
             if let Some(s) = make_sink() {
                 s(Status::Error, "logStatusError", &format!("fmi2Instantiate: {message}"));
@@ -329,13 +329,16 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, loggingOn: fmi2Bo
 /// # Safety
 /// `c` must be NULL or a live instance.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetupExperiment(c: fmi2Component, toleranceDefined: fmi2Boolean, tolerance: fmi2Real, startTime: fmi2Real, stopTimeDefined: fmi2Boolean, stopTime: fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    toleranceDefined: fmi2Boolean,
+    tolerance: fmi2Real,
+    startTime: fmi2Real,
+    stopTimeDefined: fmi2Boolean,
+    stopTime: fmi2Real,
+) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe {
-        call(c, Function::SetupExperiment, |inst| {
-            inst.setup_experiment((toleranceDefined != 0).then_some(tolerance), startTime, (stopTimeDefined != 0).then_some(stopTime))
-        })
-    }
+    unsafe { call(c, Function::SetupExperiment, |inst| inst.setup_experiment((toleranceDefined != 0).then_some(tolerance), startTime, (stopTimeDefined != 0).then_some(stopTime))) }
 }
 
 /// # Safety
@@ -403,11 +406,7 @@ pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueRe
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: size_t, value: *mut fmi2Boolean) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe {
-        call(c, Function::GetBoolean, |inst| {
-            ok(inst.get_boolean(slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?))
-        })
-    }
+    unsafe { call(c, Function::GetBoolean, |inst| ok(inst.get_boolean(slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?))) }
 }
 
 /// # Safety
@@ -626,11 +625,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe {
-        call(c, Function::GetDirectionalDerivative, |_| {
-            Err(Failure::new(Status::Error, "not provided by this FMU (providesDirectionalDerivative = false)"))
-        })
-    }
+    unsafe { call(c, Function::GetDirectionalDerivative, |_| Err(Failure::new(Status::Error, "not provided by this FMU (providesDirectionalDerivative = false)"))) }
 }
 
 // ---- co-simulation -----------------------------------------------------------------------
@@ -638,31 +633,42 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
 /// # Safety
 /// `c` must be NULL or a live instance; the arrays NULL or `nvr` elements long.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetRealInputDerivatives(c: fmi2Component, vr: *const fmi2ValueReference, nvr: size_t, order: *const fmi2Integer, value: *const fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: size_t,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
+) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call(c, Function::SetRealInputDerivatives, |inst| {
-            inst.set_real_input_derivatives(slice(vr, nvr, "vr[]")?, slice(order, nvr, "order[]")?, slice(value, nvr, "value[]")?)
-        })
+        call(c, Function::SetRealInputDerivatives, |inst| inst.set_real_input_derivatives(slice(vr, nvr, "vr[]")?, slice(order, nvr, "order[]")?, slice(value, nvr, "value[]")?))
     }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _nvr: size_t, _order: *const fmi2Integer, _value: *mut fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: size_t,
+    _order: *const fmi2Integer,
+    _value: *mut fmi2Real,
+) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe {
-        call(c, Function::GetRealOutputDerivatives, |_| {
-            Err(Failure::new(Status::Error, "output derivatives are not provided (maxOutputDerivativeOrder = 0)"))
-        })
-    }
+    unsafe { call(c, Function::GetRealOutputDerivatives, |_| Err(Failure::new(Status::Error, "output derivatives are not provided (maxOutputDerivativeOrder = 0)"))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2DoStep(c: fmi2Component, currentCommunicationPoint: fmi2Real, communicationStepSize: fmi2Real, _noSetFMUStatePriorToCurrentPoint: fmi2Boolean) -> fmi2Status {
+pub unsafe extern "C" fn fmi2DoStep(
+    c: fmi2Component,
+    currentCommunicationPoint: fmi2Real,
+    communicationStepSize: fmi2Real,
+    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
         call_fast(
@@ -719,9 +725,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: c_int, value: *m
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, s: c_int, _value: *mut fmi2Integer) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe {
-        call(c, Function::GetIntegerStatus, |inst| inst.get_integer_status(StatusKind::from_c(s)).map(|_| Status::Ok))
-    }
+    unsafe { call(c, Function::GetIntegerStatus, |inst| inst.get_integer_status(StatusKind::from_c(s)).map(|_| Status::Ok)) }
 }
 
 /// # Safety
@@ -745,7 +749,5 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: c_int, value:
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: c_int, _value: *mut fmi2String) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe {
-        call(c, Function::GetStringStatus, |inst| inst.get_string_status(StatusKind::from_c(s)).map(|()| Status::Ok))
-    }
+    unsafe { call(c, Function::GetStringStatus, |inst| inst.get_string_status(StatusKind::from_c(s)).map(|()| Status::Ok)) }
 }

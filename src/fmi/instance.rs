@@ -83,6 +83,10 @@ impl Snapshot {
     /// serialized form's checksum guards against corrupted bytes; none of this detects a
     /// deliberately forged state that is self-consistent.
     pub fn check(&self) -> Result<(), String> {
+        // fmi2GetFMUstate is refused in these states, so no genuine state holds them
+        if matches!(self.state, State::Fatal | State::StepInProgress | State::StepCanceled) {
+            return Err(format!("it holds the state {:?}, in which no FMU state can be saved", self.state));
+        }
         let times = [self.start_time, self.last_successful_time];
         if !times.iter().all(|t| t.is_finite()) || self.stop_time.is_some_and(|t| !t.is_finite()) {
             return Err("its times are not finite".into());
@@ -173,7 +177,7 @@ fn article(causality: &str) -> String {
 
 /// fmi2Discard for a status kind that a status function does not provide (FMI 2.0 §2.1.3).
 #[cold]
-fn status_unavailable(kind: StatusKind, of: &str, provided: &str) -> Failure {
+fn status_unavailable(kind: StatusKind, provided: &str) -> Failure {
     let name = match kind {
         StatusKind::DoStepStatus => "fmi2DoStepStatus".to_string(),
         StatusKind::PendingStatus => "fmi2PendingStatus".to_string(),
@@ -185,7 +189,7 @@ fn status_unavailable(kind: StatusKind, of: &str, provided: &str) -> Failure {
         StatusKind::PendingStatus => " (no step is ever pending: canRunAsynchronuously = false)",
         _ => "",
     };
-    Failure::new(Status::Discard, format!("status kind {name} is not provided as {} status{why}; this function provides {provided}", article(of)))
+    Failure::new(Status::Discard, format!("{name} is not provided here{why}; this function provides {provided}"))
 }
 
 impl Instance {
@@ -295,7 +299,10 @@ impl Instance {
             let (lo, hi) = REL_TOL_RANGE;
             let clamped = t.clamp(lo, hi);
             if clamped != t {
-                self.log(Status::Warning, &format!("fmi2SetupExperiment: tolerance = {} lies outside the range the solver accepts, [{}, {}]; {} is used", G(t), G(lo), G(hi), G(clamped)));
+                self.log(
+                    Status::Warning,
+                    &format!("fmi2SetupExperiment: tolerance = {} lies outside the range the solver accepts, [{}, {}]; {} is used", G(t), G(lo), G(hi), G(clamped)),
+                );
                 status = Status::Warning;
                 tolerance = Some(clamped);
             }
@@ -600,7 +607,10 @@ impl Instance {
 
     // ---- stepping --------------------------------------------------------------------
 
-    pub fn do_step(&mut self, tc: f64, h: f64) -> Result<(), Failure> {
+    /// The rules of fmi2DoStep's arguments and inputs, the one source for both paths: the
+    /// end of the step, or why it is refused (the state is then unchanged).
+    #[inline]
+    fn step_end(&self, tc: f64, h: f64) -> Result<f64, Failure> {
         if !(h.is_finite() && h > 0.0) {
             return Err(error_with(|| format!("communicationStepSize = {} is refused: it must be a finite number > 0", G(h))));
         }
@@ -640,9 +650,16 @@ impl Instance {
         }
         if let Some(d) = self.core.inputs.road.derivative {
             if !d.is_finite() {
-                return Err(error_with(|| format!("the derivative of road.zIn = {} is not a finite number; the step is refused and the state is unchanged at t = {} s", G(d), G(t))));
+                return Err(error_with(|| {
+                    format!("the derivative of road.zIn = {} is not a finite number; the step is refused and the state is unchanged at t = {} s", G(d), G(t))
+                }));
             }
         }
+        Ok(t_end)
+    }
+
+    pub fn do_step(&mut self, tc: f64, h: f64) -> Result<(), Failure> {
+        let t_end = self.step_end(tc, h)?;
         let station = self.station()?;
         match station.advance(t_end) {
             Ok(()) => {
@@ -657,22 +674,16 @@ impl Instance {
         }
     }
 
-    /// fmi2DoStep when nothing can go wrong and nothing needs computing: a step that ends
-    /// inside the integrator's last step (dense mode), with every check of `do_step`
-    /// passing. None sends the call down the general path, which repeats the checks and
-    /// reports what failed.
+    /// fmi2DoStep when nothing needs computing: a step that passes `step_end` and ends
+    /// inside the integrator's last step (dense mode). None sends the call down the general
+    /// path, which reports what failed or does the work.
     #[inline]
     pub fn do_step_fast(&mut self, tc: f64, h: f64) -> Option<Status> {
-        if self.core.state != State::StepComplete || self.core.inputs_changed || !(h.is_finite() && h > 0.0) || !tc.is_finite() {
+        if self.core.state != State::StepComplete || self.core.inputs_changed {
             return None;
         }
-        let t_end = tc + h;
-        if t_end <= tc || self.core.stop_time.is_some_and(|stop| t_end > stop) || !self.core.inputs.all_finite() || self.core.inputs.road.derivative.is_some_and(|d| !d.is_finite()) {
-            return None;
-        }
-        let st = self.core.station.as_mut()?;
-        let t = st.time();
-        if (tc - t).abs() > TIME_TOLERANCE * t.abs().max(1.0) || !st.advance_within_step(t_end) {
+        let t_end = self.step_end(tc, h).ok()?;
+        if !self.core.station.as_mut()?.advance_within_step(t_end) {
             return None;
         }
         self.core.last_successful_time = t_end;
@@ -699,7 +710,7 @@ impl Instance {
     pub fn get_real_status(&self, kind: StatusKind) -> Result<f64, Failure> {
         match kind {
             StatusKind::LastSuccessfulTime => Ok(self.core.last_successful_time),
-            other => Err(status_unavailable(other, "Real", "fmi2LastSuccessfulTime")),
+            other => Err(status_unavailable(other, "fmi2LastSuccessfulTime")),
         }
     }
 
@@ -707,23 +718,23 @@ impl Instance {
         match kind {
             // the slave never ends the simulation on its own
             StatusKind::Terminated => Ok(false),
-            other => Err(status_unavailable(other, "Boolean", "fmi2Terminated")),
+            other => Err(status_unavailable(other, "fmi2Terminated")),
         }
     }
 
     pub fn get_status(&self, kind: StatusKind) -> Result<Status, Failure> {
         match kind {
             StatusKind::DoStepStatus => Ok(if self.core.state == State::StepFailed { Status::Discard } else { Status::Ok }),
-            other => Err(status_unavailable(other, "fmi2Status", "fmi2DoStepStatus")),
+            other => Err(status_unavailable(other, "fmi2DoStepStatus")),
         }
     }
 
     pub fn get_integer_status(&self, kind: StatusKind) -> Result<i32, Failure> {
-        Err(status_unavailable(kind, "Integer", "none"))
+        Err(status_unavailable(kind, "none"))
     }
 
     pub fn get_string_status(&self, kind: StatusKind) -> Result<(), Failure> {
-        Err(status_unavailable(kind, "String", "none"))
+        Err(status_unavailable(kind, "none"))
     }
 
     // ---- FMU state -------------------------------------------------------------------

@@ -11,8 +11,11 @@ use std::sync::OnceLock;
 pub const MODEL_NAME: &str = "TrackedStation";
 pub const FMI_VERSION: &str = "2.0";
 
-/// Units: name, base-unit exponents, optional display unit (name, factor).
-const UNITS: &[(&str, &[(&str, &str)], Option<(&str, &str)>)] = &[
+/// A unit: name, base-unit exponents, optional display unit (name, factor).
+type Unit = (&'static str, &'static [(&'static str, &'static str)], Option<(&'static str, &'static str)>);
+
+/// Units.
+const UNITS: &[Unit] = &[
     ("kg", &[("kg", "1")], None),
     ("m", &[("m", "1")], None),
     ("m/s", &[("m", "1"), ("s", "-1")], None),

@@ -11,11 +11,11 @@ use super::instance::Snapshot;
 use super::model_description::guid;
 use super::state_machine::State;
 use super::variables::{Kind, VARIABLES};
-use crate::physics::station::{Config, Station, NS};
-use crate::physics::Params;
-use crate::physics::station::Inputs;
 use crate::physics::random_road::RandomRoad;
 use crate::physics::ride::{RideState, RideTrack};
+use crate::physics::station::Inputs;
+use crate::physics::station::{Config, Station, NS};
+use crate::physics::Params;
 use crate::solver::{Dopri5, StepStats};
 
 const MAGIC: &[u8; 8] = b"TSFMUST\0";

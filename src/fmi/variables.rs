@@ -9,11 +9,24 @@ use crate::physics::Params;
 /// How a variable is read and written.
 #[derive(Clone, Copy)]
 pub enum Kind {
-    RealParameter { get: fn(&Params) -> f64, set: fn(&mut Params, f64) },
-    IntegerParameter { get: fn(&Params) -> i32, set: fn(&mut Params, i32) },
+    RealParameter {
+        get: fn(&Params) -> f64,
+        set: fn(&mut Params, f64),
+    },
+    IntegerParameter {
+        get: fn(&Params) -> i32,
+        set: fn(&mut Params, i32),
+    },
     /// an enumeration parameter with its declared type (a `TypeDefinitions` entry)
-    EnumParameter { get: fn(&Params) -> i32, set: fn(&mut Params, i32), declared_type: &'static str },
-    RealInput { get: fn(&Inputs) -> f64, set: fn(&mut Inputs, f64) },
+    EnumParameter {
+        get: fn(&Params) -> i32,
+        set: fn(&mut Params, i32),
+        declared_type: &'static str,
+    },
+    RealInput {
+        get: fn(&Inputs) -> f64,
+        set: fn(&mut Inputs, f64),
+    },
     RealCalculated(fn(&Config) -> f64),
     RealOutput(fn(&Outputs) -> f64),
     BooleanOutput(fn(&Outputs) -> bool),
@@ -174,7 +187,18 @@ macro_rules! input {
 
 macro_rules! calculated {
     ($name:literal, $get:expr, $unit:literal, $display:expr, $desc:literal) => {
-        Variable { name: $name, kind: Kind::RealCalculated($get), unit: Some($unit), display_unit: $display, description: $desc, depends_on: &[], min: None, max: None, needs: Needs::NONE, state: None }
+        Variable {
+            name: $name,
+            kind: Kind::RealCalculated($get),
+            unit: Some($unit),
+            display_unit: $display,
+            description: $desc,
+            depends_on: &[],
+            min: None,
+            max: None,
+            needs: Needs::NONE,
+            state: None,
+        }
     };
 }
 
@@ -183,14 +207,36 @@ macro_rules! output {
         output!($name, $field, $unit, $display, $deps, $desc, Needs::FORCES)
     };
     ($name:literal, $field:ident, $unit:expr, $display:expr, $deps:expr, $desc:literal, $needs:expr) => {
-        Variable { name: $name, kind: Kind::RealOutput(|o| o.$field), unit: $unit, display_unit: $display, description: $desc, depends_on: $deps, min: None, max: None, needs: $needs, state: None }
+        Variable {
+            name: $name,
+            kind: Kind::RealOutput(|o| o.$field),
+            unit: $unit,
+            display_unit: $display,
+            description: $desc,
+            depends_on: $deps,
+            min: None,
+            max: None,
+            needs: $needs,
+            state: None,
+        }
     };
 }
 
 /// An output that is the integrator's state component `$state`.
 macro_rules! state_output {
     ($name:literal, $field:ident, $unit:expr, $deps:expr, $desc:literal, $state:expr) => {
-        Variable { name: $name, kind: Kind::RealOutput(|o| o.$field), unit: $unit, display_unit: None, description: $desc, depends_on: $deps, min: None, max: None, needs: Needs::NONE, state: Some($state) }
+        Variable {
+            name: $name,
+            kind: Kind::RealOutput(|o| o.$field),
+            unit: $unit,
+            display_unit: None,
+            description: $desc,
+            depends_on: $deps,
+            min: None,
+            max: None,
+            needs: Needs::NONE,
+            state: Some($state),
+        }
     };
 }
 
@@ -304,10 +350,7 @@ pub type EnumItems = &'static [(&'static str, i32, &'static str)];
 pub static ENUMERATIONS: &[(&str, EnumItems)] = &[
     ("Model", &[("trailingArm", 1, "2-DOF model on the real trailing-arm kinematics"), ("equivalentVertical", 2, "2-DOF quarter vehicle with the equivalent vertical spring")]),
     ("Coupling", &[("freeHull", 1, "hull vertical motion is a state"), ("hullDriven", 2, "hull motion at the pivot is an input")]),
-    (
-        "RoadProfile",
-        &[("input", 0, "road.zIn"), ("sine", 1, "sine road"), ("bump", 2, "(1 - cos) bump"), ("random", 3, "ISO 8608 random road")],
-    ),
+    ("RoadProfile", &[("input", 0, "road.zIn"), ("sine", 1, "sine road"), ("bump", 2, "(1 - cos) bump"), ("random", 3, "ISO 8608 random road")]),
     ("SolverMethod", &[("adaptive", 1, "error-controlled Dormand-Prince 5(4)"), ("fixedStep", 2, "classical RK4 at solver.fixedStep")]),
 ];
 

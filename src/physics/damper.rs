@@ -15,7 +15,11 @@ impl Damper {
     /// Coefficient in force for strut velocity l̇ (m/s).
     #[inline]
     pub fn coefficient(&self, velocity: f64) -> f64 {
-        if velocity < 0.0 { self.bump } else { self.rebound }
+        if velocity < 0.0 {
+            self.bump
+        } else {
+            self.rebound
+        }
     }
 
     /// Damper force along the strut, positive extending (N).

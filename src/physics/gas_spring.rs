@@ -41,14 +41,7 @@ pub struct GasState {
 
 impl GasSpring {
     pub fn new(piston_diameter: f64, charge_volume: f64, charge_pressure: f64, index: f64, atmospheric: f64, charge_length: f64) -> Self {
-        GasSpring {
-            area: std::f64::consts::PI * piston_diameter * piston_diameter / 4.0,
-            charge_volume,
-            charge_pressure,
-            index,
-            atmospheric,
-            charge_length,
-        }
+        GasSpring { area: std::f64::consts::PI * piston_diameter * piston_diameter / 4.0, charge_volume, charge_pressure, index, atmospheric, charge_length }
     }
 
     /// V(l) = Vc − Ap·(l_reb − l) (m³)

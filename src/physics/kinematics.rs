@@ -136,7 +136,7 @@ mod tests {
         let g = default_geometry();
         let (r, xa, za) = (0.15, 0.55, 0.13);
         for i in 0..=120 {
-            let th = (-60.0 + i as f64) .to_radians();
+            let th = (-60.0 + i as f64).to_radians();
             let p = g.pose(th);
             let l = ((r * th.sin() + xa).powi(2) + (r * th.cos() - za).powi(2)).sqrt();
             let lp = r * (xa * th.cos() + za * th.sin()) / l;

@@ -35,9 +35,7 @@ impl Linearised {
         let ct = c.contact.damping;
         let (ss, cs) = (s.sin, s.cos);
         let fc = s.wheel_load;
-        let dq_dth = c.gas.force_slope(&gas) * pose.ratio * pose.ratio + gas.force * c.geometry.ratio_derivative(&pose)
-            - c.g * m.first_moment * ss
-            + fc * l * ss;
+        let dq_dth = c.gas.force_slope(&gas) * pose.ratio * pose.ratio + gas.force * c.geometry.ratio_derivative(&pose) - c.g * m.first_moment * ss + fc * l * ss;
         let mass = Matrix2::new(m.total, -m.first_moment * cs, -m.first_moment * cs, m.pivot_inertia);
         let stiffness = Matrix2::new(kt, -kt * l * cs, -kt * l * cs, kt * l * l * cs * cs - dq_dth);
         let damping = Matrix2::new(ct, -ct * l * cs, -ct * l * cs, ct * l * l * cs * cs + c.damper.bump * pose.ratio * pose.ratio);
@@ -76,12 +74,7 @@ impl Linearised {
                 a[(2 + i, 2 + j)] = mc[(i, j)];
             }
         }
-        let mut modes: Vec<(f64, f64)> = a
-            .complex_eigenvalues()
-            .iter()
-            .filter(|l| l.im > 0.0)
-            .map(|l| (l.im / (2.0 * std::f64::consts::PI), -l.re / l.norm()))
-            .collect();
+        let mut modes: Vec<(f64, f64)> = a.complex_eigenvalues().iter().filter(|l| l.im > 0.0).map(|l| (l.im / (2.0 * std::f64::consts::PI), -l.re / l.norm())).collect();
         modes.sort_by(|x, y| x.0.partial_cmp(&y.0).unwrap());
         modes
     }
@@ -114,11 +107,7 @@ pub fn eigenvalues(c: &Config, stops: bool) -> Vec<Complex<f64>> {
             let e = &c.equivalent;
             let (k, ce) = (e.stiffness, e.damping_bump.max(e.damping_rebound));
             let (kt, ct) = (c.contact.stiffness, c.contact.damping);
-            (
-                Matrix2::new(c.inertia.hull, 0.0, 0.0, c.inertia.unsprung),
-                Matrix2::new(k, -k, -k, k + kt),
-                Matrix2::new(ce, -ce, -ce, ce + ct),
-            )
+            (Matrix2::new(c.inertia.hull, 0.0, 0.0, c.inertia.unsprung), Matrix2::new(k, -k, -k, k + kt), Matrix2::new(ce, -ce, -ce, ce + ct))
         }
     };
     let theta = c.statics.arm_angle;
@@ -173,7 +162,11 @@ pub fn rk4_stable_step(eigenvalues: &[Complex<f64>]) -> f64 {
         let mut lo = hi - 0.005;
         for _ in 0..60 {
             let mid = 0.5 * (lo + hi);
-            if unstable(mid) { hi = mid } else { lo = mid }
+            if unstable(mid) {
+                hi = mid
+            } else {
+                lo = mid
+            }
         }
         h_max = h_max.min(lo / r);
     }

@@ -194,9 +194,9 @@ impl fmt::Display for Refusal {
         if let [one] = self.0.as_slice() {
             return write!(f, "{one}");
         }
-        write!(f, "{} parameters are refused:", self.0.len())?;
-        for e in &self.0 {
-            write!(f, "\n  {} {} = {}: {}", e.what, e.name, G(e.value), e.rule)?;
+        write!(f, "{} values are refused:", self.0.len())?;
+        for (k, e) in self.0.iter().enumerate() {
+            write!(f, "{} {} {} = {}: {}", if k == 0 { "" } else { ";" }, e.what, e.name, G(e.value), e.rule)?;
         }
         Ok(())
     }
@@ -235,12 +235,12 @@ pub const RANGES: [(&str, f64, f64, &str); 34] = [
     ("arm.length", 1e-3, 10.0, "m"),
     ("arm.cgDistance", 1e-3, 10.0, "m"),
     ("arm.inertia", 1e-4, 1e5, "kg·m²"),
-    ("arm.bumpStopAngle", -1.5707963267948966, 1.5707963267948966, "rad (−90°…90°: the arm trails its pivot)"),
-    ("arm.reboundStopAngle", -1.5707963267948966, 1.5707963267948966, "rad (−90°…90°: the arm trails its pivot)"),
+    ("arm.bumpStopAngle", -std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2, "rad (−90°…90°: the arm trails its pivot)"),
+    ("arm.reboundStopAngle", -std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2, "rad (−90°…90°: the arm trails its pivot)"),
     ("stop.stiffness", 1.0, 1e12, "N·m/rad"),
     ("stop.damping", 0.0, 1e9, "N·m·s/rad"),
     ("hsu.crankRadius", 1e-3, 10.0, "m"),
-    ("hsu.crankAngle", -6.283185307179586, 6.283185307179586, "rad (−360°…360°)"),
+    ("hsu.crankAngle", -std::f64::consts::TAU, std::f64::consts::TAU, "rad (−360°…360°)"),
     ("hsu.mountX", -10.0, 10.0, "m"),
     ("hsu.mountZ", -10.0, 10.0, "m"),
     ("hsu.pistonDiameter", 1e-3, 1.0, "m"),
@@ -279,7 +279,17 @@ pub fn ulp(t: f64) -> f64 {
 pub fn fixed_step_resolution(step: f64, t_max: f64) -> Option<ParamError> {
     let floor = MIN_STEP_ULPS * ulp(t_max);
     (step < floor).then(|| {
-        refuse("solver.fixedStep", step, format!("at t = {} s the spacing of doubles is {} s; a fixed step must be at least {} times that ({} s), or time stops advancing", G(t_max), G(ulp(t_max)), MIN_STEP_ULPS, G(floor)))
+        refuse(
+            "solver.fixedStep",
+            step,
+            format!(
+                "at t = {} s the spacing of doubles is {} s; a fixed step must be at least {} times that ({} s), or time stops advancing",
+                G(t_max),
+                G(ulp(t_max)),
+                MIN_STEP_ULPS,
+                G(floor)
+            ),
+        )
     })
 }
 
@@ -371,12 +381,8 @@ impl Params {
                 bad(refuse(name, v, rule));
             }
         }
-        let non_negative = [
-            ("stop.damping", self.stop_damping),
-            ("hsu.dampingBump", self.damping_bump),
-            ("hsu.dampingRebound", self.damping_rebound),
-            ("track.damping", self.track_damping),
-        ];
+        let non_negative =
+            [("stop.damping", self.stop_damping), ("hsu.dampingBump", self.damping_bump), ("hsu.dampingRebound", self.damping_rebound), ("track.damping", self.track_damping)];
         for (name, v) in non_negative {
             if v < 0.0 {
                 bad(refuse(name, v, "a damping coefficient must be >= 0"));
@@ -401,7 +407,7 @@ impl Params {
         // the ranges, for the values no sharper rule above has refused already
         for (name, v) in self.reals() {
             let Some(&(_, lo, hi, unit)) = RANGES.iter().find(|r| r.0 == name) else { continue };
-            if v.is_finite() && !errors.iter().any(|e| e.name == name) && !(lo..=hi).contains(&v) && !(name == "solver.fixedStep") {
+            if v.is_finite() && !errors.iter().any(|e| e.name == name) && !(lo..=hi).contains(&v) && name != "solver.fixedStep" {
                 errors.push(refuse(name, v, format!("must lie in [{}, {}] {unit}, the range this model is built for", G(lo), G(hi))));
             }
         }

@@ -82,6 +82,7 @@ fn phases(theta: f64, out: &mut [(f64, f64)]) {
 }
 
 impl RandomRoad {
+    #[allow(clippy::needless_range_loop)] // four arrays indexed by the harmonic in step
     pub fn new(class: i32, seed: i32) -> Self {
         let dn = (N_MAX - N_MIN) / HARMONICS as f64;
         let g0 = class_psd(class);
@@ -102,7 +103,8 @@ impl RandomRoad {
         }
         // F[j] = Σ_i c_i e^{i 2π i j / M} with c_i = a_i e^{iφ_i}, and with factors (i k_i) and
         // (−k_i²) for the derivatives: inverse DFTs of the coefficients zero-padded to M points.
-        let mut planes = [[vec![0.0; PERIOD_NODES], vec![0.0; PERIOD_NODES]], [vec![0.0; PERIOD_NODES], vec![0.0; PERIOD_NODES]], [vec![0.0; PERIOD_NODES], vec![0.0; PERIOD_NODES]]];
+        let mut planes =
+            [[vec![0.0; PERIOD_NODES], vec![0.0; PERIOD_NODES]], [vec![0.0; PERIOD_NODES], vec![0.0; PERIOD_NODES]], [vec![0.0; PERIOD_NODES], vec![0.0; PERIOD_NODES]]];
         for i in 0..HARMONICS {
             let (sn, cs) = r.phase[i].sin_cos();
             let (a, k) = (r.amplitude[i], r.wavenumber[i]);

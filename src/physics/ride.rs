@@ -127,7 +127,11 @@ const INV_FACT: [f64; 19] = {
 /// downward recursion `φ_k = 1/k! + z·φ_{k+1}`; otherwise e^z and the upward recursion.
 #[inline]
 fn phi(z: C) -> [C; 5] {
-    if z.norm_sqr() < 1.0 { phi_series(z) } else { phi_recursion(z) }
+    if z.norm_sqr() < 1.0 {
+        phi_series(z)
+    } else {
+        phi_recursion(z)
+    }
 }
 
 #[inline]
@@ -407,16 +411,23 @@ impl RideFilters {
     /// step that ended there computed, when it ended with the same acceleration.
     #[inline]
     fn start_rates(&self, x: &RideState, a: f64) -> [f64; 4] {
-        if x.a == a { x.rates } else { self.outputs_and_rates(&x.modes, a) }
+        if x.a == a {
+            x.rates
+        } else {
+            self.outputs_and_rates(&x.modes, a)
+        }
     }
 
     /// |Wk(j2πf)|
     pub fn wk_magnitude(&self, f: f64) -> f64 {
         let w = 2.0 * PI * f;
-        self.wk.iter().map(|s| {
-            let (re, im) = s.gain(w);
-            re.hypot(im)
-        }).product()
+        self.wk
+            .iter()
+            .map(|s| {
+                let (re, im) = s.gain(w);
+                re.hypot(im)
+            })
+            .product()
     }
 
     /// |H_ap(j2πf)| in W per (ft/s²)² of amplitude-squared… i.e. |H| of the absorbed-power filter.
@@ -432,13 +443,15 @@ impl RideFilters {
 mod tests {
     use super::*;
 
-    /// ISO 2631-1:1997 Table 3 values of Wk (factor ×1000), at a few one-third-octave bands.
+    /// ISO 2631-1:1997 Table 3 values of Wk (factor ×1000, three digits), at a few
+    /// one-third-octave bands: the transfer function is within one unit of the table's last
+    /// digit (16 Hz: 768.7 against 768).
     #[test]
-    fn wk_matches_the_iso_table_within_its_rounding() {
+    fn wk_matches_the_iso_table_to_one_unit_of_its_last_digit() {
         let f = RideFilters::default();
         for (freq, table) in [(0.5, 418.0), (1.0, 482.0), (2.0, 531.0), (4.0, 967.0), (8.0, 1036.0), (16.0, 768.0)] {
             let m = 1000.0 * f.wk_magnitude(freq);
-            assert!((m - table).abs() / table < 0.02, "Wk({freq} Hz) = {m} vs table {table}");
+            assert!((m - table).abs() <= 1.0, "Wk({freq} Hz) = {m} vs table {table}");
         }
     }
 
@@ -488,7 +501,7 @@ mod tests {
     #[test]
     fn shortened_series_are_exact_to_rounding() {
         for r in [0.0999, 0.2999, 0.05, 0.2, 0.6, 0.999] {
-            for arg in [0.0, 1.0, 2.2, 3.14] {
+            for arg in [0.0, 1.0, 2.2, 3.3] {
                 let z = C::from_polar(r, arg);
                 let (a, b) = (phi_series(z), phi_series_to::<14>(z));
                 for k in 0..5 {

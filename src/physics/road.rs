@@ -105,7 +105,11 @@ impl Road {
         match self.profile {
             RoadProfile::Bump => {
                 let t_end = t_start + self.bump_length / self.speed;
-                if before(t_end) { (self.feature_time().min(MAX_STEP), t_end) } else { (MAX_STEP, f64::INFINITY) }
+                if before(t_end) {
+                    (self.feature_time().min(MAX_STEP), t_end)
+                } else {
+                    (MAX_STEP, f64::INFINITY)
+                }
             }
             _ => (self.feature_time().min(MAX_STEP), f64::INFINITY),
         }
@@ -120,7 +124,11 @@ impl Road {
             RoadProfile::Random => FEATURE_LENGTH,
             RoadProfile::Input => return f64::INFINITY,
         };
-        if self.speed > 0.0 { length / self.speed } else { f64::INFINITY }
+        if self.speed > 0.0 {
+            length / self.speed
+        } else {
+            f64::INFINITY
+        }
     }
 }
 

@@ -69,7 +69,13 @@ pub fn static_angle(geom: &Geometry, gas: &GasSpring, stops: &Stops, inertia: &I
     let margin = 1e-9;
     let at = |k: usize| lo + margin + (hi - lo - 2.0 * margin) * k as f64 / SAMPLES as f64;
     let target = |a: f64| {
-        if a < stops.bump_angle { stops.bump_angle - a } else if a > stops.rebound_angle { a - stops.rebound_angle } else { 0.0 }
+        if a < stops.bump_angle {
+            stops.bump_angle - a
+        } else if a > stops.rebound_angle {
+            a - stops.rebound_angle
+        } else {
+            0.0
+        }
     };
     // The scan keeps the stable bracket nearest to the stops' travel, the lowest first
     // among equals. A bracket whose midpoint lies inside the travel (distance 0) cannot be
@@ -85,7 +91,7 @@ pub fn static_angle(geom: &Geometry, gas: &GasSpring, stops: &Stops, inertia: &I
             if let (Some((fa, _)), Some((fb, _))) = (prev.1, cur.1) {
                 if fa > 0.0 && fb <= 0.0 {
                     let d = target(0.5 * (prev.0 + cur.0));
-                    if (!inside_only || d == 0.0) && best.map_or(true, |(bd, _, _)| d < bd) {
+                    if (!inside_only || d == 0.0) && best.is_none_or(|(bd, _, _)| d < bd) {
                         best = Some((d, prev.0, cur.0));
                         if inside_only {
                             break;
@@ -105,7 +111,11 @@ pub fn static_angle(geom: &Geometry, gas: &GasSpring, stops: &Stops, inertia: &I
     let mut x = 0.5 * (a + b);
     for _ in 0..100 {
         let (f, df) = torque(geom, gas, stops, inertia, g, x).ok_or(fail)?;
-        if f > 0.0 { a = x } else { b = x }
+        if f > 0.0 {
+            a = x
+        } else {
+            b = x
+        }
         let newton = x - f / df;
         let next = if df < 0.0 && newton > a && newton < b { newton } else { 0.5 * (a + b) };
         if (next - x).abs() <= 1e-15 * (1.0 + x.abs()) || b - a <= 1e-15 {

@@ -140,9 +140,11 @@ pub struct Rk4Limits {
 /// 400 bar it is past the pressure its seals and cylinder are built for.
 pub const GAS_PRESSURE_RANGE: (f64, f64) = (20e5, 400e5);
 
-/// Internal steps (accepted or rejected) one fmi2DoStep may take. A sane run needs far
-/// fewer per call: 1 000 s of a class-H road at 20 m/s at the tightest tolerance takes
-/// about 2·10⁶; 10⁷ steps are a few seconds of CPU.
+/// Internal steps (accepted or rejected) one fmi2DoStep may take. A sane run needs fewer
+/// per call: 1 000 s of road in one call takes 4.3·10⁵ steps on class D at 10 m/s and
+/// 6.8·10⁵ on class H at 20 m/s at the default tolerance, 6.2·10⁶ on class D at the
+/// tightest, 1e-12 (`cargo run --release --example step_budget`). 10⁷ steps are 5–10 s
+/// of CPU on this project's 2-core machine.
 pub const STEP_BUDGET: u64 = 10_000_000;
 
 /// A step that could not be completed physically.
@@ -285,24 +287,33 @@ fn check_travel(geometry: &Geometry, p: &Params) -> Result<(), Refusal> {
         errors.push(refuse(
             "arm.bumpStopAngle",
             bump,
-            format!("at {:.2}° the strut shortens as the wheel rebounds (dl/dθ = {} m/rad): the stop lies beyond a dead centre of the slider–crank", bump.to_degrees(), G(ratio_bump)),
+            format!(
+                "at {:.2}° the strut shortens as the wheel rebounds (dl/dθ = {} m/rad): the stop lies beyond a dead centre of the slider–crank",
+                bump.to_degrees(),
+                G(ratio_bump)
+            ),
         ));
     }
-    let next_dead_centre = [short, long]
-        .iter()
-        .flat_map(|&a| (-2..=2).map(move |k| a + 2.0 * PI * k as f64))
-        .filter(|&a| a > bump)
-        .fold(f64::INFINITY, f64::min);
+    let next_dead_centre = [short, long].iter().flat_map(|&a| (-2..=2).map(move |k| a + 2.0 * PI * k as f64)).filter(|&a| a > bump).fold(f64::INFINITY, f64::min);
     let upper = next_dead_centre.min(FRAC_PI_2);
     if errors.is_empty() && !(rebound < upper) {
         let what = if upper < FRAC_PI_2 { "the strut's dead centre" } else { "90° (the arm trails its pivot)" };
         errors.push(refuse(
             "arm.reboundStopAngle",
             rebound,
-            format!("must be below {what} at {:.2}° ({} rad): the stops' travel from arm.bumpStopAngle = {:.2}° must stay inside the mechanism's travel", upper.to_degrees(), G(upper), bump.to_degrees()),
+            format!(
+                "must be below {what} at {:.2}° ({} rad): the stops' travel from arm.bumpStopAngle = {:.2}° must stay inside the mechanism's travel",
+                upper.to_degrees(),
+                G(upper),
+                bump.to_degrees()
+            ),
         ));
     }
-    if errors.is_empty() { Ok(()) } else { Err(Refusal(errors)) }
+    if errors.is_empty() {
+        Ok(())
+    } else {
+        Err(Refusal(errors))
+    }
 }
 
 impl Config {
@@ -766,7 +777,8 @@ impl Station {
             solver = solver.with_dense_output();
         }
         let ride = RideTrack::at_rest(start_time, RideState::REST);
-        let mut station = Station { config, inputs, start_time, time: start_time, t_int: start_time, y, solver, fixed_step, evaluations: 0, random, ride, audit0: 0.0, dissipated: 0.0 };
+        let mut station =
+            Station { config, inputs, start_time, time: start_time, t_int: start_time, y, solver, fixed_step, evaluations: 0, random, ride, audit0: 0.0, dissipated: 0.0 };
         // refuse a start that is already impossible (for instance an offset through the gas)
         let ev = station.config.evaluate(start_time, &station.y, &station.inputs, station.random.as_deref()).map_err(|e| {
             let volume = match e {
@@ -798,7 +810,11 @@ impl Station {
     /// One state component at the communication time.
     #[inline]
     pub fn component(&self, i: usize) -> f64 {
-        if self.t_int > self.time { self.solver.interpolate_component(self.time, i) } else { self.y[i] }
+        if self.t_int > self.time {
+            self.solver.interpolate_component(self.time, i)
+        } else {
+            self.y[i]
+        }
     }
 
     /// The output that state component `i` is read as: the component itself, except the
@@ -806,7 +822,11 @@ impl Station {
     #[inline]
     pub fn output_component(&self, i: usize) -> f64 {
         let x = self.component(i);
-        if i == E_DISS { x.max(self.dissipated) } else { x }
+        if i == E_DISS {
+            x.max(self.dissipated)
+        } else {
+            x
+        }
     }
 
     /// `energy.dissipated` at the communication time: never below what was reported before.
@@ -814,7 +834,6 @@ impl Station {
     pub fn dissipated(&self) -> f64 {
         self.component(E_DISS).max(self.dissipated)
     }
-
 
     /// Replace the mechanical state (tests, linearisation checks).
     pub fn set_mechanical_state(&mut self, z: f64, q: f64, zd: f64, qd: f64) {
@@ -986,7 +1005,7 @@ impl Station {
                 None => format!("the state became non-finite at t = {} s with {setting}; {last}", G(t)),
             },
             Stop::Solver(SolverError::Budget { t }) | Stop::Budget { t, needed: None } => format!(
-                "fmi2DoStep stopped at t = {} s after {} internal steps, the most one call may take: with {setting} this stretch needs steps of about {} s; use shorter communication steps{}; {last}",
+                "stopped at t = {} s after {} internal steps, the most one fmi2DoStep may take: with {setting} this stretch needs steps of about {} s; use shorter communication steps{}; {last}",
                 G(t),
                 STEP_BUDGET,
                 G(self.solver.step_size()),

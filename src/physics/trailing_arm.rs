@@ -76,6 +76,7 @@ impl Inertia {
 
     /// (F_z, F_x): force of the station on the hull at P (N).
     #[inline]
+    #[allow(clippy::too_many_arguments)]
     pub fn hull_force(&self, cos: f64, sin: f64, omega: f64, theta_acc: f64, z_acc: f64, contact: f64, g: f64) -> (f64, f64) {
         let s = self.first_moment;
         let fz = contact - self.unsprung * (g + z_acc) + s * (cos * theta_acc - sin * omega * omega);

@@ -31,8 +31,7 @@ pub(crate) fn arm_torque(geom: &Geometry, gas: &GasSpring, inertia: &Inertia, g:
     let pose = geom.pose(theta);
     let state = gas.state(pose.length)?;
     let n = state.force * pose.ratio + g * inertia.first_moment * pose.cos;
-    let dn = gas.force_slope(&state) * pose.ratio * pose.ratio + state.force * geom.ratio_derivative(&pose)
-        - g * inertia.first_moment * pose.sin;
+    let dn = gas.force_slope(&state) * pose.ratio * pose.ratio + state.force * geom.ratio_derivative(&pose) - g * inertia.first_moment * pose.sin;
     Ok(ArmTorque { torque: n, slope: dn, pressure: state.pressure, sin: pose.sin, cos: pose.cos })
 }
 

@@ -199,20 +199,45 @@ impl<const N: usize> Dopri5<N> {
 
     /// Advance (t, y) to exactly `t_end`. On error, (t, y) hold the last accepted point.
     /// `on_step` sees every accepted step.
-    pub fn advance<S: OdeSystem<N>, O: FnMut(&Accepted<'_, N>)>(&mut self, sys: &S, t: &mut f64, y: &mut [f64; N], t_end: f64, on_step: &mut O) -> Result<(), SolverError<S::Error>> {
+    pub fn advance<S: OdeSystem<N>, O: FnMut(&Accepted<'_, N>)>(
+        &mut self,
+        sys: &S,
+        t: &mut f64,
+        y: &mut [f64; N],
+        t_end: f64,
+        on_step: &mut O,
+    ) -> Result<(), SolverError<S::Error>> {
         self.run(sys, t, y, t_end, t_end, on_step, &mut u64::MAX.clone())
     }
 
     /// As `advance`, attempting at most `*budget` steps (accepted or rejected, each one
     /// decrements it); past it, `SolverError::Budget` with (t, y) at the last accepted point.
-    pub fn advance_budgeted<S: OdeSystem<N>, O: FnMut(&Accepted<'_, N>)>(&mut self, sys: &S, t: &mut f64, y: &mut [f64; N], t_end: f64, on_step: &mut O, budget: &mut u64) -> Result<(), SolverError<S::Error>> {
+    pub fn advance_budgeted<S: OdeSystem<N>, O: FnMut(&Accepted<'_, N>)>(
+        &mut self,
+        sys: &S,
+        t: &mut f64,
+        y: &mut [f64; N],
+        t_end: f64,
+        on_step: &mut O,
+        budget: &mut u64,
+    ) -> Result<(), SolverError<S::Error>> {
         self.run(sys, t, y, t_end, t_end, on_step, budget)
     }
 
     /// Take natural steps until t ≥ `t_target` (the last step may pass it, but never
     /// `barrier`: a step that would cross it lands on it); read the solution at `t_target`
     /// with `interpolate`. Needs `with_dense_output`.
-    pub fn advance_past<S: OdeSystem<N>, O: FnMut(&Accepted<'_, N>)>(&mut self, sys: &S, t: &mut f64, y: &mut [f64; N], t_target: f64, barrier: f64, on_step: &mut O, budget: &mut u64) -> Result<(), SolverError<S::Error>> {
+    #[allow(clippy::too_many_arguments)]
+    pub fn advance_past<S: OdeSystem<N>, O: FnMut(&Accepted<'_, N>)>(
+        &mut self,
+        sys: &S,
+        t: &mut f64,
+        y: &mut [f64; N],
+        t_target: f64,
+        barrier: f64,
+        on_step: &mut O,
+        budget: &mut u64,
+    ) -> Result<(), SolverError<S::Error>> {
         debug_assert!(self.dense_enabled && barrier >= t_target);
         self.run(sys, t, y, t_target, barrier, on_step, budget)
     }
@@ -220,7 +245,16 @@ impl<const N: usize> Dopri5<N> {
     /// Steps until t ≥ `t_end`, never crossing `land_at` (≥ `t_end`): a step within 1 % of
     /// reaching it is stretched or shortened to land on it exactly.
     #[allow(clippy::too_many_arguments)]
-    fn run<S: OdeSystem<N>, O: FnMut(&Accepted<'_, N>)>(&mut self, sys: &S, t: &mut f64, y: &mut [f64; N], t_end: f64, land_at: f64, on_step: &mut O, budget: &mut u64) -> Result<(), SolverError<S::Error>> {
+    fn run<S: OdeSystem<N>, O: FnMut(&Accepted<'_, N>)>(
+        &mut self,
+        sys: &S,
+        t: &mut f64,
+        y: &mut [f64; N],
+        t_end: f64,
+        land_at: f64,
+        on_step: &mut O,
+        budget: &mut u64,
+    ) -> Result<(), SolverError<S::Error>> {
         if !self.fsal {
             sys.derivative(*t, y, &mut self.k1).map_err(|reason| SolverError::Rejected { t: *t, reason })?;
             self.stats.evaluations += 1;
@@ -330,7 +364,13 @@ impl<const N: usize> Dopri5<N> {
                 last_failure = None;
                 // A step shortened to land only lowers the natural step size when
                 // the controller asks for a smaller step than the one just taken.
-                self.h = if !clamped { h * grow } else if grow < 1.0 { self.h.min(h * grow) } else { self.h };
+                self.h = if !clamped {
+                    h * grow
+                } else if grow < 1.0 {
+                    self.h.min(h * grow)
+                } else {
+                    self.h
+                };
             } else {
                 self.stats.rejected += 1;
                 self.h = h / (fac / SAFETY).min(1.0 / SHRINK_MAX);
@@ -444,7 +484,7 @@ mod tests {
         let (mut t, mut y) = (0.0, [1.0, 0.0]);
         let mut ends = vec![];
         s.advance_past(&Oscillator, &mut t, &mut y, 0.5, 0.7371, &mut |a: &Accepted<'_, 2>| ends.push(a.t_new), &mut u64::MAX.clone()).unwrap();
-        assert!(t >= 0.5 && t <= 0.7371);
+        assert!((0.5..=0.7371).contains(&t));
         s.advance_past(&Oscillator, &mut t, &mut y, 0.7371, 0.7371, &mut |a: &Accepted<'_, 2>| ends.push(a.t_new), &mut u64::MAX.clone()).unwrap();
         assert_eq!(t, 0.7371);
         assert!(ends.iter().all(|&e| e <= 0.7371));

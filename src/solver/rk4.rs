@@ -10,7 +10,15 @@ use super::{OdeSystem, SolverError};
 /// At most `*budget` steps are taken (each decrements it); past it, `SolverError::Budget`.
 /// A step that no longer moves time (h below the spacing of doubles at t) is
 /// `SolverError::StepTooSmall`.
-pub fn rk4_advance<const N: usize, S: OdeSystem<N>, O: FnMut(f64, f64, f64, &[f64; N], &[f64; N], &[f64; N])>(sys: &S, t: &mut f64, y: &mut [f64; N], t_end: f64, h: f64, on_step: &mut O, budget: &mut u64) -> Result<u64, SolverError<S::Error>> {
+pub fn rk4_advance<const N: usize, S: OdeSystem<N>, O: FnMut(f64, f64, f64, &[f64; N], &[f64; N], &[f64; N])>(
+    sys: &S,
+    t: &mut f64,
+    y: &mut [f64; N],
+    t_end: f64,
+    h: f64,
+    on_step: &mut O,
+    budget: &mut u64,
+) -> Result<u64, SolverError<S::Error>> {
     let (mut k1, mut k2, mut k3, mut k4, mut ys) = ([0.0; N], [0.0; N], [0.0; N], [0.0; N], [0.0; N]);
     let mut evaluations = 0;
     while *t < t_end {

@@ -15,6 +15,9 @@
 //! - energy.dissipated and ride.vdv never decrease between two successful steps;
 //! - fmi2FreeInstance always works.
 
+// each driver uses part of the harness
+#![allow(dead_code)]
+
 use super::common::*;
 use tracked_station::fmi::ffi::*;
 use tracked_station::fmi::variables::{vr_of, VARIABLES};
@@ -77,7 +80,11 @@ fn typical(vr: u32) -> f64 {
     match VARIABLES.get(vr as usize).map(|v| v.kind) {
         Some(Kind::RealParameter { get, .. }) => {
             let v = get(&tracked_station::physics::Params::default());
-            if v == 0.0 { 0.1 } else { v }
+            if v == 0.0 {
+                0.1
+            } else {
+                v
+            }
         }
         _ => 0.05,
     }
@@ -347,7 +354,8 @@ pub fn deserialize(data: &[u8], tally: &mut Tally) {
 /// Serialized states of a few configurations, as fmi2SerializeFMUstate writes them: the
 /// seeds of the state fuzzing.
 pub fn genuine_states() -> Vec<Vec<u8>> {
-    let configs: [(&[(&str, f64)], &[(&str, i32)]); 5] = [
+    type Settings<'a> = (&'a [(&'a str, f64)], &'a [(&'a str, i32)]);
+    let configs: [Settings; 5] = [
         (&[], &[]),
         (&[("road.speed", 12.0)], &[("road.profile", 3)]),
         (&[("solver.fixedStep", 1e-3)], &[("solver.method", 2), ("road.profile", 1)]),
