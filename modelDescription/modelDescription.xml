@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TrackedStation" guid="{e2f5e4e5-e4c9-ccc1-6e1a-8276055b9de6}" description="Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas suspension (after Banerjee, Balamurugan and Krishnakumar, J. Terramechanics 53, 2014)" generationTool="TrackedStation build_fmu 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TrackedStation" guid="{56436e75-35cf-818f-7561-1b41a657bbd6}" description="Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas suspension (after Banerjee, Balamurugan and Krishnakumar, J. Terramechanics 53, 2014)" generationTool="TrackedStation build_fmu 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TrackedStation" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -103,79 +103,79 @@
   <DefaultExperiment startTime="0" stopTime="10" tolerance="1e-06" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="hull.mass" valueReference="0" description="sprung-mass share of this station" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="3700.0"/>
+      <Real unit="kg" min="1.0" max="1000000.0" start="3700.0"/>
     </ScalarVariable>
     <ScalarVariable name="wheel.mass" valueReference="1" description="road wheel with hub (point mass at the wheel centre)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="180.0"/>
+      <Real unit="kg" min="0.1" max="100000.0" start="180.0"/>
     </ScalarVariable>
     <ScalarVariable name="wheel.radius" valueReference="2" description="road-wheel radius R" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.35"/>
+      <Real unit="m" min="0.001" max="10.0" start="0.35"/>
     </ScalarVariable>
     <ScalarVariable name="arm.mass" valueReference="3" description="road-arm mass" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="90.0"/>
+      <Real unit="kg" min="0.1" max="100000.0" start="90.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm.length" valueReference="4" description="pivot to wheel centre, L" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.5"/>
+      <Real unit="m" min="0.001" max="10.0" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="arm.cgDistance" valueReference="5" description="pivot to arm centre of mass, Lc" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.25"/>
+      <Real unit="m" min="0.001" max="10.0" start="0.25"/>
     </ScalarVariable>
     <ScalarVariable name="arm.inertia" valueReference="6" description="arm moment of inertia about its centre of mass" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="2.0"/>
+      <Real unit="kg.m2" min="0.0001" max="100000.0" start="2.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm.bumpStopAngle" valueReference="7" description="arm angle below which the bump stop acts" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="-0.17453292519943295"/>
+      <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="-0.17453292519943295"/>
     </ScalarVariable>
     <ScalarVariable name="arm.reboundStopAngle" valueReference="8" description="arm angle above which the rebound stop acts; also the HSU charging position" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.8726646259971648"/>
+      <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="0.8726646259971648"/>
     </ScalarVariable>
     <ScalarVariable name="stop.stiffness" valueReference="9" description="rubber stop stiffness on the arm angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" start="5000000.0"/>
+      <Real unit="N.m/rad" min="1.0" max="1000000000000.0" start="5000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="stop.damping" valueReference="10" description="rubber stop damping on the arm angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="20000.0"/>
+      <Real unit="N.m.s/rad" min="0.0" max="1000000000.0" start="20000.0"/>
     </ScalarVariable>
     <ScalarVariable name="hsu.crankRadius" valueReference="11" description="pivot to crank point B, r" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.15"/>
+      <Real unit="m" min="0.001" max="10.0" start="0.15"/>
     </ScalarVariable>
     <ScalarVariable name="hsu.crankAngle" valueReference="12" description="angle of the crank PB from the arm, gamma" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="-1.5707963267948966"/>
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="-1.5707963267948966"/>
     </ScalarVariable>
     <ScalarVariable name="hsu.mountX" valueReference="13" description="HSU cylinder mount A, x from the pivot (forward)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.55"/>
+      <Real unit="m" min="-10.0" max="10.0" start="0.55"/>
     </ScalarVariable>
     <ScalarVariable name="hsu.mountZ" valueReference="14" description="HSU cylinder mount A, z from the pivot (up)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.13"/>
+      <Real unit="m" min="-10.0" max="10.0" start="0.13"/>
     </ScalarVariable>
     <ScalarVariable name="hsu.pistonDiameter" valueReference="15" description="piston diameter D" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.09"/>
+      <Real unit="m" min="0.001" max="1.0" start="0.09"/>
     </ScalarVariable>
     <ScalarVariable name="hsu.chargePressure" valueReference="16" description="absolute gas charging pressure at full rebound" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" start="11000000.0"/>
+      <Real unit="Pa" displayUnit="bar" min="1000.0" max="10000000000.0" start="11000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="hsu.chargeVolume" valueReference="17" description="gas volume at full rebound" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" start="0.0012"/>
+      <Real unit="m3" min="1e-7" max="1.0" start="0.0012"/>
     </ScalarVariable>
     <ScalarVariable name="hsu.polytropicIndex" valueReference="18" description="polytropic index n of the gas" causality="parameter" variability="fixed" initial="exact">
       <Real min="1.0" max="2.0" start="1.4"/>
     </ScalarVariable>
     <ScalarVariable name="hsu.atmosphericPressure" valueReference="19" description="atmospheric pressure acting on the piston&apos;s rod side" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" start="101325.0"/>
+      <Real unit="Pa" displayUnit="bar" min="1000.0" max="1000000.0" start="101325.0"/>
     </ScalarVariable>
     <ScalarVariable name="hsu.dampingBump" valueReference="20" description="equivalent viscous damping along the strut while it shortens" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="150000.0"/>
+      <Real unit="N.s/m" min="0.0" max="1000000000.0" start="150000.0"/>
     </ScalarVariable>
     <ScalarVariable name="hsu.dampingRebound" valueReference="21" description="equivalent viscous damping along the strut while it lengthens" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="150000.0"/>
+      <Real unit="N.s/m" min="0.0" max="1000000000.0" start="150000.0"/>
     </ScalarVariable>
     <ScalarVariable name="track.stiffness" valueReference="22" description="radial stiffness of road-wheel rubber and track pad" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="2000000.0"/>
+      <Real unit="N/m" min="1.0" max="1000000000000.0" start="2000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="track.damping" valueReference="23" description="damping of road-wheel rubber and track pad" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="2000.0"/>
+      <Real unit="N.s/m" min="0.0" max="1000000000.0" start="2000.0"/>
     </ScalarVariable>
     <ScalarVariable name="g" valueReference="24" description="gravitational acceleration" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" start="9.80665"/>
+      <Real unit="m/s2" min="0.1" max="100.0" start="9.80665"/>
     </ScalarVariable>
     <ScalarVariable name="model" valueReference="25" description="equations of motion: trailing arm or equivalent vertical spring" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Model" start="1"/>
@@ -187,25 +187,25 @@
       <Enumeration declaredType="RoadProfile" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="road.speed" valueReference="28" description="vehicle speed" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="5.0"/>
+      <Real unit="m/s" min="0.0" max="200.0" start="5.0"/>
     </ScalarVariable>
     <ScalarVariable name="road.start" valueReference="29" description="distance to the start of the profile" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="2.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="2.0"/>
     </ScalarVariable>
     <ScalarVariable name="road.offset" valueReference="30" description="station position ahead of the vehicle reference point" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="road.amplitude" valueReference="31" description="sine road amplitude" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.05"/>
+      <Real unit="m" min="-10.0" max="10.0" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="road.wavelength" valueReference="32" description="sine road wavelength" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="5.0"/>
+      <Real unit="m" min="0.001" max="1000000.0" start="5.0"/>
     </ScalarVariable>
     <ScalarVariable name="road.bumpHeight" valueReference="33" description="height of the (1 - cos) bump" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.1"/>
+      <Real unit="m" min="-10.0" max="10.0" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="road.bumpLength" valueReference="34" description="length of the (1 - cos) bump" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.0"/>
+      <Real unit="m" min="0.001" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="road.isoClass" valueReference="35" description="ISO 8608 road class of the random road, 1 to 8 = A to H" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="8" start="4"/>
@@ -214,19 +214,19 @@
       <Integer start="1"/>
     </ScalarVariable>
     <ScalarVariable name="init.hullOffset" valueReference="37" description="initial hull displacement from equilibrium (the station moves with it)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-10.0" max="10.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="init.hullVelocity" valueReference="38" description="initial hull velocity (the station moves with it)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="solver.method" valueReference="39" description="integration method" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="SolverMethod" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="solver.relTol" valueReference="40" description="relative tolerance of the adaptive solver when fmi2SetupExperiment gives none" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1e-6"/>
+      <Real min="1e-12" max="0.01" start="1e-6"/>
     </ScalarVariable>
     <ScalarVariable name="solver.fixedStep" valueReference="41" description="step of the fixed-step RK4 solver" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.0001"/>
+      <Real unit="s" min="1e-7" max="10.0" start="0.0001"/>
     </ScalarVariable>
     <ScalarVariable name="road.zIn" valueReference="42" description="road height under the wheel when road.profile = input" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>

@@ -609,7 +609,7 @@ impl Instance {
 
     /// The rules of fmi2DoStep's arguments and inputs, the one source for both paths: the
     /// end of the step, or why it is refused (the state is then unchanged).
-    #[inline]
+    #[inline(always)]
     fn step_end(&self, tc: f64, h: f64) -> Result<f64, Failure> {
         if !(h.is_finite() && h > 0.0) {
             return Err(error_with(|| format!("communicationStepSize = {} is refused: it must be a finite number > 0", G(h))));

@@ -83,7 +83,9 @@ fn write_variable(w: &mut Writer<Vec<u8>>, vr: usize, v: &Variable) {
     open(w, "ScalarVariable", &attrs);
     let start_text = v.start();
     let bound = |x: f64| if v.base_type() == BaseType::Integer { format!("{}", x as i64) } else { format!("{x:?}") };
-    let (min_text, max_text) = (v.min.map(bound), v.max.map(bound));
+    // the table's own bounds, else the parameter's range (physics::params::RANGES)
+    let range = crate::physics::params::range_of(v.name);
+    let (min_text, max_text) = (v.min.or(range.map(|r| r.0)).map(bound), v.max.or(range.map(|r| r.1)).map(bound));
     let mut a: Vec<(&str, &str)> = vec![];
     let tag = match (v.base_type(), v.kind) {
         (_, Kind::EnumParameter { declared_type, .. }) => {

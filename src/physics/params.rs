@@ -226,8 +226,10 @@ pub const MIN_STEP_ULPS: f64 = 1024.0;
 /// then bounds that keep every quantity the model computes a finite number in double
 /// precision. They are wide: a hundred times beyond any tracked vehicle in both directions
 /// (a 1 mm to 10 m arm, 1 kg to 1000 t of hull), so that only a mistaken or corrupted value
-/// is refused. Units as the variable table's (SI).
-pub const RANGES: [(&str, f64, f64, &str); 34] = [
+/// is refused. Units as the variable table's (SI). The solver's two settings are held to
+/// their ranges only where their solver runs (`validate`). modelDescription.xml declares
+/// these ranges as the variables' min and max.
+pub const RANGES: [(&str, f64, f64, &str); 35] = [
     ("hull.mass", 1.0, 1e6, "kg"),
     ("wheel.mass", 0.1, 1e5, "kg"),
     ("wheel.radius", 1e-3, 10.0, "m"),
@@ -261,6 +263,7 @@ pub const RANGES: [(&str, f64, f64, &str); 34] = [
     ("road.bumpLength", 1e-3, 1e6, "m"),
     ("init.hullOffset", -10.0, 10.0, "m"),
     ("init.hullVelocity", -100.0, 100.0, "m/s"),
+    ("solver.relTol", REL_TOL_RANGE.0, REL_TOL_RANGE.1, ""),
     ("solver.fixedStep", MIN_FIXED_STEP, 10.0, "s"),
 ];
 
@@ -407,7 +410,7 @@ impl Params {
         // the ranges, for the values no sharper rule above has refused already
         for (name, v) in self.reals() {
             let Some(&(_, lo, hi, unit)) = RANGES.iter().find(|r| r.0 == name) else { continue };
-            if v.is_finite() && !errors.iter().any(|e| e.name == name) && !(lo..=hi).contains(&v) && name != "solver.fixedStep" {
+            if v.is_finite() && !errors.iter().any(|e| e.name == name) && !(lo..=hi).contains(&v) && !name.starts_with("solver.") {
                 errors.push(refuse(name, v, format!("must lie in [{}, {}] {unit}, the range this model is built for", G(lo), G(hi))));
             }
         }

@@ -327,7 +327,8 @@ impl Config {
         let gas = GasSpring::new(p.piston_diameter, p.charge_volume, p.charge_pressure, p.polytropic_index, p.atmospheric_pressure, charge_length);
         let shortest = geometry.min_length_over(p.bump_stop_angle, p.rebound_stop_angle);
         let v_min = gas.volume(shortest);
-        if v_min <= 0.0 {
+        // also a finite pressure there: then the gas is valid over the whole stops' travel
+        if v_min <= 0.0 || gas.state(shortest).is_err() {
             return Err(refuse(
                 "hsu.chargeVolume",
                 p.charge_volume,
@@ -889,20 +890,23 @@ impl Station {
         self.ride.at(&self.config.ride, self.time)
     }
 
-    /// True when the state at the communication time is one the model can evaluate: every
-    /// component finite and, for the trailing arm, a gas volume > 0 with a finite pressure.
-    /// An accepted step always ends in such a state; the continuous extension between two
-    /// steps may not (a loose tolerance through an impact), and `advance` then integrates
-    /// to the communication point exactly instead.
+    /// True when the state at the communication time is one the model can evaluate: for
+    /// the trailing arm, a gas volume > 0 with a finite pressure. An accepted step always
+    /// ends in such a state; the continuous extension between two steps may not (a loose
+    /// tolerance through an impact), and `advance` then integrates to the communication
+    /// point exactly instead. Inside the stops' travel the gas is known to be valid
+    /// (`Config::new` refuses a gas volume that reaches 0 there), so only an arm beyond a
+    /// stop costs a gas evaluation. The other components need no check: the continuous
+    /// extension is a polynomial with coefficients from finite accepted steps.
     #[inline]
     pub fn valid_now(&self) -> bool {
-        let y = self.state();
-        if !y.iter().all(|x| x.is_finite()) {
-            return false;
-        }
+        let q = self.component(Q);
         match self.config.modes.model {
-            Model::TrailingArm => self.config.gas.state(self.config.geometry.strut_length(y[Q])).is_ok(),
-            Model::EquivalentVertical => true,
+            Model::TrailingArm => {
+                let stops = &self.config.stops;
+                (q >= stops.bump_angle && q <= stops.rebound_angle) || (q.is_finite() && self.config.gas.state(self.config.geometry.strut_length(q)).is_ok())
+            }
+            Model::EquivalentVertical => q.is_finite(),
         }
     }
 
