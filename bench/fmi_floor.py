@@ -70,7 +70,7 @@ def main():
     ours = str(ROOT / "dist" / "TrackedStation.fmu")
     r = {}
     # alternate the two FMUs so that machine noise hits both alike
-    for k in range(3):
+    for _ in range(3):
         for name, path, output in [("trivial", trivial, "time"), ("tracked_station", ours, "hull.z")]:
             r.setdefault(name, []).append(per_step(path, output, reps=3))
             r.setdefault(name + "_doStep_only", []).append(per_step(path, output, read_outputs=False, reps=3))

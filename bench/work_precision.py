@@ -63,7 +63,7 @@ def paper_equations(with_filters=False):
     pc, Vc, n, patm = P["hsu.chargePressure"], P["hsu.chargeVolume"], P["hsu.polytropicIndex"], P["hsu.atmosphericPressure"]
     kt, ct, kst, cst, g = P["track.stiffness"], P["track.damping"], P["stop.stiffness"], P["stop.damping"], P["g"]
     thb, thr = P["arm.bumpStopAngle"], P["arm.reboundStopAngle"]
-    mu, M = mw + ma, Ms + mw + ma
+    M = Ms + mw + ma
     S, Jp = mw * L + ma * Lc, mw * L * L + ma * Lc * Lc + Ia
 
     def strut(th):
@@ -218,7 +218,7 @@ def main():
     results["mujoco"] = []
     fmu_med = {r["setting"]: r["cpu_s"] for r in results["fmu"]}
     for dt in [] if args.no_mujoco else [1e-3, 5e-4, 2e-4, 1e-4, 5e-5, 2e-5, 1e-5]:
-        def run():
+        def run(dt=dt):
             return station_mbd.ArmMBD({}, dt).simulate(T_END, 1e-3)
 
         cpu, rows = timed(run, 1)

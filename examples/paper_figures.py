@@ -42,7 +42,7 @@ def quasi_static_sweep(pressure):
     t, h, rate = 0.0, 0.01, 0.01
     z0 = -0.3
     n = int(0.62 / rate / h)
-    for k in range(n):
+    for _ in range(n):
         z = z0 + rate * t
         s.fmu.setReal([vz, vdz], [z, rate])
         s.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
@@ -190,7 +190,6 @@ def stepped_sine(model, freq, amplitude, cycles=12, settle=8):
     params = {"model": model, "road.profile": 1, "road.amplitude": amplitude, "road.wavelength": speed / freq, "road.speed": speed, "road.start": 0.0}
     period = 1.0 / freq
     duration = max(4.0, (settle + cycles) * period)
-    h = min(1e-3, period / 50)
     r = run_fmu(params, duration, names=("hull.a", "road.z"))
     t = r[:, 0]
     keep = t > duration - cycles * period

@@ -40,7 +40,7 @@ def ride(iso_class, speed, distance, seed=1):
     s = Station(FMU, params={"road.profile": 3, "road.isoClass": iso_class, "road.seed": seed, "road.speed": speed, "road.start": 0.0})
     duration = (distance + 1.0) / speed
     n = int(np.ceil(duration / 0.1))
-    for k in range(n):
+    for _ in range(n):
         s.step(min(0.1, duration - s.t))
     aw, power, vdv = s.get(["ride.awRms", "ride.absorbedPower", "ride.vdv"])
     s.close()
@@ -56,7 +56,7 @@ def main():
     results = {k: np.array([ride(k, v, args.distance) for v in speeds]) for k in CLASSES}
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(13.5, 5), gridspec_kw={"wspace": 0.45})
     colors = ["#e8f5e9", "#fff9c4", "#ffe0b2", "#ffccbc", "#ffab91", "#ef9a9a"]
-    for (lo, hi, label), c in zip(COMFORT, colors):
+    for (lo, hi, label), c in zip(COMFORT, colors, strict=True):
         ax1.axhspan(lo, hi, color=c, alpha=0.6, lw=0)
         y = np.sqrt(max(lo, 0.15) * min(hi, 4.0))
         ax1.text(1.01, y, label, transform=ax1.get_yaxis_transform(), ha="left", va="center", fontsize=7, color="0.3")

@@ -24,7 +24,6 @@ import ctypes
 import hashlib
 import itertools
 import json
-import os
 import pathlib
 import shutil
 import sys
@@ -119,7 +118,7 @@ def simulate(design: dict, distance: float, fmu_path: str = FMU) -> dict:
 
 def designs(grid: dict, extra: list[dict] | None = None) -> list[dict]:
     keys = list(grid)
-    out = [dict(zip(keys, values)) for values in itertools.product(*(grid[k] for k in keys))]
+    out = [dict(zip(keys, values, strict=True)) for values in itertools.product(*(grid[k] for k in keys))]
     return out + (extra or [])
 
 

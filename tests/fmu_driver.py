@@ -1,7 +1,6 @@
 """A small driver of the FMU through fmpy's low-level API (FMU2Slave)."""
 
 import shutil
-import tempfile
 
 import numpy as np
 from fmpy import extract, read_model_description

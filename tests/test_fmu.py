@@ -235,4 +235,4 @@ def test_the_setup_experiment_tolerance_drives_the_solver(fmu_path):
         r = Station(fmu_path, tolerance=tol).run(names, 2.0, 1e-3)
         errors.append(np.abs(r[:, 1] - ref[:, 1]).max())
     assert errors[0] > 10 * errors[-1], errors
-    assert all(b < a * 1.5 for a, b in zip(errors, errors[1:])), errors
+    assert all(b < a * 1.5 for a, b in zip(errors, errors[1:], strict=False)), errors

@@ -10,6 +10,7 @@ import textwrap
 
 import numpy as np
 import pytest
+from fmpy.fmi1 import FMICallException
 from fmpy import extract, read_model_description
 from fmpy.fmi1 import printLogMessage
 from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
@@ -151,7 +152,7 @@ _KEEP_ALIVE = []
 def _logger_through_proxy(fmu_path, md, callbacks, received):
     fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu_path), modelIdentifier="TrackedStation", instanceName="logged")
     fmu.instantiate(callbacks=callbacks, loggingOn=True)
-    with pytest.raises(Exception):
+    with pytest.raises(FMICallException):
         fmu.setDebugLogging(True, ["50% of #3 %s"])
     assert received, "the error reached the logger"
     status, category, message = received[-1]
@@ -162,7 +163,7 @@ def _logger_through_proxy(fmu_path, md, callbacks, received):
     fmu.reset()
     fmu.setDebugLogging(False, [])
     n = len(received)
-    with pytest.raises(Exception):
+    with pytest.raises(FMICallException):
         fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.01)
     assert len(received) == n
     fmu.freeInstance()

@@ -8,7 +8,6 @@ import pathlib
 import sys
 
 import numpy as np
-import pytest
 
 from fmu_driver import Station
 

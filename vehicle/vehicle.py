@@ -92,21 +92,19 @@ class Master:
         self.interface_work = 0.0  # ∫ Σ F_z,i·v_P,i dt: station loads on the hull at the pivots
 
     def instance(self, k, xi):
-        fmu_path = FMU
-        if True:
-            fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir, modelIdentifier="TrackedStation", instanceName=f"station{k}")
-            fmu.instantiate()
-            fmu.setupExperiment(tolerance=self.tolerance, startTime=0.0)
-            offset = 0.0 if self.uniform else float(xi)  # uniform: the same road under every station
-            params = {"coupling": 2, "road.speed": self.speed, "road.offset": offset, "hull.mass": self.v.hull_mass_per_station, **self.road}
-            for name, value in params.items():
-                if isinstance(value, int) and not isinstance(value, bool) and name in ("coupling", "road.profile", "road.isoClass", "road.seed", "model"):
-                    fmu.setInteger([self.vr[name]], [value])
-                else:
-                    fmu.setReal([self.vr[name]], [float(value)])
-            fmu.enterInitializationMode()
-            fmu.exitInitializationMode()
-            return fmu
+        fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir, modelIdentifier="TrackedStation", instanceName=f"station{k}")
+        fmu.instantiate()
+        fmu.setupExperiment(tolerance=self.tolerance, startTime=0.0)
+        offset = 0.0 if self.uniform else float(xi)  # uniform: the same road under every station
+        params = {"coupling": 2, "road.speed": self.speed, "road.offset": offset, "hull.mass": self.v.hull_mass_per_station, **self.road}
+        for name, value in params.items():
+            if isinstance(value, int) and not isinstance(value, bool) and name in ("coupling", "road.profile", "road.isoClass", "road.seed", "model"):
+                fmu.setInteger([self.vr[name]], [value])
+            else:
+                fmu.setReal([self.vr[name]], [float(value)])
+        fmu.enterInitializationMode()
+        fmu.exitInitializationMode()
+        return fmu
 
     def pivot(self, k):
         z, zd, phi, phid = self.q
