@@ -377,6 +377,27 @@ CASES = [
     ("drop", {"road.profile": 0, "init.hullOffset": 0.15}, 3.0),
     ("equivalent_sine", {"model": 2, "road.profile": 1, "road.amplitude": 0.03, "road.wavelength": 5.0, "road.speed": 4.5, "road.start": 0.0}, 6.0),
     ("equivalent_bump", {"model": 2}, 4.0),
+    # unequal bump and rebound damping (the damper's direction switch), both models
+    ("bump5_asymmetric_damping", {"hsu.dampingBump": 0.75e5, "hsu.dampingRebound": 3.0e5}, 4.0),
+    ("sine_asymmetric_damping", {"hsu.dampingBump": 0.75e5, "hsu.dampingRebound": 3.0e5, "road.profile": 1, "road.amplitude": 0.02, "road.wavelength": 2.0, "road.speed": 7.0, "road.start": 0.0}, 4.0),
+    ("equivalent_bump_asymmetric_damping", {"model": 2, "hsu.dampingBump": 0.75e5, "hsu.dampingRebound": 3.0e5}, 4.0),
+    # another geometry: crank, mount, arm, piston, charge volume and wheel all changed
+    (
+        "bump5_geometry",
+        {
+            "hsu.crankRadius": 0.13,
+            "hsu.crankAngle": -1.4,
+            "hsu.mountX": 0.6,
+            "hsu.mountZ": 0.10,
+            "arm.length": 0.45,
+            "arm.cgDistance": 0.2,
+            "arm.inertia": 1.6,
+            "hsu.pistonDiameter": 0.1,
+            "hsu.chargeVolume": 1.5e-3,
+            "wheel.radius": 0.32,
+        },
+        4.0,
+    ),
 ]
 
 DT = 1e-4
