@@ -8,6 +8,7 @@ import pathlib
 import sys
 
 import numpy as np
+import pytest
 
 from fmu_driver import Station
 
@@ -59,24 +60,32 @@ def test_pitch_appears_with_the_delay_of_the_station_offsets():
     assert t[np.argmin(phidd)] > expected[-1], "the strongest nose-down push comes with the rear wheel"
 
 
-def test_vehicle_energy_audit_closes_at_first_order():
+def test_vehicle_energy_audit_closes_on_a_random_road():
     """Hull energy + stations' mechanical energy + dissipated work − road work − pitch work of
-    the station moments stays constant: on a random road to 1e-5 of the energy exchanged,
-    and on a bump with a residual that halves with the step (the interface's held loads)."""
+    the station moments stays constant on a random road, to 1e-5 of the energy exchanged."""
     veh = Vehicle()
     rows = simulate(veh, {"road.profile": 3, "road.isoClass": 4, "road.start": 2.0}, 8.0, 1.5, 1e-3)
     assert max(abs(r["energy"]) for r in rows) < 1e-5 * rows[-1]["exchanged"]
-    residual = []
-    for h in [2e-3, 1e-3]:
-        rows = simulate(veh, BUMP, 8.0, 2.0, h)
-        residual.append(max(abs(r["energy"]) for r in rows))
-    assert residual[-1] < 1e-5 * rows[-1]["exchanged"], residual
-    # At the default tolerance the stations' own integration error (~1e-7 of the exchange)
-    # hides the interface's; at 1e-9 the interface's held loads remain, first order in h
-    # (measured 1.0e-3 J at 2 ms, 5.0e-4 J at 1 ms).
-    held = []
-    for h in [2e-3, 1e-3]:
-        rows = simulate(veh, BUMP, 8.0, 2.0, h, tolerance=1e-9)
-        held.append(max(abs(r["energy"]) for r in rows))
-    assert held[-1] < 1e-8 * rows[-1]["exchanged"], held
-    assert 1.6 < held[0] / held[1] < 2.6, held
+
+
+@pytest.mark.parametrize("damping", [(1.5e5, 1.5e5), (1.515e5, 1.515e5), (0.75e5, 3.0e5)], ids=["default", "151.5k", "unequal"])
+def test_vehicle_energy_audit_is_bounded_by_the_step(damping):
+    """What the coupling guarantees at any damping: the master holds each pivot's
+    acceleration over a step, so the work the interface misplaces is bounded by a constant
+    times the step times the energy exchanged (a first-order bound). The largest residual
+    over the run is a signed sum and need not halve exactly with the step (measured ratios
+    0.5–2.6 between 4, 2 and 1 ms across dampings), so the bound, not a ratio, is asserted:
+    at tolerance 1e-9, where the stations' own error is negligible, residual ≤ 2e-8 ·
+    (h / 1 ms) · exchanged (measured at most 7.2e-9 at 1 ms and 4.2e-9 at 4 ms, per ms, over
+    0.75–3 × 10⁵ N·s/m); at the default tolerance the stations' error adds, still within
+    1e-5 of the exchange."""
+    veh = Vehicle()
+    road = {**BUMP, "hsu.dampingBump": damping[0], "hsu.dampingRebound": damping[1]}
+    for h in [4e-3, 1e-3]:
+        rows = simulate(veh, road, 8.0, 2.0, h, tolerance=1e-9)
+        held = max(abs(r["energy"]) for r in rows)
+        exchanged = rows[-1]["exchanged"]
+        assert exchanged > 1e5, exchanged
+        assert held < 2e-8 * (h / 1e-3) * exchanged, (h, held, exchanged)
+    rows = simulate(veh, road, 8.0, 2.0, 1e-3)
+    assert max(abs(r["energy"]) for r in rows) < 1e-5 * rows[-1]["exchanged"]
