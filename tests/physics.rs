@@ -305,8 +305,12 @@ fn ride_outputs_do_not_depend_on_the_communication_grid() {
 
 /// The same ride outputs through two independent paths: DOPRI5 at tolerance 1e-10 with the
 /// filters read between its steps, and RK4 at fixed steps with the filters advanced over
-/// each RK4 step from its stage accelerations. RK4 converges to DOPRI5's values (measured:
-/// awRms 1.1e-5 → 2.7e-6 apart at 0.1 → 0.05 ms).
+/// each RK4 step from its stage accelerations. RK4 converges to DOPRI5's values at order 2
+/// (the filters see the hull acceleration as the quadratic through RK4's stage values), so
+/// halving the step divides the gap by about 4 (asserted: by more than 2.5). Measured at
+/// 0.1 → 0.05 ms: awRms 3.9e-6 → 9.9e-7, vdv 1.9e-6 → 4.8e-7, absorbed power 4.0e-6 →
+/// 1.06e-6 (the largest), aw 1.1e-7 → 2.3e-8; the bound at 0.05 ms, 3e-6, is three times the
+/// largest.
 #[test]
 fn ride_outputs_agree_between_the_adaptive_and_the_fixed_step_paths() {
     let p = Params { road_speed: 8.0, road_bump_height: 0.15, ..Params::default() };

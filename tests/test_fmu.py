@@ -234,5 +234,7 @@ def test_the_setup_experiment_tolerance_drives_the_solver(fmu_path):
     for tol in [1e-3, 1e-5, 1e-7, 1e-9]:
         r = Station(fmu_path, tolerance=tol).run(names, 2.0, 1e-3)
         errors.append(np.abs(r[:, 1] - ref[:, 1]).max())
-    assert errors[0] > 10 * errors[-1], errors
-    assert all(b < a * 1.5 for a, b in zip(errors, errors[1:], strict=False)), errors
+    # an error-controlled integrator's error is proportional to its tolerance: each 100×
+    # tighter tolerance divides it by about 100 (measured 73–192×, 3.9e-6 → 1.6e-12 m
+    # overall); asserted: by more than 20 each time
+    assert all(a > 20 * b for a, b in zip(errors, errors[1:], strict=False)), errors
