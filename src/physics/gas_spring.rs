@@ -109,5 +109,10 @@ mod tests {
         let l0 = 0.66 - 1.2e-3 / gs.area;
         assert!(gs.state(l0 - 1e-9).is_err());
         assert!(gs.state(l0 + 1e-6).is_ok());
+        // the potential's reference: zero at the charge state, for any index
+        for n in [1.0, 1.4, 2.0] {
+            let gs = GasSpring::new(0.09, 1.2e-3, 110e5, n, 101325.0, 0.66);
+            assert_eq!(gs.potential(&gs.state(0.66).unwrap()), 0.0, "n = {n}");
+        }
     }
 }

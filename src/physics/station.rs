@@ -1136,7 +1136,8 @@ impl Station {
         // bytes and the filters) rather than to a copy of the whole integrator.
         let (t0, stats) = (self.time, self.solver.stats);
         let before = self.state();
-        let ride_before = self.ride_state();
+        // the filters at t0 are read from this copy only if the step has to be undone
+        let track_before = self.ride;
         let mut t = self.t_int;
         let mut y = self.y;
         let mut loops = 0u64;
@@ -1178,7 +1179,7 @@ impl Station {
             Err(reason) => {
                 // the station reads as it was at t0; only restoring an FMU state or a
                 // reset continues from here (fmi2DoStep is refused after fmi2Discard)
-                self.restart_at(t0, before, ride_before);
+                self.restart_at(t0, before, track_before.at(&self.config.ride, t0));
                 self.solver.stats = stats;
                 return Err(self.failure(t0, Stop::Solver(reason)));
             }
@@ -1187,7 +1188,7 @@ impl Station {
         self.t_int = t;
         self.y = y;
         if !self.valid_now() {
-            self.restart_at(t0, before, ride_before);
+            self.restart_at(t0, before, track_before.at(&self.config.ride, t0));
             return self.advance_landing(t_end, budget);
         }
         Ok(())
