@@ -85,7 +85,7 @@ fn random_serialized_states() {
         if reseal == 1 {
             bytes.truncate(bytes.len().saturating_sub(8)); // the harness appends a new checksum
         }
-        let mut data = vec![reseal];
+        let mut data = vec![reseal | 2];
         data.extend_from_slice(&bytes);
         let (before, steps) = (tally.findings.len(), tally.steps_ok);
         let errors = tally.errors;
@@ -114,10 +114,10 @@ fn write_seed_corpus() {
     std::fs::create_dir_all(dir.join("deserialize")).unwrap();
     std::fs::create_dir_all(dir.join("calls")).unwrap();
     for (k, state) in harness::genuine_states().iter().enumerate() {
-        let mut plain = vec![0u8];
+        let mut plain = vec![2u8];
         plain.extend_from_slice(state);
         std::fs::write(dir.join(format!("deserialize/genuine-{k}")), plain).unwrap();
-        let mut resealed = vec![1u8];
+        let mut resealed = vec![3u8];
         resealed.extend_from_slice(&state[..state.len() - 8]);
         std::fs::write(dir.join(format!("deserialize/resealed-{k}")), resealed).unwrap();
     }

@@ -51,5 +51,6 @@ fn one_input_from_the_environment() {
     let (Ok(file), Ok(target)) = (std::env::var("FUZZ_FILE"), std::env::var("FUZZ_TARGET")) else { return };
     let mut tally = Tally::default();
     run(&target, &std::fs::read(&file).expect("readable"), &mut tally);
+    println!("{file}: {tally:?}");
     assert!(tally.findings.is_empty(), "{file}: {:#?}", tally.findings);
 }

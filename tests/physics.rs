@@ -338,3 +338,76 @@ fn ride_outputs_agree_between_the_adaptive_and_the_fixed_step_paths() {
         assert!(e2 < e1 / 2.5 || e2 < 1e-9, "ride.{name}: RK4 does not converge to DOPRI5 ({e1:e} → {e2:e})");
     }
 }
+
+/// The slider–crank's dead centres against a brute-force search: the strut's length is
+/// extremal there (l' = 0 by central differences, a minimum at the first, a maximum at the
+/// second), and `min_length_over` is the minimum of l over a fine grid of the interval, for
+/// the default geometry and two others.
+#[test]
+fn dead_centres_and_shortest_strut_against_a_brute_force_search() {
+    use tracked_station::physics::kinematics::Geometry;
+    for (gamma, mount) in [(-std::f64::consts::FRAC_PI_2, [0.55, 0.13]), (-1.3, [0.6, 0.1]), (-2.0, [0.5, -0.05])] {
+        let g = Geometry::new(0.5, 0.25, 0.15, gamma, mount);
+        let (short, long) = g.dead_centres();
+        for (a, is_min) in [(short, true), (long, false)] {
+            assert!(a > -std::f64::consts::PI && a <= std::f64::consts::PI, "wrapped: {a}");
+            let h = 1e-6;
+            let slope = (g.strut_length(a + h) - g.strut_length(a - h)) / (2.0 * h);
+            assert!(slope.abs() < 1e-8, "γ {gamma}: l'({a}) = {slope}");
+            let (l, side) = (g.strut_length(a), g.strut_length(a + 0.1).min(g.strut_length(a - 0.1)));
+            assert!(if is_min { l < side } else { l > g.strut_length(a + 0.1).max(g.strut_length(a - 0.1)) }, "γ {gamma}: extremum kind at {a}");
+        }
+        for (lo, hi) in [(-0.5, 0.9), (short - 0.3, short + 0.2), (-3.0, 3.0)] {
+            let brute = (0..=200_000).map(|k| g.strut_length(lo + (hi - lo) * k as f64 / 200_000.0)).fold(f64::INFINITY, f64::min);
+            let m = g.min_length_over(lo, hi);
+            assert!(m <= brute + 1e-12 && m > brute - 1e-9, "γ {gamma} [{lo}, {hi}]: {m} vs {brute}");
+        }
+    }
+}
+
+/// The linearisation's matrices against central differences of the model's own
+/// accelerations at the static state: `M0⁻¹K` and `M0⁻¹C` are minus the Jacobian of
+/// (z̈, θ̈) in (z, θ) and in (ż, θ̇). It checks the linearisation's algebra (the gas slope,
+/// l'', the gravity and contact terms), which the frequency tests only see to 0.5 %.
+#[test]
+fn linearisation_matches_finite_differences_of_the_model() {
+    use tracked_station::physics::station::{QD, Z, ZD};
+    for p in [Params::default(), Params { charge_pressure: 90e5, damping_bump: 0.8e5, track_damping: 5e3, ..Params::default() }] {
+        let s = Station::new(&p, Inputs::default(), 0.0, None).unwrap();
+        let c = &s.config;
+        let lin = Linearised::at_static(c);
+        let minv = lin.mass.try_inverse().unwrap();
+        let (k, d) = (minv * lin.stiffness, minv * lin.damping);
+        let y0 = s.state();
+        // the damper's bump coefficient applies while the strut shortens: perturb velocities
+        // towards bump (θ̇ < 0 shortens the strut at the static angle, l' > 0)
+        let acc = |y: &[f64; 6]| {
+            let ev = c.evaluate(0.0, y, &Inputs::default(), None).unwrap();
+            [ev.zdd, ev.qdd]
+        };
+        for (j, (i_pos, h)) in [(Z, 1e-7), (tracked_station::physics::station::Q, 1e-8)].into_iter().enumerate() {
+            let (mut yp, mut ym) = (y0, y0);
+            yp[i_pos] += h;
+            ym[i_pos] -= h;
+            let (ap, am) = (acc(&yp), acc(&ym));
+            for i in 0..2 {
+                let fd = -(ap[i] - am[i]) / (2.0 * h);
+                assert!((fd - k[(i, j)]).abs() <= 1e-5 * k[(i, j)].abs().max(1.0), "K[{i}{j}]: {fd} vs {}", k[(i, j)]);
+            }
+        }
+        for (j, i_vel) in [ZD, QD].into_iter().enumerate() {
+            // one-sided, into the bump branch of the damper: z̈, θ̈ are linear in the rates there
+            let h = 1e-6;
+            let sign = if i_vel == QD { -1.0 } else { 1.0 };
+            let (mut yp, mut yq) = (y0, y0);
+            yp[QD] += -1e-4; // shorten the strut: the bump branch
+            yq[QD] += -1e-4;
+            yq[i_vel] += sign * h;
+            let (ap, aq) = (acc(&yp), acc(&yq));
+            for i in 0..2 {
+                let fd = -(aq[i] - ap[i]) / (sign * h);
+                assert!((fd - d[(i, j)]).abs() <= 1e-4 * d[(i, j)].abs().max(1.0), "C[{i}{j}]: {fd} vs {}", d[(i, j)]);
+            }
+        }
+    }
+}

@@ -76,16 +76,6 @@ impl Geometry {
         (r * r - d_dot_b - pose.ratio * pose.ratio) / pose.length
     }
 
-    /// Wheel centre W relative to P (m).
-    pub fn wheel(&self, pose: &Pose) -> [f64; 2] {
-        [-self.arm_length * pose.cos, -self.arm_length * pose.sin]
-    }
-
-    /// Arm centre of mass C relative to P (m).
-    pub fn arm_cg(&self, pose: &Pose) -> [f64; 2] {
-        [-self.cg_distance * pose.cos, -self.cg_distance * pose.sin]
-    }
-
     /// Arm angles (rad, in (−π, π]) of the two dead centres, where l' = 0: the crank PB lies
     /// along the line PA. Returns (shortest strut, longest strut).
     ///

@@ -298,8 +298,9 @@ pub fn execution(rng: &mut Rng, tally: &mut Tally) {
 }
 
 /// Arbitrary bytes as a serialized FMU state: refused with fmi2Error, or accepted, restored
-/// and stepped with finite outputs. The first byte chooses whether the rest is resealed
-/// (valid length and checksum) and which configuration's genuine state it is spliced into.
+/// and stepped with finite outputs. The first byte's bit 1 writes this build's GUID into the
+/// header, bit 0 reseals the rest (a valid length and checksum): then mutations reach the
+/// payload checks behind the header's.
 pub fn deserialize(data: &[u8], tally: &mut Tally) {
     let Some((&mode, rest)) = data.split_first() else { return };
     let f = Fmu::new();
@@ -309,6 +310,11 @@ pub fn deserialize(data: &[u8], tally: &mut Tally) {
         fmi2ExitInitializationMode(f.c);
     }
     let mut bytes = rest.to_vec();
+    if mode & 2 == 2 && bytes.len() >= 58 {
+        // the model description's GUID of this build, so that a corpus made before a change
+        // of the model description still reaches the payload
+        bytes[20..58].copy_from_slice(tracked_station::fmi::model_description::guid().as_bytes());
+    }
     if mode & 1 == 1 {
         tracked_station::fmi::serialize::reseal(&mut bytes);
     }
