@@ -346,7 +346,8 @@ fn ride_outputs_agree_between_the_adaptive_and_the_fixed_step_paths() {
 #[test]
 fn dead_centres_and_shortest_strut_against_a_brute_force_search() {
     use tracked_station::physics::kinematics::Geometry;
-    for (gamma, mount) in [(-std::f64::consts::FRAC_PI_2, [0.55, 0.13]), (-1.3, [0.6, 0.1]), (-2.0, [0.5, -0.05])] {
+    // the last two put the raw angles beyond ±π (both branches of the wrap, and the modulo)
+    for (gamma, mount) in [(-std::f64::consts::FRAC_PI_2, [0.55, 0.13]), (-1.3, [0.6, 0.1]), (-2.0, [0.5, -0.05]), (6.0, [0.5, 0.3]), (-6.0, [-0.4, 0.2])] {
         let g = Geometry::new(0.5, 0.25, 0.15, gamma, mount);
         let (short, long) = g.dead_centres();
         for (a, is_min) in [(short, true), (long, false)] {
@@ -357,7 +358,9 @@ fn dead_centres_and_shortest_strut_against_a_brute_force_search() {
             let (l, side) = (g.strut_length(a), g.strut_length(a + 0.1).min(g.strut_length(a - 0.1)));
             assert!(if is_min { l < side } else { l > g.strut_length(a + 0.1).max(g.strut_length(a - 0.1)) }, "γ {gamma}: extremum kind at {a}");
         }
-        for (lo, hi) in [(-0.5, 0.9), (short - 0.3, short + 0.2), (-3.0, 3.0)] {
+        // the last interval holds the shortest dead centre one turn on (k = 1 in the search)
+        let turn = 2.0 * std::f64::consts::PI;
+        for (lo, hi) in [(-0.5, 0.9), (short - 0.3, short + 0.2), (-3.0, 3.0), (short + turn - 0.3, short + turn + 0.2)] {
             let brute = (0..=200_000).map(|k| g.strut_length(lo + (hi - lo) * k as f64 / 200_000.0)).fold(f64::INFINITY, f64::min);
             let m = g.min_length_over(lo, hi);
             assert!(m <= brute + 1e-12 && m > brute - 1e-9, "γ {gamma} [{lo}, {hi}]: {m} vs {brute}");
