@@ -31,9 +31,10 @@
 //! `ξ(t0 + h) = e^{λh}·ξ(t0) + h·Σ_j j!·d_j·φ_{j+1}(λh)`, for `a = Σ_j d_j·σ^j`,
 //!
 //! with `φ_0(z) = e^z`, `φ_{k+1}(z) = (φ_k(z) − 1/k!)/z` — exact for the cubic input, stable
-//! for any step. The running integrals ∫aw², ∫aw⁴, ∫y_ap² use the end-corrected trapezoidal
-//! rule `∫f ≈ h/2·(f0 + f1) + h²/12·(f0' − f1')` (order 4), with f' from the modal
-//! derivatives.
+//! for any step. The running integrals ∫aw², ∫aw⁴, ∫y_ap² integrate exactly the square
+//! (fourth power) of each signal's cubic Hermite interpolant over the step, from its values
+//! and rates (the modal derivatives) at the ends (`integrals`): order 4, never negative,
+//! non-decreasing inside a step.
 
 use nalgebra::Complex;
 use std::f64::consts::{PI, SQRT_2};

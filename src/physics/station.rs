@@ -1308,8 +1308,8 @@ impl Station {
             hull_force_x: ev.hull_force_x,
             hull_moment: ev.hull_moment,
             ride_aw: aw,
-            // the end-corrected trapezoid can dip a rounding error below zero: clamp, the
-            // integrals of squares are non-negative by definition
+            // the integrals of squares are non-negative by construction (`ride::integrals`);
+            // the clamp only guards the square roots against a rounding of -0
             ride_aw_rms: mean(aw2.max(0.0)).sqrt(),
             ride_vdv: aw4.max(0.0).sqrt().sqrt(),
             ride_absorbed_power: mean(ap2.max(0.0)),
