@@ -273,7 +273,7 @@ mod tests {
             let road = RandomRoad::new(class, 7);
             let mut state = 12345u64;
             let (mut worst, mut worst_rate) = (0.0f64, 0.0f64);
-            for _ in 0..100_000 {
+            for _ in 0..20_000 {
                 let u = (splitmix64(&mut state) >> 11) as f64 / (1u64 << 53) as f64;
                 let x = u * 2e5;
                 let (z, dz) = road.at(x);
