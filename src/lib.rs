@@ -11,7 +11,11 @@
 // `!(x > 0.0)` is how this crate refuses NaN along with the values out of a rule: the
 // negated comparison is deliberate wherever it appears.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
+// Tests take their reference values from the platform's maths library on purpose: an
+// implementation independent of the model's (src/math.rs, clippy.toml).
+#![cfg_attr(test, allow(clippy::disallowed_methods))]
 
 pub mod fmi;
+pub mod math;
 pub mod physics;
 pub mod solver;

@@ -3,6 +3,9 @@
 //! decrease, inputs checked at initialisation, status inquiries, messages, plausibility
 //! warnings, atomic setters, and checked FMU states. Each test names the class it covers.
 
+// reference values and road shapes from the platform's maths library (clippy.toml)
+#![allow(clippy::disallowed_methods)]
+
 mod common;
 
 use common::*;

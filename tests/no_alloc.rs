@@ -1,6 +1,9 @@
 //! The right-hand side and the step do not allocate: a counting global allocator watches
 //! `Station::advance` over bumps, stops, lift-off and both models and solvers.
 
+// reference values and road shapes from the platform's maths library (clippy.toml)
+#![allow(clippy::disallowed_methods)]
+
 mod common;
 
 use std::alloc::{GlobalAlloc, Layout, System};

@@ -1,6 +1,9 @@
 //! Physics core checks (issue 2). Each reference is independent of the code under test:
 //! SPEC §5's published numbers, closed forms, the linearisation, or conservation laws.
 
+// reference values from the platform's maths library (clippy.toml)
+#![allow(clippy::disallowed_methods)]
+
 use tracked_station::physics::linear::Linearised;
 use tracked_station::physics::station::{Inputs, Station};
 use tracked_station::physics::{Params, RoadProfile};

@@ -19,7 +19,7 @@ use crate::physics::Params;
 use crate::solver::{Dopri5, StepStats};
 
 const MAGIC: &[u8; 8] = b"TSFMUST\0";
-const VERSION: u32 = 5;
+const VERSION: u32 = 6;
 const HEADER: usize = 8 + 4 + 8 + 38;
 
 fn fnv1a(bytes: &[u8]) -> u64 {
@@ -166,7 +166,7 @@ pub fn encode(s: &Snapshot) -> Vec<u8> {
             });
             [x.aw2, x.aw4, x.ap2, x.a].iter().chain(x.rates.iter()).for_each(|v| o.f64(*v));
         }
-        [rd.t_start, rd.t_end, rd.h].iter().chain(rd.input.iter()).for_each(|v| o.f64(*v));
+        [rd.t_start, rd.t_end, rd.h].iter().chain(rd.input.iter()).chain([rd.read_time, rd.read_aw4].iter()).for_each(|v| o.f64(*v));
         o.bool(st.random.is_some());
         o.f64(st.audit0);
         o.f64(st.dissipated);
@@ -281,6 +281,8 @@ pub fn decode(bytes: &[u8]) -> Result<Snapshot, String> {
         for v in ride.input.iter_mut() {
             *v = r.f64()?;
         }
+        ride.read_time = r.f64()?;
+        ride.read_aw4 = r.f64()?;
         let has_random = r.bool()?;
         if has_random != (config.modes.road == crate::physics::RoadProfile::Random) {
             return Err("random-road table inconsistent with road.profile".into());

@@ -8,6 +8,8 @@
 //!   `E(V) = pc·Vc·((V/Vc)^(1−n) − 1)/(n − 1) + p_atm·(V − Vc)`, which tends to
 //!   `−pc·Vc·ln(V/Vc) + p_atm·(V − Vc)` as n → 1 (computed with `expm1` so both are exact).
 
+use crate::math;
+
 /// Parameters of the gas spring, with the piston area precomputed.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GasSpring {
@@ -59,7 +61,7 @@ impl GasSpring {
             return Err(GasExhausted { volume });
         }
         // (V_c/V)^n as e^(n·ln(V_c/V)): a third cheaper than powf here, within 1e-15
-        let pressure = self.charge_pressure * (self.index * (self.charge_volume / volume).ln()).exp();
+        let pressure = self.charge_pressure * math::exp(self.index * math::ln(self.charge_volume / volume));
         let force = (pressure - self.atmospheric) * self.area;
         if !force.is_finite() {
             // a volume so close to 0 that the pressure overflows: as good as exhausted
@@ -77,7 +79,7 @@ impl GasSpring {
     pub fn potential(&self, gas: &GasState) -> f64 {
         let x = gas.volume / self.charge_volume;
         let n = self.index;
-        let shape = if n == 1.0 { -x.ln() } else { ((1.0 - n) * x.ln()).exp_m1() / (n - 1.0) };
+        let shape = if n == 1.0 { -math::ln(x) } else { math::exp_m1((1.0 - n) * math::ln(x)) / (n - 1.0) };
         self.charge_pressure * self.charge_volume * shape + self.atmospheric * (gas.volume - self.charge_volume)
     }
 }

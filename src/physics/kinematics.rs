@@ -11,6 +11,8 @@
 //! - velocity ratio `l'(θ) = dl/dθ = (B − A)·B' / l`, with `B' = dB/dθ = (r·sin(θ+γ), −r·cos(θ+γ))`
 //! - its derivative `l''(θ) = (r² − (B − A)·B − l'²) / l`, because `B'' = −B` and `|B'| = r`.
 
+use crate::math;
+
 /// Geometry of arm and strut, with `cos γ`, `sin γ` computed once.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Geometry {
@@ -43,14 +45,14 @@ pub struct Pose {
 
 impl Geometry {
     pub fn new(arm_length: f64, cg_distance: f64, crank_radius: f64, crank_angle: f64, mount: [f64; 2]) -> Self {
-        let (sin_gamma, cos_gamma) = crank_angle.sin_cos();
+        let (sin_gamma, cos_gamma) = math::sin_cos(crank_angle);
         Geometry { arm_length, cg_distance, crank_radius, crank_angle, cos_gamma, sin_gamma, mount }
     }
 
     /// Pose of the arm and strut at angle θ.
     #[inline]
     pub fn pose(&self, theta: f64) -> Pose {
-        let (s, c) = theta.sin_cos();
+        let (s, c) = math::sin_cos(theta);
         // cos(θ+γ), sin(θ+γ) by the addition theorem: no second transcendental call.
         let cg = c * self.cos_gamma - s * self.sin_gamma;
         let sg = s * self.cos_gamma + c * self.sin_gamma;
@@ -82,7 +84,7 @@ impl Geometry {
     /// l' = 0 ⇔ A·B' = 0 ⇔ tan(θ+γ) = z_A/x_A. B points towards A (shortest) when
     /// θ+γ = atan2(z_A, x_A) + π, away from A (longest) when θ+γ = atan2(z_A, x_A).
     pub fn dead_centres(&self) -> (f64, f64) {
-        let phi = self.mount[1].atan2(self.mount[0]);
+        let phi = math::atan2(self.mount[1], self.mount[0]);
         let wrap = |a: f64| {
             let mut a = a % (2.0 * std::f64::consts::PI);
             if a > std::f64::consts::PI {

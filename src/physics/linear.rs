@@ -14,6 +14,7 @@
 //! (stops are open at θ_s for the defaults; the damper coefficient is the bump one).
 
 use super::station::Config;
+use crate::math;
 use nalgebra::{Complex, Matrix2, Matrix4};
 
 /// Linearised matrices and their modal data.
@@ -74,7 +75,8 @@ impl Linearised {
                 a[(2 + i, 2 + j)] = mc[(i, j)];
             }
         }
-        let mut modes: Vec<(f64, f64)> = a.complex_eigenvalues().iter().filter(|l| l.im > 0.0).map(|l| (l.im / (2.0 * std::f64::consts::PI), -l.re / l.norm())).collect();
+        let mut modes: Vec<(f64, f64)> =
+            a.complex_eigenvalues().iter().filter(|l| l.im > 0.0).map(|l| (l.im / (2.0 * std::f64::consts::PI), -l.re / math::hypot(l.re, l.im))).collect();
         modes.sort_by(|x, y| x.0.partial_cmp(&y.0).unwrap());
         modes
     }
@@ -138,7 +140,8 @@ pub fn eigenvalues(c: &Config, stops: bool) -> Vec<Complex<f64>> {
 
 /// |R(z)| for the classical RK4's stability function `R(z) = 1 + z + z²/2 + z³/6 + z⁴/24`.
 pub fn rk4_amplification(z: Complex<f64>) -> f64 {
-    (1.0 + z * (1.0 + z * (0.5 + z * (1.0 / 6.0 + z / 24.0)))).norm()
+    let r = 1.0 + z * (1.0 + z * (0.5 + z * (1.0 / 6.0 + z / 24.0)));
+    math::hypot(r.re, r.im)
 }
 
 /// The largest step h for which RK4 keeps every eigenvalue λ stable, |R(h·λ)| ≤ 1, found
@@ -149,7 +152,7 @@ pub fn rk4_amplification(z: Complex<f64>) -> f64 {
 pub fn rk4_stable_step(eigenvalues: &[Complex<f64>]) -> f64 {
     let mut h_max = f64::INFINITY;
     for &lambda in eigenvalues {
-        let r = lambda.norm();
+        let r = math::hypot(lambda.re, lambda.im);
         if !(r > 0.0) || lambda.re >= 0.0 {
             continue;
         }

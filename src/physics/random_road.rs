@@ -20,6 +20,7 @@
 //! 0.2 µm even for class H (sixth derivative near 3·10⁷ m/m⁶). Nothing depends on where the
 //! road was read before: the table is a pure function of class and seed.
 
+use crate::math;
 use std::f64::consts::PI;
 
 pub const HARMONICS: usize = 500;
@@ -69,10 +70,10 @@ const PERIODS: usize = 1024;
 /// e^{iθ·n} for n = 0 … out.len()−1: exact every 32 entries, rotations by e^{iθ} between
 /// (rounding below 32 ulp).
 fn phases(theta: f64, out: &mut [(f64, f64)]) {
-    let (s1, c1) = theta.sin_cos();
+    let (s1, c1) = math::sin_cos(theta);
     for n in 0..out.len() {
         out[n] = if n % 32 == 0 {
-            let (s, c) = (theta * n as f64).sin_cos();
+            let (s, c) = math::sin_cos(theta * n as f64);
             (c, s)
         } else {
             let (c, s) = out[n - 1];
@@ -106,7 +107,7 @@ impl RandomRoad {
         let mut planes =
             [[vec![0.0; PERIOD_NODES], vec![0.0; PERIOD_NODES]], [vec![0.0; PERIOD_NODES], vec![0.0; PERIOD_NODES]], [vec![0.0; PERIOD_NODES], vec![0.0; PERIOD_NODES]]];
         for i in 0..HARMONICS {
-            let (sn, cs) = r.phase[i].sin_cos();
+            let (sn, cs) = math::sin_cos(r.phase[i]);
             let (a, k) = (r.amplitude[i], r.wavenumber[i]);
             let (re, im) = (a * cs, a * sn);
             planes[0][0][i] = re;
@@ -119,7 +120,7 @@ impl RandomRoad {
         }
         let twiddles: Vec<(f64, f64)> = (0..PERIOD_NODES / 2)
             .map(|k| {
-                let (s, c) = (2.0 * PI * k as f64 / PERIOD_NODES as f64).sin_cos();
+                let (s, c) = math::sin_cos(2.0 * PI * k as f64 / PERIOD_NODES as f64);
                 (c, s)
             })
             .collect();
@@ -144,7 +145,7 @@ impl RandomRoad {
     pub fn exact_sum(&self, s: f64) -> (f64, f64) {
         let (mut z, mut dz) = (0.0, 0.0);
         for i in 0..HARMONICS {
-            let (sn, cs) = (self.wavenumber[i] * s + self.phase[i]).sin_cos();
+            let (sn, cs) = math::sin_cos(self.wavenumber[i] * s + self.phase[i]);
             z += self.amplitude[i] * cs;
             dz -= self.amplitude[i] * self.wavenumber[i] * sn;
         }
@@ -165,7 +166,7 @@ impl RandomRoad {
         let (c, s) = match self.periods.get(m as usize) {
             Some(&p) if m >= 0 => p,
             _ => {
-                let (s, c) = (self.carrier * (m as f64 * PERIOD_NODES as f64 * SPACING)).sin_cos();
+                let (s, c) = math::sin_cos(self.carrier * (m as f64 * PERIOD_NODES as f64 * SPACING));
                 (c, s)
             }
         };
@@ -247,7 +248,7 @@ fn fade(s: f64, z: f64, dz: f64) -> (f64, f64) {
     if s >= 1.0 {
         return (z, dz);
     }
-    let (sn, cs) = (PI * s).sin_cos();
+    let (sn, cs) = math::sin_cos(PI * s);
     let w = 0.5 * (1.0 - cs);
     let dw = 0.5 * PI * sn;
     (w * z, dw * z + w * dz)

@@ -36,6 +36,7 @@
 //! and rates (the modal derivatives) at the ends (`integrals`): order 4, never negative,
 //! non-decreasing inside a step.
 
+use crate::math;
 use nalgebra::Complex;
 use std::f64::consts::{PI, SQRT_2};
 
@@ -167,8 +168,8 @@ fn phi_recursion(z: C) -> [C; 5] {
     let e = if z.re < -40.0 {
         C::new(0.0, 0.0)
     } else {
-        let (s, c) = z.im.sin_cos();
-        let r = z.re.exp();
+        let (s, c) = math::sin_cos(z.im);
+        let r = math::exp(z.re);
         C::new(r * c, r * s)
     };
     let zi = z.inv();
@@ -209,12 +210,44 @@ pub struct RideTrack {
     pub h: f64,
     /// the hull acceleration over the step: `d0 + d1·σ + d2·σ² + d3·σ³` (m/s²)
     pub input: [f64; 4],
+    /// ∫aw⁴ dt as read at the communication time `read_time` (`settle`): readings at later
+    /// times never fall below it. The in-step polynomial rises with θ, but its rounding
+    /// does not have to, and the vibration dose value must never decrease.
+    pub read_time: f64,
+    pub read_aw4: f64,
 }
 
 impl RideTrack {
     /// Filters at `state` at time t (no step yet).
     pub fn at_rest(t: f64, state: RideState) -> RideTrack {
-        RideTrack { start: state, end: state, t_start: t, t_end: t, h: 0.0, input: [0.0; 4] }
+        RideTrack { start: state, end: state, t_start: t, t_end: t, h: 0.0, input: [0.0; 4], read_time: t, read_aw4: state.aw4 }
+    }
+
+    /// Record the reading of ∫aw⁴ at the communication time t (see `read_aw4`).
+    #[inline]
+    pub fn settle(&mut self, f: &RideFilters, t: f64) {
+        self.read_aw4 = self.aw4_at(f, t);
+        self.read_time = t;
+    }
+
+    /// ∫aw⁴ dt at time t inside the last step: the step's interpolant, between the step's
+    /// end values and not below the last reading.
+    #[inline]
+    fn aw4_at(&self, f: &RideFilters, t: f64) -> f64 {
+        let inside = if t >= self.t_end || self.h <= 0.0 {
+            self.end.aw4
+        } else if t <= self.t_start {
+            self.start.aw4
+        } else {
+            let theta = (t - self.t_start) / self.h;
+            let r0 = f.start_rates(&self.start, self.input[0]);
+            (self.start.aw4 + integral_aw4(self.h, &r0, &self.end.rates, theta)).min(self.end.aw4)
+        };
+        if t >= self.read_time {
+            inside.max(self.read_aw4)
+        } else {
+            inside
+        }
     }
 
     /// One more accepted step [t0, t1] of length h (t1 = t0 + h, or the exact landing time).
@@ -248,6 +281,9 @@ impl RideTrack {
         x.aw2 = (self.start.aw2 + daw2).min(self.end.aw2);
         x.aw4 = (self.start.aw4 + daw4).min(self.end.aw4);
         x.ap2 = (self.start.ap2 + dap2).min(self.end.ap2);
+        if t >= self.read_time {
+            x.aw4 = x.aw4.max(self.read_aw4);
+        }
         x
     }
 }
@@ -256,40 +292,63 @@ impl RideTrack {
 /// `∫aw² dt`, `∫aw⁴ dt`, `∫y_ap² dt`, each signal taken as the cubic Hermite interpolant q
 /// of its values and rates at the step's ends (`[f, f', g, g']` at the start and the end),
 /// and q², q⁴ integrated exactly. Of order 4 like the end-corrected trapezoid, and, unlike
-/// it, the integral of a square: never negative, and non-decreasing in θ.
+/// it, the integral of a square: never negative, and non-decreasing in θ but for rounding
+/// (which `RideTrack::read_aw4` absorbs for the dose).
 #[inline]
 pub fn integrals(h: f64, start: &[f64; 4], end: &[f64; 4], theta: f64) -> [f64; 3] {
-    let hermite = |f0: f64, df0: f64, f1: f64, df1: f64| {
-        let (d0, d1) = (h * df0, h * df1);
-        [f0, d0, -3.0 * f0 - 2.0 * d0 + 3.0 * f1 - d1, 2.0 * f0 + d0 - 2.0 * f1 + d1]
-    };
-    let square = |q: &[f64; 4]| {
-        let mut p = [0.0; 7];
-        for i in 0..4 {
-            for j in 0..4 {
-                p[i + j] += q[i] * q[j];
-            }
-        }
-        p
-    };
-    // ∫₀^θ Σ c_k σ^k dσ by Horner's rule
-    fn integral<const M: usize>(c: &[f64; M], theta: f64) -> f64 {
-        let mut acc = 0.0;
-        for k in (0..M).rev() {
-            acc = acc * theta + c[k] / (k + 1) as f64;
-        }
-        (acc * theta).max(0.0)
-    }
-    let q = hermite(start[0], start[1], end[0], end[1]);
+    let q = hermite(h, start[0], start[1], end[0], end[1]);
     let q2 = square(&q);
+    let y = hermite(h, start[2], start[3], end[2], end[3]);
+    [h * integral(&q2, theta), h * integral(&fourth(&q2), theta), h * integral(&square(&y), theta)]
+}
+
+/// The `∫aw⁴ dt` of `integrals` alone.
+#[inline]
+fn integral_aw4(h: f64, start: &[f64; 4], end: &[f64; 4], theta: f64) -> f64 {
+    let q = hermite(h, start[0], start[1], end[0], end[1]);
+    h * integral(&fourth(&square(&q)), theta)
+}
+
+/// The cubic Hermite interpolant on σ ∈ [0, 1] of values f0, f1 and rates df0, df1 (per
+/// second, over a step of length h), as coefficients of 1, σ, σ², σ³.
+#[inline]
+fn hermite(h: f64, f0: f64, df0: f64, f1: f64, df1: f64) -> [f64; 4] {
+    let (d0, d1) = (h * df0, h * df1);
+    [f0, d0, -3.0 * f0 - 2.0 * d0 + 3.0 * f1 - d1, 2.0 * f0 + d0 - 2.0 * f1 + d1]
+}
+
+/// q² of a cubic q.
+#[inline]
+fn square(q: &[f64; 4]) -> [f64; 7] {
+    let mut p = [0.0; 7];
+    for i in 0..4 {
+        for j in 0..4 {
+            p[i + j] += q[i] * q[j];
+        }
+    }
+    p
+}
+
+/// (q²)² of a squared cubic q².
+#[inline]
+fn fourth(q2: &[f64; 7]) -> [f64; 13] {
     let mut q4 = [0.0; 13];
     for i in 0..7 {
         for j in 0..7 {
             q4[i + j] += q2[i] * q2[j];
         }
     }
-    let y = hermite(start[2], start[3], end[2], end[3]);
-    [h * integral(&q2, theta), h * integral(&q4, theta), h * integral(&square(&y), theta)]
+    q4
+}
+
+/// ∫₀^θ Σ c_k σ^k dσ by Horner's rule, not below 0.
+#[inline]
+fn integral<const M: usize>(c: &[f64; M], theta: f64) -> f64 {
+    let mut acc = 0.0;
+    for k in (0..M).rev() {
+        acc = acc * theta + c[k] / (k + 1) as f64;
+    }
+    (acc * theta).max(0.0)
 }
 
 /// The two filter cascades of SPEC §8.
@@ -426,7 +485,7 @@ impl RideFilters {
             .iter()
             .map(|s| {
                 let (re, im) = s.gain(w);
-                re.hypot(im)
+                math::hypot(re, im)
             })
             .product()
     }
@@ -436,7 +495,7 @@ impl RideFilters {
         let w = 2.0 * PI * f;
         let first = self.ap_gain * w / (w * w + self.ap_pole * self.ap_pole).sqrt();
         let (re, im) = self.ap.gain(w);
-        first * re.hypot(im)
+        first * math::hypot(re, im)
     }
 }
 

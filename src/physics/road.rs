@@ -12,6 +12,7 @@
 
 use super::params::RoadProfile;
 use super::random_road::{RandomRoad, FEATURE_LENGTH};
+use crate::math;
 use std::f64::consts::PI;
 
 /// The longest step the integrator takes anywhere (s).
@@ -58,7 +59,7 @@ impl Road {
                     return (0.0, 0.0);
                 }
                 let k = 2.0 * PI / self.wavelength;
-                let (sn, cs) = (k * s).sin_cos();
+                let (sn, cs) = math::sin_cos(k * s);
                 (self.amplitude * sn, self.speed * self.amplitude * k * cs)
             }
             RoadProfile::Bump => {
@@ -67,7 +68,7 @@ impl Road {
                     return (0.0, 0.0);
                 }
                 let k = 2.0 * PI / self.bump_length;
-                let (sn, cs) = (k * s).sin_cos();
+                let (sn, cs) = math::sin_cos(k * s);
                 (0.5 * self.bump_height * (1.0 - cs), self.speed * 0.5 * self.bump_height * k * sn)
             }
             RoadProfile::Random => {

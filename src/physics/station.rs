@@ -34,6 +34,7 @@ use super::statics::static_angle;
 use super::stops::{StopLoad, Stops};
 use super::trailing_arm::Inertia;
 use super::wheel_load::{wheel_load, WheelLoadPoint};
+use crate::math;
 use crate::solver::{rk4_advance, Accepted, Dopri5, OdeSystem, SolverError};
 
 pub const Z: usize = 0;
@@ -498,7 +499,7 @@ impl Config {
 
     /// Wheel travel from static, positive in bump: `L·(sin θ_s − sin θ)` (m).
     pub fn wheel_travel(&self, theta: f64) -> f64 {
-        self.geometry.arm_length * (self.statics.sin - theta.sin())
+        self.geometry.arm_length * (self.statics.sin - math::sin(theta))
     }
 
     fn driven(&self) -> bool {
@@ -628,7 +629,7 @@ impl Config {
         let (z, zd, q, qd) = (y[Z], y[ZD], y[Q], y[QD]);
         match self.modes.model {
             Model::TrailingArm => {
-                let (s, c) = q.sin_cos();
+                let (s, c) = math::sin_cos(q);
                 let kinetic = 0.5 * (hull + m.unsprung) * zd * zd + 0.5 * m.pivot_inertia * qd * qd - m.first_moment * c * zd * qd;
                 let gravity = g * ((hull + m.unsprung) * z - m.first_moment * s);
                 let gas = self.gas.state(ev.strut_length).map(|st| self.gas.potential(&st)).unwrap_or(f64::INFINITY);
@@ -934,6 +935,7 @@ impl Station {
         let mut budget = STEP_BUDGET;
         if self.dense_mode() { self.advance_dense(t_end, &mut budget) } else { self.advance_landing(t_end, &mut budget) }?;
         self.dissipated = self.dissipated();
+        self.ride.settle(&self.config.ride, self.time);
         Ok(())
     }
 
@@ -952,6 +954,7 @@ impl Station {
             return false;
         }
         self.dissipated = self.dissipated();
+        self.ride.settle(&self.config.ride, t_end);
         true
     }
 
@@ -1204,18 +1207,38 @@ impl Station {
         let d = &self.solver;
         let r = &self.ride;
         let ride_values = |x: &RideState| x.modes.iter().flat_map(|m| [m.re, m.im]).chain([x.aw2, x.aw4, x.ap2, x.a]).chain(x.rates).collect::<Vec<f64>>();
-        let finite = [self.start_time, self.time, self.t_int, self.audit0, self.dissipated, d.rtol, d.h_max, d.h, d.err_prev, d.t_old, d.h_last, r.t_start, r.t_end, r.h]
-            .into_iter()
-            .chain(self.y)
-            .chain(d.atol)
-            .chain(d.k1)
-            .chain(d.dense.iter().flatten().copied())
-            .chain(r.input)
-            .chain(ride_values(&r.start))
-            .chain(ride_values(&r.end))
-            .all(|x| x.is_finite());
+        let finite = [
+            self.start_time,
+            self.time,
+            self.t_int,
+            self.audit0,
+            self.dissipated,
+            d.rtol,
+            d.h_max,
+            d.h,
+            d.err_prev,
+            d.t_old,
+            d.h_last,
+            r.t_start,
+            r.t_end,
+            r.h,
+            r.read_time,
+            r.read_aw4,
+        ]
+        .into_iter()
+        .chain(self.y)
+        .chain(d.atol)
+        .chain(d.k1)
+        .chain(d.dense.iter().flatten().copied())
+        .chain(r.input)
+        .chain(ride_values(&r.start))
+        .chain(ride_values(&r.end))
+        .all(|x| x.is_finite());
         if !finite {
             return Err("the state holds a non-finite number".into());
+        }
+        if !(r.read_time <= r.t_end.max(r.t_start) && r.read_aw4 <= r.end.aw4) {
+            return Err("its last dose reading lies beyond its ride filters' step".into());
         }
         if !(self.start_time <= self.time && self.time <= self.t_int) {
             return Err(format!("its times are out of order (start {}, time {}, integrator {})", G(self.start_time), G(self.time), G(self.t_int)));

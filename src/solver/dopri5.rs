@@ -6,6 +6,7 @@
 //! next step is `h·min(10, max(0.2, 0.9·err^(−0.17)·err_prev^(0.04)))`.
 
 use super::{OdeSystem, SolverError};
+use crate::math;
 
 const C2: f64 = 1.0 / 5.0;
 const C3: f64 = 3.0 / 10.0;
@@ -193,7 +194,7 @@ impl<const N: usize> Dopri5<N> {
             diff[i] = f1[i] - self.k1[i];
         }
         let d2 = self.norm(y, &diff) / h0;
-        let h1 = if d1.max(d2) <= 1e-15 { (h0 * 1e-3).max(1e-6) } else { (0.01 / d1.max(d2)).powf(0.2) };
+        let h1 = if d1.max(d2) <= 1e-15 { (h0 * 1e-3).max(1e-6) } else { math::powf(0.01 / d1.max(d2), 0.2) };
         Ok((100.0 * h0).min(h1).min(self.h_max))
     }
 
@@ -335,9 +336,9 @@ impl<const N: usize> Dopri5<N> {
                 self.h = h * 0.25;
                 continue;
             }
-            let fac = err.powf(EXPO);
+            let fac = math::powf(err, EXPO);
             if err <= 1.0 {
-                let grow = (1.0 / (fac / SAFETY * self.err_prev.powf(-BETA))).clamp(SHRINK_MAX, GROW_MAX);
+                let grow = (1.0 / (fac / SAFETY * math::powf(self.err_prev, -BETA))).clamp(SHRINK_MAX, GROW_MAX);
                 self.err_prev = err.max(1e-4);
                 if !y_new.iter().all(|v| v.is_finite()) {
                     return Err(SolverError::NonFinite { t: *t + h });
