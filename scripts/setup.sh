@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Set up a fresh checkout: the pinned Python packages in .venv, and dist/TrackedStation.fmu.
 # Idempotent: packages are reinstalled only when requirements.txt changes.
+#   bash scripts/setup.sh            # packages and the FMU
+#   bash scripts/setup.sh --no-fmu   # the packages only
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -15,5 +17,6 @@ if [ ! -f "$stamp" ]; then
   touch "$stamp"
 fi
 
+[ "${1:-}" = --no-fmu ] && exit 0
 echo "setup: building dist/TrackedStation.fmu" >&2
 cargo run --release --quiet -p build_fmu

@@ -35,7 +35,7 @@ fn table(title: &str, causality: &str) -> String {
     h + "</table>\n"
 }
 
-pub fn page() -> String {
+pub fn page(platforms: &[&str]) -> String {
     let mut h = String::from(
         r#"<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>TrackedStation FMU</title>
@@ -72,10 +72,25 @@ stays constant.</li>
 </ul>
 "#,
     );
+    h += &platform_section(platforms);
     h += &table("Parameters", "parameter");
     h += &table("Inputs", "input");
     h += &table("Calculated parameters", "calculatedParameter");
     h += &table("Outputs", "output");
     h += &format!("<p>GUID {}.</p>\n</body></html>\n", guid());
     h
+}
+
+/// What this FMU's binaries are and how each was tested (docs/platforms.md).
+fn platform_section(platforms: &[&str]) -> String {
+    let mut h = String::from("<h2>Platforms</h2>\n<table>\n<tr><th>platform</th><th>binary</th><th>tested</th></tr>\n");
+    for p in platforms {
+        let (binary, tested) = match *p {
+            "linux64" => ("x86_64 Linux, glibc 2.17 or newer", "all test suites, natively"),
+            "win64" => ("x86_64 Windows 7 or newer (MinGW-w64 build, system DLLs only)", "the Rust test suites and the bit-identity harness under Wine"),
+            _ => ("", ""),
+        };
+        h += &format!("<tr><td><code>{p}</code></td><td>{binary}</td><td>{tested}</td></tr>\n");
+    }
+    h + "</table>\n<p>The model computes its elementary functions itself (a pure-Rust libm), so every platform gives the same bits for the same inputs.</p>\n"
 }

@@ -45,7 +45,8 @@ pub fn splitmix64(state: &mut u64) -> u64 {
 
 /// G_d(n0) for ISO 8608 class k (m³).
 pub fn class_psd(class: i32) -> f64 {
-    16e-6 * 4f64.powi(class - 1)
+    // 4^(k−1) by exact doublings: `powi` with a variable exponent becomes the platform's pow
+    (1..class).fold(16e-6, |g, _| g * 4.0)
 }
 
 /// The road's harmonics and the periodic node tables of its sum.
@@ -98,7 +99,8 @@ impl RandomRoad {
         };
         for i in 0..HARMONICS {
             let n = N_MIN + (i as f64 + 0.5) * dn;
-            r.amplitude[i] = (2.0 * g0 * (n / N0).powi(-2) * dn).sqrt();
+            let ratio = n / N0;
+            r.amplitude[i] = (2.0 * g0 / (ratio * ratio) * dn).sqrt();
             r.wavenumber[i] = 2.0 * PI * n;
             r.phase[i] = 2.0 * PI * ((splitmix64(&mut state) >> 11) as f64 * (1.0 / (1u64 << 53) as f64));
         }

@@ -171,7 +171,8 @@ impl<const N: usize> Dopri5<N> {
         let mut s = 0.0;
         for i in 0..N {
             let sc = self.atol[i] + self.rtol * y[i].abs();
-            s += (v[i] / sc).powi(2);
+            let q = v[i] / sc;
+            s += q * q;
         }
         (s / N as f64).sqrt()
     }
@@ -328,7 +329,8 @@ impl<const N: usize> Dopri5<N> {
             for i in 0..N {
                 let e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
                 let sc = self.atol[i] + self.rtol * y[i].abs().max(y_new[i].abs());
-                s += (e / sc).powi(2);
+                let q = e / sc;
+                s += q * q;
             }
             let err = (s / N as f64).sqrt();
             if !err.is_finite() {
