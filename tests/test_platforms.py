@@ -286,10 +286,10 @@ def run_everywhere(binaries, name, script) -> dict:
 
 
 def first_difference(a: bytes, b: bytes, outputs: list, names: dict) -> str:
-    for k, (la, lb) in enumerate(zip(a.split(b"\n"), b.split(b"\n"))):
+    for k, (la, lb) in enumerate(zip(a.split(b"\n"), b.split(b"\n"), strict=False)):
         if la != lb:
             fa, fb = la.split(), lb.split()
-            for i, (x, y) in enumerate(zip(fa, fb)):
+            for i, (x, y) in enumerate(zip(fa, fb, strict=False)):
                 if x != y and fa[0] == b"step" and i >= 3 and i - 3 < len(outputs):
                     xa, xb = struct.unpack(">d", bytes.fromhex(x.decode()))[0], struct.unpack(">d", bytes.fromhex(y.decode()))[0]
                     return f"line {k + 1}: {names[outputs[i - 3]]} {xa!r} vs {xb!r}"
