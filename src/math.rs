@@ -26,10 +26,37 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     libm::sincos(x)
 }
 
-/// eˣ
+/// eˣ, as 2^(x·log₂e) with the product carried in double-double: libm's table-driven
+/// exp2 is some twice as fast as its exp, whose algorithm divides, and the product's
+/// rounding error (up to |x|/2 ulps if it were dropped) goes back in as a first-order
+/// correction, so the result stays within about 1 ulp (docs/platforms.md).
 #[inline]
 pub fn exp(x: f64) -> f64 {
-    libm::exp(x)
+    // log₂e = LOG2E_HI + LOG2E_LO; SPLIT = 2²⁷ + 1 splits a double into two halves whose
+    // products are exact (Dekker): x·log₂e = p + e, e carrying what p rounded away
+    const LOG2E_HI: f64 = std::f64::consts::LOG2_E;
+    const LOG2E_LO: f64 = 2.0355273740931033e-17;
+    const SPLIT: f64 = 134_217_729.0;
+    let p = x * LOG2E_HI;
+    let r = libm::exp2(p);
+    if !(r.is_finite() && r > 0.0) {
+        // overflow, underflow to 0, infinities and NaN: nothing to correct
+        return r;
+    }
+    let c = SPLIT * x;
+    let xh = c - (c - x);
+    let xl = x - xh;
+    let c = SPLIT * LOG2E_HI;
+    let lh = c - (c - LOG2E_HI);
+    let ll = LOG2E_HI - lh;
+    let e = ((xh * lh - p) + xh * ll + xl * lh) + xl * ll + x * LOG2E_LO;
+    r + r * (e * std::f64::consts::LN_2)
+}
+
+/// 2ˣ
+#[inline]
+pub fn exp2(x: f64) -> f64 {
+    libm::exp2(x)
 }
 
 /// eˣ − 1, accurate near x = 0.

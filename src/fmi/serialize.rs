@@ -19,7 +19,7 @@ use crate::physics::Params;
 use crate::solver::{Dopri5, StepStats};
 
 const MAGIC: &[u8; 8] = b"TSFMUST\0";
-const VERSION: u32 = 6;
+const VERSION: u32 = 5;
 const HEADER: usize = 8 + 4 + 8 + 38;
 
 fn fnv1a(bytes: &[u8]) -> u64 {
@@ -146,7 +146,7 @@ pub fn encode(s: &Snapshot) -> Vec<u8> {
         d.atol.iter().for_each(|x| o.f64(*x));
         o.f64(d.h_max);
         o.f64(d.h);
-        o.f64(d.err_prev);
+        o.f64(d.log2_err_prev);
         d.k1.iter().for_each(|x| o.f64(*x));
         o.bool(d.fsal);
         o.u64(d.stats.accepted);
@@ -166,7 +166,7 @@ pub fn encode(s: &Snapshot) -> Vec<u8> {
             });
             [x.aw2, x.aw4, x.ap2, x.a].iter().chain(x.rates.iter()).for_each(|v| o.f64(*v));
         }
-        [rd.t_start, rd.t_end, rd.h].iter().chain(rd.input.iter()).chain([rd.read_time, rd.read_aw4].iter()).for_each(|v| o.f64(*v));
+        [rd.t_start, rd.t_end, rd.h].iter().chain(rd.input.iter()).for_each(|v| o.f64(*v));
         o.bool(st.random.is_some());
         o.f64(st.audit0);
         o.f64(st.dissipated);
@@ -244,7 +244,7 @@ pub fn decode(bytes: &[u8]) -> Result<Snapshot, String> {
         let h_max = r.f64()?;
         let mut solver = Dopri5::new(rtol, atol, h_max);
         solver.h = r.f64()?;
-        solver.err_prev = r.f64()?;
+        solver.log2_err_prev = r.f64()?;
         for x in solver.k1.iter_mut() {
             *x = r.f64()?;
         }
@@ -281,8 +281,6 @@ pub fn decode(bytes: &[u8]) -> Result<Snapshot, String> {
         for v in ride.input.iter_mut() {
             *v = r.f64()?;
         }
-        ride.read_time = r.f64()?;
-        ride.read_aw4 = r.f64()?;
         let has_random = r.bool()?;
         if has_random != (config.modes.road == crate::physics::RoadProfile::Random) {
             return Err("random-road table inconsistent with road.profile".into());

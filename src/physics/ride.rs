@@ -210,44 +210,12 @@ pub struct RideTrack {
     pub h: f64,
     /// the hull acceleration over the step: `d0 + d1·σ + d2·σ² + d3·σ³` (m/s²)
     pub input: [f64; 4],
-    /// ∫aw⁴ dt as read at the communication time `read_time` (`settle`): readings at later
-    /// times never fall below it. The in-step polynomial rises with θ, but its rounding
-    /// does not have to, and the vibration dose value must never decrease.
-    pub read_time: f64,
-    pub read_aw4: f64,
 }
 
 impl RideTrack {
     /// Filters at `state` at time t (no step yet).
     pub fn at_rest(t: f64, state: RideState) -> RideTrack {
-        RideTrack { start: state, end: state, t_start: t, t_end: t, h: 0.0, input: [0.0; 4], read_time: t, read_aw4: state.aw4 }
-    }
-
-    /// Record the reading of ∫aw⁴ at the communication time t (see `read_aw4`).
-    #[inline]
-    pub fn settle(&mut self, f: &RideFilters, t: f64) {
-        self.read_aw4 = self.aw4_at(f, t);
-        self.read_time = t;
-    }
-
-    /// ∫aw⁴ dt at time t inside the last step: the step's interpolant, between the step's
-    /// end values and not below the last reading.
-    #[inline]
-    fn aw4_at(&self, f: &RideFilters, t: f64) -> f64 {
-        let inside = if t >= self.t_end || self.h <= 0.0 {
-            self.end.aw4
-        } else if t <= self.t_start {
-            self.start.aw4
-        } else {
-            let theta = (t - self.t_start) / self.h;
-            let r0 = f.start_rates(&self.start, self.input[0]);
-            (self.start.aw4 + integral_aw4(self.h, &r0, &self.end.rates, theta)).min(self.end.aw4)
-        };
-        if t >= self.read_time {
-            inside.max(self.read_aw4)
-        } else {
-            inside
-        }
+        RideTrack { start: state, end: state, t_start: t, t_end: t, h: 0.0, input: [0.0; 4] }
     }
 
     /// One more accepted step [t0, t1] of length h (t1 = t0 + h, or the exact landing time).
@@ -277,13 +245,13 @@ impl RideTrack {
         // the running integrals inside the step follow the step's own interpolant, so that
         // they grow monotonically from the start's values to the end's
         let r0 = f.start_rates(&self.start, d[0]);
-        let [daw2, daw4, dap2] = integrals(self.h, &r0, &self.end.rates, theta);
+        let [daw2, _, dap2] = integrals(self.h, &r0, &self.end.rates, theta);
         x.aw2 = (self.start.aw2 + daw2).min(self.end.aw2);
-        x.aw4 = (self.start.aw4 + daw4).min(self.end.aw4);
         x.ap2 = (self.start.ap2 + dap2).min(self.end.ap2);
-        if t >= self.read_time {
-            x.aw4 = x.aw4.max(self.read_aw4);
-        }
+        // ∫aw⁴, the vibration dose, inside a step: linear between the step's ends, so that
+        // it never falls between two readings. The interpolant's own integral rises with θ,
+        // but its rounding need not; θ·Δ and S + θ·Δ are monotone in θ under any rounding.
+        x.aw4 = (self.start.aw4 + theta * (self.end.aw4 - self.start.aw4)).min(self.end.aw4);
         x
     }
 }
@@ -292,63 +260,41 @@ impl RideTrack {
 /// `∫aw² dt`, `∫aw⁴ dt`, `∫y_ap² dt`, each signal taken as the cubic Hermite interpolant q
 /// of its values and rates at the step's ends (`[f, f', g, g']` at the start and the end),
 /// and q², q⁴ integrated exactly. Of order 4 like the end-corrected trapezoid, and, unlike
-/// it, the integral of a square: never negative, and non-decreasing in θ but for rounding
-/// (which `RideTrack::read_aw4` absorbs for the dose).
+/// it, the integral of a square: never negative, and non-decreasing in θ up to the rounding
+/// of the polynomial's evaluation.
 #[inline]
 pub fn integrals(h: f64, start: &[f64; 4], end: &[f64; 4], theta: f64) -> [f64; 3] {
-    let q = hermite(h, start[0], start[1], end[0], end[1]);
-    let q2 = square(&q);
-    let y = hermite(h, start[2], start[3], end[2], end[3]);
-    [h * integral(&q2, theta), h * integral(&fourth(&q2), theta), h * integral(&square(&y), theta)]
-}
-
-/// The `∫aw⁴ dt` of `integrals` alone.
-#[inline]
-fn integral_aw4(h: f64, start: &[f64; 4], end: &[f64; 4], theta: f64) -> f64 {
-    let q = hermite(h, start[0], start[1], end[0], end[1]);
-    h * integral(&fourth(&square(&q)), theta)
-}
-
-/// The cubic Hermite interpolant on σ ∈ [0, 1] of values f0, f1 and rates df0, df1 (per
-/// second, over a step of length h), as coefficients of 1, σ, σ², σ³.
-#[inline]
-fn hermite(h: f64, f0: f64, df0: f64, f1: f64, df1: f64) -> [f64; 4] {
-    let (d0, d1) = (h * df0, h * df1);
-    [f0, d0, -3.0 * f0 - 2.0 * d0 + 3.0 * f1 - d1, 2.0 * f0 + d0 - 2.0 * f1 + d1]
-}
-
-/// q² of a cubic q.
-#[inline]
-fn square(q: &[f64; 4]) -> [f64; 7] {
-    let mut p = [0.0; 7];
-    for i in 0..4 {
-        for j in 0..4 {
-            p[i + j] += q[i] * q[j];
+    let hermite = |f0: f64, df0: f64, f1: f64, df1: f64| {
+        let (d0, d1) = (h * df0, h * df1);
+        [f0, d0, -3.0 * f0 - 2.0 * d0 + 3.0 * f1 - d1, 2.0 * f0 + d0 - 2.0 * f1 + d1]
+    };
+    let square = |q: &[f64; 4]| {
+        let mut p = [0.0; 7];
+        for i in 0..4 {
+            for j in 0..4 {
+                p[i + j] += q[i] * q[j];
+            }
         }
+        p
+    };
+    // ∫₀^θ Σ c_k σ^k dσ by Horner's rule
+    fn integral<const M: usize>(c: &[f64; M], theta: f64) -> f64 {
+        let mut acc = 0.0;
+        for k in (0..M).rev() {
+            acc = acc * theta + c[k] / (k + 1) as f64;
+        }
+        (acc * theta).max(0.0)
     }
-    p
-}
-
-/// (q²)² of a squared cubic q².
-#[inline]
-fn fourth(q2: &[f64; 7]) -> [f64; 13] {
+    let q = hermite(start[0], start[1], end[0], end[1]);
+    let q2 = square(&q);
     let mut q4 = [0.0; 13];
     for i in 0..7 {
         for j in 0..7 {
             q4[i + j] += q2[i] * q2[j];
         }
     }
-    q4
-}
-
-/// ∫₀^θ Σ c_k σ^k dσ by Horner's rule, not below 0.
-#[inline]
-fn integral<const M: usize>(c: &[f64; M], theta: f64) -> f64 {
-    let mut acc = 0.0;
-    for k in (0..M).rev() {
-        acc = acc * theta + c[k] / (k + 1) as f64;
-    }
-    (acc * theta).max(0.0)
+    let y = hermite(start[2], start[3], end[2], end[3]);
+    [h * integral(&q2, theta), h * integral(&q4, theta), h * integral(&square(&y), theta)]
 }
 
 /// The two filter cascades of SPEC §8.

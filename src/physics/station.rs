@@ -935,7 +935,6 @@ impl Station {
         let mut budget = STEP_BUDGET;
         if self.dense_mode() { self.advance_dense(t_end, &mut budget) } else { self.advance_landing(t_end, &mut budget) }?;
         self.dissipated = self.dissipated();
-        self.ride.settle(&self.config.ride, self.time);
         Ok(())
     }
 
@@ -954,7 +953,6 @@ impl Station {
             return false;
         }
         self.dissipated = self.dissipated();
-        self.ride.settle(&self.config.ride, t_end);
         true
     }
 
@@ -1207,38 +1205,18 @@ impl Station {
         let d = &self.solver;
         let r = &self.ride;
         let ride_values = |x: &RideState| x.modes.iter().flat_map(|m| [m.re, m.im]).chain([x.aw2, x.aw4, x.ap2, x.a]).chain(x.rates).collect::<Vec<f64>>();
-        let finite = [
-            self.start_time,
-            self.time,
-            self.t_int,
-            self.audit0,
-            self.dissipated,
-            d.rtol,
-            d.h_max,
-            d.h,
-            d.err_prev,
-            d.t_old,
-            d.h_last,
-            r.t_start,
-            r.t_end,
-            r.h,
-            r.read_time,
-            r.read_aw4,
-        ]
-        .into_iter()
-        .chain(self.y)
-        .chain(d.atol)
-        .chain(d.k1)
-        .chain(d.dense.iter().flatten().copied())
-        .chain(r.input)
-        .chain(ride_values(&r.start))
-        .chain(ride_values(&r.end))
-        .all(|x| x.is_finite());
+        let finite = [self.start_time, self.time, self.t_int, self.audit0, self.dissipated, d.rtol, d.h_max, d.h, d.log2_err_prev, d.t_old, d.h_last, r.t_start, r.t_end, r.h]
+            .into_iter()
+            .chain(self.y)
+            .chain(d.atol)
+            .chain(d.k1)
+            .chain(d.dense.iter().flatten().copied())
+            .chain(r.input)
+            .chain(ride_values(&r.start))
+            .chain(ride_values(&r.end))
+            .all(|x| x.is_finite());
         if !finite {
             return Err("the state holds a non-finite number".into());
-        }
-        if !(r.read_time <= r.t_end.max(r.t_start) && r.read_aw4 <= r.end.aw4) {
-            return Err("its last dose reading lies beyond its ride filters' step".into());
         }
         if !(self.start_time <= self.time && self.time <= self.t_int) {
             return Err(format!("its times are out of order (start {}, time {}, integrator {})", G(self.start_time), G(self.time), G(self.t_int)));

@@ -50,6 +50,25 @@ const D7: f64 = 69997945.0 / 29380423.0;
 const SAFETY: f64 = 0.9;
 const BETA: f64 = 0.04;
 const EXPO: f64 = 0.2 - BETA * 0.75;
+/// log₂ 10⁻⁴: the controller remembers errors of at least 10⁻⁴
+const LOG2_ERR_FLOOR: f64 = -13.287712379549449;
+
+/// log₂ x (x ≥ 0) to 3·10⁻⁵, for the step-size controller, which has no use for more: the
+/// exponent's bits plus a least-squares quintic in the mantissa. Pure arithmetic, so the
+/// same bits on every platform, at a fraction of a full logarithm's cost.
+#[inline]
+fn controller_log2(x: f64) -> f64 {
+    const P: [f64; 6] = [3.190813123158199e-05, 1.4412674171485873, -0.705704157675636, 0.408721744043644, -0.18772263530832764, 0.043428907822076944];
+    if x == 0.0 {
+        return f64::NEG_INFINITY;
+    }
+    // subnormals scaled into the normal range first
+    let (x, shift) = if x < f64::MIN_POSITIVE { (x * 18_446_744_073_709_551_616.0, -64.0) } else { (x, 0.0) };
+    let bits = x.to_bits();
+    let exponent = ((bits >> 52) & 0x7ff) as f64 - 1023.0 + shift;
+    let u = f64::from_bits((bits & 0x000f_ffff_ffff_ffff) | 0x3ff0_0000_0000_0000) - 1.0;
+    exponent + (P[0] + u * (P[1] + u * (P[2] + u * (P[3] + u * (P[4] + u * P[5])))))
+}
 const GROW_MAX: f64 = 10.0;
 const SHRINK_MAX: f64 = 0.2;
 
@@ -99,7 +118,8 @@ pub struct Dopri5<const N: usize> {
     pub h_max: f64,
     /// next step size to try; 0 before the first step
     pub(crate) h: f64,
-    pub(crate) err_prev: f64,
+    /// log₂ of the last accepted step's error, at least log₂ 10⁻⁴ (the controller's memory)
+    pub(crate) log2_err_prev: f64,
     /// derivative at the current point, valid when `fsal` is true
     pub(crate) k1: [f64; N],
     pub(crate) fsal: bool,
@@ -118,7 +138,7 @@ impl<const N: usize> Dopri5<N> {
             atol,
             h_max,
             h: 0.0,
-            err_prev: 1e-4,
+            log2_err_prev: LOG2_ERR_FLOOR,
             k1: [0.0; N],
             fsal: false,
             stats: StepStats::default(),
@@ -338,10 +358,12 @@ impl<const N: usize> Dopri5<N> {
                 self.h = h * 0.25;
                 continue;
             }
-            let fac = math::powf(err, EXPO);
+            // err^(−EXPO)·err_prev^β as one power of two: one logarithm per step, the
+            // previous step's kept
+            let log2_err = controller_log2(err);
             if err <= 1.0 {
-                let grow = (1.0 / (fac / SAFETY * math::powf(self.err_prev, -BETA))).clamp(SHRINK_MAX, GROW_MAX);
-                self.err_prev = err.max(1e-4);
+                let grow = (SAFETY * math::exp2(BETA * self.log2_err_prev - EXPO * log2_err)).clamp(SHRINK_MAX, GROW_MAX);
+                self.log2_err_prev = log2_err.max(LOG2_ERR_FLOOR);
                 if !y_new.iter().all(|v| v.is_finite()) {
                     return Err(SolverError::NonFinite { t: *t + h });
                 }
@@ -376,6 +398,7 @@ impl<const N: usize> Dopri5<N> {
                 };
             } else {
                 self.stats.rejected += 1;
+                let fac = math::exp2(EXPO * log2_err);
                 self.h = h / (fac / SAFETY).min(1.0 / SHRINK_MAX);
             }
         }
