@@ -24,7 +24,7 @@ fn main() {
     let lin = |a: f64, b: f64, s: &mut u64| a + (b - a) * uniform(s);
     let log_uniform = |a: f64, b: f64, s: &mut u64| (a.ln() + (b.ln() - a.ln()) * uniform(s)).exp();
     // (label, range) per function, after where the model calls it
-    let one: [(&str, &str, f64, f64, bool); 12] = [
+    let one: [(&str, &str, f64, f64, bool); 13] = [
         ("sin_cos", "arm, crank and bump angles", -4.0, 4.0, false),
         ("sin_cos", "sine road phase, 10 km at 1 m wavelength", 0.0, 6.3e4, false),
         ("sin_cos", "random road harmonics over 200 km", 0.0, 1.3e7, false),
@@ -34,7 +34,8 @@ fn main() {
         ("exp_m1", "gas potential (1 − n)·ln x", -5.0, 5.0, false),
         ("ln", "gas volume ratio Vc/V", 1.0, 200.0, true),
         ("ln", "gas volume ratio V/Vc", 0.005, 1.0, true),
-        ("powf", "step-size control err^e", 1e-12, 1e6, true),
+        ("powf", "initial step size (0.01/d)^(1/5)", 1e-8, 1e12, true),
+        ("exp2", "step-size control and exp's base", -40.0, 12.0, false),
         ("hypot", "filter gains and eigenvalues", 1e-3, 1e5, true),
         ("atan2", "strut mount direction", -1.0, 1.0, false),
     ];
@@ -51,11 +52,8 @@ fn main() {
                 "exp" => println!("exp\t{label}\t{:016x}\t-\t{:016x}", x.to_bits(), math::exp(x).to_bits()),
                 "exp_m1" => println!("expm1\t{label}\t{:016x}\t-\t{:016x}", x.to_bits(), math::exp_m1(x).to_bits()),
                 "ln" => println!("log\t{label}\t{:016x}\t-\t{:016x}", x.to_bits(), math::ln(x).to_bits()),
-                "powf" => {
-                    // the exponents of the step-size control: 1/5, −β and 1/5 − 0.75·β (β = 0.04)
-                    let y: f64 = [0.2, -0.04, 0.2 - 0.04 * 0.75][(uniform(&mut s) * 3.0) as usize];
-                    println!("pow\t{label}\t{:016x}\t{:016x}\t{:016x}", x.to_bits(), y.to_bits(), math::powf(x, y).to_bits())
-                }
+                "powf" => println!("pow\t{label}\t{:016x}\t{:016x}\t{:016x}", x.to_bits(), 0.2f64.to_bits(), math::powf(x, 0.2).to_bits()),
+                "exp2" => println!("exp2\t{label}\t{:016x}\t-\t{:016x}", x.to_bits(), math::exp2(x).to_bits()),
                 "hypot" => {
                     let y = log_uniform(a, b, &mut s);
                     println!("hypot\t{label}\t{:016x}\t{:016x}\t{:016x}", x.to_bits(), y.to_bits(), math::hypot(x, y).to_bits())

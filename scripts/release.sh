@@ -8,6 +8,7 @@
 #   bash scripts/release.sh --install   only install the tools
 #   bash scripts/release.sh --test      build, package, then the Rust test suites under Wine
 #                                       (win64) and qemu-user (aarch64)
+#   bash scripts/release.sh --have-tools   exit status 0 when every tool is installed
 # The bit-identity comparison is tests/test_platforms.py (pytest), which scripts/test.sh runs.
 #
 # Toolchains: linux64 is built with this machine's Rust and cargo-zigbuild (zig links against
@@ -89,20 +90,27 @@ build() {
     --binary win64="$CROSS_DIR/$WIN_TARGET/release/tracked_station.dll"
 }
 
-# The Rust suites of the model crate on each foreign platform. The deterministic fuzzer
-# runs a tenth of its executions there (emulation is slow); valgrind and the
-# panic-injection build stay native.
+# The Rust suites of the model crate on each foreign platform, the panic-injection build
+# included. The deterministic fuzzer runs a tenth of its executions and the corpus replay a
+# tenth of its inputs there (emulation is slow); valgrind stays native.
 cross_tests() {
   for target in "$WIN_TARGET" "$ARM_TARGET"; do
     say "cargo test on $target (runner: $([ "$target" = "$WIN_TARGET" ] && echo wine || echo qemu-aarch64))"
-    FUZZ_ITERATIONS=300 cross "$target" test --quiet --release -p tracked_station
+    FUZZ_ITERATIONS=300 FUZZ_CORPUS_EVERY=10 cross "$target" test --quiet --release -p tracked_station
     cross "$target" test --quiet --release -p tracked_station --features panic-injection --test panics
   done
 }
 
+# true when every tool is there (nothing installed)
+have_tools() {
+  for p in "${APT_PACKAGES[@]}"; do dpkg-query -W -f='${Status}' "${p%%=*}" 2>/dev/null | grep -q 'install ok installed' || return 1; done
+  cargo-zigbuild --version 2>/dev/null | grep -q "$ZIGBUILD" || return 1
+}
+
 case "$mode" in
+  --have-tools) have_tools ;;
   --install) install_tools ;;
   build) install_tools; build ;;
   --test) install_tools; build; cross_tests ;;
-  *) echo "usage: bash scripts/release.sh [--install | --test]" >&2; exit 2 ;;
+  *) echo "usage: bash scripts/release.sh [--install | --test | --have-tools]" >&2; exit 2 ;;
 esac

@@ -1,6 +1,7 @@
 //! Replays the committed libFuzzer corpus (`fuzz/corpus/<target>/*`, minimised from the
 //! coverage-guided runs, see docs/reliability.md) through the shared harness, in seconds.
-//! `FUZZ_FILE=path FUZZ_TARGET=calls|deserialize` replays one input (a crash artifact).
+//! `FUZZ_FILE=path FUZZ_TARGET=calls|deserialize` replays one input (a crash artifact);
+//! `FUZZ_CORPUS_EVERY=k` replays every k-th input only.
 
 mod common;
 #[path = "fuzzing/harness.rs"]
@@ -24,10 +25,13 @@ fn inputs(target: &str) -> Vec<PathBuf> {
     files
 }
 
+/// Every input, or every k-th with FUZZ_CORPUS_EVERY=k (under emulation, where the full
+/// replay takes minutes).
 fn replay(target: &str) {
     let mut tally = Tally::default();
     let files = inputs(target);
-    for path in &files {
+    let every = std::env::var("FUZZ_CORPUS_EVERY").ok().and_then(|s| s.parse().ok()).unwrap_or(1usize).max(1);
+    for path in files.iter().step_by(every) {
         let before = tally.findings.len();
         run(target, &std::fs::read(path).expect("readable"), &mut tally);
         assert_eq!(tally.findings.len(), before, "{}: {:#?}", path.display(), &tally.findings[before..]);

@@ -183,12 +183,14 @@ fn couplings_agree() {
 }
 
 /// The hull moment at P equals, independently, the moment balance of arm and wheel about P
-/// with all inertial terms: M_P = −[Σ m_i r_i × a_i + I_a θ̈ + g Σ m_i x_i − x_W F_c].
+/// with all inertial terms: M_P = −[Σ m_i r_i × a_i + I_a θ̈ + g Σ m_i x_i − x_W F_c]; the
+/// hull forces, the momentum balance of arm and wheel.
 #[test]
-fn hull_moment_matches_the_momentum_balance() {
+fn hull_loads_match_the_momentum_balances() {
     let p = Params { road_speed: 10.0, ..Params::default() };
     let mut s = Station::new(&p, Inputs::default(), 0.0, None).unwrap();
     let mut worst: f64 = 0.0;
+    let mut worst_force: f64 = 0.0;
     for k in 1..=1000 {
         s.advance(k as f64 * 1e-3).unwrap();
         let ev = s.evaluation().unwrap();
@@ -203,8 +205,21 @@ fn hull_moment_matches_the_momentum_balance() {
         }
         total -= -p.arm_length * th.cos() * ev.contact.force;
         worst = worst.max((ev.hull_moment + total).abs() / ev.hull_moment.abs().max(1.0));
+        // Newton's second law for arm and wheel: the hull's force on them at P plus the
+        // contact force and their weight give Σ m_i a_i; the station's force on the hull
+        // is minus the hull's force on them
+        let (mut fz, mut fx) = (ev.contact.force, 0.0);
+        for (m, r) in [(p.wheel_mass, p.arm_length), (p.arm_mass, p.arm_cg_distance)] {
+            let ax = r * (th.sin() * al + th.cos() * om * om);
+            let az = zdd - r * (th.cos() * al - th.sin() * om * om);
+            fz -= m * (az + p.g);
+            fx -= m * ax;
+        }
+        let scale = ev.contact.force.abs().max(1.0);
+        worst_force = worst_force.max((ev.hull_force - fz).abs() / scale).max((ev.hull_force_x - fx).abs() / scale);
     }
     assert!(worst < 1e-9, "moment mismatch {worst}");
+    assert!(worst_force < 1e-9, "force mismatch {worst_force}");
 }
 
 /// SPEC §11's rules: each refusal names the parameter, its value and the rule.
@@ -416,4 +431,126 @@ fn linearisation_matches_finite_differences_of_the_model() {
             }
         }
     }
+}
+
+/// SPEC §3's stop law written out here: penetration e ≥ 0 below the bump stop or above the
+/// rebound stop, τ = max(0, k·e + c·ė) pushing back into the travel, energy ½·k·e²,
+/// dissipated power (τ − k·e)·ė; the static torque and its slope at zero rate.
+#[test]
+fn stop_law_is_the_spec_law_on_both_stops() {
+    use tracked_station::physics::stops::Stops;
+    let st = Stops { bump_angle: -0.2, rebound_angle: 0.6, stiffness: 5e6, damping: 2e4 };
+    for theta in [-0.35, -0.2001, -0.2, 0.1, 0.6, 0.6001, 0.75] {
+        for rate in [-3.0, -0.01, 0.0, 0.02, 4.0] {
+            let (e, de, push): (f64, f64, f64) = if theta < -0.2 {
+                (-0.2 - theta, -rate, 1.0)
+            } else if theta > 0.6 {
+                (theta - 0.6, rate, -1.0)
+            } else {
+                (0.0, 0.0, 0.0)
+            };
+            let tau = if e > 0.0 { (5e6 * e + 2e4 * de).max(0.0) } else { 0.0 };
+            let l = st.load(theta, rate);
+            let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs().max(1.0);
+            assert!(close(l.torque, push * tau), "θ {theta}, θ̇ {rate}: torque {} vs {}", l.torque, push * tau);
+            assert!(close(l.energy, 0.5 * 5e6 * e * e), "θ {theta}: energy {} vs {}", l.energy, 0.5 * 5e6 * e * e);
+            assert!(close(l.dissipation, (tau - 5e6 * e) * de), "θ {theta}, θ̇ {rate}: dissipation {}", l.dissipation);
+            assert!(l.dissipation >= -1e-9, "a stop never feeds energy in");
+        }
+        // static torque: the law at zero rate, and its slope by central differences
+        let (tau0, slope) = st.static_torque(theta);
+        assert!((tau0 - st.load(theta, 0.0).torque).abs() <= 1e-9 * tau0.abs().max(1.0), "θ {theta}: static {tau0}");
+        let h = 1e-7;
+        let fd = (st.static_torque(theta + h).0 - st.static_torque(theta - h).0) / (2.0 * h);
+        if (theta + 0.2).abs() > 2.0 * h && (theta - 0.6).abs() > 2.0 * h {
+            assert!((slope - fd).abs() <= 1e-6 * 5e6, "θ {theta}: slope {slope} vs {fd}");
+        }
+    }
+}
+
+/// The static state the FMU starts from is an equilibrium of the equations of motion, which
+/// are coded apart from the static solver (`statics::torque` against `Config::evaluate`):
+/// at θs and the static deflection both accelerations vanish. Cases: the default, the arm
+/// on its bump stop (charge too low for the load), on its rebound stop (charge too high),
+/// a heavy hull, and another strut geometry.
+#[test]
+fn the_static_state_is_at_rest_in_the_equations_of_motion() {
+    let cases: [(&str, Params); 5] = [
+        ("default", Params::default()),
+        ("on the bump stop", Params { charge_pressure: 15e5, ..Params::default() }),
+        ("on the rebound stop", Params { charge_pressure: 260e5, rebound_stop_angle: 25f64.to_radians(), ..Params::default() }),
+        ("heavy hull", Params { hull_mass: 5200.0, ..Params::default() }),
+        ("other geometry", Params { mount_x: -0.5, mount_z: 0.16, crank_radius: 0.17, crank_angle: 0.3, ..Params::default() }),
+    ];
+    let mut angles = vec![];
+    for (name, p) in cases {
+        let p = Params { road_profile: RoadProfile::Input as i32, ..p };
+        let s = Station::new(&p, Inputs::default(), 0.0, None).unwrap_or_else(|e| panic!("{name}: {e:?}"));
+        let ev = s.evaluation().unwrap();
+        let theta = s.config.statics.arm_angle;
+        // accelerations against what one g of error would give, and the torque balance
+        assert!(ev.zdd.abs() < 1e-9 * p.g, "{name}: z̈ = {} at θs = {theta}", ev.zdd);
+        assert!(ev.qdd.abs() < 1e-9 * p.g / p.arm_length, "{name}: θ̈ = {} at θs = {theta}", ev.qdd);
+        let on_bump = theta < p.bump_stop_angle;
+        let on_rebound = theta > p.rebound_stop_angle;
+        match name {
+            "on the bump stop" => assert!(on_bump && ev.stop.torque > 0.0, "{name}: θs {theta}, stop torque {}", ev.stop.torque),
+            "on the rebound stop" => assert!(on_rebound && ev.stop.torque < 0.0, "{name}: θs {theta}, stop torque {}", ev.stop.torque),
+            _ => assert!(!on_bump && !on_rebound && ev.stop.torque == 0.0, "{name}: θs {theta} outside the travel"),
+        }
+        angles.push(theta);
+    }
+    // a heavier hull sits lower in its travel (smaller θ, towards bump)
+    assert!(angles[3] < angles[0], "heavy hull {} vs default {}", angles[3], angles[0]);
+}
+
+/// SPEC §7's profiles written out here, with a start, an offset, a speed and a bump length
+/// other than the defaults: z_r(s) at s = v·t + offset − start (0 while s < 0), and its
+/// rate v·dz_r/ds; and the integrator's segments: it lands on the profile's start and on
+/// the bump's end, with its step capped to a quarter of the feature's length on the way.
+#[test]
+fn road_profiles_are_the_spec_formulas() {
+    use std::f64::consts::PI;
+    use tracked_station::physics::random_road::RandomRoad;
+    use tracked_station::physics::road::{Road, RoadInput, MAX_STEP};
+    let (v, start, offset, a, lambda, h, len) = (4.0, 3.0, 0.7, 0.04, 2.5, 0.12, 1.6);
+    let road = |profile| Road { profile, speed: v, start, offset, amplitude: a, wavelength: lambda, bump_height: h, bump_length: len };
+    let input = RoadInput::default();
+    let random = RandomRoad::new(5, 11);
+    let close = |x: f64, y: f64, what: &str, t: f64| assert!((x - y).abs() <= 1e-12 * y.abs().max(1e-3), "{what} at t = {t}: {x} vs {y}");
+    for k in 0..4000 {
+        let t = k as f64 * 1e-3;
+        let s = v * t + offset - start;
+        let (w_b, w_s) = (2.0 * PI / len, 2.0 * PI / lambda);
+        let bump = if (0.0..=len).contains(&s) { (0.5 * h * (1.0 - (w_b * s).cos()), v * 0.5 * h * w_b * (w_b * s).sin()) } else { (0.0, 0.0) };
+        let sine = if s >= 0.0 { (a * (w_s * s).sin(), v * a * w_s * (w_s * s).cos()) } else { (0.0, 0.0) };
+        let rand = if s >= 0.0 {
+            let (z, dz) = random.exact(s);
+            (z, v * dz)
+        } else {
+            (0.0, 0.0)
+        };
+        for (profile, (ze, dze), name, tol) in [(RoadProfile::Bump, bump, "bump", 1.0), (RoadProfile::Sine, sine, "sine", 1.0), (RoadProfile::Random, rand, "random", 0.0)] {
+            let (z, dz) = road(profile).at(t, &input, Some(&random));
+            if tol > 0.0 {
+                close(z, ze, name, t);
+                close(dz, dze, &format!("{name} rate"), t);
+            } else {
+                // the random road is tabulated: within its table's accuracy (1 µm)
+                assert!((z - ze).abs() < 1e-6 && (dz - dze).abs() < 1e-4 * v, "random at t = {t}: {z} vs {ze}, {dz} vs {dze}");
+                if s < 0.0 {
+                    assert!(z == 0.0 && dz == 0.0, "random before its start at t = {t}");
+                }
+            }
+        }
+    }
+    let t_start = (start - offset) / v;
+    let t_end = t_start + len / v;
+    let bump = road(RoadProfile::Bump);
+    assert_eq!(bump.segment(0.0), (MAX_STEP, t_start));
+    let (cap, next) = bump.segment(t_start + 0.01);
+    assert!((cap - len / 4.0 / v).abs() < 1e-15 && (next - t_end).abs() < 1e-15, "on the bump: cap {cap}, next {next}");
+    assert_eq!(bump.segment(t_end + 0.01), (MAX_STEP, f64::INFINITY));
+    let (cap, next) = road(RoadProfile::Sine).segment(t_start + 1.0);
+    assert!((cap - lambda / 4.0 / v).abs() < 1e-15 && next == f64::INFINITY, "sine: cap {cap}");
 }

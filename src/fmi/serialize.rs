@@ -19,7 +19,8 @@ use crate::physics::Params;
 use crate::solver::{Dopri5, StepStats};
 
 const MAGIC: &[u8; 8] = b"TSFMUST\0";
-const VERSION: u32 = 5;
+/// The serialized format's version (6: the step-size controller remembers a log₂ error).
+pub const VERSION: u32 = 6;
 const HEADER: usize = 8 + 4 + 8 + 38;
 
 fn fnv1a(bytes: &[u8]) -> u64 {

@@ -298,8 +298,8 @@ pub fn execution(rng: &mut Rng, tally: &mut Tally) {
 }
 
 /// Arbitrary bytes as a serialized FMU state: refused with fmi2Error, or accepted, restored
-/// and stepped with finite outputs. The first byte's bit 1 writes this build's GUID into the
-/// header, bit 0 reseals the rest (a valid length and checksum): then mutations reach the
+/// and stepped with finite outputs. The first byte's bit 1 writes this build's format version
+/// and GUID into the header, bit 0 reseals the rest (a valid length and checksum): then mutations reach the
 /// payload checks behind the header's.
 pub fn deserialize(data: &[u8], tally: &mut Tally) {
     let Some((&mode, rest)) = data.split_first() else { return };
@@ -311,8 +311,9 @@ pub fn deserialize(data: &[u8], tally: &mut Tally) {
     }
     let mut bytes = rest.to_vec();
     if mode & 2 == 2 && bytes.len() >= 58 {
-        // the model description's GUID of this build, so that a corpus made before a change
-        // of the model description still reaches the payload
+        // the format version and the model description's GUID of this build, so that a
+        // corpus made before a change of either still reaches the payload
+        bytes[8..12].copy_from_slice(&tracked_station::fmi::serialize::VERSION.to_le_bytes());
         bytes[20..58].copy_from_slice(tracked_station::fmi::model_description::guid().as_bytes());
     }
     if mode & 1 == 1 {
