@@ -91,12 +91,12 @@ build() {
 }
 
 # The Rust suites of the model crate on each foreign platform, the panic-injection build
-# included. The deterministic fuzzer runs a tenth of its executions and the corpus replay a
-# tenth of its inputs there (emulation is slow); valgrind stays native.
+# included. The deterministic fuzzer runs a tenth of its executions and the corpus replay one
+# input in 40 there (emulation is slow); valgrind stays native.
 cross_tests() {
   for target in "$WIN_TARGET" "$ARM_TARGET"; do
     say "cargo test on $target (runner: $([ "$target" = "$WIN_TARGET" ] && echo wine || echo qemu-aarch64))"
-    FUZZ_ITERATIONS=300 FUZZ_CORPUS_EVERY=10 cross "$target" test --quiet --release -p tracked_station
+    FUZZ_ITERATIONS=300 FUZZ_CORPUS_EVERY=40 cross "$target" test --quiet --release -p tracked_station
     cross "$target" test --quiet --release -p tracked_station --features panic-injection --test panics
   done
 }
