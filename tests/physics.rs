@@ -554,3 +554,41 @@ fn road_profiles_are_the_spec_formulas() {
     let (cap, next) = road(RoadProfile::Sine).segment(t_start + 1.0);
     assert!((cap - lambda / 4.0 / v).abs() < 1e-15 && next == f64::INFINITY, "sine: cap {cap}");
 }
+
+/// The static search's domain (`statics::travel_limits`) against a brute-force walk: from
+/// the middle of the stops' travel outwards until l'(θ) changes sign (a dead centre of the
+/// slider–crank) or the arm stops trailing (|θ| = π/2); and the search there finds the
+/// state the station starts from.
+#[test]
+fn static_search_domain_against_a_brute_force_walk() {
+    use std::f64::consts::FRAC_PI_2;
+    use tracked_station::physics::statics::{static_angle, travel_limits};
+    let cases = [
+        ("default", Params::default()),
+        ("other geometry", Params { mount_x: -0.5, mount_z: 0.16, crank_radius: 0.17, crank_angle: 0.3, ..Params::default() }),
+        ("short travel", Params { rebound_stop_angle: 25f64.to_radians(), charge_pressure: 150e5, ..Params::default() }),
+    ];
+    for (name, p) in cases {
+        let s = Station::new(&Params { road_profile: RoadProfile::Input as i32, ..p }, Inputs::default(), 0.0, None).unwrap_or_else(|e| panic!("{name}: {e:?}"));
+        let c = &s.config;
+        let slope = |t: f64| (c.geometry.strut_length(t + 1e-7) - c.geometry.strut_length(t - 1e-7)) / 2e-7;
+        let mid = 0.5 * (c.stops.bump_angle + c.stops.rebound_angle);
+        let walk = |dir: f64| {
+            let (step, s0) = (1e-4 * dir, slope(mid).signum());
+            let mut t = mid;
+            while (t + step).abs() < FRAC_PI_2 && slope(t + step).signum() == s0 {
+                t += step;
+            }
+            if (t + step).abs() >= FRAC_PI_2 {
+                dir * FRAC_PI_2
+            } else {
+                t + 0.5 * step
+            }
+        };
+        let (lo, hi) = travel_limits(&c.geometry, &c.stops);
+        let (lo_bf, hi_bf) = (walk(-1.0), walk(1.0));
+        assert!((lo - lo_bf).abs() < 1e-4 && (hi - hi_bf).abs() < 1e-4, "{name}: ({lo}, {hi}) vs brute force ({lo_bf}, {hi_bf})");
+        assert!(lo < c.stops.bump_angle && hi > c.stops.rebound_angle, "{name}: the stops lie inside the domain");
+        assert_eq!(static_angle(&c.geometry, &c.gas, &c.stops, &c.inertia, c.g), Ok(c.statics.arm_angle), "{name}");
+    }
+}
