@@ -4,6 +4,8 @@
 //! For δ > 0 the upward force on the wheel is `F_c = max(0, k_t·δ + c_t·δ̇)`, else 0: the
 //! wheel can lift off. Stored energy `½·k_t·δ²`; dissipated power `(F_c − k_t·δ)·δ̇`.
 
+use super::branch::Clipped;
+
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Contact {
     pub stiffness: f64,
@@ -21,13 +23,22 @@ pub struct ContactLoad {
 }
 
 impl Contact {
+    /// `k_t·δ + c_t·δ̇`: the law before clipping.
+    #[inline]
+    pub fn law(&self, penetration: f64, rate: f64) -> f64 {
+        self.stiffness * penetration + self.damping * rate
+    }
+
+    /// The load on the branch the state is on.
     #[inline]
     pub fn load(&self, penetration: f64, rate: f64) -> ContactLoad {
-        if penetration <= 0.0 {
-            return ContactLoad::default();
-        }
-        let spring = self.stiffness * penetration;
-        let force = (spring + self.damping * rate).max(0.0);
-        ContactLoad { force, energy: 0.5 * spring * penetration, dissipation: (force - spring) * rate }
+        self.load_on(Clipped::of(penetration, self.law(penetration, rate)), penetration, rate)
+    }
+
+    /// The load on a given branch (Model Exchange holds it between events).
+    #[inline]
+    pub fn load_on(&self, branch: Clipped, penetration: f64, rate: f64) -> ContactLoad {
+        let u = branch.load(self.stiffness, self.damping, penetration, rate);
+        ContactLoad { force: u.force, energy: u.energy, dissipation: u.dissipation }
     }
 }

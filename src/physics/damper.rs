@@ -27,4 +27,11 @@ impl Damper {
     pub fn force(&self, velocity: f64) -> f64 {
         -self.coefficient(velocity) * velocity
     }
+
+    /// The force with the direction given (`bump`: the bump coefficient), as Model Exchange
+    /// holds it between events.
+    #[inline]
+    pub fn force_on(&self, bump: bool, velocity: f64) -> f64 {
+        -(if bump { self.bump } else { self.rebound }) * velocity
+    }
 }

@@ -6,7 +6,9 @@
 //! from it), the road, and the ride-comfort filters. `station` assembles them.
 //! The derivation is written out in `docs/model.md`.
 
+pub mod branch;
 pub mod contact;
+pub mod continuous;
 pub mod damper;
 pub mod gas_spring;
 pub mod kinematics;

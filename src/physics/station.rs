@@ -21,6 +21,7 @@
 //! at `h_P = z_w0 + L·sin θ_s`; so the wheel centre is at `z + h_P − L·sin θ` and
 //! `hull.z`, `wheel.z` are measured from the static position (SPEC §5).
 
+use super::branch::Branches;
 use super::contact::{Contact, ContactLoad};
 use super::damper::Damper;
 use super::gas_spring::{GasSpring, GasState};
@@ -236,6 +237,17 @@ impl Needs {
     pub fn union(self, o: Needs) -> Needs {
         Needs { forces: self.forces || o.forces, rate: self.rate || o.rate, energy: self.energy || o.energy, ride: self.ride || o.ride }
     }
+}
+
+/// Where and when the equations are evaluated: time, start time, the inputs, the random
+/// road's table, and the branches of the switches (None: those the state is on).
+#[derive(Clone, Copy)]
+pub struct Instant<'a> {
+    pub t: f64,
+    pub start_time: f64,
+    pub inputs: &'a Inputs,
+    pub random: Option<&'a RandomRoad>,
+    pub branches: Option<&'a Branches>,
 }
 
 /// The outputs of SPEC §10 at one communication point.
@@ -515,25 +527,43 @@ impl Config {
     /// All forces and accelerations at (t, y).
     #[inline]
     pub fn evaluate(&self, t: f64, y: &[f64; NS], inputs: &Inputs, random: Option<&RandomRoad>) -> Result<Evaluation, Breakdown> {
+        self.evaluate_on(t, y, inputs, random, None)
+    }
+
+    /// As `evaluate`, with the switches of the force laws on the given branches rather than
+    /// on those of the state (Model Exchange between events); None: those of the state.
+    #[inline]
+    pub fn evaluate_on(&self, t: f64, y: &[f64; NS], inputs: &Inputs, random: Option<&RandomRoad>, branches: Option<&Branches>) -> Result<Evaluation, Breakdown> {
         let road = self.road.at(t, &inputs.road, random);
         match self.modes.model {
-            Model::TrailingArm => self.evaluate_arm(y, inputs, road),
-            Model::EquivalentVertical => Ok(self.evaluate_equivalent(y, inputs, road)),
+            Model::TrailingArm => self.evaluate_arm(y, inputs, road, branches),
+            Model::EquivalentVertical => Ok(self.evaluate_equivalent(y, inputs, road, branches)),
         }
     }
 
-    fn evaluate_arm(&self, y: &[f64; NS], inputs: &Inputs, (road_z, road_dz): (f64, f64)) -> Result<Evaluation, Breakdown> {
+    #[inline]
+    fn evaluate_arm(&self, y: &[f64; NS], inputs: &Inputs, (road_z, road_dz): (f64, f64), branches: Option<&Branches>) -> Result<Evaluation, Breakdown> {
         let (z, zd, theta, omega) = (y[Z], y[ZD], y[Q], y[QD]);
         let pose: Pose = self.geometry.pose(theta);
         let gas: GasState = self.gas.state(pose.length).map_err(|e| Breakdown::GasExhausted { volume: e.volume })?;
         let l_dot = pose.ratio * omega;
-        let strut_force = gas.force + self.damper.force(l_dot);
-        let stop = self.stops.load(theta, omega);
+        let damper_force = match branches {
+            None => self.damper.force(l_dot),
+            Some(b) => self.damper.force_on(b.damper_bump, l_dot),
+        };
+        let strut_force = gas.force + damper_force;
+        let stop = match branches {
+            None => self.stops.load(theta, omega),
+            Some(b) => self.stops.load_on(b.bump_stop, b.rebound_stop, theta, omega),
+        };
         let big_l = self.geometry.arm_length;
         let wheel_height = z + self.statics.pivot_height - big_l * pose.sin;
         let wheel_rate = zd - big_l * pose.cos * omega;
         let penetration = road_z + self.wheel_radius - wheel_height;
-        let contact = self.contact.load(penetration, road_dz - wheel_rate);
+        let contact = match branches {
+            None => self.contact.load(penetration, road_dz - wheel_rate),
+            Some(b) => self.contact.load_on(b.contact, penetration, road_dz - wheel_rate),
+        };
         let fc = contact.force;
         let m = &self.inertia;
         let q_theta = strut_force * pose.ratio + self.g * m.first_moment * pose.cos - fc * big_l * pose.cos + stop.torque;
@@ -543,7 +573,7 @@ impl Config {
             m.free_accelerations(pose.cos, pose.sin, omega, fc - m.total * self.g, q_theta)
         };
         let (hull_force, hull_force_x) = m.hull_force(pose.cos, pose.sin, omega, qdd, zdd, fc, self.g);
-        let damper_power = -self.damper.force(l_dot) * l_dot;
+        let damper_power = -damper_force * l_dot;
         let external_power = fc * road_dz + if self.driven() { -hull_force * zd } else { 0.0 };
         Ok(Evaluation {
             z,
@@ -576,17 +606,22 @@ impl Config {
     /// preloaded with M_s·g and the asymmetric damper c_eq, and the same contact:
     /// `M_s·z̈ = F_s − M_s·g`, `m_u·z̈_u = F_c − m_u·g − F_s`, where, with the compression
     /// `x = z_u − z`, `F_s = M_s·g + k_eq·x + c_eq·ẋ` (c_eq in bump while ẋ > 0).
-    fn evaluate_equivalent(&self, y: &[f64; NS], inputs: &Inputs, (road_z, road_dz): (f64, f64)) -> Evaluation {
+    #[inline]
+    fn evaluate_equivalent(&self, y: &[f64; NS], inputs: &Inputs, (road_z, road_dz): (f64, f64), branches: Option<&Branches>) -> Evaluation {
         let (z, zd, zu, zud) = (y[Z], y[ZD], y[Q], y[QD]);
         let eq = &self.equivalent;
         let m = &self.inertia;
         let x = zu - z;
         let xd = zud - zd;
-        let c = if xd > 0.0 { eq.damping_bump } else { eq.damping_rebound };
+        let bump = branches.map_or(xd > 0.0, |b| b.damper_bump);
+        let c = if bump { eq.damping_bump } else { eq.damping_rebound };
         let spring = m.hull * self.g + eq.stiffness * x + c * xd;
         let wheel_height = self.statics.wheel_height + zu;
         let penetration = road_z + self.wheel_radius - wheel_height;
-        let contact = self.contact.load(penetration, road_dz - zud);
+        let contact = match branches {
+            None => self.contact.load(penetration, road_dz - zud),
+            Some(b) => self.contact.load_on(b.contact, penetration, road_dz - zud),
+        };
         let zdd = if self.driven() { inputs.hull.a } else { (spring - m.hull * self.g) / m.hull };
         let qdd = (contact.force - m.unsprung * self.g - spring) / m.unsprung;
         let s = &self.statics;
@@ -616,6 +651,82 @@ impl Config {
             hull_moment: -self.geometry.arm_length * s.cos * spring,
             dissipation: c * xd * xd + contact.dissipation,
             external_power,
+        }
+    }
+
+    /// The outputs of SPEC §10 at one instant and state `y`, with the ride filters' state
+    /// (if asked for) and the dissipated energy to report, computing only what `needs`
+    /// asks for: the state-only outputs always; the force evaluation (accelerations, strut,
+    /// contact, stop, road and hull loads), the wheel rate and the mechanical energy on
+    /// request. Outputs not asked for read NaN.
+    pub fn outputs_at(&self, at: &Instant<'_>, y: &[f64; NS], ride: Option<RideState>, dissipated: f64, needs: Needs) -> Outputs {
+        let c = self;
+        let unset = || Evaluation {
+            zdd: f64::NAN,
+            strut_length: f64::NAN,
+            strut_velocity: f64::NAN,
+            gas_pressure: f64::NAN,
+            gas_volume: f64::NAN,
+            strut_force: f64::NAN,
+            stop: StopLoad { torque: f64::NAN, energy: f64::NAN, dissipation: f64::NAN },
+            contact: ContactLoad { force: f64::NAN, energy: f64::NAN, dissipation: f64::NAN },
+            road_z: f64::NAN,
+            road_dz: f64::NAN,
+            hull_force: f64::NAN,
+            hull_force_x: f64::NAN,
+            hull_moment: f64::NAN,
+            ..Evaluation::default()
+        };
+        let ev = if needs.forces || needs.energy {
+            // an accepted state always evaluates; NaN rather than a plausible value otherwise
+            c.evaluate_on(at.t, y, at.inputs, at.random, at.branches).unwrap_or_else(|_| unset())
+        } else {
+            unset()
+        };
+        let (aw, _) = ride.map_or((f64::NAN, f64::NAN), |r| c.ride.outputs(&r));
+        let (aw2, aw4, ap2) = ride.map_or((f64::NAN, f64::NAN, f64::NAN), |r| (r.aw2, r.aw4, r.ap2));
+        let elapsed = at.t - at.start_time;
+        let mean = |integral: f64| if elapsed > 0.0 { integral / elapsed } else { 0.0 };
+        let s = &c.statics;
+        let (theta, omega, travel, wheel_z, rate) = match c.modes.model {
+            Model::TrailingArm => {
+                let travel = c.wheel_travel(y[Q]);
+                let rate = if needs.rate { c.wheel_load_at(y[Q]).map_or(f64::NAN, |p| p.rate) } else { f64::NAN };
+                (y[Q], y[QD], travel, y[Z] + travel, rate)
+            }
+            Model::EquivalentVertical => (s.arm_angle, 0.0, y[Q] - y[Z], y[Q], c.equivalent.stiffness),
+        };
+        Outputs {
+            hull_z: y[Z],
+            hull_v: y[ZD],
+            hull_a: ev.zdd,
+            arm_angle: theta,
+            arm_angular_velocity: omega,
+            wheel_z,
+            wheel_travel: travel,
+            hsu_length: ev.strut_length,
+            hsu_velocity: ev.strut_velocity,
+            hsu_gas_pressure: ev.gas_pressure,
+            hsu_gas_volume: ev.gas_volume,
+            hsu_force: ev.strut_force,
+            hsu_wheel_rate: rate,
+            track_force: ev.contact.force,
+            track_in_contact: ev.contact.force > 0.0,
+            stop_torque: ev.stop.torque,
+            road_z: ev.road_z,
+            road_dz: ev.road_dz,
+            hull_force: ev.hull_force,
+            hull_force_x: ev.hull_force_x,
+            hull_moment: ev.hull_moment,
+            ride_aw: aw,
+            // the integrals of squares are non-negative by construction (`ride::integrals`);
+            // the clamp only guards the square roots against a rounding of -0
+            ride_aw_rms: mean(aw2.max(0.0)).sqrt(),
+            ride_vdv: aw4.max(0.0).sqrt().sqrt(),
+            ride_absorbed_power: mean(ap2.max(0.0)),
+            energy_mechanical: if needs.energy { c.mechanical_energy(y, &ev) } else { f64::NAN },
+            energy_dissipated: dissipated,
+            energy_external_work: y[W_EXT],
         }
     }
 
@@ -1247,77 +1358,9 @@ impl Station {
     /// the force evaluation (accelerations, strut, contact, stop, road and hull loads), the
     /// wheel rate and the mechanical energy on request. Outputs not asked for read NaN.
     pub fn outputs_for(&self, needs: Needs) -> Outputs {
-        let c = &self.config;
-        let now = self.state();
-        let y = &now;
-        let unset = || Evaluation {
-            zdd: f64::NAN,
-            strut_length: f64::NAN,
-            strut_velocity: f64::NAN,
-            gas_pressure: f64::NAN,
-            gas_volume: f64::NAN,
-            strut_force: f64::NAN,
-            stop: StopLoad { torque: f64::NAN, energy: f64::NAN, dissipation: f64::NAN },
-            contact: ContactLoad { force: f64::NAN, energy: f64::NAN, dissipation: f64::NAN },
-            road_z: f64::NAN,
-            road_dz: f64::NAN,
-            hull_force: f64::NAN,
-            hull_force_x: f64::NAN,
-            hull_moment: f64::NAN,
-            ..Evaluation::default()
-        };
-        let ev = if needs.forces || needs.energy {
-            // an accepted state always evaluates; NaN rather than a plausible value otherwise
-            c.evaluate(self.time, y, &self.inputs, self.random.as_deref()).unwrap_or_else(|_| unset())
-        } else {
-            unset()
-        };
         let ride = if needs.ride { Some(self.ride_state()) } else { None };
-        let (aw, _) = ride.map_or((f64::NAN, f64::NAN), |r| c.ride.outputs(&r));
-        let (aw2, aw4, ap2) = ride.map_or((f64::NAN, f64::NAN, f64::NAN), |r| (r.aw2, r.aw4, r.ap2));
-        let elapsed = self.time - self.start_time;
-        let mean = |integral: f64| if elapsed > 0.0 { integral / elapsed } else { 0.0 };
-        let s = &c.statics;
-        let (theta, omega, travel, wheel_z, rate) = match c.modes.model {
-            Model::TrailingArm => {
-                let travel = c.wheel_travel(y[Q]);
-                let rate = if needs.rate { c.wheel_load_at(y[Q]).map_or(f64::NAN, |p| p.rate) } else { f64::NAN };
-                (y[Q], y[QD], travel, y[Z] + travel, rate)
-            }
-            Model::EquivalentVertical => (s.arm_angle, 0.0, y[Q] - y[Z], y[Q], c.equivalent.stiffness),
-        };
-        Outputs {
-            hull_z: y[Z],
-            hull_v: y[ZD],
-            hull_a: ev.zdd,
-            arm_angle: theta,
-            arm_angular_velocity: omega,
-            wheel_z,
-            wheel_travel: travel,
-            hsu_length: ev.strut_length,
-            hsu_velocity: ev.strut_velocity,
-            hsu_gas_pressure: ev.gas_pressure,
-            hsu_gas_volume: ev.gas_volume,
-            hsu_force: ev.strut_force,
-            hsu_wheel_rate: rate,
-            track_force: ev.contact.force,
-            track_in_contact: ev.contact.force > 0.0,
-            stop_torque: ev.stop.torque,
-            road_z: ev.road_z,
-            road_dz: ev.road_dz,
-            hull_force: ev.hull_force,
-            hull_force_x: ev.hull_force_x,
-            hull_moment: ev.hull_moment,
-            ride_aw: aw,
-            // the integrals of squares are non-negative by construction (`ride::integrals`);
-            // the clamp only guards the square roots against a rounding of -0
-            ride_aw_rms: mean(aw2.max(0.0)).sqrt(),
-            ride_vdv: aw4.max(0.0).sqrt().sqrt(),
-            ride_absorbed_power: mean(ap2.max(0.0)),
-            energy_mechanical: if needs.energy { c.mechanical_energy(y, &ev) } else { f64::NAN },
-            energy_dissipated: self.dissipated(),
-            energy_external_work: y[W_EXT],
-        }
+        let at = Instant { t: self.time, start_time: self.start_time, inputs: &self.inputs, random: self.random.as_deref(), branches: None };
+        self.config.outputs_at(&at, &self.state(), ride, self.dissipated(), needs)
     }
 
     /// The full evaluation at the current point (for tests and diagnostics).

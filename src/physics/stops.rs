@@ -5,6 +5,8 @@
 //! travel and never pulls. Stored energy `½·k·e²`; dissipated power `(τ − k·e)·ė`, which is
 //! `c·ė²` while the law is not clipped and `−k·e·ė ≥ 0` while it is.
 
+use super::branch::Clipped;
+
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Stops {
     pub bump_angle: f64,
@@ -25,19 +27,40 @@ pub struct StopLoad {
 }
 
 impl Stops {
+    /// Penetration and its rate at the bump stop, `(θ_b − θ, −θ̇)`, and at the rebound
+    /// stop, `(θ − θ_r, θ̇)`.
+    #[inline]
+    pub fn penetrations(&self, theta: f64, rate: f64) -> [(f64, f64); 2] {
+        [(self.bump_angle - theta, -rate), (theta - self.rebound_angle, rate)]
+    }
+
+    /// `k·e + c·ė`: a stop's law before clipping.
+    #[inline]
+    pub fn law(&self, (e, de): (f64, f64)) -> f64 {
+        self.stiffness * e + self.damping * de
+    }
+
+    /// The branches the state is on (bump, rebound).
+    #[inline]
+    pub fn branches(&self, theta: f64, rate: f64) -> [Clipped; 2] {
+        self.penetrations(theta, rate).map(|p| Clipped::of(p.0, self.law(p)))
+    }
+
+    /// The load on the branches the state is on.
     #[inline]
     pub fn load(&self, theta: f64, rate: f64) -> StopLoad {
-        // (penetration, its rate, direction of the torque in θ)
-        let (e, de, sign) = if theta < self.bump_angle {
-            (self.bump_angle - theta, -rate, 1.0)
-        } else if theta > self.rebound_angle {
-            (theta - self.rebound_angle, rate, -1.0)
-        } else {
-            return StopLoad::default();
-        };
-        let spring = self.stiffness * e;
-        let tau = (spring + self.damping * de).max(0.0);
-        StopLoad { torque: sign * tau, energy: 0.5 * spring * e, dissipation: (tau - spring) * de }
+        let [bump, rebound] = self.branches(theta, rate);
+        self.load_on(bump, rebound, theta, rate)
+    }
+
+    /// The load on given branches (Model Exchange holds them between events). The bump
+    /// stop's torque is positive (it pushes θ up), the rebound stop's negative.
+    #[inline]
+    pub fn load_on(&self, bump: Clipped, rebound: Clipped, theta: f64, rate: f64) -> StopLoad {
+        let [(eb, deb), (er, der)] = self.penetrations(theta, rate);
+        let b = bump.load(self.stiffness, self.damping, eb, deb);
+        let r = rebound.load(self.stiffness, self.damping, er, der);
+        StopLoad { torque: b.force - r.force, energy: b.energy + r.energy, dissipation: b.dissipation + r.dissipation }
     }
 
     /// Static stop torque (no rate) and its slope dτ/dθ.
