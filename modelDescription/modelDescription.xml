@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TrackedStation" guid="{56436e75-35cf-818f-7561-1b41a657bbd6}" description="Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas suspension (after Banerjee, Balamurugan and Krishnakumar, J. Terramechanics 53, 2014)" generationTool="TrackedStation build_fmu 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TrackedStation" guid="{30c50d05-deb4-621b-a3c9-12049256bcb6}" description="Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas suspension (after Banerjee, Balamurugan and Krishnakumar, J. Terramechanics 53, 2014)" generationTool="TrackedStation build_fmu 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="7">
+  <ModelExchange modelIdentifier="TrackedStation" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="TrackedStation" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -60,6 +61,21 @@
     </Unit>
     <Unit name="W">
       <BaseUnit kg="1" m="2" s="-3"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit rad="1" s="-2"/>
+    </Unit>
+    <Unit name="m2/s3">
+      <BaseUnit m="2" s="-3"/>
+    </Unit>
+    <Unit name="m2/s4">
+      <BaseUnit m="2" s="-4"/>
+    </Unit>
+    <Unit name="m4/s7">
+      <BaseUnit m="4" s="-7"/>
+    </Unit>
+    <Unit name="m4/s8">
+      <BaseUnit m="4" s="-8"/>
     </Unit>
     <Unit name="m/s1.75">
     </Unit>
@@ -348,38 +364,194 @@
     <ScalarVariable name="energy.externalWork" valueReference="81" description="work done on the station by the road (and in hullDriven by the hull)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
+    <ScalarVariable name="state.hull.z" valueReference="82" description="hull displacement from static (held in hullDriven, where hull.zIn is used)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.hull.v" valueReference="83" description="hull velocity (held in hullDriven, where hull.vIn is used)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.arm.angle" valueReference="84" description="arm angle theta (trailingArm; held at the static angle in equivalentVertical)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.arm.angularVelocity" valueReference="85" description="arm angular velocity (trailingArm; held at 0 in equivalentVertical)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.unsprung.z" valueReference="86" description="unsprung displacement z_u (equivalentVertical; held at 0 in trailingArm)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.unsprung.v" valueReference="87" description="unsprung velocity (equivalentVertical; held at 0 in trailingArm)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.energy.dissipated" valueReference="88" description="work dissipated by the damper, the contact and the stops" causality="local" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.energy.externalWork" valueReference="89" description="work done on the station by the road and, in hullDriven, the hull" causality="local" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.ride.wk1.re" valueReference="90" description="Wk filter, mode of the a-v transition H_t, real part" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.ride.wk1.im" valueReference="91" description="Wk filter, mode of H_t, imaginary part" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.ride.wk2.re" valueReference="92" description="Wk filter, mode of the upward step H_s, real part" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.ride.wk2.im" valueReference="93" description="Wk filter, mode of H_s, imaginary part" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.ride.wk3.re" valueReference="94" description="Wk filter, mode of the high-pass band limit H_h, real part" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.ride.wk3.im" valueReference="95" description="Wk filter, mode of H_h, imaginary part" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.ride.wk4.re" valueReference="96" description="Wk filter, mode of the low-pass band limit H_l (100 Hz), real part" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.ride.wk4.im" valueReference="97" description="Wk filter, mode of H_l, imaginary part" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.ride.ap1" valueReference="98" description="absorbed-power filter, real mode (s + 63)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.ride.ap2.re" valueReference="99" description="absorbed-power filter, mode of s^2 + 24 s + 750, real part" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.ride.ap2.im" valueReference="100" description="absorbed-power filter, mode of s^2 + 24 s + 750, imaginary part" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.ride.aw2Integral" valueReference="101" description="integral of ride.aw squared" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m2/s3"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.ride.aw4Integral" valueReference="102" description="integral of ride.aw to the fourth power" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m4/s7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.ride.ap2Integral" valueReference="103" description="integral of the absorbed-power filter&apos;s output squared" causality="local" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.hull.z)" valueReference="104" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="83"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.hull.v)" valueReference="105" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="84"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.arm.angle)" valueReference="106" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="85"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.arm.angularVelocity)" valueReference="107" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="86"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.unsprung.z)" valueReference="108" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="87"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.unsprung.v)" valueReference="109" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="88"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.energy.dissipated)" valueReference="110" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="89"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.energy.externalWork)" valueReference="111" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="90"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.ride.wk1.re)" valueReference="112" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="91"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.ride.wk1.im)" valueReference="113" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="92"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.ride.wk2.re)" valueReference="114" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="93"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.ride.wk2.im)" valueReference="115" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="94"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.ride.wk3.re)" valueReference="116" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="95"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.ride.wk3.im)" valueReference="117" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="96"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.ride.wk4.re)" valueReference="118" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="97"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.ride.wk4.im)" valueReference="119" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="98"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.ride.ap1)" valueReference="120" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="99"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.ride.ap2.re)" valueReference="121" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.ride.ap2.im)" valueReference="122" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="101"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.ride.aw2Integral)" valueReference="123" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m2/s4" derivative="102"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.ride.aw4Integral)" valueReference="124" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m4/s8" derivative="103"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.ride.ap2Integral)" valueReference="125" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="104"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="55" dependencies="45" dependenciesKind="dependent"/>
-      <Unknown index="56" dependencies="46" dependenciesKind="dependent"/>
-      <Unknown index="57" dependencies="43 44 45 46 47" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="58" dependencies="" dependenciesKind=""/>
-      <Unknown index="59" dependencies="" dependenciesKind=""/>
-      <Unknown index="60" dependencies="45" dependenciesKind="dependent"/>
-      <Unknown index="61" dependencies="45" dependenciesKind="dependent"/>
-      <Unknown index="62" dependencies="" dependenciesKind=""/>
-      <Unknown index="63" dependencies="" dependenciesKind=""/>
-      <Unknown index="64" dependencies="" dependenciesKind=""/>
-      <Unknown index="65" dependencies="" dependenciesKind=""/>
-      <Unknown index="66" dependencies="" dependenciesKind=""/>
-      <Unknown index="67" dependencies="" dependenciesKind=""/>
-      <Unknown index="68" dependencies="43 44 45 46" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="69" dependencies="43 44 45 46" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="70" dependencies="" dependenciesKind=""/>
-      <Unknown index="71" dependencies="43" dependenciesKind="dependent"/>
-      <Unknown index="72" dependencies="43 44" dependenciesKind="dependent dependent"/>
-      <Unknown index="73" dependencies="43 44 45 46 47" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="74" dependencies="43 44 45 46 47" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="75" dependencies="43 44 45 46 47" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="76" dependencies="" dependenciesKind=""/>
-      <Unknown index="77" dependencies="" dependenciesKind=""/>
-      <Unknown index="78" dependencies="" dependenciesKind=""/>
-      <Unknown index="79" dependencies="" dependenciesKind=""/>
-      <Unknown index="80" dependencies="43 44 45 46" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="81" dependencies="" dependenciesKind=""/>
-      <Unknown index="82" dependencies="" dependenciesKind=""/>
+      <Unknown index="55" dependencies="45 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="56" dependencies="46 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="57" dependencies="43 44 45 46 47 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies="83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="59" dependencies="83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="60" dependencies="45 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="45 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="64" dependencies="83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="65" dependencies="83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="66" dependencies="83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="67" dependencies="83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="68" dependencies="43 44 45 46 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="69" dependencies="43 44 45 46 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="70" dependencies="83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="71" dependencies="43 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="72" dependencies="43 44 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="73" dependencies="43 44 45 46 47 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="74" dependencies="43 44 45 46 47 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="75" dependencies="43 44 45 46 47 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="76" dependencies="83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="77" dependencies="83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="78" dependencies="83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="79" dependencies="83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="80" dependencies="43 44 45 46 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="81" dependencies="83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="82" dependencies="83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="105" dependencies="84" dependenciesKind="dependent"/>
+      <Unknown index="106" dependencies="43 44 45 46 47 83 84 85 86 87 88" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="107" dependencies="86" dependenciesKind="dependent"/>
+      <Unknown index="108" dependencies="43 44 45 46 47 83 84 85 86 87 88" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="109" dependencies="88" dependenciesKind="dependent"/>
+      <Unknown index="110" dependencies="43 44 45 46 47 83 84 85 86 87 88" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="111" dependencies="43 44 45 46 47 83 84 85 86 87 88" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="112" dependencies="43 44 45 46 47 83 84 85 86 87 88" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="113" dependencies="43 44 45 46 47 83 84 85 86 87 88 91 92" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="114" dependencies="43 44 45 46 47 83 84 85 86 87 88 91 92" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="115" dependencies="43 44 45 46 47 83 84 85 86 87 88 93 94" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="116" dependencies="43 44 45 46 47 83 84 85 86 87 88 93 94" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="117" dependencies="43 44 45 46 47 83 84 85 86 87 88 95 96" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="118" dependencies="43 44 45 46 47 83 84 85 86 87 88 95 96" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="119" dependencies="43 44 45 46 47 83 84 85 86 87 88 97 98" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="120" dependencies="43 44 45 46 47 83 84 85 86 87 88 97 98" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="121" dependencies="43 44 45 46 47 83 84 85 86 87 88 99" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="122" dependencies="43 44 45 46 47 83 84 85 86 87 88 100 101" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="123" dependencies="43 44 45 46 47 83 84 85 86 87 88 100 101" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="124" dependencies="91 92 93 94 95 96 97 98" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="125" dependencies="91 92 93 94 95 96 97 98" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="126" dependencies="99 100 101" dependenciesKind="dependent dependent dependent"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="48"/>
       <Unknown index="49"/>
@@ -416,6 +588,50 @@
       <Unknown index="80"/>
       <Unknown index="81"/>
       <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -25,7 +25,7 @@ fn static_values_through_the_abi() {
 }
 
 #[test]
-fn instantiate_refuses_wrong_guid_empty_name_null_callbacks_and_model_exchange() {
+fn instantiate_refuses_wrong_guid_empty_name_null_callbacks_and_unknown_types() {
     let (c, log, _cb) = Fmu::instantiate_with("x", "{00000000-0000-0000-0000-000000000000}");
     assert!(c.is_null());
     assert!(log.lock().unwrap().iter().any(|m| m.0 == ERROR && m.2.contains("does not match")));
@@ -37,8 +37,11 @@ fn instantiate_refuses_wrong_guid_empty_name_null_callbacks_and_model_exchange()
     assert!(unsafe { fmi2Instantiate(n.as_ptr(), 1, g.as_ptr(), std::ptr::null(), std::ptr::null(), 0, 0) }.is_null());
     let f = Fmu::new();
     let cb = fmi2CallbackFunctions { logger: Some(logger()), allocateMemory: None, freeMemory: None, stepFinished: None, componentEnvironment: &*f.log as *const Log as *mut _ };
-    assert!(unsafe { fmi2Instantiate(n.as_ptr(), 0, g.as_ptr(), std::ptr::null(), &cb, 0, 0) }.is_null());
-    assert!(f.last_message().contains("co-simulation"));
+    assert!(unsafe { fmi2Instantiate(n.as_ptr(), 2, g.as_ptr(), std::ptr::null(), &cb, 0, 0) }.is_null());
+    assert!(f.last_message().contains("fmuType = 2 is refused"), "{}", f.last_message());
+    let me = unsafe { fmi2Instantiate(n.as_ptr(), 0, g.as_ptr(), std::ptr::null(), &cb, 0, 0) };
+    assert!(!me.is_null(), "model exchange (0) is an interface of this FMU");
+    unsafe { fmi2FreeInstance(me) };
     unsafe { fmi2FreeInstance(std::ptr::null_mut()) };
 }
 

@@ -545,9 +545,10 @@ fn restored_states_are_checked_against_their_parameters() {
     assert!(f.last_message().contains("solver settings do not match"), "{}", f.last_message());
     assert_eq!(unsafe { fmi2Reset(f.c) }, OK);
     // the FMI state Fatal (index 8), in which no FMU state can be saved: restoring it would
-    // leave the importer unable to free its FMU states (found by the fuzzer as a leak)
+    // leave the importer unable to free its FMU states (found by the fuzzer as a leak); the
+    // state's index follows the interface byte at offset 58
     let mut fatal = bytes[..bytes.len() - 8].to_vec();
-    fatal[58..62].copy_from_slice(&8i32.to_le_bytes());
+    fatal[59..63].copy_from_slice(&8i32.to_le_bytes());
     tracked_station::fmi::serialize::reseal(&mut fatal);
     assert_eq!(deserialize(&f, &fatal), ERROR);
     assert!(f.last_message().contains("no FMU state can be saved"), "{}", f.last_message());

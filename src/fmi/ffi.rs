@@ -1,4 +1,5 @@
-//! The C ABI of FMI 2.0 co-simulation: the only `unsafe` code of the crate.
+//! The C ABI of FMI 2.0, co-simulation and model exchange: the only `unsafe` code of the
+//! crate.
 //!
 //! Every export null-checks its pointers (and builds no slice when a count is 0), turns
 //! them into slices and strings, runs the call inside `catch_unwind` so that no panic
@@ -10,7 +11,7 @@
 
 use super::instance::{Failure, Instance, Snapshot, Status, StatusKind};
 use super::model_description::guid;
-use super::state_machine::Function;
+use super::state_machine::{Function, Interface};
 use libc::{c_char, c_int, c_uint, c_void, size_t};
 use std::ffi::{CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -28,6 +29,17 @@ pub type fmi2Status = c_int;
 
 /// `fmi2CallbackLogger`: the message is a printf format, followed by its arguments.
 pub type fmi2CallbackLogger = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...);
+
+/// `fmi2EventInfo`, filled by fmi2NewDiscreteStates.
+#[repr(C)]
+pub struct fmi2EventInfo {
+    pub newDiscreteStatesNeeded: fmi2Boolean,
+    pub terminateSimulation: fmi2Boolean,
+    pub nominalsOfContinuousStatesChanged: fmi2Boolean,
+    pub valuesOfContinuousStatesChanged: fmi2Boolean,
+    pub nextEventTimeDefined: fmi2Boolean,
+    pub nextEventTime: fmi2Real,
+}
 
 /// `fmi2CallbackFunctions`, received by pointer.
 #[repr(C)]
@@ -267,9 +279,11 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let Some(name) = name.filter(|n| !n.is_empty()) else {
             return refuse("the instance name is NULL or empty".into());
         };
-        if fmuType != 1 {
-            return refuse(format!("fmuType = {fmuType} is refused: this FMU supports co-simulation (fmi2CoSimulation = 1) only"));
-        }
+        let interface = match fmuType {
+            0 => Interface::ModelExchange,
+            1 => Interface::CoSimulation,
+            other => return refuse(format!("fmuType = {other} is refused: it must be fmi2ModelExchange (0) or fmi2CoSimulation (1)")),
+        };
         if fmuGUID.is_null() {
             return refuse("fmuGUID is NULL".into());
         }
@@ -278,7 +292,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
         if given != guid() {
             return refuse(format!("fmuGUID {given} does not match this binary's {}", guid()));
         }
-        let instance = Instance::new(name, loggingOn != 0, make_sink());
+        let instance = Instance::new(name, loggingOn != 0, make_sink(), interface);
         Box::into_raw(Box::new(Handle { magic: INSTANCE_MAGIC, instance })) as fmi2Component
     }));
     result.unwrap_or(std::ptr::null_mut())
@@ -750,4 +764,117 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: c_int, value:
 pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: c_int, _value: *mut fmi2String) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe { call(c, Function::GetStringStatus, |inst| inst.get_string_status(StatusKind::from_c(s)).map(|()| Status::Ok)) }
+}
+
+// ---- model exchange ----------------------------------------------------------------------
+
+/// # Safety
+/// `c` must be NULL or a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe { call(c, Function::EnterEventMode, |inst| ok(inst.enter_event_mode())) }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance; `eventInfo` NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, eventInfo: *mut fmi2EventInfo) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        call(c, Function::NewDiscreteStates, |inst| {
+            if eventInfo.is_null() {
+                return Err(null_argument("eventInfo"));
+            }
+            let e = inst.new_discrete_states()?;
+            *eventInfo = fmi2EventInfo {
+                newDiscreteStatesNeeded: e.new_discrete_states_needed as fmi2Boolean,
+                terminateSimulation: e.terminate_simulation as fmi2Boolean,
+                nominalsOfContinuousStatesChanged: e.nominals_changed as fmi2Boolean,
+                valuesOfContinuousStatesChanged: e.values_changed as fmi2Boolean,
+                nextEventTimeDefined: e.next_event_time.is_some() as fmi2Boolean,
+                nextEventTime: e.next_event_time.unwrap_or(0.0),
+            };
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe { call(c, Function::EnterContinuousTimeMode, |inst| ok(inst.enter_continuous_time_mode())) }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance; the two flags NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+    c: fmi2Component,
+    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+    enterEventMode: *mut fmi2Boolean,
+    terminateSimulation: *mut fmi2Boolean,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        call(c, Function::CompletedIntegratorStep, |_| {
+            if enterEventMode.is_null() || terminateSimulation.is_null() {
+                return Err(null_argument("enterEventMode or terminateSimulation"));
+            }
+            // nothing happens at a completed step (completedIntegratorStepNotNeeded)
+            *enterEventMode = 0;
+            *terminateSimulation = 0;
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe { call(c, Function::SetTime, |inst| ok(inst.set_time(time))) }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance; `x` NULL or `nx` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetContinuousStates(c: fmi2Component, x: *const fmi2Real, nx: size_t) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe { call(c, Function::SetContinuousStates, |inst| ok(inst.set_continuous_states(slice(x, nx, "x[]")?))) }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance; `derivatives` NULL or `nx` writable elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, derivatives: *mut fmi2Real, nx: size_t) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe { call(c, Function::GetDerivatives, |inst| ok(inst.get_derivatives(slice_mut(derivatives, nx, "derivatives[]")?))) }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance; `eventIndicators` NULL or `ni` writable elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetEventIndicators(c: fmi2Component, eventIndicators: *mut fmi2Real, ni: size_t) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe { call(c, Function::GetEventIndicators, |inst| ok(inst.get_event_indicators(slice_mut(eventIndicators, ni, "eventIndicators[]")?))) }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance; `x` NULL or `nx` writable elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetContinuousStates(c: fmi2Component, x: *mut fmi2Real, nx: size_t) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe { call(c, Function::GetContinuousStates, |inst| ok(inst.get_continuous_states(slice_mut(x, nx, "x[]")?))) }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance; `x_nominal` NULL or `nx` writable elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(c: fmi2Component, x_nominal: *mut fmi2Real, nx: size_t) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe { call(c, Function::GetNominalsOfContinuousStates, |inst| ok(inst.get_nominals(slice_mut(x_nominal, nx, "x_nominal[]")?))) }
 }

@@ -3,11 +3,12 @@
 
 use super::model_description::LOG_CATEGORIES;
 use super::serialize;
-use super::state_machine::{Function, State};
+use super::state_machine::{Function, Interface, State};
 use super::variables::{by_vr, vr_of, BaseType, Kind, Variable};
+use crate::physics::continuous::{Continuous, ContinuousState, NX, NZ};
 use crate::physics::num::G;
 use crate::physics::params::{fixed_step_resolution, REL_TOL_RANGE};
-use crate::physics::station::{Inputs, Needs, Outputs, Station};
+use crate::physics::station::{Breakdown, Inputs, Needs, Outputs, Station};
 use crate::physics::{Params, SolverMethod};
 
 /// fmi2Status
@@ -65,6 +66,7 @@ pub type LogSink = Box<dyn Fn(Status, &str, &str) + Send>;
 /// Everything an FMU state holds: the instance minus its name and logger.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Snapshot {
+    pub interface: Interface,
     pub state: State,
     pub params: Params,
     pub inputs: Inputs,
@@ -74,6 +76,9 @@ pub struct Snapshot {
     pub stop_time: Option<f64>,
     pub tolerance: Option<f64>,
     pub station: Option<Station>,
+    /// Model Exchange: the importer's time and states, and the branches (after
+    /// fmi2ExitInitializationMode)
+    pub continuous: Option<ContinuousState>,
     pub last_successful_time: f64,
 }
 
@@ -86,6 +91,24 @@ impl Snapshot {
         // fmi2GetFMUstate is refused in these states, so no genuine state holds them
         if matches!(self.state, State::Fatal | State::StepInProgress | State::StepCanceled) {
             return Err(format!("it holds the state {:?}, in which no FMU state can be saved", self.state));
+        }
+        let me_only = matches!(self.state, State::EventMode | State::ContinuousTimeMode);
+        let cs_only = matches!(self.state, State::StepComplete | State::StepFailed);
+        if (me_only && self.interface != Interface::ModelExchange) || (cs_only && self.interface != Interface::CoSimulation) {
+            return Err(format!("it holds the state {:?}, which a {} instance never reaches", self.state, self.interface.name()));
+        }
+        if self.continuous.is_some()
+            != (self.interface == Interface::ModelExchange && self.station.is_some() && !matches!(self.state, State::InitializationMode | State::Instantiated))
+        {
+            return Err("its model-exchange states do not match its interface and state".into());
+        }
+        if let (Some(c), Some(st)) = (&self.continuous, &self.station) {
+            if !(c.t.is_finite() && c.x.iter().all(|v| v.is_finite())) {
+                return Err("its continuous states hold a non-finite number".into());
+            }
+            let view = Continuous { config: &st.config, inputs: &self.inputs, random: st.random.as_deref(), start_time: st.start_time };
+            let mut dx = [0.0; NX];
+            view.derivatives(c.t, &c.x, &c.branches, &mut dx).map_err(|_| "its continuous states are outside what the model can evaluate".to_string())?;
         }
         let times = [self.start_time, self.last_successful_time];
         if !times.iter().all(|t| t.is_finite()) || self.stop_time.is_some_and(|t| !t.is_finite()) {
@@ -106,8 +129,9 @@ impl Snapshot {
         Ok(())
     }
 
-    fn fresh() -> Self {
+    fn fresh(interface: Interface) -> Self {
         Snapshot {
+            interface,
             state: State::Instantiated,
             params: Params::default(),
             inputs: Inputs::default(),
@@ -116,6 +140,7 @@ impl Snapshot {
             stop_time: None,
             tolerance: None,
             station: None,
+            continuous: None,
             last_successful_time: 0.0,
         }
     }
@@ -140,6 +165,27 @@ impl StatusKind {
             3 => StatusKind::Terminated,
             other => StatusKind::Unknown(other),
         }
+    }
+}
+
+/// fmi2EventInfo, in Rust.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EventInfo {
+    pub new_discrete_states_needed: bool,
+    pub terminate_simulation: bool,
+    pub nominals_changed: bool,
+    pub values_changed: bool,
+    pub next_event_time: Option<f64>,
+}
+
+/// fmi2Discard for equations the model cannot evaluate at the importer's state.
+#[cold]
+fn breakdown(e: Breakdown, t: f64) -> Failure {
+    match e {
+        Breakdown::GasExhausted { volume } => Failure::new(
+            Status::Discard,
+            format!("at t = {} s the gas volume would be {} m³: the state is beyond what the hydro-gas unit can reach; reduce the step", G(t), G(volume)),
+        ),
     }
 }
 
@@ -196,9 +242,13 @@ impl Instance {
     /// With `logging_on` false (fmi2Instantiate's loggingOn) debug messages (logEvents) are
     /// off and the status categories (warnings, discards, errors, fatal) on: they are not
     /// debug logging, and a refused call should say why.
-    pub fn new(name: String, logging_on: bool, sink: Option<LogSink>) -> Self {
+    pub fn new(name: String, logging_on: bool, sink: Option<LogSink>, interface: Interface) -> Self {
         let categories = if logging_on { ALL_CATEGORIES } else { ALL_CATEGORIES & !1 };
-        Instance { name, categories, sink, core: Snapshot::fresh() }
+        Instance { name, categories, sink, core: Snapshot::fresh(interface) }
+    }
+
+    pub fn interface(&self) -> Interface {
+        self.core.interface
     }
 
     pub fn state(&self) -> State {
@@ -226,6 +276,14 @@ impl Instance {
     /// Run one FMI call: check the state machine, run the body, log a failure and move to
     /// the state the standard prescribes (Error after fmi2Error, Fatal after fmi2Fatal).
     pub fn run<T>(&mut self, f: Function, body: impl FnOnce(&mut Self) -> Result<T, Failure>) -> Result<T, Status> {
+        if let Some(i) = f.interface().filter(|&i| i != self.core.interface) {
+            let msg = format!("{}: a {} function, called on a {} instance", f.c_name(), i.name(), self.core.interface.name());
+            self.log(Status::Error, &msg);
+            if self.core.state != State::Fatal {
+                self.core.state = State::Error;
+            }
+            return Err(Status::Error);
+        }
         if !f.allows(self.core.state) {
             let msg = format!("{}: illegal call in state {:?}", f.c_name(), self.core.state);
             self.log(Status::Error, &msg);
@@ -322,6 +380,7 @@ impl Instance {
     pub fn enter_initialization_mode(&mut self) -> Result<(), Failure> {
         self.core.state = State::InitializationMode;
         self.core.station = None;
+        self.core.continuous = None;
         Ok(())
     }
 
@@ -358,9 +417,13 @@ impl Instance {
         let station = self.build()?;
         let s = station.config.statics;
         let warnings = station.config.warnings();
+        if self.core.interface == Interface::ModelExchange {
+            let view = Continuous { config: &station.config, inputs: &self.core.inputs, random: station.random.as_deref(), start_time: station.start_time };
+            self.core.continuous = Some(view.start(&station).map_err(|e| breakdown(e, station.start_time))?);
+        }
         self.core.station = Some(station);
         self.core.inputs_changed = false;
-        self.core.state = State::StepComplete;
+        self.core.state = if self.core.interface == Interface::ModelExchange { State::EventMode } else { State::StepComplete };
         self.core.last_successful_time = self.core.start_time;
         self.log(
             Status::Ok,
@@ -384,7 +447,7 @@ impl Instance {
     }
 
     pub fn reset(&mut self) -> Result<(), Failure> {
-        self.core = Snapshot::fresh();
+        self.core = Snapshot::fresh(self.core.interface);
         self.log(Status::Ok, "reset to the instantiated state with default values");
         Ok(())
     }
@@ -407,7 +470,36 @@ impl Instance {
     }
 
     fn outputs(&mut self, needs: Needs) -> Result<Outputs, Failure> {
+        if let Some((view, c)) = self.model_exchange() {
+            return Ok(view.outputs(c.t, &c.x, &c.branches, needs));
+        }
         Ok(self.station()?.outputs_for(needs))
+    }
+
+    /// Model Exchange after initialisation: the equations and the continuous state.
+    #[inline]
+    fn model_exchange(&self) -> Option<(Continuous<'_>, &ContinuousState)> {
+        let c = self.core.continuous.as_ref()?;
+        let st = self.core.station.as_ref()?;
+        Some((Continuous { config: &st.config, inputs: &self.core.inputs, random: st.random.as_deref(), start_time: st.start_time }, c))
+    }
+
+    /// The continuous states, their derivatives and the branches: Model Exchange's own, or
+    /// those of the co-simulation station (and of the station in Initialization Mode).
+    fn states_and_derivatives(&mut self) -> Result<([f64; NX], [f64; NX]), Failure> {
+        let mut dx = [0.0; NX];
+        if let Some((view, c)) = self.model_exchange() {
+            view.derivatives(c.t, &c.x, &c.branches, &mut dx).map_err(|e| breakdown(e, c.t))?;
+            return Ok((c.x, dx));
+        }
+        let inputs = self.core.inputs;
+        let st = self.station()?;
+        let view = Continuous { config: &st.config, inputs: &inputs, random: st.random.as_deref(), start_time: st.start_time };
+        let x = Continuous::states_of(st);
+        let t = st.time();
+        let b = view.branches_at(t, &x).map_err(|e| breakdown(e, t))?;
+        view.derivatives(t, &x, &b, &mut dx).map_err(|e| breakdown(e, t))?;
+        Ok((x, dx))
     }
 
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
@@ -415,7 +507,7 @@ impl Instance {
         for (k, &vr) in vrs.iter().enumerate() {
             let v = Self::variable(vr, BaseType::Real, "fmi2GetReal")?;
             values[k] = match (v.kind, v.state) {
-                (Kind::RealOutput(_), Some(i)) => self.station()?.output_component(i),
+                (Kind::RealOutput(_), Some(i)) if self.core.continuous.is_none() => self.station()?.output_component(i),
                 (Kind::RealParameter { get, .. }, _) => get(&self.core.params),
                 (Kind::RealInput { get, .. }, _) => get(&self.core.inputs),
                 _ => return self.get_real_computed(vrs, values),
@@ -428,6 +520,7 @@ impl Instance {
     #[inline(never)]
     fn get_real_computed(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
         let mut outputs: Option<Outputs> = None;
+        let mut continuous: Option<([f64; NX], [f64; NX])> = None;
         // compute only the output groups asked for in this call (none for state outputs)
         let needs = || vrs.iter().filter_map(|&vr| by_vr(vr)).fold(Needs::NONE, |n, v| n.union(v.needs));
         for (k, &vr) in vrs.iter().enumerate() {
@@ -436,12 +529,23 @@ impl Instance {
                 Kind::RealParameter { get, .. } => get(&self.core.params),
                 Kind::RealInput { get, .. } => get(&self.core.inputs),
                 Kind::RealCalculated(get) => get(&self.station()?.config),
-                Kind::RealOutput(_) if v.state.is_some() => self.station()?.output_component(v.state.expect("checked")),
+                Kind::RealOutput(_) if v.state.is_some() && self.core.continuous.is_none() => self.station()?.output_component(v.state.expect("checked")),
                 Kind::RealOutput(get) => {
                     if outputs.is_none() {
                         outputs = Some(self.outputs(needs())?);
                     }
                     get(outputs.as_ref().expect("set above"))
+                }
+                Kind::RealState(i) | Kind::RealDerivative(i) => {
+                    if continuous.is_none() {
+                        continuous = Some(self.states_and_derivatives()?);
+                    }
+                    let (x, dx) = continuous.as_ref().expect("set above");
+                    if matches!(v.kind, Kind::RealState(_)) {
+                        x[i]
+                    } else {
+                        dx[i]
+                    }
                 }
                 _ => unreachable!("type checked"),
             };
@@ -491,7 +595,11 @@ impl Instance {
 
     /// Current time of the instance (s).
     fn now(&self) -> f64 {
-        self.core.station.as_ref().map_or(self.core.start_time, |s| s.time())
+        match (&self.core.continuous, &self.core.station) {
+            (Some(c), _) => c.t,
+            (None, Some(s)) => s.time(),
+            (None, None) => self.core.start_time,
+        }
     }
 
     fn inputs_set(&mut self) {
@@ -694,7 +802,7 @@ impl Instance {
     /// integrals), in a state that allows it; None otherwise (the general path).
     #[inline]
     pub fn get_real_fast(&self, vrs: &[u32], values: &mut [f64]) -> Option<Status> {
-        if !Function::GetReal.allows(self.core.state) || self.core.inputs_changed {
+        if !Function::GetReal.allows(self.core.state) || self.core.inputs_changed || self.core.continuous.is_some() {
             return None;
         }
         let st = self.core.station.as_ref()?;
@@ -737,6 +845,107 @@ impl Instance {
         Err(status_unavailable(kind, "none"))
     }
 
+    // ---- model exchange -------------------------------------------------------------
+
+    fn continuous_mut(&mut self) -> Result<&mut ContinuousState, Failure> {
+        self.core.continuous.as_mut().ok_or_else(|| error("the instance is not initialised (fmi2ExitInitializationMode)"))
+    }
+
+    pub fn enter_event_mode(&mut self) -> Result<(), Failure> {
+        self.core.state = State::EventMode;
+        Ok(())
+    }
+
+    pub fn enter_continuous_time_mode(&mut self) -> Result<(), Failure> {
+        self.core.state = State::ContinuousTimeMode;
+        Ok(())
+    }
+
+    /// fmi2NewDiscreteStates: move every switch whose indicator crossed to its other branch
+    /// (one pass settles them: `Continuous::update`), and report the next road feature.
+    pub fn new_discrete_states(&mut self) -> Result<EventInfo, Failure> {
+        let (view, c) = self.model_exchange().ok_or_else(|| error("the instance is not initialised (fmi2ExitInitializationMode)"))?;
+        let (t, x) = (c.t, c.x);
+        let mut branches = c.branches;
+        let changed = view.update(t, &x, &mut branches).map_err(|e| breakdown(e, t))?;
+        let next = view.next_time_event(t);
+        let c = self.continuous_mut()?;
+        let before = c.branches;
+        c.branches = branches;
+        if changed != 0 {
+            c.events += 1;
+            let n = c.events;
+            let what = crate::physics::continuous::describe(&before, &branches).join(", ");
+            self.log(Status::Ok, &format!("state event {n} at t = {} s: {what}", G(t)));
+        }
+        Ok(EventInfo { new_discrete_states_needed: false, terminate_simulation: false, nominals_changed: false, values_changed: false, next_event_time: next })
+    }
+
+    pub fn set_time(&mut self, t: f64) -> Result<(), Failure> {
+        if !t.is_finite() {
+            return Err(error_with(|| format!("time = {} is refused: it must be a finite number", G(t))));
+        }
+        self.continuous_mut()?.t = t;
+        Ok(())
+    }
+
+    fn check_nx(n: usize, want: usize, what: &str) -> Result<(), Failure> {
+        if n != want {
+            return Err(error_with(|| format!("{what} = {n}, but the FMU has {want}")));
+        }
+        Ok(())
+    }
+
+    /// A non-finite state is a solver in trouble: fmi2Discard, and the states stay as they were.
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), Failure> {
+        Self::check_nx(x.len(), NX, "nx")?;
+        if let Some(k) = x.iter().position(|v| !v.is_finite()) {
+            let (name, value) = (crate::physics::continuous::STATES[k].name, x[k]);
+            return Err(Failure::new(Status::Discard, format!("{name} = {} is not a finite number; the continuous states are unchanged", G(value))));
+        }
+        self.continuous_mut()?.x.copy_from_slice(x);
+        Ok(())
+    }
+
+    #[inline]
+    pub fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<(), Failure> {
+        Self::check_nx(dx.len(), NX, "nx")?;
+        let (view, c) = self.model_exchange().ok_or_else(|| error("the instance is not initialised (fmi2ExitInitializationMode)"))?;
+        let out: &mut [f64; NX] = dx.try_into().expect("length checked");
+        view.derivatives(c.t, &c.x, &c.branches, out).map_err(|e| breakdown(e, c.t))
+    }
+
+    #[inline]
+    pub fn get_event_indicators(&mut self, z: &mut [f64]) -> Result<(), Failure> {
+        Self::check_nx(z.len(), NZ, "ni")?;
+        let out: &mut [f64; NZ] = z.try_into().expect("length checked");
+        if let Some((view, c)) = self.model_exchange() {
+            return view.indicators(c.t, &c.x, &c.branches, out).map_err(|e| breakdown(e, c.t));
+        }
+        // Initialization Mode: those of the initial state on its own branches
+        let inputs = self.core.inputs;
+        let st = self.station()?;
+        let view = Continuous { config: &st.config, inputs: &inputs, random: st.random.as_deref(), start_time: st.start_time };
+        let c = view.start(st).map_err(|e| breakdown(e, st.time()))?;
+        view.indicators(c.t, &c.x, &c.branches, out).map_err(|e| breakdown(e, c.t))
+    }
+
+    pub fn get_continuous_states(&mut self, x: &mut [f64]) -> Result<(), Failure> {
+        Self::check_nx(x.len(), NX, "nx")?;
+        if let Some(c) = &self.core.continuous {
+            x.copy_from_slice(&c.x);
+        } else {
+            x.copy_from_slice(&Continuous::states_of(self.station()?));
+        }
+        Ok(())
+    }
+
+    pub fn get_nominals(&self, x: &mut [f64]) -> Result<(), Failure> {
+        Self::check_nx(x.len(), NX, "nx")?;
+        x.copy_from_slice(&Continuous::nominals());
+        Ok(())
+    }
+
     // ---- FMU state -------------------------------------------------------------------
 
     pub fn snapshot(&self) -> Snapshot {
@@ -746,6 +955,9 @@ impl Instance {
     /// Restore an FMU state after checking it (`Snapshot::check`); a refused one leaves the
     /// instance as it was.
     pub fn restore(&mut self, s: &Snapshot) -> Result<(), Failure> {
+        if s.interface != self.core.interface {
+            return Err(error(format!("FMU state refused: it was saved by a {} instance, and this one is {}", s.interface.name(), self.core.interface.name())));
+        }
         s.check().map_err(|e| error(format!("FMU state refused: {e}")))?;
         self.core = s.clone();
         self.log(Status::Ok, &format!("FMU state restored at t = {} s", G(self.now())));

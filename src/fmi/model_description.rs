@@ -4,12 +4,17 @@
 //! exactly when the interface changes.
 
 use super::variables::{BaseType, Kind, Variable, ENUMERATIONS, VARIABLES};
+#[cfg(test)]
+use crate::physics::continuous::NZ;
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
 use std::sync::OnceLock;
 
 pub const MODEL_NAME: &str = "TrackedStation";
 pub const FMI_VERSION: &str = "2.0";
+
+/// numberOfEventIndicators, as text (checked against `continuous::NZ` by a test).
+const NZ_TEXT: &str = "7";
 
 /// A unit: name, base-unit exponents, optional display unit (name, factor).
 type Unit = (&'static str, &'static [(&'static str, &'static str)], Option<(&'static str, &'static str)>);
@@ -35,6 +40,11 @@ const UNITS: &[Unit] = &[
     ("Pa", &[("kg", "1"), ("m", "-1"), ("s", "-2")], Some(("bar", "1e-05"))),
     ("J", &[("kg", "1"), ("m", "2"), ("s", "-2")], None),
     ("W", &[("kg", "1"), ("m", "2"), ("s", "-3")], None),
+    ("rad/s2", &[("rad", "1"), ("s", "-2")], None),
+    ("m2/s3", &[("m", "2"), ("s", "-3")], None),
+    ("m2/s4", &[("m", "2"), ("s", "-4")], None),
+    ("m4/s7", &[("m", "4"), ("s", "-7")], None),
+    ("m4/s8", &[("m", "4"), ("s", "-8")], None),
     // s^-1.75 has no integer base-unit exponents in FMI 2.0: declared without BaseUnit
     ("m/s1.75", &[], None),
 ];
@@ -67,6 +77,52 @@ fn open(w: &mut Writer<Vec<u8>>, name: &str, attrs: &[(&str, &str)]) {
 
 fn close(w: &mut Writer<Vec<u8>>, name: &str) {
     w.write_event(Event::End(BytesEnd::new(name))).expect("in-memory write");
+}
+
+/// 1-based index of continuous state `k`'s variable in ModelVariables.
+fn state_index(k: usize) -> usize {
+    VARIABLES.iter().position(|v| matches!(v.kind, Kind::RealState(i) if i == k)).expect("every state has its row") + 1
+}
+
+/// 1-based indices of the continuous states an output or derivative may depend on.
+fn state_dependencies(needs_ride: bool) -> Vec<usize> {
+    use crate::physics::continuous::{NX, X_RIDE};
+    (0..if needs_ride { NX } else { X_RIDE }).map(state_index).collect()
+}
+
+/// `dependencies` and `dependenciesKind` of one ModelStructure entry.
+fn dependency_lists(mut deps: Vec<usize>) -> (String, String) {
+    deps.sort_unstable();
+    deps.dedup();
+    let text = deps.iter().map(|d| d.to_string()).collect::<Vec<_>>().join(" ");
+    (text, vec!["dependent"; deps.len()].join(" "))
+}
+
+/// What the derivative of state `i` may depend on (`physics::continuous`): a position's
+/// derivative on its velocity; an acceleration, a power and a filter mode on the mechanical
+/// states and every input (and a mode on itself); an integral of a square on the modes of
+/// its filter.
+fn derivative_dependencies(i: usize, inputs: &[usize]) -> Vec<usize> {
+    use crate::physics::continuous::*;
+    let mechanical = || (X_Z..=X_VU).map(state_index).chain(inputs.iter().copied()).collect::<Vec<usize>>();
+    match i {
+        X_Z => vec![state_index(X_V)],
+        X_THETA => vec![state_index(X_OMEGA)],
+        X_ZU => vec![state_index(X_VU)],
+        X_V | X_OMEGA | X_VU | X_DISS | X_WEXT => mechanical(),
+        X_AW2 | X_AW4 => (X_RIDE..X_RIDE + 8).map(state_index).collect(),
+        X_AP2 => (X_RIDE + 8..X_AW2).map(state_index).collect(),
+        _ => {
+            // a filter mode: its own real and imaginary parts, and the hull acceleration
+            let mut d = mechanical();
+            let (start, complex) = RIDE_LAYOUT.iter().copied().filter(|&(s, c)| s == i || (c && s + 1 == i)).next().expect("a ride state");
+            d.push(state_index(start));
+            if complex {
+                d.push(state_index(start + 1));
+            }
+            d
+        }
+    }
 }
 
 /// 1-based index of a variable in ModelVariables.
@@ -111,6 +167,13 @@ fn write_variable(w: &mut Writer<Vec<u8>>, vr: usize, v: &Variable) {
     if let Some(s) = &start_text {
         a.push(("start", s));
     }
+    let derivative_of = match v.kind {
+        Kind::RealDerivative(k) => Some(state_index(k).to_string()),
+        _ => None,
+    };
+    if let Some(d) = &derivative_of {
+        a.push(("derivative", d));
+    }
     element(w, tag, &a);
     close(w, "ScalarVariable");
 }
@@ -125,12 +188,26 @@ fn document(guid: Option<&str>) -> String {
         ("generationTool", concat!("TrackedStation build_fmu ", env!("CARGO_PKG_VERSION"))),
         ("version", env!("CARGO_PKG_VERSION")),
         ("variableNamingConvention", "structured"),
-        ("numberOfEventIndicators", "0"),
+        ("numberOfEventIndicators", NZ_TEXT),
     ];
     if let Some(g) = guid {
         root.insert(2, ("guid", g));
     }
     open(&mut w, "fmiModelDescription", &root);
+    element(
+        &mut w,
+        "ModelExchange",
+        &[
+            ("modelIdentifier", MODEL_NAME),
+            ("needsExecutionTool", "false"),
+            ("completedIntegratorStepNotNeeded", "true"),
+            ("canBeInstantiatedOnlyOncePerProcess", "false"),
+            ("canNotUseMemoryManagementFunctions", "true"),
+            ("canGetAndSetFMUstate", "true"),
+            ("canSerializeFMUstate", "true"),
+            ("providesDirectionalDerivative", "false"),
+        ],
+    );
     element(
         &mut w,
         "CoSimulation",
@@ -184,21 +261,32 @@ fn document(guid: Option<&str>) -> String {
     }
     close(&mut w, "ModelVariables");
     open(&mut w, "ModelStructure", &[]);
+    let inputs: Vec<usize> = VARIABLES.iter().enumerate().filter(|(_, v)| v.causality() == "input").map(|(k, _)| k + 1).collect();
     open(&mut w, "Outputs", &[]);
     for (k, v) in VARIABLES.iter().enumerate() {
         if v.causality() == "output" {
             let index = (k + 1).to_string();
+            // the inputs the table names, and the states: the mechanical and energy ones, and
+            // the ride filters' for the ride outputs
             let mut deps: Vec<usize> = v.depends_on.iter().map(|n| index_of(n)).collect();
-            deps.sort_unstable();
-            let deps_text = deps.iter().map(|d| d.to_string()).collect::<Vec<_>>().join(" ");
-            let kinds = vec!["dependent"; deps.len()].join(" ");
+            deps.extend(state_dependencies(v.needs.ride));
+            let (deps_text, kinds) = dependency_lists(deps);
             element(&mut w, "Unknown", &[("index", &index), ("dependencies", &deps_text), ("dependenciesKind", &kinds)]);
         }
     }
     close(&mut w, "Outputs");
+    open(&mut w, "Derivatives", &[]);
+    for (k, v) in VARIABLES.iter().enumerate() {
+        if let Kind::RealDerivative(i) = v.kind {
+            let index = (k + 1).to_string();
+            let (deps_text, kinds) = dependency_lists(derivative_dependencies(i, &inputs));
+            element(&mut w, "Unknown", &[("index", &index), ("dependencies", &deps_text), ("dependenciesKind", &kinds)]);
+        }
+    }
+    close(&mut w, "Derivatives");
     open(&mut w, "InitialUnknowns", &[]);
     for (k, v) in VARIABLES.iter().enumerate() {
-        if matches!(v.causality(), "output" | "calculatedParameter") {
+        if matches!(v.causality(), "output" | "calculatedParameter") || matches!(v.kind, Kind::RealState(_) | Kind::RealDerivative(_)) {
             let index = (k + 1).to_string();
             element(&mut w, "Unknown", &[("index", &index)]);
         }
@@ -242,4 +330,14 @@ pub fn guid() -> &'static str {
 /// The full `modelDescription.xml` (generated on each call; the packager and tests use it).
 pub fn model_description() -> String {
     document(Some(guid()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_number_of_event_indicators_is_the_models() {
+        assert_eq!(NZ_TEXT, NZ.to_string());
+    }
 }

@@ -9,8 +9,10 @@
 
 use super::instance::Snapshot;
 use super::model_description::guid;
-use super::state_machine::State;
+use super::state_machine::{Interface, State};
 use super::variables::{Kind, VARIABLES};
+use crate::physics::branch::{Branches, Clipped};
+use crate::physics::continuous::{ContinuousState, NX};
 use crate::physics::random_road::RandomRoad;
 use crate::physics::ride::{RideState, RideTrack};
 use crate::physics::station::Inputs;
@@ -19,8 +21,9 @@ use crate::physics::Params;
 use crate::solver::{Dopri5, StepStats};
 
 const MAGIC: &[u8; 8] = b"TSFMUST\0";
-/// The serialized format's version (6: the step-size controller remembers a log₂ error).
-pub const VERSION: u32 = 6;
+/// The serialized format's version (7: the interface, and Model Exchange's states and
+/// branches).
+pub const VERSION: u32 = 7;
 const HEADER: usize = 8 + 4 + 8 + 38;
 
 fn fnv1a(bytes: &[u8]) -> u64 {
@@ -83,7 +86,7 @@ impl In<'_> {
     }
 }
 
-const STATES: [State; 9] = [
+const STATES: [State; 11] = [
     State::Instantiated,
     State::InitializationMode,
     State::StepComplete,
@@ -93,6 +96,8 @@ const STATES: [State; 9] = [
     State::Terminated,
     State::Error,
     State::Fatal,
+    State::EventMode,
+    State::ContinuousTimeMode,
 ];
 
 /// Rewrite the length field and the checksum of a (possibly edited) serialized state, so
@@ -113,6 +118,7 @@ pub fn encode(s: &Snapshot) -> Vec<u8> {
     o.0.extend_from_slice(&VERSION.to_le_bytes());
     o.u64(0); // length, patched below
     o.0.extend_from_slice(guid().as_bytes());
+    o.bool(s.interface == Interface::ModelExchange);
     o.i32(STATES.iter().position(|x| *x == s.state).expect("known state") as i32);
     for v in VARIABLES {
         match v.kind {
@@ -172,6 +178,18 @@ pub fn encode(s: &Snapshot) -> Vec<u8> {
         o.f64(st.audit0);
         o.f64(st.dissipated);
     }
+    o.bool(s.continuous.is_some());
+    if let Some(c) = &s.continuous {
+        o.f64(c.t);
+        c.x.iter().for_each(|v| o.f64(*v));
+        let b = &c.branches;
+        for k in [b.contact, b.bump_stop, b.rebound_stop] {
+            o.bool(k.engaged);
+            o.bool(k.pushing);
+        }
+        o.bool(b.damper_bump);
+        o.u64(c.events);
+    }
     let len = (o.0.len() + 8) as u64;
     o.0[12..20].copy_from_slice(&len.to_le_bytes());
     let sum = fnv1a(&o.0);
@@ -202,6 +220,7 @@ pub fn decode(bytes: &[u8]) -> Result<Snapshot, String> {
         return Err("the state was saved by an FMU with another model description (GUID differs)".into());
     }
     let mut r = In { bytes: body, at: HEADER };
+    let interface = if r.bool()? { Interface::ModelExchange } else { Interface::CoSimulation };
     let state = *STATES.get(r.i32()? as usize).ok_or("invalid FMI state")?;
     let mut params = Params::default();
     let mut inputs = Inputs::default();
@@ -296,8 +315,23 @@ pub fn decode(bytes: &[u8]) -> Result<Snapshot, String> {
     } else {
         None
     };
+    let continuous = if r.bool()? {
+        let t = r.f64()?;
+        let mut x = [0.0; NX];
+        for v in x.iter_mut() {
+            *v = r.f64()?;
+        }
+        let mut clipped = [Clipped::default(); 3];
+        for k in clipped.iter_mut() {
+            *k = Clipped { engaged: r.bool()?, pushing: r.bool()? };
+        }
+        let branches = Branches { contact: clipped[0], bump_stop: clipped[1], rebound_stop: clipped[2], damper_bump: r.bool()? };
+        Some(ContinuousState { t, x, branches, events: r.u64()? })
+    } else {
+        None
+    };
     if r.at != body.len() {
         return Err(format!("{} unexpected bytes after the payload", body.len() - r.at));
     }
-    Ok(Snapshot { state, params, inputs, inputs_changed, start_time, stop_time, tolerance, station, last_successful_time })
+    Ok(Snapshot { interface, state, params, inputs, inputs_changed, start_time, stop_time, tolerance, station, continuous, last_successful_time })
 }

@@ -1,8 +1,26 @@
-//! The FMI 2.0 co-simulation state machine (FMI 2.0.4, §4.2.4): for each function, the set
-//! of states in which a call is allowed. Checked in one place, `Instance::enter`.
+//! The FMI 2.0 state machines of co-simulation (FMI 2.0.4, §4.2.4) and model exchange
+//! (§3.2.3): for each function, the set of states in which a call is allowed, and the
+//! interface it belongs to. Checked in one place, `Instance::run`.
 
-/// States of a co-simulation slave. `StepInProgress` and `StepCanceled` never occur here
-/// (this FMU does not run asynchronously) but are kept so that the table is the standard's.
+/// The interface an instance was instantiated for (fmi2Type).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Interface {
+    ModelExchange,
+    CoSimulation,
+}
+
+impl Interface {
+    pub fn name(self) -> &'static str {
+        match self {
+            Interface::ModelExchange => "model exchange",
+            Interface::CoSimulation => "co-simulation",
+        }
+    }
+}
+
+/// States of an instance, of both interfaces. `StepInProgress` and `StepCanceled` never occur
+/// here (this FMU does not run asynchronously) but are kept so that the table is the
+/// standard's.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[repr(u16)]
 pub enum State {
@@ -15,6 +33,8 @@ pub enum State {
     Terminated = 1 << 6,
     Error = 1 << 7,
     Fatal = 1 << 8,
+    EventMode = 1 << 9,
+    ContinuousTimeMode = 1 << 10,
 }
 
 /// Every FMI function called on an instance.
@@ -51,6 +71,16 @@ pub enum Function {
     GetIntegerStatus,
     GetBooleanStatus,
     GetStringStatus,
+    EnterEventMode,
+    NewDiscreteStates,
+    EnterContinuousTimeMode,
+    CompletedIntegratorStep,
+    SetTime,
+    SetContinuousStates,
+    GetDerivatives,
+    GetEventIndicators,
+    GetContinuousStates,
+    GetNominalsOfContinuousStates,
 }
 
 const INS: u16 = State::Instantiated as u16;
@@ -61,27 +91,59 @@ const FAIL: u16 = State::StepFailed as u16;
 const CANC: u16 = State::StepCanceled as u16;
 const TERM: u16 = State::Terminated as u16;
 const ERR: u16 = State::Error as u16;
+const EVT: u16 = State::EventMode as u16;
+const CT: u16 = State::ContinuousTimeMode as u16;
 
 impl Function {
-    /// The states in which the standard allows the call.
+    /// The states in which the standard allows the call (both tables merged: a state of one
+    /// interface never occurs in an instance of the other).
     pub const fn allowed(self) -> u16 {
         use Function::*;
         match self {
-            SetDebugLogging => INS | INIT | DONE | PROG | FAIL | CANC | TERM | ERR,
+            SetDebugLogging => INS | INIT | DONE | PROG | FAIL | CANC | TERM | ERR | EVT | CT,
             FreeInstance | Reset | GetFMUstate | SetFMUstate | FreeFMUstate | SerializedFMUstateSize | SerializeFMUstate | DeSerializeFMUstate => {
-                INS | INIT | DONE | FAIL | CANC | TERM | ERR
+                INS | INIT | DONE | FAIL | CANC | TERM | ERR | EVT | CT
             }
             SetupExperiment | EnterInitializationMode => INS,
             ExitInitializationMode => INIT,
-            Terminate => DONE | FAIL,
-            GetReal | GetInteger | GetBoolean | GetString | GetDirectionalDerivative => INIT | DONE | FAIL | CANC | TERM | ERR,
-            SetReal => INS | INIT | DONE,
-            SetInteger | SetBoolean | SetString => INS | INIT | DONE,
+            Terminate => DONE | FAIL | EVT | CT,
+            GetReal | GetInteger | GetBoolean | GetString | GetDirectionalDerivative => INIT | DONE | FAIL | CANC | TERM | ERR | EVT | CT,
+            // in Continuous-Time Mode only continuous inputs may be set: every input here is
+            SetReal => INS | INIT | DONE | EVT | CT,
+            SetInteger | SetBoolean | SetString => INS | INIT | DONE | EVT,
             SetRealInputDerivatives => INS | INIT | DONE,
             GetRealOutputDerivatives => DONE | FAIL | CANC | TERM | ERR,
             DoStep => DONE,
             CancelStep => PROG,
             GetStatus | GetRealStatus | GetIntegerStatus | GetBooleanStatus | GetStringStatus => DONE | PROG | FAIL | TERM,
+            EnterEventMode => EVT | CT,
+            NewDiscreteStates | EnterContinuousTimeMode => EVT,
+            CompletedIntegratorStep | SetContinuousStates => CT,
+            SetTime => EVT | CT,
+            GetEventIndicators | GetContinuousStates => INIT | EVT | CT | TERM | ERR,
+            GetDerivatives => EVT | CT | TERM | ERR,
+            GetNominalsOfContinuousStates => INS | EVT | CT | TERM | ERR,
+        }
+    }
+
+    /// The interface the function belongs to; None for the functions both share.
+    pub const fn interface(self) -> Option<Interface> {
+        use Function::*;
+        match self {
+            SetRealInputDerivatives | GetRealOutputDerivatives | DoStep | CancelStep | GetStatus | GetRealStatus | GetIntegerStatus | GetBooleanStatus | GetStringStatus => {
+                Some(Interface::CoSimulation)
+            }
+            EnterEventMode
+            | NewDiscreteStates
+            | EnterContinuousTimeMode
+            | CompletedIntegratorStep
+            | SetTime
+            | SetContinuousStates
+            | GetDerivatives
+            | GetEventIndicators
+            | GetContinuousStates
+            | GetNominalsOfContinuousStates => Some(Interface::ModelExchange),
+            _ => None,
         }
     }
 
@@ -124,6 +186,16 @@ impl Function {
             GetIntegerStatus => "fmi2GetIntegerStatus",
             GetBooleanStatus => "fmi2GetBooleanStatus",
             GetStringStatus => "fmi2GetStringStatus",
+            EnterEventMode => "fmi2EnterEventMode",
+            NewDiscreteStates => "fmi2NewDiscreteStates",
+            EnterContinuousTimeMode => "fmi2EnterContinuousTimeMode",
+            CompletedIntegratorStep => "fmi2CompletedIntegratorStep",
+            SetTime => "fmi2SetTime",
+            SetContinuousStates => "fmi2SetContinuousStates",
+            GetDerivatives => "fmi2GetDerivatives",
+            GetEventIndicators => "fmi2GetEventIndicators",
+            GetContinuousStates => "fmi2GetContinuousStates",
+            GetNominalsOfContinuousStates => "fmi2GetNominalsOfContinuousStates",
         }
     }
 }
@@ -146,7 +218,14 @@ mod tests {
 
     #[test]
     fn names_are_the_c_names() {
-        for f in [Function::DoStep, Function::SetupExperiment, Function::GetRealStatus, Function::DeSerializeFMUstate] {
+        for f in [
+            Function::DoStep,
+            Function::SetupExperiment,
+            Function::GetRealStatus,
+            Function::DeSerializeFMUstate,
+            Function::GetNominalsOfContinuousStates,
+            Function::NewDiscreteStates,
+        ] {
             assert_eq!(f.c_name(), format!("fmi2{f:?}"));
         }
     }

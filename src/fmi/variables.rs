@@ -3,6 +3,7 @@
 //! it, get/set dispatch goes through it, and start values are read from
 //! `Params::default()` and `Inputs::default()` through the same accessors.
 
+use crate::physics::continuous::STATES;
 use crate::physics::station::{self, Config, Inputs, Needs, Outputs};
 use crate::physics::Params;
 
@@ -30,6 +31,10 @@ pub enum Kind {
     RealCalculated(fn(&Config) -> f64),
     RealOutput(fn(&Outputs) -> f64),
     BooleanOutput(fn(&Outputs) -> bool),
+    /// a continuous state of Model Exchange (`physics::continuous::STATES`)
+    RealState(usize),
+    /// the derivative of a continuous state
+    RealDerivative(usize),
 }
 
 /// FMI base type of a variable.
@@ -62,7 +67,7 @@ pub struct Variable {
 impl Variable {
     pub fn base_type(&self) -> BaseType {
         match self.kind {
-            Kind::RealParameter { .. } | Kind::RealInput { .. } | Kind::RealCalculated(_) | Kind::RealOutput(_) => BaseType::Real,
+            Kind::RealParameter { .. } | Kind::RealInput { .. } | Kind::RealCalculated(_) | Kind::RealOutput(_) | Kind::RealState(_) | Kind::RealDerivative(_) => BaseType::Real,
             Kind::IntegerParameter { .. } | Kind::EnumParameter { .. } => BaseType::Integer,
             Kind::BooleanOutput(_) => BaseType::Boolean,
         }
@@ -74,13 +79,14 @@ impl Variable {
             Kind::RealInput { .. } => "input",
             Kind::RealCalculated(_) => "calculatedParameter",
             Kind::RealOutput(_) | Kind::BooleanOutput(_) => "output",
+            Kind::RealState(_) | Kind::RealDerivative(_) => "local",
         }
     }
 
     pub fn variability(&self) -> &'static str {
         match self.kind {
             Kind::RealParameter { .. } | Kind::IntegerParameter { .. } | Kind::EnumParameter { .. } | Kind::RealCalculated(_) => "fixed",
-            Kind::RealInput { .. } | Kind::RealOutput(_) => "continuous",
+            Kind::RealInput { .. } | Kind::RealOutput(_) | Kind::RealState(_) | Kind::RealDerivative(_) => "continuous",
             // FMI 2.0 allows no continuous Boolean
             Kind::BooleanOutput(_) => "discrete",
         }
@@ -240,6 +246,42 @@ macro_rules! state_output {
     };
 }
 
+/// A continuous state (Model Exchange; in co-simulation it reads the same physical state).
+macro_rules! state {
+    ($k:expr) => {
+        Variable {
+            name: STATES[$k].name,
+            kind: Kind::RealState($k),
+            unit: STATES[$k].unit,
+            display_unit: None,
+            description: STATES[$k].description,
+            depends_on: &[],
+            min: None,
+            max: None,
+            needs: Needs::NONE,
+            state: None,
+        }
+    };
+}
+
+/// The derivative of continuous state `$k`, named `der(<state>)`.
+macro_rules! derivative {
+    ($k:expr, $name:literal) => {
+        Variable {
+            name: $name,
+            kind: Kind::RealDerivative($k),
+            unit: STATES[$k].derivative_unit,
+            display_unit: None,
+            description: "derivative of the continuous state",
+            depends_on: &[],
+            min: None,
+            max: None,
+            needs: Needs::ALL,
+            state: None,
+        }
+    };
+}
+
 const DEG: Option<&str> = Some("deg");
 const BAR: Option<&str> = Some("bar");
 const ROAD: &[&str] = &["road.zIn", "road.dzIn"];
@@ -341,6 +383,50 @@ pub static VARIABLES: &[Variable] = &[
     output!("energy.mechanical", energy_mechanical, Some("J"), None, CONTACT, "kinetic + gravity + gas + contact + stop energy", Needs::ENERGY),
     state_output!("energy.dissipated", energy_dissipated, Some("J"), &[], "work dissipated by the damper, the contact and the stops", station::E_DISS),
     state_output!("energy.externalWork", energy_external_work, Some("J"), &[], "work done on the station by the road (and in hullDriven by the hull)", station::W_EXT),
+    state!(0),
+    state!(1),
+    state!(2),
+    state!(3),
+    state!(4),
+    state!(5),
+    state!(6),
+    state!(7),
+    state!(8),
+    state!(9),
+    state!(10),
+    state!(11),
+    state!(12),
+    state!(13),
+    state!(14),
+    state!(15),
+    state!(16),
+    state!(17),
+    state!(18),
+    state!(19),
+    state!(20),
+    state!(21),
+    derivative!(0, "der(state.hull.z)"),
+    derivative!(1, "der(state.hull.v)"),
+    derivative!(2, "der(state.arm.angle)"),
+    derivative!(3, "der(state.arm.angularVelocity)"),
+    derivative!(4, "der(state.unsprung.z)"),
+    derivative!(5, "der(state.unsprung.v)"),
+    derivative!(6, "der(state.energy.dissipated)"),
+    derivative!(7, "der(state.energy.externalWork)"),
+    derivative!(8, "der(state.ride.wk1.re)"),
+    derivative!(9, "der(state.ride.wk1.im)"),
+    derivative!(10, "der(state.ride.wk2.re)"),
+    derivative!(11, "der(state.ride.wk2.im)"),
+    derivative!(12, "der(state.ride.wk3.re)"),
+    derivative!(13, "der(state.ride.wk3.im)"),
+    derivative!(14, "der(state.ride.wk4.re)"),
+    derivative!(15, "der(state.ride.wk4.im)"),
+    derivative!(16, "der(state.ride.ap1)"),
+    derivative!(17, "der(state.ride.ap2.re)"),
+    derivative!(18, "der(state.ride.ap2.im)"),
+    derivative!(19, "der(state.ride.aw2Integral)"),
+    derivative!(20, "der(state.ride.aw4Integral)"),
+    derivative!(21, "der(state.ride.ap2Integral)"),
 ];
 
 /// Items of an enumeration type: (name, value, description).
@@ -367,6 +453,18 @@ pub fn vr_of(name: &str) -> Option<u32> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Each continuous state has its row and its derivative's row, `der(<name>)`.
+    #[test]
+    fn every_state_has_its_derivative() {
+        for (k, st) in STATES.iter().enumerate() {
+            let state = VARIABLES.iter().filter(|v| matches!(v.kind, Kind::RealState(i) if i == k)).count();
+            let der: Vec<&Variable> = VARIABLES.iter().filter(|v| matches!(v.kind, Kind::RealDerivative(i) if i == k)).collect();
+            assert_eq!(state, 1, "{}", st.name);
+            assert_eq!(der.len(), 1, "{}", st.name);
+            assert_eq!(der[0].name, format!("der({})", st.name));
+        }
+    }
 
     /// The inputs stand together in the table (fmi2DoStep checks that run only).
     #[test]

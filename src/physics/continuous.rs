@@ -2,7 +2,9 @@
 //! Exchange): continuous states, their derivatives, event indicators and the branches of the
 //! switches, over the same equations (`Config::evaluate_on`) as co-simulation.
 //!
-//! States (`NX`), each with a nominal magnitude for the importer's absolute tolerances:
+//! States (`NX`), each with a nominal magnitude for the importer's absolute tolerances (the
+//! running integrals' nominals are small: they start at 0, and ride.vdv and ride.awRms take
+//! their fourth and square roots, which magnify an absolute error near 0):
 //!
 //! | index | state | unit |
 //! |---|---|---|
@@ -79,18 +81,37 @@ pub const RIDE_LAYOUT: [(usize, bool); MODES] = [(X_RIDE, true), (X_RIDE + 2, tr
 /// The damper direction's hysteresis (m/s): see the module documentation.
 pub const DAMPER_HYSTERESIS: f64 = 1e-6;
 
-/// One continuous state: its variable name, unit, description and nominal magnitude.
+/// One continuous state: its variable name, unit, its derivative's unit, description and
+/// nominal magnitude.
 pub struct StateInfo {
     pub name: &'static str,
     pub unit: Option<&'static str>,
+    pub derivative_unit: Option<&'static str>,
     pub description: &'static str,
     pub nominal: f64,
 }
 
 macro_rules! st {
     ($name:literal, $unit:expr, $nominal:expr, $desc:literal) => {
-        StateInfo { name: $name, unit: $unit, description: $desc, nominal: $nominal }
+        StateInfo { name: $name, unit: $unit, derivative_unit: per_second($unit), description: $desc, nominal: $nominal }
     };
+}
+
+/// The unit of a state's derivative.
+const fn per_second(unit: Option<&'static str>) -> Option<&'static str> {
+    match unit {
+        Some(u) => Some(match u.as_bytes() {
+            b"m" => "m/s",
+            b"m/s" => "m/s2",
+            b"rad" => "rad/s",
+            b"rad/s" => "rad/s2",
+            b"J" => "W",
+            b"m2/s3" => "m2/s4",
+            b"m4/s7" => "m4/s8",
+            _ => panic!("a state unit without its derivative's unit"),
+        }),
+        None => None,
+    }
 }
 
 /// The continuous states in order (`NX` rows).
@@ -114,14 +135,25 @@ pub const STATES: [StateInfo; NX] = [
     st!("state.ride.ap1", Some("m/s"), 0.01, "absorbed-power filter, real mode (s + 63)"),
     st!("state.ride.ap2.re", Some("m/s"), 0.01, "absorbed-power filter, mode of s^2 + 24 s + 750, real part"),
     st!("state.ride.ap2.im", Some("m/s"), 0.01, "absorbed-power filter, mode of s^2 + 24 s + 750, imaginary part"),
-    st!("state.ride.aw2Integral", Some("m2/s3"), 1.0, "integral of ride.aw squared"),
-    st!("state.ride.aw4Integral", Some("m4/s7"), 1.0, "integral of ride.aw to the fourth power"),
-    st!("state.ride.ap2Integral", Some("J"), 1.0, "integral of the absorbed-power filter's output squared"),
+    st!("state.ride.aw2Integral", Some("m2/s3"), 1e-6, "integral of ride.aw squared"),
+    st!("state.ride.aw4Integral", Some("m4/s7"), 1e-6, "integral of ride.aw to the fourth power"),
+    st!("state.ride.ap2Integral", Some("J"), 1e-6, "integral of the absorbed-power filter's output squared"),
 ];
 
 /// Names of the event indicators, for messages.
 pub const INDICATORS: [&str; NZ] =
     ["contact engaged", "contact law not clipped", "bump stop engaged", "bump stop law not clipped", "rebound stop engaged", "rebound stop law not clipped", "damper in bump"];
+
+/// What Model Exchange adds to a station: the importer's time and states, and the branches
+/// held since the last event.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContinuousState {
+    pub t: f64,
+    pub x: [f64; NX],
+    pub branches: Branches,
+    /// state events handled so far (branch changes at fmi2NewDiscreteStates)
+    pub events: u64,
+}
 
 /// The quantities whose signs are the switches: (penetration, law) of the contact and of
 /// each stop, and the damper's closing rate.
@@ -150,18 +182,37 @@ fn pair(b: Clipped, (e, law): (f64, f64)) -> [f64; 2] {
 }
 
 /// Move a unilateral spring–damper to the branch its indicators ask for; true if it moved.
+/// An indicator at exactly 0 counts as crossed: an integrator's root finder may stop on the
+/// zero itself, and the event must not be lost there (the new branch's indicator then starts
+/// at +0 and grows).
 fn settle(b: &mut Clipped, s: (f64, f64)) -> bool {
     let [ze, zl] = pair(*b, s);
-    if ze < 0.0 {
+    if ze <= 0.0 {
         b.engaged = !b.engaged;
         b.pushing = b.engaged && s.1 > 0.0;
         true
-    } else if b.engaged && zl < 0.0 {
+    } else if b.engaged && zl <= 0.0 {
         b.pushing = !b.pushing;
         true
     } else {
         false
     }
+}
+
+/// What changed between two sets of branches, in words (for the event log).
+pub fn describe(before: &Branches, after: &Branches) -> Vec<String> {
+    let mut out = vec![];
+    for (name, a, b) in [("contact", before.contact, after.contact), ("bump stop", before.bump_stop, after.bump_stop), ("rebound stop", before.rebound_stop, after.rebound_stop)] {
+        if a.engaged != b.engaged {
+            out.push(format!("{name} {}", if b.engaged { "engages" } else { "releases" }));
+        } else if a.pushing != b.pushing {
+            out.push(format!("{name} force {}", if b.pushing { "positive again" } else { "clipped to 0" }));
+        }
+    }
+    if before.damper_bump != after.damper_bump {
+        out.push(format!("damper to {}", if after.damper_bump { "bump" } else { "rebound" }));
+    }
+    out
 }
 
 /// The station's equations as seen by an importer's solver: configuration, the inputs as
@@ -219,6 +270,14 @@ impl<'a> Continuous<'a> {
         x[X_AW4] = ride.aw4;
         x[X_AP2] = ride.ap2;
         x
+    }
+
+    /// The Model Exchange state of a co-simulation station at its communication time, on the
+    /// branches its state is on.
+    pub fn start(&self, station: &Station) -> Result<ContinuousState, Breakdown> {
+        let x = Self::states_of(station);
+        let t = station.time;
+        Ok(ContinuousState { t, x, branches: self.branches_at(t, &x)?, events: 0 })
     }
 
     /// The mechanical state vector of `Config::evaluate` from the continuous states (in
@@ -353,7 +412,7 @@ impl<'a> Continuous<'a> {
         Ok(())
     }
 
-    /// At an event: move every switch whose indicator is negative to its other branch.
+    /// At an event: move every switch whose indicator is negative or zero to its other branch.
     /// Returns the switches that changed (indices into `INDICATORS`, as a bit set). After the
     /// update every indicator is ≥ 0, so one call settles the event.
     pub fn update(&self, t: f64, x: &[f64; NX], b: &mut Branches) -> Result<u32, Breakdown> {
@@ -374,7 +433,7 @@ impl<'a> Continuous<'a> {
                 changed |= 0b11_0000;
             }
         }
-        if self.damper_indicator(b.damper_bump, s.closing) < 0.0 {
+        if self.damper_indicator(b.damper_bump, s.closing) <= 0.0 {
             b.damper_bump = !b.damper_bump;
             changed |= 1 << 6;
         }
