@@ -869,6 +869,7 @@ impl Instance {
         let mut branches = c.branches;
         let changed = view.update(t, &x, &mut branches).map_err(|e| breakdown(e, t))?;
         let next = view.next_time_event(t);
+        let view_exhausted = view.exhausted(t, &x, &branches);
         let c = self.continuous_mut()?;
         let before = c.branches;
         c.branches = branches;
@@ -878,7 +879,14 @@ impl Instance {
             let what = crate::physics::continuous::describe(&before, &branches).join(", ");
             self.log(Status::Ok, &format!("state event {n} at t = {} s: {what}", G(t)));
         }
-        Ok(EventInfo { new_discrete_states_needed: false, terminate_simulation: false, nominals_changed: false, values_changed: false, next_event_time: next })
+        let terminate = view_exhausted;
+        if let Some(volume) = terminate {
+            self.log(
+                Status::Error,
+                &format!("fmi2NewDiscreteStates: at t = {} s the gas volume is down to {} m³, 1/1000 of its charge: the unit has bottomed and the simulation ends", G(t), G(volume)),
+            );
+        }
+        Ok(EventInfo { new_discrete_states_needed: false, terminate_simulation: terminate.is_some(), nominals_changed: false, values_changed: false, next_event_time: next })
     }
 
     pub fn set_time(&mut self, t: f64) -> Result<(), Failure> {

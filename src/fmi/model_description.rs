@@ -14,7 +14,7 @@ pub const MODEL_NAME: &str = "TrackedStation";
 pub const FMI_VERSION: &str = "2.0";
 
 /// numberOfEventIndicators, as text (checked against `continuous::NZ` by a test).
-const NZ_TEXT: &str = "7";
+const NZ_TEXT: &str = "8";
 
 /// A unit: name, base-unit exponents, optional display unit (name, factor).
 type Unit = (&'static str, &'static [(&'static str, &'static str)], Option<(&'static str, &'static str)>);
@@ -115,7 +115,7 @@ fn derivative_dependencies(i: usize, inputs: &[usize]) -> Vec<usize> {
         _ => {
             // a filter mode: its own real and imaginary parts, and the hull acceleration
             let mut d = mechanical();
-            let (start, complex) = RIDE_LAYOUT.iter().copied().filter(|&(s, c)| s == i || (c && s + 1 == i)).next().expect("a ride state");
+            let (start, complex) = RIDE_LAYOUT.iter().copied().find(|&(s, c)| s == i || (c && s + 1 == i)).expect("a ride state");
             d.push(state_index(start));
             if complex {
                 d.push(state_index(start + 1));

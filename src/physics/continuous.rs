@@ -36,6 +36,13 @@
 //! | 2, 3 | bump stop engaged, not clipped | as 0, 1 with its penetration and law |
 //! | 4, 5 | rebound stop engaged, not clipped | as 0, 1 |
 //! | 6 | damper direction: bump while the strut closes | v + ε / ε − v, v the closing rate |
+//! | 7 | gas volume above `EXTENSION_VOLUME`·V_c | V/V_c − 10⁻³ (1 in equivalentVertical) |
+//!
+//! The gas law is continued below 10⁻³·V_c (`GasSpring::state_extended`), so that every trial
+//! state of the importer's solver has finite derivatives (an explicit step may overshoot a
+//! stop before the stop's event is located); a real state that gets there ends the
+//! simulation (fmi2NewDiscreteStates: terminateSimulation), where co-simulation reports
+//! fmi2Discard at V = 0.
 //!
 //! Indicators of switches that do not exist read 1: the stops in the equivalent model, the
 //! damper direction when bump and rebound damping are equal. The damper's indicator has a
@@ -48,6 +55,7 @@
 //! random road starts with a smooth fade-in and needs none.
 
 use super::branch::{Branches, Clipped};
+use super::gas_spring::EXTENSION_VOLUME;
 use super::params::{Coupling, Model, RoadProfile};
 use super::random_road::RandomRoad;
 use super::ride::{RideState, MODES};
@@ -72,7 +80,7 @@ pub const X_AP2: usize = X_AW2 + 2;
 /// Number of continuous states.
 pub const NX: usize = X_AP2 + 1;
 /// Number of event indicators.
-pub const NZ: usize = 7;
+pub const NZ: usize = 8;
 
 /// Where each filter mode's real part sits in the state vector, and whether it is complex
 /// (its imaginary part follows). Checked against the filters' own modes by a test.
@@ -142,7 +150,7 @@ pub const STATES: [StateInfo; NX] = [
 
 /// Names of the event indicators, for messages.
 pub const INDICATORS: [&str; NZ] =
-    ["contact engaged", "contact law not clipped", "bump stop engaged", "bump stop law not clipped", "rebound stop engaged", "rebound stop law not clipped", "damper in bump"];
+    ["contact engaged", "contact law not clipped", "bump stop engaged", "bump stop law not clipped", "rebound stop engaged", "rebound stop law not clipped", "damper in bump", "gas volume above its floor"];
 
 /// What Model Exchange adds to a station: the importer's time and states, and the branches
 /// held since the last event.
@@ -347,6 +355,22 @@ impl<'a> Continuous<'a> {
         }
     }
 
+    /// V/V_c above the gas law's extension (1 where there is no gas).
+    fn gas_indicator(&self, ev: &Evaluation) -> f64 {
+        match self.config.modes.model {
+            Model::TrailingArm => ev.gas_volume / self.config.gas.charge_volume - EXTENSION_VOLUME,
+            Model::EquivalentVertical => 1.0,
+        }
+    }
+
+    /// True when the gas volume at the state has reached the extension's floor: the unit
+    /// has bottomed, and the simulation cannot go on.
+    pub fn exhausted(&self, t: f64, x: &[f64; NX], b: &Branches) -> Option<f64> {
+        let y = self.mechanical(x);
+        let ev = self.config.evaluate_on(t, &y, self.inputs, self.random, Some(b)).ok()?;
+        (self.gas_indicator(&ev) <= 0.0).then_some(ev.gas_volume)
+    }
+
     /// The branches the state is on (at the start, and after an FMU state is restored).
     pub fn branches_at(&self, t: f64, x: &[f64; NX]) -> Result<Branches, Breakdown> {
         let y = self.mechanical(x);
@@ -408,7 +432,7 @@ impl<'a> Continuous<'a> {
         let [z0, z1] = pair(b.contact, s.contact);
         let [z2, z3] = s.bump.map_or([1.0, 1.0], |p| pair(b.bump_stop, p));
         let [z4, z5] = s.rebound.map_or([1.0, 1.0], |p| pair(b.rebound_stop, p));
-        *z = [z0, z1, z2, z3, z4, z5, self.damper_indicator(b.damper_bump, s.closing)];
+        *z = [z0, z1, z2, z3, z4, z5, self.damper_indicator(b.damper_bump, s.closing), self.gas_indicator(&ev)];
         Ok(())
     }
 

@@ -27,6 +27,10 @@ pub struct GasSpring {
     pub charge_length: f64,
 }
 
+/// The fraction of the charge volume below which `state_extended` continues the gas law by
+/// its tangent: there the pressure is 10^(3n) times the charge pressure (10⁴ at n = 1.4).
+pub const EXTENSION_VOLUME: f64 = 1e-3;
+
 /// The gas volume has reached zero: the piston would bottom on the gas.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GasExhausted {
@@ -70,6 +74,27 @@ impl GasSpring {
         Ok(GasState { volume, pressure, force })
     }
 
+    /// The gas law continued below `EXTENSION_VOLUME`·Vc by its tangent in V (continuous
+    /// with a continuous slope), so that it has a value at every strut length: the trial
+    /// states of an importer's solver (Model Exchange) may go where the unit cannot, and
+    /// the solver must see a large finite force there (and reject its step), not a failure.
+    /// At the real state the volume never gets there: Model Exchange ends the simulation
+    /// when it does (`continuous`).
+    #[inline]
+    pub fn state_extended(&self, length: f64) -> GasState {
+        let floor = EXTENSION_VOLUME * self.charge_volume;
+        let volume = self.volume(length);
+        match self.state(length) {
+            Ok(s) if volume >= floor => s,
+            _ => {
+                let at = self.state(self.charge_length - (self.charge_volume - floor) / self.area).unwrap_or(GasState { volume: floor, pressure: f64::MAX, force: f64::MAX });
+                // p(V) ≈ p_f + (dp/dV)_f·(V − V_f), dp/dV = −n·p/V
+                let pressure = at.pressure - self.index * at.pressure / floor * (volume - floor);
+                GasState { volume, pressure, force: (pressure - self.atmospheric) * self.area }
+            }
+        }
+    }
+
     /// dF_gas/dl = −n·p·Ap²/V (N/m): the gas force falls as the strut extends.
     pub fn force_slope(&self, gas: &GasState) -> f64 {
         -self.index * gas.pressure * self.area * self.area / gas.volume
@@ -99,6 +124,23 @@ mod tests {
                 let f = gs.state(l).unwrap().force;
                 assert!((de + f).abs() < 1e-5 * f.abs(), "n={n} l={l}: dE/dl={de} F={f}");
             }
+        }
+    }
+
+    /// The extension is the law itself above the floor, continuous at it, and finite at any
+    /// length (a negative volume included).
+    #[test]
+    fn the_extended_law_continues_the_law() {
+        let gs = GasSpring::new(0.09, 1.2e-3, 110e5, 1.4, 101325.0, 0.66);
+        let l_floor = 0.66 - (1.2e-3 - EXTENSION_VOLUME * 1.2e-3) / gs.area;
+        for l in [0.66, 0.6, 0.5, l_floor + 1e-9] {
+            assert_eq!(gs.state_extended(l), gs.state(l).unwrap());
+        }
+        let (above, below) = (gs.state(l_floor + 1e-12).unwrap(), gs.state_extended(l_floor - 1e-12));
+        assert!((above.force - below.force).abs() < 1e-6 * above.force);
+        for l in [l_floor - 1e-3, 0.0, -1.0] {
+            let s = gs.state_extended(l);
+            assert!(s.force.is_finite() && s.force > above.force, "{l}: {s:?}");
         }
     }
 

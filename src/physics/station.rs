@@ -545,7 +545,11 @@ impl Config {
     fn evaluate_arm(&self, y: &[f64; NS], inputs: &Inputs, (road_z, road_dz): (f64, f64), branches: Option<&Branches>) -> Result<Evaluation, Breakdown> {
         let (z, zd, theta, omega) = (y[Z], y[ZD], y[Q], y[QD]);
         let pose: Pose = self.geometry.pose(theta);
-        let gas: GasState = self.gas.state(pose.length).map_err(|e| Breakdown::GasExhausted { volume: e.volume })?;
+        let gas: GasState = match branches {
+            None => self.gas.state(pose.length).map_err(|e| Breakdown::GasExhausted { volume: e.volume })?,
+            // Model Exchange: a value at every trial state of the importer's solver
+            Some(_) => self.gas.state_extended(pose.length),
+        };
         let l_dot = pose.ratio * omega;
         let damper_force = match branches {
             None => self.damper.force(l_dot),
