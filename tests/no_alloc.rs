@@ -91,3 +91,29 @@ fn fmi_do_step_and_get_real_do_not_allocate() {
         assert_eq!(after - before, 0, "{} allocations through the C ABI with {ints:?}", after - before);
     }
 }
+
+/// Model Exchange's hot path: fmi2SetTime, fmi2SetContinuousStates, fmi2GetDerivatives and
+/// fmi2GetEventIndicators allocate nothing, in both models and on the random road.
+#[test]
+fn model_exchange_derivatives_and_indicators_do_not_allocate() {
+    use tracked_station::fmi::ffi::{fmi2GetContinuousStates, fmi2GetDerivatives, fmi2GetEventIndicators, fmi2SetContinuousStates, fmi2SetTime};
+    for ints in [vec![], vec![("model", 2)], vec![("road.profile", 3)], vec![("coupling", 2)]] {
+        let f = common::Fmu::started_me(&[], &ints);
+        let (mut x, mut dx, mut z) = ([0.0; 22], [0.0; 22], [0.0; 8]);
+        unsafe { fmi2GetContinuousStates(f.c, x.as_mut_ptr(), 22) };
+        let before = allocations();
+        for k in 1..2000 {
+            unsafe {
+                assert_eq!(fmi2GetDerivatives(f.c, dx.as_mut_ptr(), 22), 0);
+                for i in 0..22 {
+                    x[i] += 1e-5 * dx[i];
+                }
+                assert_eq!(fmi2SetTime(f.c, k as f64 * 1e-5), 0);
+                assert_eq!(fmi2SetContinuousStates(f.c, x.as_ptr(), 22), 0);
+                assert_eq!(fmi2GetEventIndicators(f.c, z.as_mut_ptr(), 8), 0);
+            }
+        }
+        let after = allocations();
+        assert_eq!(after - before, 0, "{} allocations in model exchange with {ints:?}", after - before);
+    }
+}

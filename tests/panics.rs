@@ -30,6 +30,10 @@ fn entry_points() -> Vec<(&'static str, Call)> {
         }),
         ("fmi2SetReal", |f| f.set_real("road.zIn", 0.0)),
         ("fmi2DoStep", |f| f.step(0.0, 0.01)),
+        ("fmi2GetNominalsOfContinuousStates", |f| {
+            let mut x = [0.0; 22];
+            unsafe { fmi2GetNominalsOfContinuousStates(f.c, x.as_mut_ptr(), 22) }
+        }),
         ("fmi2GetFMUstate", |f| {
             let mut s: fmi2FMUstate = std::ptr::null_mut();
             unsafe { fmi2GetFMUstate(f.c, &mut s) }
@@ -64,6 +68,23 @@ fn a_panic_in_any_entry_point_is_contained() {
         // the other instance is unaffected
         assert_eq!(other.step(t_other, 0.01), OK);
         t_other += 0.01;
+    }
+    // model exchange's hot path, on a model-exchange instance
+    for name in ["fmi2GetDerivatives", "fmi2GetEventIndicators"] {
+        let f = Fmu::started_me(&[], &[]);
+        let mut v = [0.0; 22];
+        inject_panic(Some(name));
+        let status = unsafe {
+            if name == "fmi2GetDerivatives" {
+                fmi2GetDerivatives(f.c, v.as_mut_ptr(), 22)
+            } else {
+                fmi2GetEventIndicators(f.c, v.as_mut_ptr(), 8)
+            }
+        };
+        inject_panic(None);
+        assert_eq!(status, FATAL, "{name}");
+        assert!(f.last_message().contains("internal error"), "{name}: {}", f.last_message());
+        assert_eq!(unsafe { fmi2GetDerivatives(f.c, v.as_mut_ptr(), 22) }, ERROR, "a poisoned instance refuses further work");
     }
     // instantiate and free instance
     inject_panic(Some("fmi2Instantiate"));

@@ -883,7 +883,11 @@ impl Instance {
         if let Some(volume) = terminate {
             self.log(
                 Status::Error,
-                &format!("fmi2NewDiscreteStates: at t = {} s the gas volume is down to {} m³, 1/1000 of its charge: the unit has bottomed and the simulation ends", G(t), G(volume)),
+                &format!(
+                    "fmi2NewDiscreteStates: at t = {} s the gas volume is down to {} m³, 1/1000 of its charge: the unit has bottomed and the simulation ends",
+                    G(t),
+                    G(volume)
+                ),
             );
         }
         Ok(EventInfo { new_discrete_states_needed: false, terminate_simulation: terminate.is_some(), nominals_changed: false, values_changed: false, next_event_time: next })

@@ -149,8 +149,16 @@ pub const STATES: [StateInfo; NX] = [
 ];
 
 /// Names of the event indicators, for messages.
-pub const INDICATORS: [&str; NZ] =
-    ["contact engaged", "contact law not clipped", "bump stop engaged", "bump stop law not clipped", "rebound stop engaged", "rebound stop law not clipped", "damper in bump", "gas volume above its floor"];
+pub const INDICATORS: [&str; NZ] = [
+    "contact engaged",
+    "contact law not clipped",
+    "bump stop engaged",
+    "bump stop law not clipped",
+    "rebound stop engaged",
+    "rebound stop law not clipped",
+    "damper in bump",
+    "gas volume above its floor",
+];
 
 /// What Model Exchange adds to a station: the importer's time and states, and the branches
 /// held since the last event.
@@ -578,5 +586,31 @@ mod tests {
         assert!(!b.contact.engaged);
         c.indicators(0.0, &x, &b, &mut z).unwrap();
         assert!(z.iter().all(|&v| v > 0.0), "{z:?}");
+    }
+
+    /// A state past the gas law's floor (deep in the bump stop, beyond what the polytropic
+    /// spring lets a real trajectory reach) has finite derivatives, its indicator is
+    /// negative, and `exhausted` reports it.
+    #[test]
+    fn past_the_gas_floor_the_derivatives_are_finite_and_the_run_ends() {
+        let st = station(&Params::default());
+        let c = Continuous::of(&st);
+        let mut x = Continuous::states_of(&st);
+        let b = c.branches_at(0.0, &x).unwrap();
+        let floor = EXTENSION_VOLUME * st.config.gas.charge_volume;
+        let mut theta = st.config.stops.bump_angle;
+        while st.config.gas.volume(st.config.geometry.pose(theta).length) > floor / 2.0 {
+            theta -= 1e-3;
+            assert!(theta > -1.5, "no gas floor inside the arm's travel");
+        }
+        x[X_THETA] = theta;
+        let mut dx = [0.0; NX];
+        c.derivatives(0.0, &x, &b, &mut dx).unwrap();
+        assert!(dx.iter().all(|d| d.is_finite()));
+        let mut z = [0.0; NZ];
+        c.indicators(0.0, &x, &b, &mut z).unwrap();
+        assert!(z[7] < 0.0, "{z:?}");
+        assert!(c.exhausted(0.0, &x, &b).is_some());
+        assert!(c.exhausted(0.0, &Continuous::states_of(&st), &b).is_none());
     }
 }

@@ -45,6 +45,11 @@ pub fn vr(name: &str) -> u32 {
 
 impl Fmu {
     pub fn instantiate_with(name: &str, guid_text: &str) -> (fmi2Component, Box<Log>, Box<fmi2CallbackFunctions>) {
+        Self::instantiate_as(name, guid_text, 1)
+    }
+
+    /// Instantiate as fmuType 0 (model exchange) or 1 (co-simulation).
+    pub fn instantiate_as(name: &str, guid_text: &str, fmu_type: c_int) -> (fmi2Component, Box<Log>, Box<fmi2CallbackFunctions>) {
         let log: Box<Log> = Box::new(Mutex::new(vec![]));
         let callbacks = Box::new(fmi2CallbackFunctions {
             logger: Some(logger()),
@@ -55,7 +60,7 @@ impl Fmu {
         });
         let n = CString::new(name).unwrap();
         let g = CString::new(guid_text).unwrap();
-        let c = unsafe { fmi2Instantiate(n.as_ptr(), 1, g.as_ptr(), std::ptr::null(), &*callbacks, 0, 1) };
+        let c = unsafe { fmi2Instantiate(n.as_ptr(), fmu_type, g.as_ptr(), std::ptr::null(), &*callbacks, 0, 1) };
         (c, log, callbacks)
     }
 
@@ -63,6 +68,32 @@ impl Fmu {
         let (c, log, cb) = Self::instantiate_with("test", guid());
         assert!(!c.is_null());
         Fmu { c, log, _callbacks: cb }
+    }
+
+    /// A model-exchange instance.
+    pub fn new_me() -> Fmu {
+        let (c, log, cb) = Self::instantiate_as("test", guid(), 0);
+        assert!(!c.is_null());
+        Fmu { c, log, _callbacks: cb }
+    }
+
+    /// A model-exchange instance with parameters set, initialised at t = 0, after the
+    /// initial event update, in Continuous-Time Mode.
+    pub fn started_me(reals: &[(&str, f64)], ints: &[(&str, i32)]) -> Fmu {
+        let f = Fmu::new_me();
+        assert_eq!(f.setup(None, 0.0, None), OK);
+        for (n, v) in reals {
+            assert_eq!(f.set_real(n, *v), OK, "set {n}");
+        }
+        for (n, v) in ints {
+            assert_eq!(f.set_int(n, *v), OK, "set {n}");
+        }
+        assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
+        assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, OK, "{:?}", f.messages());
+        let mut info = EventInfo::default();
+        assert_eq!(unsafe { fmi2NewDiscreteStates(f.c, &mut info.0) }, OK);
+        assert_eq!(unsafe { fmi2EnterContinuousTimeMode(f.c) }, OK);
+        f
     }
 
     /// Instantiate, set parameters, initialise at t = 0 with a tolerance.
@@ -124,5 +155,21 @@ impl Fmu {
 impl Drop for Fmu {
     fn drop(&mut self) {
         unsafe { fmi2FreeInstance(self.c) }
+    }
+}
+
+/// fmi2EventInfo with a Default.
+pub struct EventInfo(pub fmi2EventInfo);
+
+impl Default for EventInfo {
+    fn default() -> Self {
+        EventInfo(fmi2EventInfo {
+            newDiscreteStatesNeeded: 0,
+            terminateSimulation: 0,
+            nominalsOfContinuousStatesChanged: 0,
+            valuesOfContinuousStatesChanged: 0,
+            nextEventTimeDefined: 0,
+            nextEventTime: 0.0,
+        })
     }
 }

@@ -1,0 +1,269 @@
+//! Model Exchange through the C ABI: every function in every state (FMI 2.0 §3.2.3, the
+//! model-exchange state table typed here from the standard), the interface check, bad
+//! arguments, FMU states, and an event-locating integration loop of the test's own.
+
+mod common;
+
+use common::*;
+use tracked_station::fmi::ffi::*;
+
+const NX: usize = 22;
+const NZ: usize = 8;
+
+/// States a test can reach: I instantiated, N initialization mode, V event mode,
+/// C continuous-time mode, T terminated, E error.
+const STATES: [char; 6] = ['I', 'N', 'V', 'C', 'T', 'E'];
+
+fn in_state(state: char) -> Fmu {
+    let f = match state {
+        'I' => Fmu::new_me(),
+        'N' => {
+            let f = Fmu::new_me();
+            assert_eq!(f.setup(None, 0.0, None), OK);
+            assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
+            f
+        }
+        _ => Fmu::started_me(&[], &[]),
+    };
+    match state {
+        'E' => assert_eq!(f.step(0.0, 0.01), ERROR, "a co-simulation call on a model-exchange instance"),
+        'V' => assert_eq!(unsafe { fmi2EnterEventMode(f.c) }, OK),
+        'T' => assert_eq!(unsafe { fmi2Terminate(f.c) }, OK),
+        _ => {}
+    }
+    f
+}
+
+type Call = fn(&Fmu) -> i32;
+
+/// Each function with valid arguments and the states in which FMI 2.0 allows it for model
+/// exchange.
+fn calls() -> Vec<(&'static str, &'static str, Call)> {
+    vec![
+        ("SetDebugLogging", "INVCTE", |f| unsafe { fmi2SetDebugLogging(f.c, 1, 0, std::ptr::null()) }),
+        ("SetupExperiment", "I", |f| f.setup(None, 0.0, None)),
+        ("EnterInitializationMode", "I", |f| unsafe { fmi2EnterInitializationMode(f.c) }),
+        ("ExitInitializationMode", "N", |f| unsafe { fmi2ExitInitializationMode(f.c) }),
+        ("Terminate", "VC", |f| unsafe { fmi2Terminate(f.c) }),
+        ("Reset", "INVCTE", |f| unsafe { fmi2Reset(f.c) }),
+        ("GetReal", "NVCTE", |f| {
+            let (r, mut v) = (vr("hull.z"), 0.0);
+            unsafe { fmi2GetReal(f.c, &r, 1, &mut v) }
+        }),
+        ("GetBoolean", "NVCTE", |f| {
+            let (r, mut v) = (vr("track.inContact"), 0);
+            unsafe { fmi2GetBoolean(f.c, &r, 1, &mut v) }
+        }),
+        ("SetReal", "INVC", |f| f.set_real("road.zIn", 0.0)),
+        ("SetInteger", "INV", |f| unsafe { fmi2SetInteger(f.c, std::ptr::null(), 0, std::ptr::null()) }),
+        ("GetFMUstate", "INVCTE", |f| {
+            let mut s: fmi2FMUstate = std::ptr::null_mut();
+            let r = unsafe { fmi2GetFMUstate(f.c, &mut s) };
+            if !s.is_null() {
+                unsafe { fmi2FreeFMUstate(f.c, &mut s) };
+            }
+            r
+        }),
+        ("EnterEventMode", "VC", |f| unsafe { fmi2EnterEventMode(f.c) }),
+        ("NewDiscreteStates", "V", |f| {
+            let mut e = EventInfo::default();
+            unsafe { fmi2NewDiscreteStates(f.c, &mut e.0) }
+        }),
+        ("EnterContinuousTimeMode", "V", |f| unsafe { fmi2EnterContinuousTimeMode(f.c) }),
+        ("CompletedIntegratorStep", "C", |f| {
+            let (mut a, mut b) = (1, 1);
+            unsafe { fmi2CompletedIntegratorStep(f.c, 1, &mut a, &mut b) }
+        }),
+        ("SetTime", "VC", |f| unsafe { fmi2SetTime(f.c, 0.0) }),
+        ("SetContinuousStates", "C", |f| {
+            let mut x = [0.0; NX];
+            unsafe { fmi2GetContinuousStates(f.c, x.as_mut_ptr(), NX) };
+            unsafe { fmi2SetContinuousStates(f.c, x.as_ptr(), NX) }
+        }),
+        ("GetDerivatives", "VCTE", |f| {
+            let mut dx = [0.0; NX];
+            unsafe { fmi2GetDerivatives(f.c, dx.as_mut_ptr(), NX) }
+        }),
+        ("GetEventIndicators", "NVCTE", |f| {
+            let mut z = [0.0; NZ];
+            unsafe { fmi2GetEventIndicators(f.c, z.as_mut_ptr(), NZ) }
+        }),
+        ("GetContinuousStates", "NVCTE", |f| {
+            let mut x = [0.0; NX];
+            unsafe { fmi2GetContinuousStates(f.c, x.as_mut_ptr(), NX) }
+        }),
+        ("GetNominalsOfContinuousStates", "IVCTE", |f| {
+            let mut x = [0.0; NX];
+            unsafe { fmi2GetNominalsOfContinuousStates(f.c, x.as_mut_ptr(), NX) }
+        }),
+        // co-simulation functions: never allowed on a model-exchange instance
+        ("DoStep", "", |f| f.step(0.0, 0.01)),
+        ("SetRealInputDerivatives", "", |f| {
+            let (r, o, v) = (vr("road.zIn"), 1, 0.0);
+            unsafe { fmi2SetRealInputDerivatives(f.c, &r, 1, &o, &v) }
+        }),
+        ("GetRealStatus", "", |f| {
+            let mut t = 0.0;
+            unsafe { fmi2GetRealStatus(f.c, 2, &mut t) }
+        }),
+    ]
+}
+
+#[test]
+fn every_function_in_every_model_exchange_state() {
+    let mut checked = 0;
+    for (name, allowed, call) in calls() {
+        for state in STATES {
+            let f = in_state(state);
+            let before = f.messages().len();
+            let status = call(&f);
+            let new: Vec<String> = f.messages()[before..].iter().map(|m| m.2.clone()).collect();
+            let refused = new.iter().any(|m| m.contains("illegal call") || m.contains("a co-simulation function"));
+            if allowed.contains(state) {
+                assert!(!refused, "fmi2{name} in state {state} must be allowed: {new:?}");
+                assert_eq!(status, OK, "fmi2{name} in {state}: {new:?}");
+            } else {
+                assert_eq!(status, ERROR, "fmi2{name} in state {state} must be refused");
+                assert!(refused, "fmi2{name} in state {state}: refused without the reason: {new:?}");
+            }
+            checked += 1;
+        }
+    }
+    assert_eq!(checked, 24 * 6);
+}
+
+#[test]
+fn model_exchange_functions_are_refused_on_a_co_simulation_instance() {
+    let f = Fmu::started(&[], &[], None);
+    let mut x = [0.0; NX];
+    assert_eq!(unsafe { fmi2GetContinuousStates(f.c, x.as_mut_ptr(), NX) }, ERROR);
+    assert!(f.last_message().contains("a model exchange function, called on a co-simulation instance"), "{}", f.last_message());
+    let f = Fmu::new();
+    assert_eq!(unsafe { fmi2GetNominalsOfContinuousStates(f.c, x.as_mut_ptr(), NX) }, ERROR);
+}
+
+#[test]
+fn wrong_sizes_and_non_finite_states_are_refused_and_change_nothing() {
+    let f = Fmu::started_me(&[], &[]);
+    let mut x = [0.0; NX];
+    assert_eq!(unsafe { fmi2GetContinuousStates(f.c, x.as_mut_ptr(), NX - 1) }, ERROR);
+    assert!(f.last_message().contains("nx = 21, but the FMU has 22"), "{}", f.last_message());
+    let f = Fmu::started_me(&[], &[]);
+    assert_eq!(unsafe { fmi2GetContinuousStates(f.c, x.as_mut_ptr(), NX) }, OK);
+    let mut bad = x;
+    bad[2] = f64::NAN;
+    assert_eq!(unsafe { fmi2SetContinuousStates(f.c, bad.as_ptr(), NX) }, DISCARD);
+    assert!(f.last_message().contains("state.arm.angle = NaN is not a finite number"), "{}", f.last_message());
+    let mut after = [0.0; NX];
+    assert_eq!(unsafe { fmi2GetContinuousStates(f.c, after.as_mut_ptr(), NX) }, OK);
+    assert_eq!(after.map(f64::to_bits), x.map(f64::to_bits), "the states are unchanged");
+    assert_eq!(unsafe { fmi2SetTime(f.c, f64::INFINITY) }, ERROR);
+    assert!(f.last_message().contains("time = inf is refused"), "{}", f.last_message());
+}
+
+/// The continuous states at initialisation are the static equilibrium: every derivative 0
+/// (to the static solve's rounding); the state variables read the same values as
+/// fmi2GetContinuousStates, and `der(...)` the same as fmi2GetDerivatives.
+#[test]
+fn states_and_derivatives_read_as_variables() {
+    let f = Fmu::started_me(&[], &[]);
+    let (mut x, mut dx) = ([0.0; NX], [0.0; NX]);
+    unsafe {
+        assert_eq!(fmi2GetContinuousStates(f.c, x.as_mut_ptr(), NX), OK);
+        assert_eq!(fmi2GetDerivatives(f.c, dx.as_mut_ptr(), NX), OK);
+    }
+    assert!(dx.iter().all(|d| d.abs() < 1e-6), "{dx:?}");
+    assert_eq!(f.real("state.arm.angle"), x[2]);
+    assert!((x[2] - 20.475f64.to_radians()).abs() < 1e-4, "SPEC §5's static angle");
+    assert_eq!(f.real("der(state.hull.v)"), dx[1]);
+}
+
+/// Explicit Euler with event location by the sign of the indicators, through the C ABI.
+fn integrate(f: &Fmu, t0: f64, t1: f64, h: f64, record: &mut Vec<u64>) -> f64 {
+    let (mut x, mut dx, mut z, mut pre) = ([0.0; NX], [0.0; NX], [0.0; NZ], [0.0; NZ]);
+    let mut t = t0;
+    unsafe {
+        fmi2GetContinuousStates(f.c, x.as_mut_ptr(), NX);
+        fmi2GetEventIndicators(f.c, pre.as_mut_ptr(), NZ);
+        while t < t1 - 1e-12 {
+            assert_eq!(fmi2GetDerivatives(f.c, dx.as_mut_ptr(), NX), OK);
+            for k in 0..NX {
+                x[k] += h * dx[k];
+            }
+            t += h;
+            assert_eq!(fmi2SetTime(f.c, t), OK);
+            assert_eq!(fmi2SetContinuousStates(f.c, x.as_ptr(), NX), OK);
+            assert_eq!(fmi2GetEventIndicators(f.c, z.as_mut_ptr(), NZ), OK);
+            if (0..NZ).any(|k| pre[k] > 0.0 && z[k] <= 0.0) {
+                assert_eq!(fmi2EnterEventMode(f.c), OK);
+                let mut e = EventInfo::default();
+                assert_eq!(fmi2NewDiscreteStates(f.c, &mut e.0), OK);
+                assert_eq!(e.0.newDiscreteStatesNeeded, 0, "one pass settles an event");
+                assert_eq!(fmi2EnterContinuousTimeMode(f.c), OK);
+                assert_eq!(fmi2GetEventIndicators(f.c, z.as_mut_ptr(), NZ), OK);
+                assert!(z.iter().all(|&v| v >= 0.0), "after the event every indicator is positive: {z:?}");
+            }
+            pre = z;
+            record.extend(x.iter().map(|v| v.to_bits()));
+        }
+    }
+    t
+}
+
+/// An FMU state saved mid-run, restored (directly and through serialization), continues
+/// bit for bit, across the lift-offs of the wheel-hop sine.
+#[test]
+fn fmu_state_round_trips_in_model_exchange() {
+    let f = Fmu::started_me(&[("road.wavelength", 0.365), ("road.amplitude", 0.02)], &[("road.profile", 1)]);
+    let mut first = vec![];
+    let t = integrate(&f, 0.0, 0.45, 1e-5, &mut first);
+    let mut saved: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(f.c, &mut saved) }, OK);
+    let mut size = 0;
+    assert_eq!(unsafe { fmi2SerializedFMUstateSize(f.c, saved, &mut size) }, OK);
+    let mut blob = vec![0 as fmi2Byte; size];
+    assert_eq!(unsafe { fmi2SerializeFMUstate(f.c, saved, blob.as_mut_ptr(), size) }, OK);
+    let (mut a, mut b, mut c) = (vec![], vec![], vec![]);
+    integrate(&f, t, t + 0.1, 1e-5, &mut a);
+    assert!(f.messages().iter().any(|m| m.2.contains("contact releases")), "the window holds a lift-off");
+    assert_eq!(unsafe { fmi2SetFMUstate(f.c, saved) }, OK);
+    integrate(&f, t, t + 0.1, 1e-5, &mut b);
+    let mut restored: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(unsafe { fmi2DeSerializeFMUstate(f.c, blob.as_ptr(), size, &mut restored) }, OK);
+    assert_eq!(unsafe { fmi2SetFMUstate(f.c, restored) }, OK);
+    integrate(&f, t, t + 0.1, 1e-5, &mut c);
+    assert!(a == b && b == c, "the continuation differs after a restore");
+    // a model-exchange state does not go into a co-simulation instance
+    let cs = Fmu::started(&[], &[], None);
+    let mut other: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(unsafe { fmi2DeSerializeFMUstate(cs.c, blob.as_ptr(), size, &mut other) }, OK);
+    assert_eq!(unsafe { fmi2SetFMUstate(cs.c, other) }, ERROR);
+    assert!(cs.last_message().contains("saved by a model exchange instance"), "{}", cs.last_message());
+    unsafe {
+        fmi2FreeFMUstate(f.c, &mut saved);
+        fmi2FreeFMUstate(f.c, &mut restored);
+        fmi2FreeFMUstate(cs.c, &mut other);
+    }
+}
+
+/// The time events are the road's features: the bump's start and end, then none.
+#[test]
+fn the_road_features_are_time_events() {
+    let f = Fmu::started_me(&[], &[]);
+    let mut e = EventInfo::default();
+    unsafe {
+        assert_eq!(fmi2EnterEventMode(f.c), OK);
+        assert_eq!(fmi2NewDiscreteStates(f.c, &mut e.0), OK);
+    }
+    assert_eq!((e.0.nextEventTimeDefined, e.0.nextEventTime), (1, 0.4), "the bump starts at 2 m / 5 m/s");
+    unsafe {
+        assert_eq!(fmi2SetTime(f.c, 0.4), OK);
+        assert_eq!(fmi2NewDiscreteStates(f.c, &mut e.0), OK);
+    }
+    assert!((e.0.nextEventTime - 0.6).abs() < 1e-15, "and ends 1 m later: {}", e.0.nextEventTime);
+    unsafe {
+        assert_eq!(fmi2SetTime(f.c, e.0.nextEventTime), OK);
+        assert_eq!(fmi2NewDiscreteStates(f.c, &mut e.0), OK);
+    }
+    assert_eq!(e.0.nextEventTimeDefined, 0);
+}
