@@ -146,7 +146,7 @@ def test_a_lift_off_is_three_events_and_each_is_located(fmu_path):
     cs = cs_run(params, duration, ["track.force"])
     airborne = cs["track.force"] == 0.0
     flights = int(np.sum(airborne[1:] & ~airborne[:-1]))
-    assert flights >= 5, "the case must lift off repeatedly"
+    assert flights >= 5, "the case must lift off repeatedly (15 flights measured)"
     events = log.state_events()
     assert len(events) == 3 * flights, (flights, events)
     assert sum("contact releases" in e for e in events) == flights
@@ -180,5 +180,6 @@ def test_explicit_euler_converges_at_first_order(fmu_path):
         every = int(round(1e-3 / h))
         errs.append(np.abs(r["hull.z"][::every] - ref["hull.z"]).max() / np.abs(ref["hull.z"]).max())
         assert np.isfinite(r["ride.awRms"]).all()
-    assert errs[1] < 2e-3, errs
+    # measured 3.1e-4 and 1.5e-4 of hull.z's peak
+    assert errs[1] < 6e-4, errs
     assert 1.6 < errs[0] / errs[1] < 2.4, f"first-order convergence: {errs}"
