@@ -45,8 +45,13 @@ pub fn page(platforms: &[&str]) -> String {
 <p>Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas
 suspension unit (HSU), after Banerjee, Balamurugan and Krishnakumar, <i>Ride dynamics mathematical
 model for a single station representation of tracked vehicle</i>, Journal of Terramechanics 53
-(2014) 47&ndash;58. FMI 2.0 co-simulation; all values in SI units (angles in rad, pressures in Pa,
-absolute).</p>
+(2014) 47&ndash;58. FMI 2.0 co-simulation and model exchange in one FMU; all values in SI units
+(angles in rad, pressures in Pa, absolute).</p>
+<p>Model exchange: 22 continuous states (<code>state.*</code>, with <code>der(state.*)</code>), 8 event
+indicators (contact and stops engaged and clipped, the damper's direction with a 1e-6 m/s
+hysteresis, the gas volume's floor at 1/1000 of the charge), and the road's features as time
+events. Between events the branches of the force laws are held; each event is logged under
+logEvents.</p>
 <h2>Model</h2>
 <ul>
 <li>Plane model, x forward, z up, positions relative to the road-arm pivot P. Hull vertical
