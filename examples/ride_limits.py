@@ -82,7 +82,9 @@ def main():
     print(f"wrote {out}")
     for k, name in CLASSES.items():
         over = speeds[results[k][:, 1] > 6.0]
-        print(f"class {name}: awRms {results[k][0, 0]:.2f}–{results[k][-1, 0]:.2f} m/s², absorbed power {results[k][0, 1]:.2f}–{results[k][-1, 1]:.1f} W; 6 W exceeded from {over[0] if len(over) else 'never'} m/s")
+        print(
+            f"class {name}: awRms {results[k][0, 0]:.2f}–{results[k][-1, 0]:.2f} m/s², absorbed power {results[k][0, 1]:.2f}–{results[k][-1, 1]:.1f} W; 6 W exceeded from {over[0] if len(over) else 'never'} m/s"
+        )
 
 
 if __name__ == "__main__":
