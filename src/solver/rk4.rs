@@ -89,4 +89,40 @@ mod tests {
         let order = (err(0.1) / err(0.05)).log2();
         assert!((order - 4.0).abs() < 0.25, "observed order {order}");
     }
+
+    struct Blowup;
+    impl OdeSystem<1> for Blowup {
+        type Error = ();
+        fn derivative(&self, t: f64, _y: &[f64; 1], dy: &mut [f64; 1]) -> Result<(), ()> {
+            dy[0] = if t > 0.25 { f64::INFINITY } else { 1.0 };
+            Ok(())
+        }
+    }
+
+    /// The bookkeeping the station relies on: four evaluations per step, one unit of
+    /// budget per step, the error's time.
+    #[test]
+    fn counts_steps_evaluations_and_budget() {
+        let (mut t, mut y, mut budget) = (0.0, [1.0], 100u64);
+        let mut steps = 0;
+        let n = rk4_advance(&Decay, &mut t, &mut y, 1.0, 0.1, &mut |_, _, _, _, _, _| steps += 1, &mut budget).unwrap();
+        assert_eq!((steps, n, budget), (10, 40, 90));
+        // budget exhausted: the steps taken so far are kept
+        let (mut t, mut y, mut budget) = (0.0, [1.0], 3u64);
+        assert_eq!(rk4_advance(&Decay, &mut t, &mut y, 1.0, 0.1, &mut |_, _, _, _, _, _| {}, &mut budget), Err(SolverError::Budget { t: 0.30000000000000004 }));
+        assert_eq!(budget, 0);
+        // a non-finite result is reported at the end of the step that made it
+        let (mut t, mut y) = (0.0, [1.0]);
+        let r = rk4_advance(&Blowup, &mut t, &mut y, 1.0, 0.1, &mut |_, _, _, _, _, _| {}, &mut u64::MAX.clone());
+        assert_eq!(r, Err(SolverError::NonFinite { t: 0.30000000000000004 }));
+        assert_eq!(t, 0.2, "the state is the last completed step's");
+    }
+
+    /// A step below the spacing of doubles at t is refused rather than taken forever.
+    #[test]
+    fn a_step_that_does_not_move_time_is_refused() {
+        let (mut t, mut y) = (1e6, [1.0]);
+        let r = rk4_advance(&Decay, &mut t, &mut y, 1e6 + 1.0, 1e-12, &mut |_, _, _, _, _, _| {}, &mut 1000u64.clone());
+        assert_eq!(r, Err(SolverError::StepTooSmall { t: 1e6, h: 1e-12 }));
+    }
 }
