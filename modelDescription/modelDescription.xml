@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TrackedStation" guid="{667eccbf-0419-c37a-4442-e0c06600e05f}" description="Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas suspension (after Banerjee, Balamurugan and Krishnakumar, J. Terramechanics 53, 2014)" generationTool="TrackedStation build_fmu 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="8">
+<fmiModelDescription fmiVersion="2.0" modelName="TrackedStation" guid="{c6b9b231-133d-fc98-67c5-f1e372e16705}" description="Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas suspension (after Banerjee, Balamurugan and Krishnakumar, J. Terramechanics 53, 2014)" generationTool="TrackedStation build_fmu 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="8">
   <ModelExchange modelIdentifier="TrackedStation" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="TrackedStation" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -99,6 +99,7 @@
         <Item name="sine" value="1" description="sine road"/>
         <Item name="bump" value="2" description="(1 - cos) bump"/>
         <Item name="random" value="3" description="ISO 8608 random road"/>
+        <Item name="halfRound" value="4" description="half-round obstacle of radius road.bumpHeight, met by the wheel&apos;s envelope"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="SolverMethod">
@@ -430,70 +431,76 @@
     <ScalarVariable name="state.ride.ap2Integral" valueReference="103" description="integral of the absorbed-power filter&apos;s output squared" causality="local" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.hull.z)" valueReference="104" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="road.rmsElevation" valueReference="104" description="random road: RMS elevation of its wavelengths up to 60 ft (18.288 m); &gt; 0 rescales the ISO 8608 spectrum to it and road.isoClass is ignored; 0 keeps the class" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.envelope" valueReference="105" description="the contact follows the geometric envelope of the road wheel (a disc of radius wheel.radius) over the profile rather than the point under its centre; halfRound always uses it" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.hull.z)" valueReference="106" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="83"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.hull.v)" valueReference="105" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.hull.v)" valueReference="107" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="84"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.arm.angle)" valueReference="106" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.arm.angle)" valueReference="108" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="85"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.arm.angularVelocity)" valueReference="107" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.arm.angularVelocity)" valueReference="109" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="86"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.unsprung.z)" valueReference="108" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.unsprung.z)" valueReference="110" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="87"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.unsprung.v)" valueReference="109" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.unsprung.v)" valueReference="111" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="88"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.energy.dissipated)" valueReference="110" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.energy.dissipated)" valueReference="112" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="W" derivative="89"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.energy.externalWork)" valueReference="111" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.energy.externalWork)" valueReference="113" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="W" derivative="90"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.ride.wk1.re)" valueReference="112" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.ride.wk1.re)" valueReference="114" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="91"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.ride.wk1.im)" valueReference="113" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.ride.wk1.im)" valueReference="115" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="92"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.ride.wk2.re)" valueReference="114" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.ride.wk2.re)" valueReference="116" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="93"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.ride.wk2.im)" valueReference="115" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.ride.wk2.im)" valueReference="117" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="94"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.ride.wk3.re)" valueReference="116" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.ride.wk3.re)" valueReference="118" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="95"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.ride.wk3.im)" valueReference="117" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.ride.wk3.im)" valueReference="119" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="96"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.ride.wk4.re)" valueReference="118" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.ride.wk4.re)" valueReference="120" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="97"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.ride.wk4.im)" valueReference="119" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.ride.wk4.im)" valueReference="121" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="98"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.ride.ap1)" valueReference="120" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.ride.ap1)" valueReference="122" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="99"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.ride.ap2.re)" valueReference="121" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.ride.ap2.re)" valueReference="123" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="100"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.ride.ap2.im)" valueReference="122" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.ride.ap2.im)" valueReference="124" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="101"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.ride.aw2Integral)" valueReference="123" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.ride.aw2Integral)" valueReference="125" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m2/s4" derivative="102"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.ride.aw4Integral)" valueReference="124" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.ride.aw4Integral)" valueReference="126" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m4/s8" derivative="103"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.ride.ap2Integral)" valueReference="125" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.ride.ap2Integral)" valueReference="127" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="W" derivative="104"/>
     </ScalarVariable>
   </ModelVariables>
@@ -529,28 +536,28 @@
       <Unknown index="82" dependencies="83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="105" dependencies="84" dependenciesKind="dependent"/>
-      <Unknown index="106" dependencies="43 44 45 46 47 83 84 85 86 87 88" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="107" dependencies="86" dependenciesKind="dependent"/>
+      <Unknown index="107" dependencies="84" dependenciesKind="dependent"/>
       <Unknown index="108" dependencies="43 44 45 46 47 83 84 85 86 87 88" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="109" dependencies="88" dependenciesKind="dependent"/>
+      <Unknown index="109" dependencies="86" dependenciesKind="dependent"/>
       <Unknown index="110" dependencies="43 44 45 46 47 83 84 85 86 87 88" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="111" dependencies="43 44 45 46 47 83 84 85 86 87 88" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="111" dependencies="88" dependenciesKind="dependent"/>
       <Unknown index="112" dependencies="43 44 45 46 47 83 84 85 86 87 88" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="113" dependencies="43 44 45 46 47 83 84 85 86 87 88 91 92" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="114" dependencies="43 44 45 46 47 83 84 85 86 87 88 91 92" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="115" dependencies="43 44 45 46 47 83 84 85 86 87 88 93 94" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="116" dependencies="43 44 45 46 47 83 84 85 86 87 88 93 94" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="117" dependencies="43 44 45 46 47 83 84 85 86 87 88 95 96" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="118" dependencies="43 44 45 46 47 83 84 85 86 87 88 95 96" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="119" dependencies="43 44 45 46 47 83 84 85 86 87 88 97 98" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="120" dependencies="43 44 45 46 47 83 84 85 86 87 88 97 98" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="121" dependencies="43 44 45 46 47 83 84 85 86 87 88 99" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="122" dependencies="43 44 45 46 47 83 84 85 86 87 88 100 101" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="123" dependencies="43 44 45 46 47 83 84 85 86 87 88 100 101" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="124" dependencies="91 92 93 94 95 96 97 98" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="125" dependencies="91 92 93 94 95 96 97 98" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="126" dependencies="99 100 101" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="113" dependencies="43 44 45 46 47 83 84 85 86 87 88" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="114" dependencies="43 44 45 46 47 83 84 85 86 87 88" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="115" dependencies="43 44 45 46 47 83 84 85 86 87 88 91 92" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="116" dependencies="43 44 45 46 47 83 84 85 86 87 88 91 92" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="117" dependencies="43 44 45 46 47 83 84 85 86 87 88 93 94" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="118" dependencies="43 44 45 46 47 83 84 85 86 87 88 93 94" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="119" dependencies="43 44 45 46 47 83 84 85 86 87 88 95 96" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="120" dependencies="43 44 45 46 47 83 84 85 86 87 88 95 96" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="121" dependencies="43 44 45 46 47 83 84 85 86 87 88 97 98" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="122" dependencies="43 44 45 46 47 83 84 85 86 87 88 97 98" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="123" dependencies="43 44 45 46 47 83 84 85 86 87 88 99" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="124" dependencies="43 44 45 46 47 83 84 85 86 87 88 100 101" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="125" dependencies="43 44 45 46 47 83 84 85 86 87 88 100 101" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="126" dependencies="91 92 93 94 95 96 97 98" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="127" dependencies="91 92 93 94 95 96 97 98" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="128" dependencies="99 100 101" dependenciesKind="dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="48"/>
@@ -610,8 +617,6 @@
       <Unknown index="102"/>
       <Unknown index="103"/>
       <Unknown index="104"/>
-      <Unknown index="105"/>
-      <Unknown index="106"/>
       <Unknown index="107"/>
       <Unknown index="108"/>
       <Unknown index="109"/>
@@ -632,6 +637,8 @@
       <Unknown index="124"/>
       <Unknown index="125"/>
       <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -28,6 +28,7 @@ fn params_of(parameters: &serde_json::Map<String, serde_json::Value>) -> Params 
         match v.kind {
             Kind::RealParameter { set, .. } => set(&mut p, x),
             Kind::IntegerParameter { set, .. } | Kind::EnumParameter { set, .. } => set(&mut p, x as i32),
+            Kind::BooleanParameter { set, .. } => set(&mut p, x != 0.0),
             _ => panic!("{name} is not a parameter"),
         }
     }

@@ -514,7 +514,7 @@ fn road_profiles_are_the_spec_formulas() {
     use tracked_station::physics::random_road::RandomRoad;
     use tracked_station::physics::road::{Road, RoadInput, MAX_STEP};
     let (v, start, offset, a, lambda, h, len) = (4.0, 3.0, 0.7, 0.04, 2.5, 0.12, 1.6);
-    let road = |profile| Road { profile, speed: v, start, offset, amplitude: a, wavelength: lambda, bump_height: h, bump_length: len };
+    let road = |profile| Road { profile, speed: v, start, offset, amplitude: a, wavelength: lambda, bump_height: h, bump_length: len, wheel_radius: 0.35, envelope: false };
     let input = RoadInput::default();
     let random = RandomRoad::new(5, 11);
     let close = |x: f64, y: f64, what: &str, t: f64| assert!((x - y).abs() <= 1e-12 * y.abs().max(1e-3), "{what} at t = {t}: {x} vs {y}");
@@ -591,4 +591,49 @@ fn static_search_domain_against_a_brute_force_walk() {
         assert!(lo < c.stops.bump_angle && hi > c.stops.rebound_angle, "{name}: the stops lie inside the domain");
         assert_eq!(static_angle(&c.geometry, &c.gas, &c.stops, &c.inertia, c.g), Ok(c.statics.arm_angle), "{name}");
     }
+}
+
+/// `road.rmsElevation` (SPEC §12): the generated profile's harmonics with wavelengths up to
+/// 60 ft have the RMS set. Measured from the profile itself: its samples over two periods of
+/// the harmonic comb (L = 2/Δn, over which the harmonics are orthogonal) projected on each
+/// of SPEC §7's frequencies n_i, which gives each harmonic's amplitude independently of how
+/// the road computes it.
+#[test]
+fn the_rms_elevation_is_the_profiles() {
+    use tracked_station::physics::random_road::RandomRoad;
+    let dn: f64 = (5.0 - 0.05) / 500.0;
+    let length = 2.0 / dn;
+    let ds: f64 = 0.01;
+    let n_samples = (length / ds).round() as usize;
+    for (rms, seed) in [(0.0254, 1), (0.0762, 7), (0.1016, -3)] {
+        let p = Params { road_profile: 3, road_rms_elevation: rms, road_seed: seed, road_iso_class: 1, ..Params::default() };
+        let road = RandomRoad::for_params(&p);
+        // past the 1 m fade-in
+        let z: Vec<f64> = (0..n_samples).map(|k| road.at(5.0 + k as f64 * ds).0).collect();
+        let mut short = 0.0;
+        let mut all = 0.0;
+        for i in 0..500 {
+            let n = 0.05 + (i as f64 + 0.5) * dn;
+            let w = 2.0 * std::f64::consts::PI * n;
+            let (mut c, mut s) = (0.0, 0.0);
+            for (k, zk) in z.iter().enumerate() {
+                let x = 5.0 + k as f64 * ds;
+                c += zk * (w * x).cos();
+                s += zk * (w * x).sin();
+            }
+            let amplitude2 = (2.0 * c / n_samples as f64).powi(2) + (2.0 * s / n_samples as f64).powi(2);
+            all += amplitude2 / 2.0;
+            if n >= 1.0 / 18.288 {
+                short += amplitude2 / 2.0;
+            }
+        }
+        let measured = short.sqrt();
+        assert!((measured - rms).abs() < 5e-3 * rms, "rmsElevation {rms}: the profile's 60-ft RMS is {measured}");
+        // SPEC §7's band starts at 0.05 cycles/m: its first harmonic, n_0 = 0.05495, has an
+        // 18.20 m wavelength, inside 60 ft, so the whole profile counts
+        assert!((all.sqrt() - measured).abs() < 1e-12 * rms, "{} {measured}", all.sqrt());
+    }
+    // 0 keeps the class: class 4's level
+    let p = Params { road_profile: 3, ..Params::default() };
+    assert_eq!(RandomRoad::for_params(&p), RandomRoad::new(4, 1));
 }

@@ -207,13 +207,14 @@ fn every_parameter_rule_is_refused_through_the_abi() {
         ("hull.mass", 1e9, "must lie in [1, 1e6] kg"),
         ("arm.length", 3e-311, "must lie in [0.001, 10] m"),
         ("solver.relTol", 0.5, "must lie in [1e-12, 0.01]"),
+        ("road.rmsElevation", -0.01, "must lie in [0, 10] m"),
     ];
     let ints: Vec<(&str, i32, &str)> = vec![
         ("road.isoClass", 0, "1…8"),
         ("road.isoClass", 9, "1…8"),
         ("model", 3, "trailingArm"),
         ("coupling", 0, "freeHull"),
-        ("road.profile", 4, "random"),
+        ("road.profile", 5, "halfRound (4)"),
         ("solver.method", 5, "fixedStep"),
     ];
     let check = |f: &Fmu, name: &str, shown: String, rule: &str, extra: &dyn Fn(&Fmu)| {
@@ -237,6 +238,16 @@ fn every_parameter_rule_is_refused_through_the_abi() {
     for (name, v, rule) in ints {
         check(&f, name, format!("{v}"), rule, &|f| assert_eq!(f.set_int(name, v), OK));
     }
+    // rules between parameters of the additions of SPEC §12
+    check(&f, "road.bumpHeight", "-0.1".into(), "the half-round's radius must be > 0 m", &|f| {
+        assert_eq!(f.set_int("road.profile", 4), OK);
+        assert_eq!(f.set_real("road.bumpHeight", -0.1), OK);
+    });
+    check(&f, "wheel.envelope", "1".into(), "needs a built-in profile", &|f| {
+        assert_eq!(f.set_int("road.profile", 0), OK);
+        let (r, v) = (vr("wheel.envelope"), 1);
+        assert_eq!(unsafe { fmi2SetBoolean(f.c, &r, 1, &v) }, OK);
+    });
     // a tolerance ≤ 0 given to fmi2SetupExperiment
     assert_eq!(f.setup(Some(-1e-6), 0.0, None), ERROR);
     assert!(f.last_message().contains("tolerance"));

@@ -32,7 +32,14 @@ def test_every_spec_variable_is_declared_with_its_causality(fmu_path):
         if line.strip() and not line.startswith("#"):
             name, causality = line.split()
             expected.append((name, causality))
-    assert len(expected) > 80 and len(declared) == len(expected), "the FMU declares exactly the variables of SPEC §10"
+    # beyond SPEC's variables, only Model Exchange's continuous states and their derivatives
+    # (locals, docs/model.md §10)
+    states = [n for n in declared if n.startswith("state.")]
+    derivatives = [n for n in declared if n.startswith("der(state.")]
+    assert len(states) == len(derivatives) == md.numberOfContinuousStates == 22
+    assert all(declared[n] == "local" for n in states + derivatives)
+    assert sorted(derivatives) == sorted(f"der({n})" for n in states)
+    assert len(expected) > 80 and len(declared) - 2 * len(states) == len(expected), "the FMU declares exactly the variables of SPEC §10 and §12"
     for name, causality in expected:
         assert name in declared, f"{name} missing"
         assert declared[name] == causality, f"{name}: {declared[name]} != {causality}"

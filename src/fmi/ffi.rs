@@ -461,13 +461,7 @@ pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueRe
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: size_t, value: *const fmi2Boolean) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe {
-        call(c, Function::SetBoolean, |inst| {
-            let vrs = slice(vr, nvr, "vr[]")?;
-            slice(value, nvr, "value[]")?;
-            ok(inst.set_boolean(vrs))
-        })
-    }
+    unsafe { call(c, Function::SetBoolean, |inst| ok(inst.set_boolean(slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?))) }
 }
 
 /// # Safety

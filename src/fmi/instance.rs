@@ -575,12 +575,16 @@ impl Instance {
         let mut outputs: Option<Outputs> = None;
         for (k, &vr) in vrs.iter().enumerate() {
             let v = Self::variable(vr, BaseType::Boolean, "fmi2GetBoolean")?;
-            if let Kind::BooleanOutput(get) = v.kind {
-                if outputs.is_none() {
-                    outputs = Some(self.outputs(Needs::FORCES)?);
+            values[k] = match v.kind {
+                Kind::BooleanOutput(get) => {
+                    if outputs.is_none() {
+                        outputs = Some(self.outputs(Needs::FORCES)?);
+                    }
+                    get(outputs.as_ref().expect("set above")) as i32
                 }
-                values[k] = get(outputs.as_ref().expect("set above")) as i32;
-            }
+                Kind::BooleanParameter { get, .. } => get(&self.core.params) as i32,
+                _ => unreachable!("type checked"),
+            };
         }
         Ok(())
     }
@@ -616,7 +620,7 @@ impl Instance {
         for &vr in vrs {
             let v = Self::variable(vr, want, call)?;
             match v.kind {
-                Kind::RealParameter { .. } | Kind::IntegerParameter { .. } | Kind::EnumParameter { .. } => self.check_fixed(v)?,
+                Kind::RealParameter { .. } | Kind::IntegerParameter { .. } | Kind::EnumParameter { .. } | Kind::BooleanParameter { .. } => self.check_fixed(v)?,
                 Kind::RealInput { .. } => {}
                 _ => return Err(error(format!("{} is {} and cannot be set", v.name, article(v.causality())))),
             }
@@ -669,14 +673,16 @@ impl Instance {
         Ok(())
     }
 
-    pub fn set_boolean(&mut self, vrs: &[u32]) -> Result<(), Failure> {
-        match vrs.first() {
-            None => Ok(()),
-            Some(&vr) => {
-                let v = Self::variable(vr, BaseType::Boolean, "fmi2SetBoolean")?;
-                Err(error(format!("{} is an output and cannot be set", v.name)))
+    /// fmi2Boolean values: 0 is false, anything else true (FMI 2.0 §2.1.2).
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Failure> {
+        self.check_settable(vrs, BaseType::Boolean, "fmi2SetBoolean")?;
+        for (&vr, &x) in vrs.iter().zip(values) {
+            if let Kind::BooleanParameter { set, .. } = Self::variable(vr, BaseType::Boolean, "fmi2SetBoolean")?.kind {
+                set(&mut self.core.params, x != 0);
+                self.core.station = None;
             }
         }
+        Ok(())
     }
 
     pub fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Result<Status, Failure> {

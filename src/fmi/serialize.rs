@@ -21,9 +21,9 @@ use crate::physics::Params;
 use crate::solver::{Dopri5, StepStats};
 
 const MAGIC: &[u8; 8] = b"TSFMUST\0";
-/// The serialized format's version (7: the interface, and Model Exchange's states and
-/// branches).
-pub const VERSION: u32 = 7;
+/// The serialized format's version (8: the interface, Model Exchange's states and branches,
+/// road.rmsElevation and wheel.envelope).
+pub const VERSION: u32 = 8;
 const HEADER: usize = 8 + 4 + 8 + 38;
 
 fn fnv1a(bytes: &[u8]) -> u64 {
@@ -124,6 +124,7 @@ pub fn encode(s: &Snapshot) -> Vec<u8> {
         match v.kind {
             Kind::RealParameter { get, .. } => o.f64(get(&s.params)),
             Kind::IntegerParameter { get, .. } | Kind::EnumParameter { get, .. } => o.i32(get(&s.params)),
+            Kind::BooleanParameter { get, .. } => o.bool(get(&s.params)),
             Kind::RealInput { get, .. } => o.f64(get(&s.inputs)),
             _ => {}
         }
@@ -228,6 +229,7 @@ pub fn decode(bytes: &[u8]) -> Result<Snapshot, String> {
         match v.kind {
             Kind::RealParameter { set, .. } => set(&mut params, r.f64()?),
             Kind::IntegerParameter { set, .. } | Kind::EnumParameter { set, .. } => set(&mut params, r.i32()?),
+            Kind::BooleanParameter { set, .. } => set(&mut params, r.bool()?),
             Kind::RealInput { set, .. } => set(&mut inputs, r.f64()?),
             _ => {}
         }
@@ -306,7 +308,7 @@ pub fn decode(bytes: &[u8]) -> Result<Snapshot, String> {
             return Err("random-road table inconsistent with road.profile".into());
         }
         // the table is a pure function of class and seed: rebuilt, not stored
-        let random = has_random.then(|| Box::new(RandomRoad::new(params.road_iso_class, params.road_seed)));
+        let random = has_random.then(|| Box::new(RandomRoad::for_params(&params)));
         let audit0 = r.f64()?;
         let dissipated = r.f64()?;
         let station = Station { config, inputs: st_inputs, start_time: st_start, time, t_int, y, solver, fixed_step, evaluations, random, ride, audit0, dissipated };

@@ -24,6 +24,10 @@ pub enum Kind {
         set: fn(&mut Params, i32),
         declared_type: &'static str,
     },
+    BooleanParameter {
+        get: fn(&Params) -> bool,
+        set: fn(&mut Params, bool),
+    },
     RealInput {
         get: fn(&Inputs) -> f64,
         set: fn(&mut Inputs, f64),
@@ -69,13 +73,13 @@ impl Variable {
         match self.kind {
             Kind::RealParameter { .. } | Kind::RealInput { .. } | Kind::RealCalculated(_) | Kind::RealOutput(_) | Kind::RealState(_) | Kind::RealDerivative(_) => BaseType::Real,
             Kind::IntegerParameter { .. } | Kind::EnumParameter { .. } => BaseType::Integer,
-            Kind::BooleanOutput(_) => BaseType::Boolean,
+            Kind::BooleanOutput(_) | Kind::BooleanParameter { .. } => BaseType::Boolean,
         }
     }
 
     pub fn causality(&self) -> &'static str {
         match self.kind {
-            Kind::RealParameter { .. } | Kind::IntegerParameter { .. } | Kind::EnumParameter { .. } => "parameter",
+            Kind::RealParameter { .. } | Kind::IntegerParameter { .. } | Kind::EnumParameter { .. } | Kind::BooleanParameter { .. } => "parameter",
             Kind::RealInput { .. } => "input",
             Kind::RealCalculated(_) => "calculatedParameter",
             Kind::RealOutput(_) | Kind::BooleanOutput(_) => "output",
@@ -85,7 +89,7 @@ impl Variable {
 
     pub fn variability(&self) -> &'static str {
         match self.kind {
-            Kind::RealParameter { .. } | Kind::IntegerParameter { .. } | Kind::EnumParameter { .. } | Kind::RealCalculated(_) => "fixed",
+            Kind::RealParameter { .. } | Kind::IntegerParameter { .. } | Kind::EnumParameter { .. } | Kind::BooleanParameter { .. } | Kind::RealCalculated(_) => "fixed",
             Kind::RealInput { .. } | Kind::RealOutput(_) | Kind::RealState(_) | Kind::RealDerivative(_) => "continuous",
             // FMI 2.0 allows no continuous Boolean
             Kind::BooleanOutput(_) => "discrete",
@@ -96,7 +100,7 @@ impl Variable {
     /// calculated parameters and outputs; inputs take none.
     pub fn initial(&self) -> Option<&'static str> {
         match self.kind {
-            Kind::RealParameter { .. } | Kind::IntegerParameter { .. } | Kind::EnumParameter { .. } => Some("exact"),
+            Kind::RealParameter { .. } | Kind::IntegerParameter { .. } | Kind::EnumParameter { .. } | Kind::BooleanParameter { .. } => Some("exact"),
             Kind::RealInput { .. } => None,
             _ => Some("calculated"),
         }
@@ -110,6 +114,7 @@ impl Variable {
             Kind::RealParameter { get, .. } => Some(real_text(get(&p))),
             Kind::IntegerParameter { get, .. } | Kind::EnumParameter { get, .. } => Some(get(&p).to_string()),
             Kind::RealInput { get, .. } => Some(real_text(get(&i))),
+            Kind::BooleanParameter { get, .. } => Some(get(&p).to_string()),
             _ => None,
         }
     }
@@ -405,6 +410,19 @@ pub static VARIABLES: &[Variable] = &[
     state!(19),
     state!(20),
     state!(21),
+    real_param!("road.rmsElevation", road_rms_elevation, Some("m"), None, "random road: RMS elevation of its wavelengths up to 60 ft (18.288 m); > 0 rescales the ISO 8608 spectrum to it and road.isoClass is ignored; 0 keeps the class"),
+    Variable {
+        name: "wheel.envelope",
+        kind: Kind::BooleanParameter { get: |p| p.wheel_envelope, set: |p, v| p.wheel_envelope = v },
+        unit: None,
+        display_unit: None,
+        description: "the contact follows the geometric envelope of the road wheel (a disc of radius wheel.radius) over the profile rather than the point under its centre; halfRound always uses it",
+        depends_on: &[],
+        min: None,
+        max: None,
+        needs: Needs::NONE,
+        state: None,
+    },
     derivative!(0, "der(state.hull.z)"),
     derivative!(1, "der(state.hull.v)"),
     derivative!(2, "der(state.arm.angle)"),
@@ -436,7 +454,16 @@ pub type EnumItems = &'static [(&'static str, i32, &'static str)];
 pub static ENUMERATIONS: &[(&str, EnumItems)] = &[
     ("Model", &[("trailingArm", 1, "2-DOF model on the real trailing-arm kinematics"), ("equivalentVertical", 2, "2-DOF quarter vehicle with the equivalent vertical spring")]),
     ("Coupling", &[("freeHull", 1, "hull vertical motion is a state"), ("hullDriven", 2, "hull motion at the pivot is an input")]),
-    ("RoadProfile", &[("input", 0, "road.zIn"), ("sine", 1, "sine road"), ("bump", 2, "(1 - cos) bump"), ("random", 3, "ISO 8608 random road")]),
+    (
+        "RoadProfile",
+        &[
+            ("input", 0, "road.zIn"),
+            ("sine", 1, "sine road"),
+            ("bump", 2, "(1 - cos) bump"),
+            ("random", 3, "ISO 8608 random road"),
+            ("halfRound", 4, "half-round obstacle of radius road.bumpHeight, met by the wheel's envelope"),
+        ],
+    ),
     ("SolverMethod", &[("adaptive", 1, "error-controlled Dormand-Prince 5(4)"), ("fixedStep", 2, "classical RK4 at solver.fixedStep")]),
 ];
 

@@ -51,8 +51,9 @@
 //! a force error of at most |c_bump − c_rebound|·ε. The damper force is continuous at the
 //! switch (only its slope changes), so this is no jump.
 //!
-//! Road features (the start of a sine or a bump, the end of a bump) are time events. The
-//! random road starts with a smooth fade-in and needs none.
+//! Road features (the start of a sine, a bump or a half-round, the end of a bump or a
+//! half-round, at the ends of the envelope when it is on) are time events. The random road
+//! starts with a smooth fade-in and needs none.
 
 use super::branch::{Branches, Clipped};
 use super::gas_spring::EXTENSION_VOLUME;
@@ -480,12 +481,13 @@ impl<'a> Continuous<'a> {
         self.config.outputs_at(&self.instant(t, Some(b)), &y, ride, x[X_DISS], needs)
     }
 
-    /// The next road feature after t (s), a time event: the start of a sine or a bump, the
-    /// end of a bump.
+    /// The next road feature after t (s), a time event: the start of a sine, a bump or a
+    /// half-round (of its envelope, with the wheel's envelope on), the end of a bump or a
+    /// half-round.
     pub fn next_time_event(&self, t: f64) -> Option<f64> {
         let road = &self.config.road;
         match road.profile {
-            RoadProfile::Sine | RoadProfile::Bump => Some(road.segment(t).1).filter(|tb| tb.is_finite()),
+            RoadProfile::Sine | RoadProfile::Bump | RoadProfile::HalfRound => Some(road.segment(t).1).filter(|tb| tb.is_finite()),
             RoadProfile::Random | RoadProfile::Input => None,
         }
     }

@@ -31,6 +31,7 @@ pub enum RoadProfile {
     Sine = 1,
     Bump = 2,
     Random = 3,
+    HalfRound = 4,
 }
 
 /// Integration method (SPEC §10, `solver.method`).
@@ -80,6 +81,10 @@ pub struct Params {
     pub road_bump_length: f64,
     pub road_iso_class: i32,
     pub road_seed: i32,
+    /// RMS elevation of the random road's wavelengths up to 60 ft (m); 0: the class sets it
+    pub road_rms_elevation: f64,
+    /// the contact follows the wheel's geometric envelope of the profile
+    pub wheel_envelope: bool,
     pub init_hull_offset: f64,
     pub init_hull_velocity: f64,
     pub solver_method: i32,
@@ -128,6 +133,8 @@ impl Default for Params {
             road_bump_length: 1.0,
             road_iso_class: 4,
             road_seed: 1,
+            road_rms_elevation: 0.0,
+            wheel_envelope: false,
             init_hull_offset: 0.0,
             init_hull_velocity: 0.0,
             solver_method: SolverMethod::Adaptive as i32,
@@ -229,7 +236,7 @@ pub const MIN_STEP_ULPS: f64 = 1024.0;
 /// is refused. Units as the variable table's (SI). The solver's two settings are held to
 /// their ranges only where their solver runs (`validate`). modelDescription.xml declares
 /// these ranges as the variables' min and max.
-pub const RANGES: [(&str, f64, f64, &str); 35] = [
+pub const RANGES: [(&str, f64, f64, &str); 36] = [
     ("hull.mass", 1.0, 1e6, "kg"),
     ("wheel.mass", 0.1, 1e5, "kg"),
     ("wheel.radius", 1e-3, 10.0, "m"),
@@ -261,6 +268,7 @@ pub const RANGES: [(&str, f64, f64, &str); 35] = [
     ("road.wavelength", 1e-3, 1e6, "m"),
     ("road.bumpHeight", -10.0, 10.0, "m"),
     ("road.bumpLength", 1e-3, 1e6, "m"),
+    ("road.rmsElevation", 0.0, 10.0, "m"),
     ("init.hullOffset", -10.0, 10.0, "m"),
     ("init.hullVelocity", -100.0, 100.0, "m/s"),
     ("solver.relTol", REL_TOL_RANGE.0, REL_TOL_RANGE.1, ""),
@@ -307,7 +315,7 @@ pub struct Modes {
 
 impl Params {
     /// Every real parameter with its SPEC name, for the finiteness check.
-    fn reals(&self) -> [(&'static str, f64); 36] {
+    fn reals(&self) -> [(&'static str, f64); 37] {
         [
             ("hull.mass", self.hull_mass),
             ("wheel.mass", self.wheel_mass),
@@ -341,6 +349,7 @@ impl Params {
             ("road.wavelength", self.road_wavelength),
             ("road.bumpHeight", self.road_bump_height),
             ("road.bumpLength", self.road_bump_length),
+            ("road.rmsElevation", self.road_rms_elevation),
             ("init.hullOffset", self.init_hull_offset),
             ("init.hullVelocity", self.init_hull_velocity),
             ("solver.relTol", self.solver_rel_tol),
@@ -457,11 +466,18 @@ impl Params {
             1 => Some(RoadProfile::Sine),
             2 => Some(RoadProfile::Bump),
             3 => Some(RoadProfile::Random),
+            4 => Some(RoadProfile::HalfRound),
             v => {
-                bad(refuse("road.profile", v as f64, "must be input (0), sine (1), bump (2) or random (3)"));
+                bad(refuse("road.profile", v as f64, "must be input (0), sine (1), bump (2), random (3) or halfRound (4)"));
                 None
             }
         };
+        if road == Some(RoadProfile::HalfRound) && !(self.road_bump_height > 0.0) {
+            bad(refuse("road.bumpHeight", self.road_bump_height, "the half-round's radius must be > 0 m (road.profile = halfRound)"));
+        }
+        if road == Some(RoadProfile::Input) && self.wheel_envelope {
+            bad(refuse("wheel.envelope", 1.0, "needs a built-in profile: the road ahead of road.zIn is not known (road.profile = input)"));
+        }
         let solver = match self.solver_method {
             1 => Some(SolverMethod::Adaptive),
             2 => Some(SolverMethod::FixedStep),

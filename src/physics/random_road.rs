@@ -49,6 +49,24 @@ pub fn class_psd(class: i32) -> f64 {
     (1..class).fold(16e-6, |g, _| g * 4.0)
 }
 
+/// The longest wavelength the RMS elevation counts (60 ft, the US Army WES detrending), m.
+pub const RMS_WAVELENGTH: f64 = 18.288;
+
+/// The level G_d(n0) (m³) at which the harmonics with wavelengths up to 60 ft have the RMS
+/// `rms` (m): `rms² = Σ a_i²/2 = Σ G_d(n_i)·Δn` over n_i ≥ 1/18.288 cycles/m (SPEC §12).
+pub fn level_for_rms(rms: f64) -> f64 {
+    let dn = (N_MAX - N_MIN) / HARMONICS as f64;
+    let shape: f64 = (0..HARMONICS)
+        .map(|i| N_MIN + (i as f64 + 0.5) * dn)
+        .filter(|&n| n >= 1.0 / RMS_WAVELENGTH)
+        .map(|n| {
+            let ratio = n / N0;
+            dn / (ratio * ratio)
+        })
+        .sum();
+    rms * rms / shape
+}
+
 /// The road's harmonics and the periodic node tables of its sum.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RandomRoad {
@@ -84,10 +102,22 @@ fn phases(theta: f64, out: &mut [(f64, f64)]) {
 }
 
 impl RandomRoad {
-    #[allow(clippy::needless_range_loop)] // four arrays indexed by the harmonic in step
+    /// The road of ISO 8608 class `class` (1…8).
     pub fn new(class: i32, seed: i32) -> Self {
+        Self::with_level(class_psd(class), seed)
+    }
+
+    /// The road a station's parameters describe: its class, or the level its
+    /// `road.rmsElevation` asks for when that is > 0.
+    pub fn for_params(p: &super::Params) -> Self {
+        let level = if p.road_rms_elevation > 0.0 { level_for_rms(p.road_rms_elevation) } else { class_psd(p.road_iso_class) };
+        Self::with_level(level, p.road_seed)
+    }
+
+    /// The road with spectrum level G_d(n0) = `g0` (m³).
+    #[allow(clippy::needless_range_loop)] // four arrays indexed by the harmonic in step
+    pub fn with_level(g0: f64, seed: i32) -> Self {
         let dn = (N_MAX - N_MIN) / HARMONICS as f64;
-        let g0 = class_psd(class);
         let mut state = seed as i64 as u64;
         let mut r = RandomRoad {
             amplitude: [0.0; HARMONICS],

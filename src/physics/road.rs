@@ -4,8 +4,23 @@
 //! `s = v·t + road.offset − road.start`, and `z_r = 0` while s < 0.
 //! - sine: `z_r = a·sin(2π·s/λ)`
 //! - bump: `z_r = ½·h·(1 − cos(2π·s/b))` for s ≤ b, then 0
+//! - halfRound (SPEC §12): a half-round of radius h, `z_r = √(h² − (s − h)²)` for 0 ≤ s ≤ 2h
 //!
 //! The rate is `ż_r = v·dz_r/ds`, exact.
+//!
+//! The wheel's envelope (SPEC §12, `wheel.envelope`; always for halfRound): the road wheel is
+//! a disc of radius R, which meets a short obstacle ahead of or behind its centre, not
+//! below it. The height the contact sees is then the envelope
+//! `z_e(x) = max_{|u − x| ≤ R} [z_r(u) + √(R² − (u − x)²)] − R`: the lowest wheel-centre
+//! height, less R, that keeps the disc above the profile. Its slope, by the envelope
+//! theorem, is `dz_e/dx = (u* − x)/√(R² − (u* − x)²)` at the maximising u*. Over the
+//! half-round the disc rolls on a circle of radius R + h about the obstacle's centre, in
+//! closed form: `z_e = √((R + h)² − (x − h)²) − R` while that is > 0, which starts
+//! `√(h² + 2·R·h)` before the obstacle's centre, ahead of its leading edge. For the other
+//! profiles the maximum is found numerically (`ENVELOPE_SAMPLES` samples of the window,
+//! then a golden-section search about the best). Still simplified: the track's own
+//! bridging between road wheels, its tension and its pads are not modelled; the disc is
+//! rigid, and the contact's stiffness acts along the vertical.
 //!
 //! The `input` profile is not gated by `s`: it is the importer's signal, `road.zIn`,
 //! extended linearly with the derivative given by fmi2SetRealInputDerivatives when set.
@@ -28,7 +43,14 @@ pub struct Road {
     pub wavelength: f64,
     pub bump_height: f64,
     pub bump_length: f64,
+    /// R, for the envelope
+    pub wheel_radius: f64,
+    /// the contact sees the wheel's envelope of the profile
+    pub envelope: bool,
 }
+
+/// Samples of the window |u − x| ≤ R before the golden-section search of the envelope.
+pub const ENVELOPE_SAMPLES: usize = 48;
 
 /// The importer's road signal (profile `input`).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -44,42 +66,114 @@ pub struct RoadInput {
 }
 
 impl Road {
-    /// Ground height and its rate at time t (m, m/s). `random` is the tabulated random
-    /// road, present when the profile is random.
+    /// Ground height and its rate at time t (m, m/s): the profile's, or its envelope's.
+    /// `random` is the tabulated random road, present when the profile is random.
     #[inline]
     pub fn at(&self, t: f64, input: &RoadInput, random: Option<&RandomRoad>) -> (f64, f64) {
-        match self.profile {
-            RoadProfile::Input => match input.derivative {
+        if self.profile == RoadProfile::Input {
+            return match input.derivative {
                 Some(d) => (input.z + d * (t - input.since), d),
                 None => (input.z, input.dz),
-            },
+            };
+        }
+        let s = self.distance(t);
+        let (z, slope) = if !self.envelope {
+            self.profile_at(s, random)
+        } else if self.profile == RoadProfile::HalfRound {
+            self.half_round_envelope(s)
+        } else {
+            self.envelope_at(s, random)
+        };
+        (z, self.speed * slope)
+    }
+
+    /// The profile's height and slope dz/ds at distance s.
+    #[inline]
+    pub fn profile_at(&self, s: f64, random: Option<&RandomRoad>) -> (f64, f64) {
+        if s < 0.0 {
+            return (0.0, 0.0);
+        }
+        match self.profile {
+            RoadProfile::Input => (0.0, 0.0),
             RoadProfile::Sine => {
-                let s = self.distance(t);
-                if s < 0.0 {
-                    return (0.0, 0.0);
-                }
                 let k = 2.0 * PI / self.wavelength;
                 let (sn, cs) = math::sin_cos(k * s);
-                (self.amplitude * sn, self.speed * self.amplitude * k * cs)
+                (self.amplitude * sn, self.amplitude * k * cs)
             }
             RoadProfile::Bump => {
-                let s = self.distance(t);
-                if s < 0.0 || s > self.bump_length {
+                if s > self.bump_length {
                     return (0.0, 0.0);
                 }
                 let k = 2.0 * PI / self.bump_length;
                 let (sn, cs) = math::sin_cos(k * s);
-                (0.5 * self.bump_height * (1.0 - cs), self.speed * 0.5 * self.bump_height * k * sn)
+                (0.5 * self.bump_height * (1.0 - cs), 0.5 * self.bump_height * k * sn)
             }
-            RoadProfile::Random => {
-                let s = self.distance(t);
-                if s < 0.0 {
+            RoadProfile::Random => random.map_or_else(|| (f64::NAN, f64::NAN), |r| r.at(s)),
+            RoadProfile::HalfRound => {
+                let h = self.bump_height;
+                let d = s - h;
+                if s > 2.0 * h {
                     return (0.0, 0.0);
                 }
-                let (z, dz) = random.map_or_else(|| (f64::NAN, f64::NAN), |r| r.at(s));
-                (z, self.speed * dz)
+                let z = (h * h - d * d).max(0.0).sqrt();
+                (z, if z > 0.0 { -d / z } else { 0.0 })
             }
         }
+    }
+
+    /// The half-round's envelope in closed form: the wheel centre on a circle of radius
+    /// R + h about the obstacle's centre (h, 0), wherever that is above R.
+    #[inline]
+    pub fn half_round_envelope(&self, s: f64) -> (f64, f64) {
+        let (h, r) = (self.bump_height, self.wheel_radius);
+        let d = s - h;
+        let c2 = (r + h) * (r + h) - d * d;
+        if c2 <= r * r {
+            return (0.0, 0.0);
+        }
+        let c = c2.sqrt();
+        (c - r, -d / c)
+    }
+
+    /// The envelope of any profile, numerically: the best of the window's samples, then a
+    /// golden-section search between its neighbours.
+    pub fn envelope_at(&self, s: f64, random: Option<&RandomRoad>) -> (f64, f64) {
+        let r = self.wheel_radius;
+        let f = |u: f64| {
+            let d = u - s;
+            self.profile_at(u, random).0 + (r * r - d * d).max(0.0).sqrt()
+        };
+        let step = 2.0 * r / ENVELOPE_SAMPLES as f64;
+        let (mut best, mut best_f) = (s, f(s));
+        for k in 0..=ENVELOPE_SAMPLES {
+            let u = s - r + k as f64 * step;
+            let v = f(u);
+            if v > best_f {
+                (best, best_f) = (u, v);
+            }
+        }
+        // golden section on [best − step, best + step] ∩ the window
+        let (mut a, mut b) = ((best - step).max(s - r), (best + step).min(s + r));
+        let g = 0.5 * (5f64.sqrt() - 1.0);
+        let (mut x1, mut x2) = (b - g * (b - a), a + g * (b - a));
+        let (mut f1, mut f2) = (f(x1), f(x2));
+        for _ in 0..48 {
+            if f1 < f2 {
+                a = x1;
+                (x1, f1) = (x2, f2);
+                x2 = a + g * (b - a);
+                f2 = f(x2);
+            } else {
+                b = x2;
+                (x2, f2) = (x1, f1);
+                x1 = b - g * (b - a);
+                f1 = f(x1);
+            }
+        }
+        let (u, fu) = if f1 > f2 { (x1, f1) } else { (x2, f2) };
+        let (u, fu) = if fu > best_f { (u, fu) } else { (best, best_f) };
+        let d = (u - s).clamp(-r * (1.0 - 1e-12), r * (1.0 - 1e-12));
+        (fu - r, d / (r * r - d * d).sqrt())
     }
 
     /// s = v·t + offset − start (m)
@@ -99,20 +193,37 @@ impl Road {
         // a time within rounding of a breakpoint counts as past it (it may have been
         // reached as a communication point computed differently)
         let before = |tb: f64| t < tb - 64.0 * f64::EPSILON * tb.abs().max(1.0);
-        let t_start = (self.start - self.offset) / self.speed;
+        let (s_begin, s_end) = self.extent();
+        let time = |s: f64| (s + self.start - self.offset) / self.speed;
+        let t_start = time(s_begin);
         if before(t_start) {
             return (MAX_STEP, t_start);
         }
-        match self.profile {
-            RoadProfile::Bump => {
-                let t_end = t_start + self.bump_length / self.speed;
-                if before(t_end) {
-                    (self.feature_time().min(MAX_STEP), t_end)
-                } else {
-                    (MAX_STEP, f64::INFINITY)
-                }
+        if s_end.is_finite() {
+            let t_end = time(s_end);
+            if before(t_end) {
+                (self.feature_time().min(MAX_STEP), t_end)
+            } else {
+                (MAX_STEP, f64::INFINITY)
             }
-            _ => (self.feature_time().min(MAX_STEP), f64::INFINITY),
+        } else {
+            (self.feature_time().min(MAX_STEP), f64::INFINITY)
+        }
+    }
+
+    /// Where the height the contact sees can differ from 0: from s_begin to s_end (m, past
+    /// the profile's start); the envelope reaches R ahead of the profile and past its end
+    /// (the half-round's exactly √(h² + 2·R·h) about its centre).
+    pub fn extent(&self) -> (f64, f64) {
+        let r = if self.envelope { self.wheel_radius } else { 0.0 };
+        match self.profile {
+            RoadProfile::HalfRound => {
+                let h = self.bump_height;
+                let half = (h * h + 2.0 * self.wheel_radius * h).sqrt();
+                (h - half, h + half)
+            }
+            RoadProfile::Bump => (-r, self.bump_length + r),
+            _ => (-r, f64::INFINITY),
         }
     }
 
@@ -123,6 +234,7 @@ impl Road {
             RoadProfile::Sine => self.wavelength / 4.0,
             RoadProfile::Bump => self.bump_length / 4.0,
             RoadProfile::Random => FEATURE_LENGTH,
+            RoadProfile::HalfRound => self.bump_height / 2.0,
             RoadProfile::Input => return f64::INFINITY,
         };
         if self.speed > 0.0 {
@@ -138,7 +250,7 @@ mod tests {
     use super::*;
 
     fn road(profile: RoadProfile) -> Road {
-        Road { profile, speed: 5.0, start: 2.0, offset: 0.0, amplitude: 0.05, wavelength: 5.0, bump_height: 0.1, bump_length: 1.0 }
+        Road { profile, speed: 5.0, start: 2.0, offset: 0.0, amplitude: 0.05, wavelength: 5.0, bump_height: 0.1, bump_length: 1.0, wheel_radius: 0.35, envelope: false }
     }
 
     #[test]
@@ -172,7 +284,7 @@ mod tests {
     fn segments_land_on_the_bump_and_free_the_step_after_it() {
         let r = road(RoadProfile::Bump);
         assert_eq!(r.segment(0.0), (MAX_STEP, 0.4));
-        assert_eq!(r.segment(0.4), (0.05, 0.6000000000000001));
+        assert_eq!(r.segment(0.4), (0.05, 0.6));
         assert_eq!(r.segment(0.61), (MAX_STEP, f64::INFINITY));
         assert_eq!(r.segment(0.6), (MAX_STEP, f64::INFINITY), "within rounding of the breakpoint");
         assert_eq!(road(RoadProfile::Input).segment(0.0), (MAX_STEP, f64::INFINITY));
@@ -186,5 +298,56 @@ mod tests {
         assert_eq!(r.at(1.5, &i, None), (0.1, 0.3));
         i.derivative = Some(2.0);
         assert_eq!(r.at(1.5, &i, None), (1.1, 2.0));
+    }
+
+    /// The half-round's envelope against its closed form written here from the geometry of
+    /// two touching circles, and the numerical envelope against the same closed form.
+    #[test]
+    fn the_half_round_envelope_is_the_rolling_circle() {
+        let mut r = road(RoadProfile::HalfRound);
+        r.envelope = true;
+        let (h, big_r): (f64, f64) = (0.1, 0.35);
+        let reach = (h * h + 2.0 * big_r * h).sqrt();
+        assert!((r.extent().0 - (h - reach)).abs() < 1e-15 && (r.extent().1 - (h + reach)).abs() < 1e-15);
+        for k in 0..=200 {
+            let s = -0.4 + k as f64 * 0.005;
+            let (z, slope) = r.half_round_envelope(s);
+            // the centre at (s, R + z) is R + h from the obstacle's centre (h, 0), or on the flat
+            let expected = if (s - h).abs() < reach { ((big_r + h).powi(2) - (s - h).powi(2)).sqrt() - big_r } else { 0.0 };
+            assert!((z - expected).abs() < 1e-12, "s = {s}: {z} against {expected}");
+            // the numerical envelope of the raw profile finds the same maximum
+            let (zn, slope_n) = r.envelope_at(s, None);
+            assert!((zn - z).abs() < 1e-9, "s = {s}: numerical {zn} against {z}");
+            assert!((slope_n - slope).abs() < 1e-5 * slope.abs().max(1.0), "s = {s}: slope {slope_n} against {slope}");
+        }
+        // at the obstacle's centre the wheel stands h higher; it touches down √(h²+2Rh) ahead
+        assert!((r.half_round_envelope(h).0 - h).abs() < 1e-15);
+        assert!(h - reach < 0.0, "the wheel meets the obstacle before its centre reaches the leading edge");
+    }
+
+    /// On a profile that is flat within ±R the envelope is the profile; the envelope is never
+    /// below the profile, and its rate is the exact derivative.
+    #[test]
+    fn the_envelope_bounds_the_profile_and_its_rate_is_its_derivative() {
+        let mut r = road(RoadProfile::Bump);
+        r.envelope = true;
+        assert_eq!(r.envelope_at(-1.0, None), (0.0, 0.0));
+        let i = RoadInput::default();
+        let dt = 1e-6;
+        for k in 0..60 {
+            let s = -0.4 + k as f64 * 0.03;
+            let (ze, _) = r.envelope_at(s, None);
+            assert!(ze >= r.profile_at(s, None).0 - 1e-12, "s = {s}");
+            let t = (s + r.start) / r.speed;
+            let fd = (r.at(t + dt, &i, None).0 - r.at(t - dt, &i, None).0) / (2.0 * dt);
+            assert!((fd - r.at(t, &i, None).1).abs() < 1e-4 * fd.abs().max(1e-2), "s = {s}: {fd} against {}", r.at(t, &i, None).1);
+        }
+        // a long sine (wavelength ≫ R, curvature below 1/R) is touched below the centre only
+        // approximately: the envelope lies within R·(1 − cos) of the profile
+        let mut sine = road(RoadProfile::Sine);
+        sine.envelope = true;
+        sine.wavelength = 50.0;
+        let (ze, zp) = (sine.envelope_at(12.5, None).0, sine.profile_at(12.5, None).0);
+        assert!((ze - zp).abs() < 1e-5, "{ze} {zp}");
     }
 }

@@ -425,6 +425,8 @@ impl Config {
                 wavelength: p.road_wavelength,
                 bump_height: p.road_bump_height,
                 bump_length: p.road_bump_length,
+                wheel_radius: p.wheel_radius,
+                envelope: p.wheel_envelope || modes.road == RoadProfile::HalfRound,
             },
             ride: RideFilters::default(),
             g,
@@ -867,7 +869,7 @@ impl Station {
         }
         let h_max = config.road.segment(start_time).0;
         let mut y = [0.0; NS];
-        let random = (config.modes.road == RoadProfile::Random).then(|| Box::new(RandomRoad::new(params.road_iso_class, params.road_seed)));
+        let random = (config.modes.road == RoadProfile::Random).then(|| Box::new(RandomRoad::for_params(params)));
         let (zr0, _) = config.road.at(start_time, &inputs.road, random.as_deref());
         let p = &config.params;
         if config.modes.coupling == Coupling::HullDriven {
