@@ -52,13 +52,13 @@ def test_every_spec_variable_is_declared_with_its_causality(fmu_path):
     assert [d.name for d in units["rad"].displayUnits] == ["deg"]
     assert [d.name for d in units["Pa"].displayUnits] == ["bar"]
     types = {t.name: [(i.name, int(i.value)) for i in t.items] for t in md.typeDefinitions}
-    assert types["RoadProfile"] == [("input", 0), ("sine", 1), ("bump", 2), ("random", 3)]
+    assert types["RoadProfile"] == [("input", 0), ("sine", 1), ("bump", 2), ("random", 3), ("halfRound", 4)]
     assert types["Model"] == [("trailingArm", 1), ("equivalentVertical", 2)]
 
 
 def test_binary_exports_exactly_the_fmi2_functions(fmu_path, tmp_path):
-    """nm -D --defined-only: all 34 FMI 2.0 common and co-simulation functions, nothing else
-    of the fmi2 namespace."""
+    """nm -D --defined-only: all 44 FMI 2.0 functions (common, co-simulation and model
+    exchange), nothing else of the fmi2 namespace."""
     import zipfile
 
     with zipfile.ZipFile(fmu_path) as z:
@@ -75,9 +75,11 @@ def test_binary_exports_exactly_the_fmi2_functions(fmu_path, tmp_path):
         "ExitInitializationMode Terminate Reset GetReal GetInteger GetBoolean GetString SetReal SetInteger SetBoolean "
         "SetString GetFMUstate SetFMUstate FreeFMUstate SerializedFMUstateSize SerializeFMUstate DeSerializeFMUstate "
         "GetDirectionalDerivative SetRealInputDerivatives GetRealOutputDerivatives DoStep CancelStep GetStatus "
-        "GetRealStatus GetIntegerStatus GetBooleanStatus GetStringStatus".split()
+        "GetRealStatus GetIntegerStatus GetBooleanStatus GetStringStatus "
+        "EnterEventMode NewDiscreteStates EnterContinuousTimeMode CompletedIntegratorStep SetTime SetContinuousStates "
+        "GetDerivatives GetEventIndicators GetContinuousStates GetNominalsOfContinuousStates".split()
     )
-    assert exported == {"fmi2" + f for f in expected}
+    assert len(expected) == 44 and exported == {"fmi2" + f for f in expected}
     for name in ["hsu.chargePressure", "ride.absorbedPower", "bar", "deg"]:
         assert name in html
 

@@ -1,0 +1,396 @@
+"""NRMM mobility limits: the 6-watt ride-limited speed against the terrain's RMS elevation,
+and the 2.5 g shock-limited speed against the height of a half-round obstacle, for the
+14-station vehicle of vehicle/vehicle.py and for one station on its own.
+
+    .venv/bin/python mobility/limits.py [--quick] [--sensitivity] [--workers 2] [--docs]
+                                        [--scheduler ADDRESS] [--fmu PATH] [--out out/mobility]
+
+Method (docs/mobility.md):
+- ride: the vehicle drives `COURSE` m of an ISO 8608 random road whose 60-ft RMS elevation
+  is set (`road.rmsElevation`); the absorbed power is the running mean over the course of the
+  squared output of the absorbed-power filter (SPEC §8) applied to the vertical acceleration
+  at the driver's seat, in ft/s²;
+- shock: the vehicle crosses a half-round of the given height (`road.profile = halfRound`,
+  met by the road wheels' envelope); the vertical acceleration at the driver's seat is
+  low-passed at 30 Hz (4th-order Butterworth, causal) and its largest magnitude taken;
+- each limit speed is found by a bracketed root search on speed: the criterion on a grid of
+  speeds in [SPEED_MIN, SPEED_MAX], then Brent's method in the first bracket where it crosses
+  its limit, to `SPEED_TOL`. A limit outside the searched range is reported as such.
+- the driver's seat is vehicle.py's: 2.6 m ahead of the CG, on the hull (bounce + pitch).
+  For one station, the station's hull (its sprung mass) carries the driver.
+
+The runs spread over Dask (a local cluster of `--workers` processes, or `--scheduler`): one
+task per limit. Each finished limit is written to `<out>/<run id>/limits/`, and a second
+invocation with the same settings skips what is there (resume). The run id covers every
+setting that changes a result. The CSV and PNG curves go to `<out>/<run id>/` and, as the
+latest, to `<out>/`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import pathlib
+import sys
+import time
+
+import numpy as np
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+FMU = str(ROOT / "dist" / "TrackedStation.fmu")
+G = 9.80665
+FOOT = 0.3048
+INCH = 0.0254
+
+RIDE_LIMIT_W = 6.0
+SHOCK_LIMIT_G = 2.5
+RMS_INCHES = [0.5, 1.0, 1.5, 2.0, 3.0, 4.0]
+OBSTACLE_INCHES = [4.0, 6.0, 8.0, 10.0, 12.0]
+SPEED_MIN, SPEED_MAX = 2.0, 25.0  # m/s
+SPEED_GRID = [2.0, 4.0, 7.0, 11.0, 16.0, 25.0]
+SPEED_TOL = 0.1  # m/s
+COURSE = 80.0  # m of random road per ride run
+VEHICLE_STEP = 2e-3  # s: the fmpy master's communication step (docs/vehicle.md: 0.4 % coupling error)
+STATION_STEP = 1e-3
+LOWPASS_HZ = 30.0
+LOWPASS_ORDER = 4
+ROAD_SEED = 1
+
+
+# ---- building blocks ---------------------------------------------------------------------
+
+
+def absorbed_power_tf():
+    """SPEC §8's absorbed-power filter on acceleration in ft/s²: H(s) = 14.5 s (s + 44) /
+    ((s + 63)(s² + 24 s + 750)), as (numerator, denominator)."""
+    num = np.polymul([14.5, 0.0], [1.0, 44.0])
+    den = np.polymul([1.0, 63.0], [1.0, 24.0, 750.0])
+    return num, den
+
+
+def absorbed_power(acc, dt):
+    """Absorbed power (W) of a vertical acceleration signal (m/s², samples every dt from rest):
+    the mean over the signal of the filter's squared output, the filter from rest."""
+    from scipy import signal
+
+    acc = np.asarray(acc, dtype=float)
+    t = np.arange(len(acc)) * dt
+    _, y, _ = signal.lsim(absorbed_power_tf(), acc / FOOT, t)
+    return float(np.trapezoid(y**2, t) / t[-1])
+
+
+def lowpass(acc, dt, cutoff=LOWPASS_HZ, order=LOWPASS_ORDER):
+    """The acceleration low-passed as for the shock criterion: a causal Butterworth filter of
+    the given order at `cutoff` Hz, from rest."""
+    from scipy import signal
+
+    sos = signal.butter(order, cutoff, btype="low", fs=1.0 / dt, output="sos")
+    return signal.sosfilt(sos, np.asarray(acc, dtype=float))
+
+
+def peak(signal_values):
+    """The largest magnitude of a signal, and where it is."""
+    values = np.abs(np.asarray(signal_values, dtype=float))
+    k = int(np.argmax(values))
+    return float(values[k]), k
+
+
+def find_limit(criterion, limit, grid=SPEED_GRID, tol=SPEED_TOL):
+    """The lowest speed at which criterion(speed) reaches `limit`: the criterion on the grid,
+    then Brent's method in the first bracket where it crosses. Returns a dict with the speed
+    (None outside the range), the status ('found', 'below range': already at the limit at the
+    lowest speed, 'above range': below the limit at every speed searched), and every
+    evaluation made."""
+    from scipy.optimize import brentq
+
+    evaluations = []
+
+    def f(v):
+        value = float(criterion(v))
+        evaluations.append((float(v), value))
+        return value - limit
+
+    previous = None
+    for v in grid:
+        fv = f(v)
+        if fv >= 0.0:
+            if previous is None:
+                return {"speed": None, "status": "below range", "evaluations": evaluations}
+            speed = brentq(f, previous, v, xtol=tol)
+            return {"speed": float(speed), "status": "found", "evaluations": evaluations}
+        previous = v
+    return {"speed": None, "status": "above range", "evaluations": evaluations}
+
+
+# ---- one run of the criterion ------------------------------------------------------------
+
+
+def station_run(params, duration, h, fmu_path=FMU, outputs=("hull.a",)):
+    """One freeHull station (CS) over `duration` s with communication step h: the outputs at
+    every step."""
+    import shutil
+
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+
+    md = read_model_description(fmu_path)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    types = {v.name: v.type for v in md.modelVariables}
+    unzipdir = extract(fmu_path)
+    fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier="TrackedStation", instanceName="mobility")
+    try:
+        fmu.instantiate()
+        fmu.setupExperiment(startTime=0.0)
+        for name, value in params.items():
+            if types[name] == "Real":
+                fmu.setReal([vr[name]], [float(value)])
+            else:
+                fmu.setInteger([vr[name]], [int(value)])
+        fmu.enterInitializationMode()
+        fmu.exitInitializationMode()
+        n = int(round(duration / h))
+        rows = np.empty((n, len(outputs)))
+        refs = [vr[o] for o in outputs]
+        for k in range(n):
+            fmu.doStep(currentCommunicationPoint=k * h, communicationStepSize=h)
+            rows[k] = fmu.getReal(refs)
+        fmu.terminate()
+        return rows
+    finally:
+        fmu.freeInstance()
+        shutil.rmtree(unzipdir, ignore_errors=True)
+
+
+def driver_acceleration(kind, road, speed, duration, fmu_path=FMU):
+    """The vertical acceleration at the driver's seat (m/s²) and its sample interval."""
+    if kind == "station":
+        rows = station_run({**road, "road.speed": speed}, duration, STATION_STEP, fmu_path)
+        return rows[:, 0], STATION_STEP
+    sys.path.insert(0, str(ROOT / "vehicle"))
+    import vehicle as veh
+
+    v = veh.Vehicle()
+    m = veh.Master(v, road, speed, fmu_path=fmu_path)
+    try:
+        acc = []
+        for _ in range(int(round(duration / VEHICLE_STEP))):
+            a, _ = m.step(VEHICLE_STEP)
+            acc.append(a[0] + v.driver_x * a[1])
+    finally:
+        m.close()
+    return np.array(acc), VEHICLE_STEP
+
+
+def ride_power(kind, rms, speed, design, fmu_path=FMU):
+    """Absorbed power (W) at the driver over the course at this speed."""
+    road = {"road.profile": 3, "road.rmsElevation": rms, "road.seed": ROAD_SEED, "road.start": 0.0, **design}
+    acc, dt = driver_acceleration(kind, road, speed, COURSE / speed, fmu_path)
+    return absorbed_power(acc, dt)
+
+
+def shock_g(kind, height, speed, design, fmu_path=FMU):
+    """Peak low-passed vertical acceleration at the driver (g) crossing the half-round."""
+    start = 4.0  # m: every road wheel is behind the obstacle at the start (the front pivot is 2.3 m ahead of the CG)
+    length = start + 2.0 * height + (6.0 if kind == "vehicle" else 0.0) + 4.0
+    road = {"road.profile": 4, "road.bumpHeight": height, "road.start": start, **design}
+    acc, dt = driver_acceleration(kind, road, speed, length / speed, fmu_path)
+    return peak(lowpass(acc, dt))[0] / G
+
+
+def limit_task(task, fmu_path=FMU):
+    """One limit: the root search of one criterion at one roughness or obstacle height."""
+    t0 = time.perf_counter()
+    kind, criterion, level, design = task["kind"], task["criterion"], task["level"], task["design"]
+    if criterion == "ride":
+        result = find_limit(lambda v: ride_power(kind, level * INCH, v, design, fmu_path), RIDE_LIMIT_W)
+    else:
+        result = find_limit(lambda v: shock_g(kind, level * INCH, v, design, fmu_path), SHOCK_LIMIT_G)
+    return {**task, **result, "wall_s": time.perf_counter() - t0}
+
+
+# ---- the sweep ---------------------------------------------------------------------------
+
+
+def tasks_for(kinds, design=None, rms=RMS_INCHES, heights=OBSTACLE_INCHES):
+    design = design or {}
+    out = []
+    for kind in kinds:
+        out += [{"kind": kind, "criterion": "ride", "level": r, "design": design} for r in rms]
+        out += [{"kind": kind, "criterion": "shock", "level": h, "design": design} for h in heights]
+    return out
+
+
+def run_id(fmu_path, settings):
+    """A hash of everything that changes a result: the FMU's GUID and the method's settings."""
+    from fmpy import read_model_description
+
+    guid = read_model_description(fmu_path).guid
+    key = {
+        "guid": guid,
+        "course": COURSE,
+        "vehicle_step": VEHICLE_STEP,
+        "station_step": STATION_STEP,
+        "grid": SPEED_GRID,
+        "tol": SPEED_TOL,
+        "seed": ROAD_SEED,
+        "lowpass": [LOWPASS_HZ, LOWPASS_ORDER],
+        **settings,
+    }
+    return hashlib.sha1(json.dumps(key, sort_keys=True).encode()).hexdigest()[:12]
+
+
+def task_key(task):
+    return hashlib.sha1(json.dumps(task, sort_keys=True).encode()).hexdigest()[:12]
+
+
+def run(tasks, out, workers=2, scheduler=None, fmu_path=FMU, quiet=False):
+    """Run the tasks not yet in `out/limits/` on Dask; return every result."""
+    from distributed import Client, LocalCluster, as_completed
+
+    import cloudpickle
+
+    if __name__ != "__main__":
+        cloudpickle.register_pickle_by_value(sys.modules[__name__])
+    done_dir = out / "limits"
+    done_dir.mkdir(parents=True, exist_ok=True)
+    results = {}
+    for task in tasks:
+        path = done_dir / f"{task_key(task)}.json"
+        if path.exists():
+            results[task_key(task)] = json.loads(path.read_text())
+    todo = [t for t in tasks if task_key(t) not in results]
+    if not quiet and len(results):
+        print(f"resuming: {len(results)} of {len(tasks)} limits already in {done_dir}", flush=True)
+    if todo:
+        cluster = None if scheduler else LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
+        client = Client(scheduler) if scheduler else Client(cluster)
+        try:
+            futures = client.map(limit_task, todo, fmu_path=fmu_path, pure=False)
+            for future in as_completed(futures):
+                r = future.result()
+                key = task_key({k: r[k] for k in ("kind", "criterion", "level", "design")})
+                (done_dir / f"{key}.json").write_text(json.dumps(r))
+                results[key] = r
+                if not quiet:
+                    speed = f"{r['speed']:.2f} m/s ({r['speed'] * 3.6:.1f} km/h)" if r["speed"] is not None else r["status"]
+                    unit = "in RMS" if r["criterion"] == "ride" else "in half-round"
+                    print(
+                        f"[{len(results)}/{len(tasks)}] {r['kind']} {r['criterion']} {r['level']:g} {unit}: {speed}, {len(r['evaluations'])} runs, {r['wall_s']:.0f} s", flush=True
+                    )
+        finally:
+            client.close()
+            if cluster is not None:
+                cluster.close()
+    return [results[task_key(t)] for t in tasks]
+
+
+def write_outputs(results, out):
+    import csv
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    out.mkdir(parents=True, exist_ok=True)
+    with (out / "limits.csv").open("w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["kind", "criterion", "level_in", "speed_m_s", "speed_km_h", "status", "runs"])
+        for r in results:
+            w.writerow(
+                [
+                    r["kind"],
+                    r["criterion"],
+                    r["level"],
+                    "" if r["speed"] is None else f"{r['speed']:.3f}",
+                    "" if r["speed"] is None else f"{r['speed'] * 3.6:.2f}",
+                    r["status"],
+                    len(r["evaluations"]),
+                ]
+            )
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    for ax, criterion, xlabel, title in [
+        (axes[0], "ride", "RMS elevation (in), wavelengths ≤ 60 ft", "Ride-limited speed: 6 W absorbed power at the driver"),
+        (axes[1], "shock", "half-round obstacle height (in)", "Shock-limited speed: 2.5 g peak at the driver (30 Hz low-pass)"),
+    ]:
+        for kind, style in [("vehicle", "o-"), ("station", "s--")]:
+            rows = [r for r in results if r["kind"] == kind and r["criterion"] == criterion]
+            if not rows:
+                continue
+            x = [r["level"] for r in rows if r["speed"] is not None]
+            y = [r["speed"] * 3.6 for r in rows if r["speed"] is not None]
+            label = "14-station vehicle" if kind == "vehicle" else "one station"
+            ax.plot(x, y, style, label=label)
+            color = ax.lines[-1].get_color() if x else None
+            lift = 1.02 if kind == "vehicle" else 0.98  # markers of the two side by side
+            above = [r["level"] for r in rows if r["status"] == "above range"]
+            if above:
+                ax.plot(above, [SPEED_MAX * 3.6 * lift] * len(above), "^", color=color, label=f"{label}: above {SPEED_MAX * 3.6:.0f} km/h")
+            below = [r["level"] for r in rows if r["status"] == "below range"]
+            if below:
+                ax.plot(below, [SPEED_MIN * 3.6 * (2 - lift)] * len(below), "v", color=color, label=f"{label}: below {SPEED_MIN * 3.6:.0f} km/h")
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel("speed (km/h)")
+        ax.set_title(title, fontsize=10)
+        ax.set_ylim(0, SPEED_MAX * 3.6 * 1.08)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out / "limits.png", dpi=110)
+    plt.close(fig)
+
+
+SENSITIVITY = [
+    ("default", {}),
+    ("charge 90 bar", {"hsu.chargePressure": 90e5}),
+    ("charge 130 bar", {"hsu.chargePressure": 130e5}),
+    ("damping × 0.5", {"hsu.dampingBump": 0.75e5, "hsu.dampingRebound": 0.75e5}),
+    ("damping × 2", {"hsu.dampingBump": 3e5, "hsu.dampingRebound": 3e5}),
+]
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="one station only, at two roughnesses and two heights (a check, not the curves)")
+    parser.add_argument("--sensitivity", action="store_true", help="also the station's limits at other charging pressures and dampings (a table, sensitivity.csv)")
+    parser.add_argument("--workers", type=int, default=2, help="processes of the local Dask cluster (default 2)")
+    parser.add_argument("--scheduler", default=None, help="address of an existing Dask scheduler, instead of a local cluster")
+    parser.add_argument("--fmu", default=FMU, help="the FMU, at a path every worker can read (default dist/TrackedStation.fmu)")
+    parser.add_argument("--out", default=str(ROOT / "out" / "mobility"), help="output folder (default out/mobility)")
+    parser.add_argument("--docs", action="store_true", help="also write the README's figure, docs/figures/mobility_limits.png (a tracked file)")
+    args = parser.parse_args()
+    fmu_path = str(pathlib.Path(args.fmu).resolve())
+    if args.quick:
+        tasks = tasks_for(["station"], rms=[1.0, 3.0], heights=[6.0, 10.0])
+    else:
+        tasks = tasks_for(["vehicle", "station"])
+    if args.sensitivity:
+        for _, design in SENSITIVITY[1:]:
+            tasks += tasks_for(["station"], design)
+    settings = {"quick": args.quick, "sensitivity": args.sensitivity}
+    out = pathlib.Path(args.out) / run_id(fmu_path, settings)
+    t0 = time.perf_counter()
+    results = run(tasks, out, args.workers, args.scheduler, fmu_path)
+    main_results = [r for r in results if not r["design"]]
+    write_outputs(main_results, out)
+    write_outputs(main_results, pathlib.Path(args.out))
+    if args.docs:
+        import shutil
+
+        shutil.copy(pathlib.Path(args.out) / "limits.png", ROOT / "docs" / "figures" / "mobility_limits.png")
+    if args.sensitivity:
+        import csv
+
+        with (pathlib.Path(args.out) / "sensitivity.csv").open("w", newline="") as fh:
+            w = csv.writer(fh)
+            w.writerow(["design", "criterion", "level_in", "speed_km_h", "status"])
+            for name, design in SENSITIVITY:
+                for r in results:
+                    if r["kind"] == "station" and r["design"] == design:
+                        w.writerow([name, r["criterion"], r["level"], "" if r["speed"] is None else f"{r['speed'] * 3.6:.1f}", r["status"]])
+    print(f"{len(results)} limits in {time.perf_counter() - t0:.0f} s; curves in {args.out}/limits.csv and limits.png (run {out.name})")
+
+
+if __name__ == "__main__":
+    main()
