@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TrackedStation" guid="{c6b9b231-133d-fc98-67c5-f1e372e16705}" description="Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas suspension (after Banerjee, Balamurugan and Krishnakumar, J. Terramechanics 53, 2014)" generationTool="TrackedStation build_fmu 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="8">
+<fmiModelDescription fmiVersion="2.0" modelName="TrackedStation" guid="{ce8fb013-5969-01f5-4fb8-538e87a2170e}" description="Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas suspension (after Banerjee, Balamurugan and Krishnakumar, J. Terramechanics 53, 2014)" generationTool="TrackedStation build_fmu 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="8">
   <ModelExchange modelIdentifier="TrackedStation" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="TrackedStation" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -33,6 +33,9 @@
     </Unit>
     <Unit name="kg.m2">
       <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="kg.m">
+      <BaseUnit kg="1" m="1"/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
@@ -431,76 +434,94 @@
     <ScalarVariable name="state.ride.ap2Integral" valueReference="103" description="integral of the absorbed-power filter&apos;s output squared" causality="local" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="road.rmsElevation" valueReference="104" description="random road: RMS elevation of its wavelengths up to 60 ft (18.288 m); &gt; 0 rescales the ISO 8608 spectrum to it and road.isoClass is ignored; 0 keeps the class" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hull.force0" valueReference="104" description="hull.force at zero pivot acceleration: hull.force = hull.force0 + hull.forceSlope * hull.aIn (no direct feedthrough)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="hull.forceX0" valueReference="105" description="hull.forceX at zero pivot acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="hull.moment0" valueReference="106" description="hull.moment at zero pivot acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="hull.forceSlope" valueReference="107" description="derivative of hull.force with respect to the pivot&apos;s vertical acceleration (the arm and wheel inertia the hull feels)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="hull.forceXSlope" valueReference="108" description="derivative of hull.forceX with respect to the pivot&apos;s vertical acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="hull.momentSlope" valueReference="109" description="derivative of hull.moment with respect to the pivot&apos;s vertical acceleration (0: the moment is the strut&apos;s and the stop&apos;s)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.rmsElevation" valueReference="110" description="random road: RMS elevation of its wavelengths up to 60 ft (18.288 m); &gt; 0 rescales the ISO 8608 spectrum to it and road.isoClass is ignored; 0 keeps the class" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" max="10.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.envelope" valueReference="105" description="the contact follows the geometric envelope of the road wheel (a disc of radius wheel.radius) over the profile rather than the point under its centre; halfRound always uses it" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel.envelope" valueReference="111" description="the contact follows the geometric envelope of the road wheel (a disc of radius wheel.radius) over the profile rather than the point under its centre; halfRound always uses it" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.hull.z)" valueReference="106" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.hull.z)" valueReference="112" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="83"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.hull.v)" valueReference="107" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.hull.v)" valueReference="113" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="84"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.arm.angle)" valueReference="108" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.arm.angle)" valueReference="114" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="85"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.arm.angularVelocity)" valueReference="109" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.arm.angularVelocity)" valueReference="115" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="86"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.unsprung.z)" valueReference="110" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.unsprung.z)" valueReference="116" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="87"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.unsprung.v)" valueReference="111" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.unsprung.v)" valueReference="117" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="88"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.energy.dissipated)" valueReference="112" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.energy.dissipated)" valueReference="118" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="W" derivative="89"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.energy.externalWork)" valueReference="113" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.energy.externalWork)" valueReference="119" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="W" derivative="90"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.ride.wk1.re)" valueReference="114" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.ride.wk1.re)" valueReference="120" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="91"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.ride.wk1.im)" valueReference="115" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.ride.wk1.im)" valueReference="121" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="92"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.ride.wk2.re)" valueReference="116" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.ride.wk2.re)" valueReference="122" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="93"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.ride.wk2.im)" valueReference="117" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.ride.wk2.im)" valueReference="123" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="94"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.ride.wk3.re)" valueReference="118" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.ride.wk3.re)" valueReference="124" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="95"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.ride.wk3.im)" valueReference="119" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.ride.wk3.im)" valueReference="125" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="96"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.ride.wk4.re)" valueReference="120" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.ride.wk4.re)" valueReference="126" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="97"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.ride.wk4.im)" valueReference="121" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.ride.wk4.im)" valueReference="127" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="98"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.ride.ap1)" valueReference="122" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.ride.ap1)" valueReference="128" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="99"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.ride.ap2.re)" valueReference="123" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.ride.ap2.re)" valueReference="129" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="100"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.ride.ap2.im)" valueReference="124" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.ride.ap2.im)" valueReference="130" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="101"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.ride.aw2Integral)" valueReference="125" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.ride.aw2Integral)" valueReference="131" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m2/s4" derivative="102"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.ride.aw4Integral)" valueReference="126" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.ride.aw4Integral)" valueReference="132" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="m4/s8" derivative="103"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.ride.ap2Integral)" valueReference="127" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.ride.ap2Integral)" valueReference="133" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated">
       <Real unit="W" derivative="104"/>
     </ScalarVariable>
   </ModelVariables>
@@ -534,30 +555,36 @@
       <Unknown index="80" dependencies="43 44 45 46 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="81" dependencies="83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="82" dependencies="83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="105" dependencies="43 44 45 46 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="106" dependencies="43 44 45 46 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="107" dependencies="43 44 45 46 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="108" dependencies="83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="109" dependencies="83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="110" dependencies="83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="107" dependencies="84" dependenciesKind="dependent"/>
-      <Unknown index="108" dependencies="43 44 45 46 47 83 84 85 86 87 88" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="109" dependencies="86" dependenciesKind="dependent"/>
-      <Unknown index="110" dependencies="43 44 45 46 47 83 84 85 86 87 88" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="111" dependencies="88" dependenciesKind="dependent"/>
-      <Unknown index="112" dependencies="43 44 45 46 47 83 84 85 86 87 88" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="113" dependencies="43 44 45 46 47 83 84 85 86 87 88" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="113" dependencies="84" dependenciesKind="dependent"/>
       <Unknown index="114" dependencies="43 44 45 46 47 83 84 85 86 87 88" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="115" dependencies="43 44 45 46 47 83 84 85 86 87 88 91 92" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="116" dependencies="43 44 45 46 47 83 84 85 86 87 88 91 92" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="117" dependencies="43 44 45 46 47 83 84 85 86 87 88 93 94" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="118" dependencies="43 44 45 46 47 83 84 85 86 87 88 93 94" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="119" dependencies="43 44 45 46 47 83 84 85 86 87 88 95 96" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="120" dependencies="43 44 45 46 47 83 84 85 86 87 88 95 96" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="121" dependencies="43 44 45 46 47 83 84 85 86 87 88 97 98" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="122" dependencies="43 44 45 46 47 83 84 85 86 87 88 97 98" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="123" dependencies="43 44 45 46 47 83 84 85 86 87 88 99" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="124" dependencies="43 44 45 46 47 83 84 85 86 87 88 100 101" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="125" dependencies="43 44 45 46 47 83 84 85 86 87 88 100 101" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="126" dependencies="91 92 93 94 95 96 97 98" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="127" dependencies="91 92 93 94 95 96 97 98" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="128" dependencies="99 100 101" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="115" dependencies="86" dependenciesKind="dependent"/>
+      <Unknown index="116" dependencies="43 44 45 46 47 83 84 85 86 87 88" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="117" dependencies="88" dependenciesKind="dependent"/>
+      <Unknown index="118" dependencies="43 44 45 46 47 83 84 85 86 87 88" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="119" dependencies="43 44 45 46 47 83 84 85 86 87 88" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="120" dependencies="43 44 45 46 47 83 84 85 86 87 88" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="121" dependencies="43 44 45 46 47 83 84 85 86 87 88 91 92" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="122" dependencies="43 44 45 46 47 83 84 85 86 87 88 91 92" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="123" dependencies="43 44 45 46 47 83 84 85 86 87 88 93 94" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="124" dependencies="43 44 45 46 47 83 84 85 86 87 88 93 94" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="125" dependencies="43 44 45 46 47 83 84 85 86 87 88 95 96" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="126" dependencies="43 44 45 46 47 83 84 85 86 87 88 95 96" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="127" dependencies="43 44 45 46 47 83 84 85 86 87 88 97 98" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="128" dependencies="43 44 45 46 47 83 84 85 86 87 88 97 98" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="129" dependencies="43 44 45 46 47 83 84 85 86 87 88 99" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="130" dependencies="43 44 45 46 47 83 84 85 86 87 88 100 101" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="131" dependencies="43 44 45 46 47 83 84 85 86 87 88 100 101" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="132" dependencies="91 92 93 94 95 96 97 98" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="133" dependencies="91 92 93 94 95 96 97 98" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="134" dependencies="99 100 101" dependenciesKind="dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="48"/>
@@ -617,12 +644,12 @@
       <Unknown index="102"/>
       <Unknown index="103"/>
       <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
       <Unknown index="107"/>
       <Unknown index="108"/>
       <Unknown index="109"/>
       <Unknown index="110"/>
-      <Unknown index="111"/>
-      <Unknown index="112"/>
       <Unknown index="113"/>
       <Unknown index="114"/>
       <Unknown index="115"/>
@@ -639,6 +666,12 @@
       <Unknown index="126"/>
       <Unknown index="127"/>
       <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

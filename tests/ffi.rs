@@ -280,3 +280,55 @@ fn each_output_tier_computes_its_output() {
         }
     }
 }
+
+/// The loads on the hull are affine in the pivot's acceleration (SPEC §12, for a hull solver
+/// without iteration): hull.force0 + hull.forceSlope·a against hull.force read at several
+/// hull.aIn (finite differences through the C ABI), in hullDriven over a bump, and in
+/// freeHull against hull.force at the station's own hull.a.
+#[test]
+fn the_hull_loads_are_affine_in_the_pivot_acceleration() {
+    let names = ["hull.force", "hull.forceX", "hull.moment", "hull.force0", "hull.forceX0", "hull.moment0", "hull.forceSlope", "hull.forceXSlope", "hull.momentSlope"];
+    for model in [1, 2] {
+        let f = Fmu::started(&[], &[("coupling", 2), ("model", model)], None);
+        let mut checked = 0;
+        for k in 0..600 {
+            let t = k as f64 * 1e-3;
+            assert_eq!(f.set_real("hull.aIn", 0.0), OK);
+            assert_eq!(f.step(t, 1e-3), OK);
+            if k % 50 != 0 {
+                continue;
+            }
+            let at = |a: f64| {
+                assert_eq!(f.set_real("hull.aIn", a), OK);
+                f.reals(&names)
+            };
+            let (r1, r2) = (at(-4.0), at(6.0));
+            for j in 0..3 {
+                let scale = r1[j].abs().max(r2[j].abs()).max(1.0);
+                let fd = (r2[j] - r1[j]) / 10.0;
+                assert!((fd - r1[6 + j]).abs() < 1e-9 * scale, "model {model} t {t}: {} slope {} against {fd}", names[j], r1[6 + j]);
+                for (a, r) in [(-4.0, &r1), (6.0, &r2)] {
+                    assert!((r[j] - (r[3 + j] + r[6 + j] * a)).abs() < 1e-9 * scale, "{}: affine at a = {a}", names[j]);
+                }
+                // load0 and the slopes do not depend on the acceleration set (load0 = load −
+                // slope·a, to the rounding of that product)
+                assert!((r1[3 + j] - r2[3 + j]).abs() < 1e-12 * (scale + 10.0 * r1[6 + j].abs()), "{} at zero acceleration", names[3 + j]);
+                assert_eq!(r1[6 + j].to_bits(), r2[6 + j].to_bits(), "{}", names[6 + j]);
+            }
+            if model == 1 {
+                assert!(r1[6] < 0.0 && r1[6] > -270.0, "the hull feels part of the 270 kg unsprung mass: {}", r1[6]);
+            } else {
+                assert_eq!(&r1[6..], &[0.0, 0.0, 0.0], "the equivalent spring carries no inertia");
+            }
+            checked += 1;
+        }
+        assert_eq!(checked, 12);
+    }
+    // freeHull: the same relation at the station's own hull acceleration
+    let f = Fmu::started(&[], &[], None);
+    for k in 0..500 {
+        assert_eq!(f.step(k as f64 * 1e-3, 1e-3), OK);
+        let r = f.reals(&["hull.force", "hull.force0", "hull.forceSlope", "hull.a"]);
+        assert!((r[0] - (r[1] + r[2] * r[3])).abs() < 1e-9 * r[0].abs(), "{r:?}");
+    }
+}

@@ -39,7 +39,10 @@ def test_every_spec_variable_is_declared_with_its_causality(fmu_path):
     assert len(states) == len(derivatives) == md.numberOfContinuousStates == 22
     assert all(declared[n] == "local" for n in states + derivatives)
     assert sorted(derivatives) == sorted(f"der({n})" for n in states)
-    assert len(expected) > 80 and len(declared) - 2 * len(states) == len(expected), "the FMU declares exactly the variables of SPEC §10 and §12"
+    # and the hull loads as affine functions of the pivot acceleration (docs/vehicle.md)
+    affine = ["hull.force0", "hull.forceX0", "hull.moment0", "hull.forceSlope", "hull.forceXSlope", "hull.momentSlope"]
+    assert all(declared[n] == "output" for n in affine)
+    assert len(expected) > 80 and len(declared) - 2 * len(states) - len(affine) == len(expected), "the FMU declares exactly the variables of SPEC §10 and §12"
     for name, causality in expected:
         assert name in declared, f"{name} missing"
         assert declared[name] == causality, f"{name}: {declared[name]} != {causality}"

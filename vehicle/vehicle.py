@@ -6,11 +6,12 @@ low-level API.
 
 Coupling scheme (docs/vehicle.md): at each communication point t_n the master knows the hull
 state (z, ż, φ, φ̇). Each station i at x_i (forward of the CG) and z_i (pivot below the CG)
-receives its pivot motion z_Pi = z + x_i·φ, v_Pi = ż + x_i·φ̇ and an acceleration guess; it
+receives its pivot motion z_Pi = z + x_i·φ, v_Pi = ż + x_i·φ̇; it
 returns its loads (F_z, F_x, M) at P_i, which depend directly on the pivot acceleration (the
-arm's inertia). The master measures that dependence by setting hull.aIn twice (the FMU
-declares the direct feedthrough), solves the hull's two equations together with it for a
-consistent (z̈, φ̈), hands each station its consistent pivot acceleration, and steps everyone
+arm's inertia). That dependence is affine, and each station reports it: its loads at zero
+pivot acceleration and their slopes (hull.force0, hull.forceSlope, …; no direct
+feedthrough). The master solves the hull's two equations together with it for a consistent
+(z̈, φ̈), hands each station its consistent pivot acceleration, and steps everyone
 over [t_n, t_n + h] with the accelerations held, as the stations extrapolate. The hull is
 advanced with the same constant accelerations. The scheme is first order in h.
 """
@@ -85,6 +86,7 @@ class Master:
             self.stations.append(self.instance(k, xi))
         self.vin = [self.vr[n] for n in ("hull.zIn", "hull.vIn", "hull.aIn")]
         self.vout = [self.vr[n] for n in self.OUT]
+        self.vaffine = [self.vr[n] for n in ("hull.force0", "hull.forceX0", "hull.moment0", "hull.forceSlope", "hull.forceXSlope", "hull.momentSlope")]
         self.t = 0.0
         self.q = np.zeros(4)  # z, ż, φ, φ̇ of the CG, from static
         self.acc = np.zeros(2)  # z̈, φ̈
@@ -110,23 +112,19 @@ class Master:
         z, zd, phi, phid = self.q
         return z + self.x[k] * phi, zd + self.x[k] * phid
 
-    def loads(self, k, a):
-        zp, vp = self.pivot(k)
-        self.stations[k].setReal(self.vin, [zp, vp, a])
-        return np.array(self.stations[k].getReal(self.vout))
-
     def solve_accelerations(self):
-        """(z̈, φ̈) consistent with the stations' loads, from each station's loads at the
-        guess and their measured sensitivity to its pivot acceleration."""
+        """(z̈, φ̈) consistent with the stations' loads. Each station's loads are affine in its
+        pivot acceleration a: it reports them at a = 0 and their slopes (hull.force0,
+        hull.forceSlope, …), which depend on its state only, so one read per station gives
+        the whole dependence."""
         v = self.v
-        guess = self.acc
         rows_f, rows_d = [], []
         for k in range(len(self.stations)):
-            a0 = guess[0] + self.x[k] * guess[1]
-            f0 = self.loads(k, a0)
-            f1 = self.loads(k, a0 + 1.0)
-            rows_f.append(f0 - (f1 - f0) * a0)  # loads at zero pivot acceleration
-            rows_d.append(f1 - f0)  # d(F_z, F_x, M)/da (linear in a)
+            zp, vp = self.pivot(k)
+            self.stations[k].setReal(self.vin[:2], [zp, vp])
+            r = self.stations[k].getReal(self.vaffine)
+            rows_f.append(r[:3])  # loads at zero pivot acceleration
+            rows_d.append(r[3:])  # d(F_z, F_x, M)/da
         F, D = np.array(rows_f), np.array(rows_d)
         x, zp = self.x, self.zp
         # M z̈ = Σ (F_z + D_z (z̈ + x φ̈)) − M g

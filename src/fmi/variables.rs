@@ -410,6 +410,12 @@ pub static VARIABLES: &[Variable] = &[
     state!(19),
     state!(20),
     state!(21),
+    output!("hull.force0", hull_force0, Some("N"), None, CONTACT, "hull.force at zero pivot acceleration: hull.force = hull.force0 + hull.forceSlope * hull.aIn (no direct feedthrough)"),
+    output!("hull.forceX0", hull_force_x0, Some("N"), None, CONTACT, "hull.forceX at zero pivot acceleration"),
+    output!("hull.moment0", hull_moment0, Some("N.m"), None, CONTACT, "hull.moment at zero pivot acceleration"),
+    output!("hull.forceSlope", hull_force_slope, Some("kg"), None, &[], "derivative of hull.force with respect to the pivot's vertical acceleration (the arm and wheel inertia the hull feels)"),
+    output!("hull.forceXSlope", hull_force_x_slope, Some("kg"), None, &[], "derivative of hull.forceX with respect to the pivot's vertical acceleration"),
+    output!("hull.momentSlope", hull_moment_slope, Some("kg.m"), None, &[], "derivative of hull.moment with respect to the pivot's vertical acceleration (0: the moment is the strut's and the stop's)"),
     real_param!("road.rmsElevation", road_rms_elevation, Some("m"), None, "random road: RMS elevation of its wavelengths up to 60 ft (18.288 m); > 0 rescales the ISO 8608 spectrum to it and road.isoClass is ignored; 0 keeps the class"),
     Variable {
         name: "wheel.envelope",

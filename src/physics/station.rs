@@ -274,6 +274,14 @@ pub struct Outputs {
     pub hull_force: f64,
     pub hull_force_x: f64,
     pub hull_moment: f64,
+    /// the loads on the hull as affine functions of the pivot acceleration a:
+    /// `load = load0 + slope·a` (`Config::load_slopes`)
+    pub hull_force0: f64,
+    pub hull_force_x0: f64,
+    pub hull_moment0: f64,
+    pub hull_force_slope: f64,
+    pub hull_force_x_slope: f64,
+    pub hull_moment_slope: f64,
     pub ride_aw: f64,
     pub ride_aw_rms: f64,
     pub ride_vdv: f64,
@@ -702,6 +710,7 @@ impl Config {
             }
             Model::EquivalentVertical => (s.arm_angle, 0.0, y[Q] - y[Z], y[Q], c.equivalent.stiffness),
         };
+        let slopes = if needs.forces { c.load_slopes(y) } else { [f64::NAN; 3] };
         Outputs {
             hull_z: y[Z],
             hull_v: y[ZD],
@@ -724,6 +733,12 @@ impl Config {
             hull_force: ev.hull_force,
             hull_force_x: ev.hull_force_x,
             hull_moment: ev.hull_moment,
+            hull_force0: ev.hull_force - slopes[0] * ev.zdd,
+            hull_force_x0: ev.hull_force_x - slopes[1] * ev.zdd,
+            hull_moment0: ev.hull_moment - slopes[2] * ev.zdd,
+            hull_force_slope: slopes[0],
+            hull_force_x_slope: slopes[1],
+            hull_moment_slope: slopes[2],
             ride_aw: aw,
             // the integrals of squares are non-negative by construction (`ride::integrals`);
             // the clamp only guards the square roots against a rounding of -0
@@ -733,6 +748,25 @@ impl Config {
             energy_mechanical: if needs.energy { c.mechanical_energy(y, &ev) } else { f64::NAN },
             energy_dissipated: dissipated,
             energy_external_work: y[W_EXT],
+        }
+    }
+
+    /// ∂(F_z, F_x, M)/∂a: how the station's loads on the hull at P change with the pivot's
+    /// vertical acceleration a at a given state, the arm's inertia being the only path
+    /// (SPEC §4). With `θ̈ = (Q_θ + S·cos θ·a)/J_p`, `F_z = F_c − m_u·(g + a) + S·(cos θ·θ̈ −
+    /// sin θ·θ̇²)` and `F_x = −S·(sin θ·θ̈ + cos θ·θ̇²)`: `∂F_z/∂a = −m_u + S²cos²θ/J_p`,
+    /// `∂F_x/∂a = −S²·sin θ·cos θ/J_p`; the moment (strut and stop) does not depend on a.
+    /// The equivalent model's spring and damper do not either. The loads are exactly affine
+    /// in a, so a hull solver that knows these needs no iteration (SPEC §12, the hull FMU).
+    pub fn load_slopes(&self, y: &[f64; NS]) -> [f64; 3] {
+        match self.modes.model {
+            Model::TrailingArm => {
+                let m = &self.inertia;
+                let (sin, cos) = math::sin_cos(y[Q]);
+                let s2 = m.first_moment * m.first_moment / m.pivot_inertia;
+                [-m.unsprung + s2 * cos * cos, -s2 * sin * cos, 0.0]
+            }
+            Model::EquivalentVertical => [0.0; 3],
         }
     }
 
