@@ -1,6 +1,6 @@
 """The paper's figures, made with the FMU (fmpy) and the MuJoCo multibody model.
 
-    .venv/bin/python examples/paper_figures.py [--out docs/figures]
+    .venv/bin/python examples/paper_figures.py [--out out/figures | --docs] [--table]
 
 1. HSU kinematics: strut length and velocity ratio against arm angle and wheel travel;
 2. non-linear stiffness: static wheel load and wheel rate against wheel travel, 90/110/130 bar;
@@ -236,10 +236,11 @@ def agreement_table():
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", default=str(ROOT / "docs" / "figures"))
+    parser.add_argument("--out", default=str(ROOT / "out" / "figures"), help="folder for the figures (default out/figures)")
+    parser.add_argument("--docs", action="store_true", help="write the figures into docs/figures (tracked files) instead of --out")
     parser.add_argument("--table", action="store_true", help="print the agreement table only")
     args = parser.parse_args()
-    out = pathlib.Path(args.out)
+    out = ROOT / "docs" / "figures" if args.docs else pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     if not args.table:
         figure_kinematics(out)

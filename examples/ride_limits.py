@@ -1,12 +1,12 @@
 """Ride-limit chart: ride.awRms and ride.absorbedPower against speed on ISO 8608 classes C, D
 and E, with the 6 W absorbed-power limit and the ISO 2631-1 comfort bands.
 
-    .venv/bin/python examples/ride_limits.py [--out docs/figures/ride_limits.png] [--distance 400]
+    .venv/bin/python examples/ride_limits.py [--out out/ride_limits.png | --docs] [--distance 400]
 
 Each point is one FMU run over the same length of road (default 400 m past a 1 m fade-in),
 read at the end: the running r.m.s. and the running mean power are then averages over that
-road. Communication steps of 0.1 s suffice because the FMU's ride filters run as states
-integrated with the model.
+road. Communication steps of 0.1 s suffice because the FMU advances its ride filters with
+the model, between communication points.
 """
 
 import argparse
@@ -49,9 +49,12 @@ def ride(iso_class, speed, distance, seed=1):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", default=str(ROOT / "docs" / "figures" / "ride_limits.png"))
-    parser.add_argument("--distance", type=float, default=400.0)
+    parser.add_argument("--out", default=str(ROOT / "out" / "ride_limits.png"), help="the figure (default out/ride_limits.png)")
+    parser.add_argument("--docs", action="store_true", help="write the figure to docs/figures/ride_limits.png (a tracked file) instead of --out")
+    parser.add_argument("--distance", type=float, default=400.0, help="metres of road per run (default 400)")
     args = parser.parse_args()
+    if args.docs:
+        args.out = str(ROOT / "docs" / "figures" / "ride_limits.png")
     speeds = np.arange(2.0, 20.01, 2.0)
     results = {k: np.array([ride(k, v, args.distance) for v in speeds]) for k in CLASSES}
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(13.5, 5), gridspec_kw={"wspace": 0.45})

@@ -2,14 +2,17 @@
 per point, on Dask.
 
     .venv/bin/python sweeps/sweep.py [--grid full|small] [--workers 2] [--scheduler ADDRESS]
-                                     [--out out/sweep] [--distance 200]
+                                     [--out out/sweep] [--distance 200] [--fmu PATH]
 
 Each run drives one station (freeHull) over `--distance` metres of an ISO 8608 road and
 records ride.awRms, ride.vdv, ride.absorbedPower at the end, the peak wheel travel (bump and
 rebound), the time spent on the stops and the time with the wheel off the ground. Results go
 to `<out>/results.csv`, one row per run, appended as runs finish: a second invocation skips
 the runs already there (resume). A run the FMU refuses or cannot complete is recorded with
-status `failed` and the FMU's own message; the sweep goes on. Heat maps of ride.awRms and
+status `failed` and the FMU's own message; the sweep goes on. A run's id covers its design and
+every setting that changes its result (the distance, the communication step, the FMU's
+GUID), and `<out>/settings.json` records them: a resume into a folder made with other
+settings is refused. While no Dask worker is available, the sweep says so every 30 s. Heat maps of ride.awRms and
 absorbed power go to `<out>/heatmap_*.png`.
 
 By default a local cluster of `--workers` processes is started; `--scheduler ADDRESS` uses an
@@ -50,11 +53,19 @@ COLUMNS = ["run_id", *FULL.keys(), "status", *METRICS, "message"]
 STEP = 0.005
 
 
-def run_id(design: dict) -> str:
-    return hashlib.sha1(json.dumps(design, sort_keys=True).encode()).hexdigest()[:12]
+def settings_of(distance: float, fmu_path: str) -> dict:
+    """Everything besides the design that changes a run's result: the road's length, the
+    communication step, and the FMU itself (its GUID changes with its interface)."""
+    from fmpy import read_model_description
+
+    return {"distance": float(distance), "step": STEP, "fmu_guid": read_model_description(fmu_path).guid}
 
 
-def simulate(design: dict, distance: float, fmu_path: str = FMU) -> dict:
+def run_id(design: dict, settings: dict | None = None) -> str:
+    return hashlib.sha1(json.dumps({"design": design, "settings": settings or {}}, sort_keys=True).encode()).hexdigest()[:12]
+
+
+def simulate(design: dict, distance: float, fmu_path: str = FMU, settings: dict | None = None) -> dict:
     """One run, in whatever process the scheduler chose. Never raises: a failure becomes a
     row with the FMU's message."""
     from fmpy import extract, read_model_description
@@ -72,7 +83,7 @@ def simulate(design: dict, distance: float, fmu_path: str = FMU) -> dict:
     callbacks.allocateMemory = defaultCallbacks.allocateMemory
     callbacks.freeMemory = defaultCallbacks.freeMemory
     addLoggerProxy(ctypes.byref(callbacks))
-    row = {"run_id": run_id(design), **design, "status": "ok", "message": ""}
+    row = {"run_id": run_id(design, settings), **design, "status": "ok", "message": ""}
     md = read_model_description(fmu_path)
     vr = {v.name: v.valueReference for v in md.modelVariables}
     unzipdir = extract(fmu_path, unzipdir=tempfile.mkdtemp(prefix="sweep_"))
@@ -101,7 +112,17 @@ def simulate(design: dict, distance: float, fmu_path: str = FMU) -> dict:
             stop_time += STEP if tau != 0.0 else 0.0
             liftoff += 0.0 if fmu.getBoolean(contact)[0] else STEP
         aw, vdv, power = fmu.getReal([vr["ride.awRms"], vr["ride.vdv"], vr["ride.absorbedPower"]])
-        row.update({"ride.awRms": aw, "ride.vdv": vdv, "ride.absorbedPower": power, "travel_bump_max": bump, "travel_rebound_max": rebound, "stop_time": stop_time, "liftoff_time": liftoff})
+        row.update(
+            {
+                "ride.awRms": aw,
+                "ride.vdv": vdv,
+                "ride.absorbedPower": power,
+                "travel_bump_max": bump,
+                "travel_rebound_max": rebound,
+                "stop_time": stop_time,
+                "liftoff_time": liftoff,
+            }
+        )
         fmu.terminate()
     except Exception as e:  # the FMU's status, with its logged reason
         row["status"] = "failed"
@@ -129,7 +150,17 @@ def done_ids(path: pathlib.Path) -> set[str]:
         return {row["run_id"] for row in csv.DictReader(fh)}
 
 
-def run_sweep(grid: dict, out: pathlib.Path, workers: int = 2, scheduler: str | None = None, distance: float = 200.0, extra: list[dict] | None = None, quiet: bool = False) -> dict:
+def run_sweep(
+    grid: dict,
+    out: pathlib.Path,
+    workers: int = 2,
+    scheduler: str | None = None,
+    distance: float = 200.0,
+    extra: list[dict] | None = None,
+    quiet: bool = False,
+    fmu_path: str = FMU,
+    wait_s: float = 30.0,
+) -> dict:
     import cloudpickle
     from distributed import Client, LocalCluster, as_completed
 
@@ -138,7 +169,14 @@ def run_sweep(grid: dict, out: pathlib.Path, workers: int = 2, scheduler: str | 
         cloudpickle.register_pickle_by_value(sys.modules[__name__])
     out.mkdir(parents=True, exist_ok=True)
     results = out / "results.csv"
-    todo = [d for d in designs(grid, extra) if run_id(d) not in done_ids(results)]
+    settings = settings_of(distance, fmu_path)
+    recorded = out / "settings.json"
+    if results.exists():
+        before = json.loads(recorded.read_text()) if recorded.exists() else None
+        if before != settings:
+            raise SystemExit(f"{out} holds results made with other settings ({before}); this sweep has {settings}: use another --out, or remove {out}")
+    recorded.write_text(json.dumps(settings, indent=2) + "\n")
+    todo = [d for d in designs(grid, extra) if run_id(d, settings) not in done_ids(results)]
     total = len(designs(grid, extra))
     if scheduler:
         client = Client(scheduler)
@@ -146,12 +184,21 @@ def run_sweep(grid: dict, out: pathlib.Path, workers: int = 2, scheduler: str | 
     else:
         cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
         client = Client(cluster)
+    waited = 0.0
+    while True:
+        try:
+            client.wait_for_workers(1, timeout=wait_s)
+            break
+        except TimeoutError:
+            waited += wait_s
+            print(f"no Dask worker available at {scheduler or 'the local cluster'} after {waited:.0f} s; still waiting", flush=True)
+    n_workers = len(client.scheduler_info().get("workers", {}))
     new = not results.exists()
     t0 = time.perf_counter()
     finished = failed = 0
     sim = 0.0
     try:
-        futures = client.map(simulate, todo, distance=distance, pure=False)
+        futures = client.map(simulate, todo, distance=distance, fmu_path=fmu_path, settings=settings, pure=False)
         with results.open("a", newline="") as fh:
             writer = csv.DictWriter(fh, fieldnames=COLUMNS)
             if new:
@@ -165,14 +212,25 @@ def run_sweep(grid: dict, out: pathlib.Path, workers: int = 2, scheduler: str | 
                 sim += row["sim_seconds"]
                 if not quiet:
                     done = total - len(todo) + finished
-                    print(f"[{done}/{total}] {row['run_id']} {row['status']}: " + (f"awRms {row['ride.awRms']:.3f} m/s², {row['ride.absorbedPower']:.2f} W" if row["status"] == "ok" else row["message"][:100]), flush=True)
+                    print(
+                        f"[{done}/{total}] {row['run_id']} {row['status']}: "
+                        + (f"awRms {row['ride.awRms']:.3f} m/s², {row['ride.absorbedPower']:.2f} W" if row["status"] == "ok" else row["message"][:100]),
+                        flush=True,
+                    )
     finally:
         client.close()
         if cluster is not None:
             cluster.close()
     wall = time.perf_counter() - t0
-    n_workers = workers if not scheduler else None
-    stats = {"runs": finished, "failed": failed, "skipped": total - len(todo), "wall_s": wall, "runs_per_s": finished / wall if wall > 0 else 0.0, "sim_cpu_s_per_run": sim / finished if finished else 0.0, "workers": n_workers}
+    stats = {
+        "runs": finished,
+        "failed": failed,
+        "skipped": total - len(todo),
+        "wall_s": wall,
+        "runs_per_s": finished / wall if wall > 0 else 0.0,
+        "sim_cpu_s_per_run": sim / finished if finished else 0.0,
+        "workers": n_workers,
+    }
     if finished and n_workers:
         stats["overhead_s_per_run"] = wall * n_workers / finished - stats["sim_cpu_s_per_run"]
     return stats
@@ -223,14 +281,19 @@ def heatmaps(out: pathlib.Path):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--grid", choices=["full", "small"], default="full")
-    parser.add_argument("--workers", type=int, default=2)
-    parser.add_argument("--scheduler", default=None, help="address of an existing Dask scheduler")
-    parser.add_argument("--out", default=str(ROOT / "out" / "sweep"))
-    parser.add_argument("--distance", type=float, default=200.0)
+    parser.add_argument(
+        "--grid", choices=["full", "small"], default="full", help="full: 81 designs (3 charge pressures × 3 rebound dampings × 3 speeds × 3 road classes); small: 4 (default full)"
+    )
+    parser.add_argument("--workers", type=int, default=2, help="processes of the local Dask cluster (default 2; ignored with --scheduler)")
+    parser.add_argument("--scheduler", default=None, help="address of an existing Dask scheduler (tcp://host:8786) to use instead of a local cluster")
+    parser.add_argument(
+        "--out", default=str(ROOT / "out" / "sweep"), help="folder of results.csv, settings.json, stats.json and the heat maps (default out/sweep); a second run into it resumes"
+    )
+    parser.add_argument("--distance", type=float, default=200.0, help="metres of random road per run (default 200)")
+    parser.add_argument("--fmu", default=FMU, help="the FMU, at a path every worker can read (default dist/TrackedStation.fmu)")
     args = parser.parse_args()
     out = pathlib.Path(args.out)
-    stats = run_sweep(FULL if args.grid == "full" else SMALL, out, args.workers, args.scheduler, args.distance)
+    stats = run_sweep(FULL if args.grid == "full" else SMALL, out, args.workers, args.scheduler, args.distance, fmu_path=str(pathlib.Path(args.fmu).resolve()))
     heatmaps(out)
     (out / "stats.json").write_text(json.dumps(stats, indent=2) + "\n")
     print(json.dumps(stats))

@@ -29,5 +29,11 @@ def test_small_grid_resume_and_recorded_failure(fmu_path, tmp_path):
     # resume: nothing is run again
     again = sweep.run_sweep(sweep.SMALL, tmp_path, workers=1, distance=60.0, extra=[bad], quiet=True)
     assert again["runs"] == 0 and again["skipped"] == 5
+    # a resume with another setting would mix results: refused with a message
+    import pytest
+
+    with pytest.raises(SystemExit, match="other settings"):
+        sweep.run_sweep(sweep.SMALL, tmp_path, workers=1, distance=80.0, extra=[bad], quiet=True)
+    assert again["workers"] == 1
     sweep.heatmaps(tmp_path)
     assert (tmp_path / "heatmap_awRms.png").exists() and (tmp_path / "heatmap_absorbedPower.png").exists()

@@ -2,7 +2,12 @@
 TrackedStation instances in `coupling = hullDriven`, stepped by a master written with fmpy's
 low-level API.
 
-    .venv/bin/python vehicle/vehicle.py [--road bump|random] [--h 0.001] [--out out/vehicle]
+    .venv/bin/python vehicle/vehicle.py [--road bump|random|both] [--h 0.001] [--out out/vehicle | --docs]
+
+writes `vehicle.png` (bounce, pitch and the driver's vertical acceleration) and
+`vehicle_<road>.csv` (time, bounce, pitch, their accelerations, the driver's acceleration and
+every station's hull.z and track.force) to `--out`; `--docs` writes the figure of both roads to
+docs/figures/vehicle.png (a tracked file) instead.
 
 Coupling scheme (docs/vehicle.md): at each communication point t_n the master knows the hull
 state (z, ż, φ, φ̇). Each station i at x_i (forward of the CG) and z_i (pivot below the CG)
@@ -196,34 +201,71 @@ def simulate(vehicle, road, speed, t_end, h, record=("hull.z", "track.force"), t
         z, zd, phi, phid = m.q
         st = m.station_values(list(record))
         driver_acc = acc[0] + vehicle.driver_x * acc[1]
-        rows.append({"t": m.t, "x": m.x, "z": z, "phi": phi, "acc_z": acc[0], "acc_phi": acc[1], "driver_acc": driver_acc, "loads": loads, "stations": st, "energy": m.energy() - e0, "exchanged": m.exchanged()})
+        rows.append(
+            {
+                "t": m.t,
+                "x": m.x,
+                "z": z,
+                "phi": phi,
+                "acc_z": acc[0],
+                "acc_phi": acc[1],
+                "driver_acc": driver_acc,
+                "loads": loads,
+                "stations": st,
+                "energy": m.energy() - e0,
+                "exchanged": m.exchanged(),
+            }
+        )
     m.close()
     return rows
 
 
+CASES = {
+    "bump": ("0.1 m bump at 8 m/s", {"road.profile": 2, "road.start": 4.0}, 8.0, 4.0),
+    "random": ("class D random road at 10 m/s", {"road.profile": 3, "road.isoClass": 4, "road.start": 4.0}, 10.0, 6.0),
+}
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--road", choices=["bump", "random"], default="bump")
-    parser.add_argument("--h", type=float, default=1e-3)
-    parser.add_argument("--out", default=str(ROOT / "docs" / "figures"))
+    parser.add_argument(
+        "--road", choices=["bump", "random", "both"], default="bump", help="the 0.1 m bump at 8 m/s, the class D road at 10 m/s, or both side by side (default bump)"
+    )
+    parser.add_argument("--h", type=float, default=1e-3, help="the master's communication step in s (default 0.001; docs/vehicle.md gives the error against it)")
+    parser.add_argument("--out", default=str(ROOT / "out" / "vehicle"), help="folder for the figure and the CSV (default out/vehicle)")
+    parser.add_argument("--docs", action="store_true", help="write the figure of both roads to docs/figures/vehicle.png (tracked) instead of --out")
     args = parser.parse_args()
-    figure(pathlib.Path(args.out), args.h)
+    roads = ["bump", "random"] if args.docs or args.road == "both" else [args.road]
+    figure(ROOT / "docs" / "figures" if args.docs else pathlib.Path(args.out), args.h, roads, csv=not args.docs)
 
 
-def figure(out: pathlib.Path, h: float):
+def write_csv(path: pathlib.Path, rows, record):
+    header = ["t", "z", "phi", "acc_z", "acc_phi", "driver_acc"]
+    n = len(rows[0]["stations"])
+    header += [f"station{k}.{name}" for k in range(n) for name in record]
+    with path.open("w") as fh:
+        fh.write(",".join(header) + "\n")
+        for r in rows:
+            values = [r["t"], r["z"], r["phi"], r["acc_z"], r["acc_phi"], r["driver_acc"], *np.asarray(r["stations"]).ravel()]
+            fh.write(",".join(repr(float(v)) for v in values) + "\n")
+
+
+def figure(out: pathlib.Path, h: float, roads=("bump", "random"), csv=True):
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     veh = Vehicle()
-    cases = [
-        ("0.1 m bump at 8 m/s", {"road.profile": 2, "road.start": 4.0}, 8.0, 4.0),
-        ("class D random road at 10 m/s", {"road.profile": 3, "road.isoClass": 4, "road.start": 4.0}, 10.0, 6.0),
-    ]
-    fig, axes = plt.subplots(3, 2, figsize=(12, 8), sharex="col")
-    for col, (title, road, speed, t_end) in enumerate(cases):
-        rows = simulate(veh, road, speed, t_end, h)
+    record = ("hull.z", "track.force")
+    fig, axes = plt.subplots(3, len(roads), figsize=(6 * len(roads), 8), sharex="col", squeeze=False)
+    out.mkdir(parents=True, exist_ok=True)
+    for col, name in enumerate(roads):
+        title, road, speed, t_end = CASES[name]
+        rows = simulate(veh, road, speed, t_end, h, record=record)
+        if csv:
+            write_csv(out / f"vehicle_{name}.csv", rows, record)
+            print(f"wrote {out / f'vehicle_{name}.csv'}")
         t = np.array([r["t"] for r in rows])
         axes[0, col].plot(t, 1e3 * np.array([r["z"] for r in rows]))
         axes[1, col].plot(t, np.degrees([r["phi"] for r in rows]), color="C1")
@@ -235,9 +277,10 @@ def figure(out: pathlib.Path, h: float):
     axes[2, 0].set_ylabel("driver vertical acc. (m/s²)")
     for a in axes.flat:
         a.grid(alpha=0.3)
-    fig.suptitle(f"Full vehicle: 2 × 7 TrackedStation FMUs (hullDriven) under a bounce–pitch hull, fmpy master, 1 ms steps; driver {veh.driver_x} m ahead of the CG")
+    fig.suptitle(
+        f"Full vehicle: 2 × 7 TrackedStation FMUs (hullDriven) under a bounce–pitch hull\nfmpy master, {h * 1e3:g} ms steps; driver {veh.driver_x} m ahead of the CG", fontsize=10
+    )
     fig.tight_layout()
-    out.mkdir(parents=True, exist_ok=True)
     fig.savefig(out / "vehicle.png", dpi=110)
     print(f"wrote {out / 'vehicle.png'}")
 
