@@ -98,10 +98,15 @@ mod tests {
         (a.to_bits() as i64 - b.to_bits() as i64).unsigned_abs()
     }
 
-    /// Each function against the platform's (the reference here: glibc is within half an
-    /// ulp on these), over the ranges the model uses and beyond.
+    /// Each function against the platform's, over the ranges the model uses and beyond. The
+    /// reference is accurate on glibc (within 0.52 ulp, bench/libm_accuracy.py), so the bound
+    /// there is 2 ulps; other C libraries are not held to that (msvcrt's pow, under Wine, is
+    /// more than 2 ulps off), and the bound there is 64 ulps, which still catches the error
+    /// of up to |x|/2 ulps that dropping exp's correction would leave.
     #[test]
-    fn every_function_is_within_two_ulps_of_the_platforms() {
+    fn every_function_agrees_with_the_platforms() {
+        let tight = cfg!(all(target_os = "linux", target_env = "gnu"));
+        let (two, one) = if tight { (2, 1) } else { (64, 64) };
         let mut seed = 0x2545_f491_4f6c_dd1du64;
         let mut uniform = |lo: f64, hi: f64| {
             seed ^= seed << 13;
@@ -111,23 +116,23 @@ mod tests {
         };
         for _ in 0..20_000 {
             let x = uniform(-6.5, 6.5);
-            assert!(ulps(sin(x), x.sin()) <= 2 || (sin(x) - x.sin()).abs() < 1e-300, "sin {x}");
-            assert!(ulps(cos(x), x.cos()) <= 2 || (cos(x) - x.cos()).abs() < 1e-300, "cos {x}");
+            assert!(ulps(sin(x), x.sin()) <= two || (sin(x) - x.sin()).abs() < 1e-300, "sin {x}");
+            assert!(ulps(cos(x), x.cos()) <= two || (cos(x) - x.cos()).abs() < 1e-300, "cos {x}");
             let (s, c) = sin_cos(x);
             assert_eq!((s, c), (sin(x), cos(x)), "sin_cos {x}");
             // large arguments: without the double-double correction the error grows as |x|/2 ulps
             let e = uniform(-700.0, 700.0);
-            assert!(ulps(exp(e), e.exp()) <= 2, "exp {e}: {} against {}", exp(e), e.exp());
+            assert!(ulps(exp(e), e.exp()) <= two, "exp {e}: {} against {}", exp(e), e.exp());
             let small = uniform(-1.0, 1.0);
-            assert!(ulps(exp(small), small.exp()) <= 1, "exp {small}");
-            assert!(ulps(exp2(e / 2.0), (e / 2.0).exp2()) <= 1, "exp2 {e}");
-            assert!((exp_m1(small) - small.exp_m1()).abs() <= 2.0 * f64::EPSILON * small.exp_m1().abs(), "exp_m1 {small}");
+            assert!(ulps(exp(small), small.exp()) <= one, "exp {small}");
+            assert!(ulps(exp2(e / 2.0), (e / 2.0).exp2()) <= one, "exp2 {e}");
+            assert!((exp_m1(small) - small.exp_m1()).abs() <= one as f64 * 2.0 * f64::EPSILON * small.exp_m1().abs(), "exp_m1 {small}");
             let p = uniform(1e-3, 1e3);
-            assert!(ulps(ln(p), p.ln()) <= 1, "ln {p}");
-            assert!(ulps(powf(p, 1.4), p.powf(1.4)) <= 2, "powf {p}");
+            assert!(ulps(ln(p), p.ln()) <= one, "ln {p}");
+            assert!(ulps(powf(p, 1.4), p.powf(1.4)) <= two, "powf {p}");
             let y = uniform(-5.0, 5.0);
-            assert!(ulps(hypot(x, y), x.hypot(y)) <= 1, "hypot {x} {y}");
-            assert!((atan2(y, x) - y.atan2(x)).abs() <= 4.0 * f64::EPSILON, "atan2 {y} {x}");
+            assert!(ulps(hypot(x, y), x.hypot(y)) <= one, "hypot {x} {y}");
+            assert!((atan2(y, x) - y.atan2(x)).abs() <= two as f64 * 2.0 * f64::EPSILON, "atan2 {y} {x}");
         }
         assert_eq!(exp(0.0), 1.0);
         assert_eq!(exp(1000.0), f64::INFINITY);

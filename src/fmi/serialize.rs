@@ -7,8 +7,8 @@
 //! configuration is rebuilt from the parameters (a deterministic computation) and its
 //! dynamic part (time, states, integrator) is written bit for bit.
 
-use super::instance::Snapshot;
 use super::model_description::guid;
+use super::snapshot::Snapshot;
 use super::state_machine::{Interface, State};
 use super::variables::{Kind, VARIABLES};
 use crate::physics::branch::{Branches, Clipped};

@@ -10,6 +10,7 @@ pub mod branch;
 pub mod contact;
 pub mod continuous;
 pub mod damper;
+pub mod equations;
 pub mod gas_spring;
 pub mod kinematics;
 pub mod linear;
