@@ -2,7 +2,7 @@
 //!
 //! ```text
 //! cargo run --release -p build_fmu                              # build and package linux64
-//! cargo run --release -p build_fmu -- --update-model-description  # also rewrite modelDescription/
+//! cargo run --release -p build_fmu -- --update-model-description  # also rewrite modelDescription/ and docs/variables.md
 //! cargo run --release -p build_fmu -- --portable   # link against glibc 2.17 with cargo-zigbuild
 //! cargo run --release -p build_fmu -- --binary linux64=a.so --binary win64=b.dll   # package these
 //! ```
@@ -23,7 +23,7 @@ use std::fs;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use tracked_station::fmi::model_description::{model_description, MODEL_NAME};
+use tracked_station::fmi::model_description::{model_description, variables_markdown, MODEL_NAME};
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("workspace root").to_path_buf()
@@ -71,6 +71,17 @@ fn main() {
             eprintln!("build_fmu: updated {}", committed_path.display());
         } else {
             fail(format!("{} differs from what the variable table generates; rerun with --update-model-description and commit it", committed_path.display()));
+        }
+    }
+    // docs/variables.md, the same table for readers
+    let page = variables_markdown();
+    let page_path = root.join("docs").join("variables.md");
+    if fs::read_to_string(&page_path).unwrap_or_default() != page {
+        if update {
+            fs::write(&page_path, &page).unwrap_or_else(|e| fail(e));
+            eprintln!("build_fmu: updated {}", page_path.display());
+        } else {
+            fail(format!("{} differs from what the variable table generates; rerun with --update-model-description and commit it", page_path.display()));
         }
     }
 

@@ -342,3 +342,43 @@ mod tests {
         assert_eq!(NZ_TEXT, NZ.to_string());
     }
 }
+
+/// `docs/variables.md`: every variable of the table with its causality, type, unit, start
+/// value, range and description, for users who read the interface without an importer.
+pub fn variables_markdown() -> String {
+    let mut s = String::from(
+        "# Variables\n\nEvery variable of the FMU, generated from its variable table (the same table as\n\
+         `modelDescription.xml`; a test fails when this page drifts from it). Units are SI: angles in\n\
+         rad (importers show deg), pressures in Pa, absolute (importers show bar). Parameters are fixed:\n\
+         they are set before `fmi2ExitInitializationMode`. The value reference is the row's position.\n",
+    );
+    let sections =
+        [("Parameters", "parameter"), ("Inputs", "input"), ("Calculated parameters", "calculatedParameter"), ("Outputs", "output"), ("Model Exchange states (locals)", "local")];
+    for (title, causality) in sections {
+        s += &format!("\n## {title}\n\n| vr | name | type | unit | start | range | description |\n|---:|---|---|---|---|---|---|\n");
+        for (vr, v) in VARIABLES.iter().enumerate().filter(|(_, v)| v.causality() == causality) {
+            let ty = match v.kind {
+                Kind::EnumParameter { declared_type, .. } => {
+                    let items = ENUMERATIONS.iter().find(|(n, _)| *n == declared_type).map(|(_, i)| *i).unwrap_or(&[]);
+                    let list: Vec<String> = items.iter().map(|(n, k, _)| format!("{n} = {k}")).collect();
+                    format!("enumeration: {}", list.join(", "))
+                }
+                _ => format!("{:?}", v.base_type()),
+            };
+            let unit = match (v.unit, v.display_unit) {
+                (Some(u), Some(d)) => format!("{u} ({d})"),
+                (Some(u), None) => u.to_string(),
+                _ => String::new(),
+            };
+            let range = crate::physics::params::range_of(v.name);
+            let (lo, hi) = (v.min.or(range.map(|r| r.0)), v.max.or(range.map(|r| r.1)));
+            let range = match (lo, hi) {
+                (Some(a), Some(b)) => format!("[{}, {}]", crate::physics::num::G(a), crate::physics::num::G(b)),
+                _ => String::new(),
+            };
+            let start = v.start().unwrap_or_default();
+            s += &format!("| {vr} | `{}` | {ty} | {unit} | {start} | {range} | {} |\n", v.name, v.description.replace('|', "\\|"));
+        }
+    }
+    s
+}
