@@ -333,16 +333,6 @@ pub fn model_description() -> String {
     document(Some(guid()))
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_number_of_event_indicators_is_the_models() {
-        assert_eq!(NZ_TEXT, NZ.to_string());
-    }
-}
-
 /// `docs/variables.md`: every variable of the table with its causality, type, unit, start
 /// value, range and description, for users who read the interface without an importer.
 pub fn variables_markdown() -> String {
@@ -381,4 +371,14 @@ pub fn variables_markdown() -> String {
         }
     }
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_number_of_event_indicators_is_the_models() {
+        assert_eq!(NZ_TEXT, NZ.to_string());
+    }
 }
