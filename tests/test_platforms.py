@@ -144,7 +144,7 @@ def test_win64_dll_imports_only_system_dlls():
     dlls = {d.lower() for d in re.findall(r"DLL Name: (\S+)", listing)}
     assert dlls <= {"advapi32.dll", "kernel32.dll", "msvcrt.dll", "ntdll.dll", "userenv.dll", "ws2_32.dll", "bcryptprimitives.dll"}, dlls
     exports = set(re.findall(r"\]\s+(fmi2\w+)", listing))
-    assert len(exports) == 34, sorted(exports)
+    assert len(exports) == 44, sorted(exports)
     # the maths comes from the FMU itself (src/math.rs), not from msvcrt: floor, ceil and
     # fmod are exact in any correct library, and the only ones left
     msvcrt = listing.split("DLL Name: msvcrt.dll", 1)[1].split("DLL Name:", 1)[0]

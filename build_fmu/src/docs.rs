@@ -1,14 +1,25 @@
 //! `documentation/_main.html`, written from the variable table.
 
 use tracked_station::fmi::model_description::guid;
+use tracked_station::physics::num::G;
 use tracked_station::fmi::variables::{Kind, ENUMERATIONS, VARIABLES};
 
 fn esc(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
 }
 
+/// A value in its display unit, as printf's %g: `-10°`, `110 bar`.
+fn shown(x: f64, unit: Option<&str>, display: Option<&str>) -> String {
+    match (unit, display) {
+        (Some("rad"), Some("deg")) => format!("{}°", G(x.to_degrees())),
+        (Some("Pa"), Some("bar")) => format!("{} bar", G(x / 1e5)),
+        (Some(u), _) => format!("{} {u}", G(x)),
+        (None, _) => G(x).to_string(),
+    }
+}
+
 fn table(title: &str, causality: &str) -> String {
-    let mut h = format!("<h2>{title}</h2>\n<table>\n<tr><th>name</th><th>vr</th><th>type</th><th>unit</th><th>start</th><th>description</th></tr>\n");
+    let mut h = format!("<h2>{title}</h2>\n<table>\n<tr><th>name</th><th>vr</th><th>type</th><th>unit</th><th>start</th><th>range</th><th>description</th></tr>\n");
     for (vr, v) in VARIABLES.iter().enumerate().filter(|(_, v)| v.causality() == causality) {
         let ty = match v.kind {
             Kind::EnumParameter { declared_type, .. } => {
@@ -23,12 +34,25 @@ fn table(title: &str, causality: &str) -> String {
             (Some(u), None) => u.to_string(),
             _ => String::new(),
         };
+        let real = matches!(v.kind, Kind::RealParameter { .. } | Kind::RealInput { .. });
+        let start = match (real, v.start()) {
+            (true, Some(text)) => text.parse::<f64>().map(|x| shown(x, v.unit, v.display_unit)).unwrap_or(text),
+            (_, s) => s.unwrap_or_default(),
+        };
+        let range = tracked_station::physics::params::range_of(v.name);
+        let (lo, hi) = (v.min.or(range.map(|r| r.0)), v.max.or(range.map(|r| r.1)));
+        let range = match (lo, hi) {
+            (Some(a), Some(b)) if real => format!("{} … {}", shown(a, v.unit, v.display_unit), shown(b, v.unit, v.display_unit)),
+            (Some(a), Some(b)) => format!("{a} … {b}"),
+            _ => String::new(),
+        };
         h += &format!(
-            "<tr><td><code>{}</code></td><td>{vr}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            "<tr><td><code>{}</code></td><td>{vr}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             esc(v.name),
             esc(&ty),
             esc(&unit),
-            esc(&v.start().unwrap_or_default()),
+            esc(&start),
+            esc(&range),
             esc(v.description)
         );
     }
@@ -41,7 +65,10 @@ pub fn page(platforms: &[&str]) -> String {
 <html lang="en"><head><meta charset="utf-8"><title>TrackedStation FMU</title>
 <style>body{font-family:sans-serif;max-width:70em;margin:2em auto;line-height:1.4}table{border-collapse:collapse}td,th{border:1px solid #bbb;padding:.2em .5em;text-align:left;vertical-align:top}code{white-space:nowrap}</style>
 </head><body>
-<h1>TrackedStation</h1>
+<h1>TrackedStation "#,
+    );
+    h += &format!("{}</h1>\n", tracked_station::fmi::model_description::VERSION);
+    h += r#"
 <p>Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas
 suspension unit (HSU), after Banerjee, Balamurugan and Krishnakumar, <i>Ride dynamics mathematical
 model for a single station representation of tracked vehicle</i>, Journal of Terramechanics 53
@@ -75,13 +102,13 @@ stays constant.</li>
 <li>Solver: adaptive Dormand&ndash;Prince 5(4) driven by the fmi2SetupExperiment tolerance (else
 <code>solver.relTol</code>), or RK4 at <code>solver.fixedStep</code>. Communication steps of any size.</li>
 </ul>
-"#,
-    );
+"#;
     h += &platform_section(platforms);
     h += &table("Parameters", "parameter");
     h += &table("Inputs", "input");
     h += &table("Calculated parameters", "calculatedParameter");
     h += &table("Outputs", "output");
+    h += "<p>Model Exchange's continuous states are the local variables <code>state.*</code> and their derivatives <code>der(state.*)</code> (22 each; docs/model.md §10 of the project).</p>\n";
     h += &format!("<p>GUID {}.</p>\n</body></html>\n", guid());
     h
 }

@@ -12,6 +12,8 @@ use std::sync::OnceLock;
 
 pub const MODEL_NAME: &str = "TrackedStation";
 pub const FMI_VERSION: &str = "2.0";
+/// The FMU's version: modelDescription.xml's `version`, the documentation's and the packager's.
+pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 
 /// numberOfEventIndicators, as text (checked against `continuous::NZ` by a test).
 const NZ_TEXT: &str = "8";
@@ -187,7 +189,7 @@ fn document(guid: Option<&str>) -> String {
         ("modelName", MODEL_NAME),
         ("description", "Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas suspension (after Banerjee, Balamurugan and Krishnakumar, J. Terramechanics 53, 2014)"),
         ("generationTool", concat!("TrackedStation build_fmu ", env!("CARGO_PKG_VERSION"))),
-        ("version", env!("CARGO_PKG_VERSION")),
+        ("version", VERSION),
         ("variableNamingConvention", "structured"),
         ("numberOfEventIndicators", NZ_TEXT),
     ];
