@@ -1,8 +1,8 @@
 //! `documentation/_main.html`, written from the variable table.
 
 use tracked_station::fmi::model_description::guid;
-use tracked_station::physics::num::G;
 use tracked_station::fmi::variables::{Kind, ENUMERATIONS, VARIABLES};
+use tracked_station::physics::num::G;
 
 fn esc(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
