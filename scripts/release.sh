@@ -94,6 +94,16 @@ build() {
 # included. The deterministic fuzzer runs a tenth of its executions and the corpus replay one
 # input in 40 there (emulation is slow); valgrind stays native.
 cross_tests() {
+  # One Wine server for all the test processes. Left to itself the server exits a few
+  # seconds after its last client, and a test binary that connects just then dies before it
+  # runs anything ("wine client error:0: recvmsg: Connection reset by peer"; seen in CI).
+  # The server is made persistent, and Wine's helper processes are started here with
+  # /dev/null as their output, so that they do not hold the test command's pipes open.
+  local server
+  server=$(command -v wineserver || echo /usr/lib/wine/wineserver)
+  "$server" -p </dev/null >/dev/null 2>&1
+  wine cmd /c exit </dev/null >/dev/null 2>&1 || true
+  trap '"$server" -k 2>/dev/null || true' EXIT
   for target in "$WIN_TARGET" "$ARM_TARGET"; do
     say "cargo test on $target (runner: $([ "$target" = "$WIN_TARGET" ] && echo wine || echo qemu-aarch64))"
     FUZZ_ITERATIONS=300 FUZZ_CORPUS_EVERY=40 cross "$target" test --quiet --release -p tracked_station
