@@ -103,7 +103,8 @@ cross_tests() {
   server=$(command -v wineserver || echo /usr/lib/wine/wineserver)
   "$server" -p </dev/null >/dev/null 2>&1
   wine cmd /c exit </dev/null >/dev/null 2>&1 || true
-  trap '"$server" -k 2>/dev/null || true' EXIT
+  # shellcheck disable=SC2064  # the path is expanded now, while it is in scope
+  trap "'$server' -k 2>/dev/null || true" EXIT
   for target in "$WIN_TARGET" "$ARM_TARGET"; do
     say "cargo test on $target (runner: $([ "$target" = "$WIN_TARGET" ] && echo wine || echo qemu-aarch64))"
     FUZZ_ITERATIONS=300 FUZZ_CORPUS_EVERY=40 cross "$target" test --quiet --release -p tracked_station
