@@ -126,3 +126,69 @@ fn platform_section(platforms: &[&str]) -> String {
     }
     h + "</table>\n<p>The model computes its elementary functions itself (a pure-Rust libm), so every platform gives the same bits for the same inputs.</p>\n"
 }
+
+/// TrackedHull's `documentation/_main.html`, from its variable table.
+pub fn hull_page(platforms: &[&str]) -> String {
+    use tracked_hull::model_description::{guid, VERSION};
+    use tracked_hull::variables::{all, default_hull, get_parameter, variable, Role};
+    let h0 = default_hull();
+    let mut h = format!(
+        r#"<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>TrackedHull FMU</title>
+<style>body{{font-family:sans-serif;max-width:70em;margin:2em auto;line-height:1.4}}table{{border-collapse:collapse}}td,th{{border:1px solid #bbb;padding:.2em .5em;text-align:left;vertical-align:top}}code{{white-space:nowrap}}</style>
+</head><body>
+<h1>TrackedHull {VERSION}</h1>
+<p>The rigid hull of a tracked vehicle in bounce and pitch (small angles), carried by up to
+16 TrackedStation FMUs in <code>coupling = hullDriven</code>. FMI 2.0 co-simulation; SI units.</p>
+<h2>Connections, per station k</h2>
+<ul>
+<li>station outputs <code>hull.force0</code>, <code>hull.forceX0</code>, <code>hull.moment0</code>,
+<code>hull.forceSlope</code>, <code>hull.forceXSlope</code>, <code>hull.momentSlope</code> &rarr;
+hull inputs <code>stationk.force0</code> &hellip; <code>stationk.momentSlope</code>;</li>
+<li>hull outputs <code>stationk.zOut</code>, <code>stationk.vOut</code>, <code>stationk.aOut</code> &rarr;
+station inputs <code>hull.zIn</code>, <code>hull.vIn</code>, <code>hull.aIn</code>.</li>
+</ul>
+<p>The station's loads on the hull are affine in its pivot's acceleration a:
+F = F0 + D&middot;a (and likewise F<sub>x</sub>, M). The hull solves m&middot;z&#776; = &Sigma;F &minus; m&middot;g and
+J&middot;&phi;&#776; = &Sigma;(x&middot;F &minus; z&middot;F<sub>x</sub> + M) with a = z&#776; + x&middot;&phi;&#776; substituted: the stations'
+inertia enters exactly (added mass &minus;D), without iteration. Each step holds the
+accelerations of the loads at its start, as the stations do. The accelerations
+(<code>hull.a</code>, <code>hull.pitchAcc</code>, <code>stationk.aOut</code>, <code>driver.a</code>) depend
+directly on the inputs; positions and velocities do not.</p>
+<p>Without the slopes (leave <code>stationk.*Slope</code> at 0 and connect <code>hull.force</code>,
+<code>hull.forceX</code>, <code>hull.moment</code> to <code>stationk.force0</code>, &hellip;) this is the classic
+explicit coupling, in which the stations' inertia reaches the hull one step late.</p>
+<p>Default: 2 &times; 7 stations 0.78 m apart (stations 1&ndash;7 left, 8&ndash;14 right, front first),
+pivots 0.6 m below the CG, {} kg of hull, the CG where the default stations balance in pitch.</p>
+"#,
+        G(h0.mass)
+    );
+    h += "<h2>Platforms</h2>\n<p>";
+    h += &platforms.iter().map(|p| format!("<code>{p}</code>")).collect::<Vec<_>>().join(", ");
+    h += "</p>\n<h2>Variables</h2>\n<table>\n<tr><th>name</th><th>vr</th><th>causality</th><th>unit</th><th>start</th><th>range</th><th>description</th></tr>\n";
+    for v in all().filter_map(variable) {
+        // one station's rows stand for all of them
+        if matches!(v.role, Role::PivotX(k) | Role::PivotZ(k) | Role::Load(k, _) | Role::PivotMotion(k, _) if k > 0) {
+            continue;
+        }
+        let start = match v.role {
+            Role::Output(_) | Role::PivotMotion(..) => String::new(),
+            Role::Load(..) => "0".into(),
+            role => G(get_parameter(&h0, role)).to_string(),
+        };
+        let range = v.range.map(|(a, b)| format!("{} … {}", G(a), G(b))).unwrap_or_default();
+        h += &format!(
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            esc(&v.name),
+            v.vr,
+            v.role.causality(),
+            v.unit.unwrap_or(""),
+            esc(&start),
+            esc(&range),
+            esc(&v.description)
+        );
+    }
+    h += "</table>\n<p>Stations 2 to 16 have the same variables as station 1, at value references 20 apart.</p>\n";
+    h += &format!("<p>GUID {}.</p>\n</body></html>\n", guid());
+    h
+}

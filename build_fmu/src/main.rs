@@ -1,10 +1,12 @@
-//! Packager: builds the release library and writes `dist/TrackedStation.fmu`.
+//! Packager: builds the release libraries and writes `dist/TrackedStation.fmu` and
+//! `dist/TrackedHull.fmu`.
 //!
 //! ```text
 //! cargo run --release -p build_fmu                              # build and package linux64
 //! cargo run --release -p build_fmu -- --update-model-description  # also rewrite modelDescription/ and docs/variables.md
 //! cargo run --release -p build_fmu -- --portable   # link against glibc 2.17 with cargo-zigbuild
 //! cargo run --release -p build_fmu -- --binary linux64=a.so --binary win64=b.dll   # package these
+//! cargo run --release -p build_fmu -- --binary TrackedHull:win64=c.dll ...         # (a model's; default TrackedStation)
 //! ```
 //!
 //! `--portable` needs `cargo-zigbuild` (crates.io) and `ziglang` (PyPI) on the PATH; the
@@ -14,8 +16,9 @@
 //! Every binary is stripped on the way in (`objcopy`, or `x86_64-w64-mingw32-objcopy` for
 //! the DLL); its debug information goes to `dist/debug/` with a debug link to it.
 //!
-//! The committed `modelDescription/modelDescription.xml` must equal what the variable table
-//! generates; the packager refuses to package a drifted copy unless asked to update it.
+//! The committed `modelDescription/modelDescription.xml` (the station's) and
+//! `modelDescription/TrackedHull.xml` must equal what the variable tables generate; the
+//! packager refuses to package a drifted copy unless asked to update it.
 
 mod docs;
 
@@ -34,101 +37,126 @@ fn fail(msg: impl std::fmt::Display) -> ! {
     std::process::exit(1);
 }
 
+/// The FMUs of the workspace: model identifier, the crate that builds its library, the
+/// library's file stem, its model description, its committed copy, and its documentation.
+struct Model {
+    name: &'static str,
+    krate: &'static str,
+    stem: &'static str,
+    xml: fn() -> String,
+    committed: &'static str,
+    page: fn(&[&str]) -> String,
+}
+
+const MODELS: [Model; 2] = [
+    Model { name: MODEL_NAME, krate: "tracked_station", stem: "tracked_station", xml: model_description, committed: "modelDescription/modelDescription.xml", page: docs::page },
+    Model {
+        name: tracked_hull::model_description::MODEL_NAME,
+        krate: "tracked_hull_fmu",
+        stem: "tracked_hull_fmu",
+        xml: tracked_hull::model_description::model_description,
+        committed: "modelDescription/TrackedHull.xml",
+        page: docs::hull_page,
+    },
+];
+
+/// Write `text` to `path` when asked, else fail if the committed copy has drifted.
+fn check_committed(path: &Path, text: &str, update: bool) {
+    if fs::read_to_string(path).unwrap_or_default() == text {
+        return;
+    }
+    if update {
+        fs::create_dir_all(path.parent().expect("a folder")).unwrap_or_else(|e| fail(e));
+        fs::write(path, text).unwrap_or_else(|e| fail(e));
+        eprintln!("build_fmu: updated {}", path.display());
+    } else {
+        fail(format!("{} differs from what the variable table generates; rerun with --update-model-description and commit it", path.display()));
+    }
+}
+
 fn main() {
     let update = std::env::args().any(|a| a == "--update-model-description");
     let portable = std::env::args().any(|a| a == "--portable");
     let root = root();
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let target = std::env::var("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|_| root.join("target"));
-    let given: Vec<(String, PathBuf)> = std::env::args()
+    // --binary [Model:]platform=path; the model defaults to TrackedStation
+    let given: Vec<(String, String, PathBuf)> = std::env::args()
         .collect::<Vec<_>>()
         .windows(2)
         .filter(|w| w[0] == "--binary")
-        .map(|w| match w[1].split_once('=') {
-            Some((platform, path)) if PLATFORMS.iter().any(|(p, _, _)| *p == platform) => (platform.to_string(), PathBuf::from(path)),
-            _ => fail(format!("--binary {}: expected <platform>=<path>, platform one of linux64, win64", w[1])),
+        .map(|w| {
+            let (model, rest) = w[1].split_once(':').filter(|(m, _)| MODELS.iter().any(|x| x.name == *m)).unwrap_or((MODEL_NAME, w[1].as_str()));
+            match rest.split_once('=') {
+                Some((platform, path)) if PLATFORMS.iter().any(|(p, _, _)| *p == platform) => (model.to_string(), platform.to_string(), PathBuf::from(path)),
+                _ => fail(format!("--binary {}: expected [Model:]<platform>=<path>, Model one of TrackedStation, TrackedHull, platform one of linux64, win64", w[1])),
+            }
         })
         .collect();
-    let binaries = if given.is_empty() { vec![("linux64".to_string(), build_native(&root, &cargo, &target, portable))] } else { given };
+    let native = if given.is_empty() { Some(build_native(&root, &cargo, &target, portable)) } else { None };
     let dist = root.join("dist");
     let debug_dir = dist.join("debug");
     fs::create_dir_all(&debug_dir).unwrap_or_else(|e| fail(e));
-    let stripped: Vec<(String, String, Vec<u8>)> = binaries
-        .iter()
-        .map(|(platform, path)| {
-            let (_, file, objcopy) = PLATFORMS.iter().find(|(p, _, _)| p == platform).expect("known platform");
-            (platform.clone(), file.to_string(), strip(objcopy, path, &debug_dir.join(format!("{file}.debug")), &dist))
-        })
-        .collect();
 
-    let xml = model_description();
-    let committed_path = root.join("modelDescription").join("modelDescription.xml");
-    let committed = fs::read_to_string(&committed_path).unwrap_or_default();
-    if committed != xml {
-        if update {
-            fs::create_dir_all(committed_path.parent().unwrap()).unwrap_or_else(|e| fail(e));
-            fs::write(&committed_path, &xml).unwrap_or_else(|e| fail(e));
-            eprintln!("build_fmu: updated {}", committed_path.display());
-        } else {
-            fail(format!("{} differs from what the variable table generates; rerun with --update-model-description and commit it", committed_path.display()));
+    // docs/variables.md, the station's table for readers
+    check_committed(&root.join("docs").join("variables.md"), &variables_markdown(), update);
+    for model in &MODELS {
+        let binaries: Vec<(String, PathBuf)> = match &native {
+            Some(dir) => vec![("linux64".to_string(), dir.join(format!("lib{}.so", model.stem)))],
+            None => given.iter().filter(|(m, _, _)| m == model.name).map(|(_, p, path)| (p.clone(), path.clone())).collect(),
+        };
+        if binaries.is_empty() {
+            continue;
         }
-    }
-    // docs/variables.md, the same table for readers
-    let page = variables_markdown();
-    let page_path = root.join("docs").join("variables.md");
-    if fs::read_to_string(&page_path).unwrap_or_default() != page {
-        if update {
-            fs::write(&page_path, &page).unwrap_or_else(|e| fail(e));
-            eprintln!("build_fmu: updated {}", page_path.display());
-        } else {
-            fail(format!("{} differs from what the variable table generates; rerun with --update-model-description and commit it", page_path.display()));
+        let xml = (model.xml)();
+        check_committed(&root.join(model.committed), &xml, update);
+        let mut entries: Vec<(String, Vec<u8>, u32)> = vec![("modelDescription.xml".into(), xml.into_bytes(), 0o644)];
+        let mut platforms = vec![];
+        for (platform, path) in &binaries {
+            let (_, ext, objcopy) = PLATFORMS.iter().find(|(p, _, _)| p == platform).expect("known platform");
+            let file = format!("{}.{ext}", model.name);
+            let bytes = strip(objcopy, path, &debug_dir.join(format!("{file}.debug")), &dist);
+            eprintln!("build_fmu: {}: binaries/{platform}/{file}: {} bytes (debug information in dist/debug/{file}.debug)", model.name, bytes.len());
+            entries.push((format!("binaries/{platform}/{file}"), bytes, 0o755));
+            platforms.push(platform.as_str());
         }
+        entries.push(("documentation/_main.html".into(), (model.page)(&platforms).into_bytes(), 0o644));
+        let fmu = dist.join(format!("{}.fmu", model.name));
+        let file = fs::File::create(&fmu).unwrap_or_else(|e| fail(format!("cannot create {}: {e}", fmu.display())));
+        let mut zip = zip::ZipWriter::new(file);
+        let options = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated).unix_permissions(0o644);
+        for (name, bytes, mode) in entries {
+            zip.start_file(name.as_str(), options.unix_permissions(mode)).unwrap_or_else(|e| fail(e));
+            zip.write_all(&bytes).unwrap_or_else(|e| fail(e));
+        }
+        zip.finish().unwrap_or_else(|e| fail(e));
+        println!("{}", fmu.display());
     }
-
-    let fmu = dist.join(format!("{MODEL_NAME}.fmu"));
-    let file = fs::File::create(&fmu).unwrap_or_else(|e| fail(format!("cannot create {}: {e}", fmu.display())));
-    let mut zip = zip::ZipWriter::new(file);
-    let options = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated).unix_permissions(0o644);
-    let platforms: Vec<&str> = stripped.iter().map(|(p, _, _)| p.as_str()).collect();
-    let mut entries: Vec<(String, Vec<u8>, u32)> = vec![("modelDescription.xml".into(), xml.as_bytes().to_vec(), 0o644)];
-    for (platform, file, bytes) in stripped.iter() {
-        eprintln!("build_fmu: binaries/{platform}/{file}: {} bytes (debug information in dist/debug/{file}.debug)", bytes.len());
-        entries.push((format!("binaries/{platform}/{file}"), bytes.clone(), 0o755));
-    }
-    entries.push(("documentation/_main.html".into(), docs::page(&platforms).into_bytes(), 0o644));
-    for (name, bytes, mode) in entries {
-        zip.start_file(name.as_str(), options.unix_permissions(mode)).unwrap_or_else(|e| fail(e));
-        zip.write_all(&bytes).unwrap_or_else(|e| fail(e));
-    }
-    zip.finish().unwrap_or_else(|e| fail(e));
-    println!("{}", fmu.display());
 }
 
-/// The FMI 2.0 platforms this packager knows: folder, file name, and the objcopy that
+/// The FMI 2.0 platforms this packager knows: folder, file extension, and the objcopy that
 /// reads that binary format.
-const PLATFORMS: [(&str, &str, &str); 2] = [("linux64", "TrackedStation.so", "objcopy"), ("win64", "TrackedStation.dll", "x86_64-w64-mingw32-objcopy")];
+const PLATFORMS: [(&str, &str, &str); 2] = [("linux64", "so", "objcopy"), ("win64", "dll", "x86_64-w64-mingw32-objcopy")];
 
-/// Build the library for this host (x86_64 Linux): plain cargo, or cargo-zigbuild against
-/// glibc 2.17 with `--portable`.
+/// Build the libraries for this host (x86_64 Linux): plain cargo, or cargo-zigbuild against
+/// glibc 2.17 with `--portable`. Returns the folder that holds them.
 fn build_native(root: &Path, cargo: &str, target: &Path, portable: bool) -> PathBuf {
-    let (args, so): (Vec<String>, PathBuf) = if portable {
+    let mut args: Vec<String> = vec![if portable { "zigbuild" } else { "build" }.into(), "--release".into(), "--lib".into()];
+    for m in &MODELS {
+        args.extend(["-p".to_string(), m.krate.to_string()]);
+    }
+    let dir = if portable {
         let dir = target.join("portable");
-        (
-            ["zigbuild", "--release", "--lib", "-p", "tracked_station", "--target", "x86_64-unknown-linux-gnu.2.17", "--target-dir"]
-                .iter()
-                .map(|s| s.to_string())
-                .chain([dir.display().to_string()])
-                .collect(),
-            dir.join("x86_64-unknown-linux-gnu").join("release").join("libtracked_station.so"),
-        )
+        args.extend(["--target".to_string(), "x86_64-unknown-linux-gnu.2.17".to_string(), "--target-dir".to_string(), dir.display().to_string()]);
+        dir.join("x86_64-unknown-linux-gnu").join("release")
     } else {
-        (["build", "--release", "--lib", "-p", "tracked_station"].iter().map(|s| s.to_string()).collect(), target.join("release").join("libtracked_station.so"))
+        target.join("release")
     };
     let status = Command::new(cargo).args(&args).current_dir(root).status().unwrap_or_else(|e| fail(format!("cannot run {cargo}: {e}")));
     if !status.success() {
         fail(format!("cargo {} failed", args[0]));
     }
-    so
+    dir
 }
 
 /// The binary at `path` without its debug information and symbol table, which go to

@@ -12,44 +12,14 @@
 use super::instance::{Failure, Instance, Snapshot, Status, StatusKind};
 use super::model_description::guid;
 use super::state_machine::{Function, Interface};
-use libc::{c_char, c_int, c_uint, c_void, size_t};
+pub use fmu_common::c_api::{
+    escape, fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2CallbackLogger, fmi2Component, fmi2ComponentEnvironment, fmi2EventInfo, fmi2FMUstate, fmi2Integer, fmi2Real,
+    fmi2Status, fmi2String, fmi2ValueReference,
+};
+use fmu_common::c_api::{foreign_state, guarded, null_argument, ok, sink, slice, slice_mut, Logger};
+use libc::{c_char, c_int, size_t};
 use std::ffi::{CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
-
-pub type fmi2Component = *mut c_void;
-pub type fmi2ComponentEnvironment = *mut c_void;
-pub type fmi2FMUstate = *mut c_void;
-pub type fmi2ValueReference = c_uint;
-pub type fmi2Real = f64;
-pub type fmi2Integer = c_int;
-pub type fmi2Boolean = c_int;
-pub type fmi2String = *const c_char;
-pub type fmi2Byte = c_char;
-pub type fmi2Status = c_int;
-
-/// `fmi2CallbackLogger`: the message is a printf format, followed by its arguments.
-pub type fmi2CallbackLogger = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...);
-
-/// `fmi2EventInfo`, filled by fmi2NewDiscreteStates.
-#[repr(C)]
-pub struct fmi2EventInfo {
-    pub newDiscreteStatesNeeded: fmi2Boolean,
-    pub terminateSimulation: fmi2Boolean,
-    pub nominalsOfContinuousStatesChanged: fmi2Boolean,
-    pub valuesOfContinuousStatesChanged: fmi2Boolean,
-    pub nextEventTimeDefined: fmi2Boolean,
-    pub nextEventTime: fmi2Real,
-}
-
-/// `fmi2CallbackFunctions`, received by pointer.
-#[repr(C)]
-pub struct fmi2CallbackFunctions {
-    pub logger: Option<fmi2CallbackLogger>,
-    pub allocateMemory: Option<unsafe extern "C" fn(size_t, size_t) -> *mut c_void>,
-    pub freeMemory: Option<unsafe extern "C" fn(*mut c_void)>,
-    pub stepFinished: Option<unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2Status)>,
-    pub componentEnvironment: fmi2ComponentEnvironment,
-}
 
 const INSTANCE_MAGIC: u64 = 0x5472_6b53_7461_7469; // "TrkStati"
 const STATE_MAGIC: u64 = 0x5472_6b53_7461_7465; // "TrkState"
@@ -60,52 +30,7 @@ struct Handle {
     instance: Instance,
 }
 
-/// What fmi2FMUstate points to.
-struct StateBox {
-    magic: u64,
-    snapshot: Snapshot,
-}
-
-/// The importer's logger and environment, carried into the safe sink.
-struct Logger {
-    callback: fmi2CallbackLogger,
-    environment: fmi2ComponentEnvironment,
-    name: CString,
-}
-
-// SAFETY: the environment pointer is only handed back to the importer's own callback; FMI
-// lets an instance be used from any thread as long as calls to it are not concurrent.
-unsafe impl Send for Logger {}
-
-/// The message as a printf format that prints itself: `%` doubled; `#` doubled because
-/// FMI reads `#r12#` as a variable reference; NUL bytes dropped.
-pub fn escape(message: &str) -> CString {
-    let mut s = String::with_capacity(message.len() + 8);
-    for ch in message.chars() {
-        match ch {
-            '%' => s.push_str("%%"),
-            '#' => s.push_str("##"),
-            '\0' => {}
-            c => s.push(c),
-        }
-    }
-    CString::new(s).unwrap_or_default()
-}
-
-impl Logger {
-    fn emit(&self, status: Status, category: &str, message: &str) {
-        let category = CString::new(category).unwrap_or_default();
-        let message = escape(message);
-        // SAFETY: the callback comes from the importer's fmi2CallbackFunctions; all string
-        // arguments are valid NUL-terminated strings that outlive the call, and the format
-        // has no conversion left, so no variadic argument is read.
-        unsafe { (self.callback)(self.environment, self.name.as_ptr(), status as c_int, category.as_ptr(), message.as_ptr()) }
-    }
-}
-
-fn sink(logger: Logger) -> super::instance::LogSink {
-    Box::new(move |status: Status, category: &str, message: &str| logger.emit(status, category, message))
-}
+type StateBox = fmu_common::c_api::StateBox<Snapshot>;
 
 /// The instance behind a component pointer, or None for NULL. The magic number catches a
 /// live pointer of the wrong kind (an FMU state passed as the component); it cannot make a
@@ -121,10 +46,6 @@ unsafe fn instance<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
     // SAFETY: per the contract above, c points to a live Handle.
     let h = unsafe { &mut *(c as *mut Handle) };
     (h.magic == INSTANCE_MAGIC).then_some(&mut h.instance)
-}
-
-fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
-    p.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| p.downcast_ref::<String>().cloned()).unwrap_or_else(|| "unknown panic".into())
 }
 
 /// Test-only (feature `panic-injection`): the entry point that panics on its next calls.
@@ -172,58 +93,18 @@ unsafe fn call_fast(c: fmi2Component, f: Function, fast: impl FnOnce(&mut Instan
     let Some(inst) = (unsafe { instance(c) }) else {
         return Status::Error as fmi2Status;
     };
-    let result = catch_unwind(AssertUnwindSafe(|| {
-        maybe_panic(f);
-        match fast(inst) {
-            Some(status) => Ok(status),
-            None => inst.run(f, body),
-        }
-    }));
-    match result {
-        Ok(Ok(status)) => status as fmi2Status,
-        Ok(Err(status)) => status as fmi2Status,
-        Err(p) => {
-            let text = format!("{}: internal error ({}); the instance can only be freed", f.c_name(), panic_text(&*p));
-            let _ = catch_unwind(AssertUnwindSafe(|| inst.poison(&text)));
-            Status::Fatal as fmi2Status
-        }
-    }
-}
-
-fn ok(r: Result<(), Failure>) -> Result<Status, Failure> {
-    r.map(|()| Status::Ok)
-}
-
-fn null_argument(what: &str) -> Failure {
-    Failure::new(Status::Error, format!("{what} is NULL"))
-}
-
-/// A slice from a C array, or an error naming the argument when it is NULL with n > 0.
-///
-/// # Safety
-/// `p` must be NULL or point to `n` valid elements.
-unsafe fn slice<'a, T>(p: *const T, n: size_t, what: &str) -> Result<&'a [T], Failure> {
-    if n == 0 {
-        return Ok(&[]);
-    }
-    if p.is_null() {
-        return Err(null_argument(what));
-    }
-    // SAFETY: p points to n elements per the contract.
-    Ok(unsafe { std::slice::from_raw_parts(p, n) })
-}
-
-/// # Safety
-/// `p` must be NULL or point to `n` writable elements.
-unsafe fn slice_mut<'a, T>(p: *mut T, n: size_t, what: &str) -> Result<&'a mut [T], Failure> {
-    if n == 0 {
-        return Ok(&mut []);
-    }
-    if p.is_null() {
-        return Err(null_argument(what));
-    }
-    // SAFETY: p points to n writable elements per the contract.
-    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
+    guarded(
+        inst,
+        f.c_name(),
+        |inst| {
+            maybe_panic(f);
+            match fast(inst) {
+                Some(status) => Ok(status),
+                None => inst.run(f, body),
+            }
+        },
+        |inst, text| inst.poison(text),
+    )
 }
 
 // ---- functions without an instance -------------------------------------------------------
@@ -483,37 +364,18 @@ pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueRef
 
 // ---- FMU state ---------------------------------------------------------------------------
 
-/// The snapshot behind an FMU-state pointer, if it is one of ours.
-///
 /// # Safety
-/// `s` must be NULL or a pointer made by this library and not yet freed.
+/// As for `fmu_common::c_api::state_box`.
 unsafe fn state_box<'a>(s: fmi2FMUstate) -> Option<&'a mut StateBox> {
-    if s.is_null() {
-        return None;
-    }
-    // SAFETY: per the contract, s points to a live StateBox.
-    let b = unsafe { &mut *(s as *mut StateBox) };
-    (b.magic == STATE_MAGIC).then_some(b)
+    // SAFETY: forwarded contract.
+    unsafe { fmu_common::c_api::state_box(s, STATE_MAGIC) }
 }
 
-/// Store `snap` into `*target`, reusing a state given back by the importer.
-///
 /// # Safety
-/// `target` must be non-NULL and writable; `*target` NULL or one of ours.
+/// As for `fmu_common::c_api::store`.
 unsafe fn store(target: *mut fmi2FMUstate, snapshot: Snapshot) -> Result<Status, Failure> {
-    // SAFETY: target is non-null and writable per the contract.
-    unsafe {
-        match state_box(*target) {
-            Some(b) => b.snapshot = snapshot,
-            None if (*target).is_null() => *target = Box::into_raw(Box::new(StateBox { magic: STATE_MAGIC, snapshot })) as fmi2FMUstate,
-            None => return Err(Failure::new(Status::Error, "*FMUstate is neither NULL nor an FMU state of this FMU")),
-        }
-    }
-    Ok(Status::Ok)
-}
-
-fn foreign_state() -> Failure {
-    Failure::new(Status::Error, "FMUstate is NULL or not an FMU state of this FMU")
+    // SAFETY: forwarded contract.
+    unsafe { fmu_common::c_api::store(target, snapshot, STATE_MAGIC) }
 }
 
 /// # Safety
@@ -549,20 +411,7 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstat
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe {
-        call(c, Function::FreeFMUstate, |_| {
-            if FMUstate.is_null() {
-                return Err(null_argument("FMUstate"));
-            }
-            if (*FMUstate).is_null() {
-                return Ok(Status::Ok);
-            }
-            state_box(*FMUstate).ok_or_else(foreign_state)?.magic = 0;
-            drop(Box::from_raw(*FMUstate as *mut StateBox));
-            *FMUstate = std::ptr::null_mut();
-            Ok(Status::Ok)
-        })
-    }
+    unsafe { call(c, Function::FreeFMUstate, |_| fmu_common::c_api::free_state::<Snapshot>(FMUstate, STATE_MAGIC)) }
 }
 
 /// # Safety

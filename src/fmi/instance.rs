@@ -1,7 +1,6 @@
 //! One FMU instance in safe Rust: the FMI semantics of every call, with the state machine
 //! checked in `run`. The C ABI (`ffi`) only converts pointers and calls these methods.
 
-use super::model_description::LOG_CATEGORIES;
 use super::serialize;
 pub use super::snapshot::Snapshot;
 use super::state_machine::{Function, Interface, State};
@@ -12,89 +11,8 @@ use crate::physics::params::{fixed_step_resolution, REL_TOL_RANGE};
 use crate::physics::station::{Breakdown, Needs, Outputs, Station};
 use crate::physics::SolverMethod;
 
-/// fmi2Status
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
-#[repr(i32)]
-pub enum Status {
-    Ok = 0,
-    Warning = 1,
-    Discard = 2,
-    Error = 3,
-    Fatal = 4,
-}
-
-/// A call that did not succeed: its status and the reason, already in words. Boxed, so
-/// that `Result<(), Failure>` is one word on the fast paths that never fail.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Failure(Box<FailureText>);
-
-#[derive(Clone, Debug, PartialEq)]
-pub struct FailureText {
-    pub status: Status,
-    pub message: String,
-}
-
-impl Failure {
-    #[cold]
-    pub fn new(status: Status, message: impl Into<String>) -> Failure {
-        Failure(Box::new(FailureText { status, message: message.into() }))
-    }
-}
-
-impl std::ops::Deref for Failure {
-    type Target = FailureText;
-    fn deref(&self) -> &FailureText {
-        &self.0
-    }
-}
-
-#[cold]
-fn error(message: impl Into<String>) -> Failure {
-    Failure::new(Status::Error, message)
-}
-
-/// An fmi2Error whose message is formatted out of line (keeps the hot paths' frames small).
-#[cold]
-#[inline(never)]
-fn error_with(message: impl FnOnce() -> String) -> Failure {
-    Failure::new(Status::Error, message())
-}
-
-/// Where messages go: (status, category, message). Built by the FFI layer around the
-/// importer's logger callback.
-pub type LogSink = Box<dyn Fn(Status, &str, &str) + Send>;
-
-/// FMI status kinds (fmi2StatusKind).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum StatusKind {
-    DoStepStatus,
-    PendingStatus,
-    LastSuccessfulTime,
-    Terminated,
-    Unknown(i32),
-}
-
-impl StatusKind {
-    pub fn from_c(k: i32) -> Self {
-        match k {
-            0 => StatusKind::DoStepStatus,
-            1 => StatusKind::PendingStatus,
-            2 => StatusKind::LastSuccessfulTime,
-            3 => StatusKind::Terminated,
-            other => StatusKind::Unknown(other),
-        }
-    }
-}
-
-/// fmi2EventInfo, in Rust.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct EventInfo {
-    pub new_discrete_states_needed: bool,
-    pub terminate_simulation: bool,
-    pub nominals_changed: bool,
-    pub values_changed: bool,
-    pub next_event_time: Option<f64>,
-}
+pub use fmu_common::status::{error, error_with, EventInfo, Failure, FailureText, LogSink, Status, StatusKind};
+use fmu_common::status::{step_status, Categories, Machine};
 
 /// fmi2Discard for equations the model cannot evaluate at the importer's state.
 #[cold]
@@ -107,10 +25,24 @@ fn breakdown(e: Breakdown, t: f64) -> Failure {
     }
 }
 
+impl Machine for Instance {
+    fn state(&self) -> State {
+        self.core.state
+    }
+    fn set_state(&mut self, state: State) {
+        self.core.state = state;
+    }
+    fn interface(&self) -> Interface {
+        self.core.interface
+    }
+    fn log(&self, status: Status, message: &str) {
+        Instance::log(self, status, message)
+    }
+}
+
 pub struct Instance {
     pub name: String,
-    /// enabled categories, one bit per entry of LOG_CATEGORIES
-    categories: u32,
+    categories: Categories,
     sink: Option<LogSink>,
     pub core: Snapshot,
 }
@@ -127,9 +59,6 @@ fn inputs() -> &'static [Variable] {
     &super::variables::VARIABLES[a..b]
 }
 
-/// Bits of every declared category (logEvents is bit 0).
-const ALL_CATEGORIES: u32 = (1 << LOG_CATEGORIES.len() as u32) - 1;
-
 /// Relative tolerance on the communication point (s per s of time).
 const TIME_TOLERANCE: f64 = 1e-9;
 
@@ -139,30 +68,10 @@ fn article(causality: &str) -> String {
     format!("{} {causality}", if vowel { "an" } else { "a" })
 }
 
-/// fmi2Discard for a status kind that a status function does not provide (FMI 2.0 §2.1.3).
-#[cold]
-fn status_unavailable(kind: StatusKind, provided: &str) -> Failure {
-    let name = match kind {
-        StatusKind::DoStepStatus => "fmi2DoStepStatus".to_string(),
-        StatusKind::PendingStatus => "fmi2PendingStatus".to_string(),
-        StatusKind::LastSuccessfulTime => "fmi2LastSuccessfulTime".to_string(),
-        StatusKind::Terminated => "fmi2Terminated".to_string(),
-        StatusKind::Unknown(k) => format!("{k} (not an fmi2StatusKind)"),
-    };
-    let why = match kind {
-        StatusKind::PendingStatus => " (no step is ever pending: canRunAsynchronuously = false)",
-        _ => "",
-    };
-    Failure::new(Status::Discard, format!("{name} is not provided here{why}; this function provides {provided}"))
-}
-
 impl Instance {
-    /// With `logging_on` false (fmi2Instantiate's loggingOn) debug messages (logEvents) are
-    /// off and the status categories (warnings, discards, errors, fatal) on: they are not
-    /// debug logging, and a refused call should say why.
+    /// Logging as `Categories::new` sets it from fmi2Instantiate's loggingOn.
     pub fn new(name: String, logging_on: bool, sink: Option<LogSink>, interface: Interface) -> Self {
-        let categories = if logging_on { ALL_CATEGORIES } else { ALL_CATEGORIES & !1 };
-        Instance { name, categories, sink, core: Snapshot::fresh(interface) }
+        Instance { name, categories: Categories::new(logging_on), sink, core: Snapshot::fresh(interface) }
     }
 
     pub fn interface(&self) -> Interface {
@@ -175,53 +84,14 @@ impl Instance {
 
     /// Send a message if its category is enabled (see `set_debug_logging`).
     pub fn log(&self, status: Status, message: &str) {
-        let category = match status {
-            Status::Ok => "logEvents",
-            Status::Warning => "logStatusWarning",
-            Status::Discard => "logStatusDiscard",
-            Status::Error => "logStatusError",
-            Status::Fatal => "logStatusFatal",
-        };
-        let bit = LOG_CATEGORIES.iter().position(|(c, _)| *c == category).unwrap_or(0);
-        if self.categories & (1 << bit) == 0 {
-            return;
-        }
-        if let Some(sink) = &self.sink {
+        if let (Some(category), Some(sink)) = (self.categories.enabled(status), &self.sink) {
             sink(status, category, message);
         }
     }
 
-    /// Run one FMI call: check the state machine, run the body, log a failure and move to
-    /// the state the standard prescribes (Error after fmi2Error, Fatal after fmi2Fatal).
+    /// Run one FMI call under the state machine (`fmu_common::status::run`).
     pub fn run<T>(&mut self, f: Function, body: impl FnOnce(&mut Self) -> Result<T, Failure>) -> Result<T, Status> {
-        if let Some(i) = f.interface().filter(|&i| i != self.core.interface) {
-            let msg = format!("{}: a {} function, called on a {} instance", f.c_name(), i.name(), self.core.interface.name());
-            self.log(Status::Error, &msg);
-            if self.core.state != State::Fatal {
-                self.core.state = State::Error;
-            }
-            return Err(Status::Error);
-        }
-        if !f.allows(self.core.state) {
-            let msg = format!("{}: illegal call in state {:?}", f.c_name(), self.core.state);
-            self.log(Status::Error, &msg);
-            if self.core.state != State::Fatal {
-                self.core.state = State::Error;
-            }
-            return Err(Status::Error);
-        }
-        match body(self) {
-            Ok(v) => Ok(v),
-            Err(fail) => {
-                self.log(fail.status, &format!("{}: {}", f.c_name(), fail.message));
-                match fail.status {
-                    Status::Error => self.core.state = State::Error,
-                    Status::Fatal => self.core.state = State::Fatal,
-                    _ => {}
-                }
-                Err(fail.status)
-            }
-        }
+        fmu_common::status::run(self, f, body)
     }
 
     /// Mark the instance fatal (after a caught panic).
@@ -232,30 +102,9 @@ impl Instance {
 
     // ---- logging ---------------------------------------------------------------------
 
-    /// FMI 2.0 §2.1.5: `loggingOn` applies to the listed categories, or to all of them when
-    /// none is listed (`logAll` stands for all). So fmi2SetDebugLogging(fmi2False, 0, NULL)
-    /// silences the instance completely.
+    /// fmi2SetDebugLogging (`Categories::set`).
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), Failure> {
-        let mut mask = 0u32;
-        for c in categories {
-            match LOG_CATEGORIES.iter().position(|(n, _)| n == c) {
-                Some(_) if *c == "logAll" => mask = ALL_CATEGORIES,
-                Some(i) => mask |= 1 << i,
-                None => {
-                    let known: Vec<&str> = LOG_CATEGORIES.iter().map(|(n, _)| *n).collect();
-                    return Err(error(format!("unknown log category \"{c}\"; the FMU declares {}", known.join(", "))));
-                }
-            }
-        }
-        if categories.is_empty() {
-            mask = ALL_CATEGORIES;
-        }
-        if on {
-            self.categories |= mask;
-        } else {
-            self.categories &= !mask;
-        }
-        Ok(())
+        self.categories.set(on, categories)
     }
 
     // ---- life cycle ------------------------------------------------------------------
@@ -740,33 +589,23 @@ impl Instance {
     // answered with fmi2Discard, and the instance stays usable.
 
     pub fn get_real_status(&self, kind: StatusKind) -> Result<f64, Failure> {
-        match kind {
-            StatusKind::LastSuccessfulTime => Ok(self.core.last_successful_time),
-            other => Err(status_unavailable(other, "fmi2LastSuccessfulTime")),
-        }
+        step_status::real(kind, self.core.last_successful_time)
     }
 
     pub fn get_boolean_status(&self, kind: StatusKind) -> Result<bool, Failure> {
-        match kind {
-            // the slave never ends the simulation on its own
-            StatusKind::Terminated => Ok(false),
-            other => Err(status_unavailable(other, "fmi2Terminated")),
-        }
+        step_status::boolean(kind)
     }
 
     pub fn get_status(&self, kind: StatusKind) -> Result<Status, Failure> {
-        match kind {
-            StatusKind::DoStepStatus => Ok(if self.core.state == State::StepFailed { Status::Discard } else { Status::Ok }),
-            other => Err(status_unavailable(other, "fmi2DoStepStatus")),
-        }
+        step_status::status(kind, self.core.state)
     }
 
     pub fn get_integer_status(&self, kind: StatusKind) -> Result<i32, Failure> {
-        Err(status_unavailable(kind, "none"))
+        step_status::none(kind)
     }
 
     pub fn get_string_status(&self, kind: StatusKind) -> Result<(), Failure> {
-        Err(status_unavailable(kind, "none"))
+        step_status::none(kind)
     }
 
     // ---- model exchange -------------------------------------------------------------

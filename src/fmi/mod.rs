@@ -8,5 +8,6 @@ pub mod instance;
 pub mod model_description;
 pub mod serialize;
 pub mod snapshot;
-pub mod state_machine;
+/// The FMI 2.0 state machines (shared with the other FMUs of the workspace).
+pub use fmu_common::state_machine;
 pub mod variables;

@@ -6,7 +6,8 @@
 use super::variables::{BaseType, Kind, Variable, ENUMERATIONS, VARIABLES};
 #[cfg(test)]
 use crate::physics::continuous::NZ;
-use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
+use fmu_common::text::guid_of;
+use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 use std::sync::OnceLock;
 
@@ -18,8 +19,7 @@ pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 /// numberOfEventIndicators, as text (checked against `continuous::NZ` by a test).
 const NZ_TEXT: &str = "8";
 
-/// A unit: name, base-unit exponents, optional display unit (name, factor).
-type Unit = (&'static str, &'static [(&'static str, &'static str)], Option<(&'static str, &'static str)>);
+use fmu_common::xml::{self, close, element, open, Unit};
 
 /// Units.
 const UNITS: &[Unit] = &[
@@ -52,35 +52,7 @@ const UNITS: &[Unit] = &[
     ("m/s1.75", &[], None),
 ];
 
-/// Log categories declared in the model description.
-pub const LOG_CATEGORIES: &[(&str, &str)] = &[
-    ("logEvents", "initialisation, steps, resets and state handling"),
-    ("logStatusWarning", "messages with status fmi2Warning"),
-    ("logStatusDiscard", "messages with status fmi2Discard (a step that could not be completed)"),
-    ("logStatusError", "messages with status fmi2Error (refused calls, parameters and inputs)"),
-    ("logStatusFatal", "messages with status fmi2Fatal"),
-    ("logAll", "all of the above"),
-];
-
-fn start<'a>(name: &'a str, attrs: &[(&'a str, &'a str)]) -> BytesStart<'a> {
-    let mut e = BytesStart::new(name);
-    for (k, v) in attrs {
-        e.push_attribute((*k, *v));
-    }
-    e
-}
-
-fn element(w: &mut Writer<Vec<u8>>, name: &str, attrs: &[(&str, &str)]) {
-    w.write_event(Event::Empty(start(name, attrs))).expect("in-memory write");
-}
-
-fn open(w: &mut Writer<Vec<u8>>, name: &str, attrs: &[(&str, &str)]) {
-    w.write_event(Event::Start(start(name, attrs))).expect("in-memory write");
-}
-
-fn close(w: &mut Writer<Vec<u8>>, name: &str) {
-    w.write_event(Event::End(BytesEnd::new(name))).expect("in-memory write");
-}
+pub use fmu_common::status::LOG_CATEGORIES;
 
 /// 1-based index of continuous state `k`'s variable in ModelVariables.
 fn state_index(k: usize) -> usize {
@@ -228,18 +200,7 @@ fn document(guid: Option<&str>) -> String {
             ("providesDirectionalDerivative", "false"),
         ],
     );
-    open(&mut w, "UnitDefinitions", &[]);
-    for (name, base, display) in UNITS {
-        open(&mut w, "Unit", &[("name", name)]);
-        if !base.is_empty() {
-            element(&mut w, "BaseUnit", base);
-        }
-        if let Some((d, f)) = display {
-            element(&mut w, "DisplayUnit", &[("name", d), ("factor", f)]);
-        }
-        close(&mut w, "Unit");
-    }
-    close(&mut w, "UnitDefinitions");
+    xml::units(&mut w, UNITS);
     open(&mut w, "TypeDefinitions", &[]);
     for (name, items) in ENUMERATIONS {
         open(&mut w, "SimpleType", &[("name", name)]);
@@ -252,11 +213,7 @@ fn document(guid: Option<&str>) -> String {
         close(&mut w, "SimpleType");
     }
     close(&mut w, "TypeDefinitions");
-    open(&mut w, "LogCategories", &[]);
-    for (name, description) in LOG_CATEGORIES {
-        element(&mut w, "Category", &[("name", name), ("description", description)]);
-    }
-    close(&mut w, "LogCategories");
+    xml::log_categories(&mut w);
     element(&mut w, "DefaultExperiment", &[("startTime", "0"), ("stopTime", "10"), ("tolerance", "1e-06"), ("stepSize", "0.001")]);
     open(&mut w, "ModelVariables", &[]);
     for (vr, v) in VARIABLES.iter().enumerate() {
@@ -300,19 +257,6 @@ fn document(guid: Option<&str>) -> String {
     let mut text = String::from_utf8(w.into_inner()).expect("XML is UTF-8");
     text.push('\n');
     text
-}
-
-/// 64-bit FNV-1a from a given offset basis.
-fn fnv1a(bytes: &[u8], basis: u64) -> u64 {
-    bytes.iter().fold(basis, |h, b| (h ^ *b as u64).wrapping_mul(0x100_0000_01b3))
-}
-
-/// `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}` from the document without a GUID.
-fn guid_of(text: &str) -> String {
-    let a = fnv1a(text.as_bytes(), 0xcbf2_9ce4_8422_2325);
-    let b = fnv1a(text.as_bytes(), 0x6c62_272e_07bb_0142);
-    let hex = format!("{a:016x}{b:016x}");
-    format!("{{{}-{}-{}-{}-{}}}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32])
 }
 
 /// The GUID, held inline: a static that owned heap memory would leak it at every dlclose

@@ -1,0 +1,231 @@
+//! The rigid hull in the vertical plane: bounce z of the centre of gravity (up +) and pitch φ
+//! (nose up +), small angles, carried by the road-wheel stations at their pivots.
+//!
+//! Station i sits at (x_i, z_i) from the CG (x forward, z up). Its pivot moves with
+//! `z_Pi = z + x_i·φ`, `ż_Pi = ż + x_i·φ̇`, `z̈_Pi = a_i = z̈ + x_i·φ̈`. The station's loads on
+//! the hull at its pivot (vertical F_i, forward F_x,i, moment M_i nose-up) are affine in the
+//! pivot's acceleration (TrackedStation's `hull.force0` + `hull.forceSlope`·a, and so on):
+//!
+//! ```text
+//! F_i = F0_i + D_i·a_i,   F_x,i = F0x_i + Dx_i·a_i,   M_i = M0_i + DM_i·a_i
+//! ```
+//!
+//! Newton and Euler for the hull:
+//!
+//! ```text
+//! m·z̈ = Σ F_i − m·g
+//! J·φ̈ = Σ (x_i·F_i − z_i·F_x,i + M_i)
+//! ```
+//!
+//! With the loads substituted, the accelerations solve the 2 × 2 linear system
+//!
+//! ```text
+//! [ m − Σ D_i          −Σ D_i·x_i        ] [z̈]   [ Σ F0_i − m·g ]
+//! [ −Σ T_i            J − Σ T_i·x_i      ] [φ̈] = [ Σ T0_i        ]
+//! T_i = x_i·D_i − z_i·Dx_i + DM_i,   T0_i = x_i·F0_i − z_i·F0x_i + M0_i
+//! ```
+//!
+//! in which −D_i is the mass the stations' arms and wheels add to the hull (their inertia
+//! reacting at the pivots). The solution is exact for the loads of the instant: no iteration
+//! and no algebraic loop. Without the slopes (D = 0) this is the classic explicit coupling,
+//! in which the stations' inertia acts on the hull with one step's delay.
+
+/// Standard gravity (m/s²), the stations' own.
+pub const G: f64 = 9.80665;
+
+/// The most stations one hull carries (the variable table declares this many).
+pub const MAX_STATIONS: usize = 16;
+
+/// A station's loads on the hull: at zero pivot acceleration, and their slopes in it.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Loads {
+    pub force0: f64,
+    pub force_x0: f64,
+    pub moment0: f64,
+    pub force_slope: f64,
+    pub force_x_slope: f64,
+    pub moment_slope: f64,
+}
+
+impl Loads {
+    /// (F, F_x, M) at the pivot acceleration a.
+    pub fn at(&self, a: f64) -> [f64; 3] {
+        [self.force0 + self.force_slope * a, self.force_x0 + self.force_x_slope * a, self.moment0 + self.moment_slope * a]
+    }
+}
+
+/// The hull's parameters. Positions are in one datum frame of the hull (x forward, z up);
+/// only their differences to the CG enter the equations.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Hull {
+    /// m (kg): the sprung mass the stations carry
+    pub mass: f64,
+    /// J (kg·m²): about the lateral axis through the CG
+    pub pitch_inertia: f64,
+    pub cg_x: f64,
+    pub cg_z: f64,
+    /// the stations in use, `1..=MAX_STATIONS`
+    pub station_count: usize,
+    /// pivot positions (x, z) in the datum frame; only the first `station_count` are used
+    pub pivots: [(f64, f64); MAX_STATIONS],
+    /// where the driver's vertical acceleration is reported (datum x)
+    pub driver_x: f64,
+}
+
+/// Motion of the CG: bounce from the start position and pitch, with their rates.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Motion {
+    pub z: f64,
+    pub v: f64,
+    pub pitch: f64,
+    pub pitch_rate: f64,
+}
+
+/// The 2 × 2 system has no usable solution: its determinant, in words for the message.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Singular {
+    pub determinant: f64,
+}
+
+impl Hull {
+    /// (x_i, z_i) of station i from the CG.
+    pub fn arm(&self, i: usize) -> (f64, f64) {
+        let (x, z) = self.pivots[i];
+        (x - self.cg_x, z - self.cg_z)
+    }
+
+    /// (z̈, φ̈) from the stations' loads, solving the system of the module's doc comment
+    /// (Cramer's rule). Refused when the effective inertia is not positive definite, as when
+    /// slopes that add more than the hull's own mass with the opposite sign are fed in.
+    pub fn accelerations(&self, loads: &[Loads]) -> Result<(f64, f64), Singular> {
+        let (mut a11, mut a12, mut a21, mut a22) = (self.mass, 0.0, 0.0, self.pitch_inertia);
+        let (mut b1, mut b2) = (-self.mass * G, 0.0);
+        for (i, l) in loads.iter().enumerate().take(self.station_count) {
+            let (x, z) = self.arm(i);
+            let t = x * l.force_slope - z * l.force_x_slope + l.moment_slope;
+            a11 -= l.force_slope;
+            a12 -= l.force_slope * x;
+            a21 -= t;
+            a22 -= t * x;
+            b1 += l.force0;
+            b2 += x * l.force0 - z * l.force_x0 + l.moment0;
+        }
+        let det = a11 * a22 - a12 * a21;
+        // a positive effective mass and inertia, and a solvable system
+        if !(a11 > 0.0 && a22 > 0.0 && det > 0.0 && det.is_finite()) {
+            return Err(Singular { determinant: det });
+        }
+        let zdd = (b1 * a22 - a12 * b2) / det;
+        let pdd = (a11 * b2 - a21 * b1) / det;
+        if !(zdd.is_finite() && pdd.is_finite()) {
+            return Err(Singular { determinant: det });
+        }
+        Ok((zdd, pdd))
+    }
+
+    /// Station i's pivot: (z_P, ż_P) and, with the accelerations, z̈_P.
+    pub fn pivot(&self, m: &Motion, i: usize) -> (f64, f64) {
+        let (x, _) = self.arm(i);
+        (m.z + x * m.pitch, m.v + x * m.pitch_rate)
+    }
+
+    /// Mechanical energy: kinetic + gravity (J, zero at rest in the start position).
+    pub fn energy(&self, m: &Motion) -> f64 {
+        0.5 * self.mass * m.v * m.v + 0.5 * self.pitch_inertia * m.pitch_rate * m.pitch_rate + self.mass * G * m.z
+    }
+}
+
+/// Advance the motion by h with the accelerations (z̈, φ̈) held, exactly:
+/// `z ← z + h·ż + h²·z̈/2`, `ż ← ż + h·z̈`, the same for φ. A station in `hullDriven`
+/// extrapolates its pivot with the same held acceleration, so both sides agree on the
+/// pivot's path over the step. Returns the work the stations' loads, held over the step, do
+/// on the hull: `Σ F_i·Δz_Pi + Σ (M_i − z_i·F_x,i)·Δφ`, which equals the change of
+/// [`Hull::energy`] exactly (for held accelerations the kinetic energy changes by m·z̈·Δz).
+pub fn advance(hull: &Hull, m: &mut Motion, acc: (f64, f64), loads: &[Loads], h: f64) -> f64 {
+    let (zdd, pdd) = acc;
+    let dz = h * m.v + 0.5 * h * h * zdd;
+    let dphi = h * m.pitch_rate + 0.5 * h * h * pdd;
+    let mut work = 0.0;
+    for (i, l) in loads.iter().enumerate().take(hull.station_count) {
+        let (x, z) = hull.arm(i);
+        let [f, fx, mom] = l.at(zdd + x * pdd);
+        work += f * (dz + x * dphi) + (mom - z * fx) * dphi;
+    }
+    m.z += dz;
+    m.v += h * zdd;
+    m.pitch += dphi;
+    m.pitch_rate += h * pdd;
+    work
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn hull(n: usize) -> Hull {
+        let mut pivots = [(0.0, 0.0); MAX_STATIONS];
+        for (i, p) in pivots.iter_mut().enumerate().take(n) {
+            *p = (1.5 - i as f64, -0.6);
+        }
+        Hull { mass: 1000.0, pitch_inertia: 800.0, cg_x: -0.2, cg_z: 0.1, station_count: n, pivots, driver_x: 1.0 }
+    }
+
+    /// Free fall of a hull whose stations add mass m_a each (slope −m_a, no load):
+    /// z̈ = −m·g/(m + n·m_a), φ̈ = 0 by symmetry about the CG (closed form).
+    #[test]
+    fn added_mass_slows_the_fall() {
+        let mut h = hull(2);
+        h.pivots[0] = (h.cg_x + 1.0, 0.0);
+        h.pivots[1] = (h.cg_x - 1.0, 0.0);
+        let l = Loads { force_slope: -150.0, ..Loads::default() };
+        let (zdd, pdd) = h.accelerations(&[l, l]).unwrap();
+        assert!((zdd + 1000.0 * G / 1300.0).abs() < 1e-12, "{zdd}");
+        assert!(pdd.abs() < 1e-12);
+    }
+
+    /// The solution satisfies Newton's and Euler's equations with the loads at the solved
+    /// pivot accelerations (the residuals of the equations as written, not of the system).
+    #[test]
+    fn the_solution_satisfies_the_equations_of_motion() {
+        let h = hull(5);
+        let loads: Vec<Loads> = (0..5)
+            .map(|i| {
+                let k = i as f64;
+                Loads { force0: 2500.0 + 100.0 * k, force_x0: 30.0 * k - 50.0, moment0: -400.0 + 20.0 * k, force_slope: -90.0 - k, force_x_slope: 5.0 - k, moment_slope: 0.5 * k }
+            })
+            .collect();
+        let (zdd, pdd) = h.accelerations(&loads).unwrap();
+        let (mut fz, mut my) = (0.0, 0.0);
+        for (i, l) in loads.iter().enumerate() {
+            let (x, z) = h.arm(i);
+            let [f, fx, m] = l.at(zdd + x * pdd);
+            fz += f;
+            my += x * f - z * fx + m;
+        }
+        assert!((h.mass * zdd - (fz - h.mass * G)).abs() < 1e-9 * h.mass * G);
+        assert!((h.pitch_inertia * pdd - my).abs() < 1e-9 * h.mass * G);
+    }
+
+    /// Over any held-acceleration step the hull's energy changes by the stations' work.
+    #[test]
+    fn energy_changes_by_the_work_of_the_loads() {
+        let h = hull(3);
+        let loads = [
+            Loads { force0: 4000.0, force_x0: 100.0, moment0: 50.0, force_slope: -80.0, force_x_slope: 3.0, moment_slope: 0.0 },
+            Loads { force0: 3000.0, force_x0: -20.0, moment0: -70.0, force_slope: -80.0, force_x_slope: -3.0, moment_slope: 0.0 },
+            Loads { force0: 3500.0, force_x0: 0.0, moment0: 10.0, force_slope: -60.0, force_x_slope: 1.0, moment_slope: 0.0 },
+        ];
+        let mut m = Motion { z: 0.01, v: -0.3, pitch: 0.002, pitch_rate: 0.05 };
+        let e0 = h.energy(&m);
+        let acc = h.accelerations(&loads).unwrap();
+        let w = advance(&h, &mut m, acc, &loads, 0.01);
+        assert!((h.energy(&m) - e0 - w).abs() < 1e-12 * (h.mass * G * 0.01), "{} vs {}", h.energy(&m) - e0, w);
+    }
+
+    #[test]
+    fn slopes_that_cancel_the_mass_are_refused() {
+        let h = hull(1);
+        let l = Loads { force_slope: 1000.0, ..Loads::default() };
+        assert!(h.accelerations(&[l]).is_err());
+    }
+}
