@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The multi-platform release (docs/platforms.md), installing what it needs:
 #   dist/TrackedStation.fmu        binaries/linux64 (x86_64, glibc >= 2.17) and binaries/win64
+#   dist/TrackedHull.fmu           the same platforms
 #   dist/debug/                    their debug information
 #   dist/aarch64-linux/            an aarch64 Linux build, for the cross-platform tests only
 #
@@ -77,17 +78,21 @@ cross() {
 
 build() {
   say "linux64: cargo zigbuild against glibc 2.17"
-  PATH="$PWD/.venv/bin:$PATH" cargo zigbuild --quiet --release --lib -p tracked_station \
+  PATH="$PWD/.venv/bin:$PATH" cargo zigbuild --quiet --release --lib -p tracked_station -p tracked_hull_fmu \
     --target x86_64-unknown-linux-gnu.2.17 --target-dir target/portable
   say "win64: $WIN_TARGET with mingw-w64"
-  cross "$WIN_TARGET" build --quiet --release --lib -p tracked_station
+  cross "$WIN_TARGET" build --quiet --release --lib -p tracked_station -p tracked_hull_fmu
   say "aarch64 Linux: $ARM_TARGET (tests only)"
-  cross "$ARM_TARGET" build --quiet --release --lib -p tracked_station
+  cross "$ARM_TARGET" build --quiet --release --lib -p tracked_station -p tracked_hull_fmu
   mkdir -p dist/aarch64-linux
   aarch64-linux-gnu-objcopy --strip-all "$CROSS_DIR/$ARM_TARGET/release/libtracked_station.so" dist/aarch64-linux/TrackedStation.so
+  aarch64-linux-gnu-objcopy --strip-all "$CROSS_DIR/$ARM_TARGET/release/libtracked_hull_fmu.so" dist/aarch64-linux/TrackedHull.so
+  local portable=target/portable/x86_64-unknown-linux-gnu/release
   cargo run --release --quiet -p build_fmu -- \
-    --binary linux64=target/portable/x86_64-unknown-linux-gnu/release/libtracked_station.so \
-    --binary win64="$CROSS_DIR/$WIN_TARGET/release/tracked_station.dll"
+    --binary linux64="$portable/libtracked_station.so" \
+    --binary win64="$CROSS_DIR/$WIN_TARGET/release/tracked_station.dll" \
+    --binary TrackedHull:linux64="$portable/libtracked_hull_fmu.so" \
+    --binary TrackedHull:win64="$CROSS_DIR/$WIN_TARGET/release/tracked_hull_fmu.dll"
 }
 
 # The Rust suites of the model crate on each foreign platform, the panic-injection build
@@ -109,6 +114,7 @@ cross_tests() {
     say "cargo test on $target (runner: $([ "$target" = "$WIN_TARGET" ] && echo wine || echo qemu-aarch64))"
     FUZZ_ITERATIONS=300 FUZZ_CORPUS_EVERY=40 cross "$target" test --quiet --release -p tracked_station
     cross "$target" test --quiet --release -p tracked_station --features panic-injection --test panics
+    cross "$target" test --quiet --release -p fmu_common -p tracked_hull -p tracked_hull_fmu
   done
 }
 

@@ -67,6 +67,16 @@ class Vehicle:
         return self.mass * (length**2 + 2.2**2) / 12
 
 
+def pivot_positions(vehicle: Vehicle, fz: float, fx: float, moment: float) -> np.ndarray:
+    """The 2·n pivots' x from the CG (left track, then right; front first). The CG sits where
+    the stations' static loads balance in pitch: each returns a nose-down moment (its wheel
+    load acts behind the pivot), so the CG lies behind the pivots' centroid by
+    −(M − z_P·F_x)/F_z of one station at rest (fz, fx, moment: its hull.force, hull.forceX,
+    hull.moment)."""
+    shift = -(moment + vehicle.pivot_below_cg * fx) / fz
+    return np.concatenate([vehicle.positions(), vehicle.positions()]) + shift
+
+
 class Master:
     OUT = ["hull.force", "hull.forceX", "hull.moment"]
 
@@ -78,15 +88,11 @@ class Master:
         self.zp = -vehicle.pivot_below_cg
         self.stations = []
         self.road, self.speed, self.tolerance, self.uniform = road, speed, tolerance, uniform_road
-        # The CG sits where the stations' static loads balance in pitch: each returns a
-        # nose-down moment (its wheel load acts behind the pivot), so the CG lies behind the
-        # pivots' centroid by −M/F_z of one station.
         probe = self.instance(0, 0.0)
         fz, fx, mom = probe.getReal([self.vr[n] for n in self.OUT])
         probe.terminate()
         probe.freeInstance()
-        shift = -(mom - self.zp * fx) / fz
-        self.x = np.concatenate([vehicle.positions(), vehicle.positions()]) + shift  # left, right track
+        self.x = pivot_positions(vehicle, fz, fx, mom)
         for k, xi in enumerate(self.x):
             self.stations.append(self.instance(k, xi))
         self.vin = [self.vr[n] for n in ("hull.zIn", "hull.vIn", "hull.aIn")]

@@ -1,5 +1,6 @@
 //! Packager: builds the release libraries and writes `dist/TrackedStation.fmu` and
-//! `dist/TrackedHull.fmu`.
+//! `dist/TrackedHull.fmu`, and `dist/TrackedStation-integers.fmu` (the station for engines
+//! that ignore FMI 2.0 enumerations: the same binary, its enumerations declared as Integer).
 //!
 //! ```text
 //! cargo run --release -p build_fmu                              # build and package linux64
@@ -26,7 +27,7 @@ use std::fs;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use tracked_station::fmi::model_description::{model_description, variables_markdown, MODEL_NAME};
+use tracked_station::fmi::model_description::{model_description, model_description_integer_enums, variables_markdown, MODEL_NAME};
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("workspace root").to_path_buf()
@@ -41,6 +42,8 @@ fn fail(msg: impl std::fmt::Display) -> ! {
 /// library's file stem, its model description, its committed copy, and its documentation.
 struct Model {
     name: &'static str,
+    /// the file in dist/
+    fmu: &'static str,
     krate: &'static str,
     stem: &'static str,
     xml: fn() -> String,
@@ -48,10 +51,29 @@ struct Model {
     page: fn(&[&str]) -> String,
 }
 
-const MODELS: [Model; 2] = [
-    Model { name: MODEL_NAME, krate: "tracked_station", stem: "tracked_station", xml: model_description, committed: "modelDescription/modelDescription.xml", page: docs::page },
+const MODELS: [Model; 3] = [
+    Model {
+        name: MODEL_NAME,
+        fmu: "TrackedStation.fmu",
+        krate: "tracked_station",
+        stem: "tracked_station",
+        xml: model_description,
+        committed: "modelDescription/modelDescription.xml",
+        page: docs::page,
+    },
+    // the same binary, its enumerations declared as Integer (Flavour::IntegerEnums)
+    Model {
+        name: MODEL_NAME,
+        fmu: "TrackedStation-integers.fmu",
+        krate: "tracked_station",
+        stem: "tracked_station",
+        xml: model_description_integer_enums,
+        committed: "modelDescription/TrackedStation-integers.xml",
+        page: docs::page,
+    },
     Model {
         name: tracked_hull::model_description::MODEL_NAME,
+        fmu: "TrackedHull.fmu",
         krate: "tracked_hull_fmu",
         stem: "tracked_hull_fmu",
         xml: tracked_hull::model_description::model_description,
@@ -121,7 +143,7 @@ fn main() {
             platforms.push(platform.as_str());
         }
         entries.push(("documentation/_main.html".into(), (model.page)(&platforms).into_bytes(), 0o644));
-        let fmu = dist.join(format!("{}.fmu", model.name));
+        let fmu = dist.join(model.fmu);
         let file = fs::File::create(&fmu).unwrap_or_else(|e| fail(format!("cannot create {}: {e}", fmu.display())));
         let mut zip = zip::ZipWriter::new(file);
         let options = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated).unix_permissions(0o644);

@@ -23,6 +23,15 @@ pub struct Snapshot {
     pub start_time: f64,
     pub stop_time: Option<f64>,
     pub last_successful_time: f64,
+    /// the loads of the step before the last, and that step's size; the last step's loads
+    /// are `loads` until an input is set (see [`Instance::loads_now`])
+    pub before: Option<([Loads; MAX_STATIONS], f64)>,
+    /// the loads the last step used
+    pub step_loads: [Loads; MAX_STATIONS],
+    /// the last step's size
+    pub last_step: Option<f64>,
+    /// an input was set since the last step
+    pub inputs_fresh: bool,
 }
 
 impl Snapshot {
@@ -37,6 +46,10 @@ impl Snapshot {
             start_time: 0.0,
             stop_time: None,
             last_successful_time: 0.0,
+            before: None,
+            step_loads: [Loads::default(); MAX_STATIONS],
+            last_step: None,
+            inputs_fresh: false,
         }
     }
 }
@@ -138,10 +151,38 @@ impl Instance {
         Ok(())
     }
 
-    /// (z̈, φ̈) from the loads of the instant.
-    fn accelerations(&self) -> Result<(f64, f64), Failure> {
+    /// The stations' loads at the current time: the inputs, once any has been set since the
+    /// last step. Right after a step, before the importer has set the loads of the new time
+    /// (as a master that exchanges all values at once, libcosim's, reads the outputs), they
+    /// are extrapolated linearly from the last two steps' loads, so that the accelerations
+    /// read then are those of the new time to second order rather than those of the step's
+    /// start. Before two steps have been made the inputs are used as they are.
+    pub fn loads_now(&self) -> [Loads; MAX_STATIONS] {
         let c = &self.core;
-        c.hull.accelerations(&c.loads).map_err(|s| {
+        match (c.inputs_fresh, &c.before, c.last_step) {
+            (false, Some((before, h_before)), Some(h_last)) => {
+                let r = h_last / h_before;
+                let mut out = c.loads;
+                for (o, b) in out.iter_mut().zip(before) {
+                    for j in 0..6 {
+                        let now = variables::load_value(o, j);
+                        *variables::load_field(o, j) = now + (now - variables::load_value(b, j)) * r;
+                    }
+                }
+                out
+            }
+            _ => c.loads,
+        }
+    }
+
+    /// (z̈, φ̈) from the loads of the instant (`loads_now`).
+    fn accelerations(&self) -> Result<(f64, f64), Failure> {
+        self.accelerations_with(&self.loads_now())
+    }
+
+    fn accelerations_with(&self, loads: &[Loads]) -> Result<(f64, f64), Failure> {
+        let c = &self.core;
+        c.hull.accelerations(loads).map_err(|s| {
             let m = c.loads.iter().take(c.hull.station_count).map(|l| -l.force_slope).sum::<f64>();
             error_with(|| {
                 format!(
@@ -226,7 +267,10 @@ impl Instance {
         }
         for (role, x) in rows {
             match role {
-                Role::Load(k, j) => *variables::load_field(&mut self.core.loads[k], j) = x,
+                Role::Load(k, j) => {
+                    *variables::load_field(&mut self.core.loads[k], j) = x;
+                    self.core.inputs_fresh = true;
+                }
                 role => variables::set_parameter(&mut self.core.hull, role, x),
             }
         }
@@ -279,7 +323,7 @@ impl Instance {
                 return Err(error(format!("the step to {} s goes past the stopTime {} s set in fmi2SetupExperiment", G(tc + h), G(stop))));
             }
         }
-        let acc = match self.accelerations() {
+        let acc = match self.accelerations_with(&self.core.loads) {
             Ok(acc) => acc,
             Err(fail) => {
                 self.core.state = State::StepFailed;
@@ -288,6 +332,10 @@ impl Instance {
         };
         let c = &mut self.core;
         c.work += advance(&c.hull, &mut c.motion, acc, &c.loads, h);
+        c.before = c.last_step.map(|h_before| (c.step_loads, h_before));
+        c.step_loads = c.loads;
+        c.last_step = Some(h);
+        c.inputs_fresh = false;
         c.time = tc + h;
         c.last_successful_time = c.time;
         Ok(())

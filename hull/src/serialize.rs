@@ -4,7 +4,9 @@
 //! Layout: 8 bytes magic `TrkHull1`, u32 format version, u16 state, then f64s: mass, pitch
 //! inertia, CG x and z, driver x, station count, 16 pivots (x, z), the motion (z, v, φ, φ̇),
 //! 16 × 6 loads, the stations' work, time, start time, stop time (NaN: none), last
-//! successful time.
+//! successful time; for the extrapolation of the loads (`Instance::loads_now`): the last
+//! step's 16 × 6 loads and size (NaN: none), the loads and size of the step before (size
+//! NaN: none), and whether an input was set since the last step (0 or 1).
 
 use crate::body::{Loads, MAX_STATIONS};
 use crate::instance::Snapshot;
@@ -13,7 +15,13 @@ use fmu_common::state_machine::State;
 
 const MAGIC: &[u8; 8] = b"TrkHull1";
 const VERSION: u32 = 1;
-const N_REALS: usize = 6 + 2 * MAX_STATIONS + 4 + 6 * MAX_STATIONS + 5;
+const N_LOADS: usize = 6 * MAX_STATIONS;
+const N_REALS: usize = 6 + 2 * MAX_STATIONS + 4 + N_LOADS + 5 + N_LOADS + 1 + N_LOADS + 1 + 1;
+/// where the extrapolation's part begins, and which reals may be NaN (a "none")
+const HISTORY: usize = 6 + 2 * MAX_STATIONS + 4 + N_LOADS + 5;
+const STOP: usize = HISTORY - 2;
+const LAST_STEP: usize = HISTORY + N_LOADS;
+const BEFORE_STEP: usize = LAST_STEP + 1 + N_LOADS;
 pub const SIZE: usize = 8 + 4 + 2 + 8 * N_REALS;
 
 const STATES: [State; 6] = [State::Instantiated, State::InitializationMode, State::StepComplete, State::StepFailed, State::Terminated, State::Error];
@@ -29,6 +37,13 @@ pub fn serialize(s: &Snapshot) -> Vec<u8> {
     reals.extend([s.motion.z, s.motion.v, s.motion.pitch, s.motion.pitch_rate]);
     reals.extend(s.loads.iter().flat_map(|l| (0..6).map(|j| load_value(l, j))));
     reals.extend([s.work, s.time, s.start_time, s.stop_time.unwrap_or(f64::NAN), s.last_successful_time]);
+    let flat = |loads: &[Loads; MAX_STATIONS]| loads.iter().flat_map(|l| (0..6).map(|j| load_value(l, j))).collect::<Vec<f64>>();
+    reals.extend(flat(&s.step_loads));
+    reals.push(s.last_step.unwrap_or(f64::NAN));
+    let (before, h_before) = s.before.unwrap_or(([Loads::default(); MAX_STATIONS], f64::NAN));
+    reals.extend(flat(&before));
+    reals.push(h_before);
+    reals.push(if s.inputs_fresh { 1.0 } else { 0.0 });
     debug_assert_eq!(reals.len(), N_REALS);
     for r in reals {
         b.extend_from_slice(&r.to_le_bytes());
@@ -51,8 +66,8 @@ pub fn deserialize(bytes: &[u8]) -> Result<Snapshot, String> {
     let code = u16::from_le_bytes(bytes[12..14].try_into().expect("2 bytes"));
     let state = STATES.iter().copied().find(|s| *s as u16 == code).ok_or_else(|| format!("the serialized state names instance state {code}, which a state can not hold"))?;
     let reals: Vec<f64> = bytes[14..].chunks_exact(8).map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes"))).collect();
-    let stop = reals[N_REALS - 2];
-    if reals.iter().enumerate().any(|(i, r)| !r.is_finite() && i != N_REALS - 2) {
+    let stop = reals[STOP];
+    if reals.iter().enumerate().any(|(i, r)| !r.is_finite() && ![STOP, LAST_STEP, BEFORE_STEP].contains(&i)) {
         return Err("the serialized state holds a value that is not a finite number".into());
     }
     let mut s = Snapshot::fresh();
@@ -80,6 +95,32 @@ pub fn deserialize(bytes: &[u8]) -> Result<Snapshot, String> {
     (s.work, s.time, s.start_time) = (reals[i], reals[i + 1], reals[i + 2]);
     s.stop_time = (!stop.is_nan()).then_some(stop);
     s.last_successful_time = reals[i + 4];
+    let unflat = |at: usize| {
+        let mut loads = [Loads::default(); MAX_STATIONS];
+        for (k, l) in loads.iter_mut().enumerate() {
+            for j in 0..6 {
+                *load_field(l, j) = reals[at + 6 * k + j];
+            }
+        }
+        loads
+    };
+    let positive = |h: f64| {
+        if h.is_nan() {
+            Ok(None)
+        } else if h > 0.0 && h.is_finite() {
+            Ok(Some(h))
+        } else {
+            Err("the serialized state holds a step size that is not a positive number".to_string())
+        }
+    };
+    s.step_loads = unflat(HISTORY);
+    s.last_step = positive(reals[LAST_STEP])?;
+    s.before = positive(reals[BEFORE_STEP])?.map(|h| (unflat(LAST_STEP + 1), h));
+    s.inputs_fresh = match reals[BEFORE_STEP + 1] {
+        0.0 => false,
+        1.0 => true,
+        _ => return Err("the serialized state holds an input flag that is neither 0 nor 1".into()),
+    };
     Ok(s)
 }
 
@@ -93,6 +134,9 @@ mod tests {
         s.motion.z = 0.0123;
         s.loads[3].force_slope = -58.9;
         s.stop_time = Some(4.0);
+        s.last_step = Some(0.001);
+        s.before = Some(([Loads { moment0: 3.0, ..Loads::default() }; MAX_STATIONS], 0.002));
+        s.inputs_fresh = true;
         s.state = State::StepComplete;
         let b = serialize(&s);
         assert_eq!(b.len(), SIZE);

@@ -10,7 +10,7 @@
 #![allow(non_snake_case, non_camel_case_types)]
 
 use super::instance::{Failure, Instance, Snapshot, Status, StatusKind};
-use super::model_description::guid;
+use super::model_description::{guid, guid_of_flavour, Flavour};
 use super::state_machine::{Function, Interface};
 pub use fmu_common::c_api::{
     escape, fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2CallbackLogger, fmi2Component, fmi2ComponentEnvironment, fmi2EventInfo, fmi2FMUstate, fmi2Integer, fmi2Real,
@@ -170,7 +170,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
         }
         // SAFETY: non-null NUL-terminated string per the contract.
         let given = unsafe { CStr::from_ptr(fmuGUID) }.to_string_lossy();
-        if given != guid() {
+        if given != guid() && given != guid_of_flavour(Flavour::IntegerEnums) {
             return refuse(format!("fmuGUID {given} does not match this binary's {}", guid()));
         }
         let instance = Instance::new(name, loggingOn != 0, make_sink(), interface);

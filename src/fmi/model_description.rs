@@ -105,9 +105,19 @@ fn index_of(name: &str) -> usize {
     VARIABLES.iter().position(|v| v.name == name).expect("dependency names a variable of the table") + 1
 }
 
-fn write_variable(w: &mut Writer<Vec<u8>>, vr: usize, v: &Variable) {
+fn write_variable(w: &mut Writer<Vec<u8>>, vr: usize, v: &Variable, flavour: Flavour) {
     let vr_text = vr.to_string();
-    let mut attrs = vec![("name", v.name), ("valueReference", vr_text.as_str()), ("description", v.description), ("causality", v.causality()), ("variability", v.variability())];
+    // the integer flavour names an enumeration's items in its description and bounds it
+    let items = match (flavour, v.kind) {
+        (Flavour::IntegerEnums, Kind::EnumParameter { declared_type, .. }) => ENUMERATIONS.iter().find(|(n, _)| *n == declared_type).map(|(_, i)| *i),
+        _ => None,
+    };
+    let description = match items {
+        Some(items) => format!("{} ({})", v.description, items.iter().map(|(n, k, _)| format!("{k} = {n}")).collect::<Vec<_>>().join(", ")),
+        None => v.description.to_string(),
+    };
+    let mut attrs =
+        vec![("name", v.name), ("valueReference", vr_text.as_str()), ("description", description.as_str()), ("causality", v.causality()), ("variability", v.variability())];
     if let Some(i) = v.initial() {
         attrs.push(("initial", i));
     }
@@ -116,10 +126,14 @@ fn write_variable(w: &mut Writer<Vec<u8>>, vr: usize, v: &Variable) {
     let bound = |x: f64| if v.base_type() == BaseType::Integer { format!("{}", x as i64) } else { format!("{x:?}") };
     // the table's own bounds, else the parameter's range (physics::params::RANGES)
     let range = crate::physics::params::range_of(v.name);
-    let (min_text, max_text) = (v.min.or(range.map(|r| r.0)).map(bound), v.max.or(range.map(|r| r.1)).map(bound));
+    let (mut min_text, mut max_text) = (v.min.or(range.map(|r| r.0)).map(bound), v.max.or(range.map(|r| r.1)).map(bound));
+    if let Some(items) = items {
+        min_text = items.iter().map(|(_, k, _)| *k).min().map(|k| k.to_string());
+        max_text = items.iter().map(|(_, k, _)| *k).max().map(|k| k.to_string());
+    }
     let mut a: Vec<(&str, &str)> = vec![];
     let tag = match (v.base_type(), v.kind) {
-        (_, Kind::EnumParameter { declared_type, .. }) => {
+        (_, Kind::EnumParameter { declared_type, .. }) if flavour == Flavour::Standard => {
             a.push(("declaredType", declared_type));
             "Enumeration"
         }
@@ -153,7 +167,19 @@ fn write_variable(w: &mut Writer<Vec<u8>>, vr: usize, v: &Variable) {
     close(w, "ScalarVariable");
 }
 
-fn document(guid: Option<&str>) -> String {
+/// The two model descriptions the binary answers to. `Standard` is the FMU's, with the
+/// enumerations the variable table declares. `IntegerEnums` declares those four parameters
+/// (`model`, `coupling`, `road.profile`, `solver.method`) as Integer, with the same value
+/// references, values and bounds, for engines that ignore FMI 2.0 Enumeration variables
+/// (libcosim: docs/vehicle.md); fmi2SetInteger sets an enumeration in FMI 2.0, so the same
+/// binary serves both. Each has its own GUID, and fmi2Instantiate accepts either.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Flavour {
+    Standard,
+    IntegerEnums,
+}
+
+fn document(guid: Option<&str>, flavour: Flavour) -> String {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))).expect("in-memory write");
     let mut root = vec![
@@ -165,6 +191,9 @@ fn document(guid: Option<&str>) -> String {
         ("variableNamingConvention", "structured"),
         ("numberOfEventIndicators", NZ_TEXT),
     ];
+    if flavour == Flavour::IntegerEnums {
+        root[2].1 = "Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas suspension; the variant whose enumeration parameters are declared as Integer, for engines that ignore FMI 2.0 enumerations";
+    }
     if let Some(g) = guid {
         root.insert(2, ("guid", g));
     }
@@ -201,28 +230,42 @@ fn document(guid: Option<&str>) -> String {
         ],
     );
     xml::units(&mut w, UNITS);
-    open(&mut w, "TypeDefinitions", &[]);
-    for (name, items) in ENUMERATIONS {
-        open(&mut w, "SimpleType", &[("name", name)]);
-        open(&mut w, "Enumeration", &[]);
-        for (item, value, description) in items.iter() {
-            let v = value.to_string();
-            element(&mut w, "Item", &[("name", item), ("value", &v), ("description", description)]);
-        }
-        close(&mut w, "Enumeration");
-        close(&mut w, "SimpleType");
+    if flavour == Flavour::Standard {
+        type_definitions(&mut w);
     }
-    close(&mut w, "TypeDefinitions");
     xml::log_categories(&mut w);
     element(&mut w, "DefaultExperiment", &[("startTime", "0"), ("stopTime", "10"), ("tolerance", "1e-06"), ("stepSize", "0.001")]);
     open(&mut w, "ModelVariables", &[]);
     for (vr, v) in VARIABLES.iter().enumerate() {
-        write_variable(&mut w, vr, v);
+        write_variable(&mut w, vr, v, flavour);
     }
     close(&mut w, "ModelVariables");
-    open(&mut w, "ModelStructure", &[]);
+    model_structure(&mut w);
+    close(&mut w, "fmiModelDescription");
+    let mut text = String::from_utf8(w.into_inner()).expect("XML is UTF-8");
+    text.push('\n');
+    text
+}
+
+fn type_definitions(w: &mut Writer<Vec<u8>>) {
+    open(w, "TypeDefinitions", &[]);
+    for (name, items) in ENUMERATIONS {
+        open(w, "SimpleType", &[("name", name)]);
+        open(w, "Enumeration", &[]);
+        for (item, value, description) in items.iter() {
+            let v = value.to_string();
+            element(w, "Item", &[("name", item), ("value", &v), ("description", description)]);
+        }
+        close(w, "Enumeration");
+        close(w, "SimpleType");
+    }
+    close(w, "TypeDefinitions");
+}
+
+fn model_structure(w: &mut Writer<Vec<u8>>) {
+    open(w, "ModelStructure", &[]);
     let inputs: Vec<usize> = VARIABLES.iter().enumerate().filter(|(_, v)| v.causality() == "input").map(|(k, _)| k + 1).collect();
-    open(&mut w, "Outputs", &[]);
+    open(w, "Outputs", &[]);
     for (k, v) in VARIABLES.iter().enumerate() {
         if v.causality() == "output" {
             let index = (k + 1).to_string();
@@ -231,42 +274,43 @@ fn document(guid: Option<&str>) -> String {
             let mut deps: Vec<usize> = v.depends_on.iter().map(|n| index_of(n)).collect();
             deps.extend(state_dependencies(v.needs.ride));
             let (deps_text, kinds) = dependency_lists(deps);
-            element(&mut w, "Unknown", &[("index", &index), ("dependencies", &deps_text), ("dependenciesKind", &kinds)]);
+            element(w, "Unknown", &[("index", &index), ("dependencies", &deps_text), ("dependenciesKind", &kinds)]);
         }
     }
-    close(&mut w, "Outputs");
-    open(&mut w, "Derivatives", &[]);
+    close(w, "Outputs");
+    open(w, "Derivatives", &[]);
     for (k, v) in VARIABLES.iter().enumerate() {
         if let Kind::RealDerivative(i) = v.kind {
             let index = (k + 1).to_string();
             let (deps_text, kinds) = dependency_lists(derivative_dependencies(i, &inputs));
-            element(&mut w, "Unknown", &[("index", &index), ("dependencies", &deps_text), ("dependenciesKind", &kinds)]);
+            element(w, "Unknown", &[("index", &index), ("dependencies", &deps_text), ("dependenciesKind", &kinds)]);
         }
     }
-    close(&mut w, "Derivatives");
-    open(&mut w, "InitialUnknowns", &[]);
+    close(w, "Derivatives");
+    open(w, "InitialUnknowns", &[]);
     for (k, v) in VARIABLES.iter().enumerate() {
         if matches!(v.causality(), "output" | "calculatedParameter") || matches!(v.kind, Kind::RealState(_) | Kind::RealDerivative(_)) {
             let index = (k + 1).to_string();
-            element(&mut w, "Unknown", &[("index", &index)]);
+            element(w, "Unknown", &[("index", &index)]);
         }
     }
-    close(&mut w, "InitialUnknowns");
-    close(&mut w, "ModelStructure");
-    close(&mut w, "fmiModelDescription");
-    let mut text = String::from_utf8(w.into_inner()).expect("XML is UTF-8");
-    text.push('\n');
-    text
+    close(w, "InitialUnknowns");
+    close(w, "ModelStructure");
 }
 
 /// The GUID, held inline: a static that owned heap memory would leak it at every dlclose
 /// of the library (statics are not dropped on unload).
 static GUID: OnceLock<[u8; 38]> = OnceLock::new();
+static GUID_INTEGER_ENUMS: OnceLock<[u8; 38]> = OnceLock::new();
 
-/// The GUID that fmi2Instantiate expects.
-pub fn guid() -> &'static str {
-    let bytes = GUID.get_or_init(|| {
-        let text = guid_of(&document(None));
+/// The GUID of a flavour's model description; fmi2Instantiate accepts either.
+pub fn guid_of_flavour(flavour: Flavour) -> &'static str {
+    let cell = match flavour {
+        Flavour::Standard => &GUID,
+        Flavour::IntegerEnums => &GUID_INTEGER_ENUMS,
+    };
+    let bytes = cell.get_or_init(|| {
+        let text = guid_of(&document(None, flavour));
         let mut b = [0u8; 38];
         b.copy_from_slice(text.as_bytes());
         b
@@ -274,9 +318,19 @@ pub fn guid() -> &'static str {
     std::str::from_utf8(bytes).expect("the GUID is ASCII")
 }
 
+/// The FMU's GUID (the standard flavour's).
+pub fn guid() -> &'static str {
+    guid_of_flavour(Flavour::Standard)
+}
+
 /// The full `modelDescription.xml` (generated on each call; the packager and tests use it).
 pub fn model_description() -> String {
-    document(Some(guid()))
+    document(Some(guid()), Flavour::Standard)
+}
+
+/// The model description of the Integer-typed variant (`Flavour::IntegerEnums`).
+pub fn model_description_integer_enums() -> String {
+    document(Some(guid_of_flavour(Flavour::IntegerEnums)), Flavour::IntegerEnums)
 }
 
 /// `docs/variables.md`: every variable of the table with its causality, type, unit, start

@@ -1,0 +1,477 @@
+//! TrackedHull through its C ABI: the co-simulation state machine with every function in
+//! every state (the table typed from FMI 2.0.4 §4.2.4, not taken from the code), misuse with
+//! its messages, FMU states, and the hull's motion against closed forms.
+
+use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::sync::Mutex;
+use tracked_hull::model_description::guid;
+use tracked_hull::variables::vr_of;
+use tracked_hull_fmu::*;
+
+type Log = Mutex<Vec<(i32, String)>>;
+
+unsafe extern "C" fn record(env: *mut c_void, _name: *const c_char, status: c_int, _category: *const c_char, message: *const c_char) {
+    let log = unsafe { &*(env as *const Log) };
+    log.lock().unwrap().push((status, unsafe { CStr::from_ptr(message) }.to_string_lossy().into_owned()));
+}
+
+/// The logger as FMI declares it (variadic); on x86-64 System V a non-variadic function
+/// with the fixed arguments is called correctly through a variadic pointer.
+fn callbacks(log: &Log) -> fmi2CallbackFunctions {
+    type Fixed = unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char);
+    fmi2CallbackFunctions {
+        logger: Some(unsafe { std::mem::transmute::<Fixed, fmu_common::c_api::fmi2CallbackLogger>(record) }),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: log as *const Log as *mut c_void,
+    }
+}
+
+const OK: i32 = 0;
+const DISCARD: i32 = 2;
+const ERROR: i32 = 3;
+const G: f64 = 9.80665;
+
+fn vr(name: &str) -> u32 {
+    vr_of(name).unwrap_or_else(|| panic!("no variable {name}"))
+}
+
+struct Hull {
+    c: fmi2Component,
+    log: Box<Log>,
+    _cb: Box<fmi2CallbackFunctions>,
+}
+
+impl Hull {
+    fn new() -> Hull {
+        let log: Box<Log> = Box::new(Mutex::new(vec![]));
+        let cb = Box::new(callbacks(&log));
+        let (n, g) = (CString::new("hull").unwrap(), CString::new(guid()).unwrap());
+        let c = unsafe { fmi2Instantiate(n.as_ptr(), 1, g.as_ptr(), std::ptr::null(), &*cb, 0, 1) };
+        assert!(!c.is_null());
+        Hull { c, log, _cb: cb }
+    }
+
+    /// Instantiated, parameters set, initialised at t = 0.
+    fn started(reals: &[(&str, f64)], count: i32) -> Hull {
+        let h = Hull::new();
+        assert_eq!(unsafe { fmi2SetupExperiment(h.c, 0, 0.0, 0.0, 0, 0.0) }, OK);
+        assert_eq!(h.set_int("stationCount", count), OK);
+        for (n, v) in reals {
+            assert_eq!(h.set(n, *v), OK, "{n}: {}", h.last());
+        }
+        assert_eq!(unsafe { fmi2EnterInitializationMode(h.c) }, OK);
+        assert_eq!(unsafe { fmi2ExitInitializationMode(h.c) }, OK, "{}", h.last());
+        h
+    }
+
+    fn set(&self, name: &str, v: f64) -> i32 {
+        let r = vr(name);
+        unsafe { fmi2SetReal(self.c, &r, 1, &v) }
+    }
+
+    fn set_int(&self, name: &str, v: i32) -> i32 {
+        let r = vr(name);
+        unsafe { fmi2SetInteger(self.c, &r, 1, &v) }
+    }
+
+    fn get(&self, name: &str) -> f64 {
+        let r = vr(name);
+        let mut v = f64::NAN;
+        assert_eq!(unsafe { fmi2GetReal(self.c, &r, 1, &mut v) }, OK, "{name}: {}", self.last());
+        v
+    }
+
+    fn step(&self, t: f64, h: f64) -> i32 {
+        unsafe { fmi2DoStep(self.c, t, h, 1) }
+    }
+
+    fn last(&self) -> String {
+        self.log.lock().unwrap().last().map(|m| m.1.clone()).unwrap_or_default()
+    }
+}
+
+impl Drop for Hull {
+    fn drop(&mut self) {
+        unsafe { fmi2FreeInstance(self.c) }
+    }
+}
+
+// ---- the state machine --------------------------------------------------------------
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum St {
+    Instantiated,
+    Init,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    Error,
+}
+
+const ALL: [St; 6] = [St::Instantiated, St::Init, St::StepComplete, St::StepFailed, St::Terminated, St::Error];
+
+/// An instance in the given state.
+fn in_state(s: St) -> Hull {
+    let h = Hull::new();
+    let setup = |h: &Hull| assert_eq!(unsafe { fmi2SetupExperiment(h.c, 0, 0.0, 0.0, 0, 0.0) }, OK);
+    match s {
+        St::Instantiated => {}
+        St::Init => {
+            setup(&h);
+            assert_eq!(unsafe { fmi2EnterInitializationMode(h.c) }, OK);
+        }
+        St::StepComplete | St::StepFailed | St::Terminated => {
+            setup(&h);
+            assert_eq!(unsafe { fmi2EnterInitializationMode(h.c) }, OK);
+            assert_eq!(unsafe { fmi2ExitInitializationMode(h.c) }, OK);
+            if s == St::StepFailed {
+                // slopes that cancel the hull's mass: the step has no solution
+                assert_eq!(h.set("station1.forceSlope", 1e9), OK);
+                assert_eq!(h.step(0.0, 0.001), DISCARD);
+            }
+            if s == St::Terminated {
+                assert_eq!(unsafe { fmi2Terminate(h.c) }, OK);
+            }
+        }
+        St::Error => assert_eq!(h.step(0.0, 0.001), ERROR),
+    }
+    h
+}
+
+/// The states in which FMI 2.0.4's co-simulation table allows each function (§4.2.4;
+/// StepInProgress and StepCanceled never occur: the hull does not run asynchronously).
+fn allowed(f: &str) -> &'static [St] {
+    use St::*;
+    match f {
+        "SetDebugLogging" | "Reset" | "GetFMUstate" | "SetFMUstate" | "FreeFMUstate" | "SerializedFMUstateSize" | "SerializeFMUstate" => {
+            &[Instantiated, Init, StepComplete, StepFailed, Terminated, Error]
+        }
+        "SetupExperiment" | "EnterInitializationMode" => &[Instantiated],
+        "ExitInitializationMode" => &[Init],
+        "Terminate" => &[StepComplete, StepFailed],
+        "GetReal" | "GetInteger" => &[Init, StepComplete, StepFailed, Terminated, Error],
+        "SetReal" | "SetInteger" => &[Instantiated, Init, StepComplete],
+        "DoStep" => &[StepComplete],
+        "GetStatus" | "GetRealStatus" => &[StepComplete, StepFailed, Terminated],
+        other => panic!("no row for {other}"),
+    }
+}
+
+/// Call a function with valid arguments: its status.
+fn call(h: &Hull, f: &str) -> i32 {
+    let r = vr("station1.force0");
+    let mut x = 0.0;
+    let mut s = std::ptr::null_mut();
+    unsafe {
+        match f {
+            "SetDebugLogging" => fmi2SetDebugLogging(h.c, 1, 0, std::ptr::null()),
+            "Reset" => fmi2Reset(h.c),
+            "GetFMUstate" => {
+                let st = fmi2GetFMUstate(h.c, &mut s);
+                if !s.is_null() {
+                    fmi2FreeFMUstate(h.c, &mut s);
+                }
+                st
+            }
+            "SetFMUstate" | "SerializedFMUstateSize" | "SerializeFMUstate" => {
+                // a state taken from another, healthy instance
+                let donor = in_state(St::StepComplete);
+                assert_eq!(fmi2GetFMUstate(donor.c, &mut s), OK);
+                let mut size = 0;
+                let st = match f {
+                    "SetFMUstate" => fmi2SetFMUstate(h.c, s),
+                    "SerializedFMUstateSize" => fmi2SerializedFMUstateSize(h.c, s, &mut size),
+                    _ => {
+                        assert_eq!(fmi2SerializedFMUstateSize(donor.c, s, &mut size), OK);
+                        let mut buf = vec![0 as fmi2Byte; size];
+                        fmi2SerializeFMUstate(h.c, s, buf.as_mut_ptr(), size)
+                    }
+                };
+                fmi2FreeFMUstate(donor.c, &mut s);
+                st
+            }
+            "FreeFMUstate" => fmi2FreeFMUstate(h.c, &mut s),
+            "SetupExperiment" => fmi2SetupExperiment(h.c, 0, 0.0, 0.0, 0, 0.0),
+            "EnterInitializationMode" => fmi2EnterInitializationMode(h.c),
+            "ExitInitializationMode" => fmi2ExitInitializationMode(h.c),
+            "Terminate" => fmi2Terminate(h.c),
+            "GetReal" => fmi2GetReal(h.c, &r, 1, &mut x),
+            "GetInteger" => {
+                let (rc, mut n) = (vr("stationCount"), 0);
+                fmi2GetInteger(h.c, &rc, 1, &mut n)
+            }
+            "SetReal" => fmi2SetReal(h.c, &r, 1, &x),
+            // no Integer input exists, and stationCount is fixed: an empty call
+            "SetInteger" => fmi2SetInteger(h.c, std::ptr::null(), 0, std::ptr::null()),
+            "DoStep" => fmi2DoStep(h.c, 0.0, 0.001, 1),
+            "GetStatus" => {
+                let mut v = 0;
+                fmi2GetStatus(h.c, 0, &mut v)
+            }
+            "GetRealStatus" => fmi2GetRealStatus(h.c, 2, &mut x),
+            other => panic!("{other}"),
+        }
+    }
+}
+
+#[test]
+fn every_function_in_every_state_follows_the_standard_table() {
+    let functions = [
+        "SetDebugLogging",
+        "Reset",
+        "GetFMUstate",
+        "SetFMUstate",
+        "FreeFMUstate",
+        "SerializedFMUstateSize",
+        "SerializeFMUstate",
+        "SetupExperiment",
+        "EnterInitializationMode",
+        "ExitInitializationMode",
+        "Terminate",
+        "GetReal",
+        "GetInteger",
+        "SetReal",
+        "SetInteger",
+        "DoStep",
+        "GetStatus",
+        "GetRealStatus",
+    ];
+    for f in functions {
+        for s in ALL {
+            let h = in_state(s);
+            let status = call(&h, f);
+            if allowed(f).contains(&s) {
+                assert!(status == OK, "fmi2{f} in {s:?}: status {status}, {}", h.last());
+            } else {
+                assert_eq!(status, ERROR, "fmi2{f} in {s:?} must be refused");
+                assert!(h.last().contains("illegal call"), "fmi2{f} in {s:?}: {}", h.last());
+            }
+        }
+    }
+}
+
+// ---- misuse -------------------------------------------------------------------------
+
+#[test]
+fn instantiation_is_refused_with_a_reason() {
+    let log: Box<Log> = Box::new(Mutex::new(vec![]));
+    let cb = callbacks(&log);
+    let name = CString::new("h").unwrap();
+    let bad = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
+    let good = CString::new(guid()).unwrap();
+    unsafe {
+        assert!(fmi2Instantiate(name.as_ptr(), 1, bad.as_ptr(), std::ptr::null(), &cb, 0, 0).is_null());
+        assert!(fmi2Instantiate(name.as_ptr(), 0, good.as_ptr(), std::ptr::null(), &cb, 0, 0).is_null());
+        assert!(fmi2Instantiate(std::ptr::null(), 1, good.as_ptr(), std::ptr::null(), &cb, 0, 0).is_null());
+        assert!(fmi2Instantiate(name.as_ptr(), 1, good.as_ptr(), std::ptr::null(), std::ptr::null(), 0, 0).is_null());
+    }
+    let msgs: Vec<String> = log.lock().unwrap().iter().map(|m| m.1.clone()).collect();
+    assert!(msgs[0].contains("does not match"), "{msgs:?}");
+    assert!(msgs[1].contains("co-simulation FMU"), "{msgs:?}");
+    assert!(msgs[2].contains("instance name"), "{msgs:?}");
+}
+
+#[test]
+fn bad_values_are_refused_by_name_and_change_nothing() {
+    let h = Hull::new();
+    assert_eq!(h.set("hull.mass", -5.0), ERROR);
+    assert!(h.last().contains("hull.mass = -5 is refused: it must lie in [1, 1e7]"), "{}", h.last());
+    let h = in_state(St::StepComplete);
+    assert_eq!(h.set("station3.force0", f64::NAN), ERROR);
+    assert!(h.last().contains("station3.force0 = NaN is refused: it must be a finite number"), "{}", h.last());
+    let h = in_state(St::StepComplete);
+    // two values, the second bad: neither is stored
+    let vrs = [vr("station1.force0"), vr("station2.force0")];
+    let vals = [123.0, f64::INFINITY];
+    assert_eq!(unsafe { fmi2SetReal(h.c, vrs.as_ptr(), 2, vals.as_ptr()) }, ERROR);
+    let h2 = in_state(St::StepComplete);
+    assert_eq!(h2.get("station1.force0"), 0.0);
+    assert_eq!(h2.set("hull.mass", 10.0), ERROR);
+    assert!(h2.last().contains("fixed parameter"), "{}", h2.last());
+    let h3 = in_state(St::StepComplete);
+    assert_eq!(h3.set("hull.z", 1.0), ERROR);
+    assert!(h3.last().contains("output"), "{}", h3.last());
+    let h4 = Hull::new();
+    assert_eq!(h4.set_int("stationCount", 17), ERROR);
+    assert!(h4.last().contains("stationCount = 17 is refused: it must lie in [1, 16]"), "{}", h4.last());
+    let h5 = in_state(St::StepComplete);
+    let r = 9999;
+    let mut x = 0.0;
+    assert_eq!(unsafe { fmi2GetReal(h5.c, &r, 1, &mut x) }, ERROR);
+    assert!(h5.last().contains("value reference 9999"), "{}", h5.last());
+    let h6 = in_state(St::StepComplete);
+    let r = vr("hull.mass");
+    let mut b = 0;
+    assert_eq!(unsafe { fmi2GetBoolean(h6.c, &r, 1, &mut b) }, ERROR);
+    assert!(h6.last().contains("hull.mass is a Real"), "{}", h6.last());
+    let h7 = in_state(St::StepComplete);
+    assert_eq!(unsafe { fmi2GetReal(h7.c, std::ptr::null(), 1, &mut x) }, ERROR);
+    assert!(h7.last().contains("vr[] is NULL"), "{}", h7.last());
+    assert_eq!(unsafe { fmi2DoStep(std::ptr::null_mut(), 0.0, 0.1, 1) }, ERROR);
+}
+
+#[test]
+fn a_step_without_solution_is_discarded_with_the_last_good_time() {
+    let h = in_state(St::StepComplete);
+    assert_eq!(h.step(0.0, 0.01), OK);
+    assert_eq!(h.set("station1.forceSlope", 1e9), OK);
+    assert_eq!(h.step(0.01, 0.01), DISCARD);
+    assert!(h.last().contains("no solution") && h.last().contains("t = 0.01 s"), "{}", h.last());
+    let mut t = 0.0;
+    assert_eq!(unsafe { fmi2GetRealStatus(h.c, 2, &mut t) }, OK);
+    assert_eq!(t, 0.01);
+    let h = in_state(St::StepComplete);
+    assert_eq!(h.step(0.5, 0.01), ERROR);
+    assert!(h.last().contains("does not match the FMU's time"), "{}", h.last());
+}
+
+// ---- FMU states ---------------------------------------------------------------------
+
+#[test]
+fn fmu_states_restore_and_serialize_bit_for_bit() {
+    let h = Hull::started(&[], 14);
+    for k in 1..=14 {
+        assert_eq!(h.set(&format!("station{k}.force0"), 3700.0 * G + 10.0 * k as f64), OK);
+        assert_eq!(h.set(&format!("station{k}.forceSlope"), -58.9), OK);
+    }
+    for i in 0..10 {
+        assert_eq!(h.step(i as f64 * 0.01, 0.01), OK);
+    }
+    let mut s = std::ptr::null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(h.c, &mut s) }, OK);
+    let names = ["hull.z", "hull.v", "hull.pitch", "hull.pitchRate", "station5.zOut", "energy.stationWork"];
+    let run = |h: &Hull, t0: f64| {
+        for i in 0..20 {
+            assert_eq!(h.step(t0 + i as f64 * 0.01, 0.01), OK);
+        }
+        names.map(|n| h.get(n).to_bits())
+    };
+    let first = run(&h, 0.1);
+    assert_eq!(unsafe { fmi2SetFMUstate(h.c, s) }, OK);
+    assert_eq!(run(&h, 0.1), first);
+    // serialized, into a fresh instance
+    let mut size = 0;
+    assert_eq!(unsafe { fmi2SerializedFMUstateSize(h.c, s, &mut size) }, OK);
+    let mut bytes = vec![0 as fmi2Byte; size];
+    assert_eq!(unsafe { fmi2SerializeFMUstate(h.c, s, bytes.as_mut_ptr(), size) }, OK);
+    let other = Hull::new();
+    let mut s2 = std::ptr::null_mut();
+    assert_eq!(unsafe { fmi2DeSerializeFMUstate(other.c, bytes.as_ptr(), size, &mut s2) }, OK);
+    assert_eq!(unsafe { fmi2SetFMUstate(other.c, s2) }, OK);
+    assert_eq!(run(&other, 0.1), first);
+    bytes[3] ^= 1;
+    let mut s3 = std::ptr::null_mut();
+    assert_eq!(unsafe { fmi2DeSerializeFMUstate(other.c, bytes.as_ptr(), size, &mut s3) }, ERROR);
+    assert!(other.last().contains("not a TrackedHull state"), "{}", other.last());
+    unsafe {
+        fmi2FreeFMUstate(h.c, &mut s);
+        fmi2FreeFMUstate(other.c, &mut s2);
+    }
+    assert!(s.is_null() && s2.is_null());
+}
+
+// ---- motion against closed forms ----------------------------------------------------
+
+/// A hull on four linear springs k at x = ±a, ±b (symmetric about the CG, at its height) is
+/// two decoupled oscillators: ω_z² = 4k/m, ω_φ² = 2k(a² + b²)/J (closed form). The test
+/// plays the springs: each step it feeds F_i = −k·z_Pi (gravity balanced by a preload) and
+/// measures the periods from the zero crossings, at two steps: the scheme holds each
+/// step's accelerations, so the error must fall with h.
+#[test]
+fn a_hull_on_springs_oscillates_at_the_closed_form_frequencies() {
+    let (m, j, k, a, b) = (20_000.0, 60_000.0, 2.0e6, 1.5, 0.5);
+    let xs = [a, b, -b, -a];
+    let wz = (4.0 * k / m as f64).sqrt();
+    let wp = (2.0 * k * (a * a + b * b) / j as f64).sqrt();
+    let period_error = |h_step: f64, pitch: bool| {
+        let mut params = vec![("hull.mass", m), ("hull.pitchInertia", j), ("hull.cgX", 0.0), ("hull.cgZ", 0.0)];
+        let names: Vec<(String, String)> = (1..=4).map(|i| (format!("station{i}.pivotX"), format!("station{i}.pivotZ"))).collect();
+        for (i, (nx, nz)) in names.iter().enumerate() {
+            params.push((nx.as_str(), xs[i]));
+            params.push((nz.as_str(), 0.0));
+        }
+        let h = Hull::started(&params, 4);
+        // initial displacement through a one-off impulse: start at rest, then the springs see
+        // an offset of 1 cm (bounce) or 1 mrad (pitch) in their rest position
+        let offset = |i: usize| if pitch { 1e-3 * xs[i] } else { 0.01 };
+        let mut crossings = vec![];
+        let (mut t, mut prev) = (0.0, 0.0);
+        let signal = |h: &Hull| if pitch { h.get("hull.pitch") - 1e-3 } else { h.get("hull.z") - 0.01 };
+        while crossings.len() < 5 {
+            for i in 0..4 {
+                let zp = h.get(&format!("station{}.zOut", i + 1));
+                assert_eq!(h.set(&format!("station{}.force0", i + 1), m * G / 4.0 - k * (zp - offset(i))), OK);
+            }
+            assert_eq!(h.step(t, h_step), OK);
+            t += h_step;
+            let s = signal(&h);
+            if t > h_step && prev * s < 0.0 {
+                crossings.push(t - h_step * s / (s - prev));
+            }
+            prev = s;
+        }
+        let period = (crossings[4] - crossings[0]) / 2.0;
+        let exact = 2.0 * std::f64::consts::PI / if pitch { wp } else { wz };
+        (period - exact).abs() / exact
+    };
+    for pitch in [false, true] {
+        let coarse = period_error(1e-3, pitch);
+        let fine = period_error(2.5e-4, pitch);
+        assert!(fine < 1e-3, "pitch {pitch}: period error {fine} at 0.25 ms");
+        assert!(fine < coarse, "pitch {pitch}: {fine} at 0.25 ms vs {coarse} at 1 ms");
+    }
+}
+
+/// Hull free fall carrying stations under the CG that add mass m_a each through their
+/// slopes: z = −½·g_eff·t², g_eff = m·g/(m + n·m_a), exactly for held accelerations.
+#[test]
+fn the_stations_added_mass_slows_the_fall_exactly() {
+    let h = Hull::started(&[("hull.mass", 1000.0), ("hull.cgX", 0.0), ("station1.pivotX", 0.0), ("station2.pivotX", 0.0), ("station3.pivotX", 0.0)], 3);
+    for k in 1..=3 {
+        assert_eq!(h.set(&format!("station{k}.forceSlope"), -100.0), OK);
+    }
+    for i in 0..100 {
+        assert_eq!(h.step(i as f64 * 0.01, 0.01), OK);
+    }
+    let g_eff = 1000.0 * G / 1300.0;
+    assert!((h.get("hull.z") + 0.5 * g_eff).abs() < 1e-12, "{}", h.get("hull.z"));
+    assert!((h.get("hull.a") + g_eff).abs() < 1e-12);
+    assert!((h.get("station2.aOut") + g_eff).abs() < 1e-12);
+}
+
+/// Right after a step, before new loads are set, the accelerations are those of the new
+/// time, the loads extrapolated linearly from the last two steps (a master that exchanges
+/// all values at once reads them then). With loads linear in time the extrapolation is
+/// exact: z̈(t) = (Σ F(t) − m·g)/m for stations under the CG (closed form). Setting the
+/// loads of the new time replaces the extrapolation.
+#[test]
+fn accelerations_read_before_the_new_loads_are_extrapolated() {
+    let h = Hull::started(&[("hull.mass", 1000.0), ("hull.cgX", 0.0), ("station1.pivotX", 0.0), ("station2.pivotX", 0.0)], 2);
+    let load = |t: f64| 4000.0 + 2500.0 * t;
+    let exact = |t: f64| (2.0 * load(t) - 1000.0 * G) / 1000.0;
+    let steps = [0.01, 0.02, 0.015];
+    let mut t = 0.0;
+    for (i, dt) in steps.iter().enumerate() {
+        for k in 1..=2 {
+            assert_eq!(h.set(&format!("station{k}.force0"), load(t)), OK);
+        }
+        assert!((h.get("hull.a") - exact(t)).abs() < 1e-12, "with the loads of t = {t}");
+        assert_eq!(h.step(t, *dt), OK);
+        t += dt;
+        let after = h.get("hull.a");
+        if i == 0 {
+            // one step made: nothing to extrapolate from, the step's loads are held
+            assert!((after - exact(0.0)).abs() < 1e-12, "{after}");
+        } else {
+            assert!((after - exact(t)).abs() < 1e-9, "t = {t}: {after} vs {}", exact(t));
+            assert!((h.get("driver.a") - exact(t)).abs() < 1e-9);
+        }
+    }
+    // the inputs themselves read back as set, not extrapolated
+    assert_eq!(h.get("station1.force0"), load(t - 0.015));
+    // a new load replaces the extrapolation at once
+    assert_eq!(h.set("station1.force0", 0.0), OK);
+    assert!((h.get("hull.a") - (load(t - 0.015) - 1000.0 * G) / 1000.0).abs() < 1e-12);
+}

@@ -1,0 +1,184 @@
+"""The full vehicle in standard co-simulation engines against the project's fmpy master:
+error tables against the communication step, and where stability ends.
+
+    .venv/bin/python vehicle/engines.py [--quick] [--out out/vehicle] [--docs]
+
+Runs, on the 0.1 m bump at 8 m/s and the class D road at 10 m/s (vehicle.py's CASES):
+
+- libcosim (libcosimpy), loading `TrackedVehicle.ssp` (vehicle/ssp.py) with its fixed-step
+  algorithm, with the affine interface and without it (the stations' plain loads);
+- fmpy's SSP support (`fmpy.ssp.simulation.simulate_ssp`) on the same file;
+- the fmpy master of vehicle.py at the same steps.
+
+The reference is the fmpy master at 0.25 and 0.125 ms, extrapolated (Richardson, first
+order: 2·r(h/2) − r(h)). Errors are the largest deviation over the run divided by the
+reference's peak, for the bounce and pitch at the CG and the driver's vertical acceleration.
+A light hull (40 kg per station, less than the 59 kg each station's arm and wheel add)
+shows where the coupling without the interface stops being stable.
+
+Writes `engines.json` and `engines.md` (the tables) to `--out`; `--docs` also puts the
+tables into docs/vehicle.md between its `engines:begin` and `engines:end` markers.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import pathlib
+import sys
+import time
+
+import numpy as np
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import ssp as sspgen  # noqa: E402
+import vehicle as V  # noqa: E402
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+STEPS = [1e-3, 2e-3, 5e-3, 1e-2, 2e-2]
+SIGNALS = ["z", "pitch", "acc"]
+
+
+@dataclasses.dataclass
+class Run:
+    t: np.ndarray
+    z: np.ndarray
+    pitch: np.ndarray
+    acc: np.ndarray
+    wall: float
+    failed: str = ""
+
+
+def master(vehicle, road, h, t_end=None) -> Run:
+    title, params, speed, t_case = V.CASES[road]
+    t0 = time.perf_counter()
+    rows = V.simulate(vehicle, params, speed, t_end or t_case, h, record=("hull.z",))
+    wall = time.perf_counter() - t0
+    return Run(np.array([r["t"] for r in rows]), np.array([r["z"] for r in rows]), np.array([r["phi"] for r in rows]), np.array([r["driver_acc"] for r in rows]), wall)
+
+
+def reference(vehicle, road, t_end=None) -> Run:
+    """Richardson extrapolation of the first-order master from 0.25 and 0.125 ms."""
+    a, b = master(vehicle, road, 2.5e-4, t_end), master(vehicle, road, 1.25e-4, t_end)
+    fine = {s: np.interp(a.t, b.t, getattr(b, s)) for s in SIGNALS}
+    return Run(a.t, *(2 * fine[s] - getattr(a, s) for s in SIGNALS), a.wall + b.wall)
+
+
+def libcosim(ssp_path, h, t_end) -> Run:
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+
+    log_output_level(CosimLogLevel.ERROR)
+    ex = CosimExecution.from_ssp_file(str(ssp_path), step_size=int(round(h * 1e9)))
+    idx = {i.name.decode(): i.index for i in ex.slave_infos()}
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(obs)
+    refs = {v.name.decode(): v.reference for v in ex.slave_variables(idx["hull"])}
+    vrs = [refs[n] for n in ("hull.z", "hull.pitch", "driver.a")]
+    out, failed = [], ""
+    t0 = time.perf_counter()
+    for n in range(int(round(t_end / h))):
+        if not ex.step(1):
+            failed = f"libcosim step failed at t = {n * h:g} s"
+            break
+        out.append([(n + 1) * h, *obs.last_real_values(idx["hull"], vrs)])
+    wall = time.perf_counter() - t0
+    o = np.array(out).reshape(-1, 4)
+    return Run(o[:, 0], o[:, 1], o[:, 2], o[:, 3], wall, failed)
+
+
+def fmpy_ssp(ssp_path, h, t_end) -> Run:
+    """fmpy's SSP simulation. It applies no ParameterBindings of the file itself (only a
+    ParameterSet passed in), so the file's are passed; its rows carry each step's start time
+    with the values after the step."""
+    from fmpy.ssp.simulation import simulate_ssp
+    from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssd
+
+    ssd = read_ssd(str(ssp_path))
+    params = [
+        Parameter(name=f"{c.name}.{p.name}", type=p.type, value=p.value) for c in ssd.system.elements for ps in c.parameterBindings[0].parameterValues for p in ps.parameters
+    ]
+    t0 = time.perf_counter()
+    r = simulate_ssp(str(ssp_path), stop_time=t_end - 0.5 * h, step_size=h, parameter_set=ParameterSet(parameters=params))
+    wall = time.perf_counter() - t0
+    return Run(r["time"] + h, r["hull.hull.z"], r["hull.hull.pitch"], r["hull.driver.a"], wall)
+
+
+def errors(run: Run, ref: Run) -> dict:
+    if run.failed or not all(np.isfinite(getattr(run, s)).all() for s in SIGNALS) or np.abs(run.z).max() > 1.0:
+        return {s: None for s in SIGNALS} | {"stable": False, "note": run.failed or "diverged"}
+    out = {"stable": True}
+    for s in SIGNALS:
+        r = np.interp(run.t, ref.t, getattr(ref, s))
+        out[s] = float(np.abs(getattr(run, s) - r).max() / np.abs(getattr(ref, s)).max())
+    return out
+
+
+def percent(x):
+    return "diverges" if x is None else f"{100 * x:.2g} %"
+
+
+def table(title, rows) -> str:
+    s = f"\n**{title}** (error / reference peak: bounce, pitch, driver's acceleration)\n\n| h | " + " | ".join(rows) + " |\n|---|" + "---|" * len(rows) + "\n"
+    steps = sorted({h for r in rows.values() for h in r})
+    for h in steps:
+        cells = []
+        for r in rows.values():
+            e = r.get(h)
+            cells.append("" if e is None else ("diverges" if not e["stable"] else " / ".join(percent(e[s]) for s in SIGNALS)))
+        s += f"| {h * 1e3:g} ms | " + " | ".join(cells) + " |\n"
+    return s
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="the bump only, steps 1, 2 and 5 ms (a smoke run)")
+    parser.add_argument("--out", default=str(ROOT / "out" / "vehicle"), help="folder for engines.json and engines.md (default out/vehicle)")
+    parser.add_argument("--docs", action="store_true", help="also write the tables into docs/vehicle.md (a tracked file)")
+    args = parser.parse_args()
+    out = pathlib.Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    roads = ["bump"] if args.quick else ["bump", "random"]
+    steps = STEPS[:3] if args.quick else STEPS
+    results, md = {}, ""
+    for road in roads:
+        t_end = V.CASES[road][3]
+        veh = V.Vehicle()
+        ref = reference(veh, road)
+        ssp_if = sspgen.build(out / f"TrackedVehicle_{road}.ssp", veh, road, True)
+        ssp_plain = sspgen.build(out / f"TrackedVehicle_{road}_plain.ssp", veh, road, False)
+        rows = {"libcosim, affine interface": {}, "libcosim, plain loads": {}, "fmpy SSP, affine interface": {}, "fmpy master": {}}
+        for h in steps:
+            rows["libcosim, affine interface"][h] = errors(libcosim(ssp_if, h, t_end), ref)
+            rows["libcosim, plain loads"][h] = errors(libcosim(ssp_plain, h, t_end), ref)
+            if h <= 5e-3:
+                rows["fmpy SSP, affine interface"][h] = errors(fmpy_ssp(ssp_if, h, t_end), ref)
+            rows["fmpy master"][h] = errors(master(veh, road, h), ref)
+            print(road, h, {k: v.get(h) for k, v in rows.items()}, flush=True)
+        results[road] = {k: {str(h): e for h, e in v.items()} for k, v in rows.items()}
+        md += table(V.CASES[road][0], rows)
+    # a hull lighter than the stations' added mass, on the bump at 1 ms
+    light = V.Vehicle(hull_mass_per_station=40.0)
+    t_light = 1.0
+    ref = reference(light, "bump", t_light)
+    rows = {"libcosim, affine interface": {}, "libcosim, plain loads": {}}
+    for h in [1e-3, 5e-3]:
+        rows["libcosim, affine interface"][h] = errors(libcosim(sspgen.build(out / "light.ssp", light, "bump", True), h, t_light), ref)
+        rows["libcosim, plain loads"][h] = errors(libcosim(sspgen.build(out / "light_plain.ssp", light, "bump", False), h, t_light), ref)
+    results["light hull"] = {k: {str(h): e for h, e in v.items()} for k, v in rows.items()}
+    md += table("A 560 kg hull on the 14 stations (40 kg per station, against 59 kg of arm and wheel each), first second of the bump run", rows)
+    (out / "engines.json").write_text(json.dumps(results, indent=1))
+    (out / "engines.md").write_text(md)
+    print(md)
+    if args.docs:
+        doc = ROOT / "docs" / "vehicle.md"
+        text = doc.read_text()
+        a, b = text.index("<!-- engines:begin -->"), text.index("<!-- engines:end -->")
+        doc.write_text(text[: a + len("<!-- engines:begin -->")] + "\n" + md + "\n" + text[b:])
+        print(f"updated {doc}")
+
+
+if __name__ == "__main__":
+    main()

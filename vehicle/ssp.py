@@ -1,0 +1,185 @@
+"""The full vehicle of vehicle.py as an SSP 1.0 system for standard co-simulation engines:
+`dist/TrackedVehicle.ssp` holds `SystemStructure.ssd` (one TrackedHull and 2 × 7
+TrackedStation components, their connections and every component's parameters) and the two
+FMUs under resources/.
+
+    .venv/bin/python vehicle/ssp.py [--road bump|random] [--no-interface] [--out dist/TrackedVehicle.ssp]
+
+The description of the vehicle is vehicle.py's `Vehicle` and its road `CASES`; the pivots' x
+and the CG follow vehicle.py's `pivot_positions`, from one station's loads at rest.
+
+Each station runs in `coupling = hullDriven`. With the affine interface (the default) the
+hull receives each station's loads at zero pivot acceleration and their slopes
+(hull.force0 … hull.momentSlope) and includes the stations' inertia in its own equations; with
+`--no-interface` it receives the loads themselves (hull.force, hull.forceX, hull.moment),
+its slope inputs left at 0: the classic explicit coupling.
+
+The stations are the Integer-typed variant of the FMU (dist/TrackedStation-integers.fmu, the
+same binary): libcosim ignores FMI 2.0 Enumeration variables, so `coupling` and
+`road.profile` could not be set there otherwise (docs/vehicle.md).
+"""
+
+from __future__ import annotations
+
+import argparse
+import pathlib
+import sys
+import xml.etree.ElementTree as ET
+import zipfile
+
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from vehicle import CASES, Vehicle, pivot_positions  # noqa: E402
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+STATION_FMU = ROOT / "dist" / "TrackedStation-integers.fmu"
+HULL_FMU = ROOT / "dist" / "TrackedHull.fmu"
+SSP = ROOT / "dist" / "TrackedVehicle.ssp"
+SCHEMA = pathlib.Path(__import__("fmpy").__file__).parent / "ssp" / "schema"
+
+NS = {
+    "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+    "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
+    "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+}
+LOADS = ["force0", "forceX0", "moment0", "forceSlope", "forceXSlope", "momentSlope"]
+PLAIN = {"force0": "hull.force", "forceX0": "hull.forceX", "moment0": "hull.moment"}
+MOTION = [("zOut", "hull.zIn"), ("vOut", "hull.vIn"), ("aOut", "hull.aIn")]
+INTEGERS = {"coupling", "road.profile", "road.isoClass", "road.seed", "model", "solver.method"}
+
+
+def station_parameters(vehicle: Vehicle, road: dict, speed: float, x: float) -> dict:
+    """One station's parameters: hullDriven, its share of the hull, the road delayed by its
+    position (road.offset = its pivot's x from the CG, as vehicle.py)."""
+    return {"coupling": 2, "road.speed": speed, "road.offset": float(x), "hull.mass": vehicle.hull_mass_per_station, **road}
+
+
+def static_loads(vehicle: Vehicle, road: dict, speed: float, fmu=STATION_FMU):
+    """One station's (hull.force, hull.forceX, hull.moment) at rest, through fmpy."""
+    md = read_model_description(str(fmu))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    unzip = extract(str(fmu))
+    s = FMU2Slave(guid=md.guid, unzipDirectory=unzip, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="probe")
+    s.instantiate()
+    s.setupExperiment(startTime=0.0)
+    for name, value in station_parameters(vehicle, road, speed, 0.0).items():
+        (s.setInteger if name in INTEGERS else s.setReal)([vr[name]], [value])
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    loads = s.getReal([vr[n] for n in ("hull.force", "hull.forceX", "hull.moment")])
+    s.terminate()
+    s.freeInstance()
+    return loads
+
+
+def hull_parameters(vehicle: Vehicle, x) -> dict:
+    """The hull's parameters, its datum at the CG."""
+    p = {"stationCount": len(x), "hull.mass": vehicle.mass, "hull.pitchInertia": vehicle.inertia, "hull.cgX": 0.0, "hull.cgZ": 0.0, "driver.x": vehicle.driver_x}
+    for k, xk in enumerate(x, start=1):
+        p[f"station{k}.pivotX"] = float(xk)
+        p[f"station{k}.pivotZ"] = -vehicle.pivot_below_cg
+    return p
+
+
+def _q(prefix, tag):
+    return f"{{{NS[prefix]}}}{tag}"
+
+
+def _component(system_elements, name, source, connectors, params):
+    c = ET.SubElement(system_elements, _q("ssd", "Component"), name=name, source=source, type="application/x-fmu-sharedlibrary")
+    cons = ET.SubElement(c, _q("ssd", "Connectors"))
+    for cname, kind in connectors:
+        con = ET.SubElement(cons, _q("ssd", "Connector"), name=cname, kind=kind)
+        ET.SubElement(con, _q("ssc", "Real"))
+    bindings = ET.SubElement(c, _q("ssd", "ParameterBindings"))
+    values = ET.SubElement(ET.SubElement(bindings, _q("ssd", "ParameterBinding")), _q("ssd", "ParameterValues"))
+    pset = ET.SubElement(values, _q("ssv", "ParameterSet"), version="1.0", name=f"{name}.parameters")
+    plist = ET.SubElement(pset, _q("ssv", "Parameters"))
+    for pname, value in params.items():
+        p = ET.SubElement(plist, _q("ssv", "Parameter"), name=pname)
+        if pname in INTEGERS or pname == "stationCount":
+            ET.SubElement(p, _q("ssv", "Integer"), value=str(int(value)))
+        else:
+            ET.SubElement(p, _q("ssv", "Real"), value=repr(float(value)))
+
+
+def system_structure(vehicle: Vehicle, road_name: str = "bump", interface: bool = True) -> str:
+    """SystemStructure.ssd as text."""
+    title, road, speed, t_end = CASES[road_name]
+    fz, fx, mom = static_loads(vehicle, road, speed)
+    x = pivot_positions(vehicle, fz, fx, mom)
+    for prefix, uri in NS.items():
+        ET.register_namespace(prefix, uri)
+    root = ET.Element(_q("ssd", "SystemStructureDescription"), version="1.0", name="TrackedVehicle")
+    system = ET.SubElement(root, _q("ssd", "System"), name="vehicle", description=f"{len(x)} TrackedStation FMUs under a TrackedHull FMU: {title}")
+    elements = ET.SubElement(system, _q("ssd", "Elements"))
+    connections = []
+    hull_connectors = [(n, "output") for n in ("hull.z", "hull.pitch", "hull.a", "hull.pitchAcc", "driver.a")]
+    for k, xk in enumerate(x, start=1):
+        # the hull's inputs for station k are station{k}.*; the component is station{k:02d}
+        # (fmpy's SSP reader matches parameters to components by name prefix, so that
+        # "station1" would also claim station10's)
+        station, prefix = f"station{k:02d}", f"station{k}"
+        used = LOADS if interface else list(PLAIN)
+        hull_connectors += [(f"{prefix}.{n}", "input") for n in used] + [(f"{prefix}.{n}", "output") for n, _ in MOTION]
+        outs = [("hull." + n) for n in LOADS] if interface else list(PLAIN.values())
+        _component(
+            elements,
+            station,
+            "resources/TrackedStation-integers.fmu",
+            [(n, "output") for n in outs] + [(i, "input") for _, i in MOTION],
+            station_parameters(vehicle, road, speed, xk),
+        )
+        for n in used:
+            connections.append((station, "hull." + n if interface else PLAIN[n], "hull", f"{prefix}.{n}"))
+        for out, inp in MOTION:
+            connections.append(("hull", f"{prefix}.{out}", station, inp))
+    _component(elements, "hull", "resources/TrackedHull.fmu", hull_connectors, hull_parameters(vehicle, x))
+    cons = ET.SubElement(system, _q("ssd", "Connections"))
+    for a, ca, b, cb in connections:
+        ET.SubElement(cons, _q("ssd", "Connection"), startElement=a, startConnector=ca, endElement=b, endConnector=cb)
+    ET.SubElement(root, _q("ssd", "DefaultExperiment"), startTime="0", stopTime=repr(float(t_end)))
+    ET.indent(root)
+    return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
+
+
+def validate(ssd_text: str) -> list[str]:
+    """Errors of the SSD against the SSP 1.0 schema that fmpy ships (empty: valid)."""
+    from lxml import etree
+
+    schema = etree.XMLSchema(etree.parse(str(SCHEMA / "SystemStructureDescription.xsd")))
+    doc = etree.fromstring(ssd_text.encode())
+    return [] if schema.validate(doc) else [str(e) for e in schema.error_log]
+
+
+def build(out=SSP, vehicle: Vehicle | None = None, road: str = "bump", interface: bool = True) -> pathlib.Path:
+    vehicle = vehicle or Vehicle()
+    for fmu in (STATION_FMU, HULL_FMU):
+        if not fmu.exists():
+            raise SystemExit(f"{fmu} is missing: build it first (cargo run --release -p build_fmu)")
+    text = system_structure(vehicle, road, interface)
+    errors = validate(text)
+    if errors:
+        raise SystemExit("SystemStructure.ssd does not validate:\n" + "\n".join(errors))
+    out = pathlib.Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:
+        z.writestr("SystemStructure.ssd", text)
+        z.write(STATION_FMU, "resources/TrackedStation-integers.fmu")
+        z.write(HULL_FMU, "resources/TrackedHull.fmu")
+    return out
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--road", choices=sorted(CASES), default="bump", help="the road the stations run on (vehicle.py's CASES; default bump)")
+    parser.add_argument("--no-interface", action="store_true", help="connect the stations' plain loads instead of the affine interface (the classic explicit coupling)")
+    parser.add_argument("--out", default=str(SSP), help="the SSP file to write (default dist/TrackedVehicle.ssp)")
+    args = parser.parse_args()
+    print(build(args.out, road=args.road, interface=not args.no_interface))
+
+
+if __name__ == "__main__":
+    main()
