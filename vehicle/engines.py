@@ -55,7 +55,10 @@ def master(vehicle, road, h, t_end=None) -> Run:
     t0 = time.perf_counter()
     rows = V.simulate(vehicle, params, speed, t_end or t_case, h, record=("hull.z",))
     wall = time.perf_counter() - t0
-    return Run(np.array([r["t"] for r in rows]), np.array([r["z"] for r in rows]), np.array([r["phi"] for r in rows]), np.array([r["driver_acc"] for r in rows]), wall)
+    t = np.array([r["t"] for r in rows])
+    # the acceleration of a row is the one held over its step: that of the step's start
+    acc = np.interp(t, t - h, [r["driver_acc"] for r in rows])
+    return Run(t, np.array([r["z"] for r in rows]), np.array([r["phi"] for r in rows]), acc, wall)
 
 
 def reference(vehicle, road, t_end=None) -> Run:
@@ -164,7 +167,7 @@ def main():
     t_light = 1.0
     ref = reference(light, "bump", t_light)
     rows = {"libcosim, affine interface": {}, "libcosim, plain loads": {}}
-    for h in [1e-3, 5e-3]:
+    for h in [2.5e-4, 1e-3, 5e-3]:
         rows["libcosim, affine interface"][h] = errors(libcosim(sspgen.build(out / "light.ssp", light, "bump", True), h, t_light), ref)
         rows["libcosim, plain loads"][h] = errors(libcosim(sspgen.build(out / "light_plain.ssp", light, "bump", False), h, t_light), ref)
     results["light hull"] = {k: {str(h): e for h, e in v.items()} for k, v in rows.items()}

@@ -1,0 +1,145 @@
+"""TrackedHull, the Integer-typed station and the vehicle as an SSP in libcosim and fmpy
+(docs/vehicle.md). References: the fmpy master of vehicle/vehicle.py (the project's own
+coupling, which solves the inertial coupling at each communication point), closed forms,
+and the SSP 1.0 schemas that fmpy ships."""
+
+import pathlib
+import subprocess
+import sys
+import zipfile
+
+import numpy as np
+import pytest
+from fmpy import read_model_description, simulate_fmu
+from fmpy.validation import validate_fmu
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "vehicle"))
+import engines  # noqa: E402
+import ssp as sspgen  # noqa: E402
+import vehicle as V  # noqa: E402
+
+HULL = ROOT / "dist" / "TrackedHull.fmu"
+INTEGERS = ROOT / "dist" / "TrackedStation-integers.fmu"
+
+
+@pytest.fixture(scope="module")
+def built(fmu_path):
+    if not (HULL.exists() and INTEGERS.exists()):
+        subprocess.run(["cargo", "run", "--release", "--quiet", "-p", "build_fmu"], cwd=ROOT, check=True)
+    return fmu_path
+
+
+def test_the_hull_and_the_integer_station_validate_clean(built):
+    for fmu in (HULL, INTEGERS):
+        assert validate_fmu(str(fmu)) == [], fmu
+    out = subprocess.run([str(ROOT / ".venv" / "bin" / "fmpy"), "validate", str(HULL)], capture_output=True, text=True)
+    assert "No problems found" in out.stdout, out.stdout + out.stderr
+
+
+def test_the_integer_station_declares_the_same_variables_as_integers(built):
+    std = {v.name: v for v in read_model_description(built).modelVariables}
+    ints = {v.name: v for v in read_model_description(str(INTEGERS)).modelVariables}
+    assert std.keys() == ints.keys()
+    changed = {n for n in std if std[n].type != ints[n].type}
+    assert changed == {"model", "coupling", "road.profile", "solver.method"}
+    for n in std:
+        assert std[n].valueReference == ints[n].valueReference and std[n].causality == ints[n].causality
+    for n in changed:
+        assert std[n].type == "Enumeration" and ints[n].type == "Integer"
+        items = [int(i.value) for i in std[n].declaredType.items]
+        assert (int(ints[n].min), int(ints[n].max)) == (min(items), max(items))
+    assert read_model_description(built).guid != read_model_description(str(INTEGERS)).guid
+
+
+def test_the_integer_station_gives_the_standard_stations_bits(built):
+    start = {"coupling": 1, "road.profile": 2, "model": 1, "road.speed": 8.0}
+    names = ["hull.z", "arm.angle", "track.force", "ride.awRms"]
+    a = simulate_fmu(built, stop_time=2.0, output_interval=0.01, start_values=start, output=names)
+    b = simulate_fmu(str(INTEGERS), stop_time=2.0, output_interval=0.01, start_values=start, output=names)
+    for n in names:
+        assert np.array_equal(a[n], b[n]), n
+    assert np.abs(a["hull.z"]).max() > 1e-3
+
+
+def test_the_default_hull_balances_the_default_stations_in_pitch(built):
+    """hull.cgX's default is where 14 default stations' static loads (read from the station
+    FMU) balance: Σ(x_i·F + z_P·F_x... ) = 0, i.e. the CG lies −(M + 0.6·F_x)/F behind the
+    pivots' centroid (the hull's datum)."""
+    fz, fx, mom = sspgen.static_loads(V.Vehicle(), {}, 8.0, fmu=built)
+    md = {v.name: v for v in read_model_description(str(HULL)).modelVariables}
+    cg = float(md["hull.cgX"].start)
+    assert cg == pytest.approx((mom + 0.6 * fx) / fz, abs=1e-9)
+    assert float(md["hull.mass"].start) == pytest.approx(14 * fz / 9.80665, rel=1e-9)
+
+
+def test_the_ssp_validates_and_connects_every_station_both_ways(built, tmp_path):
+    path = sspgen.build(tmp_path / "v.ssp")
+    with zipfile.ZipFile(path) as z:
+        names = set(z.namelist())
+        text = z.read("SystemStructure.ssd").decode()
+    assert names == {"SystemStructure.ssd", "resources/TrackedStation-integers.fmu", "resources/TrackedHull.fmu"}
+    assert sspgen.validate(text) == []
+    from fmpy.ssp.ssd import read_ssd
+
+    ssd = read_ssd(str(path))
+    comps = {c.name: c for c in ssd.system.elements}
+    assert len(comps) == 15 and "hull" in comps
+    variables = {
+        "resources/TrackedStation-integers.fmu": {v.name: v.causality for v in read_model_description(str(INTEGERS)).modelVariables},
+        "resources/TrackedHull.fmu": {v.name: v.causality for v in read_model_description(str(HULL)).modelVariables},
+    }
+    # every connector is a variable of its FMU, with its causality
+    for c in comps.values():
+        for con in c.connectors:
+            assert variables[c.source].get(con.name) == con.kind, (c.name, con.name)
+    pairs = {(c.startElement, c.startConnector, c.endElement, c.endConnector) for c in ssd.system.connections}
+    assert len(pairs) == 14 * 9
+    for k in range(1, 15):
+        s = f"station{k:02d}"
+        for n in sspgen.LOADS:
+            assert (s, f"hull.{n}", "hull", f"station{k}.{n}") in pairs
+        for out, inp in sspgen.MOTION:
+            assert ("hull", f"station{k}.{out}", s, inp) in pairs
+    # the parameters: hullDriven, the road delayed by each pivot's x, the hull's pivots
+    params = {c.name: {p.name: p.value for ps in c.parameterBindings[0].parameterValues for p in ps.parameters} for c in comps.values()}
+    assert all(int(params[f"station{k:02d}"]["coupling"]) == 2 for k in range(1, 15))
+    for k in range(1, 15):
+        assert float(params[f"station{k:02d}"]["road.offset"]) == pytest.approx(float(params["hull"][f"station{k}.pivotX"]))
+
+
+@pytest.fixture(scope="module")
+def bump_reference(built):
+    """The fmpy master's 1 s of the bump run, at 0.25 and 0.125 ms extrapolated."""
+    return engines.reference(V.Vehicle(), "bump", 1.0)
+
+
+def test_libcosim_runs_the_vehicle_as_the_fmpy_master_does(built, bump_reference, tmp_path):
+    """1 s of the bump (the front stations meet it at 0.15 s) in libcosim from the SSP at 1 ms,
+    against the reference. The bounce and pitch errors are the first-order hold's, as in the
+    fmpy master at the same step: both are asserted within 1.5× the master's own error, and
+    the master's within 3 % of the peak (measured 0.25 % and 0.43 %). The driver's
+    acceleration, read right after each step, is the hull's extrapolation to the new time:
+    within 2 % of the peak (measured 0.5 %); held instead, it would lag a step (7 %)."""
+    ssp_path = sspgen.build(tmp_path / "v.ssp")
+    cosim = engines.libcosim(ssp_path, 1e-3, 1.0)
+    master = engines.master(V.Vehicle(), "bump", 1e-3, 1.0)
+    e_cosim, e_master = engines.errors(cosim, bump_reference), engines.errors(master, bump_reference)
+    assert e_cosim["stable"] and len(cosim.t) == 1000
+    assert np.abs(cosim.z).max() > 5e-3, "the bump has moved the hull"
+    for s in ("z", "pitch"):
+        assert e_master[s] < 0.03, (s, e_master)
+        assert e_cosim[s] < 1.5 * e_master[s] + 1e-4, (s, e_cosim, e_master)
+    assert e_cosim["acc"] < 0.02, e_cosim
+
+
+def test_without_the_interface_a_light_hull_diverges_in_libcosim(built, tmp_path):
+    """A hull lighter than the mass the stations' arms and wheels add (40 kg per station
+    against 59 kg): fed the plain loads, each step's inertial load answers the previous
+    step's acceleration with a gain of 59/40 > 1, and the run diverges; with the affine
+    interface the hull's equations include that mass and the run stays bounded."""
+    light = V.Vehicle(hull_mass_per_station=40.0)
+    plain = engines.libcosim(sspgen.build(tmp_path / "p.ssp", light, "bump", False), 1e-3, 0.5)
+    affine = engines.libcosim(sspgen.build(tmp_path / "a.ssp", light, "bump", True), 1e-3, 0.5)
+    assert plain.failed or not np.isfinite(plain.z).all() or np.abs(plain.z).max() > 1.0
+    assert not affine.failed and np.isfinite(affine.z).all() and np.abs(affine.z).max() < 0.2

@@ -1,0 +1,66 @@
+"""The full vehicle in DNV's libcosim, from the SSP file: 14 TrackedStation FMUs under a
+TrackedHull FMU, connected once per step by libcosim's fixed-step algorithm.
+
+    .venv/bin/python vehicle/cosim.py [--road bump|random] [--h 0.001] [--out out/vehicle]
+
+builds `TrackedVehicle_<road>.ssp` (vehicle/ssp.py), runs it and writes
+`cosim_<road>.csv` (time, bounce and pitch at the CG, the driver's vertical acceleration)
+and `cosim_<road>.png` to `--out`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import pathlib
+import sys
+
+import numpy as np
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import engines  # noqa: E402
+import ssp as sspgen  # noqa: E402
+import vehicle as V  # noqa: E402
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--road", choices=sorted(V.CASES), default="bump", help="the road (vehicle.py's CASES; default bump)")
+    parser.add_argument("--h", type=float, default=1e-3, help="libcosim's step in s (default 0.001; docs/vehicle.md gives the error against it)")
+    parser.add_argument("--out", default=str(ROOT / "out" / "vehicle"), help="folder for the SSP, the CSV and the figure (default out/vehicle)")
+    args = parser.parse_args()
+    out = pathlib.Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    title, _, _, t_end = V.CASES[args.road]
+    path = sspgen.build(out / f"TrackedVehicle_{args.road}.ssp", road=args.road)
+    run = engines.libcosim(path, args.h, t_end)
+    if run.failed:
+        raise SystemExit(run.failed)
+    csv = out / f"cosim_{args.road}.csv"
+    np.savetxt(csv, np.column_stack([run.t, run.z, run.pitch, run.acc]), delimiter=",", header="time,hull.z,hull.pitch,driver.a", comments="", fmt="%.10g")
+    print(f"wrote {csv} ({len(run.t)} steps of {args.h * 1e3:g} ms in {run.wall:.2f} s: {t_end / run.wall:.1f}× real time)")
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(3, 1, figsize=(7, 7), sharex=True)
+    ax[0].plot(run.t, 1e3 * run.z)
+    ax[1].plot(run.t, np.degrees(run.pitch), color="C1")
+    ax[2].plot(run.t, run.acc, color="C3")
+    ax[0].set_ylabel("bounce at CG (mm)")
+    ax[1].set_ylabel("pitch, nose up + (deg)")
+    ax[2].set_ylabel("driver vertical acc. (m/s²)")
+    ax[2].set_xlabel("time (s)")
+    for a in ax:
+        a.grid(alpha=0.3)
+    fig.suptitle(f"TrackedVehicle.ssp in libcosim: 14 TrackedStation + 1 TrackedHull FMUs\n{title}, {args.h * 1e3:g} ms steps", fontsize=10)
+    fig.tight_layout()
+    png = out / f"cosim_{args.road}.png"
+    fig.savefig(png, dpi=110)
+    print(f"wrote {png}")
+
+
+if __name__ == "__main__":
+    main()
