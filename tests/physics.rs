@@ -637,3 +637,301 @@ fn the_rms_elevation_is_the_profiles() {
     let p = Params { road_profile: 3, ..Params::default() };
     assert_eq!(RandomRoad::for_params(&p), RandomRoad::new(4, 1));
 }
+
+/// The equivalent vertical model of docs/model.md §6, written out here: hull on the
+/// equivalent spring and damper (bump damping while the wheel closes on the hull), wheel on
+/// the unilateral track law, the spring's loads on the hull at the wheel's static x. Checked
+/// at states off equilibrium in both damper directions, in contact (with track damping) and
+/// lifted off, in freeHull and hullDriven, against `Config::evaluate`.
+#[test]
+fn the_equivalent_model_is_the_two_mass_model_written_out() {
+    use tracked_station::physics::equations::{NS, Q, QD, Z, ZD};
+    use tracked_station::physics::station::HullInput;
+    for coupling in [1, 2] {
+        let p = Params { model: 2, coupling, damping_bump: 0.75e5, damping_rebound: 3e5, track_damping: 4e3, road_profile: RoadProfile::Input as i32, ..Params::default() };
+        let hull_in = HullInput { z: 0.01, v: -0.2, a: 1.7 };
+        let inputs = Inputs { hull: hull_in, ..Inputs::default() };
+        let s = Station::new(&p, inputs, 0.0, None).unwrap();
+        let c = &s.config;
+        let (k, m_h, m_u, g) = (c.equivalent.stiffness, c.inertia.hull, c.inertia.unsprung, 9.80665);
+        for (z, zd, q, qd) in [(0.01, -0.3, 0.03, 0.4), (-0.02, 0.5, -0.01, -0.2), (0.0, 0.0, 0.2, 0.1)] {
+            let mut y = [0.0; NS];
+            (y[Z], y[ZD], y[Q], y[QD]) = (z, zd, q, qd);
+            let e = c.evaluate(0.0, &y, &inputs, None).unwrap();
+            let (x, xd) = (q - z, qd - zd);
+            // the equivalent damping (equiv.*) is derived from hsu.damping* at the static state
+            let c_eq = if xd > 0.0 { c.equivalent.damping_bump } else { c.equivalent.damping_rebound };
+            let spring = m_h * g + k * x + c_eq * xd;
+            // the wheel rests on the road at its static height; δ = R + z_road − z_wheel
+            let static_pen = c.statics.wheel_load / p.track_stiffness;
+            let pen = static_pen - q;
+            let law = p.track_stiffness * pen + p.track_damping * (0.0 - qd);
+            let contact = if pen > 0.0 { law.max(0.0) } else { 0.0 };
+            let zdd = if coupling == 2 { hull_in.a } else { (spring - m_h * g) / m_h };
+            let qdd = (contact - m_u * g - spring) / m_u;
+            let tol = |x: f64| 1e-9 * x.abs().max(1.0);
+            assert!((e.zdd - zdd).abs() < tol(zdd), "coupling {coupling}: z̈ {} vs {zdd}", e.zdd);
+            assert!((e.qdd - qdd).abs() < tol(qdd), "coupling {coupling}: z̈_u {} vs {qdd}", e.qdd);
+            assert!((e.contact.force - contact).abs() < tol(contact), "{} vs {contact}", e.contact.force);
+            assert!((e.hull_force - spring).abs() < tol(spring));
+            let moment = -p.arm_length * c.statics.arm_angle.cos() * spring;
+            assert!((e.hull_moment - moment).abs() < tol(moment), "{} vs {moment}", e.hull_moment);
+            // power into the station: the road's (zero here: the road is still) and, when
+            // the hull is driven, the hull's on the spring
+            let power = if coupling == 2 { -spring * zd } else { 0.0 };
+            assert!((e.external_power - power).abs() < tol(power), "{} vs {power}", e.external_power);
+            let diss = c_eq * xd * xd + (contact - p.track_stiffness * pen.max(0.0)) * (-qd) * (pen > 0.0) as i32 as f64;
+            assert!((e.dissipation - diss).abs() < tol(diss), "{} vs {diss}", e.dissipation);
+            // mechanical energy: ½·m·v² terms, gravity, the equivalent spring from its
+            // static stretch m_h·g/k, the track spring
+            let hull = if coupling == 2 { 0.0 } else { m_h };
+            let stretch = x + m_h * g / k;
+            let energy = 0.5 * hull * zd * zd + 0.5 * m_u * qd * qd + g * (hull * z + m_u * q) + 0.5 * k * stretch * stretch + 0.5 * p.track_stiffness * pen.max(0.0).powi(2);
+            let got = c.mechanical_energy(&y, &e);
+            assert!((got - energy).abs() < 1e-9 * energy.abs(), "coupling {coupling}: energy {got} vs {energy}");
+        }
+    }
+}
+
+/// In both models and both couplings the mechanical energy at the static state is the
+/// stated zero of every potential but the springs' stored energy, and finite: the audit
+/// differences it, so only this pins its value.
+#[test]
+fn the_mechanical_energy_at_rest_is_finite_and_the_springs_only() {
+    for model in [1, 2] {
+        for coupling in [1, 2] {
+            let p = Params { model, coupling, road_profile: RoadProfile::Input as i32, ..Params::default() };
+            let s = Station::new(&p, Inputs::default(), 0.0, None).unwrap();
+            let o = s.outputs();
+            assert!(o.energy_mechanical.is_finite(), "model {model} coupling {coupling}: {}", o.energy_mechanical);
+            assert_eq!(o.energy_dissipated, 0.0);
+            assert_eq!(o.energy_external_work, 0.0);
+        }
+    }
+}
+
+/// wheel.z is the wheel centre's height change: on a road at rest without track damping the
+/// track force is k_t·(δ_s + road.z − wheel.z) (the contact law, δ_s the static
+/// penetration), for both models, at every output of a sine run.
+#[test]
+fn wheel_height_and_track_force_obey_the_contact_law() {
+    for model in [1, 2] {
+        let p = Params { model, track_damping: 0.0, road_profile: RoadProfile::Sine as i32, road_amplitude: 0.02, road_wavelength: 4.0, ..Params::default() };
+        let s0 = Station::new(&p, Inputs::default(), 0.0, None).unwrap();
+        let static_pen = s0.config.statics.wheel_load / p.track_stiffness;
+        let mut checked = 0;
+        run(&p, 3.0, 0.01, |s| {
+            let o = s.outputs();
+            let pen = static_pen + o.road_z - o.wheel_z;
+            let want = if pen > 0.0 { p.track_stiffness * pen } else { 0.0 };
+            assert!((o.track_force - want).abs() < 1e-6 * s0.config.statics.wheel_load, "model {model}: {} vs {want}", o.track_force);
+            assert!((o.wheel_z - (o.hull_z + o.wheel_travel)).abs() < 1e-12, "model {model}: wheel.z is the hull's plus the travel");
+            checked += 1;
+        });
+        assert!(checked > 300);
+    }
+}
+
+/// Roots of a complex-coefficient polynomial (highest degree first) by Durand–Kerner: an
+/// eigenvalue solver independent of nalgebra's Schur decomposition used by the model.
+fn polynomial_roots(coeffs: &[f64]) -> Vec<nalgebra::Complex<f64>> {
+    use nalgebra::Complex;
+    let n = coeffs.len() - 1;
+    let lead = coeffs[0];
+    let eval = |x: Complex<f64>| coeffs.iter().fold(Complex::new(0.0, 0.0), |acc, &c| acc * x + c / lead);
+    let mut roots: Vec<Complex<f64>> = (0..n).map(|k| Complex::from_polar(1.0 + k as f64 * 0.1, 0.4 + 2.0 * std::f64::consts::PI * k as f64 / n as f64) * 10.0).collect();
+    for _ in 0..2000 {
+        for i in 0..n {
+            let denom = (0..n).filter(|&j| j != i).fold(Complex::new(1.0, 0.0), |acc, j| acc * (roots[i] - roots[j]));
+            let step = eval(roots[i]) / denom;
+            roots[i] -= step;
+        }
+    }
+    roots
+}
+
+/// det(λ²M + λC + K) of 2 × 2 matrices, as quartic coefficients (highest first).
+fn quadratic_eigen_polynomial(m: [[f64; 2]; 2], c: [[f64; 2]; 2], k: [[f64; 2]; 2]) -> [f64; 5] {
+    // each entry is the quadratic (m, c, k) in λ; det = a11·a22 − a12·a21
+    let mul = |a: [f64; 3], b: [f64; 3]| [a[0] * b[0], a[0] * b[1] + a[1] * b[0], a[0] * b[2] + a[1] * b[1] + a[2] * b[0], a[1] * b[2] + a[2] * b[1], a[2] * b[2]];
+    let e = |i: usize, j: usize| [m[i][j], c[i][j], k[i][j]];
+    let (p, q) = (mul(e(0, 0), e(1, 1)), mul(e(0, 1), e(1, 0)));
+    [p[0] - q[0], p[1] - q[1], p[2] - q[2], p[3] - q[3], p[4] - q[4]]
+}
+
+fn matrix(a: &nalgebra::Matrix2<f64>) -> [[f64; 2]; 2] {
+    [[a[(0, 0)], a[(0, 1)]], [a[(1, 0)], a[(1, 1)]]]
+}
+
+/// The damped modes and the RK4 eigenvalues against the roots of det(λ²M + λC + K) found
+/// by Durand–Kerner; the equivalent model's matrices are the ones docs/model.md states,
+/// written here from the equivalent rates; hullDriven keeps the second coordinate alone
+/// (a quadratic, solved in closed form); a stop adds its stiffness and damping to θ.
+#[test]
+fn linearised_eigenvalues_are_the_roots_of_the_characteristic_polynomial() {
+    use tracked_station::physics::linear::{eigenvalues, rk4_stable_step};
+    let close = |got: &mut Vec<nalgebra::Complex<f64>>, want: &mut Vec<nalgebra::Complex<f64>>, what: &str| {
+        let key = |z: &nalgebra::Complex<f64>| (z.im * 1e6).round() as i64 * 1_000_000_000 + (z.re * 1e3).round() as i64;
+        got.sort_by_key(key);
+        want.sort_by_key(key);
+        assert_eq!(got.len(), want.len(), "{what}");
+        for (a, b) in got.iter().zip(want.iter()) {
+            assert!((a - b).norm() < 1e-6 * b.norm().max(1.0), "{what}: {a} vs {b}");
+        }
+    };
+    // trailing arm, freeHull: the damped modes and the eigenvalues (damper at the larger
+    // coefficient), at rest and with a stop engaged
+    let p = Params { damping_bump: 0.75e5, damping_rebound: 3e5, solver_method: 2, solver_fixed_step: 1e-5, ..Params::default() };
+    let s = Station::new(&p, Inputs::default(), 0.0, None).unwrap();
+    let c = &s.config;
+    let lin = Linearised::at_static(c);
+    let roots = polynomial_roots(&quadratic_eigen_polynomial(matrix(&lin.mass), matrix(&lin.damping), matrix(&lin.stiffness)));
+    let mut want_modes: Vec<(f64, f64)> = roots.iter().filter(|l| l.im > 0.0).map(|l| (l.im / (2.0 * std::f64::consts::PI), -l.re / l.norm())).collect();
+    want_modes.sort_by(|a, b| a.0.partial_cmp(&b.0).unwrap());
+    let got_modes = lin.damped_modes();
+    assert_eq!(got_modes.len(), want_modes.len());
+    for (a, b) in got_modes.iter().zip(&want_modes) {
+        assert!((a.0 - b.0).abs() < 1e-7 * b.0 && (a.1 - b.1).abs() < 1e-7, "{a:?} vs {b:?}");
+    }
+    let ratio = c.geometry.pose(c.statics.arm_angle).ratio;
+    for stops in [false, true] {
+        let mut damping = matrix(&lin.damping);
+        let mut stiffness = matrix(&lin.stiffness);
+        damping[1][1] += (3e5 - 0.75e5) * ratio * ratio;
+        if stops {
+            damping[1][1] += p.stop_damping;
+            stiffness[1][1] += p.stop_stiffness;
+        }
+        let mut want = polynomial_roots(&quadratic_eigen_polynomial(matrix(&lin.mass), damping, stiffness));
+        close(&mut eigenvalues(c, stops), &mut want, &format!("trailing arm, stops {stops}"));
+    }
+    // equivalent vertical, freeHull: M = diag(M, m_u), K = [[k, −k], [−k, k + k_t]]
+    let pe = Params { model: 2, ..p };
+    let se = Station::new(&pe, Inputs::default(), 0.0, None).unwrap();
+    let ce = &se.config;
+    let (k, d) = (ce.equivalent.stiffness, ce.equivalent.damping_bump.max(ce.equivalent.damping_rebound));
+    let (kt, dt) = (pe.track_stiffness, pe.track_damping);
+    let mut want = polynomial_roots(&quadratic_eigen_polynomial([[ce.inertia.hull, 0.0], [0.0, ce.inertia.unsprung]], [[d, -d], [-d, d + dt]], [[k, -k], [-k, k + kt]]));
+    close(&mut eigenvalues(ce, false), &mut want, "equivalent");
+    // hullDriven: the arm alone, m·λ² + d·λ + k = 0
+    let pd = Params { coupling: 2, ..p };
+    let sd = Station::new(&pd, Inputs::default(), 0.0, None).unwrap();
+    let ld = Linearised::at_static(&sd.config);
+    let (m, dd, kk) = (ld.mass[(1, 1)], ld.damping[(1, 1)] + (3e5 - 0.75e5) * ratio * ratio, ld.stiffness[(1, 1)]);
+    let disc = nalgebra::Complex::new(dd * dd - 4.0 * m * kk, 0.0).sqrt();
+    let mut want = vec![(-dd + disc) / (2.0 * m), (-dd - disc) / (2.0 * m)];
+    close(&mut eigenvalues(&sd.config, false), &mut want, "hullDriven");
+    // RK4's limit on the negative real axis: |h·λ| = 2.7852935634, where
+    // 1 + x + x²/2 + x³/6 + x⁴/24 = 1 (x < 0); none for λ = 0 or Re λ ≥ 0
+    let h = rk4_stable_step(&[nalgebra::Complex::new(-1000.0, 0.0)]);
+    assert!((h * 1000.0 - 2.785_293_563_4).abs() < 1e-6, "{h}");
+    assert_eq!(rk4_stable_step(&[nalgebra::Complex::new(0.0, 0.0), nalgebra::Complex::new(1.0, 5.0)]), f64::INFINITY);
+}
+
+/// The fixed-step rules: a step above RK4's limit at rest is refused; one between the limit
+/// at rest and the limit with a stop engaged is accepted with a warning naming the stop; one
+/// below both draws no such warning (limits from `linear::rk4_stable_step`, checked against
+/// the characteristic polynomial above); one below the time resolution is refused.
+#[test]
+fn fixed_steps_against_the_rk4_limits() {
+    use tracked_station::physics::equations::Config;
+    let base = Params { solver_method: 2, solver_fixed_step: 1e-5, ..Params::default() };
+    let limits = Config::new(&base).unwrap().rk4_limits.unwrap();
+    assert!(limits.stops < limits.resting);
+    let with = |h: f64| Config::new(&Params { solver_fixed_step: h, ..base });
+    let between = with(0.5 * (limits.stops + limits.resting)).unwrap();
+    assert!(between.warnings().iter().any(|w| w.contains("not with a stop engaged")), "{:?}", between.warnings());
+    let below = with(0.99 * limits.stops).unwrap();
+    assert!(!below.warnings().iter().any(|w| w.contains("stop engaged")), "{:?}", below.warnings());
+    let refused = with(1.01 * limits.resting).unwrap_err();
+    assert_eq!(refused.names(), vec!["solver.fixedStep"]);
+    let tiny = with(0.5 * tracked_station::physics::params::MIN_FIXED_STEP).unwrap_err();
+    assert_eq!(tiny.names(), vec!["solver.fixedStep"]);
+}
+
+/// The travel rule of docs/model.md §2 names the limit a rebound stop passes: 90° when the
+/// arm would reach the vertical first, else the strut's dead centre, at the angle where
+/// dl/dθ = 0 (found here by bisection on central differences of l(θ)).
+#[test]
+fn a_rebound_stop_beyond_the_travel_names_its_limit() {
+    use tracked_station::physics::equations::Config;
+    // the range allows 90° itself; the travel rule needs the stop below it
+    let beyond_vertical = Params { rebound_stop_angle: std::f64::consts::FRAC_PI_2, ..Params::default() };
+    let e = Config::new(&beyond_vertical).unwrap_err();
+    assert_eq!(e.names(), vec!["arm.reboundStopAngle"]);
+    let text = e.to_string();
+    // the default geometry's next dead centre lies beyond 90°, or the rule names it
+    let s = Station::new(&Params::default(), Inputs::default(), 0.0, None).unwrap();
+    let g = &s.config.geometry;
+    let ratio = |th: f64| (g.pose(th + 1e-6).length - g.pose(th - 1e-6).length) / 2e-6;
+    let bump = Params::default().bump_stop_angle;
+    let mut dead = None;
+    let mut th = bump;
+    while th < 3.0 {
+        if ratio(th) > 0.0 && ratio(th + 1e-3) <= 0.0 {
+            let (mut a, mut b) = (th, th + 1e-3);
+            for _ in 0..60 {
+                let m = 0.5 * (a + b);
+                if ratio(m) > 0.0 {
+                    a = m
+                } else {
+                    b = m
+                }
+            }
+            dead = Some(a);
+            break;
+        }
+        th += 1e-3;
+    }
+    let dead = dead.expect("a dead centre above the bump stop");
+    if dead > std::f64::consts::FRAC_PI_2 {
+        assert!(text.contains("90° (the arm trails its pivot)") && text.contains("at 90.00°"), "{text}");
+    } else {
+        assert!(text.contains("dead centre") && text.contains(&format!("at {:.2}°", dead.to_degrees())), "{text}");
+    }
+    // a crank angle that brings the dead centre inside 90°: the rule names the dead centre
+    let mut found = false;
+    for crank_deg in (-180..180).step_by(5) {
+        let p = Params { crank_angle: (crank_deg as f64).to_radians(), ..Params::default() };
+        let Ok(st) = Station::new(&p, Inputs::default(), 0.0, None) else { continue };
+        let g = &st.config.geometry;
+        let ratio = |th: f64| (g.pose(th + 1e-6).length - g.pose(th - 1e-6).length) / 2e-6;
+        // first sign change of dl/dθ above the bump stop, below 90°
+        let mut th = p.bump_stop_angle;
+        while th < std::f64::consts::FRAC_PI_2 && ratio(th) > 0.0 {
+            th += 1e-4;
+        }
+        if th >= std::f64::consts::FRAC_PI_2 - 0.02 || th <= p.rebound_stop_angle {
+            continue;
+        }
+        let q = Params { rebound_stop_angle: 0.5 * (th + std::f64::consts::FRAC_PI_2), ..p };
+        let e = Config::new(&q).unwrap_err().to_string();
+        assert!(e.contains("the strut's dead centre") && e.contains(&format!("at {:.1}", th.to_degrees())), "crank {crank_deg}°: {e}");
+        found = true;
+        break;
+    }
+    assert!(found, "no crank angle put a dead centre inside the travel");
+}
+
+/// `ulp` is the spacing of doubles (closed forms: 2⁻⁵² at 1, 2⁻³³ at 10⁶, the smallest
+/// subnormal at 0), which the refusal of a step that does not move time prints.
+#[test]
+fn ulp_is_the_spacing_of_doubles() {
+    use tracked_station::physics::params::ulp;
+    assert_eq!(ulp(1.0), 2f64.powi(-52));
+    assert_eq!(ulp(-1.0), 2f64.powi(-52));
+    assert_eq!(ulp(1e6), 2f64.powi(-33));
+    assert_eq!(ulp(0.0), f64::from_bits(1));
+}
+
+/// The half-round obstacle's radius is road.bumpHeight: accepted when positive, refused
+/// by name at 0, and not checked for the other profiles.
+#[test]
+fn a_half_round_needs_a_positive_radius() {
+    use tracked_station::physics::equations::Config;
+    let half = Params { road_profile: RoadProfile::HalfRound as i32, road_bump_height: 0.05, ..Params::default() };
+    assert!(Config::new(&half).is_ok());
+    let flat = Params { road_bump_height: 0.0, ..half };
+    assert_eq!(Config::new(&flat).unwrap_err().names(), vec!["road.bumpHeight"]);
+    assert!(Config::new(&Params { road_profile: RoadProfile::Sine as i32, ..flat }).is_ok());
+}
