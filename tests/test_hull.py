@@ -135,9 +135,11 @@ def test_libcosim_runs_the_vehicle_as_the_fmpy_master_does(built, bump_reference
 
 def test_without_the_interface_a_light_hull_diverges_in_libcosim(built, tmp_path):
     """A hull lighter than the mass the stations' arms and wheels add (40 kg per station
-    against 59 kg): fed the plain loads, each step's inertial load answers the previous
-    step's acceleration with a gain of 59/40 > 1, and the run diverges; with the affine
-    interface the hull's equations include that mass and the run stays bounded."""
+    against 171 kg, hull.forceSlope at that static state): fed the plain loads, the hull's
+    acceleration and the stations' loads form an algebraic loop with a gain of 14·171/560 > 1,
+    which libcosim's initial value iteration and then its once-per-step exchange amplify, and
+    the run fails within a few steps; with the affine interface the hull's equations include
+    that mass, there is no loop, and the run stays bounded."""
     light = V.Vehicle(hull_mass_per_station=40.0)
     plain = engines.libcosim(sspgen.build(tmp_path / "p.ssp", light, "bump", False), 1e-3, 0.5)
     affine = engines.libcosim(sspgen.build(tmp_path / "a.ssp", light, "bump", True), 1e-3, 0.5)

@@ -13,8 +13,10 @@ Runs, on the 0.1 m bump at 8 m/s and the class D road at 10 m/s (vehicle.py's CA
 The reference is the fmpy master at 0.25 and 0.125 ms, extrapolated (Richardson, first
 order: 2·r(h/2) − r(h)). Errors are the largest deviation over the run divided by the
 reference's peak, for the bounce and pitch at the CG and the driver's vertical acceleration.
-A light hull (40 kg per station, less than the 59 kg each station's arm and wheel add)
-shows where the coupling without the interface stops being stable.
+Stability is scanned at long steps for the default vehicle, and for a light hull (40 kg per
+station, less than the 171 kg each station's arm and wheel add at that hull's static state,
+where the arms rest on their rebound stops), where the coupling without the interface stops
+being stable.
 
 Writes `engines.json` and `engines.md` (the tables) to `--out`; `--docs` also puts the
 tables into docs/vehicle.md between its `engines:begin` and `engines:end` markers.
@@ -119,6 +121,25 @@ def errors(run: Run, ref: Run) -> dict:
     return out
 
 
+def stability(run: Run) -> dict:
+    """Bounded (with the peak bounce) or diverged (with when): |z| > 1 m, a non-finite value
+    or a failed step."""
+    bad = ~np.isfinite(run.z) | (np.abs(np.nan_to_num(run.z, nan=1e9)) > 1.0)
+    if run.failed or bad.any():
+        t = run.t[np.argmax(bad)] if bad.any() else run.t[-1] if len(run.t) else 0.0
+        return {"stable": False, "at": float(t)}
+    return {"stable": True, "peak_z": float(np.abs(run.z).max())}
+
+
+def stability_table(scan) -> str:
+    s = "\n**Where stability ends** (libcosim; a run diverges when |bounce| exceeds 1 m or a step fails)\n\n| case | h | outcome |\n|---|---|---|\n"
+    for name, rows in scan.items():
+        for h, e in rows.items():
+            outcome = f"bounded, peak bounce {1e3 * e['peak_z']:.3g} mm" if e["stable"] else f"diverges (at t = {e['at']:.3g} s)"
+            s += f"| {name} | {h * 1e3:g} ms | {outcome} |\n"
+    return s
+
+
 def percent(x):
     return "diverges" if x is None else f"{100 * x:.2g} %"
 
@@ -162,16 +183,19 @@ def main():
             print(road, h, {k: v.get(h) for k, v in rows.items()}, flush=True)
         results[road] = {k: {str(h): e for h, e in v.items()} for k, v in rows.items()}
         md += table(V.CASES[road][0], rows)
-    # a hull lighter than the stations' added mass, on the bump at 1 ms
+    # where stability ends: the default vehicle at long steps, and a hull lighter than the
+    # stations' added mass
     light = V.Vehicle(hull_mass_per_station=40.0)
-    t_light = 1.0
-    ref = reference(light, "bump", t_light)
-    rows = {"libcosim, affine interface": {}, "libcosim, plain loads": {}}
-    for h in [2.5e-4, 1e-3, 5e-3]:
-        rows["libcosim, affine interface"][h] = errors(libcosim(sspgen.build(out / "light.ssp", light, "bump", True), h, t_light), ref)
-        rows["libcosim, plain loads"][h] = errors(libcosim(sspgen.build(out / "light_plain.ssp", light, "bump", False), h, t_light), ref)
-    results["light hull"] = {k: {str(h): e for h, e in v.items()} for k, v in rows.items()}
-    md += table("A 560 kg hull on the 14 stations (40 kg per station, against 59 kg of arm and wheel each), first second of the bump run", rows)
+    scan = {}
+    cases = [("default vehicle, bump (4 s)", V.Vehicle(), 4.0, [5e-2, 1e-1, 2e-1]), ("560 kg hull, bump (1 s)", light, 1.0, [2.5e-4, 1e-3, 5e-3])]
+    for label, veh, t_end, hs in cases:
+        for interface in (True, False):
+            name = f"{label}, {'affine interface' if interface else 'plain loads'}"
+            path = sspgen.build(out / f"scan_{interface}.ssp", veh, "bump", interface)
+            scan[name] = {h: stability(libcosim(path, h, t_end)) for h in hs}
+            print(name, scan[name], flush=True)
+    results["stability"] = {k: {str(h): e for h, e in v.items()} for k, v in scan.items()}
+    md += stability_table(scan)
     (out / "engines.json").write_text(json.dumps(results, indent=1))
     (out / "engines.md").write_text(md)
     print(md)

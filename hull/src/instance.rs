@@ -2,7 +2,7 @@
 //! machine checked in `fmu_common::status::run`. The C ABI (`ffi`) only converts pointers.
 
 use crate::body::{advance, Hull, Loads, Motion, MAX_STATIONS};
-use crate::variables::{self, default_hull, Role, Variable};
+use crate::variables::{self, default_hull, Role};
 use fmu_common::state_machine::{Function, Interface, State};
 use fmu_common::status::{error, error_with, step_status, Categories, Failure, LogSink, Machine, Status, StatusKind};
 use fmu_common::text::G;
@@ -76,8 +76,15 @@ impl Machine for Instance {
     }
 }
 
-fn row(vr: u32, call: &str) -> Result<Variable, Failure> {
-    variables::variable(vr).ok_or_else(|| error_with(|| format!("{call}: value reference {vr} is not a variable of TrackedHull")))
+/// The role of a value reference (no allocation), or the refusal naming it.
+fn role(vr: u32, call: &str) -> Result<Role, Failure> {
+    variables::role_of(vr).ok_or_else(|| error_with(|| format!("{call}: value reference {vr} is not a variable of TrackedHull")))
+}
+
+/// A variable's name, for messages (the cold path).
+#[cold]
+fn name(vr: u32) -> String {
+    variables::variable(vr).map(|v| v.name).unwrap_or_default()
 }
 
 impl Instance {
@@ -202,12 +209,12 @@ impl Instance {
     pub fn get_real(&self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
         let mut acc = None;
         for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
-            let v = row(vr, "fmi2GetReal")?;
-            *value = match v.role {
-                Role::StationCount => return Err(error(format!("fmi2GetReal: {} is an Integer; use fmi2GetInteger", v.name))),
+            let r = role(vr, "fmi2GetReal")?;
+            *value = match r {
+                Role::StationCount => return Err(error_with(|| format!("fmi2GetReal: {} is an Integer; use fmi2GetInteger", name(vr)))),
                 Role::Load(k, j) => variables::load_value(&self.core.loads[k], j),
                 Role::Output(_) | Role::PivotMotion(..) => {
-                    let a = if v.role.feeds_through() {
+                    let a = if r.feeds_through() {
                         if acc.is_none() {
                             acc = Some(self.accelerations()?);
                         }
@@ -215,7 +222,7 @@ impl Instance {
                     } else {
                         (0.0, 0.0)
                     };
-                    variables::output(&self.core.hull, &self.core.motion, a, self.core.work, v.role)
+                    variables::output(&self.core.hull, &self.core.motion, a, self.core.work, r)
                 }
                 role => variables::get_parameter(&self.core.hull, role),
             };
@@ -225,9 +232,8 @@ impl Instance {
 
     pub fn get_integer(&self, vrs: &[u32], values: &mut [i32]) -> Result<(), Failure> {
         for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
-            let v = row(vr, "fmi2GetInteger")?;
-            if v.role != Role::StationCount {
-                return Err(error(format!("fmi2GetInteger: {} is a Real; use fmi2GetReal", v.name)));
+            if role(vr, "fmi2GetInteger")? != Role::StationCount {
+                return Err(error_with(|| format!("fmi2GetInteger: {} is a Real; use fmi2GetReal", name(vr))));
             }
             *value = self.core.hull.station_count as i32;
         }
@@ -235,38 +241,37 @@ impl Instance {
     }
 
     /// Parameters are fixed: settable before fmi2ExitInitializationMode.
-    fn check_settable(&self, v: &Variable) -> Result<(), Failure> {
+    fn check_settable(&self, vr: u32, r: Role) -> Result<(), Failure> {
         let before_init = matches!(self.core.state, State::Instantiated | State::InitializationMode);
-        if v.role.causality() == "output" {
-            return Err(error(format!("{} is an output and cannot be set", v.name)));
+        if r.causality() == "output" {
+            return Err(error_with(|| format!("{} is an output and cannot be set", name(vr))));
         }
-        if v.role.causality() == "parameter" && !before_init {
-            return Err(error(format!("{} is a fixed parameter: it can only be set before fmi2ExitInitializationMode", v.name)));
+        if r.causality() == "parameter" && !before_init {
+            return Err(error_with(|| format!("{} is a fixed parameter: it can only be set before fmi2ExitInitializationMode", name(vr))));
         }
         Ok(())
     }
 
     /// All values are checked before any is stored: a refused call changes nothing.
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Failure> {
-        let mut rows = Vec::with_capacity(vrs.len());
         for (&vr, &x) in vrs.iter().zip(values) {
-            let v = row(vr, "fmi2SetReal")?;
-            if v.role.is_integer() {
-                return Err(error(format!("fmi2SetReal: {} is an Integer; use fmi2SetInteger", v.name)));
+            let r = role(vr, "fmi2SetReal")?;
+            if r.is_integer() {
+                return Err(error_with(|| format!("fmi2SetReal: {} is an Integer; use fmi2SetInteger", name(vr))));
             }
-            self.check_settable(&v)?;
+            self.check_settable(vr, r)?;
             if !x.is_finite() {
-                return Err(error(format!("{} = {} is refused: it must be a finite number; nothing was set", v.name, G(x))));
+                return Err(error_with(|| format!("{} = {} is refused: it must be a finite number; nothing was set", name(vr), G(x))));
             }
-            if let Some((lo, hi)) = v.range {
+            if let Some((lo, hi)) = variables::range_of(r) {
                 if !(lo..=hi).contains(&x) {
-                    return Err(error(format!("{} = {} is refused: it must lie in [{}, {}]; nothing was set", v.name, G(x), G(lo), G(hi))));
+                    return Err(error_with(|| format!("{} = {} is refused: it must lie in [{}, {}]; nothing was set", name(vr), G(x), G(lo), G(hi))));
                 }
             }
-            rows.push((v.role, x));
         }
-        for (role, x) in rows {
-            match role {
+        // every value checked: store them all
+        for (&vr, &x) in vrs.iter().zip(values) {
+            match variables::role_of(vr).expect("checked above") {
                 Role::Load(k, j) => {
                     *variables::load_field(&mut self.core.loads[k], j) = x;
                     self.core.inputs_fresh = true;
@@ -280,11 +285,11 @@ impl Instance {
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Failure> {
         let mut count = None;
         for (&vr, &x) in vrs.iter().zip(values) {
-            let v = row(vr, "fmi2SetInteger")?;
-            if !v.role.is_integer() {
-                return Err(error(format!("fmi2SetInteger: {} is a Real; use fmi2SetReal", v.name)));
+            let r = role(vr, "fmi2SetInteger")?;
+            if !r.is_integer() {
+                return Err(error_with(|| format!("fmi2SetInteger: {} is a Real; use fmi2SetReal", name(vr))));
             }
-            self.check_settable(&v)?;
+            self.check_settable(vr, r)?;
             if !(1..=MAX_STATIONS as i32).contains(&x) {
                 return Err(error(format!("stationCount = {x} is refused: it must lie in [1, {MAX_STATIONS}]; nothing was set")));
             }
@@ -300,8 +305,8 @@ impl Instance {
     pub fn no_such_type(&self, call: &str, vrs: &[u32]) -> Result<(), Failure> {
         match vrs.first() {
             None => Ok(()),
-            Some(&vr) => Err(match variables::variable(vr) {
-                Some(v) => error(format!("{call}: {} is a {}", v.name, if v.role.is_integer() { "Integer" } else { "Real" })),
+            Some(&vr) => Err(match variables::role_of(vr) {
+                Some(r) => error(format!("{call}: {} is a {}", name(vr), if r.is_integer() { "Integer" } else { "Real" })),
                 None => error(format!("{call}: value reference {vr} is not a variable of TrackedHull (it has no Boolean or String variable)")),
             }),
         }

@@ -123,43 +123,73 @@ pub fn default_hull() -> Hull {
     }
 }
 
+/// What a value reference designates, without building its row (the get/set path: no
+/// allocation).
+pub fn role_of(vr: u32) -> Option<Role> {
+    match vr {
+        0 => Some(Role::Mass),
+        1 => Some(Role::PitchInertia),
+        2 => Some(Role::CgX),
+        3 => Some(Role::CgZ),
+        4 => Some(Role::DriverX),
+        5 => Some(Role::StationCount),
+        6..=14 => Some(Role::Output(HULL_OUTPUTS[(vr - 6) as usize].0)),
+        _ if vr >= STATION_BASE && vr < STATION_BASE + STATION_STRIDE * MAX_STATIONS as u32 => {
+            let k = ((vr - STATION_BASE) / STATION_STRIDE) as usize;
+            match (vr - STATION_BASE) % STATION_STRIDE {
+                0 => Some(Role::PivotX(k)),
+                1 => Some(Role::PivotZ(k)),
+                j @ 2..=7 => Some(Role::Load(k, (j - 2) as usize)),
+                j @ 8..=10 => Some(Role::PivotMotion(k, (j - 8) as usize)),
+                _ => None,
+            }
+        }
+        _ => None,
+    }
+}
+
+/// The rule a parameter obeys: (min, max), inclusive.
+pub fn range_of(role: Role) -> Option<(f64, f64)> {
+    match role {
+        Role::Mass => Some((1.0, 1e7)),
+        Role::PitchInertia => Some((1.0, 1e9)),
+        Role::CgX | Role::CgZ | Role::DriverX | Role::PivotX(_) | Role::PivotZ(_) => Some((-50.0, 50.0)),
+        Role::StationCount => Some((1.0, MAX_STATIONS as f64)),
+        _ => None,
+    }
+}
+
 /// The row of a value reference, or None.
 pub fn variable(vr: u32) -> Option<Variable> {
-    let row = |role: Role, name: &str, unit: Option<&'static str>, description: &str, range: Option<(f64, f64)>| {
-        Some(Variable { vr, name: name.to_string(), role, unit, description: description.to_string(), range })
+    let row = |role: Role, name: &str, unit: Option<&'static str>, description: &str| {
+        Some(Variable { vr, name: name.to_string(), role, unit, description: description.to_string(), range: range_of(role) })
     };
     match vr {
-        0 => row(Role::Mass, "hull.mass", Some("kg"), "sprung mass the stations carry (the hull)", Some((1.0, 1e7))),
-        1 => row(Role::PitchInertia, "hull.pitchInertia", Some("kg.m2"), "pitch moment of inertia about the lateral axis through the CG", Some((1.0, 1e9))),
-        2 => row(Role::CgX, "hull.cgX", Some("m"), "CG position in the datum frame, forward +", Some((-50.0, 50.0))),
-        3 => row(Role::CgZ, "hull.cgZ", Some("m"), "CG height in the datum frame, up +", Some((-50.0, 50.0))),
-        4 => row(Role::DriverX, "driver.x", Some("m"), "the driver's seat in the datum frame, forward +, where driver.a is reported", Some((-50.0, 50.0))),
-        5 => row(Role::StationCount, "stationCount", None, "stations carried: station1 … stationN are used, the others ignored", Some((1.0, MAX_STATIONS as f64))),
+        0 => row(Role::Mass, "hull.mass", Some("kg"), "sprung mass the stations carry (the hull)"),
+        1 => row(Role::PitchInertia, "hull.pitchInertia", Some("kg.m2"), "pitch moment of inertia about the lateral axis through the CG"),
+        2 => row(Role::CgX, "hull.cgX", Some("m"), "CG position in the datum frame, forward +"),
+        3 => row(Role::CgZ, "hull.cgZ", Some("m"), "CG height in the datum frame, up +"),
+        4 => row(Role::DriverX, "driver.x", Some("m"), "the driver's seat in the datum frame, forward +, where driver.a is reported"),
+        5 => row(Role::StationCount, "stationCount", None, "stations carried: station1 … stationN are used, the others ignored"),
         6..=14 => {
             let (out, name, unit, description) = HULL_OUTPUTS[(vr - 6) as usize];
-            row(Role::Output(out), name, Some(unit), description, None)
+            row(Role::Output(out), name, Some(unit), description)
         }
         _ if vr >= STATION_BASE && vr < STATION_BASE + STATION_STRIDE * MAX_STATIONS as u32 => {
             let k = ((vr - STATION_BASE) / STATION_STRIDE) as usize;
             let j = (vr - STATION_BASE) % STATION_STRIDE;
             let n = k + 1;
             match j {
-                0 => row(Role::PivotX(k), &format!("station{n}.pivotX"), Some("m"), &format!("station {n}'s arm pivot in the datum frame, forward +"), Some((-50.0, 50.0))),
-                1 => row(Role::PivotZ(k), &format!("station{n}.pivotZ"), Some("m"), &format!("station {n}'s arm pivot in the datum frame, up +"), Some((-50.0, 50.0))),
+                0 => row(Role::PivotX(k), &format!("station{n}.pivotX"), Some("m"), &format!("station {n}'s arm pivot in the datum frame, forward +")),
+                1 => row(Role::PivotZ(k), &format!("station{n}.pivotZ"), Some("m"), &format!("station {n}'s arm pivot in the datum frame, up +")),
                 2..=7 => {
                     let (name, unit, from) = LOAD_NAMES[(j - 2) as usize];
-                    row(Role::Load(k, (j - 2) as usize), &format!("station{n}.{name}"), Some(unit), &format!("station {n}'s {from} (connect from its output {from})"), None)
+                    row(Role::Load(k, (j - 2) as usize), &format!("station{n}.{name}"), Some(unit), &format!("station {n}'s {from} (connect from its output {from})"))
                 }
                 8..=10 => {
                     let (name, unit, to) = MOTION_NAMES[(j - 8) as usize];
                     let what = ["vertical displacement", "vertical velocity", "vertical acceleration"][(j - 8) as usize];
-                    row(
-                        Role::PivotMotion(k, (j - 8) as usize),
-                        &format!("station{n}.{name}"),
-                        Some(unit),
-                        &format!("{what} of station {n}'s pivot (connect to its input {to})"),
-                        None,
-                    )
+                    row(Role::PivotMotion(k, (j - 8) as usize), &format!("station{n}.{name}"), Some(unit), &format!("{what} of station {n}'s pivot (connect to its input {to})"))
                 }
                 _ => None,
             }
@@ -261,7 +291,9 @@ mod tests {
         assert_eq!(names.len(), rows.len());
         for r in &rows {
             assert_eq!(vr_of(&r.name), Some(r.vr));
+            assert_eq!(role_of(r.vr), Some(r.role));
         }
+        assert!((0..5000).filter(|&vr| role_of(vr).is_some()).count() == rows.len());
         assert!(variable(15).is_none() && variable(111).is_none() && variable(100 + 20 * 16).is_none());
     }
 }

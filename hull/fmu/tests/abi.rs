@@ -381,10 +381,10 @@ fn fmu_states_restore_and_serialize_bit_for_bit() {
 /// step's accelerations, so the error must fall with h.
 #[test]
 fn a_hull_on_springs_oscillates_at_the_closed_form_frequencies() {
-    let (m, j, k, a, b) = (20_000.0, 60_000.0, 2.0e6, 1.5, 0.5);
+    let (m, j, k, a, b): (f64, f64, f64, f64, f64) = (20_000.0, 60_000.0, 2.0e6, 1.5, 0.5);
     let xs = [a, b, -b, -a];
-    let wz = (4.0 * k / m as f64).sqrt();
-    let wp = (2.0 * k * (a * a + b * b) / j as f64).sqrt();
+    let wz = (4.0 * k / m).sqrt();
+    let wp = (2.0 * k * (a * a + b * b) / j).sqrt();
     let period_error = |h_step: f64, pitch: bool| {
         let mut params = vec![("hull.mass", m), ("hull.pitchInertia", j), ("hull.cgX", 0.0), ("hull.cgZ", 0.0)];
         let names: Vec<(String, String)> = (1..=4).map(|i| (format!("station{i}.pivotX"), format!("station{i}.pivotZ"))).collect();
