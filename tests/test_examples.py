@@ -17,8 +17,11 @@ RUNS = [
     ["examples/paper_figures.py"],
     ["examples/ride_limits.py", "--distance", "20"],
     ["vehicle/vehicle.py", "--road", "both", "--h", "0.005"],
+    ["vehicle/cosim.py", "--h", "0.005"],
+    ["vehicle/ssp.py"],
     ["mobility/limits.py", "--quick", "--workers", "1"],
-    ["sweeps/sweep.py", "--grid", "small", "--workers", "1", "--distance", "10"],
+    # its own folder: a sweep refuses to resume into results made by another FMU build
+    ["sweeps/sweep.py", "--grid", "small", "--workers", "1", "--distance", "10", "--out", "out/test_examples/sweep"],
 ]
 
 
@@ -29,6 +32,7 @@ def status():
 @pytest.mark.skipif(shutil.which("git") is None or not (ROOT / ".git").exists(), reason="not a git checkout")
 def test_the_examples_leave_git_status_as_it_was(fmu_path):
     before = status()
+    shutil.rmtree(ROOT / "out" / "test_examples", ignore_errors=True)
     for args in RUNS:
         r = subprocess.run([PY, *args], cwd=ROOT, capture_output=True, text=True, timeout=600)
         assert r.returncode == 0, f"{args}: {r.stderr[-2000:]}"
