@@ -487,6 +487,73 @@ mod tests {
         }
     }
 
+    /// The modal form against the transfer functions as complex numbers, phase included:
+    /// Wk as ISO 2631-1:1997 Annex A writes it (H_h·H_l·H_t·H_s with f1 = 0.4, f2 = 100,
+    /// f3 = f4 = 12.5, Q4 = 0.63, f5 = 2.37, Q5 = 0.91, f6 = 3.35, Q6 = 0.91 Hz, written out
+    /// here), and the absorbed-power filter 14.5·s/(s + 63)·(s + 44)/(s² + 24·s + 750)
+    /// (docs/ride.md, in ft/s²). A magnitude test cannot see a zero reflected into the right
+    /// half plane, which changes the phase only.
+    #[test]
+    fn modal_form_has_the_iso_transfer_functions_phase_included() {
+        let f = RideFilters::default();
+        let w = |hz: f64| 2.0 * PI * hz;
+        let (w1, w2, w3, w4, w5, w6) = (w(0.4), w(100.0), w(12.5), w(12.5), w(2.37), w(3.35));
+        let (q1, q2, q4, q5, q6) = (std::f64::consts::FRAC_1_SQRT_2, std::f64::consts::FRAC_1_SQRT_2, 0.63, 0.91, 0.91);
+        let iso = |s: C| {
+            let hh = s * s / (s * s + s * (w1 / q1) + w1 * w1);
+            let hl = C::new(w2 * w2, 0.0) / (s * s + s * (w2 / q2) + w2 * w2);
+            let ht = (s + w3) / (s * s + s * (w4 / q4) + w4 * w4) * (w4 * w4 / w3);
+            // the upward step, (ω5/ω6)² at DC as ISO writes it (Table 3: Wk(0.1 Hz) = 31.2 ‰)
+            let hs = (s * s + s * (w5 / q5) + w5 * w5) / (s * s + s * (w6 / q6) + w6 * w6);
+            hh * hl * ht * hs
+        };
+        let absorbed = |s: C| s * 14.5 / (s + 63.0) * (s + 44.0) / (s * s + s * 24.0 + 750.0);
+        for k in 0..=60 {
+            let freq = 0.1 * 10f64.powf(k as f64 / 20.0);
+            let s = C::new(0.0, 2.0 * PI * freq);
+            let modal = |range: std::ops::Range<usize>| -> C {
+                f.modal[range].iter().map(|m| if m.weight == 2.0 { m.residue / (s - m.pole) + m.residue.conj() / (s - m.pole.conj()) } else { m.residue / (s - m.pole) }).sum()
+            };
+            let (wk, want) = (modal(0..WK_MODES), iso(s));
+            assert!((wk - want).norm() <= 1e-9 * want.norm().max(1e-6), "Wk at {freq} Hz: {wk} vs {want}");
+            let (ap, want) = (modal(WK_MODES..MODES) * FOOT, absorbed(s));
+            assert!((ap - want).norm() <= 1e-9 * want.norm().max(1e-6), "absorbed power at {freq} Hz: {ap} vs {want}");
+        }
+    }
+
+    /// Inside a step the track is the step cut short: at t = t0 + θ·h the modes are those of
+    /// one step of θ·h from the step's start driven by the same input polynomial restricted
+    /// to it (σ' = σ/θ: coefficients d_k·θ^k), to rounding; the running integrals agree
+    /// with that shorter step to its interpolation error and lie between the step's ends;
+    /// the dose ∫aw⁴ is linear between them.
+    #[test]
+    fn inside_a_step_the_track_is_the_step_cut_short() {
+        let f = RideFilters::default();
+        let mut tr = RideTrack::at_rest(0.0, RideState::REST);
+        let first = [0.5, 1.0, -0.7, 0.3];
+        tr.push(&f, 0.0, 0.01, 0.01, first);
+        // the second step starts from the first's end acceleration, 1.1 m/s²
+        let second = [1.1, -0.4, 0.2, 0.05];
+        tr.push(&f, 0.01, 0.002, 0.012, second);
+        assert!(tr.start.aw4 > 0.0 && tr.end.aw4 > tr.start.aw4);
+        for theta in [0.25, 0.5, 0.8] {
+            let x = tr.at(&f, 0.01 + theta * 0.002);
+            let part = [second[0], second[1] * theta, second[2] * theta * theta, second[3] * theta * theta * theta];
+            let y = f.advance(&tr.start, theta * 0.002, &part);
+            for (a, b) in x.modes.iter().zip(&y.modes) {
+                assert!((a - b).norm() <= 1e-12 * b.norm().max(1e-9), "θ = {theta}: mode {a} vs {b}");
+            }
+            for (a, b, lo, hi) in [(x.aw2, y.aw2, tr.start.aw2, tr.end.aw2), (x.ap2, y.ap2, tr.start.ap2, tr.end.ap2)] {
+                // two cubic interpolants of the same signal over 2 ms: measured at most
+                // 1.8e-4 of the increment apart; bound 1e-3
+                assert!((a - b).abs() <= 1e-3 * (b - lo), "θ = {theta}: integral {a} vs {b}");
+                assert!(lo <= a && a <= hi);
+            }
+            let dose = tr.start.aw4 + theta * (tr.end.aw4 - tr.start.aw4);
+            assert!((x.aw4 - dose).abs() <= 1e-15 * tr.end.aw4, "θ = {theta}: {} vs {dose}", x.aw4);
+        }
+    }
+
     /// φ functions: the Taylor branch and the recursion branch meet continuously at |z| = 1,
     /// and φ_1 matches (e^z − 1)/z where that is accurate.
     #[test]
