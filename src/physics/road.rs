@@ -325,6 +325,30 @@ mod tests {
         assert!(h - reach < 0.0, "the wheel meets the obstacle before its centre reaches the leading edge");
     }
 
+    /// `at` meets each profile the way its flags say: the half-round through its closed-form
+    /// envelope, another profile with `envelope` through the numerical one, and without it
+    /// the raw profile (heights and rates at the same distance).
+    #[test]
+    fn at_dispatches_to_the_envelope_the_flags_ask_for() {
+        let i = RoadInput::default();
+        let mut half = road(RoadProfile::HalfRound);
+        half.envelope = true;
+        let mut bump = road(RoadProfile::Bump);
+        bump.envelope = true;
+        let raw = road(RoadProfile::Bump);
+        for k in 0..40 {
+            let t = 0.25 + k as f64 * 0.01;
+            // heights, and rates as slope × speed
+            let in_time = |(z, slope): (f64, f64)| (z, slope * 5.0);
+            assert_eq!(half.at(t, &i, None), in_time(half.half_round_envelope(half.distance(t))));
+            assert_eq!(bump.at(t, &i, None), in_time(bump.envelope_at(bump.distance(t), None)));
+            assert_eq!(raw.at(t, &i, None), in_time(raw.profile_at(raw.distance(t), None)));
+        }
+        // the envelope differs from the raw bump where the wheel bridges it
+        let t = 0.5 - 0.25 / 5.0;
+        assert!(bump.at(t, &i, None).0 > raw.at(t, &i, None).0 + 1e-3);
+    }
+
     /// On a profile that is flat within ±R the envelope is the profile; the envelope is never
     /// below the profile, and its rate is the exact derivative.
     #[test]
