@@ -349,6 +349,29 @@ mod tests {
         assert!(bump.at(t, &i, None).0 > raw.at(t, &i, None).0 + 1e-3);
     }
 
+    /// `extent` bounds where the road is not flat: every distance at which the height (the
+    /// envelope's, which the wheel meets up to R early and leaves up to R late, or the raw
+    /// bump's) is not zero lies inside it, for a gentle and a steep bump.
+    #[test]
+    fn the_extent_holds_every_height_that_is_not_flat() {
+        for (envelope, length) in [(true, 1.0), (true, 0.2), (false, 1.0)] {
+            let mut r = road(RoadProfile::Bump);
+            r.envelope = envelope;
+            r.bump_length = length;
+            let (a, b) = r.extent();
+            let z = |s: f64| if envelope { r.envelope_at(s, None).0 } else { r.profile_at(s, None).0 };
+            let mut seen = 0;
+            for k in 0..=3000 {
+                let s = -1.0 + k as f64 * 1e-3;
+                if z(s) != 0.0 {
+                    assert!(a <= s && s <= b, "envelope {envelope}, L = {length}: z({s}) = {} outside [{a}, {b}]", z(s));
+                    seen += 1;
+                }
+            }
+            assert!(seen > 100);
+        }
+    }
+
     /// On a profile that is flat within ±R the envelope is the profile; the envelope is never
     /// below the profile, and its rate is the exact derivative.
     #[test]
