@@ -315,3 +315,27 @@ def test_every_output_is_bit_identical_on_linux64_win64_and_aarch64(binaries, na
         assert all(ln.startswith(b"step 0 0 ") for ln in steps), "a step did not return fmi2OK"
     for platform in ["win64", "aarch64"]:
         assert reports[platform] == reference, f"{platform} differs from linux64 in {name}: " + first_difference(reference, reports[platform], script.outputs, names)
+
+
+def test_release_hull_fmu_carries_both_binaries_with_the_stations_host_needs():
+    """TrackedHull.fmu of the release: linux64 and win64, stripped, the DLL importing only
+    system DLLs and exporting the 34 functions of FMI 2.0 co-simulation, the .so needing at most
+    GLIBC_2.17 (as the station's: docs/platforms.md)."""
+    hull = ROOT / "dist" / "TrackedHull.fmu"
+    need(hull.exists(), f"{hull} is missing")
+    z = zipfile.ZipFile(hull)
+    need("binaries/win64/TrackedHull.dll" in z.namelist(), f"{hull} has no win64 binary (the quick-start build)")
+    WORK.mkdir(parents=True, exist_ok=True)
+    so = z.read("binaries/linux64/TrackedHull.so")
+    newest = max(tuple(int(p) for p in v.decode().split(".")) for v in glibc_versions(so))
+    assert newest <= (2, 17), newest
+    path = WORK / "hull-check.dll"
+    path.write_bytes(z.read("binaries/win64/TrackedHull.dll"))
+    objdump = shutil.which("x86_64-w64-mingw32-objdump")
+    need(objdump is not None, "x86_64-w64-mingw32-objdump is not installed")
+    listing = subprocess.run([objdump, "-p", "-h", str(path)], capture_output=True, text=True, check=True).stdout
+    dlls = {d.lower() for d in re.findall(r"DLL Name: (\S+)", listing)}
+    assert dlls <= {"advapi32.dll", "kernel32.dll", "msvcrt.dll", "ntdll.dll", "userenv.dll", "ws2_32.dll", "bcryptprimitives.dll"}, dlls
+    exports = set(re.findall(r"\]\s+(fmi2\w+)", listing))
+    assert len(exports) == 34, sorted(exports)
+    assert ".debug_info" not in listing
