@@ -24,3 +24,6 @@ for w in 1 2; do
   cp "out/sweep_bench_$w/stats.json" "bench/results/sweep_${w}_workers.json"
   cat "bench/results/sweep_${w}_workers.json"
 done
+echo "== the vehicle in libcosim against libcosim's floor (unpinned and pinned) ==" >&2
+.venv/bin/python bench/vehicle_cosim.py
+cp out/bench/vehicle_cosim.json bench/results/vehicle_cosim.json
