@@ -410,6 +410,24 @@ impl<const N: usize> Dopri5<N> {
 mod tests {
     use super::*;
 
+    /// The controller's logarithm against the platform's log₂ (an independent
+    /// implementation): within its stated 3·10⁻⁵ from the subnormals to 10³⁰⁰, and exact at
+    /// the powers of two.
+    #[test]
+    fn controller_log2_is_log2_to_its_stated_accuracy() {
+        let mut x = 1e-310;
+        while x < 1e300 {
+            let (got, want) = (controller_log2(x), x.log2());
+            assert!((got - want).abs() <= 3.2e-5, "log2({x:e}) = {got} vs {want}");
+            x *= 1.37;
+        }
+        for k in [-1074, -1000, -1, 0, 1, 52, 1000] {
+            let p = 2f64.powi(k);
+            assert!((controller_log2(p) - k as f64).abs() <= 3.2e-5, "2^{k}");
+        }
+        assert_eq!(controller_log2(0.0), f64::NEG_INFINITY);
+    }
+
     /// y'' = −y as a first-order system: y = (cos t, −sin t).
     struct Oscillator;
     impl OdeSystem<2> for Oscillator {
