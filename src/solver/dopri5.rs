@@ -428,6 +428,50 @@ mod tests {
         assert_eq!(controller_log2(0.0), f64::NEG_INFINITY);
     }
 
+    /// y' = −2t·y², y(0) = 1: y = 1/(1 + t²). Nonlinear and non-autonomous, so that every
+    /// coefficient of the tableau enters (on a linear autonomous problem only the
+    /// stability polynomial does).
+    struct Riccati;
+    impl OdeSystem<1> for Riccati {
+        type Error = ();
+        fn derivative(&self, t: f64, y: &[f64; 1], dy: &mut [f64; 1]) -> Result<(), ()> {
+            dy[0] = -2.0 * t * y[0] * y[0];
+            Ok(())
+        }
+    }
+
+    fn riccati(rtol: f64, h_max: f64) -> (f64, StepStats) {
+        let mut s = Dopri5::new(rtol, [rtol], h_max);
+        let (mut t, mut y) = (0.0, [1.0]);
+        s.advance(&Riccati, &mut t, &mut y, 2.0, &mut |_| {}).unwrap();
+        ((y[0] - 0.2).abs(), s.stats)
+    }
+
+    /// On the nonlinear problem: fixed steps (a tolerance that accepts every step) converge
+    /// at order 5; adaptive steps hold the tolerance, and their number grows as tol^(−1/5)
+    /// (an error estimate of the right order: 100× tighter takes 100^(1/5) ≈ 2.5× the
+    /// steps); every attempted step costs 6 evaluations after the first (FSAL), plus the
+    /// first k1 and the starting-step probe.
+    #[test]
+    fn the_tableau_and_its_error_estimate_on_a_nonlinear_problem() {
+        let (e1, _) = riccati(1e3, 0.04);
+        let (e2, _) = riccati(1e3, 0.02);
+        let order = (e1 / e2).log2();
+        assert!((order - 5.0).abs() < 0.4, "observed order {order} ({e1:e}, {e2:e})");
+        let (mut steps, mut errors) = (vec![], vec![]);
+        for rtol in [1e-6, 1e-8, 1e-10] {
+            let (e, st) = riccati(rtol, 1.0);
+            assert!(e < 20.0 * rtol && e > 1e-4 * rtol, "rtol {rtol}: error {e:e}");
+            assert_eq!(st.evaluations, 2 + 6 * (st.accepted + st.rejected), "rtol {rtol}: {st:?}");
+            steps.push(st.accepted as f64);
+            errors.push(e);
+        }
+        for w in steps.windows(2) {
+            let ratio = w[1] / w[0];
+            assert!((1.8..3.5).contains(&ratio), "steps {steps:?}: ratio {ratio}");
+        }
+    }
+
     /// y'' = −y as a first-order system: y = (cos t, −sin t).
     struct Oscillator;
     impl OdeSystem<2> for Oscillator {
