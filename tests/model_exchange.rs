@@ -267,3 +267,32 @@ fn the_road_features_are_time_events() {
     }
     assert_eq!(e.0.nextEventTimeDefined, 0);
 }
+
+/// Model exchange through the C ABI, integrated by explicit Euler at 10 µs, against
+/// co-simulation at tolerance 1e-10 (an independent integration of the same equations),
+/// with unequal bump and rebound damping so that the damper's direction is an event: the
+/// trailing-arm and the equivalent model on the bump, at 1 s. Euler is first order: its
+/// difference at 10 µs was measured at most 2.2e-4 of a signal's scale (ride.awRms; the ME
+/// run also ends 10 µs late); bound 2e-3.
+#[test]
+fn model_exchange_by_euler_agrees_with_co_simulation() {
+    for model in [1, 2] {
+        let reals = [("hsu.dampingBump", 0.75e5), ("hsu.dampingRebound", 3e5)];
+        let ints = [("road.profile", 2), ("model", model)];
+        let me = Fmu::started_me(&reals, &ints);
+        let mut sink = vec![];
+        let t = integrate(&me, 0.0, 1.0, 1e-5, &mut sink);
+        let cs = Fmu::started(&reals, &ints, Some(1e-10));
+        for k in 0..1000 {
+            assert_eq!(cs.step(k as f64 * 1e-3, 1e-3), OK);
+        }
+        assert!((t - 1.0).abs() < 1e-5, "{t}");
+        for (name, scale) in [("hull.z", 0.05f64), ("wheel.travel", 0.05), ("ride.awRms", 1.0), ("ride.absorbedPower", 1.0), ("energy.dissipated", 1e3)] {
+            let (a, b) = (me.real(name), cs.real(name));
+            assert!((a - b).abs() < 2e-3 * scale.max(b.abs()), "model {model}: {name} {a} (ME) vs {b} (CS)");
+        }
+        assert!(me.real("ride.awRms") > 0.05, "the bump has shaken the hull");
+        let events: Vec<String> = me.messages().iter().filter(|m| m.2.contains("state event")).map(|m| m.2.clone()).collect();
+        assert!(events.iter().any(|e| e.contains("damper")), "model {model}: the damper's direction changed: {events:?}");
+    }
+}
