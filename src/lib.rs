@@ -19,3 +19,22 @@ pub mod fmi;
 pub mod math;
 pub mod physics;
 pub mod solver;
+
+/// What the unit tests share.
+#[cfg(test)]
+pub(crate) mod test_support {
+    /// `max` that keeps a NaN (f64::max drops it): a non-finite error must fail its bound.
+    pub(crate) trait Worst {
+        fn worst(self, x: f64) -> f64;
+    }
+
+    impl Worst for f64 {
+        fn worst(self, x: f64) -> f64 {
+            if x.is_nan() || x > self {
+                x
+            } else {
+                self
+            }
+        }
+    }
+}

@@ -7,6 +7,7 @@
 #![allow(clippy::disallowed_methods)]
 
 mod common;
+use common::Worst;
 
 use common::*;
 use tracked_station::fmi::ffi::*;
@@ -270,7 +271,7 @@ fn a_stable_rk4_step_keeps_the_energy_audit() {
         for k in 0..3000 {
             assert_eq!(f.step(k as f64 * 1e-3, 1e-3), OK, "h = {h}: {}", f.last_message());
             let [em, ed, ew] = f.reals(&["energy.mechanical", "energy.dissipated", "energy.externalWork"])[..] else { unreachable!() };
-            worst = worst.max((em + ed - ew - e0).abs() / (ed + ew.abs() + static_energy));
+            worst = worst.worst((em + ed - ew - e0).abs() / (ed + ew.abs() + static_energy));
         }
         assert!(worst < 1e-3, "h = {h}: audit residual {worst} of the energy exchanged");
     }

@@ -8,6 +8,9 @@ use tracked_station::physics::linear::Linearised;
 use tracked_station::physics::station::{Inputs, Station};
 use tracked_station::physics::{Params, RoadProfile};
 
+mod common;
+use common::Worst;
+
 fn run(p: &Params, t_end: f64, dt: f64, mut each: impl FnMut(&Station)) -> Station {
     let mut s = Station::new(p, Inputs::default(), 0.0, None).expect("valid parameters");
     each(&s);
@@ -46,7 +49,7 @@ fn rest_stays_at_equilibrium() {
     for model in [1, 2] {
         let p = Params { road_profile: RoadProfile::Input as i32, model, ..Params::default() };
         let mut worst: f64 = 0.0;
-        run(&p, 10.0, 0.01, |s| worst = worst.max(s.outputs().hull_z.abs()));
+        run(&p, 10.0, 0.01, |s| worst = worst.worst(s.outputs().hull_z.abs()));
         assert!(worst < 1e-9, "model {model}: hull drifted {worst} m");
     }
 }
@@ -60,8 +63,10 @@ fn audit(p: &Params, t_end: f64) -> (f64, Station, bool, bool) {
     run(p, t_end, 1e-3, |s| {
         let o = s.outputs();
         let e = o.energy_mechanical + o.energy_dissipated - o.energy_external_work;
+        // f64::max skips NaN: a non-finite energy must fail here, not vanish
+        assert!(e.is_finite(), "energy {} + {} - {} at t = {}", o.energy_mechanical, o.energy_dissipated, o.energy_external_work, s.time());
         let e0 = *e0.get_or_insert(e);
-        worst = worst.max((e - e0).abs());
+        worst = worst.worst((e - e0).abs());
         scale = scale.max(o.energy_dissipated.abs()).max(o.energy_external_work.abs());
         lifted |= !o.track_in_contact;
         stopped |= o.stop_torque != 0.0;
@@ -204,7 +209,7 @@ fn hull_loads_match_the_momentum_balances() {
             total += m * (x * az - zr * ax) + p.g * m * x;
         }
         total -= -p.arm_length * th.cos() * ev.contact.force;
-        worst = worst.max((ev.hull_moment + total).abs() / ev.hull_moment.abs().max(1.0));
+        worst = worst.worst((ev.hull_moment + total).abs() / ev.hull_moment.abs().max(1.0));
         // Newton's second law for arm and wheel: the hull's force on them at P plus the
         // contact force and their weight give Σ m_i a_i; the station's force on the hull
         // is minus the hull's force on them
@@ -312,7 +317,7 @@ fn ride_outputs_do_not_depend_on_the_communication_grid() {
     let mut coarse = vec![];
     run(&p, 3.0, 0.05, |s| coarse.push(s.outputs()));
     assert_eq!(fine.len(), coarse.len());
-    let peak = coarse.iter().map(|o| o.ride_aw.abs()).fold(0.0, f64::max);
+    let peak = coarse.iter().map(|o| o.ride_aw.abs()).fold(0.0, Worst::worst);
     assert!(peak > 1.0, "the bump drives the Wk filter: peak |aw| = {peak}");
     for (a, b) in fine.iter().zip(&coarse) {
         for (x, y) in [(a.ride_aw, b.ride_aw), (a.ride_aw_rms, b.ride_aw_rms), (a.ride_vdv, b.ride_vdv), (a.ride_absorbed_power, b.ride_absorbed_power)] {
@@ -954,8 +959,9 @@ fn the_error_follows_the_tolerance() {
     let reference = record(1e-11);
     let errors: Vec<f64> = [1e-4, 1e-6, 1e-8]
         .iter()
-        .map(|&tol| record(tol).iter().zip(&reference).map(|(a, b)| ((a.0 - b.0).abs() / 0.05).max((a.1 - b.1).abs() / 0.5)).fold(0.0, f64::max))
+        .map(|&tol| record(tol).iter().zip(&reference).map(|(a, b)| ((a.0 - b.0).abs() / 0.05).max((a.1 - b.1).abs() / 0.5)).fold(0.0, Worst::worst))
         .collect();
+    assert!(reference.iter().all(|r| r.0.is_finite() && r.1.is_finite()));
     assert!(errors[0] > 20.0 * errors[1] && errors[1] > 20.0 * errors[2], "{errors:?}");
     assert!(errors[2] > 0.0 && errors[0] < 1e-2, "{errors:?}");
 }

@@ -289,6 +289,7 @@ fn fade(s: f64, z: f64, dz: f64) -> (f64, f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::test_support::Worst;
 
     #[test]
     fn splitmix64_reference_values() {
@@ -311,7 +312,7 @@ mod tests {
                 let x = u * 2e5;
                 let (z, dz) = road.at(x);
                 let (ze, dze) = road.exact(x);
-                worst = worst.max((z - ze).abs());
+                worst = worst.worst((z - ze).abs());
                 worst_rate = worst_rate.max((dz - dze).abs());
             }
             assert!(worst < 1e-6, "class {class}: table error {worst} m");

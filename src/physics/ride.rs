@@ -448,6 +448,7 @@ impl RideFilters {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::test_support::Worst;
 
     /// ISO 2631-1:1997 Table 3 values of Wk (factor ×1000, three digits), at a few
     /// one-third-octave bands: the transfer function is within one unit of the table's last
@@ -629,8 +630,10 @@ mod tests {
             let mut dx = [0.0; 11];
             let (aw_ref, ap_ref) = f.derivative(&canon, a(1.0), &mut dx);
             let (aw, ap) = f.outputs(&x);
+            // f64::max skips NaN: a non-finite value must fail here, not vanish
+            assert!([aw, ap, aw_ref, ap_ref].iter().all(|v| v.is_finite()), "h = {h}: {aw} {ap} {aw_ref} {ap_ref}");
             scale = scale.max(aw_ref.abs()).max(ap_ref.abs());
-            worst = worst.max((aw - aw_ref).abs()).max((ap - ap_ref).abs());
+            worst = worst.worst((aw - aw_ref).abs()).worst((ap - ap_ref).abs());
         }
         assert!(scale > 1.0, "the test drives the filters: {scale}");
         assert!(worst < 1e-9 * scale, "modal ETD vs RK4 reference: {worst} (scale {scale})");

@@ -409,6 +409,7 @@ impl<const N: usize> Dopri5<N> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::test_support::Worst;
 
     /// The controller's logarithm against the platform's log₂ (an independent
     /// implementation): within its stated 3·10⁻⁵ from the subnormals to 10³⁰⁰, and exact at
@@ -492,7 +493,7 @@ mod tests {
             for k in 1..=100 {
                 s.advance(&Oscillator, &mut t, &mut y, 0.1 * k as f64, &mut |_| {}).unwrap();
                 assert_eq!(t, 0.1 * k as f64);
-                worst = worst.max((y[0] - t.cos()).abs()).max((y[1] + t.sin()).abs());
+                worst = worst.worst((y[0] - t.cos()).abs()).worst((y[1] + t.sin()).abs());
             }
             // global error over ten periods stays within a small multiple of the tolerance
             assert!(worst < 20.0 * rtol, "rtol {rtol}: global error {worst}");
@@ -536,7 +537,7 @@ mod tests {
             s.advance_past(&Oscillator, &mut t, &mut y, target, f64::INFINITY, &mut |_| {}, &mut u64::MAX.clone()).unwrap();
             assert!(t >= target);
             let yi = s.interpolate(target);
-            worst = worst.max((yi[0] - target.cos()).abs()).max((yi[1] + target.sin()).abs());
+            worst = worst.worst((yi[0] - target.cos()).abs()).worst((yi[1] + target.sin()).abs());
         }
         assert!(worst < 1e-7, "dense output error {worst}");
         assert!(s.stats.accepted < 200, "steps are not tied to the output grid: {}", s.stats.accepted);
@@ -555,7 +556,7 @@ mod tests {
             for j in 0..=10 {
                 let sg = j as f64 / 10.0;
                 let u = d[0] + sg * (d[1] + sg * (d[2] + sg * d[3]));
-                worst = worst.max((u + (a.t + sg * a.h).sin()).abs());
+                worst = worst.worst((u + (a.t + sg * a.h).sin()).abs());
             }
             let integral = a.h * (d[0] + d[1] / 2.0 + d[2] / 3.0 + d[3] / 4.0);
             worst_integral = worst_integral.max((integral - (a.y_new[0] - a.y[0])).abs());

@@ -173,3 +173,18 @@ impl Default for EventInfo {
         })
     }
 }
+
+/// `max` that keeps a NaN (f64::max drops it): a non-finite error must fail its bound.
+pub trait Worst {
+    fn worst(self, x: f64) -> f64;
+}
+
+impl Worst for f64 {
+    fn worst(self, x: f64) -> f64 {
+        if x.is_nan() || x > self {
+            x
+        } else {
+            self
+        }
+    }
+}
