@@ -965,3 +965,26 @@ fn the_error_follows_the_tolerance() {
     assert!(errors[0] > 20.0 * errors[1] && errors[1] > 20.0 * errors[2], "{errors:?}");
     assert!(errors[2] > 0.0 && errors[0] < 1e-2, "{errors:?}");
 }
+
+/// The undamped modes: each shape v solves (K − ω²·M)·v = 0 at its frequency and has unit
+/// length; and a station resting on its rebound stop has the stop in its RK4 eigenvalues
+/// even when no stop is asked for (`stops = false`), as the doc of `linear::eigenvalues`
+/// states.
+#[test]
+fn mode_shapes_solve_the_eigenproblem_and_a_resting_stop_counts() {
+    use tracked_station::physics::linear::eigenvalues;
+    let s = Station::new(&Params::default(), Inputs::default(), 0.0, None).unwrap();
+    let lin = Linearised::at_static(&s.config);
+    for (f, v) in lin.undamped_modes() {
+        let w2 = (2.0 * std::f64::consts::PI * f).powi(2);
+        let r = (lin.stiffness - lin.mass * w2) * nalgebra::Vector2::new(v[0], v[1]);
+        let scale = lin.stiffness.norm();
+        assert!(r.norm() < 1e-9 * scale, "{f} Hz: residual {}", r.norm());
+        assert!((v[0].hypot(v[1]) - 1.0).abs() < 1e-12, "{v:?}");
+    }
+    let resting = Params { charge_pressure: 260e5, rebound_stop_angle: 25f64.to_radians(), solver_method: 2, solver_fixed_step: 1e-6, ..Params::default() };
+    let c = Station::new(&resting, Inputs::default(), 0.0, None).unwrap().config;
+    assert!(c.statics.arm_angle >= c.stops.rebound_angle, "the case rests on its rebound stop");
+    let fastest = |e: Vec<nalgebra::Complex<f64>>| e.iter().map(|l| l.norm()).fold(0.0, Worst::worst);
+    assert_eq!(fastest(eigenvalues(&c, false)), fastest(eigenvalues(&c, true)));
+}
