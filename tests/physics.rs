@@ -988,3 +988,35 @@ fn mode_shapes_solve_the_eigenproblem_and_a_resting_stop_counts() {
     let fastest = |e: Vec<nalgebra::Complex<f64>>| e.iter().map(|l| l.norm()).fold(0.0, Worst::worst);
     assert_eq!(fastest(eigenvalues(&c, false)), fastest(eigenvalues(&c, true)));
 }
+
+/// Outputs not asked for read NaN, never a plausible number (`Config::outputs_at`): with
+/// no force evaluation requested, every force, strut, stop, road and hull-load output, the
+/// hull acceleration and the mechanical energy are NaN; the states are read as they are.
+#[test]
+fn outputs_not_asked_for_are_nan() {
+    use tracked_station::physics::station::Needs;
+    let s = Station::new(&Params::default(), Inputs::default(), 0.0, None).unwrap();
+    let o = s.outputs_for(Needs::NONE);
+    let nan = [
+        ("hull.a", o.hull_a),
+        ("hsu.length", o.hsu_length),
+        ("hsu.velocity", o.hsu_velocity),
+        ("hsu.gasPressure", o.hsu_gas_pressure),
+        ("hsu.gasVolume", o.hsu_gas_volume),
+        ("hsu.force", o.hsu_force),
+        ("track.force", o.track_force),
+        ("stop.torque", o.stop_torque),
+        ("road.z", o.road_z),
+        ("road.dz", o.road_dz),
+        ("hull.force", o.hull_force),
+        ("hull.forceX", o.hull_force_x),
+        ("hull.moment", o.hull_moment),
+    ];
+    for (name, v) in nan {
+        assert!(v.is_nan(), "{name} = {v} without a force evaluation");
+    }
+    assert_eq!(o.hull_z, 0.0);
+    assert_eq!(o.arm_angle, s.config.statics.arm_angle);
+    let all = s.outputs_for(Needs::ALL);
+    assert!(all.hsu_gas_pressure.is_finite() && all.track_force > 0.0);
+}
