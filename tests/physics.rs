@@ -1020,3 +1020,41 @@ fn outputs_not_asked_for_are_nan() {
     let all = s.outputs_for(Needs::ALL);
     assert!(all.hsu_gas_pressure.is_finite() && all.track_force > 0.0);
 }
+
+/// An importer's road signal set at each communication point, its height `road.zIn` held
+/// over the step (no input derivative) and its rate `road.dzIn` in the contact's damping:
+/// the ground's power is then the damper's part of the contact force times `road.dzIn` only
+/// (the spring's road end stands still), and the energy balance
+/// `E_mech + E_diss − W_ext` moves only by the jumps of the height at the communication
+/// points. Checked with that sum computed from the outputs here, for both solvers; and RK4
+/// at 0.1 ms, whose energy audit judges the same sum, runs to the end (it used to count the
+/// spring's work from the rate and stop with a false "diverging" after 5 ms).
+#[test]
+fn a_held_road_height_with_its_rate_keeps_the_energy_balance() {
+    for (method, fixed) in [(1, 1e-4), (2, 1e-4)] {
+        let p = Params { road_profile: 0, solver_method: method, solver_fixed_step: fixed, ..Params::default() };
+        let mut s = Station::new(&p, Inputs::default(), 0.0, Some(1e-9)).unwrap();
+        let (a, w) = (0.02, 2.0 * std::f64::consts::PI * 2.0);
+        let balance = |s: &Station| {
+            let o = s.outputs();
+            o.energy_mechanical + o.energy_dissipated - o.energy_external_work
+        };
+        let mut jumps = 0.0;
+        let mut worst: f64 = 0.0;
+        let start = balance(&s);
+        let dt = 1e-3;
+        for k in 0..1000 {
+            let t = k as f64 * dt;
+            let before = balance(&s);
+            let mut inputs = s.inputs;
+            inputs.road.z = a * (w * t).sin();
+            inputs.road.dz = a * w * (w * t).cos();
+            s.set_inputs(inputs);
+            jumps += balance(&s) - before;
+            s.advance(t + dt).unwrap_or_else(|e| panic!("method {method}: {}", e.message));
+            worst = worst.worst((balance(&s) - start - jumps).abs());
+        }
+        // the scale: the static contact energy M·g·δ_s is about 2 J
+        assert!(worst < 1e-6, "method {method}: the balance drifts by {worst} J");
+    }
+}

@@ -27,6 +27,8 @@ pub struct Unilateral {
     pub energy: f64,
     /// `(F − k·e)·ė` engaged, else 0
     pub dissipation: f64,
+    /// the spring's part `k·e` engaged, else 0 (N): the force whose work is the energy's change
+    pub spring: f64,
 }
 
 impl Clipped {
@@ -45,7 +47,7 @@ impl Clipped {
         }
         let spring = k * e;
         let force = if self.pushing { spring + c * de } else { 0.0 };
-        Unilateral { force, energy: 0.5 * spring * e, dissipation: (force - spring) * de }
+        Unilateral { force, energy: 0.5 * spring * e, dissipation: (force - spring) * de, spring }
     }
 }
 

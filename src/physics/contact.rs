@@ -20,6 +20,8 @@ pub struct ContactLoad {
     pub energy: f64,
     /// dissipated power (W)
     pub dissipation: f64,
+    /// the spring's part `k_t·δ` of the force while in contact, else 0 (N)
+    pub spring: f64,
 }
 
 impl Contact {
@@ -39,6 +41,6 @@ impl Contact {
     #[inline]
     pub fn load_on(&self, branch: Clipped, penetration: f64, rate: f64) -> ContactLoad {
         let u = branch.load(self.stiffness, self.damping, penetration, rate);
-        ContactLoad { force: u.force, energy: u.energy, dissipation: u.dissipation }
+        ContactLoad { force: u.force, energy: u.energy, dissipation: u.dissipation, spring: u.spring }
     }
 }

@@ -253,6 +253,16 @@ pub struct Outputs {
 /// The stops must lie inside the mechanism's travel: between the strut's two dead centres
 /// (where l' = 0 and the slider–crank locks), with the arm trailing (|θ| < 90°). Each stop
 /// outside it is named with the limit it passes.
+/// The power the ground feeds into the contact (W): `k_t·δ·ḣ + (F_c − k_t·δ)·ż_r`, the
+/// spring's part of the force times the rate `ḣ` at which the ground height it sees moves,
+/// and the damper's part times the rate `ż_r` it sees. Equal to `F_c·ż_r` when the two
+/// rates agree; for an importer's `road.dzIn` over a held `road.zIn` (ḣ = 0) the spring's
+/// end stands still, and the energy balance `E_mech + E_diss − W_ext` = const still holds.
+#[inline]
+fn road_power(contact: &ContactLoad, road_dz: f64, height_dz: f64) -> f64 {
+    contact.spring * height_dz + (contact.force - contact.spring) * road_dz
+}
+
 fn check_travel(geometry: &Geometry, p: &Params) -> Result<(), Refusal> {
     use std::f64::consts::{FRAC_PI_2, PI};
     let (short, long) = geometry.dead_centres();
@@ -503,7 +513,8 @@ impl Config {
     /// on those of the state (Model Exchange between events); None: those of the state.
     #[inline]
     pub fn evaluate_on(&self, t: f64, y: &[f64; NS], inputs: &Inputs, random: Option<&RandomRoad>, branches: Option<&Branches>) -> Result<Evaluation, Breakdown> {
-        let road = self.road.at(t, &inputs.road, random);
+        let (road_z, road_dz) = self.road.at(t, &inputs.road, random);
+        let road = (road_z, road_dz, self.road.height_rate(&inputs.road, road_dz));
         match self.modes.model {
             Model::TrailingArm => self.evaluate_arm(y, inputs, road, branches),
             Model::EquivalentVertical => Ok(self.evaluate_equivalent(y, inputs, road, branches)),
@@ -511,7 +522,7 @@ impl Config {
     }
 
     #[inline]
-    fn evaluate_arm(&self, y: &[f64; NS], inputs: &Inputs, (road_z, road_dz): (f64, f64), branches: Option<&Branches>) -> Result<Evaluation, Breakdown> {
+    fn evaluate_arm(&self, y: &[f64; NS], inputs: &Inputs, (road_z, road_dz, height_dz): (f64, f64, f64), branches: Option<&Branches>) -> Result<Evaluation, Breakdown> {
         let (z, zd, theta, omega) = (y[Z], y[ZD], y[Q], y[QD]);
         let pose: Pose = self.geometry.pose(theta);
         let gas: GasState = match branches {
@@ -547,7 +558,7 @@ impl Config {
         };
         let (hull_force, hull_force_x) = m.hull_force(pose.cos, pose.sin, omega, qdd, zdd, fc, self.g);
         let damper_power = -damper_force * l_dot;
-        let external_power = fc * road_dz + if self.driven() { -hull_force * zd } else { 0.0 };
+        let external_power = road_power(&contact, road_dz, height_dz) + if self.driven() { -hull_force * zd } else { 0.0 };
         Ok(Evaluation {
             z,
             zd,
@@ -580,7 +591,7 @@ impl Config {
     /// `M_s·z̈ = F_s − M_s·g`, `m_u·z̈_u = F_c − m_u·g − F_s`, where, with the compression
     /// `x = z_u − z`, `F_s = M_s·g + k_eq·x + c_eq·ẋ` (c_eq in bump while ẋ > 0).
     #[inline]
-    fn evaluate_equivalent(&self, y: &[f64; NS], inputs: &Inputs, (road_z, road_dz): (f64, f64), branches: Option<&Branches>) -> Evaluation {
+    fn evaluate_equivalent(&self, y: &[f64; NS], inputs: &Inputs, (road_z, road_dz, height_dz): (f64, f64, f64), branches: Option<&Branches>) -> Evaluation {
         let (z, zd, zu, zud) = (y[Z], y[ZD], y[Q], y[QD]);
         let eq = &self.equivalent;
         let m = &self.inertia;
@@ -598,7 +609,7 @@ impl Config {
         let zdd = if self.driven() { inputs.hull.a } else { (spring - m.hull * self.g) / m.hull };
         let qdd = (contact.force - m.unsprung * self.g - spring) / m.unsprung;
         let s = &self.statics;
-        let external_power = contact.force * road_dz + if self.driven() { -spring * zd } else { 0.0 };
+        let external_power = road_power(&contact, road_dz, height_dz) + if self.driven() { -spring * zd } else { 0.0 };
         Evaluation {
             z,
             zd,
@@ -642,7 +653,7 @@ impl Config {
             gas_volume: f64::NAN,
             strut_force: f64::NAN,
             stop: StopLoad { torque: f64::NAN, energy: f64::NAN, dissipation: f64::NAN },
-            contact: ContactLoad { force: f64::NAN, energy: f64::NAN, dissipation: f64::NAN },
+            contact: ContactLoad { force: f64::NAN, energy: f64::NAN, dissipation: f64::NAN, spring: f64::NAN },
             road_z: f64::NAN,
             road_dz: f64::NAN,
             hull_force: f64::NAN,

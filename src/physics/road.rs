@@ -87,6 +87,18 @@ impl Road {
         (z, self.speed * slope)
     }
 
+    /// The rate at which the height given by `at` moves (m/s), for the rate `rate` it gave:
+    /// that rate, except for the `input` profile without a derivative, whose height is held
+    /// over the step while `road.dzIn` acts in the contact's damping only.
+    #[inline]
+    pub fn height_rate(&self, input: &RoadInput, rate: f64) -> f64 {
+        if self.profile == RoadProfile::Input && input.derivative.is_none() {
+            0.0
+        } else {
+            rate
+        }
+    }
+
     /// The profile's height and slope dz/ds at distance s.
     #[inline]
     pub fn profile_at(&self, s: f64, random: Option<&RandomRoad>) -> (f64, f64) {
