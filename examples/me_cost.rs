@@ -6,8 +6,8 @@
 use std::ffi::CString;
 use std::hint::black_box;
 use std::time::Instant;
-use tracked_station::fmi::ffi::*;
-use tracked_station::fmi::model_description::guid;
+use tracked_station::fmi::fmi2::ffi::*;
+use tracked_station::fmi::fmi2::model_description::guid;
 use tracked_station::physics::station::{Inputs, Station};
 use tracked_station::physics::Params;
 

@@ -4,8 +4,8 @@ mod common;
 
 use common::*;
 use std::ffi::CString;
-use tracked_station::fmi::ffi::*;
-use tracked_station::fmi::model_description::{guid, model_description};
+use tracked_station::fmi::fmi2::ffi::*;
+use tracked_station::fmi::fmi2::model_description::{guid, model_description};
 
 /// The committed model description is the one the variable table generates.
 #[test]
@@ -14,7 +14,7 @@ fn committed_model_description_matches_the_table() {
     assert!(committed == model_description(), "modelDescription/modelDescription.xml drifted: run `cargo run -p build_fmu -- --update-model-description`");
     assert!(committed.contains(guid()));
     let page = include_str!("../docs/variables.md");
-    assert!(page == tracked_station::fmi::model_description::variables_markdown(), "docs/variables.md drifted: run `cargo run -p build_fmu -- --update-model-description`");
+    assert!(page == tracked_station::fmi::fmi2::model_description::variables_markdown(), "docs/variables.md drifted: run `cargo run -p build_fmu -- --update-model-description`");
 }
 
 #[test]

@@ -10,7 +10,7 @@ mod common;
 use common::Worst;
 
 use common::*;
-use tracked_station::fmi::ffi::*;
+use tracked_station::fmi::fmi2::ffi::*;
 use tracked_station::fmi::variables::{BaseType, VARIABLES};
 use tracked_station::physics::linear::{eigenvalues, rk4_stable_step};
 use tracked_station::physics::station::{Stop, STEP_BUDGET};

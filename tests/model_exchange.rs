@@ -5,7 +5,7 @@
 mod common;
 
 use common::*;
-use tracked_station::fmi::ffi::*;
+use tracked_station::fmi::fmi2::ffi::*;
 
 const NX: usize = 22;
 const NZ: usize = 8;

@@ -67,7 +67,7 @@ fn stepping_does_not_allocate() {
 /// in dense mode (bump), with inputs changing every step (hullDriven), and on a random road.
 #[test]
 fn fmi_do_step_and_get_real_do_not_allocate() {
-    use tracked_station::fmi::ffi::{fmi2DoStep, fmi2GetBoolean, fmi2GetReal, fmi2SetReal};
+    use tracked_station::fmi::fmi2::ffi::{fmi2DoStep, fmi2GetBoolean, fmi2GetReal, fmi2SetReal};
     use tracked_station::fmi::variables::{Kind, VARIABLES};
     let outputs: Vec<u32> = VARIABLES.iter().enumerate().filter(|(_, v)| matches!(v.kind, Kind::RealOutput(_))).map(|(i, _)| i as u32).collect();
     let mut values = vec![0.0; outputs.len()];
@@ -96,7 +96,7 @@ fn fmi_do_step_and_get_real_do_not_allocate() {
 /// fmi2GetEventIndicators allocate nothing, in both models and on the random road.
 #[test]
 fn model_exchange_derivatives_and_indicators_do_not_allocate() {
-    use tracked_station::fmi::ffi::{fmi2GetContinuousStates, fmi2GetDerivatives, fmi2GetEventIndicators, fmi2SetContinuousStates, fmi2SetTime};
+    use tracked_station::fmi::fmi2::ffi::{fmi2GetContinuousStates, fmi2GetDerivatives, fmi2GetEventIndicators, fmi2SetContinuousStates, fmi2SetTime};
     for ints in [vec![], vec![("model", 2)], vec![("road.profile", 3)], vec![("coupling", 2)]] {
         let f = common::Fmu::started_me(&[], &ints);
         let (mut x, mut dx, mut z) = ([0.0; 22], [0.0; 22], [0.0; 8]);

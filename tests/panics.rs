@@ -8,8 +8,8 @@
 mod common;
 
 use common::*;
-use tracked_station::fmi::ffi::*;
-use tracked_station::fmi::model_description::guid;
+use tracked_station::fmi::fmi2::ffi::*;
+use tracked_station::fmi::fmi2::model_description::guid;
 
 type Call = fn(&Fmu) -> i32;
 

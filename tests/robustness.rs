@@ -7,7 +7,7 @@ mod common;
 use common::*;
 use std::ffi::CString;
 use std::sync::{Arc, Mutex};
-use tracked_station::fmi::ffi::*;
+use tracked_station::fmi::fmi2::ffi::*;
 use tracked_station::physics::num::G;
 
 /// States a test can reach: I instantiated, N initialization mode, C step complete,

@@ -7,7 +7,7 @@
 use libc::{c_char, c_int, c_uint, c_void, size_t};
 use std::ffi::{CStr, CString};
 use std::time::Instant;
-use tracked_station::fmi::model_description::guid;
+use tracked_station::fmi::fmi2::model_description::guid;
 use tracked_station::fmi::variables::vr_of;
 
 type Component = *mut c_void;

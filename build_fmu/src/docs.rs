@@ -1,6 +1,6 @@
 //! `documentation/_main.html`, written from the variable table.
 
-use tracked_station::fmi::model_description::guid;
+use tracked_station::fmi::fmi2::model_description::guid;
 use tracked_station::fmi::variables::{Kind, ENUMERATIONS, VARIABLES};
 use tracked_station::physics::num::G;
 
@@ -59,7 +59,21 @@ fn table(title: &str, causality: &str) -> String {
     h + "</table>\n"
 }
 
+/// The FMI 2.0 station's `documentation/_main.html`.
 pub fn page(platforms: &[&str]) -> String {
+    page_for(platforms)
+}
+
+/// The FMI 3.0 station's: the same page, in that version's function names.
+pub fn page3(platforms: &[&str]) -> String {
+    page_for(platforms)
+        .replace("FMI 2.0 co-simulation and model exchange in one FMU", "FMI 3.0 co-simulation and model exchange in one FMU (the FMI 2.0 FMU carries the same binary)")
+        .replace("fmi2ExitInitializationMode", "fmi3ExitInitializationMode")
+        .replace("the fmi2SetupExperiment tolerance", "the tolerance given to fmi3EnterInitializationMode")
+        .replace("<p>GUID ", "<p>Instantiation token ")
+}
+
+fn page_for(platforms: &[&str]) -> String {
     let mut h = String::from(
         r#"<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>TrackedStation FMU</title>
@@ -67,7 +81,7 @@ pub fn page(platforms: &[&str]) -> String {
 </head><body>
 <h1>TrackedStation "#,
     );
-    h += &format!("{}</h1>\n", tracked_station::fmi::model_description::VERSION);
+    h += &format!("{}</h1>\n", tracked_station::fmi::fmi2::model_description::VERSION);
     h += r#"
 <p>Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas
 suspension unit (HSU), after Banerjee, Balamurugan and Krishnakumar, <i>Ride dynamics mathematical
@@ -118,8 +132,9 @@ fn platform_section(platforms: &[&str]) -> String {
     let mut h = String::from("<h2>Platforms</h2>\n<table>\n<tr><th>platform</th><th>binary</th><th>tested</th></tr>\n");
     for p in platforms {
         let (binary, tested) = match *p {
-            "linux64" => ("x86_64 Linux, glibc 2.17 or newer", "all test suites, natively"),
-            "win64" => ("x86_64 Windows 7 or newer (MinGW-w64 build, system DLLs only)", "the Rust test suites and the bit-identity harness under Wine"),
+            "linux64" | "x86_64-linux" => ("x86_64 Linux, glibc 2.17 or newer", "all test suites, natively"),
+            "win64" | "x86_64-windows" => ("x86_64 Windows 7 or newer (MinGW-w64 build, system DLLs only)", "the Rust test suites and the bit-identity harness under Wine"),
+            "aarch64-linux" => ("aarch64 Linux (glibc)", "the Rust test suites and the bit-identity harness under qemu-user"),
             _ => ("", ""),
         };
         h += &format!("<tr><td><code>{p}</code></td><td>{binary}</td><td>{tested}</td></tr>\n");

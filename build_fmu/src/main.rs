@@ -1,6 +1,8 @@
-//! Packager: builds the release libraries and writes `dist/TrackedStation.fmu` and
-//! `dist/TrackedHull.fmu`, and `dist/TrackedStation-integers.fmu` (the station for engines
-//! that ignore FMI 2.0 enumerations: the same binary, its enumerations declared as Integer).
+//! Packager: builds the release libraries and writes `dist/TrackedStation.fmu` (FMI 2.0),
+//! `dist/TrackedStation-fmi3.fmu` (FMI 3.0: the same binary, which exports both versions'
+//! functions), `dist/TrackedHull.fmu`, and `dist/TrackedStation-integers.fmu` (the station for
+//! engines that ignore FMI 2.0 enumerations: the same binary, its enumerations declared as
+//! Integer).
 //!
 //! ```text
 //! cargo run --release -p build_fmu                              # build and package linux64
@@ -8,6 +10,7 @@
 //! cargo run --release -p build_fmu -- --portable   # link against glibc 2.17 with cargo-zigbuild
 //! cargo run --release -p build_fmu -- --binary linux64=a.so --binary win64=b.dll   # package these
 //! cargo run --release -p build_fmu -- --binary TrackedHull:win64=c.dll ...         # (a model's; default TrackedStation)
+//! cargo run --release -p build_fmu -- --binary aarch64-linux=d.so ...   # FMI 3.0 only (FMI 2.0 has no such folder)
 //! ```
 //!
 //! `--portable` needs `cargo-zigbuild` (crates.io) and `ziglang` (PyPI) on the PATH; the
@@ -27,7 +30,7 @@ use std::fs;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use tracked_station::fmi::model_description::{model_description, model_description_integer_enums, variables_markdown, MODEL_NAME};
+use tracked_station::fmi::fmi2::model_description::{model_description, model_description_integer_enums, variables_markdown, MODEL_NAME};
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("workspace root").to_path_buf()
@@ -49,9 +52,11 @@ struct Model {
     xml: fn() -> String,
     committed: &'static str,
     page: fn(&[&str]) -> String,
+    /// the FMI version: it names the platform folders
+    fmi: u8,
 }
 
-const MODELS: [Model; 3] = [
+const MODELS: [Model; 4] = [
     Model {
         name: MODEL_NAME,
         fmu: "TrackedStation.fmu",
@@ -60,6 +65,18 @@ const MODELS: [Model; 3] = [
         xml: model_description,
         committed: "modelDescription/modelDescription.xml",
         page: docs::page,
+        fmi: 2,
+    },
+    // FMI 3.0: the same binary (it exports both versions' functions)
+    Model {
+        name: MODEL_NAME,
+        fmu: "TrackedStation-fmi3.fmu",
+        krate: "tracked_station",
+        stem: "tracked_station",
+        xml: tracked_station::fmi::fmi3::model_description::model_description,
+        committed: "modelDescription/TrackedStation-fmi3.xml",
+        page: docs::page3,
+        fmi: 3,
     },
     // the same binary, its enumerations declared as Integer (Flavour::IntegerEnums)
     Model {
@@ -70,6 +87,7 @@ const MODELS: [Model; 3] = [
         xml: model_description_integer_enums,
         committed: "modelDescription/TrackedStation-integers.xml",
         page: docs::page,
+        fmi: 2,
     },
     Model {
         name: tracked_hull::model_description::MODEL_NAME,
@@ -79,6 +97,7 @@ const MODELS: [Model; 3] = [
         xml: tracked_hull::model_description::model_description,
         committed: "modelDescription/TrackedHull.xml",
         page: docs::hull_page,
+        fmi: 2,
     },
 ];
 
@@ -110,8 +129,10 @@ fn main() {
         .map(|w| {
             let (model, rest) = w[1].split_once(':').filter(|(m, _)| MODELS.iter().any(|x| x.name == *m)).unwrap_or((MODEL_NAME, w[1].as_str()));
             match rest.split_once('=') {
-                Some((platform, path)) if PLATFORMS.iter().any(|(p, _, _)| *p == platform) => (model.to_string(), platform.to_string(), PathBuf::from(path)),
-                _ => fail(format!("--binary {}: expected [Model:]<platform>=<path>, Model one of TrackedStation, TrackedHull, platform one of linux64, win64", w[1])),
+                Some((platform, path)) if PLATFORMS.iter().any(|p| p.key == platform) => (model.to_string(), platform.to_string(), PathBuf::from(path)),
+                _ => {
+                    fail(format!("--binary {}: expected [Model:]<platform>=<path>, Model one of TrackedStation, TrackedHull, platform one of linux64, win64, aarch64-linux", w[1]))
+                }
             }
         })
         .collect();
@@ -134,13 +155,18 @@ fn main() {
         check_committed(&root.join(model.committed), &xml, update);
         let mut entries: Vec<(String, Vec<u8>, u32)> = vec![("modelDescription.xml".into(), xml.into_bytes(), 0o644)];
         let mut platforms = vec![];
-        for (platform, path) in &binaries {
-            let (_, ext, objcopy) = PLATFORMS.iter().find(|(p, _, _)| p == platform).expect("known platform");
-            let file = format!("{}.{ext}", model.name);
-            let bytes = strip(objcopy, path, &debug_dir.join(format!("{file}.debug")), &dist);
-            eprintln!("build_fmu: {}: binaries/{platform}/{file}: {} bytes (debug information in dist/debug/{file}.debug)", model.name, bytes.len());
-            entries.push((format!("binaries/{platform}/{file}"), bytes, 0o755));
-            platforms.push(platform.as_str());
+        for (key, path) in &binaries {
+            let platform = PLATFORMS.iter().find(|p| p.key == key).expect("known platform");
+            // a platform this version has no folder for (aarch64 in FMI 2.0) is left out
+            let Some(folder) = (if model.fmi == 3 { Some(platform.fmi3) } else { platform.fmi2 }) else {
+                continue;
+            };
+            let file = format!("{}.{}", model.name, platform.ext);
+            let debug = format!("{file}.debug");
+            let bytes = strip(platform.objcopy, path, &debug_dir.join(&debug), &dist);
+            eprintln!("build_fmu: {}: binaries/{folder}/{file}: {} bytes (debug information in dist/debug/{debug})", model.fmu, bytes.len());
+            entries.push((format!("binaries/{folder}/{file}"), bytes, 0o755));
+            platforms.push(folder);
         }
         entries.push(("documentation/_main.html".into(), (model.page)(&platforms).into_bytes(), 0o644));
         let fmu = dist.join(model.fmu);
@@ -156,9 +182,21 @@ fn main() {
     }
 }
 
-/// The FMI 2.0 platforms this packager knows: folder, file extension, and the objcopy that
-/// reads that binary format.
-const PLATFORMS: [(&str, &str, &str); 2] = [("linux64", "so", "objcopy"), ("win64", "dll", "x86_64-w64-mingw32-objcopy")];
+/// A platform this packager knows: its name in `--binary`, the binary's extension, the
+/// objcopy that reads its format, and its folder in FMI 2.0 (if it has one) and FMI 3.0.
+struct Platform {
+    key: &'static str,
+    ext: &'static str,
+    objcopy: &'static str,
+    fmi2: Option<&'static str>,
+    fmi3: &'static str,
+}
+
+const PLATFORMS: [Platform; 3] = [
+    Platform { key: "linux64", ext: "so", objcopy: "objcopy", fmi2: Some("linux64"), fmi3: "x86_64-linux" },
+    Platform { key: "win64", ext: "dll", objcopy: "x86_64-w64-mingw32-objcopy", fmi2: Some("win64"), fmi3: "x86_64-windows" },
+    Platform { key: "aarch64-linux", ext: "so", objcopy: "aarch64-linux-gnu-objcopy", fmi2: None, fmi3: "aarch64-linux" },
+];
 
 /// Build the libraries for this host (x86_64 Linux): plain cargo, or cargo-zigbuild against
 /// glibc 2.17 with `--portable`. Returns the folder that holds them.

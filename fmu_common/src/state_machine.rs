@@ -1,6 +1,21 @@
-//! The FMI 2.0 state machines of co-simulation (FMI 2.0.4, §4.2.4) and model exchange
-//! (§3.2.3): for each function, the set of states in which a call is allowed, and the
-//! interface it belongs to. Checked in one place, `Instance::run`.
+//! The state machines of co-simulation (FMI 2.0.4, §4.2.4) and model exchange (§3.2.3):
+//! for each function, the set of states in which a call is allowed, and the interface it
+//! belongs to. Checked in one place, `Instance::run`.
+//!
+//! FMI 3.0 (§3.2, §4.2) names the states differently (Step Mode for Step Complete, and the
+//! step discarded for Step Failed) and adds states for features these FMUs do not offer
+//! (Configuration and Reconfiguration Mode, Clock Activation Mode, Intermediate Update Mode,
+//! co-simulation's Event Mode). For the states an instance here can reach, its rules for the
+//! functions both versions share are the table below; its own functions map onto the same
+//! rows (`Function::fmi3_name`).
+
+/// The version of the C ABI an instance was created through: it names the functions in
+/// messages.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Standard {
+    Fmi2,
+    Fmi3,
+}
 
 /// The interface an instance was instantiated for (fmi2Type).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -81,6 +96,23 @@ pub enum Function {
     GetEventIndicators,
     GetContinuousStates,
     GetNominalsOfContinuousStates,
+    /// fmi3GetInt64 (FMI 3.0 reads and writes enumerations as Int64)
+    GetInt64,
+    /// fmi3SetInt64
+    SetInt64,
+    /// a getter of a type the FMU has no variables of (fmi3GetFloat32, …), by its name
+    GetOtherType(&'static str),
+    /// a setter of a type the FMU has no variables of (fmi3SetFloat32, …)
+    SetOtherType(&'static str),
+    /// fmi3EvaluateDiscreteStates
+    EvaluateDiscreteStates,
+    /// fmi3GetNumberOfContinuousStates
+    GetNumberOfContinuousStates,
+    /// fmi3GetNumberOfEventIndicators
+    GetNumberOfEventIndicators,
+    /// a function of a feature the FMU does not offer (clocks, configuration mode, …): an
+    /// error with a message in every state
+    NotOffered(&'static str),
 }
 
 const INS: u16 = State::Instantiated as u16;
@@ -107,10 +139,10 @@ impl Function {
             SetupExperiment | EnterInitializationMode => INS,
             ExitInitializationMode => INIT,
             Terminate => DONE | FAIL | EVT | CT,
-            GetReal | GetInteger | GetBoolean | GetString | GetDirectionalDerivative => INIT | DONE | FAIL | CANC | TERM | ERR | EVT | CT,
+            GetReal | GetInteger | GetInt64 | GetBoolean | GetString | GetOtherType(_) | GetDirectionalDerivative => INIT | DONE | FAIL | CANC | TERM | ERR | EVT | CT,
             // in Continuous-Time Mode only continuous inputs may be set: every input here is
             SetReal => INS | INIT | DONE | EVT | CT,
-            SetInteger | SetBoolean | SetString => INS | INIT | DONE | EVT,
+            SetInteger | SetInt64 | SetBoolean | SetString | SetOtherType(_) => INS | INIT | DONE | EVT,
             SetRealInputDerivatives => INS | INIT | DONE,
             GetRealOutputDerivatives => DONE | FAIL | CANC | TERM | ERR,
             DoStep => DONE,
@@ -122,7 +154,9 @@ impl Function {
             SetTime => EVT | CT,
             GetEventIndicators | GetContinuousStates => INIT | EVT | CT | TERM | ERR,
             GetDerivatives => EVT | CT | TERM | ERR,
-            GetNominalsOfContinuousStates => INS | EVT | CT | TERM | ERR,
+            GetNominalsOfContinuousStates | GetNumberOfContinuousStates | GetNumberOfEventIndicators => INS | EVT | CT | TERM | ERR,
+            EvaluateDiscreteStates => EVT | CT,
+            NotOffered(_) => INS | INIT | DONE | PROG | FAIL | CANC | TERM | ERR | EVT | CT,
         }
     }
 
@@ -142,7 +176,10 @@ impl Function {
             | GetDerivatives
             | GetEventIndicators
             | GetContinuousStates
-            | GetNominalsOfContinuousStates => Some(Interface::ModelExchange),
+            | GetNominalsOfContinuousStates
+            | GetNumberOfContinuousStates
+            | GetNumberOfEventIndicators
+            | EvaluateDiscreteStates => Some(Interface::ModelExchange),
             _ => None,
         }
     }
@@ -196,6 +233,65 @@ impl Function {
             GetEventIndicators => "fmi2GetEventIndicators",
             GetContinuousStates => "fmi2GetContinuousStates",
             GetNominalsOfContinuousStates => "fmi2GetNominalsOfContinuousStates",
+            GetInt64 | SetInt64 | EvaluateDiscreteStates | GetNumberOfContinuousStates | GetNumberOfEventIndicators => self.fmi3_name(),
+            GetOtherType(name) | SetOtherType(name) | NotOffered(name) => name,
+        }
+    }
+
+    /// The name of the function in the given version's C ABI.
+    pub fn c_name_in(self, standard: Standard) -> &'static str {
+        match standard {
+            Standard::Fmi2 => self.c_name(),
+            Standard::Fmi3 => self.fmi3_name(),
+        }
+    }
+
+    /// The FMI 3.0 function that carries this row's semantics (FMI 3.0 merged
+    /// fmi2SetupExperiment into fmi3EnterInitializationMode, and has no input derivatives,
+    /// asynchronous steps or status functions: those rows keep their FMI 2.0 names).
+    pub fn fmi3_name(self) -> &'static str {
+        use Function::*;
+        match self {
+            SetDebugLogging => "fmi3SetDebugLogging",
+            FreeInstance => "fmi3FreeInstance",
+            SetupExperiment | EnterInitializationMode => "fmi3EnterInitializationMode",
+            ExitInitializationMode => "fmi3ExitInitializationMode",
+            Terminate => "fmi3Terminate",
+            Reset => "fmi3Reset",
+            GetReal => "fmi3GetFloat64",
+            GetInteger => "fmi3GetInt32",
+            GetInt64 => "fmi3GetInt64",
+            GetBoolean => "fmi3GetBoolean",
+            GetString => "fmi3GetString",
+            SetReal => "fmi3SetFloat64",
+            SetInteger => "fmi3SetInt32",
+            SetInt64 => "fmi3SetInt64",
+            SetBoolean => "fmi3SetBoolean",
+            SetString => "fmi3SetString",
+            GetFMUstate => "fmi3GetFMUState",
+            SetFMUstate => "fmi3SetFMUState",
+            FreeFMUstate => "fmi3FreeFMUState",
+            SerializedFMUstateSize => "fmi3SerializedFMUStateSize",
+            SerializeFMUstate => "fmi3SerializeFMUState",
+            DeSerializeFMUstate => "fmi3DeserializeFMUState",
+            GetDirectionalDerivative => "fmi3GetDirectionalDerivative",
+            GetRealOutputDerivatives => "fmi3GetOutputDerivatives",
+            DoStep => "fmi3DoStep",
+            EnterEventMode => "fmi3EnterEventMode",
+            NewDiscreteStates => "fmi3UpdateDiscreteStates",
+            EnterContinuousTimeMode => "fmi3EnterContinuousTimeMode",
+            CompletedIntegratorStep => "fmi3CompletedIntegratorStep",
+            SetTime => "fmi3SetTime",
+            SetContinuousStates => "fmi3SetContinuousStates",
+            GetDerivatives => "fmi3GetContinuousStateDerivatives",
+            GetEventIndicators => "fmi3GetEventIndicators",
+            GetContinuousStates => "fmi3GetContinuousStates",
+            GetNominalsOfContinuousStates => "fmi3GetNominalsOfContinuousStates",
+            EvaluateDiscreteStates => "fmi3EvaluateDiscreteStates",
+            GetNumberOfContinuousStates => "fmi3GetNumberOfContinuousStates",
+            GetNumberOfEventIndicators => "fmi3GetNumberOfEventIndicators",
+            GetOtherType(name) | SetOtherType(name) | NotOffered(name) => name,
+            SetRealInputDerivatives | CancelStep | GetStatus | GetRealStatus | GetIntegerStatus | GetBooleanStatus | GetStringStatus => self.c_name(),
         }
     }
 }

@@ -1,7 +1,7 @@
 //! FMI 2.0 statuses, failures with their messages, the log categories and the one place
 //! where a call is checked against the state machine ([`run`]).
 
-use crate::state_machine::{Function, Interface, State};
+use crate::state_machine::{Function, Interface, Standard, State};
 
 /// fmi2Status
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -176,6 +176,10 @@ pub trait Machine {
     fn interface(&self) -> Interface;
     /// Send a message if its category is enabled.
     fn log(&self, status: Status, message: &str);
+    /// The C ABI the instance was created through (names the functions in messages).
+    fn standard(&self) -> Standard {
+        Standard::Fmi2
+    }
 }
 
 /// Run one FMI call: check the interface and the state machine, run the body, log a failure
@@ -190,17 +194,17 @@ pub fn run<M: Machine, T>(m: &mut M, f: Function, body: impl FnOnce(&mut M) -> R
         Err(Status::Error)
     };
     if let Some(i) = f.interface().filter(|&i| i != m.interface()) {
-        let msg = format!("{}: a {} function, called on a {} instance", f.c_name(), i.name(), m.interface().name());
+        let msg = format!("{}: a {} function, called on a {} instance", f.c_name_in(m.standard()), i.name(), m.interface().name());
         return refuse(m, msg);
     }
     if !f.allows(m.state()) {
-        let msg = format!("{}: illegal call in state {:?}", f.c_name(), m.state());
+        let msg = format!("{}: illegal call in state {:?}", f.c_name_in(m.standard()), m.state());
         return refuse(m, msg);
     }
     match body(m) {
         Ok(v) => Ok(v),
         Err(fail) => {
-            m.log(fail.status, &format!("{}: {}", f.c_name(), fail.message));
+            m.log(fail.status, &format!("{}: {}", f.c_name_in(m.standard()), fail.message));
             match fail.status {
                 Status::Error => m.set_state(State::Error),
                 Status::Fatal => m.set_state(State::Fatal),

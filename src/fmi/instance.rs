@@ -3,7 +3,7 @@
 
 use super::serialize;
 pub use super::snapshot::Snapshot;
-use super::state_machine::{Function, Interface, State};
+use super::state_machine::{Function, Interface, Standard, State};
 use super::variables::{by_vr, vr_of, BaseType, Kind, Variable};
 use crate::physics::continuous::{Continuous, ContinuousState, NX, NZ};
 use crate::physics::num::G;
@@ -38,12 +38,17 @@ impl Machine for Instance {
     fn log(&self, status: Status, message: &str) {
         Instance::log(self, status, message)
     }
+    fn standard(&self) -> Standard {
+        self.standard
+    }
 }
 
 pub struct Instance {
     pub name: String,
     categories: Categories,
     sink: Option<LogSink>,
+    /// the C ABI the instance was created through
+    standard: Standard,
     pub core: Snapshot,
 }
 
@@ -71,7 +76,17 @@ fn article(causality: &str) -> String {
 impl Instance {
     /// Logging as `Categories::new` sets it from fmi2Instantiate's loggingOn.
     pub fn new(name: String, logging_on: bool, sink: Option<LogSink>, interface: Interface) -> Self {
-        Instance { name, categories: Categories::new(logging_on), sink, core: Snapshot::fresh(interface) }
+        Instance { name, categories: Categories::new(logging_on), sink, standard: Standard::Fmi2, core: Snapshot::fresh(interface) }
+    }
+
+    /// The same instance, created through another version's C ABI.
+    pub fn for_standard(self, standard: Standard) -> Self {
+        Instance { standard, ..self }
+    }
+
+    /// A function's name in this instance's C ABI, for messages.
+    pub fn fname(&self, f: Function) -> &'static str {
+        f.c_name_in(self.standard)
     }
 
     pub fn interface(&self) -> Interface {
@@ -126,7 +141,14 @@ impl Instance {
             if clamped != t {
                 self.log(
                     Status::Warning,
-                    &format!("fmi2SetupExperiment: tolerance = {} lies outside the range the solver accepts, [{}, {}]; {} is used", G(t), G(lo), G(hi), G(clamped)),
+                    &format!(
+                        "{}: tolerance = {} lies outside the range the solver accepts, [{}, {}]; {} is used",
+                        self.fname(Function::SetupExperiment),
+                        G(t),
+                        G(lo),
+                        G(hi),
+                        G(clamped)
+                    ),
                 );
                 status = Status::Warning;
                 tolerance = Some(clamped);
@@ -203,7 +225,7 @@ impl Instance {
             ),
         );
         for w in &warnings {
-            self.log(Status::Warning, &format!("fmi2ExitInitializationMode: {w}"));
+            self.log(Status::Warning, &format!("{}: {w}", self.fname(Function::ExitInitializationMode)));
         }
         Ok(if warnings.is_empty() { Status::Ok } else { Status::Warning })
     }
@@ -272,7 +294,7 @@ impl Instance {
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
         // fast path: parameters, inputs and the outputs that are integrator states
         for (k, &vr) in vrs.iter().enumerate() {
-            let v = Self::variable(vr, BaseType::Real, "fmi2GetReal")?;
+            let v = Self::variable(vr, BaseType::Real, self.fname(Function::GetReal))?;
             values[k] = match (v.kind, v.state) {
                 (Kind::RealOutput(_), Some(i)) if self.core.continuous.is_none() => self.station()?.output_component(i),
                 (Kind::RealParameter { get, .. }, _) => get(&self.core.params),
@@ -291,7 +313,7 @@ impl Instance {
         // compute only the output groups asked for in this call (none for state outputs)
         let needs = || vrs.iter().filter_map(|&vr| by_vr(vr)).fold(Needs::NONE, |n, v| n.union(v.needs));
         for (k, &vr) in vrs.iter().enumerate() {
-            let v = Self::variable(vr, BaseType::Real, "fmi2GetReal")?;
+            let v = Self::variable(vr, BaseType::Real, self.fname(Function::GetReal))?;
             values[k] = match v.kind {
                 Kind::RealParameter { get, .. } => get(&self.core.params),
                 Kind::RealInput { get, .. } => get(&self.core.inputs),
@@ -328,7 +350,7 @@ impl Instance {
 
     pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Failure> {
         for (k, &vr) in vrs.iter().enumerate() {
-            let v = Self::variable(vr, BaseType::Integer, "fmi2GetInteger")?;
+            let v = Self::variable(vr, BaseType::Integer, self.fname(Function::GetInteger))?;
             values[k] = match v.kind {
                 Kind::IntegerParameter { get, .. } | Kind::EnumParameter { get, .. } => get(&self.core.params),
                 _ => unreachable!("type checked"),
@@ -341,7 +363,7 @@ impl Instance {
     pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Failure> {
         let mut outputs: Option<Outputs> = None;
         for (k, &vr) in vrs.iter().enumerate() {
-            let v = Self::variable(vr, BaseType::Boolean, "fmi2GetBoolean")?;
+            let v = Self::variable(vr, BaseType::Boolean, self.fname(Function::GetBoolean))?;
             values[k] = match v.kind {
                 Kind::BooleanOutput(get) => {
                     if outputs.is_none() {
@@ -360,12 +382,12 @@ impl Instance {
         if matches!(self.core.state, State::Instantiated | State::InitializationMode) {
             Ok(())
         } else {
-            Err(error(format!("{} is a fixed parameter: it can only be set before fmi2ExitInitializationMode (state {:?})", v.name, self.core.state)))
+            Err(error(format!("{} is a fixed parameter: it can only be set before {} (state {:?})", v.name, self.fname(Function::ExitInitializationMode), self.core.state)))
         }
     }
 
     /// Current time of the instance (s).
-    fn now(&self) -> f64 {
+    pub fn now(&self) -> f64 {
         match (&self.core.continuous, &self.core.station) {
             (Some(c), _) => c.t,
             (None, Some(s)) => s.time(),
@@ -396,9 +418,9 @@ impl Instance {
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Failure> {
-        self.check_settable(vrs, BaseType::Real, "fmi2SetReal")?;
+        self.check_settable(vrs, BaseType::Real, self.fname(Function::SetReal))?;
         for (&vr, &x) in vrs.iter().zip(values) {
-            let v = Self::variable(vr, BaseType::Real, "fmi2SetReal")?;
+            let v = Self::variable(vr, BaseType::Real, self.fname(Function::SetReal))?;
             match v.kind {
                 Kind::RealParameter { set, .. } => {
                     self.check_fixed(v)?;
@@ -425,9 +447,9 @@ impl Instance {
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Failure> {
-        self.check_settable(vrs, BaseType::Integer, "fmi2SetInteger")?;
+        self.check_settable(vrs, BaseType::Integer, self.fname(Function::SetInteger))?;
         for (&vr, &x) in vrs.iter().zip(values) {
-            let v = Self::variable(vr, BaseType::Integer, "fmi2SetInteger")?;
+            let v = Self::variable(vr, BaseType::Integer, self.fname(Function::SetInteger))?;
             match v.kind {
                 Kind::IntegerParameter { set, .. } | Kind::EnumParameter { set, .. } => {
                     self.check_fixed(v)?;
@@ -442,9 +464,9 @@ impl Instance {
 
     /// fmi2Boolean values: 0 is false, anything else true (FMI 2.0 §2.1.2).
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Failure> {
-        self.check_settable(vrs, BaseType::Boolean, "fmi2SetBoolean")?;
+        self.check_settable(vrs, BaseType::Boolean, self.fname(Function::SetBoolean))?;
         for (&vr, &x) in vrs.iter().zip(values) {
-            if let Kind::BooleanParameter { set, .. } = Self::variable(vr, BaseType::Boolean, "fmi2SetBoolean")?.kind {
+            if let Kind::BooleanParameter { set, .. } = Self::variable(vr, BaseType::Boolean, self.fname(Function::SetBoolean))?.kind {
                 set(&mut self.core.params, x != 0);
                 self.core.station = None;
             }
@@ -505,7 +527,7 @@ impl Instance {
         let mut t_end = tc + h;
         if let Some(stop) = self.core.stop_time {
             if t_end > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
-                return Err(error_with(|| format!("the step to {} s goes past the stopTime {} s set in fmi2SetupExperiment", G(t_end), G(stop))));
+                return Err(error_with(|| format!("the step to {} s goes past the stopTime {} s set in {}", G(t_end), G(stop), self.fname(Function::SetupExperiment))));
             }
             t_end = t_end.min(stop);
         }
@@ -611,7 +633,8 @@ impl Instance {
     // ---- model exchange -------------------------------------------------------------
 
     fn continuous_mut(&mut self) -> Result<&mut ContinuousState, Failure> {
-        self.core.continuous.as_mut().ok_or_else(|| error("the instance is not initialised (fmi2ExitInitializationMode)"))
+        let exit = self.fname(Function::ExitInitializationMode);
+        self.core.continuous.as_mut().ok_or_else(|| error(format!("the instance is not initialised ({exit})")))
     }
 
     pub fn enter_event_mode(&mut self) -> Result<(), Failure> {
@@ -627,7 +650,7 @@ impl Instance {
     /// fmi2NewDiscreteStates: move every switch whose indicator crossed to its other branch
     /// (one pass settles them: `Continuous::update`), and report the next road feature.
     pub fn new_discrete_states(&mut self) -> Result<EventInfo, Failure> {
-        let (view, c) = self.model_exchange().ok_or_else(|| error("the instance is not initialised (fmi2ExitInitializationMode)"))?;
+        let (view, c) = self.model_exchange().ok_or_else(|| error(format!("the instance is not initialised ({})", self.fname(Function::ExitInitializationMode))))?;
         let (t, x) = (c.t, c.x);
         let mut branches = c.branches;
         let changed = view.update(t, &x, &mut branches).map_err(|e| breakdown(e, t))?;
@@ -647,7 +670,8 @@ impl Instance {
             self.log(
                 Status::Error,
                 &format!(
-                    "fmi2NewDiscreteStates: at t = {} s the gas volume is down to {} m³, 1/1000 of its charge: the unit has bottomed and the simulation ends",
+                    "{}: at t = {} s the gas volume is down to {} m³, 1/1000 of its charge: the unit has bottomed and the simulation ends",
+                    self.fname(Function::NewDiscreteStates),
                     G(t),
                     G(volume)
                 ),
@@ -685,7 +709,7 @@ impl Instance {
     #[inline]
     pub fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<(), Failure> {
         Self::check_nx(dx.len(), NX, "nx")?;
-        let (view, c) = self.model_exchange().ok_or_else(|| error("the instance is not initialised (fmi2ExitInitializationMode)"))?;
+        let (view, c) = self.model_exchange().ok_or_else(|| error(format!("the instance is not initialised ({})", self.fname(Function::ExitInitializationMode))))?;
         let out: &mut [f64; NX] = dx.try_into().expect("length checked");
         view.derivatives(c.t, &c.x, &c.branches, out).map_err(|e| breakdown(e, c.t))
     }

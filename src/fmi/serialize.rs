@@ -7,7 +7,7 @@
 //! configuration is rebuilt from the parameters (a deterministic computation) and its
 //! dynamic part (time, states, integrator) is written bit for bit.
 
-use super::model_description::guid;
+use super::fmi2::model_description::guid;
 use super::snapshot::Snapshot;
 use super::state_machine::{Interface, State};
 use super::variables::{Kind, VARIABLES};

@@ -5,8 +5,8 @@
 
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::sync::Mutex;
-use tracked_station::fmi::ffi::*;
-use tracked_station::fmi::model_description::guid;
+use tracked_station::fmi::fmi2::ffi::*;
+use tracked_station::fmi::fmi2::model_description::guid;
 use tracked_station::fmi::variables::vr_of;
 
 pub type Log = Mutex<Vec<(i32, String, String)>>;

@@ -19,7 +19,7 @@
 #![allow(dead_code)]
 
 use super::common::*;
-use tracked_station::fmi::ffi::*;
+use tracked_station::fmi::fmi2::ffi::*;
 use tracked_station::fmi::variables::{vr_of, VARIABLES};
 use tracked_station::physics::random_road::splitmix64;
 
@@ -314,7 +314,7 @@ pub fn deserialize(data: &[u8], tally: &mut Tally) {
         // the format version and the model description's GUID of this build, so that a
         // corpus made before a change of either still reaches the payload
         bytes[8..12].copy_from_slice(&tracked_station::fmi::serialize::VERSION.to_le_bytes());
-        bytes[20..58].copy_from_slice(tracked_station::fmi::model_description::guid().as_bytes());
+        bytes[20..58].copy_from_slice(tracked_station::fmi::fmi2::model_description::guid().as_bytes());
     }
     if mode & 1 == 1 {
         tracked_station::fmi::serialize::reseal(&mut bytes);

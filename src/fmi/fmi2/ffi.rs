@@ -9,9 +9,9 @@
 #![allow(unsafe_code)]
 #![allow(non_snake_case, non_camel_case_types)]
 
-use super::instance::{Failure, Instance, Snapshot, Status, StatusKind};
 use super::model_description::{guid, guid_of_flavour, Flavour};
-use super::state_machine::{Function, Interface};
+use crate::fmi::instance::{Failure, Instance, Snapshot, Status, StatusKind};
+use crate::fmi::state_machine::{Function, Interface};
 pub use fmu_common::c_api::{
     escape, fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2CallbackLogger, fmi2Component, fmi2ComponentEnvironment, fmi2EventInfo, fmi2FMUstate, fmi2Integer, fmi2Real,
     fmi2Status, fmi2String, fmi2ValueReference,
@@ -21,16 +21,16 @@ use libc::{c_char, c_int, size_t};
 use std::ffi::{CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-const INSTANCE_MAGIC: u64 = 0x5472_6b53_7461_7469; // "TrkStati"
-const STATE_MAGIC: u64 = 0x5472_6b53_7461_7465; // "TrkState"
+pub(crate) const INSTANCE_MAGIC: u64 = 0x5472_6b53_7461_7469; // "TrkStati"
+pub(crate) const STATE_MAGIC: u64 = 0x5472_6b53_7461_7465; // "TrkState"
 
-/// What fmi2Component points to.
-struct Handle {
-    magic: u64,
-    instance: Instance,
+/// What fmi2Component (and fmi3Instance) points to.
+pub(crate) struct Handle {
+    pub(crate) magic: u64,
+    pub(crate) instance: Instance,
 }
 
-type StateBox = fmu_common::c_api::StateBox<Snapshot>;
+pub(crate) type StateBox = fmu_common::c_api::StateBox<Snapshot>;
 
 /// The instance behind a component pointer, or None for NULL. The magic number catches a
 /// live pointer of the wrong kind (an FMU state passed as the component); it cannot make a
@@ -39,7 +39,7 @@ type StateBox = fmu_common::c_api::StateBox<Snapshot>;
 ///
 /// # Safety
 /// `c` must be NULL or a pointer returned by `fmi2Instantiate` and not yet freed.
-unsafe fn instance<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
+pub(crate) unsafe fn instance<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
     if c.is_null() {
         return None;
     }
@@ -59,7 +59,7 @@ pub fn inject_panic(at: Option<&str>) {
 }
 
 #[cfg(feature = "panic-injection")]
-fn maybe_panic_named(name: &str) {
+pub(crate) fn maybe_panic_named(name: &str) {
     let hit = PANIC_AT.lock().unwrap_or_else(|e| e.into_inner()).as_deref() == Some(name);
     if hit {
         panic!("injected panic in {name}");
@@ -67,17 +67,17 @@ fn maybe_panic_named(name: &str) {
 }
 
 #[cfg(not(feature = "panic-injection"))]
-fn maybe_panic_named(_: &str) {}
+pub(crate) fn maybe_panic_named(_: &str) {}
 
-fn maybe_panic(f: Function) {
-    maybe_panic_named(f.c_name());
+fn maybe_panic(inst: &Instance, f: Function) {
+    maybe_panic_named(inst.fname(f));
 }
 
 /// Run `body` on the instance under the state machine, catching panics.
 ///
 /// # Safety
 /// As for [`instance`].
-unsafe fn call(c: fmi2Component, f: Function, body: impl FnOnce(&mut Instance) -> Result<Status, Failure>) -> fmi2Status {
+pub(crate) unsafe fn call(c: fmi2Component, f: Function, body: impl FnOnce(&mut Instance) -> Result<Status, Failure>) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe { call_fast(c, f, |_| None, body) }
 }
@@ -88,16 +88,22 @@ unsafe fn call(c: fmi2Component, f: Function, body: impl FnOnce(&mut Instance) -
 /// # Safety
 /// As for [`instance`].
 #[inline]
-unsafe fn call_fast(c: fmi2Component, f: Function, fast: impl FnOnce(&mut Instance) -> Option<Status>, body: impl FnOnce(&mut Instance) -> Result<Status, Failure>) -> fmi2Status {
+pub(crate) unsafe fn call_fast(
+    c: fmi2Component,
+    f: Function,
+    fast: impl FnOnce(&mut Instance) -> Option<Status>,
+    body: impl FnOnce(&mut Instance) -> Result<Status, Failure>,
+) -> fmi2Status {
     // SAFETY: forwarded contract.
     let Some(inst) = (unsafe { instance(c) }) else {
         return Status::Error as fmi2Status;
     };
+    let name = inst.fname(f);
     guarded(
         inst,
-        f.c_name(),
+        name,
         |inst| {
-            maybe_panic(f);
+            maybe_panic(inst, f);
             match fast(inst) {
                 Some(status) => Ok(status),
                 None => inst.run(f, body),
@@ -366,14 +372,14 @@ pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueRef
 
 /// # Safety
 /// As for `fmu_common::c_api::state_box`.
-unsafe fn state_box<'a>(s: fmi2FMUstate) -> Option<&'a mut StateBox> {
+pub(crate) unsafe fn state_box<'a>(s: fmi2FMUstate) -> Option<&'a mut StateBox> {
     // SAFETY: forwarded contract.
     unsafe { fmu_common::c_api::state_box(s, STATE_MAGIC) }
 }
 
 /// # Safety
 /// As for `fmu_common::c_api::store`.
-unsafe fn store(target: *mut fmi2FMUstate, snapshot: Snapshot) -> Result<Status, Failure> {
+pub(crate) unsafe fn store(target: *mut fmi2FMUstate, snapshot: Snapshot) -> Result<Status, Failure> {
     // SAFETY: forwarded contract.
     unsafe { fmu_common::c_api::store(target, snapshot, STATE_MAGIC) }
 }

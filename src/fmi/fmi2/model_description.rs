@@ -3,7 +3,8 @@
 //! The GUID is a 128-bit FNV-1a hash of the document written without it, so it changes
 //! exactly when the interface changes.
 
-use super::variables::{BaseType, Kind, Variable, ENUMERATIONS, VARIABLES};
+use crate::fmi::structure;
+use crate::fmi::variables::{BaseType, Kind, Variable, ENUMERATIONS, VARIABLES};
 #[cfg(test)]
 use crate::physics::continuous::NZ;
 use fmu_common::text::guid_of;
@@ -19,90 +20,14 @@ pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 /// numberOfEventIndicators, as text (checked against `continuous::NZ` by a test).
 const NZ_TEXT: &str = "8";
 
-use fmu_common::xml::{self, close, element, open, Unit};
-
-/// Units.
-const UNITS: &[Unit] = &[
-    ("kg", &[("kg", "1")], None),
-    ("m", &[("m", "1")], None),
-    ("m/s", &[("m", "1"), ("s", "-1")], None),
-    ("m/s2", &[("m", "1"), ("s", "-2")], None),
-    ("m3", &[("m", "3")], None),
-    ("s", &[("s", "1")], None),
-    ("Hz", &[("s", "-1")], None),
-    ("rad", &[("rad", "1")], Some(("deg", "57.29577951308232"))),
-    ("rad/s", &[("rad", "1"), ("s", "-1")], None),
-    ("kg.m2", &[("kg", "1"), ("m", "2")], None),
-    ("kg.m", &[("kg", "1"), ("m", "1")], None),
-    ("N", &[("kg", "1"), ("m", "1"), ("s", "-2")], None),
-    ("N/m", &[("kg", "1"), ("s", "-2")], None),
-    ("N.s/m", &[("kg", "1"), ("s", "-1")], None),
-    ("N.m", &[("kg", "1"), ("m", "2"), ("s", "-2")], None),
-    ("N.m/rad", &[("kg", "1"), ("m", "2"), ("s", "-2"), ("rad", "-1")], None),
-    ("N.m.s/rad", &[("kg", "1"), ("m", "2"), ("s", "-1"), ("rad", "-1")], None),
-    ("Pa", &[("kg", "1"), ("m", "-1"), ("s", "-2")], Some(("bar", "1e-05"))),
-    ("J", &[("kg", "1"), ("m", "2"), ("s", "-2")], None),
-    ("W", &[("kg", "1"), ("m", "2"), ("s", "-3")], None),
-    ("rad/s2", &[("rad", "1"), ("s", "-2")], None),
-    ("m2/s3", &[("m", "2"), ("s", "-3")], None),
-    ("m2/s4", &[("m", "2"), ("s", "-4")], None),
-    ("m4/s7", &[("m", "4"), ("s", "-7")], None),
-    ("m4/s8", &[("m", "4"), ("s", "-8")], None),
-    // s^-1.75 has no integer base-unit exponents in FMI 2.0: declared without BaseUnit
-    ("m/s1.75", &[], None),
-];
+use crate::fmi::variables::UNITS;
+use fmu_common::xml::{self, close, element, open};
 
 pub use fmu_common::status::LOG_CATEGORIES;
 
 /// 1-based index of continuous state `k`'s variable in ModelVariables.
 fn state_index(k: usize) -> usize {
-    VARIABLES.iter().position(|v| matches!(v.kind, Kind::RealState(i) if i == k)).expect("every state has its row") + 1
-}
-
-/// 1-based indices of the continuous states an output or derivative may depend on.
-fn state_dependencies(needs_ride: bool) -> Vec<usize> {
-    use crate::physics::continuous::{NX, X_RIDE};
-    (0..if needs_ride { NX } else { X_RIDE }).map(state_index).collect()
-}
-
-/// `dependencies` and `dependenciesKind` of one ModelStructure entry.
-fn dependency_lists(mut deps: Vec<usize>) -> (String, String) {
-    deps.sort_unstable();
-    deps.dedup();
-    let text = deps.iter().map(|d| d.to_string()).collect::<Vec<_>>().join(" ");
-    (text, vec!["dependent"; deps.len()].join(" "))
-}
-
-/// What the derivative of state `i` may depend on (`physics::continuous`): a position's
-/// derivative on its velocity; an acceleration, a power and a filter mode on the mechanical
-/// states and every input (and a mode on itself); an integral of a square on the modes of
-/// its filter.
-fn derivative_dependencies(i: usize, inputs: &[usize]) -> Vec<usize> {
-    use crate::physics::continuous::*;
-    let mechanical = || (X_Z..=X_VU).map(state_index).chain(inputs.iter().copied()).collect::<Vec<usize>>();
-    match i {
-        X_Z => vec![state_index(X_V)],
-        X_THETA => vec![state_index(X_OMEGA)],
-        X_ZU => vec![state_index(X_VU)],
-        X_V | X_OMEGA | X_VU | X_DISS | X_WEXT => mechanical(),
-        X_AW2 | X_AW4 => (X_RIDE..X_RIDE + 8).map(state_index).collect(),
-        X_AP2 => (X_RIDE + 8..X_AW2).map(state_index).collect(),
-        _ => {
-            // a filter mode: its own real and imaginary parts, and the hull acceleration
-            let mut d = mechanical();
-            let (start, complex) = RIDE_LAYOUT.iter().copied().find(|&(s, c)| s == i || (c && s + 1 == i)).expect("a ride state");
-            d.push(state_index(start));
-            if complex {
-                d.push(state_index(start + 1));
-            }
-            d
-        }
-    }
-}
-
-/// 1-based index of a variable in ModelVariables.
-fn index_of(name: &str) -> usize {
-    VARIABLES.iter().position(|v| v.name == name).expect("dependency names a variable of the table") + 1
+    structure::state_vr(k) + 1
 }
 
 fn write_variable(w: &mut Writer<Vec<u8>>, vr: usize, v: &Variable, flavour: Flavour) {
@@ -264,16 +189,11 @@ fn type_definitions(w: &mut Writer<Vec<u8>>) {
 
 fn model_structure(w: &mut Writer<Vec<u8>>) {
     open(w, "ModelStructure", &[]);
-    let inputs: Vec<usize> = VARIABLES.iter().enumerate().filter(|(_, v)| v.causality() == "input").map(|(k, _)| k + 1).collect();
     open(w, "Outputs", &[]);
     for (k, v) in VARIABLES.iter().enumerate() {
         if v.causality() == "output" {
             let index = (k + 1).to_string();
-            // the inputs the table names, and the states: the mechanical and energy ones, and
-            // the ride filters' for the ride outputs
-            let mut deps: Vec<usize> = v.depends_on.iter().map(|n| index_of(n)).collect();
-            deps.extend(state_dependencies(v.needs.ride));
-            let (deps_text, kinds) = dependency_lists(deps);
+            let (deps_text, kinds) = structure::dependency_lists(&structure::output_dependencies(v), 1);
             element(w, "Unknown", &[("index", &index), ("dependencies", &deps_text), ("dependenciesKind", &kinds)]);
         }
     }
@@ -282,17 +202,15 @@ fn model_structure(w: &mut Writer<Vec<u8>>) {
     for (k, v) in VARIABLES.iter().enumerate() {
         if let Kind::RealDerivative(i) = v.kind {
             let index = (k + 1).to_string();
-            let (deps_text, kinds) = dependency_lists(derivative_dependencies(i, &inputs));
+            let (deps_text, kinds) = structure::dependency_lists(&structure::derivative_dependencies(i), 1);
             element(w, "Unknown", &[("index", &index), ("dependencies", &deps_text), ("dependenciesKind", &kinds)]);
         }
     }
     close(w, "Derivatives");
     open(w, "InitialUnknowns", &[]);
-    for (k, v) in VARIABLES.iter().enumerate() {
-        if matches!(v.causality(), "output" | "calculatedParameter") || matches!(v.kind, Kind::RealState(_) | Kind::RealDerivative(_)) {
-            let index = (k + 1).to_string();
-            element(w, "Unknown", &[("index", &index)]);
-        }
+    for k in structure::initial_unknowns() {
+        let index = (k + 1).to_string();
+        element(w, "Unknown", &[("index", &index)]);
     }
     close(w, "InitialUnknowns");
     close(w, "ModelStructure");

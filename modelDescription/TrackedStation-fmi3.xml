@@ -1,0 +1,412 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="TrackedStation" instantiationToken="{ce8fb013-5969-01f5-4fb8-538e87a2170e}" description="Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas suspension (after Banerjee, Balamurugan and Krishnakumar, J. Terramechanics 53, 2014)" generationTool="TrackedStation build_fmu 0.1.0" version="0.1.0" variableNamingConvention="structured">
+  <ModelExchange modelIdentifier="TrackedStation" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
+  <CoSimulation modelIdentifier="TrackedStation" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
+  <UnitDefinitions>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="m3">
+      <BaseUnit m="3"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit rad="1" s="-1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="kg.m">
+      <BaseUnit kg="1" m="1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="bar" factor="1e-05"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit rad="1" s="-2"/>
+    </Unit>
+    <Unit name="m2/s3">
+      <BaseUnit m="2" s="-3"/>
+    </Unit>
+    <Unit name="m2/s4">
+      <BaseUnit m="2" s="-4"/>
+    </Unit>
+    <Unit name="m4/s7">
+      <BaseUnit m="4" s="-7"/>
+    </Unit>
+    <Unit name="m4/s8">
+      <BaseUnit m="4" s="-8"/>
+    </Unit>
+    <Unit name="m/s1.75">
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <EnumerationType name="Model">
+      <Item name="trailingArm" value="1" description="2-DOF model on the real trailing-arm kinematics"/>
+      <Item name="equivalentVertical" value="2" description="2-DOF quarter vehicle with the equivalent vertical spring"/>
+    </EnumerationType>
+    <EnumerationType name="Coupling">
+      <Item name="freeHull" value="1" description="hull vertical motion is a state"/>
+      <Item name="hullDriven" value="2" description="hull motion at the pivot is an input"/>
+    </EnumerationType>
+    <EnumerationType name="RoadProfile">
+      <Item name="input" value="0" description="road.zIn"/>
+      <Item name="sine" value="1" description="sine road"/>
+      <Item name="bump" value="2" description="(1 - cos) bump"/>
+      <Item name="random" value="3" description="ISO 8608 random road"/>
+      <Item name="halfRound" value="4" description="half-round obstacle of radius road.bumpHeight, met by the wheel&apos;s envelope"/>
+    </EnumerationType>
+    <EnumerationType name="SolverMethod">
+      <Item name="adaptive" value="1" description="error-controlled Dormand-Prince 5(4)"/>
+      <Item name="fixedStep" value="2" description="classical RK4 at solver.fixedStep"/>
+    </EnumerationType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="initialisation, steps, resets and state handling"/>
+    <Category name="logStatusWarning" description="messages with status fmi2Warning"/>
+    <Category name="logStatusDiscard" description="messages with status fmi2Discard (a step that could not be completed)"/>
+    <Category name="logStatusError" description="messages with status fmi2Error (refused calls, parameters and inputs)"/>
+    <Category name="logStatusFatal" description="messages with status fmi2Fatal"/>
+    <Category name="logAll" description="all of the above"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="10" tolerance="1e-06" stepSize="0.001"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="1000" description="simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="hull.mass" valueReference="0" description="sprung-mass share of this station" causality="parameter" variability="fixed" initial="exact" unit="kg" min="1.0" max="1000000.0" start="3700.0"/>
+    <Float64 name="wheel.mass" valueReference="1" description="road wheel with hub (point mass at the wheel centre)" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0.1" max="100000.0" start="180.0"/>
+    <Float64 name="wheel.radius" valueReference="2" description="road-wheel radius R" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10.0" start="0.35"/>
+    <Float64 name="arm.mass" valueReference="3" description="road-arm mass" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0.1" max="100000.0" start="90.0"/>
+    <Float64 name="arm.length" valueReference="4" description="pivot to wheel centre, L" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10.0" start="0.5"/>
+    <Float64 name="arm.cgDistance" valueReference="5" description="pivot to arm centre of mass, Lc" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10.0" start="0.25"/>
+    <Float64 name="arm.inertia" valueReference="6" description="arm moment of inertia about its centre of mass" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0.0001" max="100000.0" start="2.0"/>
+    <Float64 name="arm.bumpStopAngle" valueReference="7" description="arm angle below which the bump stop acts" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="-0.17453292519943295"/>
+    <Float64 name="arm.reboundStopAngle" valueReference="8" description="arm angle above which the rebound stop acts; also the HSU charging position" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="0.8726646259971648"/>
+    <Float64 name="stop.stiffness" valueReference="9" description="rubber stop stiffness on the arm angle" causality="parameter" variability="fixed" initial="exact" unit="N.m/rad" min="1.0" max="1000000000000.0" start="5000000.0"/>
+    <Float64 name="stop.damping" valueReference="10" description="rubber stop damping on the arm angle" causality="parameter" variability="fixed" initial="exact" unit="N.m.s/rad" min="0.0" max="1000000000.0" start="20000.0"/>
+    <Float64 name="hsu.crankRadius" valueReference="11" description="pivot to crank point B, r" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10.0" start="0.15"/>
+    <Float64 name="hsu.crankAngle" valueReference="12" description="angle of the crank PB from the arm, gamma" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="-1.5707963267948966"/>
+    <Float64 name="hsu.mountX" valueReference="13" description="HSU cylinder mount A, x from the pivot (forward)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-10.0" max="10.0" start="0.55"/>
+    <Float64 name="hsu.mountZ" valueReference="14" description="HSU cylinder mount A, z from the pivot (up)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-10.0" max="10.0" start="0.13"/>
+    <Float64 name="hsu.pistonDiameter" valueReference="15" description="piston diameter D" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="1.0" start="0.09"/>
+    <Float64 name="hsu.chargePressure" valueReference="16" description="absolute gas charging pressure at full rebound" causality="parameter" variability="fixed" initial="exact" unit="Pa" displayUnit="bar" min="1000.0" max="10000000000.0" start="11000000.0"/>
+    <Float64 name="hsu.chargeVolume" valueReference="17" description="gas volume at full rebound" causality="parameter" variability="fixed" initial="exact" unit="m3" min="1e-7" max="1.0" start="0.0012"/>
+    <Float64 name="hsu.polytropicIndex" valueReference="18" description="polytropic index n of the gas" causality="parameter" variability="fixed" initial="exact" min="1.0" max="2.0" start="1.4"/>
+    <Float64 name="hsu.atmosphericPressure" valueReference="19" description="atmospheric pressure acting on the piston&apos;s rod side" causality="parameter" variability="fixed" initial="exact" unit="Pa" displayUnit="bar" min="1000.0" max="1000000.0" start="101325.0"/>
+    <Float64 name="hsu.dampingBump" valueReference="20" description="equivalent viscous damping along the strut while it shortens" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0.0" max="1000000000.0" start="150000.0"/>
+    <Float64 name="hsu.dampingRebound" valueReference="21" description="equivalent viscous damping along the strut while it lengthens" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0.0" max="1000000000.0" start="150000.0"/>
+    <Float64 name="track.stiffness" valueReference="22" description="radial stiffness of road-wheel rubber and track pad" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="1.0" max="1000000000000.0" start="2000000.0"/>
+    <Float64 name="track.damping" valueReference="23" description="damping of road-wheel rubber and track pad" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0.0" max="1000000000.0" start="2000.0"/>
+    <Float64 name="g" valueReference="24" description="gravitational acceleration" causality="parameter" variability="fixed" initial="exact" unit="m/s2" min="0.1" max="100.0" start="9.80665"/>
+    <Enumeration name="model" valueReference="25" description="equations of motion: trailing arm or equivalent vertical spring" causality="parameter" variability="fixed" initial="exact" declaredType="Model" start="1"/>
+    <Enumeration name="coupling" valueReference="26" description="hull as a free mass, or hull motion given as input" causality="parameter" variability="fixed" initial="exact" declaredType="Coupling" start="1"/>
+    <Enumeration name="road.profile" valueReference="27" description="road excitation under the wheel" causality="parameter" variability="fixed" initial="exact" declaredType="RoadProfile" start="2"/>
+    <Float64 name="road.speed" valueReference="28" description="vehicle speed" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="0.0" max="200.0" start="5.0"/>
+    <Float64 name="road.start" valueReference="29" description="distance to the start of the profile" causality="parameter" variability="fixed" initial="exact" unit="m" min="-10000000.0" max="10000000.0" start="2.0"/>
+    <Float64 name="road.offset" valueReference="30" description="station position ahead of the vehicle reference point" causality="parameter" variability="fixed" initial="exact" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="road.amplitude" valueReference="31" description="sine road amplitude" causality="parameter" variability="fixed" initial="exact" unit="m" min="-10.0" max="10.0" start="0.05"/>
+    <Float64 name="road.wavelength" valueReference="32" description="sine road wavelength" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="1000000.0" start="5.0"/>
+    <Float64 name="road.bumpHeight" valueReference="33" description="height of the (1 - cos) bump" causality="parameter" variability="fixed" initial="exact" unit="m" min="-10.0" max="10.0" start="0.1"/>
+    <Float64 name="road.bumpLength" valueReference="34" description="length of the (1 - cos) bump" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="1000000.0" start="1.0"/>
+    <Int32 name="road.isoClass" valueReference="35" description="ISO 8608 road class of the random road, 1 to 8 = A to H" causality="parameter" variability="fixed" initial="exact" min="1" max="8" start="4"/>
+    <Int32 name="road.seed" valueReference="36" description="seed of the random road&apos;s phases (SplitMix64)" causality="parameter" variability="fixed" initial="exact" start="1"/>
+    <Float64 name="init.hullOffset" valueReference="37" description="initial hull displacement from equilibrium (the station moves with it)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    <Float64 name="init.hullVelocity" valueReference="38" description="initial hull velocity (the station moves with it)" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="-100.0" max="100.0" start="0.0"/>
+    <Enumeration name="solver.method" valueReference="39" description="integration method" causality="parameter" variability="fixed" initial="exact" declaredType="SolverMethod" start="1"/>
+    <Float64 name="solver.relTol" valueReference="40" description="relative tolerance of the adaptive solver when fmi2SetupExperiment gives none" causality="parameter" variability="fixed" initial="exact" min="1e-12" max="0.01" start="1e-6"/>
+    <Float64 name="solver.fixedStep" valueReference="41" description="step of the fixed-step RK4 solver" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-7" max="10.0" start="0.0001"/>
+    <Float64 name="road.zIn" valueReference="42" description="road height under the wheel when road.profile = input" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="road.dzIn" valueReference="43" description="rate of road.zIn (used by the contact damping)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="hull.zIn" valueReference="44" description="hull vertical displacement at the pivot when coupling = hullDriven" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="hull.vIn" valueReference="45" description="hull vertical velocity at the pivot when coupling = hullDriven" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="hull.aIn" valueReference="46" description="hull vertical acceleration at the pivot when coupling = hullDriven" causality="input" variability="continuous" unit="m/s2" start="0.0"/>
+    <Float64 name="static.armAngle" valueReference="47" description="static arm angle theta_s" causality="calculatedParameter" variability="fixed" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="static.gasPressure" valueReference="48" description="absolute gas pressure at theta_s" causality="calculatedParameter" variability="fixed" initial="calculated" unit="Pa" displayUnit="bar"/>
+    <Float64 name="static.wheelLoad" valueReference="49" description="static wheel load M g" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N"/>
+    <Float64 name="equiv.stiffness" valueReference="50" description="equivalent vertical wheel rate k_eq at theta_s" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N/m"/>
+    <Float64 name="equiv.dampingBump" valueReference="51" description="equivalent vertical damping in bump" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N.s/m"/>
+    <Float64 name="equiv.dampingRebound" valueReference="52" description="equivalent vertical damping in rebound" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N.s/m"/>
+    <Float64 name="equiv.naturalFrequency" valueReference="53" description="hull natural frequency of the equivalent model, sqrt(k_eq/Ms)/2pi" causality="calculatedParameter" variability="fixed" initial="calculated" unit="Hz"/>
+    <Float64 name="hull.z" valueReference="54" description="hull (sprung mass CG) vertical displacement from static" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="hull.v" valueReference="55" description="hull vertical velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="hull.a" valueReference="56" description="hull vertical acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="arm.angle" valueReference="57" description="arm angle theta" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="arm.angularVelocity" valueReference="58" description="arm angular velocity" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="wheel.z" valueReference="59" description="wheel centre vertical displacement from static" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="wheel.travel" valueReference="60" description="wheel centre relative to the hull from static, positive in bump" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="hsu.length" valueReference="61" description="strut length l" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="hsu.velocity" valueReference="62" description="strut velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="hsu.gasPressure" valueReference="63" description="absolute gas pressure" causality="output" variability="continuous" initial="calculated" unit="Pa" displayUnit="bar"/>
+    <Float64 name="hsu.gasVolume" valueReference="64" description="gas volume" causality="output" variability="continuous" initial="calculated" unit="m3"/>
+    <Float64 name="hsu.force" valueReference="65" description="strut force F_s (gas + damper), positive extending" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="hsu.wheelRate" valueReference="66" description="slope of the static vertical wheel-load curve at the current arm angle" causality="output" variability="continuous" initial="calculated" unit="N/m"/>
+    <Float64 name="track.force" valueReference="67" description="contact force on the wheel, upward" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Boolean name="track.inContact" valueReference="68" description="true while the contact force is positive" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="stop.torque" valueReference="69" description="stop torque on the arm, positive in the +theta sense" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="road.z" valueReference="70" description="road height actually applied" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="road.dz" valueReference="71" description="road rate actually applied" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="hull.force" valueReference="72" description="vertical load of the station on the hull at the pivot" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="hull.forceX" valueReference="73" description="horizontal load of the station on the hull at the pivot" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="hull.moment" valueReference="74" description="moment of the station on the hull about the pivot, nose-up positive" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="ride.aw" valueReference="75" description="hull acceleration weighted with ISO 2631-1 Wk" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="ride.awRms" valueReference="76" description="running r.m.s. of ride.aw since the start" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="ride.vdv" valueReference="77" description="vibration dose value of ride.aw since the start" causality="output" variability="continuous" initial="calculated" unit="m/s1.75"/>
+    <Float64 name="ride.absorbedPower" valueReference="78" description="vertical absorbed power (6-watt criterion), running mean since the start" causality="output" variability="continuous" initial="calculated" unit="W"/>
+    <Float64 name="energy.mechanical" valueReference="79" description="kinetic + gravity + gas + contact + stop energy" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="energy.dissipated" valueReference="80" description="work dissipated by the damper, the contact and the stops" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="energy.externalWork" valueReference="81" description="work done on the station by the road (and in hullDriven by the hull)" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="state.hull.z" valueReference="82" description="hull displacement from static (held in hullDriven, where hull.zIn is used)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="state.hull.v" valueReference="83" description="hull velocity (held in hullDriven, where hull.vIn is used)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="state.arm.angle" valueReference="84" description="arm angle theta (trailingArm; held at the static angle in equivalentVertical)" causality="local" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="state.arm.angularVelocity" valueReference="85" description="arm angular velocity (trailingArm; held at 0 in equivalentVertical)" causality="local" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="state.unsprung.z" valueReference="86" description="unsprung displacement z_u (equivalentVertical; held at 0 in trailingArm)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="state.unsprung.v" valueReference="87" description="unsprung velocity (equivalentVertical; held at 0 in trailingArm)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="state.energy.dissipated" valueReference="88" description="work dissipated by the damper, the contact and the stops" causality="local" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="state.energy.externalWork" valueReference="89" description="work done on the station by the road and, in hullDriven, the hull" causality="local" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="state.ride.wk1.re" valueReference="90" description="Wk filter, mode of the a-v transition H_t, real part" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="state.ride.wk1.im" valueReference="91" description="Wk filter, mode of H_t, imaginary part" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="state.ride.wk2.re" valueReference="92" description="Wk filter, mode of the upward step H_s, real part" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="state.ride.wk2.im" valueReference="93" description="Wk filter, mode of H_s, imaginary part" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="state.ride.wk3.re" valueReference="94" description="Wk filter, mode of the high-pass band limit H_h, real part" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="state.ride.wk3.im" valueReference="95" description="Wk filter, mode of H_h, imaginary part" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="state.ride.wk4.re" valueReference="96" description="Wk filter, mode of the low-pass band limit H_l (100 Hz), real part" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="state.ride.wk4.im" valueReference="97" description="Wk filter, mode of H_l, imaginary part" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="state.ride.ap1" valueReference="98" description="absorbed-power filter, real mode (s + 63)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="state.ride.ap2.re" valueReference="99" description="absorbed-power filter, mode of s^2 + 24 s + 750, real part" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="state.ride.ap2.im" valueReference="100" description="absorbed-power filter, mode of s^2 + 24 s + 750, imaginary part" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="state.ride.aw2Integral" valueReference="101" description="integral of ride.aw squared" causality="local" variability="continuous" initial="calculated" unit="m2/s3"/>
+    <Float64 name="state.ride.aw4Integral" valueReference="102" description="integral of ride.aw to the fourth power" causality="local" variability="continuous" initial="calculated" unit="m4/s7"/>
+    <Float64 name="state.ride.ap2Integral" valueReference="103" description="integral of the absorbed-power filter&apos;s output squared" causality="local" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="hull.force0" valueReference="104" description="hull.force at zero pivot acceleration: hull.force = hull.force0 + hull.forceSlope * hull.aIn (no direct feedthrough)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="hull.forceX0" valueReference="105" description="hull.forceX at zero pivot acceleration" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="hull.moment0" valueReference="106" description="hull.moment at zero pivot acceleration" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="hull.forceSlope" valueReference="107" description="derivative of hull.force with respect to the pivot&apos;s vertical acceleration (the arm and wheel inertia the hull feels)" causality="output" variability="continuous" initial="calculated" unit="kg"/>
+    <Float64 name="hull.forceXSlope" valueReference="108" description="derivative of hull.forceX with respect to the pivot&apos;s vertical acceleration" causality="output" variability="continuous" initial="calculated" unit="kg"/>
+    <Float64 name="hull.momentSlope" valueReference="109" description="derivative of hull.moment with respect to the pivot&apos;s vertical acceleration (0: the moment is the strut&apos;s and the stop&apos;s)" causality="output" variability="continuous" initial="calculated" unit="kg.m"/>
+    <Float64 name="road.rmsElevation" valueReference="110" description="random road: RMS elevation of its wavelengths up to 60 ft (18.288 m); &gt; 0 rescales the ISO 8608 spectrum to it and road.isoClass is ignored; 0 keeps the class" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="10.0" start="0.0"/>
+    <Boolean name="wheel.envelope" valueReference="111" description="the contact follows the geometric envelope of the road wheel (a disc of radius wheel.radius) over the profile rather than the point under its centre; halfRound always uses it" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="der(state.hull.z)" valueReference="112" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="82"/>
+    <Float64 name="der(state.hull.v)" valueReference="113" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="83"/>
+    <Float64 name="der(state.arm.angle)" valueReference="114" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="84"/>
+    <Float64 name="der(state.arm.angularVelocity)" valueReference="115" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="85"/>
+    <Float64 name="der(state.unsprung.z)" valueReference="116" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="86"/>
+    <Float64 name="der(state.unsprung.v)" valueReference="117" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="87"/>
+    <Float64 name="der(state.energy.dissipated)" valueReference="118" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated" unit="W" derivative="88"/>
+    <Float64 name="der(state.energy.externalWork)" valueReference="119" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated" unit="W" derivative="89"/>
+    <Float64 name="der(state.ride.wk1.re)" valueReference="120" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="90"/>
+    <Float64 name="der(state.ride.wk1.im)" valueReference="121" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="91"/>
+    <Float64 name="der(state.ride.wk2.re)" valueReference="122" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="92"/>
+    <Float64 name="der(state.ride.wk2.im)" valueReference="123" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="93"/>
+    <Float64 name="der(state.ride.wk3.re)" valueReference="124" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="94"/>
+    <Float64 name="der(state.ride.wk3.im)" valueReference="125" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="95"/>
+    <Float64 name="der(state.ride.wk4.re)" valueReference="126" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="96"/>
+    <Float64 name="der(state.ride.wk4.im)" valueReference="127" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="97"/>
+    <Float64 name="der(state.ride.ap1)" valueReference="128" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="98"/>
+    <Float64 name="der(state.ride.ap2.re)" valueReference="129" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="99"/>
+    <Float64 name="der(state.ride.ap2.im)" valueReference="130" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="100"/>
+    <Float64 name="der(state.ride.aw2Integral)" valueReference="131" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated" unit="m2/s4" derivative="101"/>
+    <Float64 name="der(state.ride.aw4Integral)" valueReference="132" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated" unit="m4/s8" derivative="102"/>
+    <Float64 name="der(state.ride.ap2Integral)" valueReference="133" description="derivative of the continuous state" causality="local" variability="continuous" initial="calculated" unit="W" derivative="103"/>
+    <Float64 name="eventIndicator.contact" valueReference="1001" description="event indicator: contact engaged while &gt; 0" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator.contactLaw" valueReference="1002" description="event indicator: contact law not clipped while &gt; 0" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator.bumpStop" valueReference="1003" description="event indicator: bump stop engaged while &gt; 0" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator.bumpStopLaw" valueReference="1004" description="event indicator: bump stop law not clipped while &gt; 0" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator.reboundStop" valueReference="1005" description="event indicator: rebound stop engaged while &gt; 0" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator.reboundStopLaw" valueReference="1006" description="event indicator: rebound stop law not clipped while &gt; 0" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator.damperBump" valueReference="1007" description="event indicator: damper in bump while &gt; 0" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator.gasVolume" valueReference="1008" description="event indicator: gas volume above its floor while &gt; 0" causality="local" variability="continuous" initial="calculated"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="54" dependencies="44 82 83 84 85 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="55" dependencies="45 82 83 84 85 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="56" dependencies="42 43 44 45 46 82 83 84 85 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="57" dependencies="82 83 84 85 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="58" dependencies="82 83 84 85 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="59" dependencies="44 82 83 84 85 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="60" dependencies="44 82 83 84 85 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="61" dependencies="82 83 84 85 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="62" dependencies="82 83 84 85 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="63" dependencies="82 83 84 85 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="64" dependencies="82 83 84 85 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="65" dependencies="82 83 84 85 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="66" dependencies="82 83 84 85 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="67" dependencies="42 43 44 45 82 83 84 85 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="68" dependencies="42 43 44 45 82 83 84 85 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="69" dependencies="82 83 84 85 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="70" dependencies="42 82 83 84 85 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="71" dependencies="42 43 82 83 84 85 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="72" dependencies="42 43 44 45 46 82 83 84 85 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="73" dependencies="42 43 44 45 46 82 83 84 85 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="74" dependencies="42 43 44 45 46 82 83 84 85 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="75" dependencies="82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="76" dependencies="82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="77" dependencies="82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="78" dependencies="82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="79" dependencies="42 43 44 45 82 83 84 85 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="80" dependencies="82 83 84 85 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="81" dependencies="82 83 84 85 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="104" dependencies="42 43 44 45 82 83 84 85 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="105" dependencies="42 43 44 45 82 83 84 85 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="106" dependencies="42 43 44 45 82 83 84 85 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="107" dependencies="82 83 84 85 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="108" dependencies="82 83 84 85 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="109" dependencies="82 83 84 85 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="112" dependencies="83" dependenciesKind="dependent"/>
+    <ContinuousStateDerivative valueReference="113" dependencies="42 43 44 45 46 82 83 84 85 86 87" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="114" dependencies="85" dependenciesKind="dependent"/>
+    <ContinuousStateDerivative valueReference="115" dependencies="42 43 44 45 46 82 83 84 85 86 87" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="116" dependencies="87" dependenciesKind="dependent"/>
+    <ContinuousStateDerivative valueReference="117" dependencies="42 43 44 45 46 82 83 84 85 86 87" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="118" dependencies="42 43 44 45 46 82 83 84 85 86 87" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="119" dependencies="42 43 44 45 46 82 83 84 85 86 87" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="120" dependencies="42 43 44 45 46 82 83 84 85 86 87 90 91" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="121" dependencies="42 43 44 45 46 82 83 84 85 86 87 90 91" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="122" dependencies="42 43 44 45 46 82 83 84 85 86 87 92 93" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="123" dependencies="42 43 44 45 46 82 83 84 85 86 87 92 93" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="124" dependencies="42 43 44 45 46 82 83 84 85 86 87 94 95" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="125" dependencies="42 43 44 45 46 82 83 84 85 86 87 94 95" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="126" dependencies="42 43 44 45 46 82 83 84 85 86 87 96 97" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="127" dependencies="42 43 44 45 46 82 83 84 85 86 87 96 97" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="128" dependencies="42 43 44 45 46 82 83 84 85 86 87 98" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="129" dependencies="42 43 44 45 46 82 83 84 85 86 87 99 100" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="130" dependencies="42 43 44 45 46 82 83 84 85 86 87 99 100" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="131" dependencies="90 91 92 93 94 95 96 97" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="132" dependencies="90 91 92 93 94 95 96 97" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="133" dependencies="98 99 100" dependenciesKind="dependent dependent dependent"/>
+    <InitialUnknown valueReference="47"/>
+    <InitialUnknown valueReference="48"/>
+    <InitialUnknown valueReference="49"/>
+    <InitialUnknown valueReference="50"/>
+    <InitialUnknown valueReference="51"/>
+    <InitialUnknown valueReference="52"/>
+    <InitialUnknown valueReference="53"/>
+    <InitialUnknown valueReference="54"/>
+    <InitialUnknown valueReference="55"/>
+    <InitialUnknown valueReference="56"/>
+    <InitialUnknown valueReference="57"/>
+    <InitialUnknown valueReference="58"/>
+    <InitialUnknown valueReference="59"/>
+    <InitialUnknown valueReference="60"/>
+    <InitialUnknown valueReference="61"/>
+    <InitialUnknown valueReference="62"/>
+    <InitialUnknown valueReference="63"/>
+    <InitialUnknown valueReference="64"/>
+    <InitialUnknown valueReference="65"/>
+    <InitialUnknown valueReference="66"/>
+    <InitialUnknown valueReference="67"/>
+    <InitialUnknown valueReference="68"/>
+    <InitialUnknown valueReference="69"/>
+    <InitialUnknown valueReference="70"/>
+    <InitialUnknown valueReference="71"/>
+    <InitialUnknown valueReference="72"/>
+    <InitialUnknown valueReference="73"/>
+    <InitialUnknown valueReference="74"/>
+    <InitialUnknown valueReference="75"/>
+    <InitialUnknown valueReference="76"/>
+    <InitialUnknown valueReference="77"/>
+    <InitialUnknown valueReference="78"/>
+    <InitialUnknown valueReference="79"/>
+    <InitialUnknown valueReference="80"/>
+    <InitialUnknown valueReference="81"/>
+    <InitialUnknown valueReference="82"/>
+    <InitialUnknown valueReference="83"/>
+    <InitialUnknown valueReference="84"/>
+    <InitialUnknown valueReference="85"/>
+    <InitialUnknown valueReference="86"/>
+    <InitialUnknown valueReference="87"/>
+    <InitialUnknown valueReference="88"/>
+    <InitialUnknown valueReference="89"/>
+    <InitialUnknown valueReference="90"/>
+    <InitialUnknown valueReference="91"/>
+    <InitialUnknown valueReference="92"/>
+    <InitialUnknown valueReference="93"/>
+    <InitialUnknown valueReference="94"/>
+    <InitialUnknown valueReference="95"/>
+    <InitialUnknown valueReference="96"/>
+    <InitialUnknown valueReference="97"/>
+    <InitialUnknown valueReference="98"/>
+    <InitialUnknown valueReference="99"/>
+    <InitialUnknown valueReference="100"/>
+    <InitialUnknown valueReference="101"/>
+    <InitialUnknown valueReference="102"/>
+    <InitialUnknown valueReference="103"/>
+    <InitialUnknown valueReference="104"/>
+    <InitialUnknown valueReference="105"/>
+    <InitialUnknown valueReference="106"/>
+    <InitialUnknown valueReference="107"/>
+    <InitialUnknown valueReference="108"/>
+    <InitialUnknown valueReference="109"/>
+    <InitialUnknown valueReference="112"/>
+    <InitialUnknown valueReference="113"/>
+    <InitialUnknown valueReference="114"/>
+    <InitialUnknown valueReference="115"/>
+    <InitialUnknown valueReference="116"/>
+    <InitialUnknown valueReference="117"/>
+    <InitialUnknown valueReference="118"/>
+    <InitialUnknown valueReference="119"/>
+    <InitialUnknown valueReference="120"/>
+    <InitialUnknown valueReference="121"/>
+    <InitialUnknown valueReference="122"/>
+    <InitialUnknown valueReference="123"/>
+    <InitialUnknown valueReference="124"/>
+    <InitialUnknown valueReference="125"/>
+    <InitialUnknown valueReference="126"/>
+    <InitialUnknown valueReference="127"/>
+    <InitialUnknown valueReference="128"/>
+    <InitialUnknown valueReference="129"/>
+    <InitialUnknown valueReference="130"/>
+    <InitialUnknown valueReference="131"/>
+    <InitialUnknown valueReference="132"/>
+    <InitialUnknown valueReference="133"/>
+    <EventIndicator valueReference="1001"/>
+    <EventIndicator valueReference="1002"/>
+    <EventIndicator valueReference="1003"/>
+    <EventIndicator valueReference="1004"/>
+    <EventIndicator valueReference="1005"/>
+    <EventIndicator valueReference="1006"/>
+    <EventIndicator valueReference="1007"/>
+    <EventIndicator valueReference="1008"/>
+  </ModelStructure>
+</fmiModelDescription>
