@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The multi-platform release (docs/platforms.md), installing what it needs:
 #   dist/TrackedStation.fmu        binaries/linux64 (x86_64, glibc >= 2.17) and binaries/win64
-#   dist/TrackedHull.fmu           the same platforms
+#   dist/TrackedStation-fmi3.fmu   FMI 3.0: the same binaries (x86_64-linux, x86_64-windows) and
+#                                  aarch64-linux, a folder FMI 2.0 does not have
+#   dist/TrackedHull.fmu           the same platforms as TrackedStation.fmu
 #   dist/debug/                    their debug information
 #   dist/aarch64-linux/            an aarch64 Linux build, for the cross-platform tests only
 #
@@ -82,7 +84,7 @@ build() {
     --target x86_64-unknown-linux-gnu.2.17 --target-dir target/portable
   say "win64: $WIN_TARGET with mingw-w64"
   cross "$WIN_TARGET" build --quiet --release --lib -p tracked_station -p tracked_hull_fmu
-  say "aarch64 Linux: $ARM_TARGET (tests only)"
+  say "aarch64 Linux: $ARM_TARGET (the FMI 3.0 FMU, and the tests)"
   cross "$ARM_TARGET" build --quiet --release --lib -p tracked_station -p tracked_hull_fmu
   mkdir -p dist/aarch64-linux
   aarch64-linux-gnu-objcopy --strip-all "$CROSS_DIR/$ARM_TARGET/release/libtracked_station.so" dist/aarch64-linux/TrackedStation.so
@@ -91,6 +93,7 @@ build() {
   cargo run --release --quiet -p build_fmu -- \
     --binary linux64="$portable/libtracked_station.so" \
     --binary win64="$CROSS_DIR/$WIN_TARGET/release/tracked_station.dll" \
+    --binary aarch64-linux="$CROSS_DIR/$ARM_TARGET/release/libtracked_station.so" \
     --binary TrackedHull:linux64="$portable/libtracked_hull_fmu.so" \
     --binary TrackedHull:win64="$CROSS_DIR/$WIN_TARGET/release/tracked_hull_fmu.dll"
 }

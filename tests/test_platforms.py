@@ -187,6 +187,8 @@ class Script:
             name = key.replace("__", ".")
             if self.types[name] == "Real":
                 self.lines.append(f"setr {self.vr[name]} {bits(value)}")
+            elif self.types[name] == "Enumeration":
+                self.lines.append(f"sete {self.vr[name]} {int(value)}")
             else:
                 self.lines.append(f"seti {self.vr[name]} {int(value)}")
         self.lines.append(f"outputs {len(self.outputs)} " + " ".join(map(str, self.outputs)))
@@ -260,16 +262,18 @@ def scenarios(md) -> dict:
     return out
 
 
-def run_everywhere(binaries, name, script) -> dict:
+def run_everywhere(binaries, name, script, fmi3=False, platforms=("linux64", "win64", "aarch64")) -> dict:
+    """The harness's report of the script on each platform, through the FMI 2.0 functions or,
+    with `fmi3`, the FMI 3.0 ones of the library in `binaries`."""
     md = read_model_description(str(FMU))
     path = WORK / f"{name}.script"
     path.write_text(script.text())
     reports = {}
-    for platform in ["linux64", "win64", "aarch64"]:
+    for platform in platforms:
         exe = binaries["harness"][platform]
-        report = WORK / f"{name}.{platform}.report"
+        report = WORK / f"{name}.{platform}{'.fmi3' if fmi3 else ''}.report"
         report.unlink(missing_ok=True)
-        args = [str(exe), str(binaries[platform]), md.guid, str(path), str(report)]
+        args = [str(exe), str(binaries[platform]), md.guid, str(path), str(report)] + (["fmi3"] if fmi3 else [])
         if platform == "win64":
             # Wine maps the Unix file system to Z:, so the paths can stay as they are
             args = ["wine", *args]
@@ -315,6 +319,52 @@ def test_every_output_is_bit_identical_on_linux64_win64_and_aarch64(binaries, na
         assert all(ln.startswith(b"step 0 0 ") for ln in steps), "a step did not return fmi2OK"
     for platform in ["win64", "aarch64"]:
         assert reports[platform] == reference, f"{platform} differs from linux64 in {name}: " + first_difference(reference, reports[platform], script.outputs, names)
+
+
+FMU3 = ROOT / "dist" / "TrackedStation-fmi3.fmu"
+FMI3_FOLDERS = {"linux64": ("x86_64-linux", "TrackedStation.so"), "win64": ("x86_64-windows", "TrackedStation.dll"), "aarch64": ("aarch64-linux", "TrackedStation.so")}
+
+
+@pytest.fixture(scope="module")
+def binaries3(binaries) -> dict:
+    """The FMI 3.0 FMU's three binaries unpacked, with the same harness."""
+    need(FMU3.exists(), f"{FMU3} is missing")
+    z = zipfile.ZipFile(FMU3)
+    out = {"harness": binaries["harness"]}
+    for platform, (folder, name) in FMI3_FOLDERS.items():
+        need(f"binaries/{folder}/{name}" in z.namelist(), f"{FMU3} has no {folder} binary (the quick-start build)")
+        path = WORK / "fmi3" / folder / name
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_bytes(z.read(f"binaries/{folder}/{name}"))
+        out[platform] = path
+    return out
+
+
+def test_the_fmi3_fmu_carries_three_platforms_and_validates(binaries3):
+    venv = ROOT / ".venv" / "bin" / "fmpy"
+    fmpy = str(venv) if venv.exists() else "fmpy"
+    validate = subprocess.run([fmpy, "validate", str(FMU3)], capture_output=True, text=True)
+    assert validate.returncode == 0 and "no problems found" in validate.stdout.lower(), validate.stdout + validate.stderr
+    objdump = shutil.which("x86_64-w64-mingw32-objdump")
+    need(objdump is not None, "x86_64-w64-mingw32-objdump is not installed")
+    listing = subprocess.run([objdump, "-p", str(binaries3["win64"])], capture_output=True, text=True, check=True).stdout
+    assert len(set(re.findall(r"\]\s+(fmi3\w+)", listing))) == 75, "the DLL exports every function of fmi3Functions.h"
+    header = subprocess.run(["file", str(binaries3["aarch64"])], capture_output=True, text=True).stdout if shutil.which("file") else "ARM aarch64"
+    assert "aarch64" in header, header
+
+
+@pytest.mark.parametrize("name", ["bump", "sine", "random_rk4", "hull_driven", "equivalent", "discard_recovery"])
+def test_fmi3_outputs_are_the_fmi2_bits_on_every_platform(binaries, binaries3, name):
+    """The FMI 3.0 FMU's binaries, driven through the FMI 3.0 functions on each platform, give
+    the report that the FMI 2.0 functions give natively: every status and every bit."""
+    md = read_model_description(str(FMU))
+    script = scenarios(md)[name]
+    reference = run_everywhere(binaries, name, script, platforms=("linux64",))["linux64"]
+    reports = run_everywhere(binaries3, name, script, fmi3=True)
+    names = {v.valueReference: v.name for v in md.modelVariables if v.type == "Real"}
+    assert sum(ln.startswith(b"step ") for ln in reference.split(b"\n")) >= 1000
+    for platform, report in reports.items():
+        assert report == reference, f"FMI 3.0 on {platform} differs from FMI 2.0 in {name}: " + first_difference(reference, report, script.outputs, names)
 
 
 def test_release_hull_fmu_carries_both_binaries_with_the_stations_host_needs():

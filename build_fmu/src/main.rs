@@ -162,7 +162,8 @@ fn main() {
                 continue;
             };
             let file = format!("{}.{}", model.name, platform.ext);
-            let debug = format!("{file}.debug");
+            // aarch64's TrackedStation.so must not overwrite x86_64's debug information
+            let debug = if platform.fmi2.is_some() { format!("{file}.debug") } else { format!("{file}.{key}.debug") };
             let bytes = strip(platform.objcopy, path, &debug_dir.join(&debug), &dist);
             eprintln!("build_fmu: {}: binaries/{folder}/{file}: {} bytes (debug information in dist/debug/{debug})", model.fmu, bytes.len());
             entries.push((format!("binaries/{folder}/{file}"), bytes, 0o755));

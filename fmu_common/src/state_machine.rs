@@ -154,7 +154,8 @@ impl Function {
             SetTime => EVT | CT,
             GetEventIndicators | GetContinuousStates => INIT | EVT | CT | TERM | ERR,
             GetDerivatives => EVT | CT | TERM | ERR,
-            GetNominalsOfContinuousStates | GetNumberOfContinuousStates | GetNumberOfEventIndicators => INS | EVT | CT | TERM | ERR,
+            GetNominalsOfContinuousStates => INS | EVT | CT | TERM | ERR,
+            GetNumberOfContinuousStates | GetNumberOfEventIndicators => INS | INIT | EVT | CT | TERM | ERR,
             EvaluateDiscreteStates => EVT | CT,
             NotOffered(_) => INS | INIT | DONE | PROG | FAIL | CANC | TERM | ERR | EVT | CT,
         }
@@ -186,6 +187,18 @@ impl Function {
 
     pub fn allows(self, state: State) -> bool {
         self.allowed() & state as u16 != 0
+    }
+
+    /// As `allows`, under a version's rules. They differ in one place: after an error FMI 2.0
+    /// still allows the getters and the FMU-state functions (§2.1.3), FMI 3.0 only restoring
+    /// a state, freeing, resetting (§2.2.3, fmi3Error) and, harmless, logging and freeing a
+    /// saved state. (A function of a feature not offered says so in every state.)
+    pub fn allows_in(self, state: State, standard: Standard) -> bool {
+        use Function::*;
+        match (standard, state) {
+            (Standard::Fmi3, State::Error) => matches!(self, SetFMUstate | FreeFMUstate | FreeInstance | Reset | SetDebugLogging | NotOffered(_)),
+            _ => self.allows(state),
+        }
     }
 
     /// The C name, for messages (static: the hot path must not allocate).

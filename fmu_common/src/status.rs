@@ -197,7 +197,7 @@ pub fn run<M: Machine, T>(m: &mut M, f: Function, body: impl FnOnce(&mut M) -> R
         let msg = format!("{}: a {} function, called on a {} instance", f.c_name_in(m.standard()), i.name(), m.interface().name());
         return refuse(m, msg);
     }
-    if !f.allows(m.state()) {
+    if !f.allows_in(m.state(), m.standard()) {
         let msg = format!("{}: illegal call in state {:?}", f.c_name_in(m.standard()), m.state());
         return refuse(m, msg);
     }

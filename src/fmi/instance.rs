@@ -597,7 +597,7 @@ impl Instance {
     /// integrals), in a state that allows it; None otherwise (the general path).
     #[inline]
     pub fn get_real_fast(&self, vrs: &[u32], values: &mut [f64]) -> Option<Status> {
-        if !Function::GetReal.allows(self.core.state) || self.core.inputs_changed || self.core.continuous.is_some() {
+        if !Function::GetReal.allows_in(self.core.state, self.standard) || self.core.inputs_changed || self.core.continuous.is_some() {
             return None;
         }
         let st = self.core.station.as_ref()?;
