@@ -1,0 +1,224 @@
+//! The FMI 3.0 C ABI in process, for what the fmpy tests (tests/test_fmi3.py) and the
+//! state-machine harness (tests/fmi3/state_machine.c) do not reach: the description's own
+//! variables (`time`, the event indicators) against the model-exchange functions, Boolean
+//! reads longer than the ABI's block, Int64 values outside Int32, FMU states moved between
+//! the two ABIs, and the model-exchange loop against FMI 2.0's, bit for bit.
+
+#![allow(clippy::missing_safety_doc)]
+
+mod common;
+
+use common::{vr, Fmu, ERROR, OK};
+use std::ffi::{c_char, c_void, CStr, CString};
+use std::sync::Mutex;
+use tracked_station::fmi::fmi2::ffi::*;
+use tracked_station::fmi::fmi2::model_description::guid;
+use tracked_station::fmi::fmi3::ffi::*;
+use tracked_station::fmi::fmi3::model_description::{INDICATOR_VR, TIME_VR};
+
+type Log = Mutex<Vec<String>>;
+
+unsafe extern "C" fn record(env: *mut c_void, _status: fmi3Status, _category: *const c_char, message: *const c_char) {
+    let log = unsafe { &*(env as *const Log) };
+    log.lock().unwrap().push(unsafe { CStr::from_ptr(message) }.to_string_lossy().into_owned());
+}
+
+struct Fmu3 {
+    c: fmi3Instance,
+    log: Box<Log>,
+}
+
+impl Fmu3 {
+    fn new(model_exchange: bool) -> Fmu3 {
+        let log: Box<Log> = Box::new(Mutex::new(vec![]));
+        let env = &*log as *const Log as *mut c_void;
+        let name = CString::new("fmi3").unwrap();
+        let token = CString::new(guid()).unwrap();
+        let c = unsafe {
+            if model_exchange {
+                fmi3InstantiateModelExchange(name.as_ptr(), token.as_ptr(), std::ptr::null(), false, true, env, Some(record))
+            } else {
+                fmi3InstantiateCoSimulation(name.as_ptr(), token.as_ptr(), std::ptr::null(), false, true, false, false, std::ptr::null(), 0, env, Some(record), None)
+            }
+        };
+        assert!(!c.is_null());
+        Fmu3 { c, log }
+    }
+
+    fn last(&self) -> String {
+        self.log.lock().unwrap().last().cloned().unwrap_or_default()
+    }
+
+    fn reals(&self, vrs: &[u32]) -> (i32, Vec<f64>) {
+        let mut v = vec![0.0; vrs.len()];
+        let s = unsafe { fmi3GetFloat64(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr(), v.len()) };
+        (s, v)
+    }
+
+    fn init(&self) {
+        assert_eq!(unsafe { fmi3EnterInitializationMode(self.c, false, 0.0, 0.0, false, 0.0) }, OK);
+        assert_eq!(unsafe { fmi3ExitInitializationMode(self.c) }, OK);
+    }
+
+    fn update(&self) -> (bool, Option<f64>) {
+        let (mut a, mut terminate, mut n, mut v, mut defined, mut next) = (true, true, true, true, false, 0.0);
+        assert_eq!(unsafe { fmi3UpdateDiscreteStates(self.c, &mut a, &mut terminate, &mut n, &mut v, &mut defined, &mut next) }, OK);
+        assert!(!a && !n && !v);
+        (terminate, defined.then_some(next))
+    }
+}
+
+impl Drop for Fmu3 {
+    fn drop(&mut self) {
+        unsafe { fmi3FreeInstance(self.c) };
+    }
+}
+
+/// `time` reads the instance's time and the `eventIndicator.*` variables read what
+/// fmi3GetEventIndicators gives, in model exchange; in co-simulation the indicators are
+/// refused by name.
+#[test]
+fn time_and_the_event_indicators_read_as_variables() {
+    let f = Fmu3::new(true);
+    f.init();
+    f.update();
+    assert_eq!(unsafe { fmi3EnterContinuousTimeMode(f.c) }, OK);
+    let (mut nx, mut nz) = (0usize, 0usize);
+    assert_eq!(unsafe { fmi3GetNumberOfContinuousStates(f.c, &mut nx) }, OK);
+    assert_eq!(unsafe { fmi3GetNumberOfEventIndicators(f.c, &mut nz) }, OK);
+    assert_eq!((nx, nz), (22, 8));
+    assert_eq!(unsafe { fmi3SetTime(f.c, 0.25) }, OK);
+    let mut z = [0.0; 8];
+    assert_eq!(unsafe { fmi3GetEventIndicators(f.c, z.as_mut_ptr(), 8) }, OK);
+    let vrs: Vec<u32> = std::iter::once(TIME_VR).chain((0..8).map(|k| INDICATOR_VR + k)).chain([vr("hull.mass")]).collect();
+    let (s, v) = f.reals(&vrs);
+    assert_eq!(s, OK, "{}", f.last());
+    assert_eq!(v[0], 0.25);
+    assert_eq!(&v[1..9], &z[..]);
+    assert_eq!(v[9], tracked_station::physics::Params::default().hull_mass, "a table variable beside them");
+    assert!(z.iter().all(|x| x.is_finite()) && z[0] > 0.0, "resting on the ground: the contact is engaged {z:?}");
+    // co-simulation: time reads, the indicators are model exchange's
+    let g = Fmu3::new(false);
+    g.init();
+    let (s, v) = g.reals(&[TIME_VR]);
+    assert_eq!((s, v[0]), (OK, 0.0));
+    assert_eq!(g.reals(&[INDICATOR_VR]).0, ERROR);
+    assert!(g.last().contains("eventIndicator.contact") && g.last().contains("model exchange"), "{}", g.last());
+}
+
+/// fmi3GetBoolean reads through FMI 2.0's integers a block of 32 at a time: a read of 70
+/// gives the FMI 2.0 value at every position; fmi3SetInt64 refuses a value outside Int32 by
+/// name, and stores nothing.
+#[test]
+fn booleans_in_blocks_and_int64_beyond_int32() {
+    let f = Fmu3::new(false);
+    f.init();
+    let mut h = [false; 1];
+    let (b, z) = (vr("track.inContact"), vr("wheel.envelope"));
+    let vrs: Vec<u32> = (0..70).map(|k| if k % 3 == 0 { z } else { b }).collect();
+    let mut got = vec![false; vrs.len()];
+    assert_eq!(unsafe { fmi3GetBoolean(f.c, vrs.as_ptr(), vrs.len(), got.as_mut_ptr(), got.len()) }, OK, "{}", f.last());
+    assert_eq!(unsafe { fmi3GetBoolean(f.c, &b, 1, h.as_mut_ptr(), 1) }, OK);
+    assert!(h[0], "at rest the wheel is on the ground");
+    for (k, x) in got.iter().enumerate() {
+        assert_eq!(*x, k % 3 != 0, "position {k}");
+    }
+    let g = Fmu3::new(false);
+    let profile = vr("road.profile");
+    let big: i64 = 1 << 40;
+    assert_eq!(unsafe { fmi3SetInt64(g.c, &profile, 1, &big, 1) }, ERROR);
+    assert!(g.last().contains("road.profile") && g.last().contains(&big.to_string()), "{}", g.last());
+}
+
+/// A state saved and serialized through one ABI restores through the other: the snapshot and
+/// its bytes are the same, and the runs continue bit for bit.
+#[test]
+fn fmu_states_move_between_the_two_abis() {
+    let two = Fmu::started(&[("road.speed", 8.0)], &[], None);
+    for k in 0..200 {
+        assert_eq!(two.step(k as f64 * 1e-3, 1e-3), OK);
+    }
+    let mut state: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(two.c, &mut state) }, OK);
+    let mut size = 0usize;
+    assert_eq!(unsafe { fmi2SerializedFMUstateSize(two.c, state, &mut size) }, OK);
+    let mut bytes = vec![0u8; size];
+    assert_eq!(unsafe { fmi2SerializeFMUstate(two.c, state, bytes.as_mut_ptr() as *mut fmi2Byte, size) }, OK);
+    let three = Fmu3::new(false);
+    let mut restored: fmi3FMUState = std::ptr::null_mut();
+    assert_eq!(unsafe { fmi3DeserializeFMUState(three.c, bytes.as_ptr(), size, &mut restored) }, OK, "{}", three.last());
+    assert_eq!(unsafe { fmi3SetFMUState(three.c, restored) }, OK, "{}", three.last());
+    let outputs = [vr("hull.z"), vr("arm.angle"), vr("track.force"), vr("ride.awRms")];
+    let (mut event, mut terminate, mut early, mut last) = (false, false, false, 0.0);
+    for k in 200..400 {
+        let t = k as f64 * 1e-3;
+        assert_eq!(two.step(t, 1e-3), OK);
+        assert_eq!(unsafe { fmi3DoStep(three.c, t, 1e-3, false, &mut event, &mut terminate, &mut early, &mut last) }, OK);
+        assert_eq!(last, t + 1e-3);
+        let a = two.reals(&["hull.z", "arm.angle", "track.force", "ride.awRms"]);
+        let (_, b) = three.reals(&outputs);
+        assert_eq!(a.iter().map(|x| x.to_bits()).collect::<Vec<_>>(), b.iter().map(|x| x.to_bits()).collect::<Vec<_>>(), "at t = {t}");
+    }
+    // and the other way: FMI 3.0's bytes are FMI 2.0's
+    let mut size3 = 0usize;
+    assert_eq!(unsafe { fmi3SerializedFMUStateSize(three.c, restored, &mut size3) }, OK);
+    let mut bytes3 = vec![0u8; size3];
+    assert_eq!(unsafe { fmi3SerializeFMUState(three.c, restored, bytes3.as_mut_ptr(), size3) }, OK);
+    assert_eq!(bytes3, bytes);
+    unsafe {
+        fmi3FreeFMUState(three.c, &mut restored);
+        fmi2FreeFMUstate(two.c, &mut state);
+    }
+}
+
+/// The model-exchange loop through the FMI 3.0 functions gives FMI 2.0's derivatives and
+/// indicators at the same states, bit for bit, over a bump with its events (explicit Euler).
+#[test]
+fn model_exchange_through_fmi3_is_fmi2s() {
+    let two = Fmu::started_me(&[("road.speed", 8.0)], &[]);
+    let three = Fmu3::new(true);
+    let rs = vr("road.speed");
+    assert_eq!(unsafe { fmi3SetFloat64(three.c, &rs, 1, &8.0, 1) }, OK);
+    three.init();
+    three.update();
+    assert_eq!(unsafe { fmi3EnterContinuousTimeMode(three.c) }, OK);
+    let mut x = [0.0; 22];
+    assert_eq!(unsafe { fmi3GetContinuousStates(three.c, x.as_mut_ptr(), 22) }, OK);
+    let h = 1e-4;
+    let mut events = 0;
+    for k in 1..=10_000 {
+        let t = k as f64 * h;
+        let (mut d3, mut d2, mut z3, mut z2) = ([0.0; 22], [0.0; 22], [0.0; 8], [0.0; 8]);
+        assert_eq!(unsafe { fmi3GetContinuousStateDerivatives(three.c, d3.as_mut_ptr(), 22) }, OK);
+        assert_eq!(unsafe { fmi2GetDerivatives(two.c, d2.as_mut_ptr(), 22) }, OK);
+        assert_eq!(d3.map(f64::to_bits), d2.map(f64::to_bits), "derivatives at t = {t}");
+        for i in 0..22 {
+            x[i] += h * d3[i];
+        }
+        unsafe {
+            assert_eq!(fmi3SetTime(three.c, t), OK);
+            assert_eq!(fmi3SetContinuousStates(three.c, x.as_ptr(), 22), OK);
+            assert_eq!(fmi2SetTime(two.c, t), OK);
+            assert_eq!(fmi2SetContinuousStates(two.c, x.as_ptr(), 22), OK);
+            assert_eq!(fmi3GetEventIndicators(three.c, z3.as_mut_ptr(), 8), OK);
+            assert_eq!(fmi2GetEventIndicators(two.c, z2.as_mut_ptr(), 8), OK);
+        }
+        assert_eq!(z3.map(f64::to_bits), z2.map(f64::to_bits), "indicators at t = {t}");
+        let (mut enter, mut terminate) = (true, true);
+        assert_eq!(unsafe { fmi3CompletedIntegratorStep(three.c, false, &mut enter, &mut terminate) }, OK);
+        assert!(!enter && !terminate);
+        if z3.iter().any(|&z| z <= 0.0) {
+            events += 1;
+            assert_eq!(unsafe { fmi3EnterEventMode(three.c) }, OK);
+            three.update();
+            assert_eq!(unsafe { fmi3EnterContinuousTimeMode(three.c) }, OK);
+            let mut info = common::EventInfo::default();
+            unsafe {
+                assert_eq!(fmi2EnterEventMode(two.c), OK);
+                assert_eq!(fmi2NewDiscreteStates(two.c, &mut info.0), OK);
+                assert_eq!(fmi2EnterContinuousTimeMode(two.c), OK);
+            }
+        }
+    }
+    assert!(events > 0, "the bump engages a switch");
+}
