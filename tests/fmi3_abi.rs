@@ -4,8 +4,6 @@
 //! reads longer than the ABI's block, Int64 values outside Int32, FMU states moved between
 //! the two ABIs, and the model-exchange loop against FMI 2.0's, bit for bit.
 
-#![allow(clippy::missing_safety_doc)]
-
 mod common;
 
 use common::{vr, Fmu, ERROR, OK};

@@ -13,6 +13,9 @@ use tracked_station::fmi::fmi2::model_description::guid;
 
 type Call = fn(&Fmu) -> i32;
 
+/// The injected panic and the panic hook are process-wide: the tests take turns.
+static SERIAL: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
 fn entry_points() -> Vec<(&'static str, Call)> {
     vec![
         ("fmi2SetDebugLogging", |f| unsafe { fmi2SetDebugLogging(f.c, 1, 0, std::ptr::null()) }),
@@ -53,6 +56,7 @@ fn entry_points() -> Vec<(&'static str, Call)> {
 
 #[test]
 fn a_panic_in_any_entry_point_is_contained() {
+    let _turn = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
     std::panic::set_hook(Box::new(|_| {})); // keep the expected panics quiet
     let other = Fmu::started(&[], &[], None);
     let mut t_other = 0.0;
@@ -96,5 +100,46 @@ fn a_panic_in_any_entry_point_is_contained() {
     drop(f); // fmi2FreeInstance panics inside, caught
     inject_panic(None);
     assert_eq!(other.step(t_other, 0.01), OK);
+    let _ = std::panic::take_hook();
+}
+
+/// The FMI 3.0 entry points run under the same guard: a panic in fmi3DoStep or
+/// fmi3GetFloat64 is fmi3Fatal with the fmi3 name in the message, the instance refuses
+/// further work, and fmi3InstantiateCoSimulation returns NULL.
+#[test]
+fn a_panic_in_an_fmi3_entry_point_is_contained() {
+    use std::ffi::CString;
+    use tracked_station::fmi::fmi3::ffi::*;
+    let _turn = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    std::panic::set_hook(Box::new(|_| {}));
+    let (name, token) = (CString::new("fmi3").unwrap(), CString::new(guid()).unwrap());
+    let new = || unsafe {
+        fmi3InstantiateCoSimulation(name.as_ptr(), token.as_ptr(), std::ptr::null(), false, false, false, false, std::ptr::null(), 0, std::ptr::null_mut(), None, None)
+    };
+    let (mut a, mut b, mut c, mut last) = (false, false, false, 0.0);
+    for entry in ["fmi3DoStep", "fmi3GetFloat64"] {
+        let f = new();
+        assert!(!f.is_null());
+        unsafe {
+            assert_eq!(fmi3EnterInitializationMode(f, false, 0.0, 0.0, false, 0.0), OK);
+            assert_eq!(fmi3ExitInitializationMode(f), OK);
+        }
+        let (r, mut v) = (vr("hull.z"), 0.0);
+        inject_panic(Some(entry));
+        let status = unsafe {
+            if entry == "fmi3DoStep" {
+                fmi3DoStep(f, 0.0, 0.01, false, &mut a, &mut b, &mut c, &mut last)
+            } else {
+                fmi3GetFloat64(f, &r, 1, &mut v, 1)
+            }
+        };
+        inject_panic(None);
+        assert_eq!(status, FATAL, "{entry}");
+        assert_eq!(unsafe { fmi3DoStep(f, 0.0, 0.01, false, &mut a, &mut b, &mut c, &mut last) }, ERROR, "a poisoned instance refuses further work");
+        unsafe { fmi3FreeInstance(f) };
+    }
+    inject_panic(Some("fmi3InstantiateCoSimulation"));
+    assert!(new().is_null());
+    inject_panic(None);
     let _ = std::panic::take_hook();
 }
