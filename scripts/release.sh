@@ -23,7 +23,7 @@ cd "$(dirname "$0")/.."
 RUST_WEB=1.96.0+dfsg1-1~deb12u2
 ZIGBUILD=0.25.0
 APT_PACKAGES=(rustc-web="$RUST_WEB" cargo-web="$RUST_WEB" rust-web-src="$RUST_WEB"
-  gcc-mingw-w64-x86-64 binutils-mingw-w64-x86-64 wine64 qemu-user gcc-aarch64-linux-gnu libc6-dev-arm64-cross)
+  gcc-mingw-w64-x86-64 binutils-mingw-w64-x86-64 wine wine64 qemu-user gcc-aarch64-linux-gnu libc6-dev-arm64-cross)
 WIN_TARGET=x86_64-win7-windows-gnu
 ARM_TARGET=aarch64-unknown-linux-gnu
 CROSS_DIR=target/cross
