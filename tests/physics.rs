@@ -1027,8 +1027,8 @@ fn outputs_not_asked_for_are_nan() {
 /// (the spring's road end stands still), and the energy balance
 /// `E_mech + E_diss − W_ext` moves only by the jumps of the height at the communication
 /// points. Checked with that sum computed from the outputs here, for both solvers; and RK4
-/// at 0.1 ms, whose energy audit judges the same sum, runs to the end (it used to count the
-/// spring's work from the rate and stop with a false "diverging" after 5 ms).
+/// at 0.1 ms, whose energy audit judges the same sum, runs to the end (counting the spring's
+/// work from the rate would stop it with a false "diverging" after 5 ms).
 #[test]
 fn a_held_road_height_with_its_rate_keeps_the_energy_balance() {
     for (method, fixed) in [(1, 1e-4), (2, 1e-4)] {
