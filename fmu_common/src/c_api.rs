@@ -127,12 +127,13 @@ pub unsafe fn slice_mut<'a, T>(p: *mut T, n: size_t, what: &str) -> Result<&'a m
 }
 
 /// Run one call on a live instance under a panic guard: `body`'s status, or fmi2Fatal
-/// after a panic, when `poison` marks the instance (itself guarded) with the panic's text.
-pub fn guarded<I>(inst: &mut I, name: &str, body: impl FnOnce(&mut I) -> Result<Status, Status>, poison: impl FnOnce(&mut I, &str)) -> fmi2Status {
+/// after a panic, when `poison` marks the instance (itself guarded) with the panic's text;
+/// `name` gives the function's name for that text (looked up only then).
+pub fn guarded<I>(inst: &mut I, name: impl FnOnce(&I) -> &'static str, body: impl FnOnce(&mut I) -> Result<Status, Status>, poison: impl FnOnce(&mut I, &str)) -> fmi2Status {
     match catch_unwind(AssertUnwindSafe(|| body(inst))) {
         Ok(Ok(status)) | Ok(Err(status)) => status as fmi2Status,
         Err(p) => {
-            let text = format!("{name}: internal error ({}); the instance can only be freed", panic_text(&*p));
+            let text = format!("{}: internal error ({}); the instance can only be freed", name(inst), panic_text(&*p));
             let _ = catch_unwind(AssertUnwindSafe(|| poison(inst, &text)));
             Status::Fatal as fmi2Status
         }

@@ -4,7 +4,7 @@
 use super::serialize;
 pub use super::snapshot::Snapshot;
 use super::state_machine::{Function, Interface, Standard, State};
-use super::variables::{by_vr, vr_of, BaseType, Kind, Variable};
+use super::variables::{by_vr, BaseType, Kind, Variable};
 use crate::physics::continuous::{Continuous, ContinuousState, NX, NZ};
 use crate::physics::num::G;
 use crate::physics::params::{fixed_step_resolution, REL_TOL_RANGE};
@@ -250,10 +250,13 @@ impl Instance {
 
     // ---- values ----------------------------------------------------------------------
 
-    fn variable(vr: u32, want: BaseType, call: &str) -> Result<&'static Variable, Failure> {
+    /// The row of a value reference of the wanted type; `call` names the function in the
+    /// message (its name is only looked up then: this is the hot path of every get and set).
+    #[inline]
+    fn variable(&self, vr: u32, want: BaseType, call: Function) -> Result<&'static Variable, Failure> {
         let v = by_vr(vr).ok_or_else(|| error_with(|| format!("unknown value reference {vr}")))?;
         if v.base_type() != want {
-            return Err(error_with(|| format!("value reference {vr} ({}) is of type {:?}, not {want:?} ({call})", v.name, v.base_type())));
+            return Err(error_with(|| format!("value reference {vr} ({}) is of type {:?}, not {want:?} ({})", v.name, v.base_type(), self.fname(call))));
         }
         Ok(v)
     }
@@ -294,7 +297,7 @@ impl Instance {
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
         // fast path: parameters, inputs and the outputs that are integrator states
         for (k, &vr) in vrs.iter().enumerate() {
-            let v = Self::variable(vr, BaseType::Real, self.fname(Function::GetReal))?;
+            let v = self.variable(vr, BaseType::Real, Function::GetReal)?;
             values[k] = match (v.kind, v.state) {
                 (Kind::RealOutput(_), Some(i)) if self.core.continuous.is_none() => self.station()?.output_component(i),
                 (Kind::RealParameter { get, .. }, _) => get(&self.core.params),
@@ -313,7 +316,7 @@ impl Instance {
         // compute only the output groups asked for in this call (none for state outputs)
         let needs = || vrs.iter().filter_map(|&vr| by_vr(vr)).fold(Needs::NONE, |n, v| n.union(v.needs));
         for (k, &vr) in vrs.iter().enumerate() {
-            let v = Self::variable(vr, BaseType::Real, self.fname(Function::GetReal))?;
+            let v = self.variable(vr, BaseType::Real, Function::GetReal)?;
             values[k] = match v.kind {
                 Kind::RealParameter { get, .. } => get(&self.core.params),
                 Kind::RealInput { get, .. } => get(&self.core.inputs),
@@ -350,7 +353,7 @@ impl Instance {
 
     pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Failure> {
         for (k, &vr) in vrs.iter().enumerate() {
-            let v = Self::variable(vr, BaseType::Integer, self.fname(Function::GetInteger))?;
+            let v = self.variable(vr, BaseType::Integer, Function::GetInteger)?;
             values[k] = match v.kind {
                 Kind::IntegerParameter { get, .. } | Kind::EnumParameter { get, .. } => get(&self.core.params),
                 _ => unreachable!("type checked"),
@@ -363,7 +366,7 @@ impl Instance {
     pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Failure> {
         let mut outputs: Option<Outputs> = None;
         for (k, &vr) in vrs.iter().enumerate() {
-            let v = Self::variable(vr, BaseType::Boolean, self.fname(Function::GetBoolean))?;
+            let v = self.variable(vr, BaseType::Boolean, Function::GetBoolean)?;
             values[k] = match v.kind {
                 Kind::BooleanOutput(get) => {
                     if outputs.is_none() {
@@ -405,9 +408,9 @@ impl Instance {
 
     /// Every value reference is checked before any value is written: a call with one bad
     /// reference changes nothing.
-    fn check_settable(&self, vrs: &[u32], want: BaseType, call: &str) -> Result<(), Failure> {
+    fn check_settable(&self, vrs: &[u32], want: BaseType, call: Function) -> Result<(), Failure> {
         for &vr in vrs {
-            let v = Self::variable(vr, want, call)?;
+            let v = self.variable(vr, want, call)?;
             match v.kind {
                 Kind::RealParameter { .. } | Kind::IntegerParameter { .. } | Kind::EnumParameter { .. } | Kind::BooleanParameter { .. } => self.check_fixed(v)?,
                 Kind::RealInput { .. } => {}
@@ -418,9 +421,9 @@ impl Instance {
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Failure> {
-        self.check_settable(vrs, BaseType::Real, self.fname(Function::SetReal))?;
+        self.check_settable(vrs, BaseType::Real, Function::SetReal)?;
         for (&vr, &x) in vrs.iter().zip(values) {
-            let v = Self::variable(vr, BaseType::Real, self.fname(Function::SetReal))?;
+            let v = self.variable(vr, BaseType::Real, Function::SetReal)?;
             match v.kind {
                 Kind::RealParameter { set, .. } => {
                     self.check_fixed(v)?;
@@ -429,7 +432,7 @@ impl Instance {
                 }
                 Kind::RealInput { set, .. } => {
                     set(&mut self.core.inputs, x);
-                    if Some(vr) == vr_of("road.zIn") {
+                    if v.name == "road.zIn" {
                         let now = self.now();
                         let road = &mut self.core.inputs.road;
                         // a derivative given at this communication point stays; an older one ends
@@ -447,9 +450,9 @@ impl Instance {
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Failure> {
-        self.check_settable(vrs, BaseType::Integer, self.fname(Function::SetInteger))?;
+        self.check_settable(vrs, BaseType::Integer, Function::SetInteger)?;
         for (&vr, &x) in vrs.iter().zip(values) {
-            let v = Self::variable(vr, BaseType::Integer, self.fname(Function::SetInteger))?;
+            let v = self.variable(vr, BaseType::Integer, Function::SetInteger)?;
             match v.kind {
                 Kind::IntegerParameter { set, .. } | Kind::EnumParameter { set, .. } => {
                     self.check_fixed(v)?;
@@ -464,9 +467,9 @@ impl Instance {
 
     /// fmi2Boolean values: 0 is false, anything else true (FMI 2.0 §2.1.2).
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Failure> {
-        self.check_settable(vrs, BaseType::Boolean, self.fname(Function::SetBoolean))?;
+        self.check_settable(vrs, BaseType::Boolean, Function::SetBoolean)?;
         for (&vr, &x) in vrs.iter().zip(values) {
-            if let Kind::BooleanParameter { set, .. } = Self::variable(vr, BaseType::Boolean, self.fname(Function::SetBoolean))?.kind {
+            if let Kind::BooleanParameter { set, .. } = self.variable(vr, BaseType::Boolean, Function::SetBoolean)?.kind {
                 set(&mut self.core.params, x != 0);
                 self.core.station = None;
             }
@@ -478,7 +481,7 @@ impl Instance {
         let mut status = Status::Ok;
         // all checked before any is written
         for (&vr, &order) in vrs.iter().zip(orders) {
-            let v = Self::variable(vr, BaseType::Real, "fmi2SetRealInputDerivatives")?;
+            let v = self.variable(vr, BaseType::Real, Function::SetRealInputDerivatives)?;
             if !matches!(v.kind, Kind::RealInput { .. }) {
                 return Err(error(format!("{} is {}, not an input", v.name, article(v.causality()))));
             }
@@ -487,7 +490,7 @@ impl Instance {
             }
         }
         for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
-            let v = Self::variable(vr, BaseType::Real, "fmi2SetRealInputDerivatives")?;
+            let v = self.variable(vr, BaseType::Real, Function::SetRealInputDerivatives)?;
             if !matches!(v.kind, Kind::RealInput { .. }) {
                 return Err(error(format!("{} is not an input", v.name)));
             }

@@ -14,7 +14,7 @@ use super::variables::{Kind, VARIABLES};
 use crate::physics::branch::{Branches, Clipped};
 use crate::physics::continuous::{ContinuousState, NX};
 use crate::physics::random_road::RandomRoad;
-use crate::physics::ride::{RideState, RideTrack};
+use crate::physics::ride::{PhiCache, RideState, RideTrack};
 use crate::physics::station::Inputs;
 use crate::physics::station::{Config, Station, NS};
 use crate::physics::Params;
@@ -311,7 +311,22 @@ pub fn decode(bytes: &[u8]) -> Result<Snapshot, String> {
         let random = has_random.then(|| Box::new(RandomRoad::for_params(&params)));
         let audit0 = r.f64()?;
         let dissipated = r.f64()?;
-        let station = Station { config, inputs: st_inputs, start_time: st_start, time, t_int, y, solver, fixed_step, evaluations, random, ride, audit0, dissipated };
+        let station = Station {
+            config,
+            inputs: st_inputs,
+            start_time: st_start,
+            time,
+            t_int,
+            y,
+            solver,
+            fixed_step,
+            evaluations,
+            random,
+            ride,
+            ride_phis: PhiCache::EMPTY,
+            audit0,
+            dissipated,
+        };
         station.check_consistent(tolerance)?;
         Some(station)
     } else {

@@ -212,18 +212,52 @@ pub struct RideTrack {
     pub input: [f64; 4],
 }
 
+/// The φ-functions `φ_0 … φ_4(p·h)` of every mode for one step length h. Steps of one length
+/// follow each other (a fixed communication step taken in one internal step, RK4), and
+/// their exponentials are the larger part of a filter step. A cache, not a value: any two
+/// compare equal, and it is rebuilt when the length changes by more than the times'
+/// rounding (4 ulps of the step's end time: a mismatch of that size is a shift of the
+/// step's end within the resolution of time itself).
+#[derive(Clone, Copy)]
+pub struct PhiCache {
+    h: f64,
+    phis: [[C; 5]; MODES],
+}
+
+impl PhiCache {
+    pub const EMPTY: PhiCache = PhiCache { h: f64::NAN, phis: [[C::new(0.0, 0.0); 5]; MODES] };
+}
+
+impl PartialEq for PhiCache {
+    fn eq(&self, _: &PhiCache) -> bool {
+        true
+    }
+}
+
+impl std::fmt::Debug for PhiCache {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("PhiCache")
+    }
+}
+
 impl RideTrack {
     /// Filters at `state` at time t (no step yet).
     pub fn at_rest(t: f64, state: RideState) -> RideTrack {
         RideTrack { start: state, end: state, t_start: t, t_end: t, h: 0.0, input: [0.0; 4] }
     }
 
-    /// One more accepted step [t0, t1] of length h (t1 = t0 + h, or the exact landing time).
+    /// One more accepted step [t0, t1] of length h (t1 = t0 + h, or the exact landing time),
+    /// with the φ-functions from `phis` (rebuilt there when the length changed).
     #[inline]
-    pub fn push(&mut self, f: &RideFilters, t0: f64, h: f64, t1: f64, input: [f64; 4]) {
+    pub fn push(&mut self, f: &RideFilters, t0: f64, h: f64, t1: f64, input: [f64; 4], phis: &mut PhiCache) {
         debug_assert!(t0 == self.t_end, "steps are contiguous: {t0} vs {}", self.t_end);
         self.start = self.end;
-        self.end = f.advance(&self.start, h, &input);
+        // step lengths that differ by the rounding of the times (t1 − t0 of a fixed
+        // communication step) are one length: the difference is below what time resolves
+        if !((phis.h - h).abs() <= 4.0 * f64::EPSILON * t1.abs().max(h)) {
+            *phis = PhiCache { h, phis: f.phis(h) };
+        }
+        self.end = f.advance_with(&self.start, h, &input, &phis.phis);
         self.t_start = t0;
         self.t_end = t1;
         self.h = h;
@@ -400,9 +434,25 @@ impl RideFilters {
     /// exact for the modes (exponential time differencing), order 4 for the integrals.
     #[inline]
     pub fn advance(&self, x: &RideState, h: f64, d: &[f64; 4]) -> RideState {
-        let mut modes = [C::new(0.0, 0.0); MODES];
+        self.advance_with(x, h, d, &self.phis(h))
+    }
+
+    /// `φ_0 … φ_4(p·h)` of every mode.
+    #[inline]
+    pub fn phis(&self, h: f64) -> [[C; 5]; MODES] {
+        let mut out = [[C::new(0.0, 0.0); 5]; MODES];
         for (k, m) in self.modal.iter().enumerate() {
-            let p = phi(m.pole * h);
+            out[k] = phi(m.pole * h);
+        }
+        out
+    }
+
+    /// `advance`, with the φ-functions of h given (`phis`).
+    #[inline]
+    pub fn advance_with(&self, x: &RideState, h: f64, d: &[f64; 4], phis: &[[C; 5]; MODES]) -> RideState {
+        let mut modes = [C::new(0.0, 0.0); MODES];
+        for (k, _) in self.modal.iter().enumerate() {
+            let p = &phis[k];
             let forced = p[1] * d[0] + p[2] * d[1] + p[3] * (2.0 * d[2]) + p[4] * (6.0 * d[3]);
             modes[k] = p[0] * x.modes[k] + forced * h;
         }
@@ -531,11 +581,12 @@ mod tests {
     fn inside_a_step_the_track_is_the_step_cut_short() {
         let f = RideFilters::default();
         let mut tr = RideTrack::at_rest(0.0, RideState::REST);
+        let mut phis = PhiCache::EMPTY;
         let first = [0.5, 1.0, -0.7, 0.3];
-        tr.push(&f, 0.0, 0.01, 0.01, first);
+        tr.push(&f, 0.0, 0.01, 0.01, first, &mut phis);
         // the second step starts from the first's end acceleration, 1.1 m/s²
         let second = [1.1, -0.4, 0.2, 0.05];
-        tr.push(&f, 0.01, 0.002, 0.012, second);
+        tr.push(&f, 0.01, 0.002, 0.012, second, &mut phis);
         assert!(tr.start.aw4 > 0.0 && tr.end.aw4 > tr.start.aw4);
         for theta in [0.25, 0.5, 0.8] {
             let x = tr.at(&f, 0.01 + theta * 0.002);
@@ -557,6 +608,36 @@ mod tests {
 
     /// φ functions: the Taylor branch and the recursion branch meet continuously at |z| = 1,
     /// and φ_1 matches (e^z − 1)/z where that is accurate.
+    /// The φ-cache: a step of the cached length gives `advance`'s bits; a length that differs
+    /// by the rounding of the times reuses the cache, within |p|·δh ≈ 2e-12 of the exact step
+    /// (the fastest pole, 628 s⁻¹, times δh = 2 ulps of 7 s; bound 1e-11); another length
+    /// rebuilds it (the exact step's bits again).
+    #[test]
+    fn the_phi_cache_is_exact_for_its_length_and_rebuilt_for_another() {
+        let f = RideFilters::default();
+        let input = [0.8, -0.3, 0.1, 0.02];
+        let start = f.advance(&RideState::REST, 0.001, &[1.0, 0.0, 0.0, 0.0]);
+        let step = |h: f64, t1: f64, phis: &mut PhiCache| {
+            let mut tr = RideTrack::at_rest(t1 - h, start);
+            tr.push(&f, t1 - h, h, t1, input, phis);
+            tr.end
+        };
+        let mut phis = PhiCache::EMPTY;
+        let (h, t1) = (1e-3, 7.0);
+        let first = step(h, t1, &mut phis);
+        assert_eq!(first, f.advance(&start, h, &input), "built for h: exact");
+        assert_eq!(step(h, t1 + h, &mut phis), f.advance(&start, h, &input), "reused for h: exact");
+        // h one ulp of t longer: within what time resolves, reused
+        let h_ulp = h + 2.0 * f64::EPSILON * t1;
+        let reused = step(h_ulp, t1, &mut phis);
+        let exact = f.advance(&start, h_ulp, &input);
+        for (a, b) in reused.modes.iter().zip(&exact.modes) {
+            assert!((a - b).norm() <= 1e-11 * b.norm(), "{a} vs {b}");
+        }
+        // a different length: rebuilt, exact again
+        assert_eq!(step(2e-3, t1, &mut phis), f.advance(&start, 2e-3, &input));
+    }
+
     #[test]
     fn phi_branches_agree() {
         for arg in [0.0, 0.7, 1.6, 2.4, 3.1, -2.0] {

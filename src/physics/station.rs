@@ -14,7 +14,7 @@ pub use super::equations::*;
 use super::num::G;
 use super::params::{refuse, Coupling, Model, ParamError, Params, Refusal, RoadProfile, SolverMethod};
 use super::random_road::RandomRoad;
-use super::ride::{RideState, RideTrack};
+use super::ride::{PhiCache, RideState, RideTrack};
 use crate::solver::{rk4_advance, Accepted, Dopri5, OdeSystem, SolverError};
 
 /// Internal steps (accepted or rejected) one fmi2DoStep may take. A sane run needs fewer
@@ -101,6 +101,8 @@ pub struct Station {
     pub(crate) random: Option<Box<RandomRoad>>,
     /// the ride filters over the last step of the integrator
     pub(crate) ride: RideTrack,
+    /// the ride filters' φ-functions of the last step length (a cache, not state)
+    pub(crate) ride_phis: PhiCache,
     /// the energy audit's value at the start, `E_mech + E_diss − W_ext` (J)
     pub(crate) audit0: f64,
     /// the largest `energy.dissipated` reported so far (J): the output never decreases
@@ -186,8 +188,22 @@ impl Station {
             solver = solver.with_dense_output();
         }
         let ride = RideTrack::at_rest(start_time, RideState::REST);
-        let mut station =
-            Station { config, inputs, start_time, time: start_time, t_int: start_time, y, solver, fixed_step, evaluations: 0, random, ride, audit0: 0.0, dissipated: 0.0 };
+        let mut station = Station {
+            config,
+            inputs,
+            start_time,
+            time: start_time,
+            t_int: start_time,
+            y,
+            solver,
+            fixed_step,
+            evaluations: 0,
+            random,
+            ride,
+            ride_phis: PhiCache::EMPTY,
+            audit0: 0.0,
+            dissipated: 0.0,
+        };
         // refuse a start that is already impossible (for instance an offset through the gas)
         let ev = station.config.evaluate(start_time, &station.y, &station.inputs, station.random.as_deref()).map_err(|e| {
             let volume = match e {
@@ -458,7 +474,8 @@ impl Station {
         let sys = System { config: &self.config, inputs: &self.inputs, random: self.random.as_deref() };
         let result = match self.fixed_step {
             None => {
-                let mut on_step = |a: &Accepted<'_, NS>| ride.push(filters, a.t, a.h, a.t_new, a.derivative_cubic(ZD));
+                let phis = &mut self.ride_phis;
+                let mut on_step = |a: &Accepted<'_, NS>| ride.push(filters, a.t, a.h, a.t_new, a.derivative_cubic(ZD), phis);
                 let mut result = Ok(());
                 while t < t_end {
                     let (cap, breakpoint) = self.config.road.segment(t);
@@ -480,7 +497,7 @@ impl Station {
                 &mut |t0, dt, t1, k1, mid, k4| {
                     // the quadratic through the stage derivatives of ż at the start, middle and end
                     let (a0, am, a1) = (k1[ZD], mid[ZD], k4[ZD]);
-                    ride.push(filters, t0, dt, t1, [a0, -3.0 * a0 + 4.0 * am - a1, 2.0 * a0 - 4.0 * am + 2.0 * a1, 0.0])
+                    ride.push(filters, t0, dt, t1, [a0, -3.0 * a0 + 4.0 * am - a1, 2.0 * a0 - 4.0 * am + 2.0 * a1, 0.0], &mut self.ride_phis)
                 },
                 budget,
             )
@@ -550,10 +567,10 @@ impl Station {
         let mut y = self.y;
         let mut loops = 0u64;
         let result = {
-            let Station { config, inputs, random, solver, ride, .. } = &mut *self;
+            let Station { config, inputs, random, solver, ride, ride_phis, .. } = &mut *self;
             let sys = System { config, inputs, random: random.as_deref() };
             let filters = &config.ride;
-            let mut on_step = |a: &Accepted<'_, NS>| ride.push(filters, a.t, a.h, a.t_new, a.derivative_cubic(ZD));
+            let mut on_step = |a: &Accepted<'_, NS>| ride.push(filters, a.t, a.h, a.t_new, a.derivative_cubic(ZD), ride_phis);
             let mut result = Ok(());
             while t < t_end {
                 loops += 1;

@@ -44,7 +44,7 @@ unsafe fn call(c: fmi2Component, f: Function, body: impl FnOnce(&mut Instance) -
     let Some(inst) = (unsafe { instance(c) }) else {
         return Status::Error as fmi2Status;
     };
-    guarded(inst, f.c_name(), |inst| inst.run(f, body), |inst, text| inst.poison(text))
+    guarded(inst, |_| f.c_name(), |inst| inst.run(f, body), |inst, text| inst.poison(text))
 }
 
 /// # Safety

@@ -69,9 +69,14 @@ pub(crate) fn maybe_panic_named(name: &str) {
 #[cfg(not(feature = "panic-injection"))]
 pub(crate) fn maybe_panic_named(_: &str) {}
 
+#[cfg(feature = "panic-injection")]
 fn maybe_panic(inst: &Instance, f: Function) {
     maybe_panic_named(inst.fname(f));
 }
+
+#[cfg(not(feature = "panic-injection"))]
+#[inline(always)]
+fn maybe_panic(_: &Instance, _: Function) {}
 
 /// Run `body` on the instance under the state machine, catching panics.
 ///
@@ -98,10 +103,9 @@ pub(crate) unsafe fn call_fast(
     let Some(inst) = (unsafe { instance(c) }) else {
         return Status::Error as fmi2Status;
     };
-    let name = inst.fname(f);
     guarded(
         inst,
-        name,
+        |inst| inst.fname(f),
         |inst| {
             maybe_panic(inst, f);
             match fast(inst) {
