@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TrackedStation" guid="{ce8fb013-5969-01f5-4fb8-538e87a2170e}" description="Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas suspension (after Banerjee, Balamurugan and Krishnakumar, J. Terramechanics 53, 2014)" generationTool="TrackedStation build_fmu 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="8">
+<fmiModelDescription fmiVersion="2.0" modelName="TrackedStation" guid="{18dc66e9-5cd8-ea3b-6848-1fd154e797ba}" description="Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas suspension (after Banerjee, Balamurugan and Krishnakumar, J. Terramechanics 53, 2014)" generationTool="TrackedStation build_fmu 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="8">
   <ModelExchange modelIdentifier="TrackedStation" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="TrackedStation" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -123,10 +123,10 @@
   <DefaultExperiment startTime="0" stopTime="10" tolerance="1e-06" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="hull.mass" valueReference="0" description="sprung-mass share of this station" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1.0" max="1000000.0" start="3700.0"/>
+      <Real unit="kg" min="1.0" max="1000000.0" nominal="3700.0" start="3700.0"/>
     </ScalarVariable>
     <ScalarVariable name="wheel.mass" valueReference="1" description="road wheel with hub (point mass at the wheel centre)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0.1" max="100000.0" start="180.0"/>
+      <Real unit="kg" min="0.1" max="100000.0" nominal="180.0" start="180.0"/>
     </ScalarVariable>
     <ScalarVariable name="wheel.radius" valueReference="2" description="road-wheel radius R" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="10.0" start="0.35"/>
@@ -150,10 +150,10 @@
       <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="0.8726646259971648"/>
     </ScalarVariable>
     <ScalarVariable name="stop.stiffness" valueReference="9" description="rubber stop stiffness on the arm angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" min="1.0" max="1000000000000.0" start="5000000.0"/>
+      <Real unit="N.m/rad" min="1.0" max="1000000000000.0" nominal="5000000.0" start="5000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="stop.damping" valueReference="10" description="rubber stop damping on the arm angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" min="0.0" max="1000000000.0" start="20000.0"/>
+      <Real unit="N.m.s/rad" min="0.0" max="1000000000.0" nominal="20000.0" start="20000.0"/>
     </ScalarVariable>
     <ScalarVariable name="hsu.crankRadius" valueReference="11" description="pivot to crank point B, r" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="10.0" start="0.15"/>
@@ -171,28 +171,28 @@
       <Real unit="m" min="0.001" max="1.0" start="0.09"/>
     </ScalarVariable>
     <ScalarVariable name="hsu.chargePressure" valueReference="16" description="absolute gas charging pressure at full rebound" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" min="1000.0" max="10000000000.0" start="11000000.0"/>
+      <Real unit="Pa" displayUnit="bar" min="1000.0" max="10000000000.0" nominal="11000000.0" start="11000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="hsu.chargeVolume" valueReference="17" description="gas volume at full rebound" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" min="1e-7" max="1.0" start="0.0012"/>
+      <Real unit="m3" min="1e-7" max="1.0" nominal="0.0012" start="0.0012"/>
     </ScalarVariable>
     <ScalarVariable name="hsu.polytropicIndex" valueReference="18" description="polytropic index n of the gas" causality="parameter" variability="fixed" initial="exact">
       <Real min="1.0" max="2.0" start="1.4"/>
     </ScalarVariable>
     <ScalarVariable name="hsu.atmosphericPressure" valueReference="19" description="atmospheric pressure acting on the piston&apos;s rod side" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" min="1000.0" max="1000000.0" start="101325.0"/>
+      <Real unit="Pa" displayUnit="bar" min="1000.0" max="1000000.0" nominal="101325.0" start="101325.0"/>
     </ScalarVariable>
     <ScalarVariable name="hsu.dampingBump" valueReference="20" description="equivalent viscous damping along the strut while it shortens" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0.0" max="1000000000.0" start="150000.0"/>
+      <Real unit="N.s/m" min="0.0" max="1000000000.0" nominal="150000.0" start="150000.0"/>
     </ScalarVariable>
     <ScalarVariable name="hsu.dampingRebound" valueReference="21" description="equivalent viscous damping along the strut while it lengthens" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0.0" max="1000000000.0" start="150000.0"/>
+      <Real unit="N.s/m" min="0.0" max="1000000000.0" nominal="150000.0" start="150000.0"/>
     </ScalarVariable>
     <ScalarVariable name="track.stiffness" valueReference="22" description="radial stiffness of road-wheel rubber and track pad" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="1.0" max="1000000000000.0" start="2000000.0"/>
+      <Real unit="N/m" min="1.0" max="1000000000000.0" nominal="2000000.0" start="2000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="track.damping" valueReference="23" description="damping of road-wheel rubber and track pad" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0.0" max="1000000000.0" start="2000.0"/>
+      <Real unit="N.s/m" min="0.0" max="1000000000.0" nominal="2000.0" start="2000.0"/>
     </ScalarVariable>
     <ScalarVariable name="g" valueReference="24" description="gravitational acceleration" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0.1" max="100.0" start="9.80665"/>
@@ -243,10 +243,10 @@
       <Enumeration declaredType="SolverMethod" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="solver.relTol" valueReference="40" description="relative tolerance of the adaptive solver when fmi2SetupExperiment gives none" causality="parameter" variability="fixed" initial="exact">
-      <Real min="1e-12" max="0.01" start="1e-6"/>
+      <Real min="1e-12" max="0.01" nominal="1e-6" start="1e-6"/>
     </ScalarVariable>
     <ScalarVariable name="solver.fixedStep" valueReference="41" description="step of the fixed-step RK4 solver" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="1e-7" max="10.0" start="0.0001"/>
+      <Real unit="s" min="1e-7" max="10.0" nominal="0.0001" start="0.0001"/>
     </ScalarVariable>
     <ScalarVariable name="road.zIn" valueReference="42" description="road height under the wheel when road.profile = input" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
@@ -369,70 +369,70 @@
       <Real unit="J"/>
     </ScalarVariable>
     <ScalarVariable name="state.hull.z" valueReference="82" description="hull displacement from static (held in hullDriven, where hull.zIn is used)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+      <Real unit="m" nominal="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="state.hull.v" valueReference="83" description="hull velocity (held in hullDriven, where hull.vIn is used)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" nominal="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="state.arm.angle" valueReference="84" description="arm angle theta (trailingArm; held at the static angle in equivalentVertical)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" nominal="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="state.arm.angularVelocity" valueReference="85" description="arm angular velocity (trailingArm; held at 0 in equivalentVertical)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" nominal="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="state.unsprung.z" valueReference="86" description="unsprung displacement z_u (equivalentVertical; held at 0 in trailingArm)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+      <Real unit="m" nominal="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="state.unsprung.v" valueReference="87" description="unsprung velocity (equivalentVertical; held at 0 in trailingArm)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" nominal="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="state.energy.dissipated" valueReference="88" description="work dissipated by the damper, the contact and the stops" causality="local" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+      <Real unit="J" nominal="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="state.energy.externalWork" valueReference="89" description="work done on the station by the road and, in hullDriven, the hull" causality="local" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+      <Real unit="J" nominal="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="state.ride.wk1.re" valueReference="90" description="Wk filter, mode of the a-v transition H_t, real part" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" nominal="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="state.ride.wk1.im" valueReference="91" description="Wk filter, mode of H_t, imaginary part" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" nominal="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="state.ride.wk2.re" valueReference="92" description="Wk filter, mode of the upward step H_s, real part" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" nominal="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="state.ride.wk2.im" valueReference="93" description="Wk filter, mode of H_s, imaginary part" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" nominal="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="state.ride.wk3.re" valueReference="94" description="Wk filter, mode of the high-pass band limit H_h, real part" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" nominal="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="state.ride.wk3.im" valueReference="95" description="Wk filter, mode of H_h, imaginary part" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" nominal="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="state.ride.wk4.re" valueReference="96" description="Wk filter, mode of the low-pass band limit H_l (100 Hz), real part" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" nominal="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="state.ride.wk4.im" valueReference="97" description="Wk filter, mode of H_l, imaginary part" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" nominal="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="state.ride.ap1" valueReference="98" description="absorbed-power filter, real mode (s + 63)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" nominal="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="state.ride.ap2.re" valueReference="99" description="absorbed-power filter, mode of s^2 + 24 s + 750, real part" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" nominal="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="state.ride.ap2.im" valueReference="100" description="absorbed-power filter, mode of s^2 + 24 s + 750, imaginary part" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" nominal="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="state.ride.aw2Integral" valueReference="101" description="integral of ride.aw squared" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m2/s3"/>
+      <Real unit="m2/s3" nominal="1e-6"/>
     </ScalarVariable>
     <ScalarVariable name="state.ride.aw4Integral" valueReference="102" description="integral of ride.aw to the fourth power" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m4/s7"/>
+      <Real unit="m4/s7" nominal="1e-6"/>
     </ScalarVariable>
     <ScalarVariable name="state.ride.ap2Integral" valueReference="103" description="integral of the absorbed-power filter&apos;s output squared" causality="local" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+      <Real unit="J" nominal="1e-6"/>
     </ScalarVariable>
     <ScalarVariable name="hull.force0" valueReference="104" description="hull.force at zero pivot acceleration: hull.force = hull.force0 + hull.forceSlope * hull.aIn (no direct feedthrough)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>

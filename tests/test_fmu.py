@@ -67,7 +67,7 @@ def test_binary_exports_exactly_the_fmi2_functions(fmu_path, tmp_path):
     with zipfile.ZipFile(fmu_path) as z:
         # the quick-start FMU carries linux64; the release FMU win64 too (test_platforms.py)
         names = set(z.namelist()) - {"binaries/win64/TrackedStation.dll"}
-        assert names == {"modelDescription.xml", "binaries/linux64/TrackedStation.so", "documentation/_main.html"}
+        assert names == {"modelDescription.xml", "binaries/linux64/TrackedStation.so", "documentation/_main.html", "documentation/default_experiment.png", "documentation/fig3_fmu_vs_mbd.png"}
         so = tmp_path / "TrackedStation.so"
         so.write_bytes(z.read("binaries/linux64/TrackedStation.so"))
         html = z.read("documentation/_main.html").decode()

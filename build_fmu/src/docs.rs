@@ -117,6 +117,10 @@ stays constant.</li>
 <code>solver.relTol</code>), or RK4 at <code>solver.fixedStep</code>. Communication steps of any size.</li>
 </ul>
 "#;
+    h += r#"<h2>Two results</h2>
+<figure><img src="default_experiment.png" alt="the default experiment" style="max-width:100%"><figcaption>The default experiment: a 0.1 m &times; 1 m bump met at 5 m/s, HSU charged at 110 bar.</figcaption></figure>
+<figure><img src="fig3_fmu_vs_mbd.png" alt="the FMU against the multibody model" style="max-width:100%"><figcaption>The FMU against an independent MuJoCo multibody model of the same station.</figcaption></figure>
+"#;
     h += &platform_section(platforms);
     h += &table("Parameters", "parameter");
     h += &table("Inputs", "input");
@@ -178,6 +182,7 @@ pivots 0.6 m below the CG, {} kg of hull, the CG where the default stations bala
 "#,
         G(h0.mass)
     );
+    h += "<figure><img src=\"vehicle.png\" alt=\"the 14-station vehicle\" style=\"max-width:100%\"><figcaption>The 14-station vehicle over a bump and a random road (vehicle/vehicle.py).</figcaption></figure>\n";
     h += "<h2>Platforms</h2>\n<p>";
     h += &platforms.iter().map(|p| format!("<code>{p}</code>")).collect::<Vec<_>>().join(", ");
     h += "</p>\n<h2>Variables</h2>\n<table>\n<tr><th>name</th><th>vr</th><th>causality</th><th>unit</th><th>start</th><th>range</th><th>description</th></tr>\n";

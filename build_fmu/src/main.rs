@@ -52,9 +52,14 @@ struct Model {
     xml: fn() -> String,
     committed: &'static str,
     page: fn(&[&str]) -> String,
+    /// figures from docs/figures/ that the page shows, copied into documentation/
+    figures: &'static [&'static str],
     /// the FMI version: it names the platform folders
     fmi: u8,
 }
+
+/// The station page's figures: the default experiment, and the FMU against the multibody model.
+const STATION_FIGURES: &[&str] = &["default_experiment.png", "fig3_fmu_vs_mbd.png"];
 
 const MODELS: [Model; 4] = [
     Model {
@@ -65,6 +70,7 @@ const MODELS: [Model; 4] = [
         xml: model_description,
         committed: "modelDescription/modelDescription.xml",
         page: docs::page,
+        figures: STATION_FIGURES,
         fmi: 2,
     },
     // FMI 3.0: the same binary (it exports both versions' functions)
@@ -76,6 +82,7 @@ const MODELS: [Model; 4] = [
         xml: tracked_station::fmi::fmi3::model_description::model_description,
         committed: "modelDescription/TrackedStation-fmi3.xml",
         page: docs::page3,
+        figures: STATION_FIGURES,
         fmi: 3,
     },
     // the same binary, its enumerations declared as Integer (Flavour::IntegerEnums)
@@ -87,6 +94,7 @@ const MODELS: [Model; 4] = [
         xml: model_description_integer_enums,
         committed: "modelDescription/TrackedStation-integers.xml",
         page: docs::page,
+        figures: STATION_FIGURES,
         fmi: 2,
     },
     Model {
@@ -97,6 +105,7 @@ const MODELS: [Model; 4] = [
         xml: tracked_hull::model_description::model_description,
         committed: "modelDescription/TrackedHull.xml",
         page: docs::hull_page,
+        figures: &["vehicle.png"],
         fmi: 2,
     },
 ];
@@ -170,6 +179,11 @@ fn main() {
             platforms.push(folder);
         }
         entries.push(("documentation/_main.html".into(), (model.page)(&platforms).into_bytes(), 0o644));
+        for figure in model.figures {
+            let path = root.join("docs").join("figures").join(figure);
+            let bytes = fs::read(&path).unwrap_or_else(|e| fail(format!("cannot read {}: {e}", path.display())));
+            entries.push((format!("documentation/{figure}"), bytes, 0o644));
+        }
         let fmu = dist.join(model.fmu);
         let file = fs::File::create(&fmu).unwrap_or_else(|e| fail(format!("cannot create {}: {e}", fmu.display())));
         let mut zip = zip::ZipWriter::new(file);

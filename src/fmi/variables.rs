@@ -106,6 +106,21 @@ impl Variable {
         }
     }
 
+    /// The `nominal` attribute, where it helps an importer scale: a continuous state's own
+    /// nominal (`physics::continuous::STATES`), and a real parameter whose default lies far
+    /// from 1 (|x| ≥ 100 or ≤ 0.01: pressures, stiffnesses, dampings, volumes) at the
+    /// magnitude of its default.
+    pub fn nominal(&self) -> Option<f64> {
+        match self.kind {
+            Kind::RealState(k) => Some(crate::physics::continuous::STATES[k].nominal),
+            Kind::RealParameter { get, .. } => {
+                let x = get(&Params::default()).abs();
+                (x != 0.0 && !(0.01..100.0).contains(&x)).then_some(x)
+            }
+            _ => None,
+        }
+    }
+
     /// Start value as text, from the physics defaults.
     pub fn start(&self) -> Option<String> {
         let p = Params::default();

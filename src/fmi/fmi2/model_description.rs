@@ -4,7 +4,7 @@
 //! exactly when the interface changes.
 
 use crate::fmi::structure;
-use crate::fmi::variables::{BaseType, Kind, Variable, ENUMERATIONS, VARIABLES};
+use crate::fmi::variables::{real_text, BaseType, Kind, Variable, ENUMERATIONS, VARIABLES};
 #[cfg(test)]
 use crate::physics::continuous::NZ;
 use fmu_common::text::guid_of;
@@ -77,6 +77,10 @@ fn write_variable(w: &mut Writer<Vec<u8>>, vr: usize, v: &Variable, flavour: Fla
     }
     if let Some(m) = &max_text {
         a.push(("max", m));
+    }
+    let nominal_text = v.nominal().map(real_text);
+    if let Some(n) = &nominal_text {
+        a.push(("nominal", n));
     }
     if let Some(s) = &start_text {
         a.push(("start", s));

@@ -10,7 +10,7 @@
 
 use crate::fmi::fmi2::model_description::{guid, MODEL_NAME, VERSION};
 use crate::fmi::structure;
-use crate::fmi::variables::{Kind, Variable, ENUMERATIONS, UNITS, VARIABLES};
+use crate::fmi::variables::{real_text, Kind, Variable, ENUMERATIONS, UNITS, VARIABLES};
 use crate::physics::continuous::{INDICATORS, NZ};
 use fmu_common::xml::{self, close, element, open};
 use quick_xml::events::{BytesDecl, Event};
@@ -90,6 +90,10 @@ fn write_variable(w: &mut Writer<Vec<u8>>, vr: usize, v: &Variable) {
     }
     if let Some(m) = &max_text {
         a.push(("max", m));
+    }
+    let nominal_text = v.nominal().map(real_text);
+    if let Some(n) = &nominal_text {
+        a.push(("nominal", n));
     }
     let start_text = v.start();
     if let Some(s) = &start_text {
