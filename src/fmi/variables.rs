@@ -121,6 +121,32 @@ impl Variable {
         }
     }
 
+    /// The attributes both versions' model descriptions give a variable's value, in order:
+    /// unit, displayUnit, min and max (the table's bounds, else the parameter's range in
+    /// `physics::params::RANGES`; an enumeration's are its items', which `bounds` gives when
+    /// asked), nominal, start; `derivative` is left to each version (an index in FMI 2.0, a
+    /// value reference in FMI 3.0).
+    pub fn value_attributes(&self, bounds: Option<(i32, i32)>) -> Vec<(&'static str, String)> {
+        let mut a = vec![];
+        if let Some(u) = self.unit {
+            a.push(("unit", u.to_string()));
+        }
+        if let Some(d) = self.display_unit {
+            a.push(("displayUnit", d.to_string()));
+        }
+        let bound = |x: f64| if self.base_type() == BaseType::Integer { format!("{}", x as i64) } else { format!("{x:?}") };
+        let range = crate::physics::params::range_of(self.name);
+        let (min, max) = match bounds {
+            Some((lo, hi)) => (Some(lo.to_string()), Some(hi.to_string())),
+            None => (self.min.or(range.map(|r| r.0)).map(bound), self.max.or(range.map(|r| r.1)).map(bound)),
+        };
+        a.extend(min.map(|m| ("min", m)));
+        a.extend(max.map(|m| ("max", m)));
+        a.extend(self.nominal().map(|n| ("nominal", real_text(n))));
+        a.extend(self.start().map(|s| ("start", s)));
+        a
+    }
+
     /// Start value as text, from the physics defaults.
     pub fn start(&self) -> Option<String> {
         let p = Params::default();

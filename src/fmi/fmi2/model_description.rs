@@ -4,7 +4,7 @@
 //! exactly when the interface changes.
 
 use crate::fmi::structure;
-use crate::fmi::variables::{real_text, BaseType, Kind, Variable, ENUMERATIONS, VARIABLES};
+use crate::fmi::variables::{BaseType, Kind, Variable, ENUMERATIONS, VARIABLES};
 #[cfg(test)]
 use crate::physics::continuous::NZ;
 use fmu_common::text::guid_of;
@@ -47,15 +47,8 @@ fn write_variable(w: &mut Writer<Vec<u8>>, vr: usize, v: &Variable, flavour: Fla
         attrs.push(("initial", i));
     }
     open(w, "ScalarVariable", &attrs);
-    let start_text = v.start();
-    let bound = |x: f64| if v.base_type() == BaseType::Integer { format!("{}", x as i64) } else { format!("{x:?}") };
-    // the table's own bounds, else the parameter's range (physics::params::RANGES)
-    let range = crate::physics::params::range_of(v.name);
-    let (mut min_text, mut max_text) = (v.min.or(range.map(|r| r.0)).map(bound), v.max.or(range.map(|r| r.1)).map(bound));
-    if let Some(items) = items {
-        min_text = items.iter().map(|(_, k, _)| *k).min().map(|k| k.to_string());
-        max_text = items.iter().map(|(_, k, _)| *k).max().map(|k| k.to_string());
-    }
+    let bounds = items.map(|items| (items.iter().map(|(_, k, _)| *k).min().unwrap_or(0), items.iter().map(|(_, k, _)| *k).max().unwrap_or(0)));
+    let values = v.value_attributes(bounds);
     let mut a: Vec<(&str, &str)> = vec![];
     let tag = match (v.base_type(), v.kind) {
         (_, Kind::EnumParameter { declared_type, .. }) if flavour == Flavour::Standard => {
@@ -66,25 +59,7 @@ fn write_variable(w: &mut Writer<Vec<u8>>, vr: usize, v: &Variable, flavour: Fla
         (BaseType::Integer, _) => "Integer",
         (BaseType::Boolean, _) => "Boolean",
     };
-    if let Some(u) = v.unit {
-        a.push(("unit", u));
-    }
-    if let Some(d) = v.display_unit {
-        a.push(("displayUnit", d));
-    }
-    if let Some(m) = &min_text {
-        a.push(("min", m));
-    }
-    if let Some(m) = &max_text {
-        a.push(("max", m));
-    }
-    let nominal_text = v.nominal().map(real_text);
-    if let Some(n) = &nominal_text {
-        a.push(("nominal", n));
-    }
-    if let Some(s) = &start_text {
-        a.push(("start", s));
-    }
+    a.extend(values.iter().map(|(k, v)| (*k, v.as_str())));
     let derivative_of = match v.kind {
         Kind::RealDerivative(k) => Some(state_index(k).to_string()),
         _ => None,

@@ -10,7 +10,7 @@
 
 use crate::fmi::fmi2::model_description::{guid, MODEL_NAME, VERSION};
 use crate::fmi::structure;
-use crate::fmi::variables::{real_text, Kind, Variable, ENUMERATIONS, UNITS, VARIABLES};
+use crate::fmi::variables::{Kind, Variable, ENUMERATIONS, UNITS, VARIABLES};
 use crate::physics::continuous::{INDICATORS, NZ};
 use fmu_common::xml::{self, close, element, open};
 use quick_xml::events::{BytesDecl, Event};
@@ -72,33 +72,12 @@ fn write_variable(w: &mut Writer<Vec<u8>>, vr: usize, v: &Variable) {
     if let Kind::EnumParameter { declared_type, .. } = v.kind {
         a.push(("declaredType", declared_type));
     }
-    if let Some(u) = v.unit {
-        a.push(("unit", u));
-    }
-    if let Some(d) = v.display_unit {
-        a.push(("displayUnit", d));
-    }
-    let range = crate::physics::params::range_of(v.name);
-    let bound = |x: f64| if ty == Type3::Float64 { format!("{x:?}") } else { format!("{}", x as i64) };
-    let (min_text, max_text) = match v.kind {
-        // an enumeration's range is its items'
-        Kind::EnumParameter { .. } => (None, None),
-        _ => (v.min.or(range.map(|r| r.0)).map(bound), v.max.or(range.map(|r| r.1)).map(bound)),
+    // an enumeration's range is its items' (the type definition's): no bounds of its own
+    let values = match v.kind {
+        Kind::EnumParameter { .. } => v.value_attributes(None).into_iter().filter(|(k, _)| !matches!(*k, "min" | "max")).collect(),
+        _ => v.value_attributes(None),
     };
-    if let Some(m) = &min_text {
-        a.push(("min", m));
-    }
-    if let Some(m) = &max_text {
-        a.push(("max", m));
-    }
-    let nominal_text = v.nominal().map(real_text);
-    if let Some(n) = &nominal_text {
-        a.push(("nominal", n));
-    }
-    let start_text = v.start();
-    if let Some(s) = &start_text {
-        a.push(("start", s));
-    }
+    a.extend(values.iter().map(|(k, v)| (*k, v.as_str())));
     let derivative_of = match v.kind {
         Kind::RealDerivative(k) => Some(structure::state_vr(k).to_string()),
         _ => None,
