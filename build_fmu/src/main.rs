@@ -150,6 +150,9 @@ fn main() {
     let debug_dir = dist.join("debug");
     fs::create_dir_all(&debug_dir).unwrap_or_else(|e| fail(e));
 
+    // each binary is stripped once: the FMUs that carry it carry the same bytes (objcopy
+    // stamps a PE file with the time it writes it)
+    let mut stripped: std::collections::HashMap<PathBuf, Vec<u8>> = std::collections::HashMap::new();
     // docs/variables.md, the station's table for readers
     check_committed(&root.join("docs").join("variables.md"), &variables_markdown(), update);
     for model in &MODELS {
@@ -173,7 +176,7 @@ fn main() {
             let file = format!("{}.{}", model.name, platform.ext);
             // aarch64's TrackedStation.so must not overwrite x86_64's debug information
             let debug = if platform.fmi2.is_some() { format!("{file}.debug") } else { format!("{file}.{key}.debug") };
-            let bytes = strip(platform.objcopy, path, &debug_dir.join(&debug), &dist);
+            let bytes = stripped.entry(path.clone()).or_insert_with(|| strip(platform.objcopy, path, &debug_dir.join(&debug), &dist)).clone();
             eprintln!("build_fmu: {}: binaries/{folder}/{file}: {} bytes (debug information in dist/debug/{debug})", model.fmu, bytes.len());
             entries.push((format!("binaries/{folder}/{file}"), bytes, 0o755));
             platforms.push(folder);
