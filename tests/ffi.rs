@@ -334,3 +334,31 @@ fn the_hull_loads_are_affine_in_the_pivot_acceleration() {
         assert!((r[0] - (r[1] + r[2] * r[3])).abs() < 1e-9 * r[0].abs(), "{r:?}");
     }
 }
+
+/// One fmi2GetReal may mix kinds: an input, a parameter and a state output read beside an
+/// output that needs the forces computed give the values set, the parameter and the same
+/// state output as when read alone.
+#[test]
+fn one_read_mixes_inputs_parameters_and_computed_outputs() {
+    let f = Fmu::started(&[], &[("road.profile", 0)], None);
+    assert_eq!(f.set_real("road.zIn", 0.004), OK);
+    assert_eq!(f.step(0.0, 0.01), OK);
+    let alone = [f.real("road.zIn"), f.real("hull.mass"), f.real("hull.z"), f.real("track.force")];
+    let mixed = f.reals(&["track.force", "road.zIn", "hull.mass", "hull.z"]);
+    assert_eq!(mixed, vec![alone[3], 0.004, 3700.0, alone[2]]);
+    assert_eq!(alone[0], 0.004);
+}
+
+/// fmi2GetNominalsOfContinuousStates gives the nominals of docs/model.md §10's state table
+/// (typed here from that table).
+#[test]
+fn the_nominals_are_the_documented_ones() {
+    let f = Fmu::started_me(&[], &[]);
+    let mut x = [0.0; 22];
+    assert_eq!(unsafe { fmi2GetNominalsOfContinuousStates(f.c, x.as_mut_ptr(), 22) }, OK);
+    // hull z, v; arm θ, θ̇; unsprung z, v; the two energy integrals
+    assert_eq!(&x[..8], &[0.01, 0.1, 0.1, 1.0, 0.01, 0.1, 100.0, 100.0]);
+    // the filters' modes lie in 0.1 … 0.001 m/s, the three running integrals at 1e-6
+    assert!(x[8..19].iter().all(|&n| (0.001..=0.1).contains(&n)), "{x:?}");
+    assert_eq!(&x[19..], &[1e-6, 1e-6, 1e-6]);
+}

@@ -220,3 +220,14 @@ fn model_exchange_through_fmi3_is_fmi2s() {
     }
     assert!(events > 0, "the bump engages a switch");
 }
+
+/// The committed FMI 3.0 model description is what the table generates.
+#[test]
+fn committed_fmi3_model_description_matches_the_table() {
+    let committed = include_str!("../modelDescription/TrackedStation-fmi3.xml");
+    assert!(
+        committed == tracked_station::fmi::fmi3::model_description::model_description(),
+        "modelDescription/TrackedStation-fmi3.xml drifted: run `cargo run -p build_fmu -- --update-model-description`"
+    );
+    assert!(committed.contains(&format!("instantiationToken=\"{}\"", guid())));
+}
