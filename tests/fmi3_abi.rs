@@ -231,3 +231,24 @@ fn committed_fmi3_model_description_matches_the_table() {
     );
     assert!(committed.contains(&format!("instantiationToken=\"{}\"", guid())));
 }
+
+/// An FMI 3.0 instance speaks FMI 3.0: its messages name the fmi3 functions, and after
+/// fmi3Error only restoring a state, resetting and freeing work (FMI 3.0 §2.2.3), where
+/// FMI 2.0 still allows reading values.
+#[test]
+fn after_an_fmi3_error_values_cannot_be_read() {
+    let f = Fmu3::new(false);
+    f.init();
+    let (mut a, mut b, mut c, mut last) = (false, false, false, 0.0);
+    assert_eq!(unsafe { fmi3DoStep(f.c, 5.0, 1e-3, false, &mut a, &mut b, &mut c, &mut last) }, ERROR);
+    assert!(f.last().starts_with("fmi3DoStep: "), "{}", f.last());
+    assert_eq!(f.reals(&[vr("hull.z")]).0, ERROR);
+    assert!(f.last().contains("fmi3GetFloat64: illegal call in state Error"), "{}", f.last());
+    assert_eq!(unsafe { fmi3Reset(f.c) }, OK);
+    // FMI 2.0 reads values after its error
+    let two = Fmu::started(&[], &[], None);
+    assert_eq!(two.step(5.0, 1e-3), ERROR);
+    let mut v = 0.0;
+    let r = vr("hull.z");
+    assert_eq!(unsafe { fmi2GetReal(two.c, &r, 1, &mut v) }, OK);
+}
