@@ -362,3 +362,43 @@ fn the_nominals_are_the_documented_ones() {
     assert!(x[8..19].iter().all(|&n| (0.001..=0.1).contains(&n)), "{x:?}");
     assert_eq!(&x[19..], &[1e-6, 1e-6, 1e-6]);
 }
+
+/// fmi2SetRealInputDerivatives: order 0 is refused by name and nothing is stored; order 2 is
+/// a warning and ignored; a derivative given at a communication point lasts until
+/// `road.zIn` is set at a later one without it, and one given with the height at the same
+/// point stays (the road then follows the ramp, else it is held).
+#[test]
+fn input_derivatives_orders_and_their_lifetime() {
+    let f = Fmu::started(&[], &[("road.profile", 0)], None);
+    let vz = vr("road.zIn");
+    assert_eq!(unsafe { fmi2SetRealInputDerivatives(f.c, &vz, 1, &0, &1.0) }, ERROR);
+    assert!(f.last_message().contains("order 0 of road.zIn must be >= 1"), "{}", f.last_message());
+    let f = Fmu::started(&[], &[("road.profile", 0)], None);
+    assert_eq!(unsafe { fmi2SetRealInputDerivatives(f.c, &vz, 1, &2, &1.0) }, WARNING);
+    assert!(f.last_message().contains("order-2 derivative of road.zIn is not used"), "{}", f.last_message());
+    // the height, then its rate, at t = 0: the ramp is followed over the step
+    assert_eq!(f.set_real("road.zIn", 0.01), OK);
+    assert_eq!(unsafe { fmi2SetRealInputDerivatives(f.c, &vz, 1, &1, &0.1) }, OK);
+    assert_eq!(f.step(0.0, 0.01), OK);
+    assert!((f.real("road.z") - 0.011).abs() < 1e-15, "{}", f.real("road.z"));
+    // a new height at t = 0.01 without a rate: held over the next step
+    assert_eq!(f.set_real("road.zIn", 0.02), OK);
+    assert_eq!(f.step(0.01, 0.01), OK);
+    assert_eq!(f.real("road.z"), 0.02);
+}
+
+/// The communication point is matched within 1e-9 s per s of time: 5e-8 s off at t = 100 s
+/// is accepted, 5e-7 s off is refused; a step of 0 is refused as not > 0.
+#[test]
+fn the_communication_point_tolerance_scales_with_time() {
+    let f = Fmu::new();
+    assert_eq!(f.setup(None, 100.0, None), OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, OK);
+    assert_eq!(f.step(100.0 + 5e-8, 0.01), OK, "{}", f.last_message());
+    assert_eq!(f.step(100.01 + 5e-7, 0.01), ERROR);
+    assert!(f.last_message().contains("does not match the FMU's time"), "{}", f.last_message());
+    let g = Fmu::started(&[], &[], None);
+    assert_eq!(g.step(0.0, 0.0), ERROR);
+    assert!(g.last_message().contains("communicationStepSize = 0 is refused: it must be a finite number > 0"), "{}", g.last_message());
+}

@@ -491,12 +491,6 @@ impl Instance {
         }
         for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
             let v = self.variable(vr, BaseType::Real, Function::SetRealInputDerivatives)?;
-            if !matches!(v.kind, Kind::RealInput { .. }) {
-                return Err(error(format!("{} is not an input", v.name)));
-            }
-            if order < 1 {
-                return Err(error(format!("derivative order {order} of {} must be >= 1", v.name)));
-            }
             if v.name == "road.zIn" && order == 1 {
                 let now = self.now();
                 let road = &mut self.core.inputs.road;
