@@ -218,7 +218,12 @@ fn model_exchange_through_fmi3_is_fmi2s() {
             }
         }
     }
-    assert!(events > 0, "the bump engages a switch");
+    assert!(events > 1, "the bump engages switches");
+    // the events are counted from 1 in the log
+    let log = three.log.lock().unwrap().clone();
+    for n in 1..=2 {
+        assert!(log.iter().any(|m| m.starts_with(&format!("state event {n} at t = "))), "event {n} not logged: {log:?}");
+    }
 }
 
 /// The committed FMI 3.0 model description is what the table generates.
