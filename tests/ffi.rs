@@ -402,3 +402,22 @@ fn the_communication_point_tolerance_scales_with_time() {
     assert_eq!(g.step(0.0, 0.0), ERROR);
     assert!(g.last_message().contains("communicationStepSize = 0 is refused: it must be a finite number > 0"), "{}", g.last_message());
 }
+
+/// An FMU state saved by an instance with a stop time restores (the check of a restored
+/// state refuses non-finite times only), and the restored instance still refuses a step
+/// past that stop time.
+#[test]
+fn a_state_with_a_stop_time_restores() {
+    let f = Fmu::new();
+    assert_eq!(f.setup(None, 0.0, Some(0.05)), OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, OK);
+    assert_eq!(f.step(0.0, 0.01), OK);
+    let mut s: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(f.c, &mut s) }, OK);
+    assert_eq!(f.step(0.01, 0.01), OK);
+    assert_eq!(unsafe { fmi2SetFMUstate(f.c, s) }, OK, "{}", f.last_message());
+    assert_eq!(f.step(0.01, 0.1), ERROR);
+    assert!(f.last_message().contains("past the stopTime"), "{}", f.last_message());
+    unsafe { fmi2FreeFMUstate(f.c, &mut s) };
+}
