@@ -13,6 +13,8 @@ fn committed_model_description_matches_the_table() {
     let committed = include_str!("../modelDescription/modelDescription.xml");
     assert!(committed == model_description(), "modelDescription/modelDescription.xml drifted: run `cargo run -p build_fmu -- --update-model-description`");
     assert!(committed.contains(guid()));
+    let integers = include_str!("../modelDescription/TrackedStation-integers.xml");
+    assert!(integers == tracked_station::fmi::fmi2::model_description::model_description_integer_enums(), "modelDescription/TrackedStation-integers.xml drifted");
     let page = include_str!("../docs/variables.md");
     assert!(page == tracked_station::fmi::fmi2::model_description::variables_markdown(), "docs/variables.md drifted: run `cargo run -p build_fmu -- --update-model-description`");
 }
