@@ -72,11 +72,8 @@ fn write_variable(w: &mut Writer<Vec<u8>>, vr: usize, v: &Variable) {
     if let Kind::EnumParameter { declared_type, .. } = v.kind {
         a.push(("declaredType", declared_type));
     }
-    // an enumeration's range is its items' (the type definition's): no bounds of its own
-    let values = match v.kind {
-        Kind::EnumParameter { .. } => v.value_attributes(None).into_iter().filter(|(k, _)| !matches!(*k, "min" | "max")).collect(),
-        _ => v.value_attributes(None),
-    };
+    // (an enumeration has no bounds of its own: its range is its type's items)
+    let values = v.value_attributes(None);
     a.extend(values.iter().map(|(k, v)| (*k, v.as_str())));
     let derivative_of = match v.kind {
         Kind::RealDerivative(k) => Some(structure::state_vr(k).to_string()),
