@@ -390,7 +390,8 @@ fn input_derivatives_orders_and_their_lifetime() {
 }
 
 /// The communication point is matched within 1e-9 s per s of time: 5e-8 s off at t = 100 s
-/// is accepted, 5e-7 s off is refused; a step of 0 is refused as not > 0.
+/// is accepted, 5e-7 s off is refused; a step that ends as far past the stop time ends at it;
+/// a step of 0 is refused as not > 0.
 #[test]
 fn the_communication_point_tolerance_scales_with_time() {
     let f = Fmu::new();
@@ -400,6 +401,16 @@ fn the_communication_point_tolerance_scales_with_time() {
     assert_eq!(f.step(100.0 + 5e-8, 0.01), OK, "{}", f.last_message());
     assert_eq!(f.step(100.01 + 5e-7, 0.01), ERROR);
     assert!(f.last_message().contains("does not match the FMU's time"), "{}", f.last_message());
+    // the stop time the same way: a step ending 5e-8 s past a stop time of 100.02 s ends at it
+    let s = Fmu::new();
+    assert_eq!(s.setup(None, 100.0, Some(100.02)), OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(s.c) }, OK);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(s.c) }, OK);
+    assert_eq!(s.step(100.0, 0.01), OK);
+    assert_eq!(s.step(100.01, 0.01 + 5e-8), OK, "{}", s.last_message());
+    let mut t = 0.0;
+    assert_eq!(unsafe { fmi2GetRealStatus(s.c, 2, &mut t) }, OK);
+    assert_eq!(t, 100.02);
     let g = Fmu::started(&[], &[], None);
     assert_eq!(g.step(0.0, 0.0), ERROR);
     assert!(g.last_message().contains("communicationStepSize = 0 is refused: it must be a finite number > 0"), "{}", g.last_message());
