@@ -4,6 +4,11 @@
 //! 8 m/s, the hull's motion a 1.5 Hz, 20 mm bounce.
 //!     cargo run --release --example hull_driven_cost            # wall time per step
 //!     valgrind --tool=callgrind target/release/examples/hull_driven_cost   # instructions
+//!     cargo run --release --example hull_driven_cost -- 14 evict   # as in the engine
+//!
+//! The arguments: the number of instances stepped in turn (default 1), and `evict` to sweep
+//! 1 MiB of memory between two instances' steps, as the engine's thread switches and the
+//! other FMUs do: the step then starts with cold first-level caches.
 use std::ffi::CString;
 use std::time::Instant;
 use tracked_station::fmi::fmi2::ffi::*;
@@ -12,15 +17,59 @@ use tracked_station::fmi::variables::vr_of;
 use tracked_station::math;
 
 fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let count: usize = args.first().map_or(1, |a| a.parse().expect("the number of instances"));
+    let evict = args.iter().any(|a| a == "evict");
+    let mut sweep = vec![0u64; 1 << 17];
+    let stations: Vec<_> = (0..count).map(|_| instantiate()).collect();
+    let vr = |n: &str| vr_of(n).unwrap();
+    let inputs = [vr("hull.zIn"), vr("hull.vIn"), vr("hull.aIn")];
+    let loads = ["hull.force0", "hull.forceX0", "hull.moment0", "hull.forceSlope", "hull.forceXSlope", "hull.momentSlope"].map(vr);
+    let h = 1e-3;
+    let w = 2.0 * std::f64::consts::PI * 1.5;
+    let mut out = [0.0; 6];
+    let mut check = 0.0;
+    let mut busy = std::time::Duration::ZERO;
+    let n = 10_000;
+    for k in 0..n {
+        let t = k as f64 * h;
+        let (sn, cs) = (math::sin(w * t), math::cos(w * t));
+        let motion = [0.02 * sn, 0.02 * w * cs, -0.02 * w * w * sn];
+        for &c in &stations {
+            if evict {
+                for (i, x) in sweep.iter_mut().enumerate().step_by(8) {
+                    *x = x.wrapping_add(i as u64);
+                }
+            }
+            let t0 = Instant::now();
+            unsafe {
+                assert_eq!(fmi2SetReal(c, inputs.as_ptr(), 3, motion.as_ptr()), 0);
+                assert_eq!(fmi2DoStep(c, t, h, 1), 0);
+                assert_eq!(fmi2GetReal(c, loads.as_ptr(), 6, out.as_mut_ptr()), 0);
+            }
+            busy += t0.elapsed();
+            check += out[0];
+        }
+    }
+    let per_step = busy.as_secs_f64() / (n * count) as f64 * 1e9;
+    println!(
+        "{per_step:.0} ns per step (set 3 inputs, fmi2DoStep, get 6 loads; {count} instance(s){}); checksum {check:.6e} {}",
+        if evict { ", caches evicted before each" } else { "" },
+        sweep[8]
+    );
+    for c in stations {
+        unsafe { fmi2FreeInstance(c) };
+    }
+}
+
+/// A station in hullDriven at 8 m/s, initialised.
+fn instantiate() -> fmi2Component {
     let name = CString::new("cost").unwrap();
     let g = CString::new(guid()).unwrap();
     let cb = fmi2CallbackFunctions { logger: None, allocateMemory: None, freeMemory: None, stepFinished: None, componentEnvironment: std::ptr::null_mut() };
     let c = unsafe { fmi2Instantiate(name.as_ptr(), 1, g.as_ptr(), std::ptr::null(), &cb, 0, 0) };
     assert!(!c.is_null());
-    let vr = |n: &str| vr_of(n).unwrap();
-    let (coupling, speed) = (vr("coupling"), vr("road.speed"));
-    let inputs = [vr("hull.zIn"), vr("hull.vIn"), vr("hull.aIn")];
-    let loads = ["hull.force0", "hull.forceX0", "hull.moment0", "hull.forceSlope", "hull.forceXSlope", "hull.momentSlope"].map(vr);
+    let (coupling, speed) = (vr_of("coupling").unwrap(), vr_of("road.speed").unwrap());
     unsafe {
         assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), 0);
         assert_eq!(fmi2SetInteger(c, &coupling, 1, &2), 0);
@@ -28,24 +77,5 @@ fn main() {
         assert_eq!(fmi2EnterInitializationMode(c), 0);
         assert_eq!(fmi2ExitInitializationMode(c), 0);
     }
-    let h = 1e-3;
-    let w = 2.0 * std::f64::consts::PI * 1.5;
-    let mut out = [0.0; 6];
-    let mut check = 0.0;
-    let t0 = Instant::now();
-    let n = 10_000;
-    for k in 0..n {
-        let t = k as f64 * h;
-        let (sn, cs) = (math::sin(w * t), math::cos(w * t));
-        let motion = [0.02 * sn, 0.02 * w * cs, -0.02 * w * w * sn];
-        unsafe {
-            assert_eq!(fmi2SetReal(c, inputs.as_ptr(), 3, motion.as_ptr()), 0);
-            assert_eq!(fmi2DoStep(c, t, h, 1), 0);
-            assert_eq!(fmi2GetReal(c, loads.as_ptr(), 6, out.as_mut_ptr()), 0);
-        }
-        check += out[0];
-    }
-    let per_step = t0.elapsed().as_secs_f64() / n as f64 * 1e9;
-    println!("{per_step:.0} ns per step (set 3 inputs, fmi2DoStep, get 6 loads); checksum {check:.6e}");
-    unsafe { fmi2FreeInstance(c) };
+    c
 }

@@ -13,10 +13,11 @@ use super::state_machine::{Interface, State};
 use super::variables::{Kind, VARIABLES};
 use crate::physics::branch::{Branches, Clipped};
 use crate::physics::continuous::{ContinuousState, NX};
+use crate::physics::gas_spring::GasMemo;
 use crate::physics::random_road::RandomRoad;
 use crate::physics::ride::{PhiCache, RideState, RideTrack};
 use crate::physics::station::Inputs;
-use crate::physics::station::{Config, Station, NS};
+use crate::physics::station::{Config, EndEvaluation, Station, NS};
 use crate::physics::Params;
 use crate::solver::{Dopri5, StepStats};
 
@@ -324,6 +325,8 @@ pub fn decode(bytes: &[u8]) -> Result<Snapshot, String> {
             random,
             ride,
             ride_phis: PhiCache::EMPTY,
+            gas_memo: GasMemo::default(),
+            end_eval: EndEvaluation::NONE,
             audit0,
             dissipated,
         };

@@ -253,7 +253,7 @@ impl<'a> Continuous<'a> {
     }
 
     fn instant(&self, t: f64, branches: Option<&'a Branches>) -> Instant<'a> {
-        Instant { t, start_time: self.start_time, inputs: self.inputs, random: self.random, branches }
+        Instant { t, start_time: self.start_time, inputs: self.inputs, random: self.random, branches, known: None }
     }
 
     /// The continuous states of a co-simulation station at its communication time (the same

@@ -20,7 +20,7 @@
 use super::branch::Branches;
 use super::contact::{Contact, ContactLoad};
 use super::damper::Damper;
-use super::gas_spring::{GasSpring, GasState};
+use super::gas_spring::{GasMemo, GasSpring, GasState};
 use super::kinematics::{Geometry, Pose};
 use super::num::G;
 use super::params::{refuse, Coupling, Model, Modes, Params, Refusal, RoadProfile, SolverMethod};
@@ -173,6 +173,9 @@ pub struct Evaluation {
     /// power dissipated (W) and power fed in by prescribed motions (W)
     pub dissipation: f64,
     pub external_power: f64,
+    /// sin θ, cos θ of the arm (trailing arm; the static arm's in the equivalent model)
+    pub sin_q: f64,
+    pub cos_q: f64,
 }
 
 /// Which groups of outputs to compute (see `Station::outputs_for`).
@@ -207,6 +210,8 @@ pub struct Instant<'a> {
     pub inputs: &'a Inputs,
     pub random: Option<&'a RandomRoad>,
     pub branches: Option<&'a Branches>,
+    /// the evaluation at this instant and state, when already made (with `branches` None)
+    pub known: Option<&'a Evaluation>,
 }
 
 /// The outputs of SPEC §10 at one communication point.
@@ -490,7 +495,7 @@ impl Config {
 
     /// Wheel travel from static, positive in bump: `L·(sin θ_s − sin θ)` (m).
     pub fn wheel_travel(&self, theta: f64) -> f64 {
-        self.geometry.arm_length * (self.statics.sin - math::sin(theta))
+        self.geometry.arm_length * (self.statics.sin - math::sin_cos(theta).0)
     }
 
     fn driven(&self) -> bool {
@@ -513,20 +518,34 @@ impl Config {
     /// on those of the state (Model Exchange between events); None: those of the state.
     #[inline]
     pub fn evaluate_on(&self, t: f64, y: &[f64; NS], inputs: &Inputs, random: Option<&RandomRoad>, branches: Option<&Branches>) -> Result<Evaluation, Breakdown> {
+        self.evaluate_in(t, y, inputs, random, branches, &GasMemo::default())
+    }
+
+    /// `evaluate_on`, with the gas pressure at the last grid volume remembered in `memo`
+    /// (`gas_spring`): the same result, with less work when the volume stays near.
+    #[inline]
+    pub fn evaluate_in(&self, t: f64, y: &[f64; NS], inputs: &Inputs, random: Option<&RandomRoad>, branches: Option<&Branches>, memo: &GasMemo) -> Result<Evaluation, Breakdown> {
         let (road_z, road_dz) = self.road.at(t, &inputs.road, random);
         let road = (road_z, road_dz, self.road.height_rate(&inputs.road, road_dz));
         match self.modes.model {
-            Model::TrailingArm => self.evaluate_arm(y, inputs, road, branches),
+            Model::TrailingArm => self.evaluate_arm(y, inputs, road, branches, memo),
             Model::EquivalentVertical => Ok(self.evaluate_equivalent(y, inputs, road, branches)),
         }
     }
 
     #[inline]
-    fn evaluate_arm(&self, y: &[f64; NS], inputs: &Inputs, (road_z, road_dz, height_dz): (f64, f64, f64), branches: Option<&Branches>) -> Result<Evaluation, Breakdown> {
+    fn evaluate_arm(
+        &self,
+        y: &[f64; NS],
+        inputs: &Inputs,
+        (road_z, road_dz, height_dz): (f64, f64, f64),
+        branches: Option<&Branches>,
+        memo: &GasMemo,
+    ) -> Result<Evaluation, Breakdown> {
         let (z, zd, theta, omega) = (y[Z], y[ZD], y[Q], y[QD]);
         let pose: Pose = self.geometry.pose(theta);
         let gas: GasState = match branches {
-            None => self.gas.state(pose.length).map_err(|e| Breakdown::GasExhausted { volume: e.volume })?,
+            None => self.gas.state_in(pose.length, memo).map_err(|e| Breakdown::GasExhausted { volume: e.volume })?,
             // Model Exchange: a value at every trial state of the importer's solver
             Some(_) => self.gas.state_extended(pose.length),
         };
@@ -583,6 +602,8 @@ impl Config {
             hull_moment: -(strut_force * pose.ratio + stop.torque),
             dissipation: damper_power + contact.dissipation + stop.dissipation,
             external_power,
+            sin_q: pose.sin,
+            cos_q: pose.cos,
         })
     }
 
@@ -635,6 +656,8 @@ impl Config {
             hull_moment: -self.geometry.arm_length * s.cos * spring,
             dissipation: c * xd * xd + contact.dissipation,
             external_power,
+            sin_q: s.sin,
+            cos_q: s.cos,
         }
     }
 
@@ -659,11 +682,16 @@ impl Config {
             hull_force: f64::NAN,
             hull_force_x: f64::NAN,
             hull_moment: f64::NAN,
+            sin_q: f64::NAN,
+            cos_q: f64::NAN,
             ..Evaluation::default()
         };
         let ev = if needs.forces || needs.energy {
             // an accepted state always evaluates; NaN rather than a plausible value otherwise
-            c.evaluate_on(at.t, y, at.inputs, at.random, at.branches).unwrap_or_else(|_| unset())
+            match at.known {
+                Some(ev) => *ev,
+                None => c.evaluate_on(at.t, y, at.inputs, at.random, at.branches).unwrap_or_else(|_| unset()),
+            }
         } else {
             unset()
         };
@@ -672,15 +700,17 @@ impl Config {
         let elapsed = at.t - at.start_time;
         let mean = |integral: f64| if elapsed > 0.0 { integral / elapsed } else { 0.0 };
         let s = &c.statics;
+        // sin θ and cos θ from the evaluation, when there is one
+        let (sin, cos) = if ev.sin_q.is_nan() { math::sin_cos(y[Q]) } else { (ev.sin_q, ev.cos_q) };
         let (theta, omega, travel, wheel_z, rate) = match c.modes.model {
             Model::TrailingArm => {
-                let travel = c.wheel_travel(y[Q]);
+                let travel = c.geometry.arm_length * (s.sin - sin);
                 let rate = if needs.rate { c.wheel_load_at(y[Q]).map_or(f64::NAN, |p| p.rate) } else { f64::NAN };
                 (y[Q], y[QD], travel, y[Z] + travel, rate)
             }
             Model::EquivalentVertical => (s.arm_angle, 0.0, y[Q] - y[Z], y[Q], c.equivalent.stiffness),
         };
-        let slopes = if needs.forces { c.load_slopes(y) } else { [f64::NAN; 3] };
+        let slopes = if needs.forces { c.load_slopes_at(sin, cos) } else { [f64::NAN; 3] };
         Outputs {
             hull_z: y[Z],
             hull_v: y[ZD],
@@ -729,10 +759,16 @@ impl Config {
     /// The equivalent model's spring and damper do not either. The loads are exactly affine
     /// in a, so a hull solver that knows these needs no iteration (SPEC §12, the hull FMU).
     pub fn load_slopes(&self, y: &[f64; NS]) -> [f64; 3] {
+        let (sin, cos) = math::sin_cos(y[Q]);
+        self.load_slopes_at(sin, cos)
+    }
+
+    /// `load_slopes` at an arm angle given by its sine and cosine.
+    #[inline]
+    pub fn load_slopes_at(&self, sin: f64, cos: f64) -> [f64; 3] {
         match self.modes.model {
             Model::TrailingArm => {
                 let m = &self.inertia;
-                let (sin, cos) = math::sin_cos(y[Q]);
                 let s2 = m.first_moment * m.first_moment / m.pivot_inertia;
                 [-m.unsprung + s2 * cos * cos, -s2 * sin * cos, 0.0]
             }

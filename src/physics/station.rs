@@ -11,11 +11,13 @@
 //! extrapolation of SPEC §4.
 
 pub use super::equations::*;
+use super::gas_spring::GasMemo;
 use super::num::G;
 use super::params::{refuse, Coupling, Model, ParamError, Params, Refusal, RoadProfile, SolverMethod};
 use super::random_road::RandomRoad;
 use super::ride::{PhiCache, RideState, RideTrack};
 use crate::solver::{rk4_advance, Accepted, Dopri5, OdeSystem, SolverError};
+use std::cell::Cell;
 
 /// Internal steps (accepted or rejected) one fmi2DoStep may take. A sane run needs fewer
 /// per call: 1 000 s of road in one call takes 4.3·10⁵ steps on class D at 10 m/s and
@@ -65,21 +67,73 @@ struct System<'a> {
     config: &'a Config,
     inputs: &'a Inputs,
     random: Option<&'a RandomRoad>,
+    memo: &'a GasMemo,
+    /// the evaluation at the result of the last step (the last stage of Dormand–Prince),
+    /// and its time
+    last: Cell<(f64, Evaluation)>,
+}
+
+impl<'a> System<'a> {
+    fn new(config: &'a Config, inputs: &'a Inputs, random: Option<&'a RandomRoad>, memo: &'a GasMemo) -> Self {
+        System { config, inputs, random, memo, last: Cell::new((f64::NAN, Evaluation::default())) }
+    }
+
+    /// The last evaluation, if it was made at (t, y).
+    fn evaluation_at(&self, t: f64, y: &[f64; NS]) -> Option<Evaluation> {
+        let (t_last, ev) = self.last.get();
+        (t_last == t && EndEvaluation::state_of(&ev) == [y[Z], y[ZD], y[Q], y[QD]]).then_some(ev)
+    }
+}
+
+/// The evaluation at the end of the last step (`Station::outputs_for` reads it rather than
+/// evaluate again): valid while the time, the state and the inputs are those it was made
+/// at, which `Station::end_evaluation` checks. A cache, not state: any two compare equal.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct EndEvaluation(Option<(f64, Inputs, Evaluation)>);
+
+impl EndEvaluation {
+    pub(crate) const NONE: EndEvaluation = EndEvaluation(None);
+
+    /// What an evaluation depends on besides time and inputs: z, ż, q, q̇ (the energy
+    /// integrals are read from it, not into it).
+    fn state_of(ev: &Evaluation) -> [f64; 4] {
+        [ev.z, ev.zd, ev.q, ev.qd]
+    }
+}
+
+impl PartialEq for EndEvaluation {
+    fn eq(&self, _: &EndEvaluation) -> bool {
+        true
+    }
 }
 
 impl OdeSystem<NS> for System<'_> {
     type Error = Breakdown;
     #[inline]
     fn derivative(&self, t: f64, y: &[f64; NS], dy: &mut [f64; NS]) -> Result<(), Breakdown> {
-        let ev = self.config.evaluate(t, y, self.inputs, self.random)?;
-        dy[Z] = y[ZD];
-        dy[Q] = y[QD];
-        dy[ZD] = ev.zdd;
-        dy[QD] = ev.qdd;
-        dy[E_DISS] = ev.dissipation;
-        dy[W_EXT] = ev.external_power;
+        let ev = self.config.evaluate_in(t, y, self.inputs, self.random, None, self.memo)?;
+        rates(y, &ev, dy);
         Ok(())
     }
+
+    #[inline]
+    fn derivative_at_result(&self, t: f64, y: &[f64; NS], dy: &mut [f64; NS]) -> Result<(), Breakdown> {
+        let ev = self.config.evaluate_in(t, y, self.inputs, self.random, None, self.memo)?;
+        rates(y, &ev, dy);
+        self.last.set((t, ev));
+        Ok(())
+    }
+}
+
+/// The state's rates from an evaluation.
+#[inline(always)]
+fn rates(y: &[f64; NS], ev: &Evaluation, dy: &mut [f64; NS]) {
+    dy[Z] = y[ZD];
+    dy[Q] = y[QD];
+    dy[ZD] = ev.zdd;
+    dy[QD] = ev.qdd;
+    dy[E_DISS] = ev.dissipation;
+    dy[W_EXT] = ev.external_power;
 }
 
 /// A running station: configuration, inputs, time, state and integrator.
@@ -103,6 +157,10 @@ pub struct Station {
     pub(crate) ride: RideTrack,
     /// the ride filters' φ-functions of the last step length (a cache, not state)
     pub(crate) ride_phis: PhiCache,
+    /// the gas pressure at the last grid volume (a cache, not state)
+    pub(crate) gas_memo: GasMemo,
+    /// the evaluation at the end of the last step (a cache, not state)
+    pub(crate) end_eval: EndEvaluation,
     /// the energy audit's value at the start, `E_mech + E_diss − W_ext` (J)
     pub(crate) audit0: f64,
     /// the largest `energy.dissipated` reported so far (J): the output never decreases
@@ -201,6 +259,8 @@ impl Station {
             random,
             ride,
             ride_phis: PhiCache::EMPTY,
+            gas_memo: GasMemo::default(),
+            end_eval: EndEvaluation::NONE,
             audit0: 0.0,
             dissipated: 0.0,
         };
@@ -471,7 +531,7 @@ impl Station {
         let mut evaluations = self.evaluations;
         let mut ride = self.ride;
         let filters = &self.config.ride;
-        let sys = System { config: &self.config, inputs: &self.inputs, random: self.random.as_deref() };
+        let sys = System::new(&self.config, &self.inputs, self.random.as_deref(), &self.gas_memo);
         let result = match self.fixed_step {
             None => {
                 let phis = &mut self.ride_phis;
@@ -518,12 +578,14 @@ impl Station {
             }
             Err(reason) => return Err(self.failure(self.time, Stop::Solver(reason))),
         }
+        let mut end = sys.evaluation_at(t_end, &y);
         if self.fixed_step.is_some() {
             // RK4's last stage is not evaluated at its result: check the state there, and
             // that the energy audit still balances
-            match self.config.evaluate(t_end, &y, &self.inputs, self.random.as_deref()) {
+            match self.config.evaluate_in(t_end, &y, &self.inputs, self.random.as_deref(), None, &self.gas_memo) {
                 Err(reason) => return Err(self.failure(self.time, Stop::Solver(SolverError::Rejected { t: t_end, reason }))),
                 Ok(ev) => {
+                    end = Some(ev);
                     let residual = self.config.mechanical_energy(&y, &ev) + y[E_DISS] - y[W_EXT] - self.audit0;
                     let exchanged = self.exchanged(&y);
                     if !(residual.abs() <= DRIFT_LIMIT * exchanged) {
@@ -532,6 +594,7 @@ impl Station {
                 }
             }
         }
+        self.end_eval = EndEvaluation(end.map(|ev| (t_end, self.inputs, ev)));
         self.time = t_end;
         self.t_int = t_end;
         self.y = y;
@@ -539,6 +602,19 @@ impl Station {
         self.evaluations = evaluations;
         self.ride = ride;
         Ok(())
+    }
+
+    /// The evaluation at the current time, state and inputs, if the last step left it.
+    #[inline]
+    fn end_evaluation(&self) -> Option<&Evaluation> {
+        match &self.end_eval.0 {
+            Some((t, inputs, ev))
+                if *t == self.time && self.t_int == self.time && EndEvaluation::state_of(ev) == [self.y[Z], self.y[ZD], self.y[Q], self.y[QD]] && *inputs == self.inputs =>
+            {
+                Some(ev)
+            }
+            _ => None,
+        }
     }
 
     /// Go back to the communication time with the integrator restarted there (after a
@@ -567,8 +643,8 @@ impl Station {
         let mut y = self.y;
         let mut loops = 0u64;
         let result = {
-            let Station { config, inputs, random, solver, ride, ride_phis, .. } = &mut *self;
-            let sys = System { config, inputs, random: random.as_deref() };
+            let Station { config, inputs, random, solver, ride, ride_phis, gas_memo, .. } = &mut *self;
+            let sys = System::new(config, inputs, random.as_deref(), gas_memo);
             let filters = &config.ride;
             let mut on_step = |a: &Accepted<'_, NS>| ride.push(filters, a.t, a.h, a.t_new, a.derivative_cubic(ZD), ride_phis);
             let mut result = Ok(());
@@ -672,12 +748,62 @@ impl Station {
     /// wheel rate and the mechanical energy on request. Outputs not asked for read NaN.
     pub fn outputs_for(&self, needs: Needs) -> Outputs {
         let ride = if needs.ride { Some(self.ride_state()) } else { None };
-        let at = Instant { t: self.time, start_time: self.start_time, inputs: &self.inputs, random: self.random.as_deref(), branches: None };
+        let at = Instant { t: self.time, start_time: self.start_time, inputs: &self.inputs, random: self.random.as_deref(), branches: None, known: self.end_evaluation() };
         self.config.outputs_at(&at, &self.state(), ride, self.dissipated(), needs)
     }
 
     /// The full evaluation at the current point (for tests and diagnostics).
     pub fn evaluation(&self) -> Result<Evaluation, Breakdown> {
         self.config.evaluate(self.time, &self.state(), &self.inputs, self.random.as_deref())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math;
+
+    /// The outputs at the current point from a fresh evaluation.
+    fn fresh(s: &Station) -> Outputs {
+        let at = Instant { t: s.time, start_time: s.start_time, inputs: &s.inputs, random: s.random.as_deref(), branches: None, known: None };
+        s.config.outputs_at(&at, &s.state(), Some(s.ride_state()), s.dissipated(), Needs::ALL)
+    }
+
+    fn bits(o: &Outputs) -> String {
+        format!("{o:?}")
+    }
+
+    /// The outputs read after a step come from the evaluation at its last stage: in
+    /// hullDriven (new hull inputs every step), on the free hull with RK4 and in the
+    /// equivalent model, every output has the bits of a fresh evaluation, and new inputs
+    /// set after the step are not answered from the step's evaluation.
+    #[test]
+    fn outputs_from_the_last_stage_are_those_of_a_fresh_evaluation() {
+        let cases = [
+            (Coupling::HullDriven as i32, Model::TrailingArm as i32, SolverMethod::Adaptive as i32),
+            (Coupling::FreeHull as i32, Model::TrailingArm as i32, SolverMethod::FixedStep as i32),
+            (Coupling::HullDriven as i32, Model::EquivalentVertical as i32, SolverMethod::Adaptive as i32),
+        ];
+        for (coupling, model, solver) in cases {
+            let p = Params { coupling, model, solver_method: solver, road_speed: 8.0, ..Params::default() };
+            let mut s = Station::new(&p, Inputs::default(), 0.0, None).unwrap();
+            let (mut reused, h) = (0, 1e-3);
+            for k in 0..2000 {
+                let t = k as f64 * h;
+                let w = 2.0 * std::f64::consts::PI * 1.5;
+                let mut inputs = s.inputs;
+                inputs.hull = HullInput { z: 0.02 * math::sin(w * t), v: 0.02 * w * math::cos(w * t), a: -0.02 * w * w * math::sin(w * t) };
+                s.set_inputs(inputs);
+                s.advance(t + h).unwrap();
+                reused += s.end_evaluation().is_some() as u32;
+                assert_eq!(bits(&s.outputs()), bits(&fresh(&s)), "{coupling} {model} {solver} at {}", s.time);
+                let mut next = s.inputs;
+                next.hull.a += 1.0;
+                s.set_inputs(next);
+                assert!(s.end_evaluation().is_none() || coupling != Coupling::HullDriven as i32);
+                assert_eq!(bits(&s.outputs()), bits(&fresh(&s)));
+            }
+            assert!(reused > 1900, "{coupling} {model} {solver}: {reused} of 2000 steps left their evaluation");
+        }
     }
 }

@@ -332,7 +332,7 @@ impl<const N: usize> Dopri5<N> {
                 for i in 0..N {
                     y_new[i] = y[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
                 }
-                sys.derivative(*t + h, &y_new, &mut k7)
+                sys.derivative_at_result(*t + h, &y_new, &mut k7)
             })();
             match stages {
                 Err(reason) => {

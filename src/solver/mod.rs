@@ -22,6 +22,13 @@ pub use rk4::rk4_advance;
 pub trait OdeSystem<const N: usize> {
     type Error: Copy;
     fn derivative(&self, t: f64, y: &[f64; N], dy: &mut [f64; N]) -> Result<(), Self::Error>;
+
+    /// The derivative at the result of a step (Dormand–Prince's last stage): the system
+    /// may keep what it computed there for the outputs.
+    #[inline]
+    fn derivative_at_result(&self, t: f64, y: &[f64; N], dy: &mut [f64; N]) -> Result<(), Self::Error> {
+        self.derivative(t, y, dy)
+    }
 }
 
 /// Why an integration stopped short of its target time.
