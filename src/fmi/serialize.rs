@@ -326,7 +326,7 @@ pub fn decode(bytes: &[u8]) -> Result<Snapshot, String> {
             ride,
             ride_phis: PhiCache::EMPTY,
             gas_memo: GasMemo::default(),
-            end_eval: EndEvaluation::NONE,
+            end_eval: EndEvaluation::none(),
             audit0,
             dissipated,
         };

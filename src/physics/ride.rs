@@ -115,6 +115,17 @@ fn quadratic_poles(a1: f64, a0: f64) -> Vec<C> {
     }
 }
 
+/// 1/(k + 1), k = 0 … 12: the integrals of σ^k over [0, 1].
+const RECIPROCALS: [f64; 13] = {
+    let mut r = [1.0; 13];
+    let mut k = 1;
+    while k < 13 {
+        r[k] = 1.0 / (k + 1) as f64;
+        k += 1;
+    }
+    r
+};
+
 const INV_FACT: [f64; 19] = {
     let mut f = [1.0; 19];
     let mut k = 1;
@@ -311,11 +322,11 @@ pub fn integrals(h: f64, start: &[f64; 4], end: &[f64; 4], theta: f64) -> [f64; 
         }
         p
     };
-    // ∫₀^θ Σ c_k σ^k dσ by Horner's rule
+    // ∫₀^θ Σ c_k σ^k dσ by Horner's rule, dividing by k + 1 as a product with its reciprocal
     fn integral<const M: usize>(c: &[f64; M], theta: f64) -> f64 {
         let mut acc = 0.0;
         for k in (0..M).rev() {
-            acc = acc * theta + c[k] / (k + 1) as f64;
+            acc = acc * theta + c[k] * RECIPROCALS[k];
         }
         (acc * theta).max(0.0)
     }

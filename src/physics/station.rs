@@ -68,36 +68,45 @@ struct System<'a> {
     inputs: &'a Inputs,
     random: Option<&'a RandomRoad>,
     memo: &'a GasMemo,
-    /// the evaluation at the result of the last step (the last stage of Dormand–Prince),
-    /// and its time
-    last: Cell<(f64, Evaluation)>,
+    /// where the evaluation at the result of each step goes (the last stage of
+    /// Dormand–Prince)
+    last: &'a EndEvaluation,
 }
 
 impl<'a> System<'a> {
-    fn new(config: &'a Config, inputs: &'a Inputs, random: Option<&'a RandomRoad>, memo: &'a GasMemo) -> Self {
-        System { config, inputs, random, memo, last: Cell::new((f64::NAN, Evaluation::default())) }
-    }
-
-    /// The last evaluation, if it was made at (t, y).
-    fn evaluation_at(&self, t: f64, y: &[f64; NS]) -> Option<Evaluation> {
-        let (t_last, ev) = self.last.get();
-        (t_last == t && EndEvaluation::state_of(&ev) == [y[Z], y[ZD], y[Q], y[QD]]).then_some(ev)
+    fn new(config: &'a Config, inputs: &'a Inputs, random: Option<&'a RandomRoad>, memo: &'a GasMemo, last: &'a EndEvaluation) -> Self {
+        System { config, inputs, random, memo, last }
     }
 }
 
-/// The evaluation at the end of the last step (`Station::outputs_for` reads it rather than
-/// evaluate again): valid while the time, the state and the inputs are those it was made
-/// at, which `Station::end_evaluation` checks. A cache, not state: any two compare equal.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct EndEvaluation(Option<(f64, Inputs, Evaluation)>);
+/// The evaluation at the result of the last step, with its time and inputs
+/// (`Station::outputs_for` reads it rather than evaluate again): valid while the time, the
+/// state and the inputs are those it was made at, which `Station::end_evaluation` checks.
+/// A cache, not state: any two compare equal.
+#[derive(Clone, Debug)]
+pub(crate) struct EndEvaluation(Cell<(f64, Inputs, Evaluation)>);
 
 impl EndEvaluation {
-    pub(crate) const NONE: EndEvaluation = EndEvaluation(None);
+    pub(crate) fn none() -> EndEvaluation {
+        EndEvaluation(Cell::new((f64::NAN, Inputs::default(), Evaluation::default())))
+    }
 
     /// What an evaluation depends on besides time and inputs: z, ż, q, q̇ (the energy
     /// integrals are read from it, not into it).
     fn state_of(ev: &Evaluation) -> [f64; 4] {
         [ev.z, ev.zd, ev.q, ev.qd]
+    }
+
+    /// The evaluation, if it was made at (t, y) with these inputs.
+    #[inline]
+    fn at(&self, t: f64, y: &[f64; NS], inputs: &Inputs) -> Option<Evaluation> {
+        let (t0, i0, ev) = self.0.get();
+        (t0 == t && Self::state_of(&ev) == [y[Z], y[ZD], y[Q], y[QD]] && i0 == *inputs).then_some(ev)
+    }
+
+    #[inline]
+    fn set(&self, t: f64, inputs: &Inputs, ev: &Evaluation) {
+        self.0.set((t, *inputs, *ev));
     }
 }
 
@@ -120,7 +129,7 @@ impl OdeSystem<NS> for System<'_> {
     fn derivative_at_result(&self, t: f64, y: &[f64; NS], dy: &mut [f64; NS]) -> Result<(), Breakdown> {
         let ev = self.config.evaluate_in(t, y, self.inputs, self.random, None, self.memo)?;
         rates(y, &ev, dy);
-        self.last.set((t, ev));
+        self.last.set(t, self.inputs, &ev);
         Ok(())
     }
 }
@@ -260,7 +269,7 @@ impl Station {
             ride,
             ride_phis: PhiCache::EMPTY,
             gas_memo: GasMemo::default(),
-            end_eval: EndEvaluation::NONE,
+            end_eval: EndEvaluation::none(),
             audit0: 0.0,
             dissipated: 0.0,
         };
@@ -525,20 +534,21 @@ impl Station {
     }
 
     fn advance_landing(&mut self, t_end: f64, budget: &mut u64) -> Result<(), StepFailure> {
+        // The integrator and the filters advance in place; what a failure restores is kept
+        // aside (a failed step leaves the station as it was)
+        let (solver_before, ride_before) = (self.solver, self.ride);
         let mut t = self.time;
         let mut y = self.y;
-        let mut solver = self.solver;
         let mut evaluations = self.evaluations;
-        let mut ride = self.ride;
-        let filters = &self.config.ride;
-        let sys = System::new(&self.config, &self.inputs, self.random.as_deref(), &self.gas_memo);
-        let result = match self.fixed_step {
+        let Station { config, inputs, random, solver, ride, ride_phis, gas_memo, end_eval, fixed_step, .. } = &mut *self;
+        let filters = &config.ride;
+        let sys = System::new(config, inputs, random.as_deref(), gas_memo, end_eval);
+        let result = match *fixed_step {
             None => {
-                let phis = &mut self.ride_phis;
-                let mut on_step = |a: &Accepted<'_, NS>| ride.push(filters, a.t, a.h, a.t_new, a.derivative_cubic(ZD), phis);
+                let mut on_step = |a: &Accepted<'_, NS>| ride.push(filters, a.t, a.h, a.t_new, a.derivative_cubic(ZD), ride_phis);
                 let mut result = Ok(());
                 while t < t_end {
-                    let (cap, breakpoint) = self.config.road.segment(t);
+                    let (cap, breakpoint) = config.road.segment(t);
                     solver.h_max = cap;
                     let target = if lands_before(breakpoint, t_end) { breakpoint } else { t_end };
                     result = solver.advance_budgeted(&sys, &mut t, &mut y, target, &mut on_step, budget);
@@ -557,11 +567,15 @@ impl Station {
                 &mut |t0, dt, t1, k1, mid, k4| {
                     // the quadratic through the stage derivatives of ż at the start, middle and end
                     let (a0, am, a1) = (k1[ZD], mid[ZD], k4[ZD]);
-                    ride.push(filters, t0, dt, t1, [a0, -3.0 * a0 + 4.0 * am - a1, 2.0 * a0 - 4.0 * am + 2.0 * a1, 0.0], &mut self.ride_phis)
+                    ride.push(filters, t0, dt, t1, [a0, -3.0 * a0 + 4.0 * am - a1, 2.0 * a0 - 4.0 * am + 2.0 * a1, 0.0], ride_phis)
                 },
                 budget,
             )
             .map(|n| evaluations += n),
+        };
+        let undo = |s: &mut Station| {
+            s.solver = solver_before;
+            s.ride = ride_before;
         };
         match result {
             Ok(()) => {}
@@ -570,51 +584,46 @@ impl Station {
                 self.time = reached;
                 self.t_int = reached;
                 self.y = y;
-                self.solver = solver;
                 self.evaluations = evaluations;
-                self.ride = ride;
                 self.dissipated = self.dissipated();
                 return Err(self.failure(reached, Stop::Solver(SolverError::Budget { t: reached })));
             }
-            Err(reason) => return Err(self.failure(self.time, Stop::Solver(reason))),
+            Err(reason) => {
+                undo(self);
+                return Err(self.failure(self.time, Stop::Solver(reason)));
+            }
         }
-        let mut end = sys.evaluation_at(t_end, &y);
         if self.fixed_step.is_some() {
             // RK4's last stage is not evaluated at its result: check the state there, and
             // that the energy audit still balances
-            match self.config.evaluate_in(t_end, &y, &self.inputs, self.random.as_deref(), None, &self.gas_memo) {
-                Err(reason) => return Err(self.failure(self.time, Stop::Solver(SolverError::Rejected { t: t_end, reason }))),
+            let fail = match self.config.evaluate_in(t_end, &y, &self.inputs, self.random.as_deref(), None, &self.gas_memo) {
+                Err(reason) => Some(Stop::Solver(SolverError::Rejected { t: t_end, reason })),
                 Ok(ev) => {
-                    end = Some(ev);
+                    self.end_eval.set(t_end, &self.inputs, &ev);
                     let residual = self.config.mechanical_energy(&y, &ev) + y[E_DISS] - y[W_EXT] - self.audit0;
                     let exchanged = self.exchanged(&y);
-                    if !(residual.abs() <= DRIFT_LIMIT * exchanged) {
-                        return Err(self.failure(self.time, Stop::EnergyDrift { t: t_end, residual, exchanged }));
-                    }
+                    (!(residual.abs() <= DRIFT_LIMIT * exchanged)).then_some(Stop::EnergyDrift { t: t_end, residual, exchanged })
                 }
+            };
+            if let Some(reason) = fail {
+                undo(self);
+                return Err(self.failure(self.time, reason));
             }
         }
-        self.end_eval = EndEvaluation(end.map(|ev| (t_end, self.inputs, ev)));
         self.time = t_end;
         self.t_int = t_end;
         self.y = y;
-        self.solver = solver;
         self.evaluations = evaluations;
-        self.ride = ride;
         Ok(())
     }
 
     /// The evaluation at the current time, state and inputs, if the last step left it.
     #[inline]
-    fn end_evaluation(&self) -> Option<&Evaluation> {
-        match &self.end_eval.0 {
-            Some((t, inputs, ev))
-                if *t == self.time && self.t_int == self.time && EndEvaluation::state_of(ev) == [self.y[Z], self.y[ZD], self.y[Q], self.y[QD]] && *inputs == self.inputs =>
-            {
-                Some(ev)
-            }
-            _ => None,
+    fn end_evaluation(&self) -> Option<Evaluation> {
+        if self.t_int != self.time {
+            return None;
         }
+        self.end_eval.at(self.time, &self.y, &self.inputs)
     }
 
     /// Go back to the communication time with the integrator restarted there (after a
@@ -643,8 +652,8 @@ impl Station {
         let mut y = self.y;
         let mut loops = 0u64;
         let result = {
-            let Station { config, inputs, random, solver, ride, ride_phis, gas_memo, .. } = &mut *self;
-            let sys = System::new(config, inputs, random.as_deref(), gas_memo);
+            let Station { config, inputs, random, solver, ride, ride_phis, gas_memo, end_eval, .. } = &mut *self;
+            let sys = System::new(config, inputs, random.as_deref(), gas_memo, end_eval);
             let filters = &config.ride;
             let mut on_step = |a: &Accepted<'_, NS>| ride.push(filters, a.t, a.h, a.t_new, a.derivative_cubic(ZD), ride_phis);
             let mut result = Ok(());
@@ -748,7 +757,8 @@ impl Station {
     /// wheel rate and the mechanical energy on request. Outputs not asked for read NaN.
     pub fn outputs_for(&self, needs: Needs) -> Outputs {
         let ride = if needs.ride { Some(self.ride_state()) } else { None };
-        let at = Instant { t: self.time, start_time: self.start_time, inputs: &self.inputs, random: self.random.as_deref(), branches: None, known: self.end_evaluation() };
+        let known = self.end_evaluation();
+        let at = Instant { t: self.time, start_time: self.start_time, inputs: &self.inputs, random: self.random.as_deref(), branches: None, known: known.as_ref() };
         self.config.outputs_at(&at, &self.state(), ride, self.dissipated(), needs)
     }
 
@@ -804,6 +814,36 @@ mod tests {
                 assert_eq!(bits(&s.outputs()), bits(&fresh(&s)));
             }
             assert!(reused > 1900, "{coupling} {model} {solver}: {reused} of 2000 steps left their evaluation");
+        }
+    }
+
+    /// A step that fails leaves the station as it was before it: the integrator and the
+    /// filters, advanced in place, are put back (every field compared, the caches aside).
+    /// Three failures: a road input through the unit, adaptive and RK4 (the solver's), and
+    /// RK4 diverging on a stop impact (the energy audit's, after the step's work).
+    #[test]
+    fn a_failed_step_leaves_the_station_as_it_was() {
+        let input = |solver: SolverMethod| Params { road_profile: RoadProfile::Input as i32, solver_method: solver as i32, ..Params::default() };
+        let impact = Params { stop_stiffness: 1e11, road_bump_height: 0.3, road_speed: 12.0, solver_method: SolverMethod::FixedStep as i32, ..Params::default() };
+        for (name, p, road) in [("adaptive", input(SolverMethod::Adaptive), 1e300), ("RK4", input(SolverMethod::FixedStep), 1e300), ("RK4 impact", impact, 0.0)] {
+            let mut s = Station::new(&p, Inputs::default(), 0.0, None).unwrap();
+            let mut failed = None;
+            for k in 0..2000 {
+                if k == 100 {
+                    let mut inputs = s.inputs;
+                    inputs.road.z = road;
+                    s.set_inputs(inputs);
+                }
+                let before = s.clone();
+                if let Err(e) = s.advance((k + 1) as f64 * 1e-3) {
+                    assert_eq!(e.last_good_time, before.time, "{name}: {}", e.message);
+                    assert_eq!(s, before, "{name}");
+                    failed = Some(e.reason);
+                    break;
+                }
+            }
+            let reason = failed.unwrap_or_else(|| panic!("{name}: no step failed"));
+            assert_eq!(matches!(reason, Stop::EnergyDrift { .. }), name == "RK4 impact", "{name}: {reason:?}");
         }
     }
 }
