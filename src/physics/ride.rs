@@ -313,15 +313,17 @@ pub fn integrals(h: f64, start: &[f64; 4], end: &[f64; 4], theta: f64) -> [f64; 
         let (d0, d1) = (h * df0, h * df1);
         [f0, d0, -3.0 * f0 - 2.0 * d0 + 3.0 * f1 - d1, 2.0 * f0 + d0 - 2.0 * f1 + d1]
     };
-    let square = |q: &[f64; 4]| {
-        let mut p = [0.0; 7];
-        for i in 0..4 {
-            for j in 0..4 {
-                p[i + j] += q[i] * q[j];
+    // the products of a polynomial with itself, each pair of distinct terms once, doubled
+    fn square<const M: usize, const P: usize>(q: &[f64; M]) -> [f64; P] {
+        let mut p = [0.0; P];
+        for i in 0..M {
+            p[2 * i] += q[i] * q[i];
+            for j in i + 1..M {
+                p[i + j] += 2.0 * (q[i] * q[j]);
             }
         }
         p
-    };
+    }
     // ∫₀^θ Σ c_k σ^k dσ by Horner's rule, dividing by k + 1 as a product with its reciprocal
     fn integral<const M: usize>(c: &[f64; M], theta: f64) -> f64 {
         let mut acc = 0.0;
@@ -331,15 +333,11 @@ pub fn integrals(h: f64, start: &[f64; 4], end: &[f64; 4], theta: f64) -> [f64; 
         (acc * theta).max(0.0)
     }
     let q = hermite(start[0], start[1], end[0], end[1]);
-    let q2 = square(&q);
-    let mut q4 = [0.0; 13];
-    for i in 0..7 {
-        for j in 0..7 {
-            q4[i + j] += q2[i] * q2[j];
-        }
-    }
+    let q2: [f64; 7] = square(&q);
+    let q4: [f64; 13] = square(&q2);
     let y = hermite(start[2], start[3], end[2], end[3]);
-    [h * integral(&q2, theta), h * integral(&q4, theta), h * integral(&square(&y), theta)]
+    let y2: [f64; 7] = square(&y);
+    [h * integral(&q2, theta), h * integral(&q4, theta), h * integral(&y2, theta)]
 }
 
 /// The two filter cascades of SPEC §8.
@@ -353,6 +351,13 @@ pub struct RideFilters {
     pub ap: Biquad,
     /// both cascades in modal form (`modes()`), used to integrate them
     pub modal: [Mode; MODES],
+    /// per mode, `weight·residue` and `weight·residue·pole`: a mode's share of its output is
+    /// `Re(g·ξ)` and of the output's rate `Re(g_λ·ξ) + Re(g)·a`
+    pub gains: [C; MODES],
+    pub rate_gains: [C; MODES],
+    /// `Σ weight·Re(residue)` over each cascade's modes (Wk, absorbed power): how the rates
+    /// of aw and y_ap change with the acceleration at an instant
+    pub input_gains: [f64; 2],
 }
 
 /// m/s² to ft/s²
@@ -375,8 +380,16 @@ impl Default for RideFilters {
             ap_gain: 14.5,
             ap: Biquad { b2: 0.0, b1: 1.0, b0: 44.0, a1: 24.0, a0: 750.0 },
             modal: [Mode { pole: C::new(0.0, 0.0), residue: C::new(0.0, 0.0), weight: 0.0 }; MODES],
+            gains: [C::new(0.0, 0.0); MODES],
+            rate_gains: [C::new(0.0, 0.0); MODES],
+            input_gains: [0.0; 2],
         };
         f.modal = f.modes();
+        for (k, m) in f.modal.iter().enumerate() {
+            f.gains[k] = m.residue * m.weight;
+            f.rate_gains[k] = m.residue * m.pole * m.weight;
+            f.input_gains[usize::from(k >= WK_MODES)] += f.gains[k].re;
+        }
         f
     }
 }
@@ -415,29 +428,23 @@ impl RideFilters {
     /// (aw, y_ap) of a filter state.
     #[inline]
     pub fn outputs(&self, x: &RideState) -> (f64, f64) {
-        let (mut aw, mut ap) = (0.0, 0.0);
-        for (k, m) in self.modal.iter().enumerate() {
-            let v = m.weight * (m.residue * x.modes[k]).re;
-            if k < WK_MODES {
-                aw += v;
-            } else {
-                ap += v;
-            }
-        }
-        (aw, ap)
+        let o = self.outputs_and_rates(&x.modes, 0.0);
+        (o[0], o[2])
     }
 
-    /// (aw, y_ap) and their time derivatives, for hull acceleration `a` at that instant.
+    /// (aw, y_ap) and their time derivatives, for hull acceleration `a` at that instant:
+    /// `Σ Re(g_k·ξ_k)` and `Σ Re(g_λ,k·ξ_k) + a·Σ Re(g_k)` over each cascade's modes.
     #[inline]
     fn outputs_and_rates(&self, x: &[C; MODES], a: f64) -> [f64; 4] {
         let mut o = [0.0; 4];
-        for (k, m) in self.modal.iter().enumerate() {
-            let v = m.weight * (m.residue * x[k]).re;
-            let dv = m.weight * (m.residue * (m.pole * x[k] + a)).re;
+        for (k, &xi) in x.iter().enumerate() {
+            let (g, gl) = (self.gains[k], self.rate_gains[k]);
             let j = if k < WK_MODES { 0 } else { 2 };
-            o[j] += v;
-            o[j + 1] += dv;
+            o[j] += g.re * xi.re - g.im * xi.im;
+            o[j + 1] += gl.re * xi.re - gl.im * xi.im;
         }
+        o[1] += a * self.input_gains[0];
+        o[3] += a * self.input_gains[1];
         o
     }
 
@@ -474,14 +481,18 @@ impl RideFilters {
         RideState { modes, aw2: x.aw2 + aw2, aw4: x.aw4 + aw4, ap2: x.ap2 + ap2, a: a1, rates: end }
     }
 
-    /// (aw, aw', y_ap, y_ap') at a state where the hull acceleration is `a`: the ones the
-    /// step that ended there computed, when it ended with the same acceleration.
+    /// (aw, aw', y_ap, y_ap') at a state where the hull acceleration is `a`, from the ones
+    /// the step that ended there computed.
     #[inline]
     fn start_rates(&self, x: &RideState, a: f64) -> [f64; 4] {
-        if x.a == a {
-            x.rates
+        // the rates are affine in the acceleration (`outputs_and_rates`): move them by the
+        // change of acceleration rather than sum the modes again
+        let da = a - x.a;
+        let r = x.rates;
+        if da == 0.0 {
+            r
         } else {
-            self.outputs_and_rates(&x.modes, a)
+            [r[0], r[1] + da * self.input_gains[0], r[2], r[3] + da * self.input_gains[1]]
         }
     }
 
