@@ -434,3 +434,36 @@ fn a_state_with_a_stop_time_restores() {
     assert!(f.last_message().contains("past the stopTime"), "{}", f.last_message());
     unsafe { fmi2FreeFMUstate(f.c, &mut s) };
 }
+
+/// fmi2GetReal right after a step computes the outputs once for all the references asked
+/// for (the fast path). A read that also asks for a calculated parameter goes through the
+/// general path. Both must give the same bits for every real variable, read in one call,
+/// through a bump with contact, lift-off and the stops, on the free hull and hull-driven.
+#[test]
+fn the_fast_read_gives_the_general_reads_bits() {
+    use tracked_station::fmi::variables::{BaseType, Kind, VARIABLES};
+    let names: Vec<&str> =
+        VARIABLES.iter().filter(|v| v.base_type() == BaseType::Real && v.causality() != "local" && !matches!(v.kind, Kind::RealCalculated(_))).map(|v| v.name).collect();
+    let calculated = VARIABLES.iter().find(|v| matches!(v.kind, Kind::RealCalculated(_))).expect("a calculated parameter").name;
+    let mut with_calculated = names.clone();
+    with_calculated.push(calculated);
+    for coupling in [1, 2] {
+        let f = Fmu::started(&[("road.bumpHeight", 0.25), ("road.speed", 8.0)], &[("coupling", coupling)], None);
+        for k in 0..400 {
+            let t = k as f64 * 5e-3;
+            if coupling == 2 {
+                let w = 2.0 * std::f64::consts::PI * 1.5;
+                let (sn, cs) = tracked_station::math::sin_cos(w * t);
+                for (name, x) in [("hull.zIn", 0.02 * sn), ("hull.vIn", 0.02 * w * cs), ("hull.aIn", -0.02 * w * w * sn)] {
+                    assert_eq!(f.set_real(name, x), OK);
+                }
+            }
+            assert_eq!(f.step(t, 5e-3), OK, "{}", f.last_message());
+            let fast = f.reals(&names);
+            let general = f.reals(&with_calculated);
+            let differing: Vec<_> =
+                names.iter().zip(fast.iter().zip(&general)).filter(|(_, (a, b))| a.to_bits() != b.to_bits()).map(|(n, (a, b))| format!("{n}: {a} vs {b}")).collect();
+            assert!(differing.is_empty(), "coupling {coupling} at t = {}: {differing:?}", t + 5e-3);
+        }
+    }
+}

@@ -590,16 +590,38 @@ impl Instance {
         Some(Status::Ok)
     }
 
-    /// fmi2GetReal of outputs that are integrator states only (hull.z, hull.v, the energy
-    /// integrals), in a state that allows it; None otherwise (the general path).
+    /// fmi2GetReal of co-simulation outputs, inputs and parameters, in a state that allows
+    /// it, with the station up to date: the outputs computed once for all the references
+    /// (from the evaluation the last step left, when there is one). None otherwise, and for
+    /// a value that is not finite: the general path, which reports what is wrong.
     #[inline]
     pub fn get_real_fast(&self, vrs: &[u32], values: &mut [f64]) -> Option<Status> {
         if !Function::GetReal.allows_in(self.core.state, self.standard) || self.core.inputs_changed || self.core.continuous.is_some() {
             return None;
         }
         let st = self.core.station.as_ref()?;
+        let mut needs = None;
+        for &vr in vrs {
+            let v = by_vr(vr)?;
+            match (v.kind, v.state) {
+                (Kind::RealOutput(_), Some(_)) | (Kind::RealParameter { .. } | Kind::RealInput { .. }, _) => {}
+                (Kind::RealOutput(_), None) => needs = Some(needs.unwrap_or(Needs::NONE).union(v.needs)),
+                _ => return None,
+            }
+        }
+        let outputs = needs.map(|n| st.outputs_for(n));
         for (k, &vr) in vrs.iter().enumerate() {
-            values[k] = st.output_component(by_vr(vr)?.state?);
+            let v = by_vr(vr)?;
+            values[k] = match (v.kind, v.state, &outputs) {
+                (Kind::RealOutput(_), Some(i), _) => st.output_component(i),
+                (Kind::RealOutput(get), None, Some(o)) => get(o),
+                (Kind::RealParameter { get, .. }, ..) => get(&self.core.params),
+                (Kind::RealInput { get, .. }, ..) => get(&self.core.inputs),
+                _ => return None,
+            };
+            if !values[k].is_finite() {
+                return None;
+            }
         }
         Some(Status::Ok)
     }
