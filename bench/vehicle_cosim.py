@@ -4,9 +4,11 @@ parameters, made of trivial C FMUs that only store their values (bench/trivial_f
 each given the model description of the FMU it replaces). Unpinned and pinned to one core
 (taskset). The fmpy master of vehicle/vehicle.py is measured too.
 
-    .venv/bin/python bench/vehicle_cosim.py [--runs 5] [--seconds 4]
+    .venv/bin/python bench/vehicle_cosim.py [--runs 5] [--seconds 4] [--response]
 
-Medians of alternating runs; writes out/bench/vehicle_cosim.json.
+Medians of alternating runs; writes out/bench/vehicle_cosim.json. `--response` also measures
+how the engine's pinned step time grows with the cost of each station's step: the floor's
+system with station twins whose doStep busy-waits 0, 200, 400 or 600 ns.
 """
 
 from __future__ import annotations
@@ -52,6 +54,28 @@ def build() -> dict:
     return {"vehicle": real, "trivial": trivial}
 
 
+SPINS = (0, 200, 400, 600)
+
+
+def spinning(trivial: pathlib.Path) -> dict:
+    """The floor's SSP with station twins whose doStep busy-waits `ns` (SPINS), by ns."""
+    import ssp as sspgen
+
+    out = {}
+    for ns in SPINS:
+        so = OUT / f"Spin{ns}.so"
+        subprocess.run(["gcc", "-O2", "-shared", "-fPIC", f"-DSPIN_NS={ns}", "-o", str(so), str(ROOT / "bench" / "trivial_fmu" / "store.c")], check=True)
+        path = OUT / f"Spin{ns}Vehicle.ssp"
+        with zipfile.ZipFile(trivial) as src, zipfile.ZipFile(path, "w") as dst:
+            for item in src.namelist():
+                if item == "resources/TrackedStation-integers.fmu":
+                    dst.write(twin(sspgen.STATION_FMU, so, OUT / f"Spin{ns}Station.fmu"), item)
+                else:
+                    dst.writestr(item, src.read(item))
+        out[ns] = path
+    return out
+
+
 def one(ssp: str, seconds: float) -> float:
     """Wall time of `seconds` of simulation at 1 ms, in libcosim (this process)."""
     from libcosimpy.CosimExecution import CosimExecution
@@ -86,6 +110,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--runs", type=int, default=5, help="alternating runs per configuration (default 5)")
     parser.add_argument("--seconds", type=float, default=4.0, help="simulated seconds per run (default 4: the bump run)")
+    parser.add_argument("--response", action="store_true", help="also measure the pinned step time against each station's step cost")
     parser.add_argument("--one", help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.one:
@@ -104,6 +129,14 @@ def main():
     result["fmpy master"] = {"median wall s": statistics.median(master), "real-time factor": args.seconds / statistics.median(master), "walls": master}
     for p in ("unpinned", "pinned to one core"):
         result[f"vehicle / floor, {p}"] = result[f"vehicle, {p}"]["median wall s"] / result[f"trivial, {p}"]["median wall s"]
+    steps = args.seconds * 1000
+    if args.response:
+        spins = spinning(ssps["trivial"])
+        walls = {ns: [] for ns in spins}
+        for _ in range(args.runs):
+            for ns, path in spins.items():
+                walls[ns].append(measure(path, args.seconds, True))
+        result["response, pinned"] = {f"{ns} ns": {"median wall s": statistics.median(w), "us per step": statistics.median(w) / steps * 1e6, "walls": w} for ns, w in walls.items()}
     (ROOT / "out" / "bench").mkdir(parents=True, exist_ok=True)
     (ROOT / "out" / "bench" / "vehicle_cosim.json").write_text(json.dumps(result, indent=1))
     print("| system | unpinned | pinned to one core |\n|---|---|---|")
@@ -111,6 +144,13 @@ def main():
         print(f"| {s} | {result[f'{s}, unpinned']['real-time factor']:.3g}× real time | {result[f'{s}, pinned to one core']['real-time factor']:.3g}× |")
     print(f"| fmpy master | {result['fmpy master']['real-time factor']:.3g}× | |")
     print(f"vehicle / floor: {result['vehicle / floor, unpinned']:.3g} unpinned, {result['vehicle / floor, pinned to one core']:.3g} pinned")
+    for s_ in ("trivial", "vehicle"):
+        print(f"{s_}, pinned: {result[f'{s_}, pinned to one core']['median wall s'] / steps * 1e6:.1f} µs per step")
+    if args.response:
+        print("| station twin's doStep | pinned, µs per step | / floor |\n|---|---|---|")
+        floor = result["trivial, pinned to one core"]["median wall s"]
+        for ns, r in result["response, pinned"].items():
+            print(f"| {ns} | {r['us per step']:.1f} | {r['median wall s'] / floor:.2f} |")
 
 
 if __name__ == "__main__":

@@ -6,9 +6,10 @@
 //!     valgrind --tool=callgrind target/release/examples/hull_driven_cost   # instructions
 //!     cargo run --release --example hull_driven_cost -- 14 evict   # as in the engine
 //!
-//! The arguments: the number of instances stepped in turn (default 1), and `evict` to sweep
+//! The arguments: the number of instances stepped in turn (default 1), `evict` to sweep
 //! 1 MiB of memory between two instances' steps, as the engine's thread switches and the
-//! other FMUs do: the step then starts with cold first-level caches.
+//! other FMUs do (the step then starts with cold first-level caches), and `rk4` for
+//! `solver.method = fixedStep` at `solver.fixedStep` = 1 ms instead of the adaptive solver.
 use std::ffi::CString;
 use std::time::Instant;
 use tracked_station::fmi::fmi2::ffi::*;
@@ -21,7 +22,8 @@ fn main() {
     let count: usize = args.first().map_or(1, |a| a.parse().expect("the number of instances"));
     let evict = args.iter().any(|a| a == "evict");
     let mut sweep = vec![0u64; 1 << 17];
-    let stations: Vec<_> = (0..count).map(|_| instantiate()).collect();
+    let rk4 = args.iter().any(|a| a == "rk4");
+    let stations: Vec<_> = (0..count).map(|_| instantiate(rk4)).collect();
     let vr = |n: &str| vr_of(n).unwrap();
     let inputs = [vr("hull.zIn"), vr("hull.vIn"), vr("hull.aIn")];
     let loads = ["hull.force0", "hull.forceX0", "hull.moment0", "hull.forceSlope", "hull.forceXSlope", "hull.momentSlope"].map(vr);
@@ -53,8 +55,9 @@ fn main() {
     }
     let per_step = busy.as_secs_f64() / (n * count) as f64 * 1e9;
     println!(
-        "{per_step:.0} ns per step (set 3 inputs, fmi2DoStep, get 6 loads; {count} instance(s){}); checksum {check:.6e} {}",
+        "{per_step:.0} ns per step (set 3 inputs, fmi2DoStep, get 6 loads; {count} instance(s){}{}); checksum {check:.6e} {}",
         if evict { ", caches evicted before each" } else { "" },
+        if rk4 { ", RK4 at 1 ms" } else { "" },
         sweep[8]
     );
     for c in stations {
@@ -62,8 +65,8 @@ fn main() {
     }
 }
 
-/// A station in hullDriven at 8 m/s, initialised.
-fn instantiate() -> fmi2Component {
+/// A station in hullDriven at 8 m/s, initialised; on RK4 at 1 ms if `rk4`.
+fn instantiate(rk4: bool) -> fmi2Component {
     let name = CString::new("cost").unwrap();
     let g = CString::new(guid()).unwrap();
     let cb = fmi2CallbackFunctions { logger: None, allocateMemory: None, freeMemory: None, stepFinished: None, componentEnvironment: std::ptr::null_mut() };
@@ -74,6 +77,10 @@ fn instantiate() -> fmi2Component {
         assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), 0);
         assert_eq!(fmi2SetInteger(c, &coupling, 1, &2), 0);
         assert_eq!(fmi2SetReal(c, &speed, 1, &8.0), 0);
+        if rk4 {
+            assert_eq!(fmi2SetInteger(c, &vr_of("solver.method").unwrap(), 1, &2), 0);
+            assert_eq!(fmi2SetReal(c, &vr_of("solver.fixedStep").unwrap(), 1, &1e-3), 0);
+        }
         assert_eq!(fmi2EnterInitializationMode(c), 0);
         assert_eq!(fmi2ExitInitializationMode(c), 0);
     }

@@ -1,5 +1,6 @@
 /* A trivial FMI 2.0 co-simulation FMU that stores what it is given: Reals and Integers
- * kept by value reference (up to 4096), read back as stored; doStep does nothing. With the
+ * kept by value reference (up to 4096), read back as stored; doStep does nothing (or, with
+ * SPIN_NS defined, waits that long). With the
  * model description of a real FMU it stands in for it in a system, so that an engine's own
  * cost (its calls, its value transfer) can be measured: bench/vehicle_cosim.py. */
 #include <stddef.h>
@@ -35,7 +36,20 @@ int fmi2DeSerializeFMUstate(C c, const char *b, size_t n, void **s) { return 3; 
 int fmi2GetDirectionalDerivative(C c, const unsigned *a, size_t na, const unsigned *b, size_t nb, const double *x, double *y) { return 3; }
 int fmi2SetRealInputDerivatives(C c, const unsigned *vr, size_t n, const int *o, const double *v) { return 3; }
 int fmi2GetRealOutputDerivatives(C c, const unsigned *vr, size_t n, const int *o, double *v) { return 3; }
+#ifdef SPIN_NS
+/* compiled with -DSPIN_NS=n: doStep busy-waits n ns, a stand-in for an FMU whose step costs
+ * that much (bench/vehicle_cosim.py --response) */
+#include <time.h>
+int fmi2DoStep(C c, double t, double h, int np) {
+    struct timespec a, b;
+    clock_gettime(CLOCK_MONOTONIC, &a);
+    do clock_gettime(CLOCK_MONOTONIC, &b);
+    while ((b.tv_sec - a.tv_sec) * 1000000000L + (b.tv_nsec - a.tv_nsec) < SPIN_NS);
+    return 0;
+}
+#else
 int fmi2DoStep(C c, double t, double h, int np) { return 0; }
+#endif
 int fmi2CancelStep(C c) { return 3; }
 int fmi2GetStatus(C c, int k, int *v) { return 3; }
 int fmi2GetRealStatus(C c, int k, double *v) { return 3; }

@@ -15,7 +15,9 @@
 //! `(V_g/V)^n = (1 + u)^(−n) = Σ_k C(−n, k)·u^k`, `u = (V − V_g)/V_g`, to degree 8 (its
 //! remainder below 10⁻¹⁸ for 1 ≤ n ≤ 2). The power at the grid volume is remembered
 //! (`GasMemo`) until V moves to another grid cell. The pressure is a function of V alone,
-//! whatever is remembered, and within 3 ulps of `pc·e^(n·ln(Vc/V))`.
+//! whatever is remembered: pure arithmetic on the power at the grid volume, so the same bits
+//! on every platform, and within 4 ulps, plus the n·|ln(Vc/V)| ulps the exponential of a
+//! rounded logarithm may carry, of the exact power (tested against glibc's `pow`).
 
 use crate::math;
 use std::cell::Cell;
