@@ -10,6 +10,9 @@
 //! 1 MiB of memory between two instances' steps, as the engine's thread switches and the
 //! other FMUs do (the step then starts with cold first-level caches), and `rk4` for
 //! `solver.method = fixedStep` at `solver.fixedStep` = 1 ms instead of the adaptive solver.
+//!
+//! It also times one evaluation of the right-hand side in a dependent chain, each
+//! evaluation's state taken from the one before, as a step's stages are.
 use std::ffi::CString;
 use std::time::Instant;
 use tracked_station::fmi::fmi2::ffi::*;
@@ -63,6 +66,28 @@ fn main() {
     for c in stations {
         unsafe { fmi2FreeInstance(c) };
     }
+    println!("{:.0} ns per evaluation of the right-hand side in a dependent chain", chained_evaluation());
+}
+
+/// ns per evaluation (`Config::evaluate_in` with a gas memo) when each evaluation's state
+/// moves by its own rates, as the stages of a step do.
+fn chained_evaluation() -> f64 {
+    use tracked_station::physics::gas_spring::GasMemo;
+    use tracked_station::physics::station::{Inputs, Station, Q, QD, ZD};
+    use tracked_station::physics::Params;
+    let p = Params { coupling: 2, road_speed: 8.0, ..Params::default() };
+    let s = Station::new(&p, Inputs::default(), 0.0, None).unwrap();
+    let (memo, inputs) = (GasMemo::default(), s.inputs);
+    let mut y = s.state();
+    let n = 1_000_000;
+    let t0 = Instant::now();
+    for k in 0..n {
+        let ev = s.config.evaluate_in(k as f64 * 1e-7, &y, &inputs, None, None, &memo).unwrap();
+        y[Q] += 1e-7 * y[QD];
+        y[QD] += 1e-7 * ev.qdd;
+        y[ZD] += 1e-7 * ev.zdd;
+    }
+    t0.elapsed().as_secs_f64() / n as f64 * 1e9
 }
 
 /// A station in hullDriven at 8 m/s, initialised; on RK4 at 1 ms if `rk4`.
