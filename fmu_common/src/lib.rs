@@ -1,13 +1,23 @@
-//! What the FMUs of the workspace (TrackedStation, TrackedHull) share, knowing nothing of
-//! either model: the FMI 2.0 state machines, statuses and failures with their messages, the
-//! log categories, numbers printed like `%g`, and the C types with the panic guard
-//! (`c_api`, the only `unsafe` code of the crate).
+//! The FMI core of the workspace's FMUs, knowing nothing of any model: the [`model::Model`]
+//! trait a model implements, the generic [`instance::Instance`] with the semantics of every
+//! call, FMU states and their persistence ([`persist`]), the FMI 2.0 state machines,
+//! statuses and failures with their messages, the log categories, numbers printed like
+//! `%g`, model-description writing, and the C ABI: the C types with the panic guard
+//! (`c_api`) and FMI 2.0 co-simulation for any model (`fmi2`, exported by
+//! [`export_fmi2_cs!`]). Only `c_api` and `fmi2` hold `unsafe` code.
 
 #![deny(unsafe_code)]
 #![deny(unsafe_op_in_unsafe_fn)]
 
 pub mod c_api;
+pub mod fmi2;
+pub mod instance;
+pub mod model;
+pub mod persist;
 pub mod state_machine;
 pub mod status;
 pub mod text;
 pub mod xml;
+
+/// For the exports of [`export_fmi2_cs!`].
+pub use libc;

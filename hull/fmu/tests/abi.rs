@@ -127,9 +127,8 @@ fn in_state(s: St) -> Hull {
             assert_eq!(unsafe { fmi2EnterInitializationMode(h.c) }, OK);
             assert_eq!(unsafe { fmi2ExitInitializationMode(h.c) }, OK);
             if s == St::StepFailed {
-                // slopes that cancel the hull's mass: the step has no solution
-                assert_eq!(h.set("station1.forceSlope", 1e9), OK);
-                assert_eq!(h.step(0.0, 0.001), DISCARD);
+                // a step that would end in a state that is not finite
+                assert_eq!(h.step(0.0, 1e160), DISCARD);
             }
             if s == St::Terminated {
                 assert_eq!(unsafe { fmi2Terminate(h.c) }, OK);
@@ -312,19 +311,77 @@ fn bad_values_are_refused_by_name_and_change_nothing() {
     assert_eq!(unsafe { fmi2DoStep(std::ptr::null_mut(), 0.0, 0.1, 1) }, ERROR);
 }
 
+/// Slopes that cancel the hull's mass are a wiring fault: every call that needs the
+/// accelerations refuses them alike, fmi2Error with the same reason.
 #[test]
-fn a_step_without_solution_is_discarded_with_the_last_good_time() {
+fn singular_slopes_are_refused_alike_by_every_call() {
+    let reason = |h: &Hull| h.last().split_once(": ").map(|(_, r)| r.to_string()).unwrap_or_default();
+    let read = in_state(St::StepComplete);
+    assert_eq!(read.step(0.0, 0.01), OK);
+    assert_eq!(read.set("station1.forceSlope", 1e9), OK);
+    let (r, mut x) = (vr("hull.a"), 0.0);
+    assert_eq!(unsafe { fmi2GetReal(read.c, &r, 1, &mut x) }, ERROR);
+    let step = in_state(St::StepComplete);
+    assert_eq!(step.step(0.0, 0.01), OK);
+    assert_eq!(step.set("station1.forceSlope", 1e9), OK);
+    assert_eq!(step.step(0.01, 0.01), ERROR);
+    assert!(reason(&read).contains("no solution") && reason(&read).contains("t = 0.01 s"), "{}", read.last());
+    assert_eq!(reason(&read), reason(&step));
+    // the state is kept: it is still readable (FMI 2.0 allows reads after an error)
+    assert_eq!(step.get("energy.stationWork"), read.get("energy.stationWork"));
+}
+
+/// A step whose end is not a finite state (fmi2DoStep(0, 1e160): h² overflows) is a
+/// Discard with the last good time, and the hull stays where it was; a step from another
+/// time than the FMU's is refused.
+#[test]
+fn a_step_to_a_state_that_is_not_finite_is_a_discard_and_changes_nothing() {
     let h = in_state(St::StepComplete);
     assert_eq!(h.step(0.0, 0.01), OK);
-    assert_eq!(h.set("station1.forceSlope", 1e9), OK);
-    assert_eq!(h.step(0.01, 0.01), DISCARD);
-    assert!(h.last().contains("no solution") && h.last().contains("t = 0.01 s"), "{}", h.last());
+    let before = ["hull.z", "hull.v", "energy.mechanical", "energy.stationWork"].map(|n| h.get(n).to_bits());
+    assert_eq!(h.step(0.01, 1e160), DISCARD);
+    assert!(h.last().contains("not a finite number") && h.last().contains("t = 0.01 s"), "{}", h.last());
     let mut t = 0.0;
     assert_eq!(unsafe { fmi2GetRealStatus(h.c, 2, &mut t) }, OK);
     assert_eq!(t, 0.01);
+    assert_eq!(["hull.z", "hull.v", "energy.mechanical", "energy.stationWork"].map(|n| h.get(n).to_bits()), before);
     let h = in_state(St::StepComplete);
     assert_eq!(h.step(0.5, 0.01), ERROR);
     assert!(h.last().contains("does not match the FMU's time"), "{}", h.last());
+}
+
+/// At t = 1e10 s the spacing of doubles is 1.9e-6 s: a step of 1e-7 s does not move time
+/// and is refused, the hull unchanged (it would otherwise fall through a step of no time).
+#[test]
+fn a_step_that_does_not_move_time_is_refused() {
+    let h = Hull::new();
+    assert_eq!(unsafe { fmi2SetupExperiment(h.c, 0, 0.0, 1e10, 0, 0.0) }, OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(h.c) }, OK);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(h.c) }, OK);
+    assert_eq!(h.step(1e10, 1e-3), OK);
+    let v = h.get("hull.v");
+    assert_eq!(h.step(1e10 + 1e-3, 1e-7), ERROR);
+    assert!(h.last().contains("does not advance time"), "{}", h.last());
+    assert_eq!(h.get("hull.v"), v);
+}
+
+/// The communication point may differ from the FMU's time by 1e-9 of it (1 ms at 1e6 s);
+/// the clock then moves to the point plus the step, and the hull integrates exactly the
+/// time its clock moves: in free fall (no loads) v = −g·(t − t0) (closed form).
+#[test]
+fn the_clock_moves_by_the_time_integrated() {
+    let t0 = 1e6;
+    let h = Hull::new();
+    assert_eq!(unsafe { fmi2SetupExperiment(h.c, 0, 0.0, t0, 0, 0.0) }, OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(h.c) }, OK);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(h.c) }, OK);
+    assert_eq!(h.step(t0, 1e-3), OK);
+    assert_eq!(h.step(t0 + 1.9e-3, 1e-3), OK);
+    let mut t = 0.0;
+    assert_eq!(unsafe { fmi2GetRealStatus(h.c, 2, &mut t) }, OK);
+    assert!((t - (t0 + 2.9e-3)).abs() < 1e-9, "{t}");
+    let v = h.get("hull.v");
+    assert!((v + G * (t - t0)).abs() < 1e-6 * G * (t - t0), "v = {v}, −g·(t − t0) = {}", -G * (t - t0));
 }
 
 // ---- FMU states ---------------------------------------------------------------------
@@ -370,6 +427,92 @@ fn fmu_states_restore_and_serialize_bit_for_bit() {
         fmi2FreeFMUstate(other.c, &mut s2);
     }
     assert!(s.is_null() && s2.is_null());
+}
+
+/// A serialized state of a stepped hull with distinctive parameter values, and its size.
+fn serialized_state(h: &Hull) -> Vec<u8> {
+    let mut s = std::ptr::null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(h.c, &mut s) }, OK);
+    let mut size = 0;
+    assert_eq!(unsafe { fmi2SerializedFMUstateSize(h.c, s, &mut size) }, OK);
+    let mut bytes = vec![0 as fmi2Byte; size];
+    assert_eq!(unsafe { fmi2SerializeFMUstate(h.c, s, bytes.as_mut_ptr(), size) }, OK);
+    unsafe { fmi2FreeFMUstate(h.c, &mut s) };
+    bytes.iter().map(|&b| b as u8).collect()
+}
+
+/// Deserialize: the status and the message.
+fn deserialize(h: &Hull, bytes: &[u8]) -> (i32, String) {
+    let mut s = std::ptr::null_mut();
+    let status = unsafe { fmi2DeSerializeFMUstate(h.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s) };
+    if !s.is_null() {
+        unsafe { fmi2FreeFMUstate(h.c, &mut s) };
+    }
+    (status, h.last())
+}
+
+/// The bytes with the checksum of their last 8 bytes recomputed (64-bit FNV-1a, written
+/// here from its definition), as a deliberate edit would leave them.
+fn resealed(mut bytes: Vec<u8>) -> Vec<u8> {
+    let n = bytes.len() - 8;
+    let sum = bytes[..n].iter().fold(0xcbf2_9ce4_8422_2325u64, |h, b| (h ^ *b as u64).wrapping_mul(0x100_0000_01b3));
+    bytes[n..].copy_from_slice(&sum.to_le_bytes());
+    bytes
+}
+
+/// Replace the one occurrence of `from`'s bytes with `to`'s.
+fn replaced(bytes: &[u8], from: f64, to: f64) -> Vec<u8> {
+    let pat = from.to_le_bytes();
+    let at: Vec<usize> = (0..bytes.len() - 8).filter(|&i| bytes[i..i + 8] == pat).collect();
+    assert_eq!(at.len(), 1, "{from} occurs {} times", at.len());
+    let mut b = bytes.to_vec();
+    b[at[0]..at[0] + 8].copy_from_slice(&to.to_le_bytes());
+    b
+}
+
+/// A serialized state is refused when a single bit of it is flipped, anywhere: every bit
+/// of a stepped hull's state is tried.
+#[test]
+fn every_single_bit_flip_of_a_serialized_state_is_refused() {
+    let h = Hull::started(&[], 14);
+    assert_eq!(h.set("station2.force0", 12345.0), OK);
+    for i in 0..3 {
+        assert_eq!(h.step(i as f64 * 0.01, 0.01), OK);
+    }
+    let bytes = serialized_state(&h);
+    let other = Hull::new();
+    assert_eq!(deserialize(&other, &bytes).0, OK);
+    let mut accepted = vec![];
+    for bit in 0..bytes.len() * 8 {
+        let mut bad = bytes.clone();
+        bad[bit / 8] ^= 1 << (bit % 8);
+        if deserialize(&other, &bad).0 != ERROR {
+            accepted.push(bit);
+        }
+    }
+    assert!(accepted.is_empty(), "{} of {} single-bit flips accepted, e.g. bit {:?}", accepted.len(), bytes.len() * 8, accepted.first());
+}
+
+/// A state edited with its checksum recomputed is held to the rules the setters enforce:
+/// each field a setter would refuse is refused, by name; and a state of another format
+/// version is refused naming both versions.
+#[test]
+fn a_restored_state_obeys_the_setters_rules() {
+    let h = Hull::started(&[("hull.mass", 12345.678), ("hull.cgX", 0.123456789), ("hull.pitchInertia", 98765.4321)], 14);
+    assert_eq!(h.step(0.0, 0.01), OK);
+    let bytes = serialized_state(&h);
+    let other = Hull::new();
+    assert_eq!(deserialize(&other, &resealed(bytes.clone())).0, OK);
+    for (name, from, to) in [("hull.mass", 12345.678, 1e-300), ("hull.mass", 12345.678, 1e300), ("hull.cgX", 0.123456789, 1e200), ("hull.pitchInertia", 98765.4321, f64::NAN)] {
+        let (status, message) = deserialize(&other, &resealed(replaced(&bytes, from, to)));
+        assert_eq!(status, ERROR, "{name} = {to:e} accepted");
+        assert!(message.contains(&format!("{name} = ")), "{name}: {message}");
+    }
+    let mut older = bytes.clone();
+    older[8..12].copy_from_slice(&1u32.to_le_bytes());
+    let (status, message) = deserialize(&other, &resealed(older));
+    assert_eq!(status, ERROR);
+    assert!(message.contains("format version 1") && message.contains("reads version 2"), "{message}");
 }
 
 // ---- motion against closed forms ----------------------------------------------------

@@ -1,0 +1,499 @@
+//! One FMU instance of any [`Model`], in safe Rust: the FMI semantics of every call — the
+//! state machine (checked in [`Instance::run`]), the checks of every argument and value, the
+//! statuses, logging, and FMU states with their serialization. The ABIs (`crate::fmi2`)
+//! only convert pointers and call these methods.
+
+use crate::model::{BaseType, Causality, Fault, Model, Var};
+use crate::persist::{self, Format, Persist, Reader, Refused, Writer};
+use crate::state_machine::{Function, Interface, Standard, State};
+use crate::status::{error, error_with, step_status, Categories, Failure, LogSink, Machine, Status, StatusKind};
+use crate::text::G;
+
+/// Relative tolerance on the communication point (s per s of time).
+pub const TIME_TOLERANCE: f64 = 1e-9;
+
+/// The spacing of doubles at `t` (s).
+pub fn ulp(t: f64) -> f64 {
+    let a = t.abs();
+    f64::from_bits(a.to_bits() + 1) - a
+}
+
+/// Everything an FMU state holds: the instance but its name, logger and logging settings.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Core<M> {
+    pub state: State,
+    pub interface: Interface,
+    pub time: f64,
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    pub tolerance: Option<f64>,
+    pub last_successful_time: f64,
+    pub model: M,
+}
+
+impl<M: Model> Core<M> {
+    pub fn fresh(interface: Interface) -> Self {
+        Core { state: State::Instantiated, interface, time: 0.0, start_time: 0.0, stop_time: None, tolerance: None, last_successful_time: 0.0, model: M::new() }
+    }
+
+    /// The serialized form's identity.
+    pub fn format() -> Format {
+        Format { name: M::NAME, magic: M::FORMAT_MAGIC, version: M::FORMAT_VERSION, guid: M::guid() }
+    }
+
+    /// A state an instance can be in: the states in which fmi2GetFMUstate is allowed, times
+    /// in order, every parameter and input finite and in its range, and the model's own
+    /// invariants.
+    pub fn check(&self) -> Result<(), String> {
+        if !M::interfaces().contains(&self.interface) {
+            return Err(format!("it is of the {} interface, which {} does not offer", self.interface.name(), M::NAME));
+        }
+        if !Function::GetFMUstate.allows(self.state) {
+            return Err(format!("it holds the instance state {:?}, in which no FMU state can be saved", self.state));
+        }
+        let times = [self.time, self.start_time, self.last_successful_time];
+        if !times.iter().all(|t| t.is_finite()) || self.time < self.start_time || self.last_successful_time < self.start_time || self.last_successful_time > self.time {
+            return Err(format!(
+                "its times are not those of a run: start {} s, time {} s, last successful time {} s",
+                G(self.start_time),
+                G(self.time),
+                G(self.last_successful_time)
+            ));
+        }
+        if let Some(stop) = self.stop_time {
+            if !(stop.is_finite() && stop >= self.start_time) {
+                return Err(format!("its stop time {} s is not a finite time after its start {} s", G(stop), G(self.start_time)));
+            }
+        }
+        if let Some(tol) = self.tolerance {
+            if !(tol.is_finite() && tol > 0.0) {
+                return Err(format!("its tolerance {} is not a finite number > 0", G(tol)));
+            }
+        }
+        let mut model = self.model.clone();
+        for vr in M::value_references() {
+            let Some(v) = M::variable(vr) else { continue };
+            if !matches!(v.causality, Causality::Parameter | Causality::Input) {
+                continue;
+            }
+            let x = match v.base {
+                BaseType::Real => {
+                    let mut x = [0.0];
+                    model.get_real(self.time, &[vr], &mut x).map_err(|e| e.describe(Standard::Fmi2))?;
+                    x[0]
+                }
+                BaseType::Integer => {
+                    let mut x = [0];
+                    model.get_integer(self.time, &[vr], &mut x).map_err(|e| e.describe(Standard::Fmi2))?;
+                    x[0] as f64
+                }
+                BaseType::Boolean => continue,
+            };
+            if let Err(rule) = value_rule(&v, x) {
+                return Err(format!("it holds {} = {}, and {rule}", M::name(vr), G(x)));
+            }
+        }
+        self.model.check()
+    }
+}
+
+/// The rule every value set or restored obeys: finite, and in the variable's range.
+fn value_rule(v: &Var, x: f64) -> Result<(), String> {
+    if !x.is_finite() {
+        return Err("it must be a finite number".into());
+    }
+    if let Some((lo, hi)) = v.range {
+        if !(lo..=hi).contains(&x) {
+            return Err(format!("it must lie in [{}, {}]", G(lo), G(hi)));
+        }
+    }
+    Ok(())
+}
+
+fn state_code(s: State) -> u16 {
+    s as u16
+}
+
+const STATES: [State; 11] = [
+    State::Instantiated,
+    State::InitializationMode,
+    State::StepComplete,
+    State::StepInProgress,
+    State::StepFailed,
+    State::StepCanceled,
+    State::Terminated,
+    State::Error,
+    State::Fatal,
+    State::EventMode,
+    State::ContinuousTimeMode,
+];
+
+impl<M: Model> Persist for Core<M> {
+    fn write(&self, w: &mut Writer) {
+        state_code(self.state).write(w);
+        (self.interface == Interface::CoSimulation).write(w);
+        self.time.write(w);
+        self.start_time.write(w);
+        self.stop_time.write(w);
+        self.tolerance.write(w);
+        self.last_successful_time.write(w);
+        self.model.write(w);
+    }
+
+    fn read(r: &mut Reader<'_>) -> Result<Self, Refused> {
+        let code = u16::read(r)?;
+        let state = STATES
+            .iter()
+            .copied()
+            .find(|s| state_code(*s) == code)
+            .ok_or_else(|| Refused::new(format!("the serialized state names instance state {code}, which does not exist")))?;
+        let interface = if bool::read(r)? { Interface::CoSimulation } else { Interface::ModelExchange };
+        Ok(Core {
+            state,
+            interface,
+            time: f64::read(r)?,
+            start_time: f64::read(r)?,
+            stop_time: Option::read(r)?,
+            tolerance: Option::read(r)?,
+            last_successful_time: f64::read(r)?,
+            model: M::read(r)?,
+        })
+    }
+}
+
+/// An FMU instance: its name, its logging, the ABI it was created through, and its core.
+pub struct Instance<M: Model> {
+    pub name: String,
+    categories: Categories,
+    sink: Option<LogSink>,
+    standard: Standard,
+    pub core: Core<M>,
+}
+
+impl<M: Model> Machine for Instance<M> {
+    fn state(&self) -> State {
+        self.core.state
+    }
+    fn set_state(&mut self, state: State) {
+        self.core.state = state;
+    }
+    fn interface(&self) -> Interface {
+        self.core.interface
+    }
+    fn log(&self, status: Status, message: &str) {
+        Instance::log(self, status, message)
+    }
+    fn standard(&self) -> Standard {
+        self.standard
+    }
+}
+
+/// A model's error in words for an ABI.
+fn fault<E: Fault>(e: E, standard: Standard) -> Failure {
+    Failure::new(e.status(), e.describe(standard))
+}
+
+impl<M: Model> Instance<M> {
+    /// Logging as `Categories::new` sets it from the instantiation's loggingOn.
+    pub fn new(name: String, logging_on: bool, sink: Option<LogSink>, interface: Interface, standard: Standard) -> Self {
+        Instance { name, categories: Categories::new(logging_on), sink, standard, core: Core::fresh(interface) }
+    }
+
+    /// A function's name in this instance's C ABI, for messages.
+    pub fn fname(&self, f: Function) -> &'static str {
+        f.c_name_in(self.standard)
+    }
+
+    /// Send a message if its category is enabled (see `set_debug_logging`).
+    pub fn log(&self, status: Status, message: &str) {
+        if let (Some(category), Some(sink)) = (self.categories.enabled(status), &self.sink) {
+            sink(status, category, message);
+        }
+    }
+
+    /// Run one FMI call under the state machine (`crate::status::run`).
+    pub fn run<T>(&mut self, f: Function, body: impl FnOnce(&mut Self) -> Result<T, Failure>) -> Result<T, Status> {
+        crate::status::run(self, f, body)
+    }
+
+    /// Mark the instance fatal (after a caught panic).
+    pub fn poison(&mut self, what: &str) {
+        self.core.state = State::Fatal;
+        self.log(Status::Fatal, what);
+    }
+
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), Failure> {
+        self.categories.set(on, categories)
+    }
+
+    // ---- life cycle ------------------------------------------------------------------
+
+    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<(), Failure> {
+        if !start.is_finite() {
+            return Err(error(format!("startTime = {} is refused: it must be a finite number", G(start))));
+        }
+        if let Some(t) = tolerance {
+            if !(t.is_finite() && t > 0.0) {
+                return Err(error(format!("tolerance = {} is refused: it must be a finite number > 0", G(t))));
+            }
+        }
+        if let Some(s) = stop {
+            if !(s.is_finite() && s >= start) {
+                return Err(error(format!("stopTime = {} is refused: it must be finite and >= startTime = {}", G(s), G(start))));
+            }
+        }
+        let c = &mut self.core;
+        (c.tolerance, c.start_time, c.time, c.last_successful_time, c.stop_time) = (tolerance, start, start, start, stop);
+        Ok(())
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Result<(), Failure> {
+        self.core.state = State::InitializationMode;
+        Ok(())
+    }
+
+    /// The model checks its parameters together and starts; fmi2Warning with its
+    /// plausibility warnings, if any.
+    pub fn exit_initialization_mode(&mut self) -> Result<Status, Failure> {
+        let standard = self.standard;
+        let c = &mut self.core;
+        let done = c.model.initialize(c.start_time, c.tolerance).map_err(|e| fault(e, standard))?;
+        c.state = State::StepComplete;
+        self.log(Status::Ok, &done.summary);
+        for w in &done.warnings {
+            self.log(Status::Warning, &format!("{}: {w}", self.fname(Function::ExitInitializationMode)));
+        }
+        Ok(if done.warnings.is_empty() { Status::Ok } else { Status::Warning })
+    }
+
+    pub fn terminate(&mut self) -> Result<(), Failure> {
+        self.core.state = State::Terminated;
+        Ok(())
+    }
+
+    pub fn reset(&mut self) -> Result<(), Failure> {
+        self.core = Core::fresh(self.core.interface);
+        self.log(Status::Ok, "reset to the instantiated state with default values");
+        Ok(())
+    }
+
+    // ---- values ----------------------------------------------------------------------
+
+    /// The variable of a value reference, of the type the call reads or writes.
+    fn variable(&self, vr: u32, want: BaseType, call: Function) -> Result<Var, Failure> {
+        let v = M::variable(vr).ok_or_else(|| error_with(|| format!("value reference {vr} is not a variable of {}", M::NAME)))?;
+        if v.base != want {
+            return Err(error_with(|| format!("{} is {}, not {} ({})", M::name(vr), v.base.with_article(), want.with_article(), self.fname(call))));
+        }
+        Ok(v)
+    }
+
+    /// Every reference of a getter is of its type.
+    fn check_readable(&self, vrs: &[u32], want: BaseType, call: Function) -> Result<(), Failure> {
+        vrs.iter().try_for_each(|&vr| self.variable(vr, want, call).map(|_| ()))
+    }
+
+    /// Every reference of a setter is of its type and may be set now, every value finite and
+    /// in its range: all checked before any is stored, so a refused call changes nothing.
+    fn check_settable(&self, vrs: &[u32], values: &[f64], want: BaseType, call: Function) -> Result<(), Failure> {
+        let before_init = matches!(self.core.state, State::Instantiated | State::InitializationMode);
+        for (&vr, &x) in vrs.iter().zip(values) {
+            let v = self.variable(vr, want, call)?;
+            match v.causality {
+                Causality::Input => {}
+                Causality::Parameter if before_init => {}
+                Causality::Parameter => {
+                    return Err(error_with(|| format!("{} is a fixed parameter: it can only be set before {}", M::name(vr), self.fname(Function::ExitInitializationMode))));
+                }
+                other => return Err(error_with(|| format!("{} is {} and cannot be set", M::name(vr), other.with_article()))),
+            }
+            if want != BaseType::Boolean {
+                value_rule(&v, x).map_err(|rule| error_with(|| format!("{} = {} is refused: {rule}; nothing was set", M::name(vr), G(x))))?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Every value read with OK is finite.
+    fn check_finite(&self, vrs: &[u32], values: &[f64]) -> Result<(), Failure> {
+        match vrs.iter().zip(values).find(|(_, x)| !x.is_finite()) {
+            None => Ok(()),
+            Some((&vr, &x)) => Err(error_with(|| format!("{} = {} at t = {} s is not a finite number", M::name(vr), G(x), G(self.core.time)))),
+        }
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
+        self.check_readable(vrs, BaseType::Real, Function::GetReal)?;
+        let c = &mut self.core;
+        c.model.get_real(c.time, vrs, values).map_err(|e| fault(e, self.standard))?;
+        self.check_finite(vrs, values)
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Failure> {
+        self.check_readable(vrs, BaseType::Integer, Function::GetInteger)?;
+        let c = &mut self.core;
+        c.model.get_integer(c.time, vrs, values).map_err(|e| fault(e, self.standard))
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<(), Failure> {
+        self.check_readable(vrs, BaseType::Boolean, Function::GetBoolean)?;
+        let c = &mut self.core;
+        c.model.get_boolean(c.time, vrs, values).map_err(|e| fault(e, self.standard))
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Failure> {
+        self.check_settable(vrs, values, BaseType::Real, Function::SetReal)?;
+        self.core.model.set_real(vrs, values);
+        Ok(())
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Failure> {
+        let reals: Vec<f64> = values.iter().map(|&x| x as f64).collect();
+        self.check_settable(vrs, &reals, BaseType::Integer, Function::SetInteger)?;
+        self.core.model.set_integer(vrs, values);
+        Ok(())
+    }
+
+    /// Booleans as FMI passes them: 0 is false, anything else true.
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), Failure> {
+        self.check_settable(vrs, &vec![0.0; values.len()], BaseType::Boolean, Function::SetBoolean)?;
+        self.core.model.set_boolean(vrs, values);
+        Ok(())
+    }
+
+    /// Strings: the FMU has none.
+    pub fn no_strings(&self, vrs: &[u32]) -> Result<(), Failure> {
+        match vrs.first() {
+            None => Ok(()),
+            Some(&vr) => Err(match M::variable(vr) {
+                Some(v) => error(format!("{} is {}: {} has no String variables", M::name(vr), v.base.with_article(), M::NAME)),
+                None => error(format!("value reference {vr} is not a variable of {} (it has no String variables)", M::NAME)),
+            }),
+        }
+    }
+
+    // ---- stepping --------------------------------------------------------------------
+
+    /// The end of the step and the length to integrate, or why the step is refused (the
+    /// state is then unchanged): a finite step > 0 from the FMU's own time (within
+    /// `TIME_TOLERANCE`), not past the stop time, that moves time, with every input finite.
+    fn step_end(&mut self, tc: f64, h: f64) -> Result<(f64, f64), Failure> {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(error_with(|| format!("communicationStepSize = {} is refused: it must be a finite number > 0", G(h))));
+        }
+        if !tc.is_finite() {
+            return Err(error_with(|| format!("currentCommunicationPoint = {} is refused: it must be finite", G(tc))));
+        }
+        let t = self.core.time;
+        if (tc - t).abs() > TIME_TOLERANCE * t.abs().max(1.0) {
+            return Err(error_with(|| format!("currentCommunicationPoint = {} s does not match the FMU's time {} s", G(tc), G(t))));
+        }
+        let mut t_end = tc + h;
+        if let Some(stop) = self.core.stop_time {
+            if t_end > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
+                return Err(error_with(|| format!("the step to {} s goes past the stopTime {} s set in {}", G(t_end), G(stop), self.fname(Function::SetupExperiment))));
+            }
+            t_end = t_end.min(stop);
+        }
+        if t_end <= t {
+            return Err(error_with(|| {
+                format!(
+                    "communicationStepSize = {} s does not advance time: at t = {} s the spacing of doubles is {} s, so the step ends at {} s; the step is refused and the state is unchanged",
+                    G(h),
+                    G(t),
+                    G(ulp(t)),
+                    G(t_end)
+                )
+            }));
+        }
+        for vr in M::value_references() {
+            if M::variable(vr).is_some_and(|v| v.causality == Causality::Input && v.base == BaseType::Real) {
+                let mut x = [0.0];
+                self.core.model.get_real(t, &[vr], &mut x).map_err(|e| fault(e, self.standard))?;
+                if !x[0].is_finite() {
+                    return Err(error_with(|| {
+                        format!("input {} = {} is not a finite number; the step is refused and the state is unchanged at t = {} s", M::name(vr), G(x[0]), G(t))
+                    }));
+                }
+            }
+        }
+        // the length integrated is the time the FMU's clock moves; exactly h when the
+        // communication point is the FMU's time
+        let length = if tc == t && t_end == tc + h { h } else { t_end - t };
+        Ok((t_end, length))
+    }
+
+    pub fn do_step(&mut self, tc: f64, h: f64) -> Result<(), Failure> {
+        let (t_end, length) = self.step_end(tc, h)?;
+        let c = &mut self.core;
+        match c.model.step(c.time, t_end, length) {
+            Ok(()) => {
+                c.time = t_end;
+                c.last_successful_time = t_end;
+                Ok(())
+            }
+            Err(fail) => {
+                let status = fail.error.status();
+                if status == Status::Discard {
+                    c.state = State::StepFailed;
+                    c.time = fail.last_good_time;
+                    c.last_successful_time = fail.last_good_time;
+                }
+                Err(fault(fail.error, self.standard))
+            }
+        }
+    }
+
+    // FMI 2.0 §2.1.3 (co-simulation status inquiries): a kind the FMU cannot provide is
+    // answered with fmi2Discard, and the instance stays usable.
+
+    pub fn get_real_status(&self, kind: StatusKind) -> Result<f64, Failure> {
+        step_status::real(kind, self.core.last_successful_time)
+    }
+
+    pub fn get_boolean_status(&self, kind: StatusKind) -> Result<bool, Failure> {
+        step_status::boolean(kind)
+    }
+
+    pub fn get_status(&self, kind: StatusKind) -> Result<Status, Failure> {
+        step_status::status(kind, self.core.state)
+    }
+
+    pub fn get_integer_status(&self, kind: StatusKind) -> Result<i32, Failure> {
+        step_status::none(kind)
+    }
+
+    pub fn get_string_status(&self, kind: StatusKind) -> Result<(), Failure> {
+        step_status::none(kind)
+    }
+
+    // ---- FMU state -------------------------------------------------------------------
+
+    pub fn snapshot(&self) -> Core<M> {
+        self.core.clone()
+    }
+
+    /// Restore an FMU state after checking it (`Core::check`); a refused one leaves the
+    /// instance as it was.
+    pub fn restore(&mut self, s: &Core<M>) -> Result<(), Failure> {
+        if s.interface != self.core.interface {
+            return Err(error(format!("FMU state refused: it was saved by a {} instance, and this one is {}", s.interface.name(), self.core.interface.name())));
+        }
+        s.check().map_err(|e| error(format!("FMU state refused: {e}")))?;
+        self.core = s.clone();
+        self.log(Status::Ok, &format!("FMU state restored at t = {} s", G(self.core.time)));
+        Ok(())
+    }
+
+    pub fn serialize(s: &Core<M>) -> Vec<u8> {
+        persist::seal(&Core::<M>::format(), s)
+    }
+
+    /// The state in `bytes`, checked as a restored state is.
+    pub fn deserialize(bytes: &[u8]) -> Result<Core<M>, Failure> {
+        let refused = |e: String| error(format!("serialized FMU state refused: {e}"));
+        let s: Core<M> = persist::unseal(&Core::<M>::format(), bytes).map_err(|e| refused(e.0))?;
+        s.check().map_err(refused)?;
+        Ok(s)
+    }
+}

@@ -1,0 +1,152 @@
+//! What a model gives the FMI core: its variables, its values, its start and its step. A
+//! model knows nothing of FMI's calls, states or C types; [`crate::instance::Instance`]
+//! holds the semantics of every call around it, and the ABIs (`crate::fmi2`) only convert
+//! pointers.
+//!
+//! Division of labour for a value:
+//! - the instance checks every value reference, its type, whether it may be set in the
+//!   instance's state, that a Real is finite and that it obeys the variable's range, for
+//!   every value of a call before any is stored; the model's setters are then infallible;
+//! - the instance checks that every value read with OK is finite;
+//! - the model computes, and says in a typed error what it cannot compute ([`Fault`]).
+
+use crate::persist::Persist;
+use crate::state_machine::{Interface, Standard};
+use crate::status::Status;
+
+/// FMI base type of a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BaseType {
+    Real,
+    Integer,
+    Boolean,
+}
+
+impl BaseType {
+    /// "a Real", "an Integer": the type with its article, for messages.
+    pub fn with_article(self) -> &'static str {
+        match self {
+            BaseType::Real => "a Real",
+            BaseType::Integer => "an Integer",
+            BaseType::Boolean => "a Boolean",
+        }
+    }
+}
+
+/// FMI causality of a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    /// a fixed parameter: set before fmi2ExitInitializationMode
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+}
+
+impl Causality {
+    /// "a parameter", "an output": for messages.
+    pub fn with_article(self) -> &'static str {
+        match self {
+            Causality::Parameter => "a parameter",
+            Causality::CalculatedParameter => "a calculated parameter",
+            Causality::Input => "an input",
+            Causality::Output => "an output",
+            Causality::Local => "a local variable",
+        }
+    }
+}
+
+/// What the instance needs to know of a variable to check a call (no name: building one
+/// is left to the messages, see [`Model::name`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Var {
+    pub base: BaseType,
+    pub causality: Causality,
+    /// the rule of a parameter or input, (min, max) inclusive: refused outside it at every
+    /// set and in every restored state; the model description declares it as min and max
+    pub range: Option<(f64, f64)>,
+}
+
+/// A model's error, typed; the instance words it for the C ABI the instance was created
+/// through, so that its text names that ABI's functions.
+pub trait Fault {
+    /// fmi2Discard for a state or step the model cannot complete but the importer may retry
+    /// otherwise (a shorter step), fmi2Error for a refusal.
+    fn status(&self) -> Status;
+    fn describe(&self, standard: Standard) -> String;
+}
+
+/// A step the model could not complete: why, and the time up to which it did (its state
+/// is there; a model whose steps are all or nothing leaves it at the step's start).
+pub struct StepFailure<E> {
+    pub error: E,
+    pub last_good_time: f64,
+}
+
+/// What fmi2ExitInitializationMode reports: a line for the log, and the plausibility
+/// warnings (fmi2Warning when there are any).
+pub struct Initialized {
+    pub summary: String,
+    pub warnings: Vec<String>,
+}
+
+/// A model behind the FMI core. The model is the part of an FMU state that is not FMI's
+/// (`Clone` for fmi2GetFMUstate, [`Persist`] for its serialization).
+pub trait Model: Clone + Persist + Send + 'static {
+    /// The model's name (the model description's modelName), in messages.
+    const NAME: &'static str;
+    /// Tags a live instance pointer, so that a pointer of another kind is recognised.
+    const INSTANCE_MAGIC: u64;
+    /// Tags a live FMU-state pointer.
+    const STATE_MAGIC: u64;
+    /// The first bytes of a serialized state.
+    const FORMAT_MAGIC: &'static [u8; 8];
+    /// The serialized state's format version: bytes of another version are refused, both
+    /// versions named.
+    const FORMAT_VERSION: u32;
+
+    type Error: Fault;
+
+    /// The GUID of the model description (FMI 2.0's fmuGUID).
+    fn guid() -> &'static str;
+    /// The interfaces the FMU offers.
+    fn interfaces() -> &'static [Interface];
+    /// A model with its default parameters and inputs.
+    fn new() -> Self;
+
+    /// The variable of a value reference, or None.
+    fn variable(vr: u32) -> Option<Var>;
+    /// A variable's name (the cold path of messages).
+    fn name(vr: u32) -> String;
+    /// Every value reference, in table order.
+    fn value_references() -> impl Iterator<Item = u32>;
+
+    /// Values at time `t`. Every reference is of the type asked for (checked).
+    fn get_real(&mut self, t: f64, vrs: &[u32], values: &mut [f64]) -> Result<(), Self::Error>;
+    /// Every reference is a Real the instance's state lets be set, every value finite and
+    /// in its range (checked).
+    fn set_real(&mut self, vrs: &[u32], values: &[f64]);
+    fn get_integer(&mut self, _t: f64, _vrs: &[u32], _values: &mut [i32]) -> Result<(), Self::Error> {
+        Ok(())
+    }
+    fn set_integer(&mut self, _vrs: &[u32], _values: &[i32]) {}
+    fn get_boolean(&mut self, _t: f64, _vrs: &[u32], _values: &mut [bool]) -> Result<(), Self::Error> {
+        Ok(())
+    }
+    fn set_boolean(&mut self, _vrs: &[u32], _values: &[bool]) {}
+
+    /// fmi2ExitInitializationMode: check the parameters together and start at `t`.
+    fn initialize(&mut self, t: f64, tolerance: Option<f64>) -> Result<Initialized, Self::Error>;
+
+    /// Advance from `from` to `to`; `h` is the length to integrate, `to − from` computed
+    /// without rounding when the importer's communication point is the model's time. On an
+    /// error the state is at the failure's `last_good_time`.
+    fn step(&mut self, from: f64, to: f64, h: f64) -> Result<(), StepFailure<Self::Error>>;
+
+    /// The invariants of a restored state that its values' ranges do not cover; the reason
+    /// otherwise.
+    fn check(&self) -> Result<(), String> {
+        Ok(())
+    }
+}

@@ -1,0 +1,277 @@
+//! TrackedHull as a model of the FMI core (`fmu_common::model::Model`): the hull's
+//! parameters, motion and the stations' loads, read and written through the variable table,
+//! started, and stepped with the accelerations of the loads at the step's start held
+//! ([`body::advance`]). Everything FMI (the state machine, the checks of every call, FMU
+//! states) is the core's.
+
+use crate::body::{advance, Hull, Loads, Motion, MAX_STATIONS};
+use crate::variables::{self, default_hull, Role};
+use fmu_common::model::{BaseType, Causality, Fault, Initialized, Model, StepFailure, Var};
+use fmu_common::persist::{Persist, Reader, Refused, Writer};
+use fmu_common::state_machine::{Interface, Standard};
+use fmu_common::status::Status;
+use fmu_common::text::G;
+
+/// What the hull cannot compute.
+#[derive(Clone, Debug, PartialEq)]
+pub enum HullError {
+    /// At `t` the hull's 2 × 2 system (body.rs) has no usable solution for the stations'
+    /// loads: a wiring fault (slopes that cancel the hull's mass), refused.
+    Singular { t: f64, determinant: f64, mass: f64, added_mass: f64, stations: usize },
+    /// The step of `h` from `t` would end in a state that is not finite: the importer may
+    /// retry with a shorter step.
+    NotFinite { t: f64, h: f64 },
+}
+
+impl Fault for HullError {
+    fn status(&self) -> Status {
+        match self {
+            HullError::Singular { .. } => Status::Error,
+            HullError::NotFinite { .. } => Status::Discard,
+        }
+    }
+
+    fn describe(&self, _: Standard) -> String {
+        match *self {
+            HullError::Singular { t, determinant, mass, added_mass, stations } => format!(
+                "at t = {} s the hull's equations have no solution: the determinant of the effective inertia is {} (hull.mass = {} kg, the stations add {} kg through their forceSlope inputs); check the connections of station1 … station{stations}",
+                G(t),
+                G(determinant),
+                G(mass),
+                G(added_mass)
+            ),
+            HullError::NotFinite { t, h } => format!(
+                "a step of {} s from t = {} s would take the hull to a state that is not a finite number; the step is refused and the state is unchanged at t = {} s: use shorter communication steps",
+                G(h),
+                G(t),
+                G(t)
+            ),
+        }
+    }
+}
+
+/// The hull and what it carries between calls.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TrackedHull {
+    pub hull: Hull,
+    pub motion: Motion,
+    /// the stations' loads, the inputs
+    pub loads: [Loads; MAX_STATIONS],
+    /// ∫ of the stations' power on the hull (energy.stationWork)
+    pub work: f64,
+    /// the loads of the step before the last, and that step's size; the last step's loads
+    /// are `loads` until an input is set (see [`TrackedHull::loads_now`])
+    pub before: Option<([Loads; MAX_STATIONS], f64)>,
+    /// the loads the last step used
+    pub step_loads: [Loads; MAX_STATIONS],
+    /// the last step's size
+    pub last_step: Option<f64>,
+    /// an input was set since the last step
+    pub inputs_fresh: bool,
+}
+
+impl TrackedHull {
+    /// The stations' loads at the current time: the inputs, once any has been set since the
+    /// last step. Right after a step, before the importer has set the loads of the new time
+    /// (as a master that exchanges all values at once, libcosim's, reads the outputs), they
+    /// are extrapolated linearly from the last two steps' loads, so that the accelerations
+    /// read then are those of the new time to second order rather than those of the step's
+    /// start. Before two steps have been made the inputs are used as they are.
+    pub fn loads_now(&self) -> [Loads; MAX_STATIONS] {
+        match (self.inputs_fresh, &self.before, self.last_step) {
+            (false, Some((before, h_before)), Some(h_last)) => {
+                let r = h_last / h_before;
+                let mut out = self.loads;
+                for (o, b) in out.iter_mut().zip(before) {
+                    for j in 0..6 {
+                        let now = variables::load_value(o, j);
+                        *variables::load_field(o, j) = now + (now - variables::load_value(b, j)) * r;
+                    }
+                }
+                out
+            }
+            _ => self.loads,
+        }
+    }
+
+    /// (z̈, φ̈) at `t` from the given loads.
+    fn accelerations_with(&self, t: f64, loads: &[Loads]) -> Result<(f64, f64), HullError> {
+        self.hull.accelerations(loads).map_err(|s| HullError::Singular {
+            t,
+            determinant: s.determinant,
+            mass: self.hull.mass,
+            added_mass: loads.iter().take(self.hull.station_count).map(|l| -l.force_slope).sum(),
+            stations: self.hull.station_count,
+        })
+    }
+
+    /// Every quantity the outputs are made of is finite.
+    fn finite(&self) -> bool {
+        let m = &self.motion;
+        [m.z, m.v, m.pitch, m.pitch_rate, self.work, self.hull.energy(m)].iter().all(|x| x.is_finite())
+    }
+}
+
+impl Model for TrackedHull {
+    const NAME: &'static str = "TrackedHull";
+    const INSTANCE_MAGIC: u64 = 0x5472_6b48_756c_6c49; // "TrkHullI"
+    const STATE_MAGIC: u64 = 0x5472_6b48_756c_6c53; // "TrkHullS"
+    const FORMAT_MAGIC: &'static [u8; 8] = b"TrkHull2";
+    /// 2: the FMI core's frame (length, GUID, checksum) around the hull's own fields
+    const FORMAT_VERSION: u32 = 2;
+
+    type Error = HullError;
+
+    fn guid() -> &'static str {
+        crate::model_description::guid()
+    }
+
+    fn interfaces() -> &'static [Interface] {
+        &[Interface::CoSimulation]
+    }
+
+    fn new() -> Self {
+        TrackedHull {
+            hull: default_hull(),
+            motion: Motion::default(),
+            loads: [Loads::default(); MAX_STATIONS],
+            work: 0.0,
+            before: None,
+            step_loads: [Loads::default(); MAX_STATIONS],
+            last_step: None,
+            inputs_fresh: false,
+        }
+    }
+
+    fn variable(vr: u32) -> Option<Var> {
+        let role = variables::role_of(vr)?;
+        let causality = match role.causality() {
+            "output" => Causality::Output,
+            "input" => Causality::Input,
+            _ => Causality::Parameter,
+        };
+        Some(Var { base: if role.is_integer() { BaseType::Integer } else { BaseType::Real }, causality, range: variables::range_of(role) })
+    }
+
+    #[cold]
+    fn name(vr: u32) -> String {
+        variables::variable(vr).map(|v| v.name).unwrap_or_default()
+    }
+
+    fn value_references() -> impl Iterator<Item = u32> {
+        variables::all()
+    }
+
+    fn get_real(&mut self, t: f64, vrs: &[u32], values: &mut [f64]) -> Result<(), HullError> {
+        let mut acc = None;
+        for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
+            let role = variables::role_of(vr).expect("checked by the instance");
+            *value = match role {
+                Role::Load(k, j) => variables::load_value(&self.loads[k], j),
+                Role::Output(_) | Role::PivotMotion(..) => {
+                    let a = if role.feeds_through() {
+                        match acc {
+                            Some(a) => a,
+                            None => *acc.insert(self.accelerations_with(t, &self.loads_now())?),
+                        }
+                    } else {
+                        (0.0, 0.0)
+                    };
+                    variables::output(&self.hull, &self.motion, a, self.work, role)
+                }
+                role => variables::get_parameter(&self.hull, role),
+            };
+        }
+        Ok(())
+    }
+
+    fn set_real(&mut self, vrs: &[u32], values: &[f64]) {
+        for (&vr, &x) in vrs.iter().zip(values) {
+            match variables::role_of(vr).expect("checked by the instance") {
+                Role::Load(k, j) => {
+                    *variables::load_field(&mut self.loads[k], j) = x;
+                    self.inputs_fresh = true;
+                }
+                role => variables::set_parameter(&mut self.hull, role, x),
+            }
+        }
+    }
+
+    fn get_integer(&mut self, _t: f64, vrs: &[u32], values: &mut [i32]) -> Result<(), HullError> {
+        // the one Integer is stationCount (checked by the instance)
+        values[..vrs.len()].fill(self.hull.station_count as i32);
+        Ok(())
+    }
+
+    fn set_integer(&mut self, _vrs: &[u32], values: &[i32]) {
+        if let Some(&n) = values.last() {
+            self.hull.station_count = n as usize;
+        }
+    }
+
+    /// The hull starts at rest in its datum position; the accelerations are checked once, so
+    /// that a hull the stations cannot carry is refused here rather than at the first step.
+    fn initialize(&mut self, t: f64, _tolerance: Option<f64>) -> Result<Initialized, HullError> {
+        self.accelerations_with(t, &self.loads_now())?;
+        let h = &self.hull;
+        Ok(Initialized { summary: format!("initialised: {} stations, hull mass {} kg, pitch inertia {} kg.m2", h.station_count, G(h.mass), G(h.pitch_inertia)), warnings: vec![] })
+    }
+
+    /// One step with the accelerations of the loads at its start held (`body::advance`),
+    /// all or nothing: a step that fails leaves the hull as it was.
+    fn step(&mut self, from: f64, _to: f64, h: f64) -> Result<(), StepFailure<HullError>> {
+        let fail = |error| StepFailure { error, last_good_time: from };
+        let acc = self.accelerations_with(from, &self.loads).map_err(fail)?;
+        let mut next = self.clone();
+        next.work += advance(&next.hull, &mut next.motion, acc, &next.loads, h);
+        if !next.finite() {
+            return Err(fail(HullError::NotFinite { t: from, h }));
+        }
+        next.before = next.last_step.map(|h_before| (next.step_loads, h_before));
+        next.step_loads = next.loads;
+        next.last_step = Some(h);
+        next.inputs_fresh = false;
+        *self = next;
+        Ok(())
+    }
+
+    /// Besides the ranges of the parameters and inputs (the instance checks those): a finite
+    /// motion and work, finite loads of the past steps and positive step sizes.
+    fn check(&self) -> Result<(), String> {
+        let positive = |h: f64| h.is_finite() && h > 0.0;
+        let finite_loads = |l: &[Loads; MAX_STATIONS]| l.iter().all(|l| (0..6).all(|j| variables::load_value(l, j).is_finite()));
+        if !self.finite() {
+            return Err("its hull motion or work is not a finite number".into());
+        }
+        if !finite_loads(&self.step_loads) || !self.before.as_ref().is_none_or(|(l, h)| finite_loads(l) && positive(*h)) || !self.last_step.is_none_or(positive) {
+            return Err("its record of the last steps' loads holds a value that is not finite or a step size that is not > 0".into());
+        }
+        Ok(())
+    }
+}
+
+impl Persist for TrackedHull {
+    fn write(&self, w: &mut Writer) {
+        self.hull.write(w);
+        self.motion.write(w);
+        self.loads.write(w);
+        self.work.write(w);
+        self.before.write(w);
+        self.step_loads.write(w);
+        self.last_step.write(w);
+        self.inputs_fresh.write(w);
+    }
+
+    fn read(r: &mut Reader<'_>) -> Result<Self, Refused> {
+        Ok(TrackedHull {
+            hull: Persist::read(r)?,
+            motion: Persist::read(r)?,
+            loads: Persist::read(r)?,
+            work: Persist::read(r)?,
+            before: Persist::read(r)?,
+            step_loads: Persist::read(r)?,
+            last_step: Persist::read(r)?,
+            inputs_fresh: Persist::read(r)?,
+        })
+    }
+}
