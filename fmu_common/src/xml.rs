@@ -1,5 +1,6 @@
-//! Writing model descriptions with quick-xml: elements from attribute lists, and the parts
-//! every FMU of the workspace declares alike (units, log categories).
+//! Writing model descriptions with quick-xml: elements from attribute lists, the parts
+//! every FMU of the workspace declares alike (units, log categories), and a whole FMI 2.0
+//! description from what a model lists of itself ([`Fmi2Description`]).
 
 use crate::status::LOG_CATEGORIES;
 use quick_xml::events::{BytesEnd, BytesStart, Event};
@@ -54,4 +55,154 @@ pub fn log_categories(w: &mut Writer<Vec<u8>>) {
         element(w, "Category", &[("name", name), ("description", description)]);
     }
     close(w, "LogCategories");
+}
+
+/// One `ScalarVariable` of an FMI 2.0 model description: its attributes in order (name,
+/// valueReference, description, causality, variability, initial), its type element's tag
+/// and that element's attributes in order.
+pub struct ScalarVariable {
+    pub attributes: Vec<(&'static str, String)>,
+    pub tag: &'static str,
+    pub values: Vec<(&'static str, String)>,
+}
+
+/// One `Unknown` of the ModelStructure: its 1-based index and, when declared, its
+/// dependencies and their kinds (space-separated lists).
+pub struct Unknown {
+    pub index: usize,
+    pub dependencies: Option<String>,
+    pub kinds: Option<String>,
+}
+
+/// An enumeration type: its name and items (name, value, description).
+pub type Enumeration<'a> = (&'a str, &'a [(&'a str, i32, &'a str)]);
+
+/// Everything an FMI 2.0 model description holds, in the order it is written; the GUID is
+/// given to [`Fmi2Description::write`] (the document written without it is what the GUID
+/// hashes).
+pub struct Fmi2Description<'a> {
+    /// the root's attributes but the GUID, which is written third
+    pub root: Vec<(&'static str, String)>,
+    /// `ModelExchange` and/or `CoSimulation`, each with its attributes
+    pub interfaces: Vec<(&'static str, Vec<(&'static str, &'static str)>)>,
+    pub units: &'a [Unit],
+    pub enumerations: &'a [Enumeration<'a>],
+    pub default_experiment: Vec<(&'static str, &'static str)>,
+    pub variables: Vec<ScalarVariable>,
+    pub outputs: Vec<Unknown>,
+    /// None: no `Derivatives` element
+    pub derivatives: Option<Vec<Unknown>>,
+    pub initial_unknowns: Vec<Unknown>,
+}
+
+fn unknowns(w: &mut Writer<Vec<u8>>, name: &str, list: &[Unknown]) {
+    open(w, name, &[]);
+    for u in list {
+        let index = u.index.to_string();
+        let mut a = vec![("index", index.as_str())];
+        a.extend(u.dependencies.as_deref().map(|d| ("dependencies", d)));
+        a.extend(u.kinds.as_deref().map(|k| ("dependenciesKind", k)));
+        element(w, "Unknown", &a);
+    }
+    close(w, name);
+}
+
+fn pairs<'a>(list: &'a [(&'static str, String)]) -> Vec<(&'a str, &'a str)> {
+    list.iter().map(|(k, v)| (*k, v.as_str())).collect()
+}
+
+impl Fmi2Description<'_> {
+    /// The document, with the GUID when given.
+    pub fn write(&self, guid: Option<&str>) -> String {
+        use quick_xml::events::BytesDecl;
+        let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+        w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))).expect("in-memory write");
+        let mut root = pairs(&self.root);
+        if let Some(g) = guid {
+            root.insert(2, ("guid", g));
+        }
+        open(&mut w, "fmiModelDescription", &root);
+        for (tag, attrs) in &self.interfaces {
+            element(&mut w, tag, attrs);
+        }
+        units(&mut w, self.units);
+        if !self.enumerations.is_empty() {
+            open(&mut w, "TypeDefinitions", &[]);
+            for (name, items) in self.enumerations {
+                open(&mut w, "SimpleType", &[("name", name)]);
+                open(&mut w, "Enumeration", &[]);
+                for (item, value, description) in items.iter() {
+                    let v = value.to_string();
+                    element(&mut w, "Item", &[("name", item), ("value", &v), ("description", description)]);
+                }
+                close(&mut w, "Enumeration");
+                close(&mut w, "SimpleType");
+            }
+            close(&mut w, "TypeDefinitions");
+        }
+        log_categories(&mut w);
+        element(&mut w, "DefaultExperiment", &self.default_experiment);
+        open(&mut w, "ModelVariables", &[]);
+        for v in &self.variables {
+            open(&mut w, "ScalarVariable", &pairs(&v.attributes));
+            element(&mut w, v.tag, &pairs(&v.values));
+            close(&mut w, "ScalarVariable");
+        }
+        close(&mut w, "ModelVariables");
+        open(&mut w, "ModelStructure", &[]);
+        unknowns(&mut w, "Outputs", &self.outputs);
+        if let Some(d) = &self.derivatives {
+            unknowns(&mut w, "Derivatives", d);
+        }
+        unknowns(&mut w, "InitialUnknowns", &self.initial_unknowns);
+        close(&mut w, "ModelStructure");
+        close(&mut w, "fmiModelDescription");
+        let mut text = String::from_utf8(w.into_inner()).expect("XML is UTF-8");
+        text.push('\n');
+        text
+    }
+}
+
+/// A GUID computed once from the document written without it, held inline: a static that
+/// owned heap memory would leak it at every dlclose of the library.
+pub struct GuidCell(std::sync::OnceLock<[u8; 38]>);
+
+impl GuidCell {
+    pub const fn new() -> Self {
+        GuidCell(std::sync::OnceLock::new())
+    }
+
+    pub fn get(&'static self, document_without_guid: impl FnOnce() -> String) -> &'static str {
+        let bytes = self.0.get_or_init(|| {
+            let mut b = [0u8; 38];
+            b.copy_from_slice(crate::text::guid_of(&document_without_guid()).as_bytes());
+            b
+        });
+        std::str::from_utf8(bytes).expect("the GUID is ASCII")
+    }
+}
+
+impl Default for GuidCell {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// The `CoSimulation` element's attributes of every FMU on the core: variable steps, FMU
+/// states get, set and serialized, no asynchronous steps, output derivatives or directional
+/// derivatives; whether it interpolates inputs is the model's.
+pub fn co_simulation(model_identifier: &'static str, can_interpolate_inputs: bool) -> Vec<(&'static str, &'static str)> {
+    vec![
+        ("modelIdentifier", model_identifier),
+        ("needsExecutionTool", "false"),
+        ("canHandleVariableCommunicationStepSize", "true"),
+        ("canInterpolateInputs", if can_interpolate_inputs { "true" } else { "false" }),
+        ("maxOutputDerivativeOrder", "0"),
+        ("canRunAsynchronuously", "false"),
+        ("canBeInstantiatedOnlyOncePerProcess", "false"),
+        ("canNotUseMemoryManagementFunctions", "true"),
+        ("canGetAndSetFMUstate", "true"),
+        ("canSerializeFMUstate", "true"),
+        ("providesDirectionalDerivative", "false"),
+    ]
 }

@@ -7,10 +7,6 @@ use crate::fmi::structure;
 use crate::fmi::variables::{BaseType, Kind, Variable, ENUMERATIONS, VARIABLES};
 #[cfg(test)]
 use crate::physics::continuous::NZ;
-use fmu_common::text::guid_of;
-use quick_xml::events::{BytesDecl, Event};
-use quick_xml::Writer;
-use std::sync::OnceLock;
 
 pub const MODEL_NAME: &str = "TrackedStation";
 pub const FMI_VERSION: &str = "2.0";
@@ -21,7 +17,7 @@ pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 const NZ_TEXT: &str = "8";
 
 use crate::fmi::variables::UNITS;
-use fmu_common::xml::{self, close, element, open};
+use fmu_common::xml::{Fmi2Description, GuidCell, ScalarVariable, Unknown};
 
 pub use fmu_common::status::LOG_CATEGORIES;
 
@@ -30,8 +26,7 @@ fn state_index(k: usize) -> usize {
     structure::state_vr(k) + 1
 }
 
-fn write_variable(w: &mut Writer<Vec<u8>>, vr: usize, v: &Variable, flavour: Flavour) {
-    let vr_text = vr.to_string();
+fn scalar_variable(vr: usize, v: &Variable, flavour: Flavour) -> ScalarVariable {
     // the integer flavour names an enumeration's items in its description and bounds it
     let items = match (flavour, v.kind) {
         (Flavour::IntegerEnums, Kind::EnumParameter { declared_type, .. }) => ENUMERATIONS.iter().find(|(n, _)| *n == declared_type).map(|(_, i)| *i),
@@ -41,34 +36,30 @@ fn write_variable(w: &mut Writer<Vec<u8>>, vr: usize, v: &Variable, flavour: Fla
         Some(items) => format!("{} ({})", v.description, items.iter().map(|(n, k, _)| format!("{k} = {n}")).collect::<Vec<_>>().join(", ")),
         None => v.description.to_string(),
     };
-    let mut attrs =
-        vec![("name", v.name), ("valueReference", vr_text.as_str()), ("description", description.as_str()), ("causality", v.causality()), ("variability", v.variability())];
-    if let Some(i) = v.initial() {
-        attrs.push(("initial", i));
-    }
-    open(w, "ScalarVariable", &attrs);
+    let mut attributes = vec![
+        ("name", v.name.to_string()),
+        ("valueReference", vr.to_string()),
+        ("description", description),
+        ("causality", v.causality().to_string()),
+        ("variability", v.variability().to_string()),
+    ];
+    attributes.extend(v.initial().map(|i| ("initial", i.to_string())));
     let bounds = items.map(|items| (items.iter().map(|(_, k, _)| *k).min().unwrap_or(0), items.iter().map(|(_, k, _)| *k).max().unwrap_or(0)));
-    let values = v.value_attributes(bounds);
-    let mut a: Vec<(&str, &str)> = vec![];
+    let mut values = vec![];
     let tag = match (v.base_type(), v.kind) {
         (_, Kind::EnumParameter { declared_type, .. }) if flavour == Flavour::Standard => {
-            a.push(("declaredType", declared_type));
+            values.push(("declaredType", declared_type.to_string()));
             "Enumeration"
         }
         (BaseType::Real, _) => "Real",
         (BaseType::Integer, _) => "Integer",
         (BaseType::Boolean, _) => "Boolean",
     };
-    a.extend(values.iter().map(|(k, v)| (*k, v.as_str())));
-    let derivative_of = match v.kind {
-        Kind::RealDerivative(k) => Some(state_index(k).to_string()),
-        _ => None,
-    };
-    if let Some(d) = &derivative_of {
-        a.push(("derivative", d));
+    values.extend(v.value_attributes(bounds));
+    if let Kind::RealDerivative(k) = v.kind {
+        values.push(("derivative", state_index(k).to_string()));
     }
-    element(w, tag, &a);
-    close(w, "ScalarVariable");
+    ScalarVariable { attributes, tag, values }
 }
 
 /// The two model descriptions the binary answers to. `Standard` is the FMU's, with the
@@ -84,135 +75,67 @@ pub enum Flavour {
 }
 
 fn document(guid: Option<&str>, flavour: Flavour) -> String {
-    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))).expect("in-memory write");
-    let mut root = vec![
-        ("fmiVersion", FMI_VERSION),
-        ("modelName", MODEL_NAME),
-        ("description", "Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas suspension (after Banerjee, Balamurugan and Krishnakumar, J. Terramechanics 53, 2014)"),
-        ("generationTool", concat!("TrackedStation build_fmu ", env!("CARGO_PKG_VERSION"))),
-        ("version", VERSION),
-        ("variableNamingConvention", "structured"),
-        ("numberOfEventIndicators", NZ_TEXT),
+    let description = match flavour {
+        Flavour::Standard => "Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas suspension (after Banerjee, Balamurugan and Krishnakumar, J. Terramechanics 53, 2014)",
+        Flavour::IntegerEnums => "Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas suspension; the variant whose enumeration parameters are declared as Integer, for engines that ignore FMI 2.0 enumerations",
+    };
+    let root = vec![
+        ("fmiVersion", FMI_VERSION.to_string()),
+        ("modelName", MODEL_NAME.to_string()),
+        ("description", description.to_string()),
+        ("generationTool", concat!("TrackedStation build_fmu ", env!("CARGO_PKG_VERSION")).to_string()),
+        ("version", VERSION.to_string()),
+        ("variableNamingConvention", "structured".to_string()),
+        ("numberOfEventIndicators", NZ_TEXT.to_string()),
     ];
-    if flavour == Flavour::IntegerEnums {
-        root[2].1 = "Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas suspension; the variant whose enumeration parameters are declared as Integer, for engines that ignore FMI 2.0 enumerations";
+    let model_exchange = vec![
+        ("modelIdentifier", MODEL_NAME),
+        ("needsExecutionTool", "false"),
+        ("completedIntegratorStepNotNeeded", "true"),
+        ("canBeInstantiatedOnlyOncePerProcess", "false"),
+        ("canNotUseMemoryManagementFunctions", "true"),
+        ("canGetAndSetFMUstate", "true"),
+        ("canSerializeFMUstate", "true"),
+        ("providesDirectionalDerivative", "false"),
+    ];
+    let co_simulation = fmu_common::xml::co_simulation(MODEL_NAME, true);
+    let unknown = |k: usize, deps: Vec<usize>| {
+        let (d, kinds) = structure::dependency_lists(&deps, 1);
+        Unknown { index: k + 1, dependencies: Some(d), kinds: Some(kinds) }
+    };
+    Fmi2Description {
+        root,
+        interfaces: vec![("ModelExchange", model_exchange), ("CoSimulation", co_simulation)],
+        units: UNITS,
+        enumerations: if flavour == Flavour::Standard { ENUMERATIONS } else { &[] },
+        default_experiment: vec![("startTime", "0"), ("stopTime", "10"), ("tolerance", "1e-06"), ("stepSize", "0.001")],
+        variables: VARIABLES.iter().enumerate().map(|(vr, v)| scalar_variable(vr, v, flavour)).collect(),
+        outputs: VARIABLES.iter().enumerate().filter(|(_, v)| v.causality() == "output").map(|(k, v)| unknown(k, structure::output_dependencies(v))).collect(),
+        derivatives: Some(
+            VARIABLES
+                .iter()
+                .enumerate()
+                .filter_map(|(k, v)| match v.kind {
+                    Kind::RealDerivative(i) => Some(unknown(k, structure::derivative_dependencies(i))),
+                    _ => None,
+                })
+                .collect(),
+        ),
+        initial_unknowns: structure::initial_unknowns().map(|k| Unknown { index: k + 1, dependencies: None, kinds: None }).collect(),
     }
-    if let Some(g) = guid {
-        root.insert(2, ("guid", g));
-    }
-    open(&mut w, "fmiModelDescription", &root);
-    element(
-        &mut w,
-        "ModelExchange",
-        &[
-            ("modelIdentifier", MODEL_NAME),
-            ("needsExecutionTool", "false"),
-            ("completedIntegratorStepNotNeeded", "true"),
-            ("canBeInstantiatedOnlyOncePerProcess", "false"),
-            ("canNotUseMemoryManagementFunctions", "true"),
-            ("canGetAndSetFMUstate", "true"),
-            ("canSerializeFMUstate", "true"),
-            ("providesDirectionalDerivative", "false"),
-        ],
-    );
-    element(
-        &mut w,
-        "CoSimulation",
-        &[
-            ("modelIdentifier", MODEL_NAME),
-            ("needsExecutionTool", "false"),
-            ("canHandleVariableCommunicationStepSize", "true"),
-            ("canInterpolateInputs", "true"),
-            ("maxOutputDerivativeOrder", "0"),
-            ("canRunAsynchronuously", "false"),
-            ("canBeInstantiatedOnlyOncePerProcess", "false"),
-            ("canNotUseMemoryManagementFunctions", "true"),
-            ("canGetAndSetFMUstate", "true"),
-            ("canSerializeFMUstate", "true"),
-            ("providesDirectionalDerivative", "false"),
-        ],
-    );
-    xml::units(&mut w, UNITS);
-    if flavour == Flavour::Standard {
-        type_definitions(&mut w);
-    }
-    xml::log_categories(&mut w);
-    element(&mut w, "DefaultExperiment", &[("startTime", "0"), ("stopTime", "10"), ("tolerance", "1e-06"), ("stepSize", "0.001")]);
-    open(&mut w, "ModelVariables", &[]);
-    for (vr, v) in VARIABLES.iter().enumerate() {
-        write_variable(&mut w, vr, v, flavour);
-    }
-    close(&mut w, "ModelVariables");
-    model_structure(&mut w);
-    close(&mut w, "fmiModelDescription");
-    let mut text = String::from_utf8(w.into_inner()).expect("XML is UTF-8");
-    text.push('\n');
-    text
+    .write(guid)
 }
 
-fn type_definitions(w: &mut Writer<Vec<u8>>) {
-    open(w, "TypeDefinitions", &[]);
-    for (name, items) in ENUMERATIONS {
-        open(w, "SimpleType", &[("name", name)]);
-        open(w, "Enumeration", &[]);
-        for (item, value, description) in items.iter() {
-            let v = value.to_string();
-            element(w, "Item", &[("name", item), ("value", &v), ("description", description)]);
-        }
-        close(w, "Enumeration");
-        close(w, "SimpleType");
-    }
-    close(w, "TypeDefinitions");
-}
-
-fn model_structure(w: &mut Writer<Vec<u8>>) {
-    open(w, "ModelStructure", &[]);
-    open(w, "Outputs", &[]);
-    for (k, v) in VARIABLES.iter().enumerate() {
-        if v.causality() == "output" {
-            let index = (k + 1).to_string();
-            let (deps_text, kinds) = structure::dependency_lists(&structure::output_dependencies(v), 1);
-            element(w, "Unknown", &[("index", &index), ("dependencies", &deps_text), ("dependenciesKind", &kinds)]);
-        }
-    }
-    close(w, "Outputs");
-    open(w, "Derivatives", &[]);
-    for (k, v) in VARIABLES.iter().enumerate() {
-        if let Kind::RealDerivative(i) = v.kind {
-            let index = (k + 1).to_string();
-            let (deps_text, kinds) = structure::dependency_lists(&structure::derivative_dependencies(i), 1);
-            element(w, "Unknown", &[("index", &index), ("dependencies", &deps_text), ("dependenciesKind", &kinds)]);
-        }
-    }
-    close(w, "Derivatives");
-    open(w, "InitialUnknowns", &[]);
-    for k in structure::initial_unknowns() {
-        let index = (k + 1).to_string();
-        element(w, "Unknown", &[("index", &index)]);
-    }
-    close(w, "InitialUnknowns");
-    close(w, "ModelStructure");
-}
-
-/// The GUID, held inline: a static that owned heap memory would leak it at every dlclose
-/// of the library (statics are not dropped on unload).
-static GUID: OnceLock<[u8; 38]> = OnceLock::new();
-static GUID_INTEGER_ENUMS: OnceLock<[u8; 38]> = OnceLock::new();
+/// The GUIDs: hashes of the documents written without them.
+static GUID: GuidCell = GuidCell::new();
+static GUID_INTEGER_ENUMS: GuidCell = GuidCell::new();
 
 /// The GUID of a flavour's model description; fmi2Instantiate accepts either.
 pub fn guid_of_flavour(flavour: Flavour) -> &'static str {
-    let cell = match flavour {
-        Flavour::Standard => &GUID,
-        Flavour::IntegerEnums => &GUID_INTEGER_ENUMS,
-    };
-    let bytes = cell.get_or_init(|| {
-        let text = guid_of(&document(None, flavour));
-        let mut b = [0u8; 38];
-        b.copy_from_slice(text.as_bytes());
-        b
-    });
-    std::str::from_utf8(bytes).expect("the GUID is ASCII")
+    match flavour {
+        Flavour::Standard => GUID.get(|| document(None, flavour)),
+        Flavour::IntegerEnums => GUID_INTEGER_ENUMS.get(|| document(None, flavour)),
+    }
 }
 
 /// The FMU's GUID (the standard flavour's).
