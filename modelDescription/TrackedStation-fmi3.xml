@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="TrackedStation" instantiationToken="{903194a0-9c78-3e97-4f93-5b6776df348e}" description="Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas suspension (after Banerjee, Balamurugan and Krishnakumar, J. Terramechanics 53, 2014)" generationTool="TrackedStation build_fmu 0.2.0" version="0.2.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="TrackedStation" instantiationToken="{4aaec008-cca0-abf9-3289-507b7a047978}" description="Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas suspension (after Banerjee, Balamurugan and Krishnakumar, J. Terramechanics 53, 2014)" generationTool="TrackedStation build_fmu 0.2.0" version="0.2.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="TrackedStation" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="TrackedStation" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -106,10 +106,10 @@
   </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="initialisation, steps, resets and state handling"/>
-    <Category name="logStatusWarning" description="messages with status fmi2Warning"/>
-    <Category name="logStatusDiscard" description="messages with status fmi2Discard (a step that could not be completed)"/>
-    <Category name="logStatusError" description="messages with status fmi2Error (refused calls, parameters and inputs)"/>
-    <Category name="logStatusFatal" description="messages with status fmi2Fatal"/>
+    <Category name="logStatusWarning" description="messages with status fmi3Warning"/>
+    <Category name="logStatusDiscard" description="messages with status fmi3Discard (a step that could not be completed)"/>
+    <Category name="logStatusError" description="messages with status fmi3Error (refused calls, parameters and inputs)"/>
+    <Category name="logStatusFatal" description="messages with status fmi3Fatal"/>
     <Category name="logAll" description="all of the above"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" tolerance="1e-06" stepSize="0.001"/>
@@ -155,7 +155,7 @@
     <Float64 name="init.hullOffset" valueReference="37" description="initial hull displacement from equilibrium (the station moves with it)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-10.0" max="10.0" start="0.0"/>
     <Float64 name="init.hullVelocity" valueReference="38" description="initial hull velocity (the station moves with it)" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="-100.0" max="100.0" start="0.0"/>
     <Enumeration name="solver.method" valueReference="39" description="integration method" causality="parameter" variability="fixed" initial="exact" declaredType="SolverMethod" start="1"/>
-    <Float64 name="solver.relTol" valueReference="40" description="relative tolerance of the adaptive solver when fmi2SetupExperiment gives none" causality="parameter" variability="fixed" initial="exact" min="1e-12" max="0.01" nominal="1e-6" start="1e-6"/>
+    <Float64 name="solver.relTol" valueReference="40" description="relative tolerance of the adaptive solver when the importer sets none" causality="parameter" variability="fixed" initial="exact" min="1e-12" max="0.01" nominal="1e-6" start="1e-6"/>
     <Float64 name="solver.fixedStep" valueReference="41" description="step of the fixed-step RK4 solver" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-7" max="10.0" nominal="0.0001" start="0.0001"/>
     <Float64 name="road.zIn" valueReference="42" description="road height under the wheel when road.profile = input" causality="input" variability="continuous" unit="m" start="0.0"/>
     <Float64 name="road.dzIn" valueReference="43" description="rate of road.zIn (used by the contact damping)" causality="input" variability="continuous" unit="m/s" start="0.0"/>

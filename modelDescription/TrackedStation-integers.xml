@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TrackedStation" guid="{d8993d2f-10cb-f4c5-8881-5753115d97be}" description="Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas suspension; the variant whose enumeration parameters are declared as Integer, for engines that ignore FMI 2.0 enumerations" generationTool="TrackedStation build_fmu 0.2.0" version="0.2.0" variableNamingConvention="structured" numberOfEventIndicators="8">
+<fmiModelDescription fmiVersion="2.0" modelName="TrackedStation" guid="{34f27221-2d21-d183-d5c3-ecba02e86548}" description="Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas suspension; the variant whose enumeration parameters are declared as Integer, for engines that ignore FMI 2.0 enumerations" generationTool="TrackedStation build_fmu 0.2.0" version="0.2.0" variableNamingConvention="structured" numberOfEventIndicators="8">
   <ModelExchange modelIdentifier="TrackedStation" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="TrackedStation" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -213,7 +213,7 @@
     <ScalarVariable name="solver.method" valueReference="39" description="integration method (1 = adaptive, 2 = fixedStep)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.relTol" valueReference="40" description="relative tolerance of the adaptive solver when fmi2SetupExperiment gives none" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.relTol" valueReference="40" description="relative tolerance of the adaptive solver when the importer sets none" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-12" max="0.01" nominal="1e-6" start="1e-6"/>
     </ScalarVariable>
     <ScalarVariable name="solver.fixedStep" valueReference="41" description="step of the fixed-step RK4 solver" causality="parameter" variability="fixed" initial="exact">

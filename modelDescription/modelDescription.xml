@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TrackedStation" guid="{903194a0-9c78-3e97-4f93-5b6776df348e}" description="Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas suspension (after Banerjee, Balamurugan and Krishnakumar, J. Terramechanics 53, 2014)" generationTool="TrackedStation build_fmu 0.2.0" version="0.2.0" variableNamingConvention="structured" numberOfEventIndicators="8">
+<fmiModelDescription fmiVersion="2.0" modelName="TrackedStation" guid="{4aaec008-cca0-abf9-3289-507b7a047978}" description="Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas suspension (after Banerjee, Balamurugan and Krishnakumar, J. Terramechanics 53, 2014)" generationTool="TrackedStation build_fmu 0.2.0" version="0.2.0" variableNamingConvention="structured" numberOfEventIndicators="8">
   <ModelExchange modelIdentifier="TrackedStation" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="TrackedStation" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -242,7 +242,7 @@
     <ScalarVariable name="solver.method" valueReference="39" description="integration method" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="SolverMethod" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.relTol" valueReference="40" description="relative tolerance of the adaptive solver when fmi2SetupExperiment gives none" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.relTol" valueReference="40" description="relative tolerance of the adaptive solver when the importer sets none" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-12" max="0.01" nominal="1e-6" start="1e-6"/>
     </ScalarVariable>
     <ScalarVariable name="solver.fixedStep" valueReference="41" description="step of the fixed-step RK4 solver" causality="parameter" variability="fixed" initial="exact">

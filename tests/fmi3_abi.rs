@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{vr, Fmu, ERROR, OK};
+use common::{vr, Fmu, DISCARD, ERROR, OK};
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::sync::Mutex;
 use tracked_station::fmi::fmi2::ffi::*;
@@ -256,4 +256,34 @@ fn after_an_fmi3_error_values_cannot_be_read() {
     let mut v = 0.0;
     let r = vr("hull.z");
     assert_eq!(unsafe { fmi2GetReal(two.c, &r, 1, &mut v) }, OK);
+}
+
+/// No FMI 2.0 name reaches an FMI 3.0 user: not in the FMI 3.0 model description, and not
+/// in the messages of the steps the work budget refuses (their texts are the model's, the
+/// function named by the ABI the instance was created through).
+#[test]
+fn an_fmi3_instance_names_no_fmi2_function() {
+    let committed = include_str!("../modelDescription/TrackedStation-fmi3.xml");
+    assert!(!committed.contains("fmi2"), "the FMI 3.0 description names an FMI 2.0 function or status");
+    let step = |f: &Fmu3, h: f64| {
+        let (mut a, mut b, mut c, mut last) = (false, false, false, 0.0);
+        unsafe { fmi3DoStep(f.c, 0.0, h, false, &mut a, &mut b, &mut c, &mut last) }
+    };
+    // the adaptive solver: a step of 1e12 s needs more internal steps than one step may take
+    let adaptive = Fmu3::new(false);
+    adaptive.init();
+    assert_eq!(step(&adaptive, 1e12), DISCARD);
+    assert!(adaptive.last().starts_with("fmi3DoStep: ") && adaptive.last().contains("internal steps"), "{}", adaptive.last());
+    // RK4 at 1e-6 s over 100 s: the same refusal, naming the fixed step
+    let fixed = Fmu3::new(false);
+    let (method, h) = (vr("solver.method"), vr("solver.fixedStep"));
+    assert_eq!(unsafe { fmi3SetInt64(fixed.c, &method, 1, &2, 1) }, OK);
+    assert_eq!(unsafe { fmi3SetFloat64(fixed.c, &h, 1, &1e-6, 1) }, OK);
+    fixed.init();
+    assert_eq!(step(&fixed, 100.0), DISCARD);
+    assert!(fixed.last().contains("solver.fixedStep = 1e-6 s"), "{}", fixed.last());
+    for f in [&adaptive, &fixed] {
+        let log = f.log.lock().unwrap();
+        assert!(log.iter().all(|m| !m.contains("fmi2")), "{log:?}");
+    }
 }

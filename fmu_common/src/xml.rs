@@ -2,6 +2,7 @@
 //! every FMU of the workspace declares alike (units, log categories), and a whole FMI 2.0
 //! description from what a model lists of itself ([`Fmi2Description`]).
 
+use crate::state_machine::Standard;
 use crate::status::LOG_CATEGORIES;
 use quick_xml::events::{BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
@@ -48,11 +49,16 @@ pub fn units(w: &mut Writer<Vec<u8>>, units: &[Unit]) {
     close(w, "UnitDefinitions");
 }
 
-/// `<LogCategories>` of [`LOG_CATEGORIES`].
-pub fn log_categories(w: &mut Writer<Vec<u8>>) {
+/// `<LogCategories>` of [`LOG_CATEGORIES`], the statuses named as the version names them
+/// (fmi2Warning, fmi3Warning).
+pub fn log_categories(w: &mut Writer<Vec<u8>>, standard: Standard) {
     open(w, "LogCategories", &[]);
     for (name, description) in LOG_CATEGORIES {
-        element(w, "Category", &[("name", name), ("description", description)]);
+        let description = match standard {
+            Standard::Fmi2 => description.to_string(),
+            Standard::Fmi3 => description.replace("status fmi2", "status fmi3"),
+        };
+        element(w, "Category", &[("name", name), ("description", &description)]);
     }
     close(w, "LogCategories");
 }
@@ -140,7 +146,7 @@ impl Fmi2Description<'_> {
             }
             close(&mut w, "TypeDefinitions");
         }
-        log_categories(&mut w);
+        log_categories(&mut w, Standard::Fmi2);
         element(&mut w, "DefaultExperiment", &self.default_experiment);
         open(&mut w, "ModelVariables", &[]);
         for v in &self.variables {

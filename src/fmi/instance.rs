@@ -498,7 +498,10 @@ impl Instance {
                 road.since = now;
                 self.inputs_set();
             } else {
-                self.log(Status::Warning, &format!("fmi2SetRealInputDerivatives: the order-{order} derivative of {} is not used by the model and is ignored", v.name));
+                self.log(
+                    Status::Warning,
+                    &format!("{}: the order-{order} derivative of {} is not used by the model and is ignored", self.fname(Function::SetRealInputDerivatives), v.name),
+                );
                 status = Status::Warning;
             }
         }

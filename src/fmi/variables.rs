@@ -376,7 +376,7 @@ pub static VARIABLES: &[Variable] = &[
     real_param!("init.hullOffset", init_hull_offset, Some("m"), None, "initial hull displacement from equilibrium (the station moves with it)"),
     real_param!("init.hullVelocity", init_hull_velocity, Some("m/s"), None, "initial hull velocity (the station moves with it)"),
     enum_param!("solver.method", solver_method, "SolverMethod", "integration method"),
-    real_param!("solver.relTol", solver_rel_tol, None, None, "relative tolerance of the adaptive solver when fmi2SetupExperiment gives none"),
+    real_param!("solver.relTol", solver_rel_tol, None, None, "relative tolerance of the adaptive solver when the importer sets none"),
     real_param!("solver.fixedStep", solver_fixed_step, Some("s"), None, "step of the fixed-step RK4 solver"),
     input!("road.zIn", road.z, "m", "road height under the wheel when road.profile = input"),
     input!("road.dzIn", road.dz, "m/s", "rate of road.zIn (used by the contact damping)"),

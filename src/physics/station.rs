@@ -207,11 +207,11 @@ impl Station {
             }
         }
         if let Some(d) = inputs.road.derivative.filter(|d| !d.is_finite()) {
-            refused.push(ParamError::input("road.zIn", d, "its derivative (fmi2SetRealInputDerivatives) must be a finite number"));
+            refused.push(ParamError::input("road.zIn", d, "its derivative, set by the importer, must be a finite number"));
         }
         let (lo, hi) = super::params::REL_TOL_RANGE;
         if let Some(t) = tolerance.filter(|t| !(lo..=hi).contains(t)) {
-            refused.push(refuse("tolerance", t, format!("the fmi2SetupExperiment tolerance must lie in [{}, {}]", G(lo), G(hi))));
+            refused.push(refuse("tolerance", t, format!("the importer's tolerance must lie in [{}, {}]", G(lo), G(hi))));
         }
         let config = match Config::new(params) {
             Ok(c) if refused.is_empty() => c,
@@ -464,7 +464,7 @@ impl Station {
         let p = &self.config.params;
         let setting = match self.fixed_step {
             Some(h) => format!("solver.fixedStep = {} s", G(h)),
-            None => format!("the tolerance {} (solver.relTol, or the fmi2SetupExperiment tolerance)", G(self.solver.rtol)),
+            None => format!("the tolerance {} (solver.relTol, or the importer's tolerance)", G(self.solver.rtol)),
         };
         let fixed_limit = || match self.config.rk4_limits {
             Some(l) => format!(" (RK4's linearised limits: {} s at rest, {} s with a stop engaged)", G(l.resting), G(l.stops)),
@@ -502,14 +502,14 @@ impl Station {
                 None => format!("the state became non-finite at t = {} s with {setting}; {last}", G(t)),
             },
             Stop::Solver(SolverError::Budget { t }) | Stop::Budget { t, needed: None } => format!(
-                "stopped at t = {} s after {} internal steps, the most one fmi2DoStep may take: with {setting} this stretch needs steps of about {} s; use shorter communication steps{}; {last}",
+                "stopped at t = {} s after {} internal steps, the most one communication step may take: with {setting} this stretch needs steps of about {} s; use shorter communication steps{}; {last}",
                 G(t),
                 STEP_BUDGET,
                 G(self.solver.step_size()),
                 if self.fixed_step.is_some() { ", or a larger solver.fixedStep" } else { ", or loosen the tolerance" }
             ),
             Stop::Budget { t, needed: Some(n) } => format!(
-                "the communication step from t = {} s needs at least {} internal steps ({setting}{}), more than the {} one fmi2DoStep may take: use shorter communication steps; {last}",
+                "the communication step from t = {} s needs at least {} internal steps ({setting}{}), more than the {} one communication step may take: use shorter communication steps; {last}",
                 G(t),
                 G(n.ceil()),
                 if self.fixed_step.is_none() { format!(", at most {} s each", G(super::road::MAX_STEP)) } else { String::new() },

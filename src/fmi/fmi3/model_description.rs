@@ -150,7 +150,7 @@ fn document() -> String {
         close(&mut w, "EnumerationType");
     }
     close(&mut w, "TypeDefinitions");
-    xml::log_categories(&mut w);
+    xml::log_categories(&mut w, fmu_common::state_machine::Standard::Fmi3);
     element(&mut w, "DefaultExperiment", &[("startTime", "0"), ("stopTime", "10"), ("tolerance", "1e-06"), ("stepSize", "0.001")]);
     open(&mut w, "ModelVariables", &[]);
     let time_vr = TIME_VR.to_string();
