@@ -36,7 +36,7 @@ GRID = np.round(np.arange(1, 4001) * 1e-3, 3)
 
 
 def ride_filters():
-    """(A, B, C) of the Wk and absorbed-power filters of SPEC §8, from their transfer
+    """(A, B, C) of the Wk and absorbed-power filters of docs/model.md §7, from their transfer
     functions (scipy.signal.tf2ss), stacked: input hull.a (m/s²)."""
     from scipy import signal
 
@@ -54,7 +54,7 @@ def ride_filters():
 
 
 def paper_equations(with_filters=False):
-    """The 2-DOF trailing-arm equations (SPEC §3–4) as a numpy right-hand side; with
+    """The 2-DOF trailing-arm equations (docs/model.md §2–3) as a numpy right-hand side; with
     `with_filters`, also the ride filters and their integrals (the FMU's ride states)."""
     Ms, mw, ma, Ia = P["hull.mass"], P["wheel.mass"], P["arm.mass"], P["arm.inertia"]
     L, Lc, R = P["arm.length"], P["arm.cgDistance"], P["wheel.radius"]
@@ -79,7 +79,7 @@ def paper_equations(with_filters=False):
         V = Vc - Ap * (l_reb - l)
         return (pc * (Vc / V) ** n - patm) * Ap
 
-    # static state, as SPEC §5
+    # static state, as docs/model.md §4
     from scipy.optimize import brentq
 
     def f_static(th):

@@ -3,7 +3,7 @@
 This plays the role MSC.ADAMS plays in Banerjee et al. (2014): an independent reference for
 the FMU. It shares no code with the project. MuJoCo builds and integrates the equations of
 motion of the bodies and joints; this file only describes the mechanism (bodies, joints,
-attachment sites taken from the geometry of SPEC §2) and the force laws of SPEC §3, which are
+attachment sites taken from the geometry of docs/model.md §1) and the force laws of docs/model.md §2, which are
 evaluated from the sites' world positions and velocities and applied through the site
 Jacobians in MuJoCo's passive-force callback, so every RK4 stage sees them.
 
@@ -40,7 +40,7 @@ import mujoco
 import numpy as np
 from scipy.optimize import brentq
 
-# SPEC §10 defaults, by their spec names.
+# The FMU's defaults (docs/variables.md), by their variable names.
 DEFAULTS = {
     "hull.mass": 3700.0,
     "wheel.mass": 180.0,
@@ -83,7 +83,7 @@ COLUMNS = ["time", "hull.z", "hull.a", "arm.angle", "wheel.travel", "track.force
 
 
 def road(p: dict, t: float) -> tuple[float, float]:
-    """Ground height under the wheel and its rate (SPEC §7, sine and bump; 0 for input)."""
+    """Ground height under the wheel and its rate (docs/model.md §12, sine and bump; 0 for input)."""
     v = p["road.speed"]
     s = v * t + p["road.offset"] - p["road.start"]
     if p["road.profile"] == 1 and s >= 0.0:
@@ -364,7 +364,7 @@ class EquivalentMBD:
 
 
 # The reference cases: (name, parameters, duration). Frequencies: hull resonance ≈ 0.9 Hz,
-# wheel hop ≈ 11 Hz (SPEC §5 and the linearisation), so sines at 0.9, 3.5 and 11 Hz.
+# wheel hop ≈ 11 Hz (docs/model.md §4 and the linearisation), so sines at 0.9, 3.5 and 11 Hz.
 CASES = [
     ("bump5_90bar", {"hsu.chargePressure": 90e5}, 4.0),
     ("bump5_110bar", {}, 4.0),

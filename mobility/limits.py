@@ -8,7 +8,7 @@ and the 2.5 g shock-limited speed against the height of a half-round obstacle, f
 Method (docs/mobility.md):
 - ride: the vehicle drives `COURSE` m of an ISO 8608 random road whose 60-ft RMS elevation
   is set (`road.rmsElevation`); the absorbed power is the running mean over the course of the
-  squared output of the absorbed-power filter (SPEC §8) applied to the vertical acceleration
+  squared output of the absorbed-power filter (docs/model.md §7) applied to the vertical acceleration
   at the driver's seat, in ft/s²;
 - shock: the vehicle crosses a half-round of the given height (`road.profile = halfRound`,
   met by the road wheels' envelope); the vertical acceleration at the driver's seat is
@@ -62,7 +62,7 @@ ROAD_SEED = 1
 
 
 def absorbed_power_tf():
-    """SPEC §8's absorbed-power filter on acceleration in ft/s²: H(s) = 14.5 s (s + 44) /
+    """docs/model.md §7's absorbed-power filter on acceleration in ft/s²: H(s) = 14.5 s (s + 44) /
     ((s + 63)(s² + 24 s + 750)), as (numerator, denominator)."""
     num = np.polymul([14.5, 0.0], [1.0, 44.0])
     den = np.polymul([1.0, 63.0], [1.0, 24.0, 750.0])

@@ -1,6 +1,6 @@
 //! TrackedStation: ride dynamics of one road-wheel station of a tracked vehicle with a
 //! trailing-arm hydro-gas suspension (Banerjee, Balamurugan & Krishnakumar, J. Terramechanics
-//! 53, 2014), as an FMI 2.0 co-simulation FMU.
+//! 53, 2014), as FMI 2.0 and FMI 3.0 FMUs for co-simulation and model exchange.
 //!
 //! - [`physics`]: the model, in safe Rust, knowing nothing of FMI;
 //! - [`solver`]: the integrators;

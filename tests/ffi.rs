@@ -1,4 +1,4 @@
-//! The FMU through its C ABI, in process (issue 3; issue 6 extends these).
+//! The FMU through its C ABI, in process.
 
 mod common;
 
@@ -285,7 +285,7 @@ fn each_output_tier_computes_its_output() {
     }
 }
 
-/// The loads on the hull are affine in the pivot's acceleration (SPEC §12, for a hull solver
+/// The loads on the hull are affine in the pivot's acceleration (docs/vehicle.md, for a hull solver
 /// without iteration): hull.force0 + hull.forceSlope·a against hull.force read at several
 /// hull.aIn (finite differences through the C ABI), in hullDriven over a bump, and in
 /// freeHull against hull.force at the station's own hull.a.

@@ -1,4 +1,4 @@
-//! Hardening against misuse, through the C ABI unless said (issue 12): every call returns
+//! Hardening against misuse, through the C ABI unless said: every call returns
 //! in bounded time, no non-finite output with fmi2OK, RK4's stability, doses that never
 //! decrease, inputs checked at initialisation, status inquiries, messages, plausibility
 //! warnings, atomic setters, and checked FMU states. Each test names the class it covers.

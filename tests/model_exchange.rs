@@ -174,7 +174,7 @@ fn states_and_derivatives_read_as_variables() {
     }
     assert!(dx.iter().all(|d| d.abs() < 1e-6), "{dx:?}");
     assert_eq!(f.real("state.arm.angle"), x[2]);
-    assert!((x[2] - 20.475f64.to_radians()).abs() < 1e-4, "SPEC §5's static angle");
+    assert!((x[2] - 20.475f64.to_radians()).abs() < 1e-4, "the static angle of docs/model.md §4");
     assert_eq!(f.real("der(state.hull.v)"), dx[1]);
 }
 

@@ -1,4 +1,4 @@
-//! Panics never cross the C boundary (issue 6, item 9). Built with the test-only feature:
+//! Panics never cross the C boundary. Built with the test-only feature:
 //!     cargo test --release --features panic-injection --test panics
 //! Each entry point is made to panic in turn: the call returns fmi2Fatal (or NULL for
 //! fmi2Instantiate), the process lives on, and another instance is unaffected.

@@ -1,5 +1,6 @@
-//! Physics core checks (issue 2). Each reference is independent of the code under test:
-//! SPEC §5's published numbers, closed forms, the linearisation, or conservation laws.
+//! Physics core checks. Each reference is independent of the code under test:
+//! the default station's static values (docs/model.md §4–5), closed forms, the linearisation, or
+//! conservation laws.
 
 // reference values from the platform's maths library (clippy.toml)
 #![allow(clippy::disallowed_methods)]
@@ -26,7 +27,7 @@ fn sig4(a: f64, b: f64) -> bool {
     (a - b).abs() <= 0.5e-3 * b.abs().max(1e-300) * 1.0001
 }
 
-/// SPEC §5: θs = 20.475°, 194.7 bar, 38 932 N, 121.5 kN/m, 0.912 Hz, each to 4 digits.
+/// docs/model.md §4–5: θs = 20.475°, 194.7 bar, 38 932 N, 121.5 kN/m, 0.912 Hz, each to 4 digits.
 #[test]
 fn default_static_values_match_the_spec() {
     let s = Station::new(&Params::default(), Inputs::default(), 0.0, None).unwrap();
@@ -43,7 +44,7 @@ fn default_static_values_match_the_spec() {
     }
 }
 
-/// With no excitation the station stays at equilibrium (SPEC §5): drift < 1e-9 m in 10 s.
+/// With no excitation the station stays at equilibrium (docs/model.md §4): drift < 1e-9 m in 10 s.
 #[test]
 fn rest_stays_at_equilibrium() {
     for model in [1, 2] {
@@ -153,7 +154,7 @@ fn small_free_vibration_matches_the_linearised_frequencies() {
 
 /// hullDriven fed with freeHull's hull motion reproduces θ and the hull loads; and in
 /// freeHull the vertical hull load equals Ms·(z̈ + g). Holding z̈ constant over a step
-/// (SPEC §4's extrapolation) is a zero-order hold of the inertial forcing of the arm, so the
+/// (docs/model.md §9.3's extrapolation) is a zero-order hold of the inertial forcing of the arm, so the
 /// difference must fall at first order in the communication step.
 #[test]
 fn couplings_agree() {
@@ -227,7 +228,7 @@ fn hull_loads_match_the_momentum_balances() {
     assert!(worst_force < 1e-9, "force mismatch {worst_force}");
 }
 
-/// SPEC §11's rules: each refusal names the parameter, its value and the rule.
+/// docs/model.md §13's rules: each refusal names the parameter, its value and the rule.
 #[test]
 fn invalid_parameters_are_refused_with_name_value_and_rule() {
     let d = Params::default();
@@ -438,7 +439,7 @@ fn linearisation_matches_finite_differences_of_the_model() {
     }
 }
 
-/// SPEC §3's stop law written out here: penetration e ≥ 0 below the bump stop or above the
+/// docs/model.md §2's stop law written out here: penetration e ≥ 0 below the bump stop or above the
 /// rebound stop, τ = max(0, k·e + c·ė) pushing back into the travel, energy ½·k·e²,
 /// dissipated power (τ − k·e)·ė; the static torque and its slope at zero rate.
 #[test]
@@ -509,7 +510,7 @@ fn the_static_state_is_at_rest_in_the_equations_of_motion() {
     assert!(angles[3] < angles[0], "heavy hull {} vs default {}", angles[3], angles[0]);
 }
 
-/// SPEC §7's profiles written out here, with a start, an offset, a speed and a bump length
+/// docs/model.md §12's profiles written out here, with a start, an offset, a speed and a bump length
 /// other than the defaults: z_r(s) at s = v·t + offset − start (0 while s < 0), and its
 /// rate v·dz_r/ds; and the integrator's segments: it lands on the profile's start and on
 /// the bump's end, with its step capped to a quarter of the feature's length on the way.
@@ -598,10 +599,10 @@ fn static_search_domain_against_a_brute_force_walk() {
     }
 }
 
-/// `road.rmsElevation` (SPEC §12): the generated profile's harmonics with wavelengths up to
+/// `road.rmsElevation` (docs/model.md §12): the generated profile's harmonics with wavelengths up to
 /// 60 ft have the RMS set. Measured from the profile itself: its samples over two periods of
 /// the harmonic comb (L = 2/Δn, over which the harmonics are orthogonal) projected on each
-/// of SPEC §7's frequencies n_i, which gives each harmonic's amplitude independently of how
+/// of docs/model.md §12's frequencies n_i, which gives each harmonic's amplitude independently of how
 /// the road computes it.
 #[test]
 fn the_rms_elevation_is_the_profiles() {
@@ -634,7 +635,7 @@ fn the_rms_elevation_is_the_profiles() {
         }
         let measured = short.sqrt();
         assert!((measured - rms).abs() < 5e-3 * rms, "rmsElevation {rms}: the profile's 60-ft RMS is {measured}");
-        // SPEC §7's band starts at 0.05 cycles/m: its first harmonic, n_0 = 0.05495, has an
+        // docs/model.md §12's band starts at 0.05 cycles/m: its first harmonic, n_0 = 0.05495, has an
         // 18.20 m wavelength, inside 60 ft, so the whole profile counts
         assert!((all.sqrt() - measured).abs() < 1e-12 * rms, "{} {measured}", all.sqrt());
     }

@@ -1,4 +1,4 @@
-//! Robustness and FMI compliance through the C ABI (issue 6): every function in every state,
+//! Robustness and FMI compliance through the C ABI: every function in every state,
 //! every parameter rule, non-finite inputs, long runs of communication steps, and many
 //! instances on many threads.
 
@@ -162,7 +162,7 @@ fn what_real_importers_do() {
     assert_eq!(f.setup(Some(1e-6), 0.0, Some(1.0)), OK);
     assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
     assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, OK);
-    assert!((f.real("hull.z") - 0.02).abs() < 1e-15, "the road input moves the start (SPEC §5)");
+    assert!((f.real("hull.z") - 0.02).abs() < 1e-15, "the road input moves the start (docs/model.md §4)");
     // terminate after reset is refused with a message, and the instance can still be freed
     assert_eq!(unsafe { fmi2Reset(f.c) }, OK);
     assert_eq!(unsafe { fmi2Terminate(f.c) }, ERROR);
@@ -171,7 +171,7 @@ fn what_real_importers_do() {
     // (not exercised: reading freed memory would itself be undefined)
 }
 
-/// Every rule of SPEC §11, refused at fmi2ExitInitializationMode with the variable's name,
+/// Every rule of docs/model.md §13, refused at fmi2ExitInitializationMode with the variable's name,
 /// its value and the rule; fmi2Reset then allows a corrected retry.
 #[test]
 fn every_parameter_rule_is_refused_through_the_abi() {
@@ -238,7 +238,7 @@ fn every_parameter_rule_is_refused_through_the_abi() {
     for (name, v, rule) in ints {
         check(&f, name, format!("{v}"), rule, &|f| assert_eq!(f.set_int(name, v), OK));
     }
-    // rules between parameters of the additions of SPEC §12
+    // rules between the road's parameters (docs/model.md §12)
     check(&f, "road.bumpHeight", "-0.1".into(), "the half-round's radius must be > 0 m", &|f| {
         assert_eq!(f.set_int("road.profile", 4), OK);
         assert_eq!(f.set_real("road.bumpHeight", -0.1), OK);

@@ -1,6 +1,6 @@
-"""The FMU end to end through fmpy (issue 3).
+"""The FMU end to end through fmpy.
 
-References: SPEC §5's published static values; the FMU's own runs at other communication
+References: the default station's static values (docs/model.md §4–5); the FMU's own runs at other communication
 steps (independence of the communication step); a closed-form ramp for input derivatives.
 """
 
@@ -32,7 +32,7 @@ def test_every_spec_variable_is_declared_with_its_causality(fmu_path):
         if line.strip() and not line.startswith("#"):
             name, causality = line.split()
             expected.append((name, causality))
-    # beyond SPEC's variables, only Model Exchange's continuous states and their derivatives
+    # beyond the documented variables, only Model Exchange's continuous states and their derivatives
     # (locals, docs/model.md §10)
     states = [n for n in declared if n.startswith("state.")]
     derivatives = [n for n in declared if n.startswith("der(state.")]
@@ -42,7 +42,7 @@ def test_every_spec_variable_is_declared_with_its_causality(fmu_path):
     # and the hull loads as affine functions of the pivot acceleration (docs/vehicle.md)
     affine = ["hull.force0", "hull.forceX0", "hull.moment0", "hull.forceSlope", "hull.forceXSlope", "hull.momentSlope"]
     assert all(declared[n] == "output" for n in affine)
-    assert len(expected) > 80 and len(declared) - 2 * len(states) - len(affine) == len(expected), "the FMU declares exactly the variables of SPEC §10 and §12"
+    assert len(expected) > 80 and len(declared) - 2 * len(states) - len(affine) == len(expected), "the FMU declares exactly the variables of docs/variables.md"
     for name, causality in expected:
         assert name in declared, f"{name} missing"
         assert declared[name] == causality, f"{name}: {declared[name]} != {causality}"
@@ -91,7 +91,7 @@ def test_defaults_reproduce_the_spec_static_values(fmu_path):
     s = Station(fmu_path)
     theta, p, w, k, f = s.get(["static.armAngle", "static.gasPressure", "static.wheelLoad", "equiv.stiffness", "equiv.naturalFrequency"])
     s.close()
-    # SPEC §5, each to four significant digits
+    # docs/model.md §4–5, each to four significant digits
     assert np.degrees(theta) == pytest.approx(20.475, abs=5e-4)
     assert p / 1e5 == pytest.approx(194.7, abs=0.05)
     assert w == pytest.approx(38932, abs=0.5)

@@ -1,4 +1,4 @@
-"""The FMU against the MuJoCo multibody model (issue 4).
+"""The FMU against the MuJoCo multibody model.
 
 The reference CSVs in tests/reference/mbd were made by mbd/station_mbd.py (MuJoCo RK4 at
 0.1 ms, see metadata.json), which builds the station from bodies, joints and sites and shares

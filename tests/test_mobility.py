@@ -1,7 +1,7 @@
 """The mobility limits' building blocks (mobility/limits.py, docs/mobility.md) and the road
-additions they use (SPEC §12: halfRound, wheel.envelope, road.rmsElevation).
+additions they use (docs/model.md §12: halfRound, wheel.envelope, road.rmsElevation).
 
-References: |H(j2πf)|² of SPEC §8's absorbed-power filter for sine inputs; the FMU's own
+References: |H(j2πf)|² of docs/model.md §7's absorbed-power filter for sine inputs; the FMU's own
 ride.absorbedPower (Rust, exponential integration of the modal filter) against the script's
 (scipy's lsim on the transfer function); the Butterworth magnitude 1/√(1 + (f/f_c)^(2n));
 the closed form of a disc rolling over a half-round; analytic functions for the root search.

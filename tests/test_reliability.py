@@ -1,4 +1,4 @@
-"""Reliability through real importers (issue 6): FMU state across processes, load/unload
+"""Reliability through real importers: FMU state across processes, load/unload
 cycles, and the logger through fmpy's native logger proxy."""
 
 import ctypes

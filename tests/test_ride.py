@@ -1,8 +1,8 @@
-"""Random roads and ride outputs (issue 5).
+"""Random roads and ride outputs.
 
 References: the ISO 8608 PSD integral (closed form), the ISO 2631-1 Wk transfer function and
 its Table 3, scipy.signal applied to the FMU's hull.a output (an independent filter
-implementation written here from the formulas of SPEC §8), and |H(j2πf)|² of the
+implementation written here from the formulas of docs/model.md §7), and |H(j2πf)|² of the
 absorbed-power filter.
 """
 

@@ -1,4 +1,4 @@
-"""Design sweep on Dask (issue 8): a small grid on a local cluster, resume without redoing
+"""Design sweep on Dask: a small grid on a local cluster, resume without redoing
 finished runs, and a failing design recorded with the FMU's message."""
 
 import csv

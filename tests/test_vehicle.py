@@ -1,4 +1,4 @@
-"""Full-vehicle co-simulation checks (issue 8): 2 × 7 TrackedStation FMUs in hullDriven
+"""Full-vehicle co-simulation checks: 2 × 7 TrackedStation FMUs in hullDriven
 under a bounce–pitch hull, stepped by the fmpy master of vehicle/vehicle.py.
 
 References: N single-station freeHull runs of the FMU (pitch locked, uniform road), the

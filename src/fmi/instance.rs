@@ -173,7 +173,7 @@ impl Instance {
         Ok(())
     }
 
-    /// Build the station from the current parameters and inputs (validates, SPEC §11).
+    /// Build the station from the current parameters and inputs (validates, docs/model.md §13).
     fn build(&self) -> Result<Station, Failure> {
         let station = Station::new(&self.core.params, self.core.inputs, self.core.start_time, self.core.tolerance).map_err(|e| error(e.to_string()))?;
         if let Some(stop) = self.core.stop_time.filter(|_| self.core.params.solver_method == SolverMethod::FixedStep as i32) {
@@ -401,7 +401,7 @@ impl Instance {
     fn inputs_set(&mut self) {
         self.core.inputs_changed = true;
         if self.core.state == State::InitializationMode || self.core.state == State::Instantiated {
-            // the initial state depends on the inputs (SPEC §5): rebuild on the next read
+            // the initial state depends on the inputs (docs/model.md §4): rebuild on the next read
             self.core.station = None;
         }
     }

@@ -334,7 +334,7 @@ const ROAD: &[&str] = &["road.zIn", "road.dzIn"];
 const HULL_ROAD: &[&str] = &["road.zIn", "road.dzIn", "hull.zIn", "hull.vIn", "hull.aIn"];
 const CONTACT: &[&str] = &["road.zIn", "road.dzIn", "hull.zIn", "hull.vIn"];
 
-/// Every variable of SPEC §10, in value-reference order.
+/// Every variable (docs/variables.md), in value-reference order.
 pub static VARIABLES: &[Variable] = &[
     real_param!("hull.mass", hull_mass, Some("kg"), None, "sprung-mass share of this station"),
     real_param!("wheel.mass", wheel_mass, Some("kg"), None, "road wheel with hub (point mass at the wheel centre)"),
@@ -529,7 +529,7 @@ pub const UNITS: &[fmu_common::xml::Unit] = &[
     ("m/s1.75", &[], None),
 ];
 
-/// The enumeration types of SPEC §10.
+/// The enumeration types (docs/variables.md).
 pub static ENUMERATIONS: &[(&str, EnumItems)] = &[
     ("Model", &[("trailingArm", 1, "2-DOF model on the real trailing-arm kinematics"), ("equivalentVertical", 2, "2-DOF quarter vehicle with the equivalent vertical spring")]),
     ("Coupling", &[("freeHull", 1, "hull vertical motion is a state"), ("hullDriven", 2, "hull motion at the pivot is an input")]),

@@ -1,4 +1,4 @@
-//! The branches of the non-smooth force laws (SPEC §3).
+//! The branches of the non-smooth force laws (docs/model.md §2).
 //!
 //! The contact and each stop are unilateral spring–dampers, `F = max(0, k·e + c·ė)` while the
 //! penetration `e > 0` and 0 otherwise: two switches, *engaged* (`e > 0`) and *pushing*
@@ -39,7 +39,7 @@ impl Clipped {
     }
 
     /// The law on this branch, for penetration `e` and its rate `de`, stiffness `k`, damping
-    /// `c`. On the branch the state is on (`Clipped::of`) this is SPEC §3's law.
+    /// `c`. On the branch the state is on (`Clipped::of`) this is docs/model.md §2's law.
     #[inline]
     pub fn load(self, k: f64, c: f64, e: f64, de: f64) -> Unilateral {
         if !self.engaged {
@@ -66,7 +66,7 @@ mod tests {
     use super::*;
 
     /// The branch the state is on gives `max(0, k·e + c·ė)` for e > 0 and 0 otherwise,
-    /// written here from SPEC §3.
+    /// written here from docs/model.md §2.
     #[test]
     fn the_branch_of_the_state_is_the_spec_law() {
         let (k, c): (f64, f64) = (2e6, 2e3);

@@ -1,4 +1,4 @@
-//! Unilateral track/ground contact under the road wheel (SPEC §3).
+//! Unilateral track/ground contact under the road wheel (docs/model.md §2).
 //!
 //! Penetration `δ = z_r + R − z_w` (ground height, wheel radius, wheel-centre height).
 //! For δ > 0 the upward force on the wheel is `F_c = max(0, k_t·δ + c_t·δ̇)`, else 0: the

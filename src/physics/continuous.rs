@@ -473,7 +473,7 @@ impl<'a> Continuous<'a> {
         Ok(changed)
     }
 
-    /// The outputs of SPEC §10 from the continuous states: functions of the states, the
+    /// The outputs (docs/variables.md) from the continuous states: functions of the states, the
     /// inputs and the branches only.
     pub fn outputs(&self, t: f64, x: &[f64; NX], b: &Branches, needs: Needs) -> Outputs {
         let y = self.mechanical(x);

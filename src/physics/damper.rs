@@ -1,4 +1,4 @@
-//! Equivalent viscous damper of the hydro-gas unit, acting along the strut (SPEC §3).
+//! Equivalent viscous damper of the hydro-gas unit, acting along the strut (docs/model.md §2).
 //!
 //! `F_d = −c·l̇`, with `c = c_bump` while the strut shortens (l̇ < 0, bump) and
 //! `c = c_rebound` while it lengthens. Dissipated power `−F_d·l̇ = c·l̇² ≥ 0`.

@@ -15,7 +15,7 @@
 //!
 //! Heights: with the road at 0 the wheel centre sits at `z_w0 = R − M·g/k_t` and the pivot
 //! at `h_P = z_w0 + L·sin θ_s`; so the wheel centre is at `z + h_P − L·sin θ` and
-//! `hull.z`, `wheel.z` are measured from the static position (SPEC §5).
+//! `hull.z`, `wheel.z` are measured from the static position (docs/model.md §4).
 
 use super::branch::Branches;
 use super::contact::{Contact, ContactLoad};
@@ -23,7 +23,7 @@ use super::damper::Damper;
 use super::gas_spring::{GasMemo, GasSpring, GasState};
 use super::kinematics::{Geometry, Pose};
 use super::num::G;
-use super::params::{refuse, Coupling, Model, Modes, Params, Refusal, RoadProfile, SolverMethod};
+use super::params::{refuse, Coupling, Model, Modes, Params, Refusal, RoadProfile};
 use super::random_road::RandomRoad;
 use super::ride::{RideFilters, RideState};
 use super::road::{Road, RoadInput};
@@ -66,7 +66,7 @@ impl Inputs {
     }
 }
 
-/// Values fixed by the parameters (SPEC §5, §6): the calculated parameters.
+/// Values fixed by the parameters (docs/model.md §4, §5): the calculated parameters.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StaticState {
     /// θ_s (rad)
@@ -89,7 +89,7 @@ pub struct StaticState {
     pub cos: f64,
 }
 
-/// The equivalent vertical model (SPEC §6).
+/// The equivalent vertical model (docs/model.md §5).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Equivalent {
     /// k_eq (N/m)
@@ -214,7 +214,7 @@ pub struct Instant<'a> {
     pub known: Option<&'a Evaluation>,
 }
 
-/// The outputs of SPEC §10 at one communication point.
+/// The outputs (docs/variables.md) at one communication point.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Outputs {
     pub hull_z: f64,
@@ -312,8 +312,9 @@ fn check_travel(geometry: &Geometry, p: &Params) -> Result<(), Refusal> {
 }
 
 impl Config {
-    /// Check the parameters (SPEC §11) and derive the static state and the equivalent model.
-    pub fn new(params: &Params) -> Result<Config, Refusal> {
+    /// Check the parameters (docs/model.md §13) and derive the static state and the equivalent
+    /// model; RK4's limits are the linearisation's (`Config::new`, station.rs).
+    pub(super) fn derive(params: &Params) -> Result<Config, Refusal> {
         let modes = params.validate()?;
         let p = params;
         let geometry = Geometry::new(p.arm_length, p.arm_cg_distance, p.crank_radius, p.crank_angle, [p.mount_x, p.mount_z]);
@@ -389,7 +390,7 @@ impl Config {
         if modes.model == Model::EquivalentVertical && !(equivalent.stiffness > 0.0) {
             return Err(refuse("model", 2.0, format!("the equivalent vertical stiffness at θs is {} N/m, not positive", G(equivalent.stiffness))).into());
         }
-        let mut config = Config {
+        let config = Config {
             params: *p,
             modes,
             geometry,
@@ -417,23 +418,6 @@ impl Config {
             equivalent,
             rk4_limits: None,
         };
-        if modes.solver == SolverMethod::FixedStep {
-            let resting = super::linear::rk4_stable_step(&super::linear::eigenvalues(&config, false));
-            let stops = if modes.model == Model::TrailingArm { super::linear::rk4_stable_step(&super::linear::eigenvalues(&config, true)) } else { resting };
-            config.rk4_limits = Some(Rk4Limits { resting, stops });
-            if p.solver_fixed_step > resting {
-                return Err(refuse(
-                    "solver.fixedStep",
-                    p.solver_fixed_step,
-                    format!(
-                        "RK4 is unstable at this step: the station's fastest linearised mode at rest (the wheel hop on the track, track.stiffness = {} N/m) allows steps up to {} s",
-                        G(p.track_stiffness),
-                        G(resting)
-                    ),
-                )
-                .into());
-            }
-        }
         Ok(config)
     }
 
@@ -488,7 +472,7 @@ impl Config {
         w
     }
 
-    /// The static wheel-load characteristic at arm angle θ (SPEC §6).
+    /// The static wheel-load characteristic at arm angle θ (docs/model.md §5).
     pub fn wheel_load_at(&self, theta: f64) -> Option<WheelLoadPoint> {
         wheel_load(&self.geometry, &self.gas, &self.inertia, self.g, theta).ok()
     }
@@ -661,7 +645,7 @@ impl Config {
         }
     }
 
-    /// The outputs of SPEC §10 at one instant and state `y`, with the ride filters' state
+    /// The outputs (docs/variables.md) at one instant and state `y`, with the ride filters' state
     /// (if asked for) and the dissipated energy to report, computing only what `needs`
     /// asks for: the state-only outputs always; the force evaluation (accelerations, strut,
     /// contact, stop, road and hull loads), the wheel rate and the mechanical energy on
@@ -753,11 +737,11 @@ impl Config {
 
     /// ∂(F_z, F_x, M)/∂a: how the station's loads on the hull at P change with the pivot's
     /// vertical acceleration a at a given state, the arm's inertia being the only path
-    /// (SPEC §4). With `θ̈ = (Q_θ + S·cos θ·a)/J_p`, `F_z = F_c − m_u·(g + a) + S·(cos θ·θ̈ −
+    /// (docs/model.md §3). With `θ̈ = (Q_θ + S·cos θ·a)/J_p`, `F_z = F_c − m_u·(g + a) + S·(cos θ·θ̈ −
     /// sin θ·θ̇²)` and `F_x = −S·(sin θ·θ̈ + cos θ·θ̇²)`: `∂F_z/∂a = −m_u + S²cos²θ/J_p`,
     /// `∂F_x/∂a = −S²·sin θ·cos θ/J_p`; the moment (strut and stop) does not depend on a.
     /// The equivalent model's spring and damper do not either. The loads are exactly affine
-    /// in a, so a hull solver that knows these needs no iteration (SPEC §12, the hull FMU).
+    /// in a, so a hull solver that knows these needs no iteration (docs/vehicle.md, the hull FMU).
     pub fn load_slopes(&self, y: &[f64; NS]) -> [f64; 3] {
         let (sin, cos) = math::sin_cos(y[Q]);
         self.load_slopes_at(sin, cos)

@@ -1,4 +1,4 @@
-//! Polytropic gas spring of the hydro-gas unit (SPEC §3).
+//! Polytropic gas spring of the hydro-gas unit (docs/model.md §2).
 //!
 //! Charged at full rebound: strut length `l_reb`, gas volume `Vc`, absolute pressure `pc`.
 //! - volume   `V(l) = Vc − Ap·(l_reb − l)` (must stay > 0)

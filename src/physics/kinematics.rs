@@ -1,4 +1,4 @@
-//! Slider–crank kinematics of the trailing arm and its hydro-gas unit (SPEC §2).
+//! Slider–crank kinematics of the trailing arm and its hydro-gas unit (docs/model.md §1).
 //!
 //! Positions are relative to the road-arm pivot P in the hull frame, x forward, z up.
 //! θ is the arm angle from the hull horizontal, positive when the wheel swings down.

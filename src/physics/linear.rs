@@ -1,4 +1,4 @@
-//! The equations of motion linearised about the static state (SPEC §5), for the check of
+//! The equations of motion linearised about the static state (docs/model.md §4), for the check of
 //! the simulated frequencies.
 //!
 //! With `q = (z, θ)` and the contact closed, `M0·q̈ + C·q̇ + K·q = 0` where
@@ -13,7 +13,9 @@
 //! ```
 //! (stops are open at θ_s for the defaults; the damper coefficient is the bump one).
 
-use super::station::Config;
+use super::equations::{Config, Rk4Limits};
+use super::num::G;
+use super::params::{refuse, Model, Params, Refusal, SolverMethod};
 use crate::math;
 use nalgebra::{Complex, Matrix2, Matrix4};
 
@@ -174,6 +176,29 @@ pub fn rk4_stable_step(eigenvalues: &[Complex<f64>]) -> f64 {
         h_max = h_max.min(lo / r);
     }
     h_max
+}
+
+/// RK4's stability limits for a station with `solver.method = fixedStep` (`Config::rk4_limits`),
+/// and the refusal of a fixed step beyond the limit at rest.
+pub(super) fn check_rk4(config: &mut Config, p: &Params) -> Result<(), Refusal> {
+    if config.modes.solver == SolverMethod::FixedStep {
+        let resting = rk4_stable_step(&eigenvalues(config, false));
+        let stops = if config.modes.model == Model::TrailingArm { rk4_stable_step(&eigenvalues(config, true)) } else { resting };
+        config.rk4_limits = Some(Rk4Limits { resting, stops });
+        if p.solver_fixed_step > resting {
+            return Err(refuse(
+                "solver.fixedStep",
+                p.solver_fixed_step,
+                format!(
+                    "RK4 is unstable at this step: the station's fastest linearised mode at rest (the wheel hop on the track, track.stiffness = {} N/m) allows steps up to {} s",
+                    G(p.track_stiffness),
+                    G(resting)
+                ),
+            )
+            .into());
+        }
+    }
+    Ok(())
 }
 
 #[cfg(test)]

@@ -1,4 +1,4 @@
-//! The physics of one road-wheel station (SPEC §2–8), with no knowledge of FMI.
+//! The physics of one road-wheel station (docs/model.md §1–7 and §12), with no knowledge of FMI.
 //!
 //! One module per physical element, as in the paper: the slider–crank kinematics, the gas
 //! spring, the damper, the stops, the track contact, the equations of motion, the static

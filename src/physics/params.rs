@@ -1,4 +1,4 @@
-//! Parameters of one station (SPEC §10) and their validation (SPEC §11).
+//! Parameters of one station (docs/variables.md) and their validation (docs/model.md §13).
 //!
 //! `Params` holds the values exactly as a user set them. Enumerations are kept as raw
 //! integers so that an out-of-range value set through the FMI layer can be refused with a
@@ -8,14 +8,14 @@
 use super::num::G;
 use std::fmt;
 
-/// Which equations of motion run (SPEC §4, §6).
+/// Which equations of motion run (docs/model.md §3, §5).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Model {
     TrailingArm = 1,
     EquivalentVertical = 2,
 }
 
-/// How the hull is treated (SPEC §4).
+/// How the hull is treated (docs/model.md §3).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Coupling {
     /// Hull vertical motion is a state; the station carries the hull's share of weight.
@@ -24,7 +24,7 @@ pub enum Coupling {
     HullDriven = 2,
 }
 
-/// Road excitation under the wheel (SPEC §7).
+/// Road excitation under the wheel (docs/model.md §12).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum RoadProfile {
     Input = 0,
@@ -34,7 +34,7 @@ pub enum RoadProfile {
     HalfRound = 4,
 }
 
-/// Integration method (SPEC §10, `solver.method`).
+/// Integration method (docs/variables.md, `solver.method`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum SolverMethod {
     Adaptive = 1,
@@ -93,7 +93,7 @@ pub struct Params {
 }
 
 impl Default for Params {
-    /// The defaults of SPEC §10.
+    /// The defaults (docs/variables.md).
     fn default() -> Self {
         Params {
             hull_mass: 3700.0,
@@ -229,7 +229,7 @@ pub const MIN_FIXED_STEP: f64 = 1e-7;
 /// by more than 0.1 % and, far enough below, time stops advancing.
 pub const MIN_STEP_ULPS: f64 = 1024.0;
 
-/// The range each real parameter must lie in: physical signs and orders (SPEC §11) first,
+/// The range each real parameter must lie in: physical signs and orders (docs/model.md §13) first,
 /// then bounds that keep every quantity the model computes a finite number in double
 /// precision. They are wide: a hundred times beyond any tracked vehicle in both directions
 /// (a 1 mm to 10 m arm, 1 kg to 1000 t of hull), so that only a mistaken or corrupted value
@@ -314,7 +314,7 @@ pub struct Modes {
 }
 
 impl Params {
-    /// Every real parameter with its SPEC name, for the finiteness check.
+    /// Every real parameter with its variable name, for the finiteness check.
     fn reals(&self) -> [(&'static str, f64); 37] {
         [
             ("hull.mass", self.hull_mass),
@@ -357,7 +357,7 @@ impl Params {
         ]
     }
 
-    /// The rules of SPEC §11 that concern single values and their order, all of them: every
+    /// The rules of docs/model.md §13 that concern single values and their order, all of them: every
     /// refused parameter is reported, not only the first. The rules that need the geometry
     /// (stops inside the mechanism's travel, gas volume inside the travel, static
     /// equilibrium) are checked when the station is built (`Config::new`), once these pass.

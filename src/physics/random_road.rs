@@ -1,4 +1,4 @@
-//! ISO 8608 random road (SPEC §7).
+//! ISO 8608 random road (docs/model.md §12).
 //!
 //! `z_r(s) = w(s)·Σ_{i<N} a_i·cos(2π·n_i·s + φ_i)`, N = 500, `n_i = 0.05 + (i + ½)·Δn`,
 //! `Δn = (5 − 0.05)/N` cycles/m, `a_i = √(2·G_d(n_i)·Δn)`, `G_d(n) = G_d(n0)·(n/n0)^−2`,
@@ -53,7 +53,7 @@ pub fn class_psd(class: i32) -> f64 {
 pub const RMS_WAVELENGTH: f64 = 18.288;
 
 /// The level G_d(n0) (m³) at which the harmonics with wavelengths up to 60 ft have the RMS
-/// `rms` (m): `rms² = Σ a_i²/2 = Σ G_d(n_i)·Δn` over n_i ≥ 1/18.288 cycles/m (SPEC §12).
+/// `rms` (m): `rms² = Σ a_i²/2 = Σ G_d(n_i)·Δn` over n_i ≥ 1/18.288 cycles/m (docs/model.md §12).
 pub fn level_for_rms(rms: f64) -> f64 {
     let dn = (N_MAX - N_MIN) / HARMONICS as f64;
     let shape: f64 = (0..HARMONICS)

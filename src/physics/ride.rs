@@ -1,4 +1,4 @@
-//! Ride-comfort filters driven by the hull acceleration (SPEC §8).
+//! Ride-comfort filters driven by the hull acceleration (docs/model.md §7).
 //!
 //! ISO 2631-1:1997 Annex A, weighting Wk (vertical, seated), the product of
 //! - high-pass band limit `H_h = s²/(s² + ω1·s/Q1 + ω1²)`
@@ -16,8 +16,8 @@
 //! running mean of the squared output, in W.
 //!
 //! Each second-order section `(b2·s² + b1·s + b0)/(s² + a1·s + a0)` is kept for the
-//! transfer functions (and, as `derivative`, in controllable canonical form as an
-//! independent realisation for the tests).
+//! transfer functions (and, in the tests, in controllable canonical form as an independent
+//! realisation).
 //!
 //! How they are integrated: both cascades are strictly proper with distinct poles, so each
 //! is the sum of its partial fractions, `H(s) = Σ_k r_k/(s − λ_k)`: modal states
@@ -53,8 +53,8 @@ pub struct Biquad {
 }
 
 impl Biquad {
-    /// Output y and state derivative for input u.
-    #[inline]
+    /// Output y and state derivative for input u (the tests' canonical realisation).
+    #[cfg(test)]
     fn run(&self, x: &[f64], u: f64, dx: &mut [f64]) -> f64 {
         dx[0] = x[1];
         dx[1] = -self.a0 * x[0] - self.a1 * x[1] + u;
@@ -340,7 +340,7 @@ pub fn integrals(h: f64, start: &[f64; 4], end: &[f64; 4], theta: f64) -> [f64; 
     [h * integral(&q2, theta), h * integral(&q4, theta), h * integral(&y2, theta)]
 }
 
-/// The two filter cascades of SPEC §8.
+/// The two filter cascades of docs/model.md §7.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RideFilters {
     /// Wk sections, applied in this order: H_t, H_s, H_h, H_l (H_l last: strictly proper)
@@ -397,7 +397,8 @@ impl Default for RideFilters {
 impl RideFilters {
     /// Derivatives of the cascade states (controllable canonical form, 11 states) for hull
     /// acceleration `a` (m/s²); returns (aw, y_ap). An independent realisation of the same
-    /// transfer functions, kept for the tests of the modal form.
+    /// transfer functions, for the tests of the modal form (not in the shipped library).
+    #[cfg(test)]
     pub fn derivative(&self, x: &[f64], a: f64, dx: &mut [f64]) -> (f64, f64) {
         let mut u = a;
         for (k, sec) in self.wk.iter().enumerate() {

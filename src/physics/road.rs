@@ -1,14 +1,14 @@
-//! Road excitation: the height of the ground plate under the wheel (SPEC §7).
+//! Road excitation: the height of the ground plate under the wheel (docs/model.md §12).
 //!
 //! For the built-in profiles the distance travelled past the profile's start is
 //! `s = v·t + road.offset − road.start`, and `z_r = 0` while s < 0.
 //! - sine: `z_r = a·sin(2π·s/λ)`
 //! - bump: `z_r = ½·h·(1 − cos(2π·s/b))` for s ≤ b, then 0
-//! - halfRound (SPEC §12): a half-round of radius h, `z_r = √(h² − (s − h)²)` for 0 ≤ s ≤ 2h
+//! - halfRound (docs/model.md §12): a half-round of radius h, `z_r = √(h² − (s − h)²)` for 0 ≤ s ≤ 2h
 //!
 //! The rate is `ż_r = v·dz_r/ds`, exact.
 //!
-//! The wheel's envelope (SPEC §12, `wheel.envelope`; always for halfRound): the road wheel is
+//! The wheel's envelope (docs/model.md §12, `wheel.envelope`; always for halfRound): the road wheel is
 //! a disc of radius R, which meets a short obstacle ahead of or behind its centre, not
 //! below it. The height the contact sees is then the envelope
 //! `z_e(x) = max_{|u − x| ≤ R} [z_r(u) + √(R² − (u − x)²)] − R`: the lowest wheel-centre

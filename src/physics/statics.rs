@@ -1,4 +1,4 @@
-//! Static equilibrium of the station (SPEC §5).
+//! Static equilibrium of the station (docs/model.md §4).
 //!
 //! With the whole weight M·g on the wheel (contact force F_c = M·g, deflection M·g/k_t),
 //! the static arm torque about P is

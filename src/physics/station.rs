@@ -8,7 +8,7 @@
 //!
 //! In hullDriven, z and ż are reset to the inputs `hull.zIn`, `hull.vIn` at every
 //! communication point and follow `z̈ = hull.aIn` in between: the constant-acceleration
-//! extrapolation of SPEC §4.
+//! extrapolation of docs/model.md §9.3.
 
 pub use super::equations::*;
 use super::gas_spring::GasMemo;
@@ -195,8 +195,18 @@ fn nominal() -> [f64; NS] {
 /// diverging mode grows it without bound within a few periods.
 pub const DRIFT_LIMIT: f64 = 0.05;
 
+impl Config {
+    /// Check the parameters (docs/model.md §13), derive the static state and the equivalent
+    /// model, and with `solver.method = fixedStep` RK4's limits from the linearisation.
+    pub fn new(params: &Params) -> Result<Config, Refusal> {
+        let mut config = Config::derive(params)?;
+        super::linear::check_rk4(&mut config, params)?;
+        Ok(config)
+    }
+}
+
 impl Station {
-    /// Build a station at its static equilibrium (SPEC §5) at `start_time`, with the road
+    /// Build a station at its static equilibrium (docs/model.md §4) at `start_time`, with the road
     /// and hull inputs as given, and the relative tolerance of the adaptive solver.
     pub fn new(params: &Params, inputs: Inputs, start_time: f64, tolerance: Option<f64>) -> Result<Station, Refusal> {
         let mut refused = vec![];
@@ -747,7 +757,7 @@ impl Station {
         Ok(())
     }
 
-    /// The outputs of SPEC §10 at the current time and inputs.
+    /// The outputs (docs/variables.md) at the current time and inputs.
     pub fn outputs(&self) -> Outputs {
         self.outputs_for(Needs::ALL)
     }

@@ -1,4 +1,4 @@
-//! Rubber bump and rebound stops on the arm angle (SPEC §3).
+//! Rubber bump and rebound stops on the arm angle (docs/model.md §2).
 //!
 //! Below the bump stop the penetration is `e = θ_b − θ`, above the rebound stop
 //! `e = θ − θ_r`. The stop torque `τ = max(0, k·e + c·ė)` pushes the arm back into its

@@ -1,4 +1,4 @@
-//! Equations of motion of the trailing-arm station (SPEC §4), from Lagrange's equations.
+//! Equations of motion of the trailing-arm station (docs/model.md §3), from Lagrange's equations.
 //!
 //! Coordinates: hull displacement z, arm angle θ. With `m_u = m_w + m_a`, `M = M_s + m_u`,
 //! `S = m_w·L + m_a·L_c`, `J_p = m_w·L² + m_a·L_c² + I_a`, the kinetic energy is

@@ -1,5 +1,5 @@
 //! The static wheel-load characteristic of the trailing-arm unit: the paper's non-linear
-//! stiffness (SPEC §6).
+//! stiffness (docs/model.md §5).
 //!
 //! The wheel load `F_w(θ)` is the vertical force at W that balances, about P, the HSU gas
 //! force and the unsprung weight:
