@@ -1,5 +1,5 @@
 //! The C ABI of FMI 2.0 co-simulation for any [`Model`]: one generic function per FMI
-//! function, and [`export_fmi2_cs!`](crate::export_fmi2_cs) to export them under their C
+//! function, and [`export_fmi2!`](crate::export_fmi2) to export them under their C
 //! names from the model's library.
 //!
 //! Every function null-checks its pointers (and builds no slice when a count is 0), turns
@@ -11,8 +11,8 @@
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
 use crate::c_api::{
-    fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2Integer, fmi2Real, fmi2Status, fmi2String, fmi2ValueReference, foreign_state, free_state,
-    guarded, null_argument, ok, sink, slice, slice_mut, state_box, store, Logger,
+    fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2EventInfo, fmi2FMUstate, fmi2Integer, fmi2Real, fmi2Status, fmi2String, fmi2ValueReference, foreign_state,
+    free_state, guarded, null_argument, ok, sink, slice, slice_mut, state_box, store, Logger,
 };
 use crate::instance::{Core, Instance};
 use crate::model::Model;
@@ -455,11 +455,109 @@ pub unsafe fn get_string_status<M: Model>(c: fmi2Component, s: c_int) -> fmi2Sta
     unsafe { call::<M>(c, Function::GetStringStatus, |inst| inst.get_string_status(StatusKind::from_c(s)).map(|()| Status::Ok)) }
 }
 
-/// Export the FMI 2.0 co-simulation functions for a [`Model`] under their C names: each a
-/// one-line forward to this module's generic function of the same name. Invoke it once, in
+// ---- model exchange ----------------------------------------------------------------------
+
+/// # Safety
+/// `c` must be NULL or a live instance.
+pub unsafe fn enter_event_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe { call::<M>(c, Function::EnterEventMode, |inst| ok(inst.enter_event_mode())) }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance; `info` NULL or writable.
+pub unsafe fn new_discrete_states<M: Model>(c: fmi2Component, info: *mut fmi2EventInfo) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        call::<M>(c, Function::NewDiscreteStates, |inst| {
+            if info.is_null() {
+                return Err(null_argument("eventInfo"));
+            }
+            let e = inst.new_discrete_states()?;
+            *info = fmi2EventInfo {
+                newDiscreteStatesNeeded: e.new_discrete_states_needed as fmi2Boolean,
+                terminateSimulation: e.terminate_simulation as fmi2Boolean,
+                nominalsOfContinuousStatesChanged: e.nominals_changed as fmi2Boolean,
+                valuesOfContinuousStatesChanged: e.values_changed as fmi2Boolean,
+                nextEventTimeDefined: e.next_event_time.is_some() as fmi2Boolean,
+                nextEventTime: e.next_event_time.unwrap_or(0.0),
+            };
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance.
+pub unsafe fn enter_continuous_time_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe { call::<M>(c, Function::EnterContinuousTimeMode, |inst| ok(inst.enter_continuous_time_mode())) }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance; the two flags NULL or writable.
+pub unsafe fn completed_integrator_step<M: Model>(c: fmi2Component, enter_event_mode: *mut fmi2Boolean, terminate: *mut fmi2Boolean) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        call::<M>(c, Function::CompletedIntegratorStep, |_| {
+            if enter_event_mode.is_null() || terminate.is_null() {
+                return Err(null_argument("enterEventMode or terminateSimulation"));
+            }
+            // nothing happens at a completed step (completedIntegratorStepNotNeeded)
+            *enter_event_mode = 0;
+            *terminate = 0;
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance.
+pub unsafe fn set_time<M: Model>(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe { call::<M>(c, Function::SetTime, |inst| ok(inst.set_time(time))) }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance; `x` NULL or `nx` elements.
+pub unsafe fn set_continuous_states<M: Model>(c: fmi2Component, x: *const fmi2Real, nx: size_t) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe { call::<M>(c, Function::SetContinuousStates, |inst| ok(inst.set_continuous_states(slice(x, nx, "x[]")?))) }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance; `dx` NULL or `nx` writable elements.
+pub unsafe fn get_derivatives<M: Model>(c: fmi2Component, dx: *mut fmi2Real, nx: size_t) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe { call::<M>(c, Function::GetDerivatives, |inst| ok(inst.get_derivatives(slice_mut(dx, nx, "derivatives[]")?))) }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance; `z` NULL or `ni` writable elements.
+pub unsafe fn get_event_indicators<M: Model>(c: fmi2Component, z: *mut fmi2Real, ni: size_t) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe { call::<M>(c, Function::GetEventIndicators, |inst| ok(inst.get_event_indicators(slice_mut(z, ni, "eventIndicators[]")?))) }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance; `x` NULL or `nx` writable elements.
+pub unsafe fn get_continuous_states<M: Model>(c: fmi2Component, x: *mut fmi2Real, nx: size_t) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe { call::<M>(c, Function::GetContinuousStates, |inst| ok(inst.get_continuous_states(slice_mut(x, nx, "x[]")?))) }
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance; `x` NULL or `nx` writable elements.
+pub unsafe fn get_nominals_of_continuous_states<M: Model>(c: fmi2Component, x: *mut fmi2Real, nx: size_t) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe { call::<M>(c, Function::GetNominalsOfContinuousStates, |inst| ok(inst.get_nominals(slice_mut(x, nx, "x_nominal[]")?))) }
+}
+
+/// Export the FMI 2.0 functions (co-simulation and model exchange) for a [`Model`] under their C names:
+/// each a one-line forward to this module's generic function of the same name. Invoke it once, in
 /// the crate that builds the model's shared library.
 #[macro_export]
-macro_rules! export_fmi2_cs {
+macro_rules! export_fmi2 {
     ($model:ty) => {
         type Fmi2Model = $model;
         mod fmi2_exports {
@@ -639,6 +737,51 @@ macro_rules! export_fmi2_cs {
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: c_int, _v: *mut fmi2String) -> fmi2Status {
                 unsafe { abi::get_string_status::<M>(c, s) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+                unsafe { abi::enter_event_mode::<M>(c) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, info: *mut $crate::c_api::fmi2EventInfo) -> fmi2Status {
+                unsafe { abi::new_discrete_states::<M>(c, info) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+                unsafe { abi::enter_continuous_time_mode::<M>(c) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+                c: fmi2Component,
+                _no_set_prior: fmi2Boolean,
+                enter_event_mode: *mut fmi2Boolean,
+                terminate: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe { abi::completed_integrator_step::<M>(c, enter_event_mode, terminate) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+                unsafe { abi::set_time::<M>(c, time) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetContinuousStates(c: fmi2Component, x: *const fmi2Real, nx: size_t) -> fmi2Status {
+                unsafe { abi::set_continuous_states::<M>(c, x, nx) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, dx: *mut fmi2Real, nx: size_t) -> fmi2Status {
+                unsafe { abi::get_derivatives::<M>(c, dx, nx) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetEventIndicators(c: fmi2Component, z: *mut fmi2Real, ni: size_t) -> fmi2Status {
+                unsafe { abi::get_event_indicators::<M>(c, z, ni) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetContinuousStates(c: fmi2Component, x: *mut fmi2Real, nx: size_t) -> fmi2Status {
+                unsafe { abi::get_continuous_states::<M>(c, x, nx) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(c: fmi2Component, x: *mut fmi2Real, nx: size_t) -> fmi2Status {
+                unsafe { abi::get_nominals_of_continuous_states::<M>(c, x, nx) }
             }
         }
         pub use fmi2_exports::*;

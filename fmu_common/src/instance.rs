@@ -6,7 +6,7 @@
 use crate::model::{BaseType, Causality, Fault, Model, Var};
 use crate::persist::{self, Format, Persist, Reader, Refused, Writer};
 use crate::state_machine::{Function, Interface, Standard, State};
-use crate::status::{error, error_with, step_status, Categories, Failure, LogSink, Machine, Status, StatusKind};
+use crate::status::{error, error_with, step_status, Categories, EventInfo, Failure, LogSink, Machine, Status, StatusKind};
 use crate::text::G;
 
 /// Relative tolerance on the communication point (s per s of time).
@@ -52,7 +52,10 @@ impl<M: Model> Core<M> {
             return Err(format!("it holds the instance state {:?}, in which no FMU state can be saved", self.state));
         }
         let times = [self.time, self.start_time, self.last_successful_time];
-        if !times.iter().all(|t| t.is_finite()) || self.time < self.start_time || self.last_successful_time < self.start_time || self.last_successful_time > self.time {
+        // in model exchange the importer sets the time; in co-simulation the steps order it
+        let ordered =
+            self.interface == Interface::ModelExchange || (self.time >= self.start_time && self.last_successful_time >= self.start_time && self.last_successful_time <= self.time);
+        if !times.iter().all(|t| t.is_finite()) || !ordered {
             return Err(format!(
                 "its times are not those of a run: start {} s, time {} s, last successful time {} s",
                 G(self.start_time),
@@ -258,7 +261,7 @@ impl<M: Model> Instance<M> {
         let standard = self.standard;
         let c = &mut self.core;
         let done = c.model.initialize(c.start_time, c.tolerance).map_err(|e| fault(e, standard))?;
-        c.state = State::StepComplete;
+        c.state = if c.interface == Interface::ModelExchange { State::EventMode } else { State::StepComplete };
         self.log(Status::Ok, &done.summary);
         for w in &done.warnings {
             self.log(Status::Warning, &format!("{}: {w}", self.fname(Function::ExitInitializationMode)));
@@ -465,6 +468,96 @@ impl<M: Model> Instance<M> {
 
     pub fn get_string_status(&self, kind: StatusKind) -> Result<(), Failure> {
         step_status::none(kind)
+    }
+
+    // ---- model exchange -------------------------------------------------------------
+
+    pub fn enter_event_mode(&mut self) -> Result<(), Failure> {
+        self.core.state = State::EventMode;
+        Ok(())
+    }
+
+    pub fn enter_continuous_time_mode(&mut self) -> Result<(), Failure> {
+        self.core.state = State::ContinuousTimeMode;
+        Ok(())
+    }
+
+    /// fmi2NewDiscreteStates: one update settles the model (no further iteration needed).
+    pub fn new_discrete_states(&mut self) -> Result<EventInfo, Failure> {
+        let c = &mut self.core;
+        let u = c.model.update_discrete_states(c.time).map_err(|e| fault(e, self.standard))?;
+        if let Some(t) = u.next_event_time.filter(|t| !t.is_finite()) {
+            return Err(error_with(|| format!("the model's next time event {} is not a finite time", G(t))));
+        }
+        Ok(EventInfo {
+            new_discrete_states_needed: false,
+            terminate_simulation: u.terminate,
+            nominals_changed: u.nominals_changed,
+            values_changed: u.values_changed,
+            next_event_time: u.next_event_time,
+        })
+    }
+
+    pub fn set_time(&mut self, t: f64) -> Result<(), Failure> {
+        if !t.is_finite() {
+            return Err(error_with(|| format!("time = {} is refused: it must be a finite number", G(t))));
+        }
+        self.core.time = t;
+        Ok(())
+    }
+
+    fn check_count(n: usize, want: usize, what: &str) -> Result<(), Failure> {
+        if n != want {
+            return Err(error_with(|| format!("{what} = {n}, but the FMU has {want}")));
+        }
+        Ok(())
+    }
+
+    /// A non-finite state is a solver in trouble: fmi2Discard, and the states stay as they were.
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), Failure> {
+        Self::check_count(x.len(), M::NX, "nx")?;
+        if let Some(k) = x.iter().position(|v| !v.is_finite()) {
+            return Err(Failure::new(Status::Discard, format!("continuous state {k} = {} is not a finite number; the continuous states are unchanged", G(x[k]))));
+        }
+        self.core.model.set_continuous_states(x);
+        Ok(())
+    }
+
+    pub fn get_continuous_states(&mut self, x: &mut [f64]) -> Result<(), Failure> {
+        Self::check_count(x.len(), M::NX, "nx")?;
+        self.core.model.continuous_states(x);
+        Ok(())
+    }
+
+    /// Derivatives; one that is not finite is fmi2Discard (the importer reduces its step).
+    pub fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<(), Failure> {
+        Self::check_count(dx.len(), M::NX, "nx")?;
+        let c = &mut self.core;
+        c.model.derivatives(c.time, dx).map_err(|e| fault(e, self.standard))?;
+        match dx.iter().position(|d| !d.is_finite()) {
+            None => Ok(()),
+            Some(k) => Err(Failure::new(
+                Status::Discard,
+                format!("at t = {} s the derivative of continuous state {k} is {}: the state is outside the model's domain", G(c.time), G(dx[k])),
+            )),
+        }
+    }
+
+    /// Event indicators; one that is not finite is fmi2Discard.
+    pub fn get_event_indicators(&mut self, z: &mut [f64]) -> Result<(), Failure> {
+        Self::check_count(z.len(), M::NZ, "ni")?;
+        let c = &mut self.core;
+        c.model.event_indicators(c.time, z).map_err(|e| fault(e, self.standard))?;
+        match z.iter().position(|d| !d.is_finite()) {
+            None => Ok(()),
+            Some(k) => Err(Failure::new(Status::Discard, format!("at t = {} s event indicator {k} is {}: the state is outside the model's domain", G(c.time), G(z[k])))),
+        }
+    }
+
+    pub fn get_nominals(&self, x: &mut [f64]) -> Result<(), Failure> {
+        Self::check_count(x.len(), M::NX, "nx")?;
+        self.core.model.nominals(x);
+        Ok(())
     }
 
     // ---- FMU state -------------------------------------------------------------------

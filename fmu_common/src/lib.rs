@@ -4,7 +4,7 @@
 //! statuses and failures with their messages, the log categories, numbers printed like
 //! `%g`, model-description writing, and the C ABI: the C types with the panic guard
 //! (`c_api`) and FMI 2.0 co-simulation for any model (`fmi2`, exported by
-//! [`export_fmi2_cs!`]). Only `c_api` and `fmi2` hold `unsafe` code.
+//! [`export_fmi2!`]). Only `c_api` and `fmi2` hold `unsafe` code.
 
 #![deny(unsafe_code)]
 #![deny(unsafe_op_in_unsafe_fn)]
@@ -19,5 +19,5 @@ pub mod status;
 pub mod text;
 pub mod xml;
 
-/// For the exports of [`export_fmi2_cs!`].
+/// For the exports of [`export_fmi2!`].
 pub use libc;

@@ -91,6 +91,17 @@ pub struct Initialized {
     pub warnings: Vec<String>,
 }
 
+/// What an event update reports (fmi2NewDiscreteStates' eventInfo, but for the flag the core
+/// owns): whether the simulation must end, whether the continuous states or their nominals
+/// changed (the importer's integrator must then restart), and the next time event.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EventUpdate {
+    pub terminate: bool,
+    pub values_changed: bool,
+    pub nominals_changed: bool,
+    pub next_event_time: Option<f64>,
+}
+
 /// A model behind the FMI core. The model is the part of an FMU state that is not FMI's
 /// (`Clone` for fmi2GetFMUstate, [`Persist`] for its serialization).
 pub trait Model: Clone + Persist + Send + 'static {
@@ -148,5 +159,31 @@ pub trait Model: Clone + Persist + Send + 'static {
     /// otherwise.
     fn check(&self) -> Result<(), String> {
         Ok(())
+    }
+
+    // ---- model exchange: a model that offers `Interface::ModelExchange` implements these;
+    // the defaults are a model without continuous states or events -------------------------
+
+    /// The number of continuous states.
+    const NX: usize = 0;
+    /// The number of event indicators.
+    const NZ: usize = 0;
+    /// The continuous states, `NX` of them (checked).
+    fn continuous_states(&self, _x: &mut [f64]) {}
+    /// Every value finite (checked).
+    fn set_continuous_states(&mut self, _x: &[f64]) {}
+    /// The derivatives at `t` and the current states and inputs.
+    fn derivatives(&mut self, _t: f64, _dx: &mut [f64]) -> Result<(), Self::Error> {
+        Ok(())
+    }
+    fn event_indicators(&mut self, _t: f64, _z: &mut [f64]) -> Result<(), Self::Error> {
+        Ok(())
+    }
+    fn nominals(&self, x: &mut [f64]) {
+        x.fill(1.0);
+    }
+    /// The event update at `t`: move to the new discrete state, report what changed.
+    fn update_discrete_states(&mut self, _t: f64) -> Result<EventUpdate, Self::Error> {
+        Ok(EventUpdate::default())
     }
 }
