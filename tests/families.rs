@@ -1,0 +1,38 @@
+//! The test families every FMU of the workspace runs (fmi_testkit), on the station's FMI 2.0
+//! functions.
+
+use fmi_testkit::{fmi2_api, Fixture};
+use tracked_station::fmi::fmi2::model_description::guid;
+use tracked_station::fmi::variables::{vr_of, VARIABLES};
+
+fn vr(name: &str) -> u32 {
+    vr_of(name).unwrap_or_else(|| panic!("no variable {name}"))
+}
+
+fn fixture() -> Fixture {
+    Fixture {
+        guid: guid().to_string(),
+        // arm.length, in [0.001, 10] m
+        parameter: (vr("arm.length"), 0.45, 20.0),
+        input: vr("road.zIn"),
+        outputs: ["hull.z", "hull.v", "arm.angle", "arm.angularVelocity", "energy.dissipated"].map(vr).to_vec(),
+        parameters: vec![(vr("init.hullOffset"), 0.02)],
+        step: 1e-3,
+        drive: |_| vec![],
+    }
+}
+
+#[test]
+fn every_function_in_every_state() {
+    fmi_testkit::state_machine(&fmi2_api!(tracked_station::fmi::fmi2::ffi), &fixture());
+}
+
+#[test]
+fn misuse_is_refused_by_name_and_changes_nothing() {
+    fmi_testkit::misuse(&fmi2_api!(tracked_station::fmi::fmi2::ffi), &fixture(), |vr| VARIABLES[vr as usize].name.to_string());
+}
+
+#[test]
+fn fmu_states_round_trip_and_damage_is_refused() {
+    fmi_testkit::fmu_states(&fmi2_api!(tracked_station::fmi::fmi2::ffi), &fixture());
+}
