@@ -4,7 +4,7 @@
 //! only convert pointers and call these methods.
 
 use crate::model::{BaseType, Causality, Fault, Model, Var};
-use crate::persist::{self, Format, Persist, Reader, Refused, Writer};
+use crate::persist::{self, Format};
 use crate::state_machine::{Function, Interface, Standard, State};
 use crate::status::{error, error_with, step_status, Categories, EventInfo, Failure, LogSink, Machine, Status, StatusKind};
 use crate::text::G;
@@ -113,56 +113,8 @@ fn value_rule(v: &Var, x: f64) -> Result<(), String> {
     Ok(())
 }
 
-fn state_code(s: State) -> u16 {
-    s as u16
-}
-
-const STATES: [State; 11] = [
-    State::Instantiated,
-    State::InitializationMode,
-    State::StepComplete,
-    State::StepInProgress,
-    State::StepFailed,
-    State::StepCanceled,
-    State::Terminated,
-    State::Error,
-    State::Fatal,
-    State::EventMode,
-    State::ContinuousTimeMode,
-];
-
-impl<M: Model> Persist for Core<M> {
-    fn write(&self, w: &mut Writer) {
-        state_code(self.state).write(w);
-        (self.interface == Interface::CoSimulation).write(w);
-        self.time.write(w);
-        self.start_time.write(w);
-        self.stop_time.write(w);
-        self.tolerance.write(w);
-        self.last_successful_time.write(w);
-        self.model.write(w);
-    }
-
-    fn read(r: &mut Reader<'_>) -> Result<Self, Refused> {
-        let code = u16::read(r)?;
-        let state = STATES
-            .iter()
-            .copied()
-            .find(|s| state_code(*s) == code)
-            .ok_or_else(|| Refused::new(format!("the serialized state names instance state {code}, which does not exist")))?;
-        let interface = if bool::read(r)? { Interface::CoSimulation } else { Interface::ModelExchange };
-        Ok(Core {
-            state,
-            interface,
-            time: f64::read(r)?,
-            start_time: f64::read(r)?,
-            stop_time: Option::read(r)?,
-            tolerance: Option::read(r)?,
-            last_successful_time: f64::read(r)?,
-            model: M::read(r)?,
-        })
-    }
-}
+// interface and state first, then the times, then the model
+crate::persist_fields!([M: Model] Core<M> { interface, state, time, start_time, stop_time, tolerance, last_successful_time, model });
 
 /// An FMU instance: its name, its logging, the ABI it was created through, and its core.
 pub struct Instance<M: Model> {

@@ -116,6 +116,15 @@ impl Persist for u16 {
     }
 }
 
+impl Persist for usize {
+    fn write(&self, w: &mut Writer) {
+        (*self as u64).write(w);
+    }
+    fn read(r: &mut Reader<'_>) -> Result<Self, Refused> {
+        usize::try_from(u64::read(r)?).map_err(|_| Refused::new("the serialized state holds a count beyond this platform's"))
+    }
+}
+
 impl Persist for bool {
     fn write(&self, w: &mut Writer) {
         w.bytes(&[*self as u8]);
@@ -164,6 +173,31 @@ impl<A: Persist, B: Persist> Persist for (A, B) {
     fn read(r: &mut Reader<'_>) -> Result<Self, Refused> {
         Ok((A::read(r)?, B::read(r)?))
     }
+}
+
+/// `Persist` for a struct from one list of its fields, written and read in that order. The
+/// read builds the struct from the list, so a field missing from it does not compile: the
+/// list is complete, and it is the only one.
+///
+/// ```ignore
+/// persist_fields!(Motion { z, v, pitch, pitch_rate });
+/// persist_fields!([M: Model] Core<M> { state, model });   // with generics
+/// ```
+#[macro_export]
+macro_rules! persist_fields {
+    ([$($generics:tt)*] $ty:ty { $($field:ident),* $(,)? }) => {
+        impl<$($generics)*> $crate::persist::Persist for $ty {
+            fn write(&self, w: &mut $crate::persist::Writer) {
+                $( $crate::persist::Persist::write(&self.$field, w); )*
+            }
+            fn read(r: &mut $crate::persist::Reader<'_>) -> Result<Self, $crate::persist::Refused> {
+                Ok(Self { $( $field: $crate::persist::Persist::read(r)?, )* })
+            }
+        }
+    };
+    ($ty:ty { $($field:ident),* $(,)? }) => {
+        $crate::persist_fields!([] $ty { $($field),* });
+    };
 }
 
 /// 64-bit FNV-1a.

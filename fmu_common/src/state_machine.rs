@@ -309,6 +309,44 @@ impl Function {
     }
 }
 
+const STATES: [State; 11] = [
+    State::Instantiated,
+    State::InitializationMode,
+    State::StepComplete,
+    State::StepInProgress,
+    State::StepFailed,
+    State::StepCanceled,
+    State::Terminated,
+    State::Error,
+    State::Fatal,
+    State::EventMode,
+    State::ContinuousTimeMode,
+];
+
+/// A state as its index in the list above (an i32).
+impl crate::persist::Persist for State {
+    fn write(&self, w: &mut crate::persist::Writer) {
+        (STATES.iter().position(|s| s == self).expect("every state is listed") as i32).write(w);
+    }
+    fn read(r: &mut crate::persist::Reader<'_>) -> Result<Self, crate::persist::Refused> {
+        let k = i32::read(r)?;
+        usize::try_from(k)
+            .ok()
+            .and_then(|k| STATES.get(k).copied())
+            .ok_or_else(|| crate::persist::Refused::new(format!("the serialized state names instance state {k}, which does not exist")))
+    }
+}
+
+/// An interface as a flag, true for model exchange.
+impl crate::persist::Persist for Interface {
+    fn write(&self, w: &mut crate::persist::Writer) {
+        (*self == Interface::ModelExchange).write(w);
+    }
+    fn read(r: &mut crate::persist::Reader<'_>) -> Result<Self, crate::persist::Refused> {
+        Ok(if bool::read(r)? { Interface::ModelExchange } else { Interface::CoSimulation })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

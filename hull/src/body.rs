@@ -30,8 +30,6 @@
 //! and no algebraic loop. Without the slopes (D = 0) this is the classic explicit coupling,
 //! in which the stations' inertia acts on the hull with one step's delay.
 
-use fmu_common::persist::{Persist, Reader, Refused, Writer};
-
 /// Standard gravity (m/s²), the stations' own.
 pub const G: f64 = 9.80665;
 
@@ -160,43 +158,12 @@ pub fn advance(hull: &Hull, m: &mut Motion, acc: (f64, f64), loads: &[Loads], h:
     work
 }
 
-// ---- persistence (FMU states) -------------------------------------------------------------
+// ---- persistence (FMU states): each type's fields, in order ---------------------------------
 
-impl Persist for Loads {
-    fn write(&self, w: &mut Writer) {
-        [self.force0, self.force_x0, self.moment0, self.force_slope, self.force_x_slope, self.moment_slope].write(w);
-    }
-    fn read(r: &mut Reader<'_>) -> Result<Self, Refused> {
-        let [force0, force_x0, moment0, force_slope, force_x_slope, moment_slope] = <[f64; 6]>::read(r)?;
-        Ok(Loads { force0, force_x0, moment0, force_slope, force_x_slope, moment_slope })
-    }
-}
-
-impl Persist for Motion {
-    fn write(&self, w: &mut Writer) {
-        [self.z, self.v, self.pitch, self.pitch_rate].write(w);
-    }
-    fn read(r: &mut Reader<'_>) -> Result<Self, Refused> {
-        let [z, v, pitch, pitch_rate] = <[f64; 4]>::read(r)?;
-        Ok(Motion { z, v, pitch, pitch_rate })
-    }
-}
-
-impl Persist for Hull {
-    fn write(&self, w: &mut Writer) {
-        [self.mass, self.pitch_inertia, self.cg_x, self.cg_z, self.driver_x].write(w);
-        (self.station_count as u32).write(w);
-        self.pivots.write(w);
-    }
-    fn read(r: &mut Reader<'_>) -> Result<Self, Refused> {
-        let [mass, pitch_inertia, cg_x, cg_z, driver_x] = <[f64; 5]>::read(r)?;
-        let count = u32::read(r)?;
-        if !(1..=MAX_STATIONS as u32).contains(&count) {
-            return Err(Refused::new(format!("the serialized state carries {count} stations; a hull carries 1 to {MAX_STATIONS}")));
-        }
-        Ok(Hull { mass, pitch_inertia, cg_x, cg_z, station_count: count as usize, pivots: Persist::read(r)?, driver_x })
-    }
-}
+fmu_common::persist_fields!(Loads { force0, force_x0, moment0, force_slope, force_x_slope, moment_slope });
+fmu_common::persist_fields!(Motion { z, v, pitch, pitch_rate });
+// the station count's range (1 to MAX_STATIONS) is the variable table's, checked on restore
+fmu_common::persist_fields!(Hull { mass, pitch_inertia, cg_x, cg_z, station_count, pivots, driver_x });
 
 #[cfg(test)]
 mod tests {

@@ -7,7 +7,6 @@
 use crate::body::{advance, Hull, Loads, Motion, MAX_STATIONS};
 use crate::variables::{self, default_hull, Role};
 use fmu_common::model::{BaseType, Causality, Fault, Initialized, Model, StepFailure, Var};
-use fmu_common::persist::{Persist, Reader, Refused, Writer};
 use fmu_common::state_machine::{Interface, Standard};
 use fmu_common::status::Status;
 use fmu_common::text::G;
@@ -250,28 +249,4 @@ impl Model for TrackedHull {
     }
 }
 
-impl Persist for TrackedHull {
-    fn write(&self, w: &mut Writer) {
-        self.hull.write(w);
-        self.motion.write(w);
-        self.loads.write(w);
-        self.work.write(w);
-        self.before.write(w);
-        self.step_loads.write(w);
-        self.last_step.write(w);
-        self.inputs_fresh.write(w);
-    }
-
-    fn read(r: &mut Reader<'_>) -> Result<Self, Refused> {
-        Ok(TrackedHull {
-            hull: Persist::read(r)?,
-            motion: Persist::read(r)?,
-            loads: Persist::read(r)?,
-            work: Persist::read(r)?,
-            before: Persist::read(r)?,
-            step_loads: Persist::read(r)?,
-            last_step: Persist::read(r)?,
-            inputs_fresh: Persist::read(r)?,
-        })
-    }
-}
+fmu_common::persist_fields!(TrackedHull { hull, motion, loads, work, before, step_loads, last_step, inputs_fresh });
