@@ -516,8 +516,13 @@ fn deserialize(f: &Fmu, bytes: &[u8]) -> i32 {
 
 /// Replace the first occurrence of `from`'s bits after the header by `to`, and reseal.
 fn edited(bytes: &[u8], from: f64, to: f64) -> Vec<u8> {
+    edited_nth(bytes, from, to, 0)
+}
+
+/// Replace occurrence `n` (from 0) of `from`'s bits after the header by `to`, and reseal.
+fn edited_nth(bytes: &[u8], from: f64, to: f64, n: usize) -> Vec<u8> {
     let pattern = from.to_bits().to_le_bytes();
-    let at = (58..bytes.len() - 8).find(|&i| bytes[i..i + 8] == pattern).expect("value present");
+    let at = (58..bytes.len() - 8).filter(|&i| bytes[i..i + 8] == pattern).nth(n).expect("value present");
     let mut b = bytes[..bytes.len() - 8].to_vec();
     b[at..at + 8].copy_from_slice(&to.to_bits().to_le_bytes());
     tracked_station::fmi::serialize::reseal(&mut b);
@@ -540,9 +545,14 @@ fn restored_states_are_checked_against_their_parameters() {
     assert_eq!(deserialize(&f, &edited(&bytes, z, f64::NAN)), ERROR);
     assert!(f.last_message().contains("non-finite"), "{}", f.last_message());
     assert_eq!(unsafe { fmi2Reset(f.c) }, OK);
-    // solver.relTol (the parameter, first in the payload) changed: the integrator's
-    // tolerance no longer matches it
+    // solver.relTol in the state's parameters (the first 1e-6 of the payload) changed: the
+    // station, which carries its own, was built from others
     assert_eq!(deserialize(&f, &edited(&bytes, 1e-6, 1e-4)), ERROR);
+    assert!(f.last_message().contains("built from other parameters"), "{}", f.last_message());
+    assert_eq!(unsafe { fmi2Reset(f.c) }, OK);
+    // the integrator's own tolerance (after the two copies of the parameters) changed: it no
+    // longer matches them
+    assert_eq!(deserialize(&f, &edited_nth(&bytes, 1e-6, 1e-4, 2)), ERROR);
     assert!(f.last_message().contains("solver settings do not match"), "{}", f.last_message());
     assert_eq!(unsafe { fmi2Reset(f.c) }, OK);
     // the FMI state Fatal (index 8), in which no FMU state can be saved: restoring it would

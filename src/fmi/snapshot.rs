@@ -89,3 +89,8 @@ impl Snapshot {
         }
     }
 }
+
+// FMU states: the interface and the instance state first (tools and tests find them at the
+// payload's start), then the parameters, the inputs, the times, the station and model
+// exchange's states.
+fmu_common::persist_fields!(Snapshot { interface, state, params, inputs, inputs_changed, start_time, stop_time, tolerance, last_successful_time, station, continuous });

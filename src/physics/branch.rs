@@ -61,6 +61,10 @@ pub struct Branches {
     pub damper_bump: bool,
 }
 
+// FMU states
+fmu_common::persist_fields!(Clipped { engaged, pushing });
+fmu_common::persist_fields!(Branches { contact, bump_stop, rebound_stop, damper_bump });
+
 #[cfg(test)]
 mod tests {
     use super::*;

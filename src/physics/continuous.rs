@@ -498,6 +498,9 @@ impl<'a> Continuous<'a> {
     }
 }
 
+// FMU states
+fmu_common::persist_fields!(ContinuousState { t, x, branches, events });
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -786,3 +786,7 @@ impl Config {
         }
     }
 }
+
+// FMU states
+fmu_common::persist_fields!(HullInput { z, v, a });
+fmu_common::persist_fields!(Inputs { road, hull });

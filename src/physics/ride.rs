@@ -518,6 +518,33 @@ impl RideFilters {
     }
 }
 
+// ---- FMU states ---------------------------------------------------------------------------
+
+use fmu_common::persist::{Persist, Reader, Refused, Writer};
+
+/// The modes as (re, im) pairs, then the integrals and the rates.
+impl Persist for RideState {
+    fn write(&self, w: &mut Writer) {
+        for m in &self.modes {
+            (m.re, m.im).write(w);
+        }
+        [self.aw2, self.aw4, self.ap2, self.a].write(w);
+        self.rates.write(w);
+    }
+    fn read(r: &mut Reader<'_>) -> Result<Self, Refused> {
+        let mut s = RideState::REST;
+        for m in s.modes.iter_mut() {
+            let (re, im) = <(f64, f64)>::read(r)?;
+            *m = C::new(re, im);
+        }
+        [s.aw2, s.aw4, s.ap2, s.a] = Persist::read(r)?;
+        s.rates = Persist::read(r)?;
+        Ok(s)
+    }
+}
+
+fmu_common::persist_fields!(RideTrack { start, end, t_start, t_end, h, input });
+
 #[cfg(test)]
 mod tests {
     use super::*;

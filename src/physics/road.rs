@@ -257,6 +257,9 @@ impl Road {
     }
 }
 
+// FMU states
+fmu_common::persist_fields!(RoadInput { z, dz, derivative, since });
+
 #[cfg(test)]
 mod tests {
     use super::*;

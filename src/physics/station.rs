@@ -154,27 +154,27 @@ pub struct Station {
     /// communication time: the outputs are those of this instant
     pub(crate) time: f64,
     /// time of the integrator's state `y`: equal to `time`, or ahead of it in dense mode
-    pub(crate) t_int: f64,
-    pub(crate) y: [f64; NS],
-    pub(crate) solver: Dopri5<NS>,
-    pub(crate) fixed_step: Option<f64>,
-    pub(crate) evaluations: u64,
+    t_int: f64,
+    y: [f64; NS],
+    solver: Dopri5<NS>,
+    fixed_step: Option<f64>,
+    evaluations: u64,
     /// the tabulated random road (profile random only)
     /// boxed: its 12 KB of harmonics would otherwise make every move of a station a 14 KB copy
     pub(crate) random: Option<Box<RandomRoad>>,
     /// the ride filters over the last step of the integrator
-    pub(crate) ride: RideTrack,
+    ride: RideTrack,
     /// the ride filters' φ-functions of the last step length (a cache, not state)
-    pub(crate) ride_phis: PhiCache,
+    ride_phis: PhiCache,
     /// the gas pressure at the last grid volume (a cache, not state)
-    pub(crate) gas_memo: GasMemo,
+    gas_memo: GasMemo,
     /// the evaluation at the end of the last step (a cache, not state)
-    pub(crate) end_eval: EndEvaluation,
+    end_eval: EndEvaluation,
     /// the energy audit's value at the start, `E_mech + E_diss − W_ext` (J)
-    pub(crate) audit0: f64,
+    audit0: f64,
     /// the largest `energy.dissipated` reported so far (J): the output never decreases
     /// although the integrator's estimate of it may dip by a rounding of its local error
-    pub(crate) dissipated: f64,
+    dissipated: f64,
 }
 
 /// Nominal magnitudes of the states, for the absolute tolerances.
@@ -416,7 +416,7 @@ impl Station {
     /// Dense mode: the adaptive integrator steps across communication points.
     #[inline]
     fn dense_mode(&self) -> bool {
-        self.solver.dense_enabled && self.fixed_step.is_none()
+        self.solver.dense_enabled() && self.fixed_step.is_none()
     }
 
     /// Advance to exactly `t_end`. On failure the station stays at its last good time:
@@ -724,16 +724,14 @@ impl Station {
         let d = &self.solver;
         let r = &self.ride;
         let ride_values = |x: &RideState| x.modes.iter().flat_map(|m| [m.re, m.im]).chain([x.aw2, x.aw4, x.ap2, x.a]).chain(x.rates).collect::<Vec<f64>>();
-        let finite = [self.start_time, self.time, self.t_int, self.audit0, self.dissipated, d.rtol, d.h_max, d.h, d.log2_err_prev, d.t_old, d.h_last, r.t_start, r.t_end, r.h]
-            .into_iter()
-            .chain(self.y)
-            .chain(d.atol)
-            .chain(d.k1)
-            .chain(d.dense.iter().flatten().copied())
-            .chain(r.input)
-            .chain(ride_values(&r.start))
-            .chain(ride_values(&r.end))
-            .all(|x| x.is_finite());
+        let finite = d.all_finite()
+            && [self.start_time, self.time, self.t_int, self.audit0, self.dissipated, r.t_start, r.t_end, r.h]
+                .into_iter()
+                .chain(self.y)
+                .chain(r.input)
+                .chain(ride_values(&r.start))
+                .chain(ride_values(&r.end))
+                .all(|x| x.is_finite());
         if !finite {
             return Err("the state holds a non-finite number".into());
         }
@@ -745,7 +743,7 @@ impl Station {
         let dense = self.config.dense() && fixed.is_none();
         let mut atol = nominal();
         atol.iter_mut().for_each(|a| *a *= rtol);
-        if d.rtol != rtol || d.atol != atol || self.fixed_step != fixed || d.dense_enabled != dense {
+        if d.rtol != rtol || d.atol != atol || self.fixed_step != fixed || d.dense_enabled() != dense {
             return Err("its solver settings do not match its parameters".into());
         }
         if !(self.y[E_DISS] >= -1e-9 * self.exchanged(&self.y) && self.dissipated >= 0.0) {
@@ -775,6 +773,62 @@ impl Station {
     /// The full evaluation at the current point (for tests and diagnostics).
     pub fn evaluation(&self) -> Result<Evaluation, Breakdown> {
         self.config.evaluate(self.time, &self.state(), &self.inputs, self.random.as_deref())
+    }
+}
+
+// ---- FMU states ---------------------------------------------------------------------------
+
+use fmu_common::persist::{Persist, Reader, Refused, Writer};
+
+/// A station's dynamic part bit for bit; its configuration is rebuilt from its parameters
+/// (a deterministic computation), its random-road table from the road's class and seed, and
+/// its caches start empty (they give the same bits as full ones: `GasMemo`, `PhiCache`,
+/// `EndEvaluation`). `check_consistent` then holds the rest to the parameters.
+impl Persist for Station {
+    fn write(&self, w: &mut Writer) {
+        self.config.params.write(w);
+        self.inputs.write(w);
+        [self.start_time, self.time, self.t_int].write(w);
+        self.y.write(w);
+        self.solver.write(w);
+        self.fixed_step.write(w);
+        self.evaluations.write(w);
+        self.random.is_some().write(w);
+        self.ride.write(w);
+        [self.audit0, self.dissipated].write(w);
+    }
+
+    fn read(r: &mut Reader<'_>) -> Result<Self, Refused> {
+        let params = Params::read(r)?;
+        let config = Config::new(&params).map_err(|e| Refused::new(format!("its parameters are refused: {e}")))?;
+        let inputs = Inputs::read(r)?;
+        let [start_time, time, t_int] = Persist::read(r)?;
+        let (y, solver, fixed_step, evaluations) = (Persist::read(r)?, Persist::read(r)?, Persist::read(r)?, Persist::read(r)?);
+        let has_random = bool::read(r)?;
+        if has_random != (config.modes.road == RoadProfile::Random) {
+            return Err(Refused::new("its random-road table does not match road.profile"));
+        }
+        let random = has_random.then(|| Box::new(RandomRoad::for_params(&params)));
+        let ride = RideTrack::read(r)?;
+        let [audit0, dissipated] = Persist::read(r)?;
+        Ok(Station {
+            config,
+            inputs,
+            start_time,
+            time,
+            t_int,
+            y,
+            solver,
+            fixed_step,
+            evaluations,
+            random,
+            ride,
+            ride_phis: PhiCache::EMPTY,
+            gas_memo: GasMemo::default(),
+            end_eval: EndEvaluation::none(),
+            audit0,
+            dissipated,
+        })
     }
 }
 

@@ -117,18 +117,36 @@ pub struct Dopri5<const N: usize> {
     /// largest step allowed (s)
     pub h_max: f64,
     /// next step size to try; 0 before the first step
-    pub(crate) h: f64,
+    h: f64,
     /// log₂ of the last accepted step's error, at least log₂ 10⁻⁴ (the controller's memory)
-    pub(crate) log2_err_prev: f64,
+    log2_err_prev: f64,
     /// derivative at the current point, valid when `fsal` is true
-    pub(crate) k1: [f64; N],
-    pub(crate) fsal: bool,
+    k1: [f64; N],
+    fsal: bool,
     pub stats: StepStats,
     /// continuous extension of the last accepted step, when `dense_enabled`
-    pub(crate) dense_enabled: bool,
-    pub(crate) dense: [[f64; N]; 5],
-    pub(crate) t_old: f64,
-    pub(crate) h_last: f64,
+    dense_enabled: bool,
+    dense: [[f64; N]; 5],
+    t_old: f64,
+    h_last: f64,
+}
+
+impl<const N: usize> Dopri5<N> {
+    /// Whether the integrator keeps the continuous extension of its last step.
+    #[inline]
+    pub fn dense_enabled(&self) -> bool {
+        self.dense_enabled
+    }
+
+    /// Every number of the integrator's state is finite (a restored state's check).
+    pub fn all_finite(&self) -> bool {
+        [self.rtol, self.h_max, self.h, self.log2_err_prev, self.t_old, self.h_last]
+            .into_iter()
+            .chain(self.atol)
+            .chain(self.k1)
+            .chain(self.dense.iter().flatten().copied())
+            .all(f64::is_finite)
+    }
 }
 
 impl<const N: usize> Dopri5<N> {
@@ -405,6 +423,10 @@ impl<const N: usize> Dopri5<N> {
         Ok(())
     }
 }
+
+// FMU states: the controller's memory and the last step's continuous extension, bit for bit
+fmu_common::persist_fields!(StepStats { accepted, rejected, evaluations });
+fmu_common::persist_fields!([const N: usize] Dopri5<N> { rtol, atol, h_max, h, log2_err_prev, k1, fsal, stats, dense_enabled, dense, t_old, h_last });
 
 #[cfg(test)]
 mod tests {
