@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{vr, Fmu, DISCARD, ERROR, OK};
+use common::{vr, Fmu, DISCARD, ERROR, OK, WARNING};
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::sync::Mutex;
 use tracked_station::fmi::fmi2::ffi::*;
@@ -34,9 +34,9 @@ impl Fmu3 {
         let token = CString::new(guid()).unwrap();
         let c = unsafe {
             if model_exchange {
-                fmi3InstantiateModelExchange(name.as_ptr(), token.as_ptr(), std::ptr::null(), false, true, env, Some(record))
+                fmi3InstantiateModelExchange(name.as_ptr(), token.as_ptr(), std::ptr::null(), 0, 1, env, Some(record))
             } else {
-                fmi3InstantiateCoSimulation(name.as_ptr(), token.as_ptr(), std::ptr::null(), false, true, false, false, std::ptr::null(), 0, env, Some(record), None)
+                fmi3InstantiateCoSimulation(name.as_ptr(), token.as_ptr(), std::ptr::null(), 0, 1, 0, 0, std::ptr::null(), 0, env, Some(record), None)
             }
         };
         assert!(!c.is_null());
@@ -54,15 +54,15 @@ impl Fmu3 {
     }
 
     fn init(&self) {
-        assert_eq!(unsafe { fmi3EnterInitializationMode(self.c, false, 0.0, 0.0, false, 0.0) }, OK);
+        assert_eq!(unsafe { fmi3EnterInitializationMode(self.c, 0, 0.0, 0.0, 0, 0.0) }, OK);
         assert_eq!(unsafe { fmi3ExitInitializationMode(self.c) }, OK);
     }
 
     fn update(&self) -> (bool, Option<f64>) {
-        let (mut a, mut terminate, mut n, mut v, mut defined, mut next) = (true, true, true, true, false, 0.0);
+        let (mut a, mut terminate, mut n, mut v, mut defined, mut next) = (1, 1, 1, 1, 0, 0.0);
         assert_eq!(unsafe { fmi3UpdateDiscreteStates(self.c, &mut a, &mut terminate, &mut n, &mut v, &mut defined, &mut next) }, OK);
-        assert!(!a && !n && !v);
-        (terminate, defined.then_some(next))
+        assert!(a == 0 && n == 0 && v == 0);
+        (terminate != 0, (defined != 0).then_some(next))
     }
 }
 
@@ -111,15 +111,15 @@ fn time_and_the_event_indicators_read_as_variables() {
 fn booleans_in_blocks_and_int64_beyond_int32() {
     let f = Fmu3::new(false);
     f.init();
-    let mut h = [false; 1];
+    let mut h = [0u8; 1];
     let (b, z) = (vr("track.inContact"), vr("wheel.envelope"));
     let vrs: Vec<u32> = (0..70).map(|k| if k % 3 == 0 { z } else { b }).collect();
-    let mut got = vec![false; vrs.len()];
+    let mut got = vec![0u8; vrs.len()];
     assert_eq!(unsafe { fmi3GetBoolean(f.c, vrs.as_ptr(), vrs.len(), got.as_mut_ptr(), got.len()) }, OK, "{}", f.last());
     assert_eq!(unsafe { fmi3GetBoolean(f.c, &b, 1, h.as_mut_ptr(), 1) }, OK);
-    assert!(h[0], "at rest the wheel is on the ground");
+    assert_eq!(h[0], 1, "at rest the wheel is on the ground");
     for (k, x) in got.iter().enumerate() {
-        assert_eq!(*x, k % 3 != 0, "position {k}");
+        assert_eq!(*x, (k % 3 != 0) as u8, "position {k}");
     }
     let g = Fmu3::new(false);
     let profile = vr("road.profile");
@@ -147,11 +147,11 @@ fn fmu_states_move_between_the_two_abis() {
     assert_eq!(unsafe { fmi3DeserializeFMUState(three.c, bytes.as_ptr(), size, &mut restored) }, OK, "{}", three.last());
     assert_eq!(unsafe { fmi3SetFMUState(three.c, restored) }, OK, "{}", three.last());
     let outputs = [vr("hull.z"), vr("arm.angle"), vr("track.force"), vr("ride.awRms")];
-    let (mut event, mut terminate, mut early, mut last) = (false, false, false, 0.0);
+    let (mut event, mut terminate, mut early, mut last) = (0, 0, 0, 0.0);
     for k in 200..400 {
         let t = k as f64 * 1e-3;
         assert_eq!(two.step(t, 1e-3), OK);
-        assert_eq!(unsafe { fmi3DoStep(three.c, t, 1e-3, false, &mut event, &mut terminate, &mut early, &mut last) }, OK);
+        assert_eq!(unsafe { fmi3DoStep(three.c, t, 1e-3, 0, &mut event, &mut terminate, &mut early, &mut last) }, OK);
         assert_eq!(last, t + 1e-3);
         let a = two.reals(&["hull.z", "arm.angle", "track.force", "ride.awRms"]);
         let (_, b) = three.reals(&outputs);
@@ -202,9 +202,9 @@ fn model_exchange_through_fmi3_is_fmi2s() {
             assert_eq!(fmi2GetEventIndicators(two.c, z2.as_mut_ptr(), 8), OK);
         }
         assert_eq!(z3.map(f64::to_bits), z2.map(f64::to_bits), "indicators at t = {t}");
-        let (mut enter, mut terminate) = (true, true);
-        assert_eq!(unsafe { fmi3CompletedIntegratorStep(three.c, false, &mut enter, &mut terminate) }, OK);
-        assert!(!enter && !terminate);
+        let (mut enter, mut terminate) = (1, 1);
+        assert_eq!(unsafe { fmi3CompletedIntegratorStep(three.c, 0, &mut enter, &mut terminate) }, OK);
+        assert!(enter == 0 && terminate == 0);
         if z3.iter().any(|&z| z <= 0.0) {
             events += 1;
             assert_eq!(unsafe { fmi3EnterEventMode(three.c) }, OK);
@@ -244,8 +244,8 @@ fn committed_fmi3_model_description_matches_the_table() {
 fn after_an_fmi3_error_values_cannot_be_read() {
     let f = Fmu3::new(false);
     f.init();
-    let (mut a, mut b, mut c, mut last) = (false, false, false, 0.0);
-    assert_eq!(unsafe { fmi3DoStep(f.c, 5.0, 1e-3, false, &mut a, &mut b, &mut c, &mut last) }, ERROR);
+    let (mut a, mut b, mut c, mut last) = (0, 0, 0, 0.0);
+    assert_eq!(unsafe { fmi3DoStep(f.c, 5.0, 1e-3, 0, &mut a, &mut b, &mut c, &mut last) }, ERROR);
     assert!(f.last().starts_with("fmi3DoStep: "), "{}", f.last());
     assert_eq!(f.reals(&[vr("hull.z")]).0, ERROR);
     assert!(f.last().contains("fmi3GetFloat64: illegal call in state Error"), "{}", f.last());
@@ -266,8 +266,8 @@ fn an_fmi3_instance_names_no_fmi2_function() {
     let committed = include_str!("../modelDescription/TrackedStation-fmi3.xml");
     assert!(!committed.contains("fmi2"), "the FMI 3.0 description names an FMI 2.0 function or status");
     let step = |f: &Fmu3, h: f64| {
-        let (mut a, mut b, mut c, mut last) = (false, false, false, 0.0);
-        unsafe { fmi3DoStep(f.c, 0.0, h, false, &mut a, &mut b, &mut c, &mut last) }
+        let (mut a, mut b, mut c, mut last) = (0, 0, 0, 0.0);
+        unsafe { fmi3DoStep(f.c, 0.0, h, 0, &mut a, &mut b, &mut c, &mut last) }
     };
     // the adaptive solver: a step of 1e12 s needs more internal steps than one step may take
     let adaptive = Fmu3::new(false);
@@ -286,4 +286,64 @@ fn an_fmi3_instance_names_no_fmi2_function() {
         let log = f.log.lock().unwrap();
         assert!(log.iter().all(|m| !m.contains("fmi2")), "{log:?}");
     }
+}
+
+/// An instance created with these fmi3Boolean bytes for loggingOn and eventModeUsed.
+fn instantiated_with(logging_on: u8, event_mode_used: u8) -> (fmi3Instance, Box<Log>) {
+    let log: Box<Log> = Box::new(Mutex::new(vec![]));
+    let env = &*log as *const Log as *mut c_void;
+    let (name, token) = (CString::new("bytes").unwrap(), CString::new(guid()).unwrap());
+    let c =
+        unsafe { fmi3InstantiateCoSimulation(name.as_ptr(), token.as_ptr(), std::ptr::null(), 0, logging_on, event_mode_used, 0, std::ptr::null(), 0, env, Some(record), None) };
+    (c, log)
+}
+
+/// fmi3Boolean arguments are bytes, and any non-zero byte is true (C's bool is one byte; an
+/// importer may pass any): loggingOn = 0x02 or 0xFF logs debug messages as 0x01 does,
+/// toleranceDefined = 0x02 gives the tolerance, eventModeUsed = 0x02 is refused.
+#[test]
+fn any_non_zero_boolean_byte_is_true() {
+    for (byte, on) in [(0u8, false), (1, true), (2, true), (0xFF, true)] {
+        let (c, log) = instantiated_with(byte, 0);
+        assert!(!c.is_null());
+        assert_eq!(unsafe { fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 0, 0.0) }, OK);
+        assert_eq!(unsafe { fmi3ExitInitializationMode(c) }, OK);
+        let initialised = log.lock().unwrap().iter().any(|m| m.starts_with("initialised"));
+        assert_eq!(initialised, on, "loggingOn = {byte:#04x}");
+        // the same byte switches logging through fmi3SetDebugLogging
+        assert_eq!(unsafe { fmi3SetDebugLogging(c, 0, 0, std::ptr::null()) }, OK);
+        assert_eq!(unsafe { fmi3SetDebugLogging(c, byte, 0, std::ptr::null()) }, OK);
+        assert_eq!(unsafe { fmi3Reset(c) }, OK);
+        let reset = log.lock().unwrap().iter().any(|m| m.starts_with("reset"));
+        assert_eq!(reset, on, "fmi3SetDebugLogging({byte:#04x})");
+        unsafe { fmi3FreeInstance(c) };
+    }
+    // a tolerance outside the solver's range, given with toleranceDefined = 0x02: clamped,
+    // with fmi3Warning (it is not ignored)
+    let (c, _log) = instantiated_with(1, 0);
+    assert_eq!(unsafe { fmi3EnterInitializationMode(c, 2, 0.5, 0.0, 0, 0.0) }, WARNING);
+    unsafe { fmi3FreeInstance(c) };
+    let (c, log) = instantiated_with(1, 2);
+    assert!(c.is_null(), "eventModeUsed = 0x02 accepted");
+    assert!(log.lock().unwrap().iter().any(|m| m.contains("eventModeUsed")), "{log:?}");
+}
+
+/// Messages in FMI 3.0's words: a variable of the wrong type is "an Enumeration" or "an
+/// Int32" variable, and a NULL FMU-state pointer is named as such.
+#[test]
+fn fmi3_messages_name_types_and_arguments_in_good_english() {
+    let f = Fmu3::new(false);
+    f.init();
+    let (profile, class) = (vr("road.profile"), vr("road.isoClass"));
+    let mut x = 0.0;
+    assert_eq!(unsafe { fmi3GetFloat64(f.c, &profile, 1, &mut x, 1) }, ERROR);
+    assert!(f.last().contains("is an Enumeration variable"), "{}", f.last());
+    let g = Fmu3::new(false);
+    g.init();
+    let mut n = 0i64;
+    assert_eq!(unsafe { fmi3GetInt64(g.c, &class, 1, &mut n, 1) }, ERROR);
+    assert!(g.last().contains("is an Int32 variable"), "{}", g.last());
+    let h = Fmu3::new(false);
+    assert_eq!(unsafe { fmi3FreeFMUState(h.c, std::ptr::null_mut()) }, ERROR);
+    assert!(h.last().contains("FMU-state pointer is NULL") && !h.last().contains("FMUstate"), "{}", h.last());
 }

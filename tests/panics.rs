@@ -113,29 +113,27 @@ fn a_panic_in_an_fmi3_entry_point_is_contained() {
     let _turn = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
     std::panic::set_hook(Box::new(|_| {}));
     let (name, token) = (CString::new("fmi3").unwrap(), CString::new(guid()).unwrap());
-    let new = || unsafe {
-        fmi3InstantiateCoSimulation(name.as_ptr(), token.as_ptr(), std::ptr::null(), false, false, false, false, std::ptr::null(), 0, std::ptr::null_mut(), None, None)
-    };
-    let (mut a, mut b, mut c, mut last) = (false, false, false, 0.0);
+    let new = || unsafe { fmi3InstantiateCoSimulation(name.as_ptr(), token.as_ptr(), std::ptr::null(), 0, 0, 0, 0, std::ptr::null(), 0, std::ptr::null_mut(), None, None) };
+    let (mut a, mut b, mut c, mut last) = (0, 0, 0, 0.0);
     for entry in ["fmi3DoStep", "fmi3GetFloat64"] {
         let f = new();
         assert!(!f.is_null());
         unsafe {
-            assert_eq!(fmi3EnterInitializationMode(f, false, 0.0, 0.0, false, 0.0), OK);
+            assert_eq!(fmi3EnterInitializationMode(f, 0, 0.0, 0.0, 0, 0.0), OK);
             assert_eq!(fmi3ExitInitializationMode(f), OK);
         }
         let (r, mut v) = (vr("hull.z"), 0.0);
         inject_panic(Some(entry));
         let status = unsafe {
             if entry == "fmi3DoStep" {
-                fmi3DoStep(f, 0.0, 0.01, false, &mut a, &mut b, &mut c, &mut last)
+                fmi3DoStep(f, 0.0, 0.01, 0, &mut a, &mut b, &mut c, &mut last)
             } else {
                 fmi3GetFloat64(f, &r, 1, &mut v, 1)
             }
         };
         inject_panic(None);
         assert_eq!(status, FATAL, "{entry}");
-        assert_eq!(unsafe { fmi3DoStep(f, 0.0, 0.01, false, &mut a, &mut b, &mut c, &mut last) }, ERROR, "a poisoned instance refuses further work");
+        assert_eq!(unsafe { fmi3DoStep(f, 0.0, 0.01, 0, &mut a, &mut b, &mut c, &mut last) }, ERROR, "a poisoned instance refuses further work");
         unsafe { fmi3FreeInstance(f) };
     }
     inject_panic(Some("fmi3InstantiateCoSimulation"));

@@ -170,7 +170,7 @@ pub unsafe fn store<S>(target: *mut fmi2FMUstate, snapshot: S, magic: u64) -> Re
         match state_box::<S>(*target, magic) {
             Some(b) => b.snapshot = snapshot,
             None if (*target).is_null() => *target = Box::into_raw(Box::new(StateBox { magic, snapshot })) as fmi2FMUstate,
-            None => return Err(Failure::new(Status::Error, "*FMUstate is neither NULL nor an FMU state of this FMU")),
+            None => return Err(Failure::new(Status::Error, "the FMU-state pointer to store into is neither NULL nor an FMU state of this FMU")),
         }
     }
     Ok(Status::Ok)
@@ -182,7 +182,7 @@ pub unsafe fn store<S>(target: *mut fmi2FMUstate, snapshot: S, magic: u64) -> Re
 /// `target` must be NULL or writable; `*target` NULL or made by [`store`] with `S`.
 pub unsafe fn free_state<S>(target: *mut fmi2FMUstate, magic: u64) -> Result<Status, Failure> {
     if target.is_null() {
-        return Err(null_argument("FMUstate"));
+        return Err(null_argument("the FMU-state pointer"));
     }
     // SAFETY: target is non-null and writable, *target NULL or ours, per the contract.
     unsafe {
@@ -198,5 +198,5 @@ pub unsafe fn free_state<S>(target: *mut fmi2FMUstate, magic: u64) -> Result<Sta
 
 /// The refusal of an FMU-state pointer that is not one of ours.
 pub fn foreign_state() -> Failure {
-    Failure::new(Status::Error, "FMUstate is NULL or not an FMU state of this FMU")
+    Failure::new(Status::Error, "the FMU state is NULL or not one of this FMU")
 }

@@ -295,7 +295,7 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
     unsafe {
         call::<M>(c, Function::GetFMUstate, |inst| {
             if state.is_null() {
-                return Err(null_argument("FMUstate"));
+                return Err(null_argument("the FMU-state pointer"));
             }
             store(state, inst.snapshot(), M::STATE_MAGIC)
         })
@@ -360,7 +360,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(c: fmi2Component, bytes: *const fm
     unsafe {
         call::<M>(c, Function::DeSerializeFMUstate, |_| {
             if state.is_null() {
-                return Err(null_argument("FMUstate"));
+                return Err(null_argument("the FMU-state pointer"));
             }
             let s = Instance::<M>::deserialize(slice(bytes as *const u8, size, "serializedState")?)?;
             store(state, s, M::STATE_MAGIC)

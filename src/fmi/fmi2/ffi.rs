@@ -396,7 +396,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FM
     unsafe {
         call(c, Function::GetFMUstate, |inst| {
             if FMUstate.is_null() {
-                return Err(null_argument("FMUstate"));
+                return Err(null_argument("the FMU-state pointer"));
             }
             store(FMUstate, inst.snapshot())
         })
@@ -470,7 +470,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, serializedSta
     unsafe {
         call(c, Function::DeSerializeFMUstate, |_| {
             if FMUstate.is_null() {
-                return Err(null_argument("FMUstate"));
+                return Err(null_argument("the FMU-state pointer"));
             }
             let bytes = slice(serializedState as *const u8, size, "serializedState")?;
             let snapshot = Instance::deserialize(bytes)?;

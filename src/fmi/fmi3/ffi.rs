@@ -40,8 +40,15 @@ pub type fmi3Int32 = i32;
 pub type fmi3UInt32 = u32;
 pub type fmi3Int64 = i64;
 pub type fmi3UInt64 = u64;
-/// C99 `bool`
-pub type fmi3Boolean = bool;
+/// C99 `bool`, taken as the byte it is: an importer may pass any byte, and any non-zero byte
+/// is true (reading a byte other than 0 or 1 as a Rust `bool` would be undefined behaviour).
+pub type fmi3Boolean = u8;
+
+/// An `fmi3Boolean` argument's truth.
+#[inline]
+fn truth(b: fmi3Boolean) -> bool {
+    b != 0
+}
 pub type fmi3Char = c_char;
 pub type fmi3String = *const fmi3Char;
 pub type fmi3Byte = u8;
@@ -124,7 +131,7 @@ unsafe fn instantiate(
         if token != guid() {
             return refuse(format!("instantiationToken {token} does not match this binary's {}", guid()));
         }
-        let instance = Instance::new(name, loggingOn, make_sink(), interface).for_standard(Standard::Fmi3);
+        let instance = Instance::new(name, truth(loggingOn), make_sink(), interface).for_standard(Standard::Fmi3);
         Box::into_raw(Box::new(Handle { magic: INSTANCE_MAGIC, instance })) as fmi3Instance
     }));
     result.unwrap_or(std::ptr::null_mut())
@@ -160,7 +167,7 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(c: fmi3Instance, loggingOn: fmi3Boo
                 names.push(text(p).ok_or_else(|| null_argument("a category name"))?);
             }
             let refs: Vec<&str> = names.iter().map(String::as_str).collect();
-            ok(inst.set_debug_logging(loggingOn, &refs))
+            ok(inst.set_debug_logging(truth(loggingOn), &refs))
         })
     }
 }
@@ -198,7 +205,7 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
     logMessage: Option<fmi3LogMessageCallback>,
     _intermediateUpdate: Option<fmi3IntermediateUpdateCallback>,
 ) -> fmi3Instance {
-    let refusal = eventModeUsed.then(|| "eventModeUsed = true is refused: this FMU has no event mode in co-simulation (hasEventMode = false)".to_string());
+    let refusal = truth(eventModeUsed).then(|| "eventModeUsed = true is refused: this FMU has no event mode in co-simulation (hasEventMode = false)".to_string());
     // SAFETY: forwarded contract.
     unsafe { instantiate("fmi3InstantiateCoSimulation", instanceName, instantiationToken, loggingOn, (instanceEnvironment, logMessage), Interface::CoSimulation, refusal) }
 }
@@ -247,7 +254,9 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
     stopTime: fmi3Float64,
 ) -> fmi3Status {
     // SAFETY: forwarded contract.
-    let setup = unsafe { call(c, Function::SetupExperiment, |inst| inst.setup_experiment(toleranceDefined.then_some(tolerance), startTime, stopTimeDefined.then_some(stopTime))) };
+    let setup = unsafe {
+        call(c, Function::SetupExperiment, |inst| inst.setup_experiment(truth(toleranceDefined).then_some(tolerance), startTime, truth(stopTimeDefined).then_some(stopTime)))
+    };
     if setup > Status::Warning as fmi3Status {
         return setup;
     }
@@ -368,7 +377,7 @@ pub unsafe extern "C" fn fmi3GetBoolean(c: fmi3Instance, vr: *const fmi3ValueRef
             for (vrs, values) in vrs.chunks(block.len()).zip(values.chunks_mut(block.len())) {
                 inst.get_boolean(vrs, &mut block[..vrs.len()])?;
                 for (b, v) in values.iter_mut().zip(&block) {
-                    *b = *v != 0;
+                    *b = (*v != 0) as fmi3Boolean;
                 }
             }
             Ok(Status::Ok)
@@ -660,9 +669,9 @@ pub unsafe extern "C" fn fmi3DoStep(
     // SAFETY: the pointers are checked for NULL before they are written; writable per the
     // contract.
     let report = |inst: &Instance| unsafe {
-        *eventHandlingNeeded = false;
-        *terminateSimulation = false;
-        *earlyReturn = false;
+        *eventHandlingNeeded = 0;
+        *terminateSimulation = 0;
+        *earlyReturn = 0;
         *lastSuccessfulTime = if inst.state() == State::StepFailed { inst.core.last_successful_time } else { inst.now() };
     };
     // SAFETY: forwarded contract.
@@ -712,11 +721,11 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
                 (nextEventTime as *const c_void, "nextEventTime"),
             ])?;
             let e = inst.new_discrete_states()?;
-            *discreteStatesNeedUpdate = e.new_discrete_states_needed;
-            *terminateSimulation = e.terminate_simulation;
-            *nominalsOfContinuousStatesChanged = e.nominals_changed;
-            *valuesOfContinuousStatesChanged = e.values_changed;
-            *nextEventTimeDefined = e.next_event_time.is_some();
+            *discreteStatesNeedUpdate = e.new_discrete_states_needed as fmi3Boolean;
+            *terminateSimulation = e.terminate_simulation as fmi3Boolean;
+            *nominalsOfContinuousStatesChanged = e.nominals_changed as fmi3Boolean;
+            *valuesOfContinuousStatesChanged = e.values_changed as fmi3Boolean;
+            *nextEventTimeDefined = e.next_event_time.is_some() as fmi3Boolean;
             *nextEventTime = e.next_event_time.unwrap_or(0.0);
             Ok(Status::Ok)
         })
@@ -755,8 +764,8 @@ pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
         call(c, Function::CompletedIntegratorStep, |_| {
             out_pointers(&[(enterEventMode as *const c_void, "enterEventMode"), (terminateSimulation as *const c_void, "terminateSimulation")])?;
             // nothing happens at a completed step (needsCompletedIntegratorStep = false)
-            *enterEventMode = false;
-            *terminateSimulation = false;
+            *enterEventMode = 0;
+            *terminateSimulation = 0;
             Ok(Status::Ok)
         })
     }

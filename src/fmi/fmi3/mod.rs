@@ -42,6 +42,16 @@ impl Type3 {
         }
     }
 
+    /// The type with its article, for messages ("an Int32", "a Float64").
+    pub fn with_article(self) -> &'static str {
+        match self {
+            Type3::Float64 => "a Float64",
+            Type3::Int32 => "an Int32",
+            Type3::Enumeration => "an Enumeration",
+            Type3::Boolean => "a Boolean",
+        }
+    }
+
     /// The getter that reads a variable of this type.
     pub fn getter(self) -> &'static str {
         match self {
@@ -70,7 +80,7 @@ pub fn check_types(vrs: &[u32], want: Option<Type3>, call: &str) -> Result<(), F
         let (name, have) = variable_of(vr).ok_or_else(|| error_with(|| format!("unknown value reference {vr}")))?;
         if Some(have) != want {
             return Err(error_with(|| {
-                format!("value reference {vr} ({name}) is a {} variable: {call} cannot access it (use {})", have.name(), have.getter().replace("Get", "Get/Set"))
+                format!("value reference {vr} ({name}) is {} variable: {call} cannot access it (use {})", have.with_article(), have.getter().replace("Get", "Get/Set"))
             }));
         }
     }
