@@ -73,8 +73,8 @@ impl Drop for Fmu3 {
 }
 
 /// `time` reads the instance's time and the `eventIndicator.*` variables read what
-/// fmi3GetEventIndicators gives, in model exchange; in co-simulation the indicators are
-/// refused by name.
+/// fmi3GetEventIndicators gives, in model exchange; in co-simulation they read those of the
+/// station's current state (checked below).
 #[test]
 fn time_and_the_event_indicators_read_as_variables() {
     let f = Fmu3::new(true);
@@ -95,13 +95,58 @@ fn time_and_the_event_indicators_read_as_variables() {
     assert_eq!(&v[1..9], &z[..]);
     assert_eq!(v[9], tracked_station::physics::Params::default().hull_mass, "a table variable beside them");
     assert!(z.iter().all(|x| x.is_finite()) && z[0] > 0.0, "resting on the ground: the contact is engaged {z:?}");
-    // co-simulation: time reads, the indicators are model exchange's
+    // co-simulation: time reads, and at the start the indicators are model exchange's
     let g = Fmu3::new(false);
     g.init();
     let (s, v) = g.reals(&[TIME_VR]);
     assert_eq!((s, v[0]), (OK, 0.0));
-    assert_eq!(g.reals(&[INDICATOR_VR]).0, ERROR);
-    assert!(g.last().contains("eventIndicator.contact") && g.last().contains("model exchange"), "{}", g.last());
+    let m = Fmu3::new(true);
+    m.init();
+    let mut z0 = [0.0; 8];
+    assert_eq!(unsafe { fmi3GetEventIndicators(m.c, z0.as_mut_ptr(), 8) }, OK);
+    let (s, zc) = g.reals(&(0..8).map(|k| INDICATOR_VR + k).collect::<Vec<_>>());
+    assert_eq!(s, OK, "{}", g.last());
+    assert_eq!(zc.iter().map(|x| x.to_bits()).collect::<Vec<_>>(), z0.map(f64::to_bits).to_vec());
+}
+
+/// An importer that reads every declared variable once after initialisation (as the
+/// Reference-FMUs' simulator does) reads every Float64 of the FMI 3.0 description in
+/// co-simulation with fmi3OK, and keeps doing so while stepping through a drop test, in the
+/// air and on the ground. The indicators are those of the branches the state is on, so none
+/// is crossed: every one is ≥ 0 (docs/model.md §10).
+#[test]
+fn every_declared_float64_reads_in_co_simulation() {
+    let md = tracked_station::fmi::fmi3::model_description::model_description();
+    let vrs: Vec<u32> = md
+        .lines()
+        .filter(|l| l.trim_start().starts_with("<Float64 "))
+        .map(|l| l.split("valueReference=\"").nth(1).and_then(|r| r.split('"').next()).and_then(|r| r.parse().ok()).expect("a value reference"))
+        .collect();
+    assert!(vrs.len() > 100 && vrs.contains(&INDICATOR_VR) && vrs.contains(&TIME_VR), "{} Float64 variables", vrs.len());
+    let f = Fmu3::new(false);
+    let (mut a, mut b, mut c, mut last) = (0, 0, 0, 0.0);
+    // the drop test: the station starts 5 cm up, the wheel in the air, and lands
+    let offset = vr("init.hullOffset");
+    assert_eq!(unsafe { fmi3SetFloat64(f.c, &offset, 1, &0.05, 1) }, OK);
+    f.init();
+    let contact = vr("track.inContact");
+    let (mut airborne, mut grounded) = (0, 0);
+    for k in 0..1500 {
+        let (s, v) = f.reals(&vrs);
+        assert_eq!(s, OK, "at step {k}: {}", f.last());
+        assert!(v.iter().all(|x| x.is_finite()));
+        let mut on = [0u8];
+        assert_eq!(unsafe { fmi3GetBoolean(f.c, &contact, 1, on.as_mut_ptr(), 1) }, OK);
+        let (_, z) = f.reals(&(0..8).map(|k| INDICATOR_VR + k).collect::<Vec<_>>());
+        assert!(z.iter().all(|&z| z >= 0.0), "at step {k}: {z:?}");
+        if on[0] == 1 {
+            grounded += 1;
+        } else {
+            airborne += 1;
+        }
+        assert_eq!(unsafe { fmi3DoStep(f.c, k as f64 * 1e-3, 1e-3, 0, &mut a, &mut b, &mut c, &mut last) }, OK, "{}", f.last());
+    }
+    assert!(airborne > 0 && grounded > 0, "the run never left the ground ({airborne} steps off, {grounded} on)");
 }
 
 /// fmi3GetBoolean reads through FMI 2.0's integers a block of 32 at a time: a read of 70

@@ -751,6 +751,17 @@ impl Instance {
         view.indicators(c.t, &c.x, &c.branches, out).map_err(|e| breakdown(e, c.t))
     }
 
+    /// The event indicators of the co-simulation station's current state, on the branches
+    /// that state is on (FMI 3.0 declares the indicators as variables).
+    pub fn station_indicators(&mut self, z: &mut [f64; NZ]) -> Result<(), Failure> {
+        let inputs = self.core.inputs;
+        let st = self.station()?;
+        let view = Continuous { config: &st.config, inputs: &inputs, random: st.random.as_deref(), start_time: st.start_time };
+        let (x, t) = (Continuous::states_of(st), st.time());
+        let b = view.branches_at(t, &x).map_err(|e| breakdown(e, t))?;
+        view.indicators(t, &x, &b, z).map_err(|e| breakdown(e, t))
+    }
+
     pub fn get_continuous_states(&mut self, x: &mut [f64]) -> Result<(), Failure> {
         Self::check_nx(x.len(), NX, "nx")?;
         if let Some(c) = &self.core.continuous {

@@ -11,7 +11,7 @@ use super::instance::{error_with, Failure, Instance};
 use super::state_machine::Interface;
 use super::variables::{by_vr, BaseType, Kind, Variable};
 use crate::physics::continuous::NZ;
-use model_description::{Extra, INDICATOR_NAMES};
+use model_description::Extra;
 
 /// The FMI 3.0 type of a variable of the table.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -110,11 +110,14 @@ pub fn get_float64(inst: &mut Instance, vrs: &[u32], values: &mut [f64]) -> Resu
             }
             Some(Extra::Time) => inst.now(),
             Some(Extra::Indicator(k)) => {
-                if inst.interface() != Interface::ModelExchange {
-                    return Err(error_with(|| format!("{} is model exchange's: a co-simulation instance has no event indicators", INDICATOR_NAMES[k])));
-                }
+                // a declared variable is readable in every interface: in co-simulation, the
+                // indicators of the station's current state
                 let mut z = [0.0; NZ];
-                inst.get_event_indicators(&mut z)?;
+                if inst.interface() == Interface::ModelExchange {
+                    inst.get_event_indicators(&mut z)?;
+                } else {
+                    inst.station_indicators(&mut z)?;
+                }
                 z[k]
             }
         };
