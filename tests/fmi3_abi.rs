@@ -392,3 +392,40 @@ fn fmi3_messages_name_types_and_arguments_in_good_english() {
     assert_eq!(unsafe { fmi3FreeFMUState(h.c, std::ptr::null_mut()) }, ERROR);
     assert!(h.last().contains("FMU-state pointer is NULL") && !h.last().contains("FMUstate"), "{}", h.last());
 }
+
+/// FMI 3.0's event-mode functions are common to both interfaces: on a co-simulation
+/// instance, which has no event mode here (hasEventMode = false), they are refused as not
+/// offered, naming that attribute; fmi3EvaluateDiscreteStates is refused in model exchange
+/// too (providesEvaluateDiscreteStates = false). fmi3EnterEventMode and
+/// fmi3UpdateDiscreteStates still work in model exchange.
+#[test]
+fn event_mode_functions_are_refused_for_what_they_are() {
+    let (mut a, mut b, mut c, mut d, mut e, mut t) = (0, 0, 0, 0, 0, 0.0);
+    type Call = fn(&Fmu3, &mut [u8; 5], &mut f64) -> i32;
+    let calls: [(&str, Call); 3] = [
+        ("fmi3EnterEventMode", |f, _, _| unsafe { fmi3EnterEventMode(f.c) }),
+        ("fmi3UpdateDiscreteStates", |f, o, t| {
+            let [a, b, c, d, e] = o;
+            unsafe { fmi3UpdateDiscreteStates(f.c, a, b, c, d, e, t) }
+        }),
+        ("fmi3EvaluateDiscreteStates", |f, _, _| unsafe { fmi3EvaluateDiscreteStates(f.c) }),
+    ];
+    for (name, call) in calls {
+        let f = Fmu3::new(false);
+        f.init();
+        let mut out = [0u8; 5];
+        assert_eq!(call(&f, &mut out, &mut t), ERROR, "{name}");
+        assert!(f.last().contains("not offered") && f.last().contains("hasEventMode = false"), "{name}: {}", f.last());
+        // the instance lives on: a refused feature is no illegal call
+        let (mut x, mut y, mut z, mut last) = (0, 0, 0, 0.0);
+        assert_eq!(unsafe { fmi3DoStep(f.c, 0.0, 1e-3, 0, &mut x, &mut y, &mut z, &mut last) }, ERROR, "{name}: after fmi3Error only a reset");
+    }
+    let m = Fmu3::new(true);
+    m.init();
+    assert_eq!(unsafe { fmi3EvaluateDiscreteStates(m.c) }, ERROR);
+    assert!(m.last().contains("providesEvaluateDiscreteStates = false"), "{}", m.last());
+    let m = Fmu3::new(true);
+    m.init();
+    assert_eq!(unsafe { fmi3EnterEventMode(m.c) }, OK, "{}", m.last());
+    assert_eq!(unsafe { fmi3UpdateDiscreteStates(m.c, &mut a, &mut b, &mut c, &mut d, &mut e, &mut t) }, OK, "{}", m.last());
+}

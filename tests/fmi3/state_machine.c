@@ -11,8 +11,10 @@
  *
  * States: I instantiated, N initialization mode, S step mode, D step discarded (fmi3DoStep
  * returned fmi3Discard), T terminated, E error. "*" marks a function of a feature this FMU
- * does not offer: fmi3Error with "not offered" in every state. "-" marks a model-exchange
- * function: refused on a co-simulation instance in every state, with a message. */
+ * does not offer: fmi3Error with "not offered" in every state (the event-mode functions,
+ * common to both interfaces in FMI 3.0, among them: co-simulation has no event mode here,
+ * hasEventMode = false). "-" marks a model-exchange function: refused on a co-simulation
+ * instance in every state, with a message. */
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -209,7 +211,7 @@ static const struct { const char *name; const char *allowed; Call call; } CALLS[
     {"fmi3SetDebugLogging", "INSDTE", c_SetDebugLogging},
     {"fmi3EnterInitializationMode", "I", c_EnterInitializationMode},
     {"fmi3ExitInitializationMode", "N", c_ExitInitializationMode},
-    {"fmi3EnterEventMode", "-", c_EnterEventMode},
+    {"fmi3EnterEventMode", "*", c_EnterEventMode},
     {"fmi3Terminate", "SD", c_Terminate},
     {"fmi3Reset", "INSDTE", c_Reset},
     {"fmi3GetFloat32", GET, c_GetFloat32},
@@ -260,8 +262,8 @@ static const struct { const char *name; const char *allowed; Call call; } CALLS[
     {"fmi3SetIntervalFraction", "*", c_SetIntervalFraction},
     {"fmi3SetShiftDecimal", "*", c_SetShiftDecimal},
     {"fmi3SetShiftFraction", "*", c_SetShiftFraction},
-    {"fmi3EvaluateDiscreteStates", "-", c_EvaluateDiscreteStates},
-    {"fmi3UpdateDiscreteStates", "-", c_UpdateDiscreteStates},
+    {"fmi3EvaluateDiscreteStates", "*", c_EvaluateDiscreteStates},
+    {"fmi3UpdateDiscreteStates", "*", c_UpdateDiscreteStates},
     {"fmi3EnterContinuousTimeMode", "-", c_EnterContinuousTimeMode},
     {"fmi3CompletedIntegratorStep", "-", c_CompletedIntegratorStep},
     {"fmi3SetTime", "-", c_SetTime},

@@ -277,8 +277,21 @@ pub unsafe extern "C" fn fmi3ExitInitializationMode(c: fmi3Instance) -> fmi3Stat
 /// `c` must be NULL or a live instance.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3EnterEventMode(c: fmi3Instance) -> fmi3Status {
-    // SAFETY: forwarded contract. (A model-exchange function here: no event mode in CS.)
-    unsafe { call(c, Function::EnterEventMode, |inst| ok(inst.enter_event_mode())) }
+    // SAFETY: forwarded contract.
+    unsafe { no_event_mode_in_co_simulation(c, "fmi3EnterEventMode").unwrap_or_else(|| call(c, Function::EnterEventMode, |inst| ok(inst.enter_event_mode()))) }
+}
+
+/// FMI 3.0's event-mode functions are common to both interfaces; a co-simulation instance
+/// here has no event mode (hasEventMode = false): they are refused as not offered, where the
+/// state machine would call them a model-exchange function. None for any other instance.
+///
+/// # Safety
+/// `c` must be NULL or a live instance.
+unsafe fn no_event_mode_in_co_simulation(c: fmi3Instance, name: &'static str) -> Option<fmi3Status> {
+    // SAFETY: forwarded contract.
+    let inst = unsafe { crate::fmi::fmi2::ffi::instance(c) }?;
+    (inst.interface() == Interface::CoSimulation)
+        .then(|| unsafe { not_offered(c, name, "co-simulation's event mode (hasEventMode = false): the station handles its contact and stops inside each step") })
 }
 
 /// # Safety
@@ -710,6 +723,9 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
     nextEventTime: *mut fmi3Float64,
 ) -> fmi3Status {
     // SAFETY: forwarded contract.
+    if let Some(refused) = unsafe { no_event_mode_in_co_simulation(c, "fmi3UpdateDiscreteStates") } {
+        return refused;
+    }
     unsafe {
         call(c, Function::NewDiscreteStates, |inst| {
             out_pointers(&[
@@ -732,14 +748,23 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
     }
 }
 
-/// No discrete states depend on inputs between events here: nothing to evaluate.
+/// Not offered (providesEvaluateDiscreteStates = false): the station has no discrete
+/// states that inputs change between events.
 ///
 /// # Safety
 /// `c` must be NULL or a live instance.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(c: fmi3Instance) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call(c, Function::EvaluateDiscreteStates, |_| Ok(Status::Ok)) }
+    unsafe {
+        no_event_mode_in_co_simulation(c, "fmi3EvaluateDiscreteStates").unwrap_or_else(|| {
+            not_offered(
+                c,
+                "fmi3EvaluateDiscreteStates",
+                "the evaluation of discrete states (providesEvaluateDiscreteStates = false): the station has no discrete states that inputs change between events",
+            )
+        })
+    }
 }
 
 /// # Safety
