@@ -296,3 +296,86 @@ fn model_exchange_by_euler_agrees_with_co_simulation() {
         assert!(events.iter().any(|e| e.contains("damper")), "model {model}: the damper's direction changed: {events:?}");
     }
 }
+
+/// The continuous states now.
+fn states(f: &Fmu) -> [f64; NX] {
+    let mut x = [0.0; NX];
+    assert_eq!(unsafe { fmi2GetContinuousStates(f.c, x.as_mut_ptr(), NX) }, OK);
+    x
+}
+
+/// Derivatives and indicators: each call's status, and whether its values are all finite.
+fn evaluate(f: &Fmu) -> [(i32, bool); 2] {
+    let (mut dx, mut z) = ([0.0; NX], [0.0; NZ]);
+    let sd = unsafe { fmi2GetDerivatives(f.c, dx.as_mut_ptr(), NX) };
+    let sz = unsafe { fmi2GetEventIndicators(f.c, z.as_mut_ptr(), NZ) };
+    [(sd, dx.iter().all(|v| v.is_finite())), (sz, z.iter().all(|v| v.is_finite()))]
+}
+
+/// A non-finite input is refused in model exchange as co-simulation refuses it, naming it:
+/// every input, with the road as an input and the hull driven (11 pairs of input and call).
+#[test]
+fn non_finite_inputs_are_refused_by_name() {
+    let cases: [(&str, &[(&str, i32)]); 5] = [
+        ("road.zIn", &[("road.profile", 0)]),
+        ("road.dzIn", &[("road.profile", 0)]),
+        ("hull.zIn", &[("coupling", 2)]),
+        ("hull.vIn", &[("coupling", 2)]),
+        ("hull.aIn", &[("coupling", 2)]),
+    ];
+    for (input, ints) in cases {
+        for bad in [f64::NAN, f64::INFINITY] {
+            let f = Fmu::started_me(&[], ints);
+            assert_eq!(f.set_real(input, bad), OK, "set {input}");
+            let mut dx = [0.0; NX];
+            assert_eq!(unsafe { fmi2GetDerivatives(f.c, dx.as_mut_ptr(), NX) }, ERROR, "{input} = {bad}");
+            assert!(f.last_message().contains(input), "{}", f.last_message());
+        }
+        let f = Fmu::started_me(&[], ints);
+        assert_eq!(f.set_real(input, f64::NAN), OK);
+        let mut z = [0.0; NZ];
+        assert_eq!(unsafe { fmi2GetEventIndicators(f.c, z.as_mut_ptr(), NZ) }, ERROR, "{input}");
+        assert!(f.last_message().contains(input), "{}", f.last_message());
+    }
+}
+
+/// At finite states and times the importer chooses, no derivative, indicator or output is
+/// non-finite with fmi2OK: outside the model's domain the answer is fmi2Discard, and the
+/// instance goes on (a state it can evaluate is then OK again). Cases: an arm spinning at
+/// 1e200 rad/s, a hull 1e308 m up, time 1.7e308 s on the sine road, and a solver's trial
+/// state with no gas left (arm angle −1 rad).
+#[test]
+fn non_finite_values_at_finite_states_are_discards() {
+    let state = |name: &str| tracked_station::physics::continuous::STATES.iter().position(|s| s.name == name).expect("a state");
+    for (name, value) in [("state.arm.angularVelocity", 1e200), ("state.hull.z", 1e308), ("state.arm.angle", -1.0)] {
+        let f = Fmu::started_me(&[], &[]);
+        let good = states(&f);
+        let mut x = good;
+        x[state(name)] = value;
+        assert_eq!(unsafe { fmi2SetContinuousStates(f.c, x.as_ptr(), NX) }, OK);
+        for (s, finite) in evaluate(&f) {
+            assert!(s == OK && finite || s == DISCARD, "{name} = {value:e}: status {s} with finite values {finite}");
+        }
+        for output in ["energy.mechanical", "hsu.wheelRate", "hull.a", "track.force"] {
+            let (r, mut v) = (vr(output), 0.0);
+            let s = unsafe { fmi2GetReal(f.c, &r, 1, &mut v) };
+            assert!(s == OK && v.is_finite() || s == DISCARD, "{name} = {value:e}: {output} = {v} with status {s}");
+        }
+        assert_eq!(unsafe { fmi2SetContinuousStates(f.c, good.as_ptr(), NX) }, OK);
+        assert_eq!(evaluate(&f), [(OK, true); 2], "{name}: the instance goes on");
+        assert!(f.real("energy.mechanical").is_finite());
+    }
+    // the trial state without gas: a Discard, not an error that ends the instance
+    let f = Fmu::started_me(&[], &[]);
+    let mut x = states(&f);
+    x[state("state.arm.angle")] = -1.0;
+    assert_eq!(unsafe { fmi2SetContinuousStates(f.c, x.as_ptr(), NX) }, OK);
+    let (r, mut v) = (vr("energy.mechanical"), 0.0);
+    assert_eq!(unsafe { fmi2GetReal(f.c, &r, 1, &mut v) }, DISCARD, "{}", f.last_message());
+    // far out in time on the sine road
+    let f = Fmu::started_me(&[], &[("road.profile", 1)]);
+    assert_eq!(unsafe { fmi2SetTime(f.c, 1.7e308) }, OK);
+    for (s, finite) in evaluate(&f) {
+        assert!(s == OK && finite || s == DISCARD, "t = 1.7e308: status {s} with finite values {finite}");
+    }
+}

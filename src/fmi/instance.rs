@@ -262,10 +262,38 @@ impl Instance {
     }
 
     fn outputs(&mut self, needs: Needs) -> Result<Outputs, Failure> {
+        if self.core.continuous.is_some() {
+            self.check_me_inputs()?;
+        }
         if let Some((view, c)) = self.model_exchange() {
             return Ok(view.outputs(c.t, &c.x, &c.branches, needs));
         }
         Ok(self.station()?.outputs_for(needs))
+    }
+
+    /// Model exchange evaluates the equations at the importer's inputs: one that is not a
+    /// finite number is refused, naming it, as co-simulation refuses it at fmi2DoStep.
+    fn check_me_inputs(&self) -> Result<(), Failure> {
+        let i = &self.core.inputs;
+        if i.all_finite() && i.road.derivative.is_none_or(f64::is_finite) {
+            return Ok(());
+        }
+        for v in inputs() {
+            if let Kind::RealInput { get, .. } = v.kind {
+                let x = get(i);
+                if !x.is_finite() {
+                    return Err(error_with(|| format!("input {} = {} is not a finite number: the model cannot be evaluated with it", v.name, G(x))));
+                }
+            }
+        }
+        Err(error_with(|| format!("the derivative of road.zIn = {} is not a finite number: the model cannot be evaluated with it", G(i.road.derivative.unwrap_or(f64::NAN)))))
+    }
+
+    /// A value that is not finite at the importer's state or time: fmi2Discard (its
+    /// integrator reduces the step), and the instance goes on.
+    #[cold]
+    fn outside_domain(&self, what: &str, x: f64) -> Failure {
+        Failure::new(Status::Discard, format!("at t = {} s {what} is {}: the state is outside what the model can evaluate; reduce the step", G(self.now()), G(x)))
     }
 
     /// Model Exchange after initialisation: the equations and the continuous state.
@@ -280,6 +308,9 @@ impl Instance {
     /// those of the co-simulation station (and of the station in Initialization Mode).
     fn states_and_derivatives(&mut self) -> Result<([f64; NX], [f64; NX]), Failure> {
         let mut dx = [0.0; NX];
+        if self.core.continuous.is_some() {
+            self.check_me_inputs()?;
+        }
         if let Some((view, c)) = self.model_exchange() {
             view.derivatives(c.t, &c.x, &c.branches, &mut dx).map_err(|e| breakdown(e, c.t))?;
             return Ok((c.x, dx));
@@ -342,6 +373,10 @@ impl Instance {
                 _ => unreachable!("type checked"),
             };
             if !values[k].is_finite() {
+                if self.core.continuous.is_some() {
+                    // model exchange: a trial state of the importer's integrator
+                    return Err(self.outside_domain(v.name, values[k]));
+                }
                 // never reached by a state that `Station::valid_now` accepts; kept so that no
                 // non-finite value can ever be returned with fmi2OK
                 let (name, x, t) = (v.name, values[k], self.now());
@@ -672,6 +707,7 @@ impl Instance {
     /// fmi2NewDiscreteStates: move every switch whose indicator crossed to its other branch
     /// (one pass settles them: `Continuous::update`), and report the next road feature.
     pub fn new_discrete_states(&mut self) -> Result<EventInfo, Failure> {
+        self.check_me_inputs()?;
         let (view, c) = self.model_exchange().ok_or_else(|| error(format!("the instance is not initialised ({})", self.fname(Function::ExitInitializationMode))))?;
         let (t, x) = (c.t, c.x);
         let mut branches = c.branches;
@@ -731,17 +767,29 @@ impl Instance {
     #[inline]
     pub fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<(), Failure> {
         Self::check_nx(dx.len(), NX, "nx")?;
+        self.check_me_inputs()?;
         let (view, c) = self.model_exchange().ok_or_else(|| error(format!("the instance is not initialised ({})", self.fname(Function::ExitInitializationMode))))?;
         let out: &mut [f64; NX] = dx.try_into().expect("length checked");
-        view.derivatives(c.t, &c.x, &c.branches, out).map_err(|e| breakdown(e, c.t))
+        view.derivatives(c.t, &c.x, &c.branches, out).map_err(|e| breakdown(e, c.t))?;
+        match out.iter().position(|d| !d.is_finite()) {
+            None => Ok(()),
+            Some(k) => Err(self.outside_domain(&format!("der({})", crate::physics::continuous::STATES[k].name), out[k])),
+        }
     }
 
     #[inline]
     pub fn get_event_indicators(&mut self, z: &mut [f64]) -> Result<(), Failure> {
         Self::check_nx(z.len(), NZ, "ni")?;
         let out: &mut [f64; NZ] = z.try_into().expect("length checked");
+        if self.core.continuous.is_some() {
+            self.check_me_inputs()?;
+        }
         if let Some((view, c)) = self.model_exchange() {
-            return view.indicators(c.t, &c.x, &c.branches, out).map_err(|e| breakdown(e, c.t));
+            view.indicators(c.t, &c.x, &c.branches, out).map_err(|e| breakdown(e, c.t))?;
+            return match out.iter().position(|z| !z.is_finite()) {
+                None => Ok(()),
+                Some(k) => Err(self.outside_domain(&format!("event indicator {k}"), out[k])),
+            };
         }
         // Initialization Mode: those of the initial state on its own branches
         let inputs = self.core.inputs;
