@@ -379,3 +379,22 @@ fn non_finite_values_at_finite_states_are_discards() {
         assert!(s == OK && finite || s == DISCARD, "t = 1.7e308: status {s} with finite values {finite}");
     }
 }
+
+/// A unit that has bottomed ends the simulation at the event update: terminateSimulation
+/// with fmi2Warning, logged in the warning category, and a text that gives the volume the gas
+/// has fallen to (here below zero: the arm at −1 rad, beyond what the unit can reach).
+#[test]
+fn a_bottomed_unit_ends_the_simulation_with_a_warning_that_says_so() {
+    let f = Fmu::started_me(&[], &[]);
+    let mut x = states(&f);
+    let k = tracked_station::physics::continuous::STATES.iter().position(|s| s.name == "state.arm.angle").expect("a state");
+    x[k] = -1.0;
+    assert_eq!(unsafe { fmi2SetContinuousStates(f.c, x.as_ptr(), NX) }, OK);
+    assert_eq!(unsafe { fmi2EnterEventMode(f.c) }, OK);
+    let mut info = EventInfo::default();
+    assert_eq!(unsafe { fmi2NewDiscreteStates(f.c, &mut info.0) }, WARNING, "{:?}", f.messages());
+    assert_eq!(info.0.terminateSimulation, 1);
+    let (status, category, text) = f.messages().last().cloned().expect("a message");
+    assert_eq!((status, category.as_str()), (WARNING, "logStatusWarning"), "{text}");
+    assert!(text.contains("has fallen to -") && text.contains("below 1/1000 of its charge") && text.contains("terminateSimulation"), "{text}");
+}

@@ -706,7 +706,8 @@ impl Instance {
 
     /// fmi2NewDiscreteStates: move every switch whose indicator crossed to its other branch
     /// (one pass settles them: `Continuous::update`), and report the next road feature.
-    pub fn new_discrete_states(&mut self) -> Result<EventInfo, Failure> {
+    /// fmi2Warning with terminateSimulation when the unit has bottomed, else fmi2OK.
+    pub fn new_discrete_states(&mut self) -> Result<(EventInfo, Status), Failure> {
         self.check_me_inputs()?;
         let (view, c) = self.model_exchange().ok_or_else(|| error(format!("the instance is not initialised ({})", self.fname(Function::ExitInitializationMode))))?;
         let (t, x) = (c.t, c.x);
@@ -725,17 +726,24 @@ impl Instance {
         }
         let terminate = view_exhausted;
         if let Some(volume) = terminate {
+            // the simulation ends here: fmi2Warning, logged as one, with the volume reached
+            let charge = self.core.station.as_ref().map_or(f64::NAN, |st| st.config.params.charge_volume);
             self.log(
-                Status::Error,
+                Status::Warning,
                 &format!(
-                    "{}: at t = {} s the gas volume is down to {} m³, 1/1000 of its charge: the unit has bottomed and the simulation ends",
+                    "{}: at t = {} s the gas volume has fallen to {} m³, below 1/1000 of its charge ({} m³): the unit has bottomed and the simulation ends (terminateSimulation)",
                     self.fname(Function::NewDiscreteStates),
                     G(t),
-                    G(volume)
+                    G(volume),
+                    G(charge * 1e-3)
                 ),
             );
         }
-        Ok(EventInfo { new_discrete_states_needed: false, terminate_simulation: terminate.is_some(), nominals_changed: false, values_changed: false, next_event_time: next })
+        let status = if terminate.is_some() { Status::Warning } else { Status::Ok };
+        Ok((
+            EventInfo { new_discrete_states_needed: false, terminate_simulation: terminate.is_some(), nominals_changed: false, values_changed: false, next_event_time: next },
+            status,
+        ))
     }
 
     pub fn set_time(&mut self, t: f64) -> Result<(), Failure> {

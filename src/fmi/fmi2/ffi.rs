@@ -639,7 +639,7 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, eventInfo: *mut
             if eventInfo.is_null() {
                 return Err(null_argument("eventInfo"));
             }
-            let e = inst.new_discrete_states()?;
+            let (e, status) = inst.new_discrete_states()?;
             *eventInfo = fmi2EventInfo {
                 newDiscreteStatesNeeded: e.new_discrete_states_needed as fmi2Boolean,
                 terminateSimulation: e.terminate_simulation as fmi2Boolean,
@@ -648,7 +648,7 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, eventInfo: *mut
                 nextEventTimeDefined: e.next_event_time.is_some() as fmi2Boolean,
                 nextEventTime: e.next_event_time.unwrap_or(0.0),
             };
-            Ok(Status::Ok)
+            Ok(status)
         })
     }
 }

@@ -736,14 +736,14 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
                 (nextEventTimeDefined as *const c_void, "nextEventTimeDefined"),
                 (nextEventTime as *const c_void, "nextEventTime"),
             ])?;
-            let e = inst.new_discrete_states()?;
+            let (e, status) = inst.new_discrete_states()?;
             *discreteStatesNeedUpdate = e.new_discrete_states_needed as fmi3Boolean;
             *terminateSimulation = e.terminate_simulation as fmi3Boolean;
             *nominalsOfContinuousStatesChanged = e.nominals_changed as fmi3Boolean;
             *valuesOfContinuousStatesChanged = e.values_changed as fmi3Boolean;
             *nextEventTimeDefined = e.next_event_time.is_some() as fmi3Boolean;
             *nextEventTime = e.next_event_time.unwrap_or(0.0);
-            Ok(Status::Ok)
+            Ok(status)
         })
     }
 }
