@@ -83,6 +83,11 @@ pub struct RandomRoad {
     periods: Box<[(f64, f64); PERIODS]>,
 }
 
+/// The distance (2^62 nodes, m) beyond which the profile repeats (`RandomRoad::at`), and the
+/// repeat (2^32 periods of the node table, m).
+const FAR_METRES: f64 = (1u64 << 62) as f64 * SPACING;
+const FAR_REPEAT: f64 = PERIOD_NODES as f64 * (1u64 << 32) as f64 * SPACING;
+
 /// Periods whose carrier phase is tabulated (≈ 101 km of road); beyond, one sin_cos per node.
 const PERIODS: usize = 1024;
 
@@ -209,7 +214,10 @@ impl RandomRoad {
     /// z_r(s) and dz_r/ds (s ≥ 0).
     #[inline]
     pub fn at(&self, s: f64) -> (f64, f64) {
-        let x = s / SPACING;
+        // beyond 2^62 nodes (1.1·10¹⁷ m) a node's index would not fit: out there the profile
+        // repeats every FAR_REPEAT metres (the remainder of a double is exact), so the road
+        // stays a road at every finite position
+        let x = if s < FAR_METRES { s } else { s.rem_euclid(FAR_REPEAT) } / SPACING;
         // floor by truncation where x ≥ 0 (a conversion instead of a libm call on baseline x86-64)
         let j = if x >= 0.0 { (x as i64) as f64 } else { x.floor() };
         let p = self.node(j as i64);
@@ -317,6 +325,26 @@ mod tests {
             }
             assert!(worst < 1e-6, "class {class}: table error {worst} m");
             assert!(worst_rate < 1e-4, "class {class}: slope error {worst_rate}");
+        }
+    }
+
+    /// The road stays bounded at every finite position: far beyond any vehicle's travel (up to
+    /// 10³⁰⁸ m) the height and the slope stay within the harmonics' sums Σ a_i and Σ a_i·k_i
+    /// (the interpolant's overshoot allowed 1 %). Before, the node index saturated past 2^63
+    /// and the interpolation ran away (4·10⁹⁴ m at 1e17 s of simulated time).
+    #[test]
+    fn the_road_is_bounded_at_every_finite_position() {
+        let road = RandomRoad::new(8, 11);
+        let height: f64 = road.amplitude.iter().sum();
+        let slope: f64 = road.amplitude.iter().zip(&road.wavenumber).map(|(a, k)| a * k).sum();
+        let mut state = 99u64;
+        for k in 0..2000 {
+            let u = (splitmix64(&mut state) >> 11) as f64 / (1u64 << 53) as f64;
+            let s = 10f64.powf(10.0 + 298.0 * u) * (1.0 + k as f64 * 1e-6);
+            for s in [s, 2.4e17, 1.7e17 + 0.5, f64::MAX] {
+                let (z, dz) = road.at(s);
+                assert!(z.abs() <= 1.01 * height && dz.abs() <= 1.01 * slope, "s = {s:e}: z = {z}, dz = {dz} (bounds {height}, {slope})");
+            }
         }
     }
 
