@@ -398,3 +398,35 @@ fn a_bottomed_unit_ends_the_simulation_with_a_warning_that_says_so() {
     assert_eq!((status, category.as_str()), (WARNING, "logStatusWarning"), "{text}");
     assert!(text.contains("has fallen to -") && text.contains("below 1/1000 of its charge") && text.contains("terminateSimulation"), "{text}");
 }
+
+/// Model exchange integrates with the importer's solver, so the co-simulation integrator's
+/// settings are neither used nor refused there: a fixed step below the floor (1e-9 s) or
+/// beyond RK4's stability limit (0.1 s) starts in model exchange, is refused in
+/// co-simulation, and an FMU state of such a model-exchange instance round-trips.
+#[test]
+fn co_simulation_integrator_settings_are_not_refused_in_model_exchange() {
+    for step in [1e-9, 0.1] {
+        let f = Fmu::started_me(&[("solver.fixedStep", step)], &[("solver.method", 2)]);
+        assert_eq!(evaluate(&f), [(OK, true); 2], "solver.fixedStep = {step}");
+        let mut s: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(unsafe { fmi2GetFMUstate(f.c, &mut s) }, OK);
+        let mut size = 0;
+        assert_eq!(unsafe { fmi2SerializedFMUstateSize(f.c, s, &mut size) }, OK);
+        let mut bytes = vec![0 as fmi2Byte; size];
+        assert_eq!(unsafe { fmi2SerializeFMUstate(f.c, s, bytes.as_mut_ptr(), size) }, OK);
+        let mut back: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(unsafe { fmi2DeSerializeFMUstate(f.c, bytes.as_ptr(), size, &mut back) }, OK, "{}", f.last_message());
+        assert_eq!(unsafe { fmi2SetFMUstate(f.c, back) }, OK, "{}", f.last_message());
+        unsafe {
+            fmi2FreeFMUstate(f.c, &mut s);
+            fmi2FreeFMUstate(f.c, &mut back);
+        }
+        let cs = Fmu::new();
+        assert_eq!(cs.setup(None, 0.0, None), OK);
+        assert_eq!(cs.set_int("solver.method", 2), OK);
+        assert_eq!(cs.set_real("solver.fixedStep", step), OK);
+        assert_eq!(unsafe { fmi2EnterInitializationMode(cs.c) }, OK);
+        assert_eq!(unsafe { fmi2ExitInitializationMode(cs.c) }, ERROR, "co-simulation with solver.fixedStep = {step}");
+        assert!(cs.last_message().contains("solver.fixedStep"), "{}", cs.last_message());
+    }
+}

@@ -175,8 +175,9 @@ impl Instance {
 
     /// Build the station from the current parameters and inputs (validates, docs/model.md §13).
     fn build(&self) -> Result<Station, Failure> {
-        let station = Station::new(&self.core.params, self.core.inputs, self.core.start_time, self.core.tolerance).map_err(|e| error(e.to_string()))?;
-        if let Some(stop) = self.core.stop_time.filter(|_| self.core.params.solver_method == SolverMethod::FixedStep as i32) {
+        let params = super::snapshot::station_params(self.core.interface, &self.core.params);
+        let station = Station::new(&params, self.core.inputs, self.core.start_time, self.core.tolerance).map_err(|e| error(e.to_string()))?;
+        if let Some(stop) = self.core.stop_time.filter(|_| params.solver_method == SolverMethod::FixedStep as i32) {
             if let Some(e) = fixed_step_resolution(self.core.params.solver_fixed_step, stop.abs().max(self.core.start_time.abs())) {
                 return Err(error(e.to_string()));
             }

@@ -26,6 +26,17 @@ pub struct Snapshot {
     pub last_successful_time: f64,
 }
 
+/// The parameters a station is built from: the instance's, but in model exchange, where the
+/// importer's solver integrates, with the adaptive solver's settings, so that the
+/// co-simulation integrator's (RK4's stability limit and step floor) are neither used nor
+/// refused.
+pub fn station_params(interface: Interface, params: &Params) -> Params {
+    match interface {
+        Interface::ModelExchange => Params { solver_method: crate::physics::SolverMethod::Adaptive as i32, ..*params },
+        Interface::CoSimulation => *params,
+    }
+}
+
 impl Snapshot {
     /// A restored state must be one this FMU could have saved: finite, its times in order,
     /// its station built from its own parameters (`Station::check_consistent`). The
@@ -63,7 +74,7 @@ impl Snapshot {
             return Err("its tolerance lies outside the accepted range".into());
         }
         if let Some(st) = &self.station {
-            if st.config.params != self.params {
+            if st.config.params != station_params(self.interface, &self.params) {
                 return Err("its station was built from other parameters than the state holds".into());
             }
             st.check_consistent(self.tolerance)?;
