@@ -59,9 +59,11 @@ impl Fmu3 {
     }
 
     fn update(&self) -> (bool, Option<f64>) {
-        let (mut a, mut terminate, mut n, mut v, mut defined, mut next) = (1, 1, 1, 1, 0, 0.0);
-        assert_eq!(unsafe { fmi3UpdateDiscreteStates(self.c, &mut a, &mut terminate, &mut n, &mut v, &mut defined, &mut next) }, OK);
-        assert!(a == 0 && n == 0 && v == 0);
+        // valuesOfContinuousStatesChanged is set where the right-hand side is not smooth (the
+        // integrator restarts); it is not checked here
+        let (mut a, mut terminate, mut n, mut restart, mut defined, mut next) = (1, 1, 1, 2, 0, 0.0);
+        assert_eq!(unsafe { fmi3UpdateDiscreteStates(self.c, &mut a, &mut terminate, &mut n, &mut restart, &mut defined, &mut next) }, OK);
+        assert!(a == 0 && n == 0 && restart <= 1);
         (terminate != 0, (defined != 0).then_some(next))
     }
 }

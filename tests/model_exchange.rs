@@ -430,3 +430,157 @@ fn co_simulation_integrator_settings_are_not_refused_in_model_exchange() {
         assert!(cs.last_message().contains("solver.fixedStep"), "{}", cs.last_message());
     }
 }
+
+// ---- an importer that restarts its integrator only when told ------------------------------
+
+/// The right-hand side at (t, x): the FMU's derivatives.
+fn rhs(f: &Fmu, t: f64, x: &[f64; NX]) -> [f64; NX] {
+    let mut dx = [0.0; NX];
+    assert_eq!(unsafe { fmi2SetTime(f.c, t) }, OK);
+    assert_eq!(unsafe { fmi2SetContinuousStates(f.c, x.as_ptr(), NX) }, OK);
+    assert_eq!(unsafe { fmi2GetDerivatives(f.c, dx.as_mut_ptr(), NX) }, OK, "{}", f.last_message());
+    dx
+}
+
+fn indicators(f: &Fmu, t: f64, x: &[f64; NX]) -> [f64; NZ] {
+    let mut z = [0.0; NZ];
+    assert_eq!(unsafe { fmi2SetTime(f.c, t) }, OK);
+    assert_eq!(unsafe { fmi2SetContinuousStates(f.c, x.as_ptr(), NX) }, OK);
+    assert_eq!(unsafe { fmi2GetEventIndicators(f.c, z.as_mut_ptr(), NZ) }, OK);
+    z
+}
+
+/// The cubic Hermite interpolant of a step (the integrator's dense output).
+fn hermite(t0: f64, h: f64, y0: &[f64; NX], k0: &[f64; NX], y1: &[f64; NX], k1: &[f64; NX], t: f64) -> [f64; NX] {
+    let s = (t - t0) / h;
+    let (h00, h10, h01, h11) = (2.0 * s * s * s - 3.0 * s * s + 1.0, s * s * s - 2.0 * s * s + s, -2.0 * s * s * s + 3.0 * s * s, s * s * s - s * s);
+    std::array::from_fn(|i| h00 * y0[i] + h10 * h * k0[i] + h01 * y1[i] + h11 * h * k1[i])
+}
+
+/// An importer in the manner of CVODE in normal mode without a stop time: an adaptive,
+/// L-stable, linearly implicit integrator (the Rosenbrock method ROS2 with a finite-difference
+/// Jacobian; stiff like CVODE's BDF, so that from rest its step grows tenfold at a time) with
+/// no maximum step, that steps past the output points and interpolates, locates state events
+/// by bisection on its dense output and handles time events after stepping past them, and
+/// restarts (from the event, with a small step) only when the FMU reports
+/// valuesOfContinuousStatesChanged or nominalsOfContinuousStatesChanged; otherwise it goes on
+/// from the end of the step it took. Returns state.hull.z at every 1 ms point up to `t_end`.
+fn normal_mode(f: &Fmu, t_end: f64) -> Vec<f64> {
+    use nalgebra::{SMatrix, SVector};
+    let mut nominal = [0.0; NX];
+    assert_eq!(unsafe { fmi2GetNominalsOfContinuousStates(f.c, nominal.as_mut_ptr(), NX) }, OK);
+    let mut info = EventInfo::default();
+    let update = |info: &mut EventInfo, te: f64, xe: &[f64; NX]| {
+        assert_eq!(unsafe { fmi2SetTime(f.c, te) }, OK);
+        assert_eq!(unsafe { fmi2SetContinuousStates(f.c, xe.as_ptr(), NX) }, OK);
+        assert_eq!(unsafe { fmi2EnterEventMode(f.c) }, OK);
+        assert_eq!(unsafe { fmi2NewDiscreteStates(f.c, &mut info.0) }, OK, "{}", f.last_message());
+        assert_eq!(unsafe { fmi2EnterContinuousTimeMode(f.c) }, OK);
+        (info.0.nextEventTimeDefined != 0).then_some(info.0.nextEventTime).filter(|&n| n > te)
+    };
+    let (mut t, mut x) = (0.0, states(f));
+    let mut next_event = update(&mut info, t, &x);
+    let (mut h, rtol, gamma) = (1e-4, 1e-7, 1.0 + std::f64::consts::FRAC_1_SQRT_2);
+    let mut out = vec![x[0]];
+    let mut f0 = rhs(f, t, &x);
+    let mut z = indicators(f, t, &x);
+    while t < t_end {
+        // the Jacobian at (t, x), by forward differences
+        let mut jac = SMatrix::<f64, NX, NX>::zeros();
+        for j in 0..NX {
+            let d = 1e-7 * x[j].abs().max(nominal[j]);
+            let mut xp = x;
+            xp[j] += d;
+            let fp = rhs(f, t, &xp);
+            for i in 0..NX {
+                jac[(i, j)] = (fp[i] - f0[i]) / d;
+            }
+        }
+        let y = loop {
+            let lu = (SMatrix::<f64, NX, NX>::identity() - jac * (gamma * h)).lu();
+            let k1 = lu.solve(&SVector::<f64, NX>::from(f0)).expect("regular");
+            let y_mid: [f64; NX] = std::array::from_fn(|i| x[i] + h * k1[i]);
+            let k2 = lu.solve(&(SVector::<f64, NX>::from(rhs(f, t + h, &y_mid)) - 2.0 * k1)).expect("regular");
+            let y: [f64; NX] = std::array::from_fn(|i| x[i] + 1.5 * h * k1[i] + 0.5 * h * k2[i]);
+            let err = (0..NX).map(|i| (0.5 * h * (k1[i] + k2[i])).abs() / (rtol * nominal[i] + rtol * x[i].abs().max(y[i].abs()))).fold(0.0, f64::max);
+            let factor = (0.9 / err.sqrt()).clamp(0.2, 10.0);
+            if err <= 1.0 {
+                break (y, factor);
+            }
+            h *= factor;
+        };
+        let (y, factor) = y;
+        let t1 = t + h;
+        let f1 = rhs(f, t1, &y);
+        // the first event in the step: a crossed indicator (bisection) or a time event
+        let z1 = indicators(f, t1, &y);
+        let mut event = next_event.filter(|&te| te <= t1).map(|te: f64| te.max(t));
+        if z.iter().zip(&z1).any(|(a, b)| *a > 0.0 && *b <= 0.0) {
+            let (mut lo, mut hi) = (t, t1);
+            for _ in 0..60 {
+                let mid = 0.5 * (lo + hi);
+                let zm = indicators(f, mid, &hermite(t, h, &x, &f0, &y, &f1, mid));
+                if z.iter().zip(&zm).any(|(a, b)| *a > 0.0 && *b <= 0.0) {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
+            }
+            event = Some(event.map_or(hi, |te| te.min(hi)));
+        }
+        let stop = event.unwrap_or(t1);
+        while out.len() as f64 * 1e-3 <= stop.min(t_end) + 1e-12 {
+            let tk = out.len() as f64 * 1e-3;
+            out.push(hermite(t, h, &x, &f0, &y, &f1, tk)[0]);
+        }
+        match event {
+            Some(te) => {
+                next_event = update(&mut info, te, &hermite(t, h, &x, &f0, &y, &f1, te));
+                if info.0.valuesOfContinuousStatesChanged != 0 || info.0.nominalsOfContinuousStatesChanged != 0 {
+                    // told: restart from the event
+                    (t, x, h) = (te, states(f), 1e-4);
+                } else {
+                    // not told: on from the end of the step already taken
+                    (t, x, h) = (t1, y, h * factor);
+                }
+            }
+            None => (t, x, h) = (t1, y, h * factor),
+        }
+        f0 = rhs(f, t, &x);
+        z = indicators(f, t, &x);
+    }
+    out
+}
+
+/// The importer above agrees with co-simulation to 1e-6 of the peak of hull.z on the bump,
+/// a stop impact (a 0.3 m bump at 12 m/s) and a lift-off (the station dropped from 5 cm):
+/// the FMU reports valuesOfContinuousStatesChanged wherever the right-hand side is not
+/// smooth (a switch, or a breakpoint of the road), so the integrator restarts there. Without
+/// it the response on the bump is flat (the integrator steps over the bump from rest).
+#[test]
+fn an_importer_that_restarts_only_when_told_agrees_with_co_simulation() {
+    let cases: [(&str, &[(&str, f64)]); 3] = [("bump", &[]), ("stop impact", &[("road.bumpHeight", 0.3), ("road.speed", 12.0)]), ("lift-off", &[("init.hullOffset", 0.05)])];
+    for (name, reals) in cases {
+        let t_end = 1.5;
+        let me = Fmu::started_me(reals, &[]);
+        let z = normal_mode(&me, t_end);
+        let cs = Fmu::started(reals, &[], Some(1e-8));
+        let mut reference = vec![cs.real("hull.z")];
+        let mut switches = (false, false);
+        for k in 0..(t_end * 1e3).round() as usize {
+            assert_eq!(cs.step(k as f64 * 1e-3, 1e-3), OK);
+            reference.push(cs.real("hull.z"));
+            switches.0 |= cs.real("stop.torque") != 0.0;
+            switches.1 |= cs.real("track.force") <= 0.0;
+        }
+        let n = z.len().min(reference.len());
+        let peak = reference.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let err = (0..n).map(|k| (z[k] - reference[k]).abs()).fold(0.0, f64::max);
+        assert!(peak > 1e-3, "{name}: peak {peak}");
+        // measured: about 1e-7 of the peak in each case
+        assert!(err <= 1e-6 * peak, "{name}: error {err:.3e} m against a peak of {peak:.3e} m ({:.2e} of it)", err / peak);
+        let (stop, airborne) = switches;
+        assert!(name != "stop impact" || stop, "the stop impact never reached a stop");
+        assert!(name != "lift-off" || airborne, "the lift-off never left the ground");
+    }
+}

@@ -715,6 +715,9 @@ impl Instance {
         let mut branches = c.branches;
         let changed = view.update(t, &x, &mut branches).map_err(|e| breakdown(e, t))?;
         let next = view.next_time_event(t);
+        // the right-hand side is not smooth across a switch or a road breakpoint: an
+        // integrator that restarts only when told must restart here
+        let restart = changed != 0 || view.at_time_event(t);
         let view_exhausted = view.exhausted(t, &x, &branches);
         let c = self.continuous_mut()?;
         let before = c.branches;
@@ -742,7 +745,7 @@ impl Instance {
         }
         let status = if terminate.is_some() { Status::Warning } else { Status::Ok };
         Ok((
-            EventInfo { new_discrete_states_needed: false, terminate_simulation: terminate.is_some(), nominals_changed: false, values_changed: false, next_event_time: next },
+            EventInfo { new_discrete_states_needed: false, terminate_simulation: terminate.is_some(), nominals_changed: false, values_changed: restart, next_event_time: next },
             status,
         ))
     }

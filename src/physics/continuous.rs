@@ -492,6 +492,12 @@ impl<'a> Continuous<'a> {
         }
     }
 
+    /// Whether t is a time event of the road (a breakpoint of its profile), where the
+    /// right-hand side is not smooth.
+    pub fn at_time_event(&self, t: f64) -> bool {
+        matches!(self.config.road.profile, RoadProfile::Sine | RoadProfile::Bump | RoadProfile::HalfRound) && self.config.road.at_breakpoint(t)
+    }
+
     /// Nominal magnitudes of the states.
     pub fn nominals() -> [f64; NX] {
         STATES.map(|s| s.nominal)

@@ -223,6 +223,18 @@ impl Road {
         }
     }
 
+    /// Whether t is one of the profile's breakpoints (within the rounding `segment` allows),
+    /// where the excitation's derivatives jump.
+    pub fn at_breakpoint(&self, t: f64) -> bool {
+        if self.profile == RoadProfile::Input || !(self.speed > 0.0) {
+            return false;
+        }
+        let near = |tb: f64| tb.is_finite() && (t - tb).abs() <= 64.0 * f64::EPSILON * tb.abs().max(1.0);
+        let (s_begin, s_end) = self.extent();
+        let time = |s: f64| (s + self.start - self.offset) / self.speed;
+        near(time(s_begin)) || near(time(s_end))
+    }
+
     /// Where the height the contact sees can differ from 0: from s_begin to s_end (m, past
     /// the profile's start); the envelope reaches R ahead of the profile and past its end
     /// (the half-round's exactly √(h² + 2·R·h) about its centre).
