@@ -553,12 +553,18 @@ pub unsafe fn get_nominals_of_continuous_states<M: Model>(c: fmi2Component, x: *
     unsafe { call::<M>(c, Function::GetNominalsOfContinuousStates, |inst| ok(inst.get_nominals(slice_mut(x, nx, "x_nominal[]")?))) }
 }
 
-/// Export the FMI 2.0 functions (co-simulation and model exchange) for a [`Model`] under their C names:
-/// each a one-line forward to this module's generic function of the same name. Invoke it once, in
-/// the crate that builds the model's shared library.
+/// Export the FMI 2.0 functions for a [`Model`] under their C names, each a one-line forward
+/// to this module's generic function of the same name: `export_fmi2!(M)` for co-simulation
+/// and model exchange, `export_fmi2!(M, co_simulation)` for an FMU that offers co-simulation
+/// only (it exports no model-exchange function). Invoke it once, in the crate that builds the
+/// model's shared library.
 #[macro_export]
 macro_rules! export_fmi2 {
     ($model:ty) => {
+        $crate::export_fmi2!($model, co_simulation);
+        $crate::export_fmi2_model_exchange!();
+    };
+    ($model:ty, co_simulation) => {
         type Fmi2Model = $model;
         mod fmi2_exports {
             #![allow(non_snake_case, clippy::missing_safety_doc)]
@@ -738,6 +744,23 @@ macro_rules! export_fmi2 {
             pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: c_int, _v: *mut fmi2String) -> fmi2Status {
                 unsafe { abi::get_string_status::<M>(c, s) }
             }
+        }
+        pub use fmi2_exports::*;
+    };
+}
+
+/// The model-exchange functions of [`export_fmi2!`], for the model it named.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! export_fmi2_model_exchange {
+    () => {
+        mod fmi2_model_exchange_exports {
+            #![allow(non_snake_case, clippy::missing_safety_doc)]
+            use $crate::c_api::{fmi2Boolean, fmi2Component, fmi2Real, fmi2Status};
+            use $crate::fmi2 as abi;
+            use $crate::libc::size_t;
+            type M = super::Fmi2Model;
+
             #[no_mangle]
             pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
                 unsafe { abi::enter_event_mode::<M>(c) }
@@ -784,6 +807,6 @@ macro_rules! export_fmi2 {
                 unsafe { abi::get_nominals_of_continuous_states::<M>(c, x, nx) }
             }
         }
-        pub use fmi2_exports::*;
+        pub use fmi2_model_exchange_exports::*;
     };
 }

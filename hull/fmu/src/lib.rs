@@ -6,4 +6,4 @@
 
 pub use fmu_common::c_api::{fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2Integer, fmi2Real, fmi2Status, fmi2String, fmi2ValueReference};
 
-fmu_common::export_fmi2!(tracked_hull::model::TrackedHull);
+fmu_common::export_fmi2!(tracked_hull::model::TrackedHull, co_simulation);
