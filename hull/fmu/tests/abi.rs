@@ -1,6 +1,6 @@
-//! TrackedHull through its C ABI: the co-simulation state machine with every function in
-//! every state (the table typed from FMI 2.0.4 §4.2.4, not taken from the code), misuse with
-//! its messages, FMU states, and the hull's motion against closed forms.
+//! TrackedHull through its C ABI, for what is the hull's own (the state machine, misuse and
+//! FMU states common to every model are the test families', `tests/families.rs`): its
+//! refusals with their messages, its FMU states, and its motion against closed forms.
 
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::sync::Mutex;
@@ -98,157 +98,14 @@ impl Drop for Hull {
     }
 }
 
-// ---- the state machine --------------------------------------------------------------
-
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum St {
-    Instantiated,
-    Init,
-    StepComplete,
-    StepFailed,
-    Terminated,
-    Error,
-}
-
-const ALL: [St; 6] = [St::Instantiated, St::Init, St::StepComplete, St::StepFailed, St::Terminated, St::Error];
-
-/// An instance in the given state.
-fn in_state(s: St) -> Hull {
+/// An instance initialised at t = 0 with the default hull (every function in every state is
+/// the test families': tests/families.rs).
+fn initialised() -> Hull {
     let h = Hull::new();
-    let setup = |h: &Hull| assert_eq!(unsafe { fmi2SetupExperiment(h.c, 0, 0.0, 0.0, 0, 0.0) }, OK);
-    match s {
-        St::Instantiated => {}
-        St::Init => {
-            setup(&h);
-            assert_eq!(unsafe { fmi2EnterInitializationMode(h.c) }, OK);
-        }
-        St::StepComplete | St::StepFailed | St::Terminated => {
-            setup(&h);
-            assert_eq!(unsafe { fmi2EnterInitializationMode(h.c) }, OK);
-            assert_eq!(unsafe { fmi2ExitInitializationMode(h.c) }, OK);
-            if s == St::StepFailed {
-                // a step that would end in a state that is not finite
-                assert_eq!(h.step(0.0, 1e160), DISCARD);
-            }
-            if s == St::Terminated {
-                assert_eq!(unsafe { fmi2Terminate(h.c) }, OK);
-            }
-        }
-        St::Error => assert_eq!(h.step(0.0, 0.001), ERROR),
-    }
+    assert_eq!(unsafe { fmi2SetupExperiment(h.c, 0, 0.0, 0.0, 0, 0.0) }, OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(h.c) }, OK);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(h.c) }, OK);
     h
-}
-
-/// The states in which FMI 2.0.4's co-simulation table allows each function (§4.2.4;
-/// StepInProgress and StepCanceled never occur: the hull does not run asynchronously).
-fn allowed(f: &str) -> &'static [St] {
-    use St::*;
-    match f {
-        "SetDebugLogging" | "Reset" | "GetFMUstate" | "SetFMUstate" | "FreeFMUstate" | "SerializedFMUstateSize" | "SerializeFMUstate" => {
-            &[Instantiated, Init, StepComplete, StepFailed, Terminated, Error]
-        }
-        "SetupExperiment" | "EnterInitializationMode" => &[Instantiated],
-        "ExitInitializationMode" => &[Init],
-        "Terminate" => &[StepComplete, StepFailed],
-        "GetReal" | "GetInteger" => &[Init, StepComplete, StepFailed, Terminated, Error],
-        "SetReal" | "SetInteger" => &[Instantiated, Init, StepComplete],
-        "DoStep" => &[StepComplete],
-        "GetStatus" | "GetRealStatus" => &[StepComplete, StepFailed, Terminated],
-        other => panic!("no row for {other}"),
-    }
-}
-
-/// Call a function with valid arguments: its status.
-fn call(h: &Hull, f: &str) -> i32 {
-    let r = vr("station1.force0");
-    let mut x = 0.0;
-    let mut s = std::ptr::null_mut();
-    unsafe {
-        match f {
-            "SetDebugLogging" => fmi2SetDebugLogging(h.c, 1, 0, std::ptr::null()),
-            "Reset" => fmi2Reset(h.c),
-            "GetFMUstate" => {
-                let st = fmi2GetFMUstate(h.c, &mut s);
-                if !s.is_null() {
-                    fmi2FreeFMUstate(h.c, &mut s);
-                }
-                st
-            }
-            "SetFMUstate" | "SerializedFMUstateSize" | "SerializeFMUstate" => {
-                // a state taken from another, healthy instance
-                let donor = in_state(St::StepComplete);
-                assert_eq!(fmi2GetFMUstate(donor.c, &mut s), OK);
-                let mut size = 0;
-                let st = match f {
-                    "SetFMUstate" => fmi2SetFMUstate(h.c, s),
-                    "SerializedFMUstateSize" => fmi2SerializedFMUstateSize(h.c, s, &mut size),
-                    _ => {
-                        assert_eq!(fmi2SerializedFMUstateSize(donor.c, s, &mut size), OK);
-                        let mut buf = vec![0 as fmi2Byte; size];
-                        fmi2SerializeFMUstate(h.c, s, buf.as_mut_ptr(), size)
-                    }
-                };
-                fmi2FreeFMUstate(donor.c, &mut s);
-                st
-            }
-            "FreeFMUstate" => fmi2FreeFMUstate(h.c, &mut s),
-            "SetupExperiment" => fmi2SetupExperiment(h.c, 0, 0.0, 0.0, 0, 0.0),
-            "EnterInitializationMode" => fmi2EnterInitializationMode(h.c),
-            "ExitInitializationMode" => fmi2ExitInitializationMode(h.c),
-            "Terminate" => fmi2Terminate(h.c),
-            "GetReal" => fmi2GetReal(h.c, &r, 1, &mut x),
-            "GetInteger" => {
-                let (rc, mut n) = (vr("stationCount"), 0);
-                fmi2GetInteger(h.c, &rc, 1, &mut n)
-            }
-            "SetReal" => fmi2SetReal(h.c, &r, 1, &x),
-            // no Integer input exists, and stationCount is fixed: an empty call
-            "SetInteger" => fmi2SetInteger(h.c, std::ptr::null(), 0, std::ptr::null()),
-            "DoStep" => fmi2DoStep(h.c, 0.0, 0.001, 1),
-            "GetStatus" => {
-                let mut v = 0;
-                fmi2GetStatus(h.c, 0, &mut v)
-            }
-            "GetRealStatus" => fmi2GetRealStatus(h.c, 2, &mut x),
-            other => panic!("{other}"),
-        }
-    }
-}
-
-#[test]
-fn every_function_in_every_state_follows_the_standard_table() {
-    let functions = [
-        "SetDebugLogging",
-        "Reset",
-        "GetFMUstate",
-        "SetFMUstate",
-        "FreeFMUstate",
-        "SerializedFMUstateSize",
-        "SerializeFMUstate",
-        "SetupExperiment",
-        "EnterInitializationMode",
-        "ExitInitializationMode",
-        "Terminate",
-        "GetReal",
-        "GetInteger",
-        "SetReal",
-        "SetInteger",
-        "DoStep",
-        "GetStatus",
-        "GetRealStatus",
-    ];
-    for f in functions {
-        for s in ALL {
-            let h = in_state(s);
-            let status = call(&h, f);
-            if allowed(f).contains(&s) {
-                assert!(status == OK, "fmi2{f} in {s:?}: status {status}, {}", h.last());
-            } else {
-                assert_eq!(status, ERROR, "fmi2{f} in {s:?} must be refused");
-                assert!(h.last().contains("illegal call"), "fmi2{f} in {s:?}: {}", h.last());
-            }
-        }
-    }
 }
 
 // ---- misuse -------------------------------------------------------------------------
@@ -277,35 +134,35 @@ fn bad_values_are_refused_by_name_and_change_nothing() {
     let h = Hull::new();
     assert_eq!(h.set("hull.mass", -5.0), ERROR);
     assert!(h.last().contains("hull.mass = -5 is refused: it must lie in [1, 1e7]"), "{}", h.last());
-    let h = in_state(St::StepComplete);
+    let h = initialised();
     assert_eq!(h.set("station3.force0", f64::NAN), ERROR);
     assert!(h.last().contains("station3.force0 = NaN is refused: it must be a finite number"), "{}", h.last());
-    let h = in_state(St::StepComplete);
+    let h = initialised();
     // two values, the second bad: neither is stored
     let vrs = [vr("station1.force0"), vr("station2.force0")];
     let vals = [123.0, f64::INFINITY];
     assert_eq!(unsafe { fmi2SetReal(h.c, vrs.as_ptr(), 2, vals.as_ptr()) }, ERROR);
-    let h2 = in_state(St::StepComplete);
+    let h2 = initialised();
     assert_eq!(h2.get("station1.force0"), 0.0);
     assert_eq!(h2.set("hull.mass", 10.0), ERROR);
     assert!(h2.last().contains("fixed parameter"), "{}", h2.last());
-    let h3 = in_state(St::StepComplete);
+    let h3 = initialised();
     assert_eq!(h3.set("hull.z", 1.0), ERROR);
     assert!(h3.last().contains("output"), "{}", h3.last());
     let h4 = Hull::new();
     assert_eq!(h4.set_int("stationCount", 17), ERROR);
     assert!(h4.last().contains("stationCount = 17 is refused: it must lie in [1, 16]"), "{}", h4.last());
-    let h5 = in_state(St::StepComplete);
+    let h5 = initialised();
     let r = 9999;
     let mut x = 0.0;
     assert_eq!(unsafe { fmi2GetReal(h5.c, &r, 1, &mut x) }, ERROR);
     assert!(h5.last().contains("value reference 9999"), "{}", h5.last());
-    let h6 = in_state(St::StepComplete);
+    let h6 = initialised();
     let r = vr("hull.mass");
     let mut b = 0;
     assert_eq!(unsafe { fmi2GetBoolean(h6.c, &r, 1, &mut b) }, ERROR);
     assert!(h6.last().contains("hull.mass is a Real"), "{}", h6.last());
-    let h7 = in_state(St::StepComplete);
+    let h7 = initialised();
     assert_eq!(unsafe { fmi2GetReal(h7.c, std::ptr::null(), 1, &mut x) }, ERROR);
     assert!(h7.last().contains("vr[] is NULL"), "{}", h7.last());
     assert_eq!(unsafe { fmi2DoStep(std::ptr::null_mut(), 0.0, 0.1, 1) }, ERROR);
@@ -316,12 +173,12 @@ fn bad_values_are_refused_by_name_and_change_nothing() {
 #[test]
 fn singular_slopes_are_refused_alike_by_every_call() {
     let reason = |h: &Hull| h.last().split_once(": ").map(|(_, r)| r.to_string()).unwrap_or_default();
-    let read = in_state(St::StepComplete);
+    let read = initialised();
     assert_eq!(read.step(0.0, 0.01), OK);
     assert_eq!(read.set("station1.forceSlope", 1e9), OK);
     let (r, mut x) = (vr("hull.a"), 0.0);
     assert_eq!(unsafe { fmi2GetReal(read.c, &r, 1, &mut x) }, ERROR);
-    let step = in_state(St::StepComplete);
+    let step = initialised();
     assert_eq!(step.step(0.0, 0.01), OK);
     assert_eq!(step.set("station1.forceSlope", 1e9), OK);
     assert_eq!(step.step(0.01, 0.01), ERROR);
@@ -336,7 +193,7 @@ fn singular_slopes_are_refused_alike_by_every_call() {
 /// time than the FMU's is refused.
 #[test]
 fn a_step_to_a_state_that_is_not_finite_is_a_discard_and_changes_nothing() {
-    let h = in_state(St::StepComplete);
+    let h = initialised();
     assert_eq!(h.step(0.0, 0.01), OK);
     let before = ["hull.z", "hull.v", "energy.mechanical", "energy.stationWork"].map(|n| h.get(n).to_bits());
     assert_eq!(h.step(0.01, 1e160), DISCARD);
@@ -345,7 +202,7 @@ fn a_step_to_a_state_that_is_not_finite_is_a_discard_and_changes_nothing() {
     assert_eq!(unsafe { fmi2GetRealStatus(h.c, 2, &mut t) }, OK);
     assert_eq!(t, 0.01);
     assert_eq!(["hull.z", "hull.v", "energy.mechanical", "energy.stationWork"].map(|n| h.get(n).to_bits()), before);
-    let h = in_state(St::StepComplete);
+    let h = initialised();
     assert_eq!(h.step(0.5, 0.01), ERROR);
     assert!(h.last().contains("does not match the FMU's time"), "{}", h.last());
 }
