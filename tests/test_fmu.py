@@ -24,11 +24,11 @@ def test_validate_fmu_finds_no_problem(fmu_path):
     assert validate_fmu(fmu_path) == []
 
 
-def test_every_spec_variable_is_declared_with_its_causality(fmu_path):
+def test_every_required_variable_is_declared_with_its_causality(fmu_path):
     md = read_model_description(fmu_path)
     declared = {v.name: v.causality for v in md.modelVariables}
     expected = []
-    for line in (HERE / "spec-variables.txt").read_text().splitlines():
+    for line in (HERE / "required-variables.txt").read_text().splitlines():
         if line.strip() and not line.startswith("#"):
             name, causality = line.split()
             expected.append((name, causality))
