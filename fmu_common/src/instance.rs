@@ -331,8 +331,8 @@ impl<M: Model> Instance<M> {
 
     /// The end of the step and the length to integrate, or why the step is refused (the
     /// state is then unchanged): a finite step > 0 from the FMU's own time (within
-    /// `TIME_TOLERANCE`), not past the stop time, that moves time, with every input finite.
-    fn step_end(&mut self, tc: f64, h: f64) -> Result<(f64, f64), Failure> {
+    /// `TIME_TOLERANCE`), not past the stop time, that moves time.
+    fn step_end(&self, tc: f64, h: f64) -> Result<(f64, f64), Failure> {
         if !(h.is_finite() && h > 0.0) {
             return Err(error_with(|| format!("communicationStepSize = {} is refused: it must be a finite number > 0", G(h))));
         }
@@ -361,17 +361,8 @@ impl<M: Model> Instance<M> {
                 )
             }));
         }
-        for vr in M::value_references() {
-            if M::variable(vr).is_some_and(|v| v.causality == Causality::Input && v.base == BaseType::Real) {
-                let mut x = [0.0];
-                self.core.model.get_real(t, &[vr], &mut x).map_err(|e| fault(e, self.standard))?;
-                if !x[0].is_finite() {
-                    return Err(error_with(|| {
-                        format!("input {} = {} is not a finite number; the step is refused and the state is unchanged at t = {} s", M::name(vr), G(x[0]), G(t))
-                    }));
-                }
-            }
-        }
+        // every input is finite here: a setter refuses a non-finite value, and a restored
+        // state is checked (`Core::check`), so the step does not scan them again
         // the length integrated is the time the FMU's clock moves; exactly h when the
         // communication point is the FMU's time
         let length = if tc == t && t_end == tc + h { h } else { t_end - t };
