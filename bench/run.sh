@@ -23,7 +23,7 @@ echo "== the FMI floor (fmpy) ==" >&2
 echo "== design sweep throughput, 1 and 2 workers ==" >&2
 for w in 1 2; do
   rm -rf "out/sweep_bench_$w"
-  .venv/bin/python sweeps/sweep.py --grid full --workers "$w" --distance 200 --out "out/sweep_bench_$w" > /dev/null
+  .venv/bin/trackedstation sweep --grid full --workers "$w" --distance 200 --out "out/sweep_bench_$w" > /dev/null
   cp "out/sweep_bench_$w/stats.json" "$R/sweep_${w}_workers.json"
   cat "$R/sweep_${w}_workers.json"
 done

@@ -2,7 +2,7 @@
 engine's own floor measured in the same run: the same system, the same connections and
 parameters, made of trivial C FMUs that only store their values (bench/trivial_fmu/store.c,
 each given the model description of the FMU it replaces). Unpinned and pinned to one core
-(taskset). The fmpy master of vehicle/vehicle.py is measured too.
+(taskset). The fmpy master of `trackedstation.vehicle` is measured too.
 
     .venv/bin/python bench/vehicle_cosim.py [--runs 5] [--seconds 4] [--response]
 
@@ -25,7 +25,6 @@ import zipfile
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 OUT = ROOT / "out" / "bench" / "vehicle_cosim"
-sys.path.insert(0, str(ROOT / "vehicle"))
 
 
 def twin(real: pathlib.Path, so: pathlib.Path, out: pathlib.Path) -> pathlib.Path:
@@ -40,7 +39,7 @@ def twin(real: pathlib.Path, so: pathlib.Path, out: pathlib.Path) -> pathlib.Pat
 
 
 def build() -> dict:
-    import ssp as sspgen
+    from trackedstation import ssp as sspgen
 
     OUT.mkdir(parents=True, exist_ok=True)
     so = OUT / "Store.so"
@@ -49,7 +48,7 @@ def build() -> dict:
     trivial = OUT / "TrivialVehicle.ssp"
     with zipfile.ZipFile(real) as src, zipfile.ZipFile(trivial, "w") as dst:
         dst.writestr("SystemStructure.ssd", src.read("SystemStructure.ssd"))
-        for name, fmu in [("resources/TrackedStation-integers.fmu", sspgen.STATION_FMU), ("resources/TrackedHull.fmu", sspgen.HULL_FMU)]:
+        for name, fmu in [("resources/TrackedStation-integers.fmu", sspgen.station_fmu()), ("resources/TrackedHull.fmu", sspgen.hull_fmu())]:
             dst.write(twin(fmu, so, OUT / pathlib.Path(name).name.replace("Tracked", "Store")), name)
     return {"vehicle": real, "trivial": trivial}
 
@@ -59,7 +58,7 @@ SPINS = (0, 200, 400, 600)
 
 def spinning(trivial: pathlib.Path) -> dict:
     """The floor's SSP with station twins whose doStep busy-waits `ns` (SPINS), by ns."""
-    import ssp as sspgen
+    from trackedstation import ssp as sspgen
 
     out = {}
     for ns in SPINS:
@@ -69,7 +68,7 @@ def spinning(trivial: pathlib.Path) -> dict:
         with zipfile.ZipFile(trivial) as src, zipfile.ZipFile(path, "w") as dst:
             for item in src.namelist():
                 if item == "resources/TrackedStation-integers.fmu":
-                    dst.write(twin(sspgen.STATION_FMU, so, OUT / f"Spin{ns}Station.fmu"), item)
+                    dst.write(twin(sspgen.station_fmu(), so, OUT / f"Spin{ns}Station.fmu"), item)
                 else:
                     dst.writestr(item, src.read(item))
         out[ns] = path
@@ -98,7 +97,7 @@ def measure(ssp, seconds, pinned) -> float:
 
 
 def master_wall(seconds) -> float:
-    import vehicle as V
+    from trackedstation import vehicle as V
 
     title, road, speed, _ = V.CASES["bump"]
     t0 = time.perf_counter()

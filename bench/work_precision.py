@@ -19,6 +19,7 @@ import json
 import math
 import pathlib
 import subprocess
+import importlib.util
 import sys
 import time
 
@@ -26,8 +27,17 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "mbd"))
-import station_mbd  # noqa: E402
+def _reference():
+    """The multibody reference, mbd/station_mbd.py: a standalone file (it shares no code with
+    the package), loaded from its path."""
+    spec = importlib.util.spec_from_file_location("station_mbd", ROOT / "mbd" / "station_mbd.py")
+    module = importlib.util.module_from_spec(spec)
+    sys.modules["station_mbd"] = module
+    spec.loader.exec_module(module)
+    return module
+
+
+station_mbd = _reference()
 
 P = station_mbd.DEFAULTS
 T_END = 4.0

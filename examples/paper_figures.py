@@ -12,6 +12,7 @@ It also prints the agreement table of docs/validation.md.
 
 import argparse
 import pathlib
+import importlib.util
 import sys
 
 import matplotlib
@@ -20,11 +21,20 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from trackedstation import Station  # noqa: E402
+
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "tests"))
-sys.path.insert(0, str(ROOT / "mbd"))
-import station_mbd  # noqa: E402
-from fmu_driver import Station  # noqa: E402
+def _reference():
+    """The multibody reference, mbd/station_mbd.py: a standalone file (it shares no code with
+    the package), loaded from its path."""
+    spec = importlib.util.spec_from_file_location("station_mbd", ROOT / "mbd" / "station_mbd.py")
+    module = importlib.util.module_from_spec(spec)
+    sys.modules["station_mbd"] = module
+    spec.loader.exec_module(module)
+    return module
+
+
+station_mbd = _reference()
 
 FMU = str(ROOT / "dist" / "TrackedStation.fmu")
 REF = ROOT / "tests" / "reference" / "mbd"

@@ -11,7 +11,6 @@ the model, between communication points.
 
 import argparse
 import pathlib
-import sys
 
 import matplotlib
 
@@ -19,9 +18,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from trackedstation import Station  # noqa: E402
+
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "tests"))
-from fmu_driver import Station  # noqa: E402
 
 FMU = str(ROOT / "dist" / "TrackedStation.fmu")
 CLASSES = {3: "C", 4: "D", 5: "E"}

@@ -4,4 +4,4 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-.venv/bin/python examples/default_experiment.py "$@"
+.venv/bin/trackedstation run "$@"

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Set up a fresh checkout: the pinned Python packages in .venv, and dist/TrackedStation.fmu.
+# Set up a fresh checkout: the pinned Python packages and the trackedstation package (editable)
+# in .venv, and the FMUs in dist/.
 # Idempotent: packages are reinstalled only when requirements.txt changes.
 #   bash scripts/setup.sh            # packages and the FMU
 #   bash scripts/setup.sh --no-fmu   # the packages only
@@ -15,6 +16,13 @@ if [ ! -f "$stamp" ]; then
   .venv/bin/python -m pip install --quiet --disable-pip-version-check -r requirements.txt
   rm -f .venv/.requirements-*
   touch "$stamp"
+fi
+
+# the package (python/trackedstation), editable: the command `trackedstation` and the API,
+# finding the FMUs in dist/
+if ! .venv/bin/python -c "import pathlib, sys, trackedstation; sys.exit(pathlib.Path(trackedstation.__file__).resolve() != pathlib.Path('python/trackedstation/__init__.py').resolve())" 2>/dev/null; then
+  echo "setup: installing the trackedstation package into .venv (editable)" >&2
+  .venv/bin/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
 fi
 
 [ "${1:-}" = --no-fmu ] && exit 0

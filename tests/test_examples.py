@@ -11,17 +11,18 @@ import pytest
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 PY = sys.executable
 
+TS = ["-m", "trackedstation"]
 RUNS = [
-    ["examples/default_experiment.py"],
+    [*TS, "run"],
     ["examples/misuse_messages.py"],
     ["examples/paper_figures.py"],
     ["examples/ride_limits.py", "--distance", "20"],
-    ["vehicle/vehicle.py", "--road", "both", "--h", "0.005"],
-    ["vehicle/cosim.py", "--h", "0.005"],
-    ["vehicle/ssp.py"],
-    ["mobility/limits.py", "--quick", "--workers", "1"],
+    [*TS, "vehicle", "--road", "both", "--h", "0.005"],
+    [*TS, "cosim", "--h", "0.005"],
+    [*TS, "ssp"],
+    [*TS, "mobility", "--quick", "--workers", "1"],
     # its own folder: a sweep refuses to resume into results made by another FMU build
-    ["sweeps/sweep.py", "--grid", "small", "--workers", "1", "--distance", "10", "--out", "out/test_examples/sweep"],
+    [*TS, "sweep", "--grid", "small", "--workers", "1", "--distance", "10", "--out", "out/test_examples/sweep"],
 ]
 
 

@@ -14,7 +14,7 @@ import pytest
 from fmpy import read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
 
-from fmu_driver import Station
+from trackedstation import Station
 
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent

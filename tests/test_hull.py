@@ -1,11 +1,10 @@
 """TrackedHull, the Integer-typed station and the vehicle as an SSP in libcosim and fmpy
-(docs/vehicle.md). References: the fmpy master of vehicle/vehicle.py (the project's own
+(docs/vehicle.md). References: the fmpy master of `trackedstation.vehicle` (the project's own
 coupling, which solves the inertial coupling at each communication point), closed forms,
 and the SSP 1.0 schemas that fmpy ships."""
 
 import pathlib
 import subprocess
-import sys
 import zipfile
 
 import numpy as np
@@ -13,11 +12,11 @@ import pytest
 from fmpy import read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
 
+from trackedstation import engines
+from trackedstation import ssp as sspgen
+from trackedstation import vehicle as V
+
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "vehicle"))
-import engines  # noqa: E402
-import ssp as sspgen  # noqa: E402
-import vehicle as V  # noqa: E402
 
 HULL = ROOT / "dist" / "TrackedHull.fmu"
 INTEGERS = ROOT / "dist" / "TrackedStation-integers.fmu"

@@ -30,18 +30,16 @@ default tolerance 1e-6, 2026-12-15):
 import ast
 import json
 import pathlib
-import sys
 
 import numpy as np
 import pytest
+import station_mbd
 
-from fmu_driver import Station
+from trackedstation import Station
 
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent
 REF = HERE / "reference" / "mbd"
-sys.path.insert(0, str(ROOT / "mbd"))
-import station_mbd  # noqa: E402
 
 SIGNALS = ["hull.z", "hull.a", "arm.angle", "wheel.travel", "track.force", "hsu.gasPressure"]
 SMOOTH = {"nrmse": 3e-6, "peak": 1e-5}
@@ -131,7 +129,7 @@ def test_mbd_script_is_independent_of_the_project():
         elif isinstance(node, ast.ImportFrom):
             imported.add((node.module or "").split(".")[0])
     assert imported <= {"__future__", "argparse", "json", "math", "pathlib", "platform", "sys", "time", "mujoco", "numpy", "scipy"}, imported
-    for forbidden in ["fmpy", "ctypes", ".fmu", ".so", "tracked_station", "dist/", "fmu_driver"]:
+    for forbidden in ["fmpy", "ctypes", ".fmu", ".so", "tracked_station", "dist/", "trackedstation"]:
         assert forbidden not in source, forbidden
     meta = json.loads((REF / "metadata.json").read_text())
     assert meta["engine"].startswith("MuJoCo") and meta["timestep_s"] == station_mbd.DT

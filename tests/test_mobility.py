@@ -1,4 +1,4 @@
-"""The mobility limits' building blocks (mobility/limits.py, docs/mobility.md) and the road
+"""The mobility limits' building blocks (`trackedstation.mobility`, docs/mobility.md) and the road
 additions they use (docs/model.md §12: halfRound, wheel.envelope, road.rmsElevation).
 
 References: |H(j2πf)|² of docs/model.md §7's absorbed-power filter for sine inputs; the FMU's own
@@ -7,15 +7,10 @@ ride.absorbedPower (Rust, exponential integration of the modal filter) against t
 the closed form of a disc rolling over a half-round; analytic functions for the root search.
 """
 
-import pathlib
-import sys
-
 import numpy as np
 import pytest
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "mobility"))
-import limits  # noqa: E402
+from trackedstation import mobility as limits
 
 
 def test_absorbed_power_of_sines_is_the_filter_gain():

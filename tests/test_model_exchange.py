@@ -22,18 +22,16 @@ Bounds, with the values measured (2026-12-15) and their reasons:
 """
 
 import pathlib
-import sys
 
 import numpy as np
 import pytest
+import station_mbd
 from fmpy import simulate_fmu
 
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent
 FMU = str(ROOT / "dist" / "TrackedStation.fmu")
 REF = HERE / "reference" / "mbd"
-sys.path.insert(0, str(ROOT / "mbd"))
-import station_mbd  # noqa: E402
 
 SIGNALS = ["hull.z", "hull.a", "arm.angle", "wheel.travel", "track.force", "hsu.gasPressure"]
 MECHANICAL = ["hull.z", "hull.a", "arm.angle", "track.force", "hsu.gasPressure", "energy.mechanical", "energy.dissipated", "energy.externalWork"]

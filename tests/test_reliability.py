@@ -15,7 +15,7 @@ from fmpy import extract, read_model_description
 from fmpy.fmi1 import printLogMessage
 from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 
-from fmu_driver import Station
+from trackedstation import Station
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 OUT = ["hull.z", "hull.a", "arm.angle", "track.force", "ride.awRms", "energy.dissipated"]
@@ -24,8 +24,7 @@ OUT = ["hull.z", "hull.a", "arm.angle", "track.force", "ride.awRms", "energy.dis
 CONTINUE = textwrap.dedent(
     """
     import json, sys
-    sys.path.insert(0, {here!r})
-    from fmu_driver import Station
+    from trackedstation import Station
     fmu, state_file, params = sys.argv[1], sys.argv[2], json.loads(sys.argv[3])
     s = Station(fmu, params=params)
     with open(state_file, "rb") as fh:
@@ -48,7 +47,7 @@ def test_serialized_state_continues_bit_for_bit_in_a_new_process(fmu_path, tmp_p
     here = s.run(OUT, 1.0, 0.005)[1:, 1:]
     s.fmu.freeFMUstate(state)
     s.close()
-    code = CONTINUE.format(here=HERE, out=OUT)
+    code = CONTINUE.format(out=OUT)
     p = subprocess.run([sys.executable, "-c", code, fmu_path, str(tmp_path / "state.bin"), json.dumps(params)], capture_output=True, text=True, timeout=120)
     assert p.returncode == 0, p.stderr
     there = np.array([[float.fromhex(x) for x in r] for r in json.loads(p.stdout)])

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from scipy import signal
 
-from fmu_driver import Station
+from trackedstation import Station
 
 FT = 0.3048
 

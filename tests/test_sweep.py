@@ -3,11 +3,7 @@ finished runs, and a failing design recorded with the FMU's message."""
 
 import csv
 import math
-import pathlib
-import sys
-
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "sweeps"))
-import sweep  # noqa: E402
+from trackedstation import sweep
 
 
 def test_small_grid_resume_and_recorded_failure(fmu_path, tmp_path):

@@ -1,19 +1,15 @@
 """Full-vehicle co-simulation checks: 2 × 7 TrackedStation FMUs in hullDriven
-under a bounce–pitch hull, stepped by the fmpy master of vehicle/vehicle.py.
+under a bounce–pitch hull, stepped by the fmpy master of `trackedstation.vehicle`.
 
 References: N single-station freeHull runs of the FMU (pitch locked, uniform road), the
 kinematic delay x/v between stations, and the vehicle's energy audit."""
 
-import pathlib
-import sys
 
 import numpy as np
 import pytest
 
-from fmu_driver import Station
-
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "vehicle"))
-from vehicle import Vehicle, simulate  # noqa: E402
+from trackedstation import Station
+from trackedstation.vehicle import Vehicle, simulate
 
 BUMP = {"road.profile": 2, "road.start": 4.0}
 

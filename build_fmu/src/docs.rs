@@ -182,7 +182,7 @@ pivots 0.6 m below the CG, {} kg of hull, the CG where the default stations bala
 "#,
         G(h0.mass)
     );
-    h += "<figure><img src=\"vehicle.png\" alt=\"the 14-station vehicle\" style=\"max-width:100%\"><figcaption>The 14-station vehicle over a bump and a random road (vehicle/vehicle.py).</figcaption></figure>\n";
+    h += "<figure><img src=\"vehicle.png\" alt=\"the 14-station vehicle\" style=\"max-width:100%\"><figcaption>The 14-station vehicle over a bump and a random road (the fmpy master of the trackedstation package).</figcaption></figure>\n";
     h += "<h2>Platforms</h2>\n<p>";
     h += &platforms.iter().map(|p| format!("<code>{p}</code>")).collect::<Vec<_>>().join(", ");
     h += "</p>\n<h2>Variables</h2>\n<table>\n<tr><th>name</th><th>vr</th><th>causality</th><th>unit</th><th>start</th><th>range</th><th>description</th></tr>\n";

@@ -1,9 +1,9 @@
 """NRMM mobility limits: the 6-watt ride-limited speed against the terrain's RMS elevation,
 and the 2.5 g shock-limited speed against the height of a half-round obstacle, for the
-14-station vehicle of vehicle/vehicle.py and for one station on its own.
+14-station vehicle of `trackedstation.vehicle` and for one station on its own.
 
-    .venv/bin/python mobility/limits.py [--quick] [--sensitivity] [--workers 2] [--docs]
-                                        [--scheduler ADDRESS] [--fmu PATH] [--out out/mobility]
+    trackedstation mobility [--quick] [--sensitivity] [--workers 2] [--docs]
+                            [--scheduler ADDRESS] [--fmu PATH] [--out out/mobility]
 
 Method (docs/mobility.md):
 - ride: the vehicle drives `COURSE` m of an ISO 8608 random road whose 60-ft RMS elevation
@@ -16,11 +16,12 @@ Method (docs/mobility.md):
 - each limit speed is found by a bracketed root search on speed: the criterion on a grid of
   speeds in [SPEED_MIN, SPEED_MAX], then Brent's method in the first bracket where it crosses
   its limit, to `SPEED_TOL`. A limit outside the searched range is reported as such.
-- the driver's seat is vehicle.py's: 2.6 m ahead of the CG, on the hull (bounce + pitch).
+- the driver's seat is `trackedstation.vehicle.Vehicle`'s: 2.6 m ahead of the CG, on the hull (bounce + pitch).
   For one station, the station's hull (its sprung mass) carries the driver.
 
 The runs spread over Dask (a local cluster of `--workers` processes, or `--scheduler`): one
-task per limit. Each finished limit is written to `<out>/<run id>/limits/`, and a second
+task per limit, with a progress bar over the tasks. The workers import `trackedstation`: an
+existing cluster needs it installed. Each finished limit is written to `<out>/<run id>/limits/`, and a second
 invocation with the same settings skips what is there (resume). The run id covers every
 setting that changes a result. The CSV and PNG curves go to `<out>/<run id>/` and, as the
 latest, to `<out>/`.
@@ -32,13 +33,12 @@ import argparse
 import hashlib
 import json
 import pathlib
-import sys
 import time
 
 import numpy as np
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
-FMU = str(ROOT / "dist" / "TrackedStation.fmu")
+from trackedstation import _fmus
+
 G = 9.80665
 FOOT = 0.3048
 INCH = 0.0254
@@ -126,7 +126,7 @@ def find_limit(criterion, limit, grid=SPEED_GRID, tol=SPEED_TOL):
 # ---- one run of the criterion ------------------------------------------------------------
 
 
-def station_run(params, duration, h, fmu_path=FMU, outputs=("hull.a",)):
+def station_run(params, duration, h, fmu_path=None, outputs=("hull.a",)):
     """One freeHull station (CS) over `duration` s with communication step h: the outputs at
     every step."""
     import shutil
@@ -134,6 +134,7 @@ def station_run(params, duration, h, fmu_path=FMU, outputs=("hull.a",)):
     from fmpy import extract, read_model_description
     from fmpy.fmi2 import FMU2Slave
 
+    fmu_path = fmu_path or _fmus.fmu("fmi2")
     md = read_model_description(fmu_path)
     vr = {v.name: v.valueReference for v in md.modelVariables}
     types = {v.name: v.type for v in md.modelVariables}
@@ -162,13 +163,12 @@ def station_run(params, duration, h, fmu_path=FMU, outputs=("hull.a",)):
         shutil.rmtree(unzipdir, ignore_errors=True)
 
 
-def driver_acceleration(kind, road, speed, duration, fmu_path=FMU):
+def driver_acceleration(kind, road, speed, duration, fmu_path=None):
     """The vertical acceleration at the driver's seat (m/s²) and its sample interval."""
     if kind == "station":
         rows = station_run({**road, "road.speed": speed}, duration, STATION_STEP, fmu_path)
         return rows[:, 0], STATION_STEP
-    sys.path.insert(0, str(ROOT / "vehicle"))
-    import vehicle as veh
+    from trackedstation import vehicle as veh
 
     v = veh.Vehicle()
     m = veh.Master(v, road, speed, fmu_path=fmu_path)
@@ -182,14 +182,14 @@ def driver_acceleration(kind, road, speed, duration, fmu_path=FMU):
     return np.array(acc), VEHICLE_STEP
 
 
-def ride_power(kind, rms, speed, design, fmu_path=FMU):
+def ride_power(kind, rms, speed, design, fmu_path=None):
     """Absorbed power (W) at the driver over the course at this speed."""
     road = {"road.profile": 3, "road.rmsElevation": rms, "road.seed": ROAD_SEED, "road.start": 0.0, **design}
     acc, dt = driver_acceleration(kind, road, speed, COURSE / speed, fmu_path)
     return absorbed_power(acc, dt)
 
 
-def shock_g(kind, height, speed, design, fmu_path=FMU):
+def shock_g(kind, height, speed, design, fmu_path=None):
     """Peak low-passed vertical acceleration at the driver (g) crossing the half-round."""
     start = 4.0  # m: every road wheel is behind the obstacle at the start (the front pivot is 2.3 m ahead of the CG)
     length = start + 2.0 * height + (6.0 if kind == "vehicle" else 0.0) + 4.0
@@ -198,7 +198,7 @@ def shock_g(kind, height, speed, design, fmu_path=FMU):
     return peak(lowpass(acc, dt))[0] / G
 
 
-def limit_task(task, fmu_path=FMU):
+def limit_task(task, fmu_path=None):
     """One limit: the root search of one criterion at one roughness or obstacle height."""
     t0 = time.perf_counter()
     kind, criterion, level, design = task["kind"], task["criterion"], task["level"], task["design"]
@@ -207,6 +207,29 @@ def limit_task(task, fmu_path=FMU):
     else:
         result = find_limit(lambda v: shock_g(kind, level * INCH, v, design, fmu_path), SHOCK_LIMIT_G)
     return {**task, **result, "wall_s": time.perf_counter() - t0}
+
+
+def limit(kind: str = "station", criterion: str = "shock", level: float = 6.0, design: dict | None = None, fmu_path: str | None = None) -> dict:
+    """One limit speed, in this process.
+
+    kind: "station" (one station carrying its share of the hull) or "vehicle" (the 14-station
+        vehicle in the fmpy master).
+    criterion: "ride" (the speed where the absorbed power at the driver reaches 6 W; `level`
+        is the terrain's RMS elevation in inches) or "shock" (the speed where the low-passed
+        peak vertical acceleration at the driver reaches 2.5 g; `level` is the half-round's
+        height in inches).
+    design: station parameters (docs/variables.md), e.g. {"hsu.chargePressure": 9e6}.
+
+    Returns a dict: "speed" (m/s, None outside 2–25 m/s), "status" ("found", "below range",
+    "above range"), "evaluations" ([speed m/s, criterion value in W or g] pairs), "wall_s".
+    """
+    if kind not in ("station", "vehicle"):
+        raise ValueError(f"kind {kind!r}: 'station' or 'vehicle'")
+    if criterion not in ("ride", "shock"):
+        raise ValueError(f"criterion {criterion!r}: 'ride' or 'shock'")
+    if not level > 0:
+        raise ValueError(f"level {level}: an RMS elevation or an obstacle height in inches, > 0")
+    return limit_task({"kind": kind, "criterion": criterion, "level": float(level), "design": dict(design or {})}, fmu_path)
 
 
 # ---- the sweep ---------------------------------------------------------------------------
@@ -225,7 +248,7 @@ def run_id(fmu_path, settings):
     """A hash of everything that changes a result: the FMU's GUID and the method's settings."""
     from fmpy import read_model_description
 
-    guid = read_model_description(fmu_path).guid
+    guid = read_model_description(fmu_path or _fmus.fmu("fmi2")).guid
     key = {
         "guid": guid,
         "course": COURSE,
@@ -244,14 +267,12 @@ def task_key(task):
     return hashlib.sha1(json.dumps(task, sort_keys=True).encode()).hexdigest()[:12]
 
 
-def run(tasks, out, workers=2, scheduler=None, fmu_path=FMU, quiet=False):
+def run(tasks, out, workers=2, scheduler=None, fmu_path=None, quiet=False):
     """Run the tasks not yet in `out/limits/` on Dask; return every result."""
     from distributed import Client, LocalCluster, as_completed
+    from tqdm import tqdm
 
-    import cloudpickle
-
-    if __name__ != "__main__":
-        cloudpickle.register_pickle_by_value(sys.modules[__name__])
+    fmu_path = fmu_path or _fmus.fmu("fmi2")
     done_dir = out / "limits"
     done_dir.mkdir(parents=True, exist_ok=True)
     results = {}
@@ -265,6 +286,7 @@ def run(tasks, out, workers=2, scheduler=None, fmu_path=FMU, quiet=False):
     if todo:
         cluster = None if scheduler else LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
         client = Client(scheduler) if scheduler else Client(cluster)
+        bar = tqdm(total=len(tasks), initial=len(results), unit="limit", desc="mobility limits", disable=quiet)
         try:
             futures = client.map(limit_task, todo, fmu_path=fmu_path, pure=False)
             for future in as_completed(futures):
@@ -272,13 +294,13 @@ def run(tasks, out, workers=2, scheduler=None, fmu_path=FMU, quiet=False):
                 key = task_key({k: r[k] for k in ("kind", "criterion", "level", "design")})
                 (done_dir / f"{key}.json").write_text(json.dumps(r))
                 results[key] = r
+                bar.update(1)
                 if not quiet:
                     speed = f"{r['speed']:.2f} m/s ({r['speed'] * 3.6:.1f} km/h)" if r["speed"] is not None else r["status"]
                     unit = "in RMS" if r["criterion"] == "ride" else "in half-round"
-                    print(
-                        f"[{len(results)}/{len(tasks)}] {r['kind']} {r['criterion']} {r['level']:g} {unit}: {speed}, {len(r['evaluations'])} runs, {r['wall_s']:.0f} s", flush=True
-                    )
+                    bar.write(f"{r['kind']} {r['criterion']} {r['level']:g} {unit}: {speed}, {len(r['evaluations'])} runs, {r['wall_s']:.0f} s")
         finally:
+            bar.close()
             client.close()
             if cluster is not None:
                 cluster.close()
@@ -350,17 +372,22 @@ SENSITIVITY = [
 ]
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--quick", action="store_true", help="one station only, at two roughnesses and two heights (a check, not the curves)")
     parser.add_argument("--sensitivity", action="store_true", help="also the station's limits at other charging pressures and dampings (a table, sensitivity.csv)")
-    parser.add_argument("--workers", type=int, default=2, help="processes of the local Dask cluster (default 2)")
+    parser.add_argument("--workers", type=int, default=2, help="processes of the local Dask cluster")
     parser.add_argument("--scheduler", default=None, help="address of an existing Dask scheduler, instead of a local cluster")
-    parser.add_argument("--fmu", default=FMU, help="the FMU, at a path every worker can read (default dist/TrackedStation.fmu)")
-    parser.add_argument("--out", default=str(ROOT / "out" / "mobility"), help="output folder (default out/mobility)")
-    parser.add_argument("--docs", action="store_true", help="also write the README's figure, docs/figures/mobility_limits.png (a tracked file)")
-    args = parser.parse_args()
-    fmu_path = str(pathlib.Path(args.fmu).resolve())
+    parser.add_argument("--fmu", default=None, help="the station FMU, at a path every worker can read (default: the package's, trackedstation.fmu('fmi2'))")
+    parser.add_argument("--out", default="out/mobility", help="output folder")
+    parser.add_argument("--docs", action="store_true", help="also write the README's figure, docs/figures/mobility_limits.png (tracked, in a checkout)")
+
+
+def command(args: argparse.Namespace) -> None:
+    if args.workers < 1:
+        raise SystemExit(f"--workers {args.workers}: at least 1")
+    fmu_path = str(pathlib.Path(args.fmu).resolve()) if args.fmu else _fmus.fmu("fmi2")
+    if not pathlib.Path(fmu_path).is_file():
+        raise SystemExit(f"--fmu {args.fmu}: no such file")
     if args.quick:
         tasks = tasks_for(["station"], rms=[1.0, 3.0], heights=[6.0, 10.0])
     else:
@@ -378,7 +405,7 @@ def main():
     if args.docs:
         import shutil
 
-        shutil.copy(pathlib.Path(args.out) / "limits.png", ROOT / "docs" / "figures" / "mobility_limits.png")
+        shutil.copy(pathlib.Path(args.out) / "limits.png", _fmus.docs_folder() / "figures" / "mobility_limits.png")
     if args.sensitivity:
         import csv
 
@@ -390,6 +417,14 @@ def main():
                     if r["kind"] == "station" and r["design"] == design:
                         w.writerow([name, r["criterion"], r["level"], "" if r["speed"] is None else f"{r['speed'] * 3.6:.1f}", r["status"]])
     print(f"{len(results)} limits in {time.perf_counter() - t0:.0f} s; curves in {args.out}/limits.csv and limits.png (run {out.name})")
+
+
+def main(argv=None) -> None:
+    from trackedstation.cli import HelpFormatter
+
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0], formatter_class=HelpFormatter)
+    add_arguments(parser)
+    command(parser.parse_args(argv))
 
 
 if __name__ == "__main__":

@@ -1,12 +1,12 @@
 """The full vehicle of vehicle.py as an SSP 1.0 system for standard co-simulation engines:
-`dist/TrackedVehicle.ssp` holds `SystemStructure.ssd` (one TrackedHull and 2 × 7
+`out/TrackedVehicle.ssp` holds `SystemStructure.ssd` (one TrackedHull and 2 × 7
 TrackedStation components, their connections and every component's parameters) and the two
 FMUs under resources/.
 
-    .venv/bin/python vehicle/ssp.py [--road bump|random] [--no-interface] [--out dist/TrackedVehicle.ssp]
+    trackedstation ssp [--road bump|random] [--no-interface] [--out out/TrackedVehicle.ssp]
 
-The description of the vehicle is vehicle.py's `Vehicle` and its road `CASES`; the pivots' x
-and the CG follow vehicle.py's `pivot_positions`, from one station's loads at rest.
+The description of the vehicle is `trackedstation.vehicle.Vehicle` and its road `CASES`; the
+pivots' x and the CG follow `vehicle.pivot_positions`, from one station's loads at rest.
 
 Each station runs in `coupling = hullDriven`. With the affine interface (the default) the
 hull receives each station's loads at zero pivot acceleration and their slopes
@@ -14,7 +14,7 @@ hull receives each station's loads at zero pivot acceleration and their slopes
 `--no-interface` it receives the loads themselves (hull.force, hull.forceX, hull.moment),
 its slope inputs left at 0: the classic explicit coupling.
 
-The stations are the Integer-typed variant of the FMU (dist/TrackedStation-integers.fmu, the
+The stations are the Integer-typed variant of the FMU (`trackedstation.fmu("integers")`, the
 same binary): libcosim ignores FMI 2.0 Enumeration variables, so `coupling` and
 `road.profile` could not be set there otherwise (docs/vehicle.md).
 """
@@ -23,20 +23,16 @@ from __future__ import annotations
 
 import argparse
 import pathlib
-import sys
 import xml.etree.ElementTree as ET
 import zipfile
 
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from vehicle import CASES, Vehicle, pivot_positions  # noqa: E402
+from trackedstation import _fmus
+from trackedstation.vehicle import CASES, Vehicle, pivot_positions
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
-STATION_FMU = ROOT / "dist" / "TrackedStation-integers.fmu"
-HULL_FMU = ROOT / "dist" / "TrackedHull.fmu"
-SSP = ROOT / "dist" / "TrackedVehicle.ssp"
+SSP = pathlib.Path("out") / "TrackedVehicle.ssp"
 SCHEMA = pathlib.Path(__import__("fmpy").__file__).parent / "ssp" / "schema"
 
 NS = {
@@ -56,8 +52,18 @@ def station_parameters(vehicle: Vehicle, road: dict, speed: float, x: float) -> 
     return {"coupling": 2, "road.speed": speed, "road.offset": float(x), "hull.mass": vehicle.hull_mass_per_station, **road}
 
 
-def static_loads(vehicle: Vehicle, road: dict, speed: float, fmu=STATION_FMU):
+def station_fmu() -> pathlib.Path:
+    """The stations' FMU (the Integer-typed variant)."""
+    return pathlib.Path(_fmus.fmu("integers"))
+
+
+def hull_fmu() -> pathlib.Path:
+    return pathlib.Path(_fmus.fmu("hull"))
+
+
+def static_loads(vehicle: Vehicle, road: dict, speed: float, fmu=None):
     """One station's (hull.force, hull.forceX, hull.moment) at rest, through fmpy."""
+    fmu = fmu or station_fmu()
     md = read_model_description(str(fmu))
     vr = {v.name: v.valueReference for v in md.modelVariables}
     unzip = extract(str(fmu))
@@ -155,10 +161,12 @@ def validate(ssd_text: str) -> list[str]:
 
 
 def build(out=SSP, vehicle: Vehicle | None = None, road: str = "bump", interface: bool = True) -> pathlib.Path:
+    """Write the vehicle on `road` (a name of `CASES`) as an SSP at `out`; its path. With
+    `interface` the hull takes the stations' affine loads, else their plain loads."""
     vehicle = vehicle or Vehicle()
-    for fmu in (STATION_FMU, HULL_FMU):
-        if not fmu.exists():
-            raise SystemExit(f"{fmu} is missing: build it first (cargo run --release -p build_fmu)")
+    if road not in CASES:
+        raise SystemExit(f"unknown road {road!r}: one of {', '.join(sorted(CASES))}")
+    station, hull = station_fmu(), hull_fmu()
     text = system_structure(vehicle, road, interface)
     errors = validate(text)
     if errors:
@@ -167,18 +175,27 @@ def build(out=SSP, vehicle: Vehicle | None = None, road: str = "bump", interface
     out.parent.mkdir(parents=True, exist_ok=True)
     with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:
         z.writestr("SystemStructure.ssd", text)
-        z.write(STATION_FMU, "resources/TrackedStation-integers.fmu")
-        z.write(HULL_FMU, "resources/TrackedHull.fmu")
+        z.write(station, "resources/TrackedStation-integers.fmu")
+        z.write(hull, "resources/TrackedHull.fmu")
     return out
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--road", choices=sorted(CASES), default="bump", help="the road the stations run on (vehicle.py's CASES; default bump)")
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--road", choices=sorted(CASES), default="bump", help="the road the stations run on (trackedstation.vehicle.CASES)")
     parser.add_argument("--no-interface", action="store_true", help="connect the stations' plain loads instead of the affine interface (the classic explicit coupling)")
-    parser.add_argument("--out", default=str(SSP), help="the SSP file to write (default dist/TrackedVehicle.ssp)")
-    args = parser.parse_args()
+    parser.add_argument("--out", default=str(SSP), help="the SSP file to write")
+
+
+def command(args: argparse.Namespace) -> None:
     print(build(args.out, road=args.road, interface=not args.no_interface))
+
+
+def main(argv=None) -> None:
+    from trackedstation.cli import HelpFormatter
+
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0], formatter_class=HelpFormatter)
+    add_arguments(parser)
+    command(parser.parse_args(argv))
 
 
 if __name__ == "__main__":

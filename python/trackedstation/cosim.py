@@ -1,9 +1,9 @@
 """The full vehicle in DNV's libcosim, from the SSP file: 14 TrackedStation FMUs under a
 TrackedHull FMU, connected once per step by libcosim's fixed-step algorithm.
 
-    .venv/bin/python vehicle/cosim.py [--road bump|random] [--h 0.001] [--out out/vehicle]
+    trackedstation cosim [--road bump|random] [--h 0.001] [--out out/vehicle]
 
-builds `TrackedVehicle_<road>.ssp` (vehicle/ssp.py), runs it and writes
+builds `TrackedVehicle_<road>.ssp` (`trackedstation.ssp`), runs it and writes
 `cosim_<road>.csv` (time, bounce and pitch at the CG, the driver's vertical acceleration)
 and `cosim_<road>.png` to `--out`.
 """
@@ -12,24 +12,23 @@ from __future__ import annotations
 
 import argparse
 import pathlib
-import sys
 
 import numpy as np
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-import engines  # noqa: E402
-import ssp as sspgen  # noqa: E402
-import vehicle as V  # noqa: E402
-
-ROOT = pathlib.Path(__file__).resolve().parent.parent
+from trackedstation import engines
+from trackedstation import ssp as sspgen
+from trackedstation import vehicle as V
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--road", choices=sorted(V.CASES), default="bump", help="the road (vehicle.py's CASES; default bump)")
-    parser.add_argument("--h", type=float, default=1e-3, help="libcosim's step in s (default 0.001; docs/vehicle.md gives the error against it)")
-    parser.add_argument("--out", default=str(ROOT / "out" / "vehicle"), help="folder for the SSP, the CSV and the figure (default out/vehicle)")
-    args = parser.parse_args()
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--road", choices=sorted(V.CASES), default="bump", help="the road (trackedstation.vehicle.CASES)")
+    parser.add_argument("--h", type=float, default=1e-3, help="libcosim's step in s (docs/vehicle.md gives the error against it)")
+    parser.add_argument("--out", default="out/vehicle", help="folder for the SSP, the CSV and the figure")
+
+
+def command(args: argparse.Namespace) -> None:
+    if not args.h > 0:
+        raise SystemExit(f"--h {args.h}: the step must be > 0 s")
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     title, _, _, t_end = V.CASES[args.road]
@@ -60,6 +59,14 @@ def main():
     png = out / f"cosim_{args.road}.png"
     fig.savefig(png, dpi=110)
     print(f"wrote {png}")
+
+
+def main(argv=None) -> None:
+    from trackedstation.cli import HelpFormatter
+
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0], formatter_class=HelpFormatter)
+    add_arguments(parser)
+    command(parser.parse_args(argv))
 
 
 if __name__ == "__main__":

@@ -1,14 +1,14 @@
 """The full vehicle in standard co-simulation engines against the project's fmpy master:
 error tables against the communication step, and where stability ends.
 
-    .venv/bin/python vehicle/engines.py [--quick] [--out out/vehicle] [--docs]
+    python -m trackedstation.engines [--quick] [--out out/vehicle] [--docs]
 
-Runs, on the 0.1 m bump at 8 m/s and the class D road at 10 m/s (vehicle.py's CASES):
+Runs, on the 0.1 m bump at 8 m/s and the class D road at 10 m/s (`trackedstation.vehicle.CASES`):
 
-- libcosim (libcosimpy), loading `TrackedVehicle.ssp` (vehicle/ssp.py) with its fixed-step
+- libcosim (libcosimpy), loading `TrackedVehicle.ssp` (`trackedstation.ssp`) with its fixed-step
   algorithm, with the affine interface and without it (the stations' plain loads);
 - fmpy's SSP support (`fmpy.ssp.simulation.simulate_ssp`) on the same file;
-- the fmpy master of vehicle.py at the same steps.
+- the fmpy master of `trackedstation.vehicle` at the same steps.
 
 The reference is the fmpy master at 0.25 and 0.125 ms, extrapolated (Richardson, first
 order: 2·r(h/2) − r(h)). Errors are the largest deviation over the run divided by the
@@ -28,16 +28,14 @@ import argparse
 import dataclasses
 import json
 import pathlib
-import sys
 import time
 
 import numpy as np
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-import ssp as sspgen  # noqa: E402
-import vehicle as V  # noqa: E402
+from trackedstation import ssp as sspgen
+from trackedstation import vehicle as V
+from trackedstation import _fmus
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
 STEPS = [1e-3, 2e-3, 5e-3, 1e-2, 2e-2]
 SIGNALS = ["z", "pitch", "acc"]
 
@@ -102,9 +100,7 @@ def fmpy_ssp(ssp_path, h, t_end) -> Run:
     from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssd
 
     ssd = read_ssd(str(ssp_path))
-    params = [
-        Parameter(name=f"{c.name}.{p.name}", type=p.type, value=p.value) for c in ssd.system.elements for ps in c.parameterBindings[0].parameterValues for p in ps.parameters
-    ]
+    params = [Parameter(name=f"{c.name}.{p.name}", type=p.type, value=p.value) for c in ssd.system.elements for ps in c.parameterBindings[0].parameterValues for p in ps.parameters]
     t0 = time.perf_counter()
     r = simulate_ssp(str(ssp_path), stop_time=t_end - 0.5 * h, step_size=h, parameter_set=ParameterSet(parameters=params))
     wall = time.perf_counter() - t0
@@ -156,12 +152,14 @@ def table(title, rows) -> str:
     return s
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def main(argv=None):
+    from trackedstation.cli import HelpFormatter
+
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0], formatter_class=HelpFormatter)
     parser.add_argument("--quick", action="store_true", help="the bump only, steps 1, 2 and 5 ms (a smoke run)")
-    parser.add_argument("--out", default=str(ROOT / "out" / "vehicle"), help="folder for engines.json and engines.md (default out/vehicle)")
-    parser.add_argument("--docs", action="store_true", help="also write the tables into docs/vehicle.md (a tracked file)")
-    args = parser.parse_args()
+    parser.add_argument("--out", default="out/vehicle", help="folder for engines.json and engines.md")
+    parser.add_argument("--docs", action="store_true", help="also write the tables into docs/vehicle.md (tracked, in a checkout)")
+    args = parser.parse_args(argv)
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     roads = ["bump"] if args.quick else ["bump", "random"]
@@ -200,7 +198,7 @@ def main():
     (out / "engines.md").write_text(md)
     print(md)
     if args.docs:
-        doc = ROOT / "docs" / "vehicle.md"
+        doc = _fmus.docs_folder() / "vehicle.md"
         text = doc.read_text()
         a, b = text.index("<!-- engines:begin -->"), text.index("<!-- engines:end -->")
         doc.write_text(text[: a + len("<!-- engines:begin -->")] + "\n" + md + "\n" + text[b:])

@@ -1,8 +1,8 @@
 """Design sweep: a grid of suspension designs and driving conditions, one TrackedStation run
 per point, on Dask.
 
-    .venv/bin/python sweeps/sweep.py [--grid full|small] [--workers 2] [--scheduler ADDRESS]
-                                     [--out out/sweep] [--distance 200] [--fmu PATH]
+    trackedstation sweep [--grid full|small] [--workers 2] [--scheduler ADDRESS]
+                         [--out out/sweep] [--distance 200] [--fmu PATH]
 
 Each run drives one station (freeHull) over `--distance` metres of an ISO 8608 road and
 records ride.awRms, ride.vdv, ride.absorbedPower at the end, the peak wheel travel (bump and
@@ -33,8 +33,8 @@ import sys
 import tempfile
 import time
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
-FMU = str(ROOT / "dist" / "TrackedStation.fmu")
+from trackedstation import _fmus
+
 
 FULL = {
     "hsu.chargePressure": [90e5, 110e5, 130e5],
@@ -65,7 +65,7 @@ def run_id(design: dict, settings: dict | None = None) -> str:
     return hashlib.sha1(json.dumps({"design": design, "settings": settings or {}}, sort_keys=True).encode()).hexdigest()[:12]
 
 
-def simulate(design: dict, distance: float, fmu_path: str = FMU, settings: dict | None = None) -> dict:
+def simulate(design: dict, distance: float, fmu_path: str, settings: dict | None = None) -> dict:
     """One run, in whatever process the scheduler chose. Never raises: a failure becomes a
     row with the FMU's message."""
     from fmpy import extract, read_model_description
@@ -158,12 +158,14 @@ def run_sweep(
     distance: float = 200.0,
     extra: list[dict] | None = None,
     quiet: bool = False,
-    fmu_path: str = FMU,
+    fmu_path: str | None = None,
     wait_s: float = 30.0,
 ) -> dict:
     import cloudpickle
     from distributed import Client, LocalCluster, as_completed
+    from tqdm import tqdm
 
+    fmu_path = fmu_path or _fmus.fmu("fmi2")
     # ship this module's code with the tasks, so that workers anywhere need only fmpy
     if __name__ != "__main__":
         cloudpickle.register_pickle_by_value(sys.modules[__name__])
@@ -197,6 +199,7 @@ def run_sweep(
     t0 = time.perf_counter()
     finished = failed = 0
     sim = 0.0
+    bar = tqdm(total=total, initial=total - len(todo), unit="run", desc="sweep", disable=quiet)
     try:
         futures = client.map(simulate, todo, distance=distance, fmu_path=fmu_path, settings=settings, pure=False)
         with results.open("a", newline="") as fh:
@@ -210,14 +213,14 @@ def run_sweep(
                 finished += 1
                 failed += row["status"] != "ok"
                 sim += row["sim_seconds"]
+                bar.update(1)
                 if not quiet:
-                    done = total - len(todo) + finished
-                    print(
-                        f"[{done}/{total}] {row['run_id']} {row['status']}: "
-                        + (f"awRms {row['ride.awRms']:.3f} m/s², {row['ride.absorbedPower']:.2f} W" if row["status"] == "ok" else row["message"][:100]),
-                        flush=True,
+                    bar.write(
+                        f"{row['run_id']} {row['status']}: "
+                        + (f"awRms {row['ride.awRms']:.3f} m/s², {row['ride.absorbedPower']:.2f} W" if row["status"] == "ok" else row["message"][:100])
                     )
     finally:
+        bar.close()
         client.close()
         if cluster is not None:
             cluster.close()
@@ -279,26 +282,39 @@ def heatmaps(out: pathlib.Path):
         plt.close(fig)
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
-        "--grid", choices=["full", "small"], default="full", help="full: 81 designs (3 charge pressures × 3 rebound dampings × 3 speeds × 3 road classes); small: 4 (default full)"
+        "--grid", choices=["full", "small"], default="full", help="full: 81 designs (3 charge pressures × 3 rebound dampings × 3 speeds × 3 road classes); small: 4"
     )
-    parser.add_argument("--workers", type=int, default=2, help="processes of the local Dask cluster (default 2; ignored with --scheduler)")
+    parser.add_argument("--workers", type=int, default=2, help="processes of the local Dask cluster (ignored with --scheduler)")
     parser.add_argument("--scheduler", default=None, help="address of an existing Dask scheduler (tcp://host:8786) to use instead of a local cluster")
-    parser.add_argument(
-        "--out", default=str(ROOT / "out" / "sweep"), help="folder of results.csv, settings.json, stats.json and the heat maps (default out/sweep); a second run into it resumes"
-    )
-    parser.add_argument("--distance", type=float, default=200.0, help="metres of random road per run (default 200)")
-    parser.add_argument("--fmu", default=FMU, help="the FMU, at a path every worker can read (default dist/TrackedStation.fmu)")
-    args = parser.parse_args()
+    parser.add_argument("--out", default="out/sweep", help="folder of results.csv, settings.json, stats.json and the heat maps; a second run into it resumes")
+    parser.add_argument("--distance", type=float, default=200.0, help="metres of random road per run")
+    parser.add_argument("--fmu", default=None, help="the station FMU, at a path every worker can read (default: the package's, trackedstation.fmu('fmi2'))")
+
+
+def command(args: argparse.Namespace) -> None:
+    if args.workers < 1:
+        raise SystemExit(f"--workers {args.workers}: at least 1")
+    if not args.distance > 0:
+        raise SystemExit(f"--distance {args.distance}: must be > 0 m")
+    fmu_path = str(pathlib.Path(args.fmu).resolve()) if args.fmu else _fmus.fmu("fmi2")
+    if not pathlib.Path(fmu_path).is_file():
+        raise SystemExit(f"--fmu {args.fmu}: no such file")
     out = pathlib.Path(args.out)
-    stats = run_sweep(FULL if args.grid == "full" else SMALL, out, args.workers, args.scheduler, args.distance, fmu_path=str(pathlib.Path(args.fmu).resolve()))
+    stats = run_sweep(FULL if args.grid == "full" else SMALL, out, args.workers, args.scheduler, args.distance, fmu_path=fmu_path)
     heatmaps(out)
     (out / "stats.json").write_text(json.dumps(stats, indent=2) + "\n")
     print(json.dumps(stats))
 
 
+def main(argv=None) -> None:
+    from trackedstation.cli import HelpFormatter
+
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0], formatter_class=HelpFormatter)
+    add_arguments(parser)
+    command(parser.parse_args(argv))
+
+
 if __name__ == "__main__":
-    sys.path.insert(0, str(ROOT / "sweeps"))
     main()

@@ -2,7 +2,7 @@
 TrackedStation instances in `coupling = hullDriven`, stepped by a master written with fmpy's
 low-level API.
 
-    .venv/bin/python vehicle/vehicle.py [--road bump|random|both] [--h 0.001] [--out out/vehicle | --docs]
+    trackedstation vehicle [--road bump|random|both] [--h 0.001] [--out out/vehicle | --docs]
 
 writes `vehicle.png` (bounce, pitch and the driver's vertical acceleration) and
 `vehicle_<road>.csv` (time, bounce, pitch, their accelerations, the driver's acceleration and
@@ -32,8 +32,8 @@ import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
-FMU = str(ROOT / "dist" / "TrackedStation.fmu")
+from trackedstation import _fmus
+
 G = 9.80665
 
 
@@ -80,8 +80,9 @@ def pivot_positions(vehicle: Vehicle, fz: float, fx: float, moment: float) -> np
 class Master:
     OUT = ["hull.force", "hull.forceX", "hull.moment"]
 
-    def __init__(self, vehicle: Vehicle, road: dict, speed: float, tolerance: float = 1e-6, fmu_path: str = FMU, uniform_road: bool = False):
+    def __init__(self, vehicle: Vehicle, road: dict, speed: float, tolerance: float = 1e-6, fmu_path: str | None = None, uniform_road: bool = False):
         self.v = vehicle
+        fmu_path = fmu_path or _fmus.fmu("fmi2")
         self.md = read_model_description(fmu_path)
         self.vr = {var.name: var.valueReference for var in self.md.modelVariables}
         self.dir = extract(fmu_path)
@@ -197,12 +198,25 @@ class Master:
         shutil.rmtree(self.dir, ignore_errors=True)
 
 
-def simulate(vehicle, road, speed, t_end, h, record=("hull.z", "track.force"), tolerance=1e-6, uniform_road=False):
+def simulate(vehicle, road, speed, t_end, h, record=("hull.z", "track.force"), tolerance=1e-6, uniform_road=False, progress=False):
+    """The vehicle on `road` (a dict of the stations' road.* parameters) at `speed` m/s for
+    `t_end` s in master steps of `h` s. One row per step: time t (s), pitch-free bounce z
+    (m), pitch phi (rad), their accelerations acc_z (m/s²) and acc_phi (rad/s²), the
+    driver's vertical acceleration driver_acc (m/s²), the stations' loads, the `record`ed
+    station outputs, the energy balance (J) and the exchanged work (J). `progress`: a tqdm
+    bar per 100 steps."""
     m = Master(vehicle, road, speed, tolerance, uniform_road=uniform_road)
     rows = []
     n = int(round(t_end / h))
     e0 = m.energy()
-    for _ in range(n):
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=n, unit="step", desc="vehicle", leave=False, miniters=100)
+    for k in range(n):
+        if bar is not None and k % 100 == 0:
+            bar.update(min(100, n - k))
         acc, loads = m.step(h)
         z, zd, phi, phid = m.q
         st = m.station_values(list(record))
@@ -223,6 +237,8 @@ def simulate(vehicle, road, speed, t_end, h, record=("hull.z", "track.force"), t
             }
         )
     m.close()
+    if bar is not None:
+        bar.close()
     return rows
 
 
@@ -232,17 +248,26 @@ CASES = {
 }
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument(
-        "--road", choices=["bump", "random", "both"], default="bump", help="the 0.1 m bump at 8 m/s, the class D road at 10 m/s, or both side by side (default bump)"
-    )
-    parser.add_argument("--h", type=float, default=1e-3, help="the master's communication step in s (default 0.001; docs/vehicle.md gives the error against it)")
-    parser.add_argument("--out", default=str(ROOT / "out" / "vehicle"), help="folder for the figure and the CSV (default out/vehicle)")
-    parser.add_argument("--docs", action="store_true", help="write the figure of both roads to docs/figures/vehicle.png (tracked) instead of --out")
-    args = parser.parse_args()
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--road", choices=["bump", "random", "both"], default="bump", help="the 0.1 m bump at 8 m/s, the class D road at 10 m/s, or both side by side")
+    parser.add_argument("--h", type=float, default=1e-3, help="the master's communication step in s (docs/vehicle.md gives the error against it)")
+    parser.add_argument("--out", default="out/vehicle", help="folder for the figure and the CSV")
+    parser.add_argument("--docs", action="store_true", help="write the figure of both roads to docs/figures/vehicle.png (tracked, in a checkout) instead of --out")
+
+
+def command(args: argparse.Namespace) -> None:
+    if not args.h > 0:
+        raise SystemExit(f"--h {args.h}: the step must be > 0 s")
     roads = ["bump", "random"] if args.docs or args.road == "both" else [args.road]
-    figure(ROOT / "docs" / "figures" if args.docs else pathlib.Path(args.out), args.h, roads, csv=not args.docs)
+    figure(_fmus.docs_folder() / "figures" if args.docs else pathlib.Path(args.out), args.h, roads, csv=not args.docs)
+
+
+def main(argv=None) -> None:
+    from trackedstation.cli import HelpFormatter
+
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0], formatter_class=HelpFormatter)
+    add_arguments(parser)
+    command(parser.parse_args(argv))
 
 
 def write_csv(path: pathlib.Path, rows, record):
@@ -268,7 +293,7 @@ def figure(out: pathlib.Path, h: float, roads=("bump", "random"), csv=True):
     out.mkdir(parents=True, exist_ok=True)
     for col, name in enumerate(roads):
         title, road, speed, t_end = CASES[name]
-        rows = simulate(veh, road, speed, t_end, h, record=record)
+        rows = simulate(veh, road, speed, t_end, h, record=record, progress=True)
         if csv:
             write_csv(out / f"vehicle_{name}.csv", rows, record)
             print(f"wrote {out / f'vehicle_{name}.csv'}")
