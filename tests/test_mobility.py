@@ -65,6 +65,11 @@ def test_the_root_search_brackets_and_refines():
     # not monotonic: the first crossing is the limit, not a later one
     r = limits.find_limit(lambda v: 8.0 * np.sin(v / 4.0), 6.0, grid, tol=1e-3)
     assert abs(r["speed"] - 4.0 * np.arcsin(0.75)) < 1e-3
+    # every speed is simulated once: Brent's method reuses the bracket's end points
+    calls = []
+    r = limits.find_limit(lambda v: calls.append(v) or 0.5 * v, 6.0, grid, tol=0.01)
+    assert len(calls) == len(set(calls)) == len(r["evaluations"]), calls
+    assert calls[:5] == grid[:5]
 
 
 def test_the_half_round_is_met_by_the_wheels_envelope(fmu_path):

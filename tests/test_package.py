@@ -139,6 +139,7 @@ def test_pip_install_in_a_fresh_venv_then_mobility_quick(fmu_path, tmp_path):
     package finds its own FMUs and `trackedstation mobility --quick` runs."""
     python = _fresh_venv(tmp_path / "venv")
     _pip(python, str(ROOT))
+    shutil.rmtree(ROOT / "build", ignore_errors=True)
     work = tmp_path / "work"
     work.mkdir()
     where = subprocess.run([python, "-c", "import json, trackedstation as t; print(json.dumps({k: t.fmu(k) for k in t.KINDS}))"], cwd=work, capture_output=True, text=True)
@@ -153,10 +154,18 @@ def test_pip_install_in_a_fresh_venv_then_mobility_quick(fmu_path, tmp_path):
 
 
 @pytest.mark.skipif(os.environ.get("TRACKEDSTATION_SKIP_INSTALL") == "1", reason="TRACKEDSTATION_SKIP_INSTALL=1")
-def test_the_wheel_builds_and_carries_the_fmus(fmu_path, tmp_path):
-    """The wheel is tagged for this platform and carries the library and the four FMUs, the
-    same bytes as the packager's."""
-    r = subprocess.run([PY, "-m", "pip", "wheel", "--quiet", "--no-deps", "--wheel-dir", str(tmp_path), str(ROOT)], capture_output=True, text=True, timeout=1800)
+def test_the_wheel_builds_and_carries_the_release_fmus(fmu_path, tmp_path):
+    """The wheel is tagged for this platform and carries the library and the four FMUs. Built
+    with TRACKEDSTATION_FMUS (the release's FMUs), it carries those files as they are: here
+    copies of dist/, one of them marked with a zip comment to tell it from a fresh build."""
+    release = tmp_path / "release"
+    release.mkdir()
+    for fmu in ts.KINDS.values():
+        shutil.copy2(ROOT / "dist" / fmu, release / fmu)
+    with zipfile.ZipFile(release / "TrackedHull.fmu", "a") as z:
+        z.comment = b"release build"
+    env = {**os.environ, "TRACKEDSTATION_FMUS": str(release)}
+    r = subprocess.run([PY, "-m", "pip", "wheel", "--quiet", "--no-deps", "--wheel-dir", str(tmp_path), str(ROOT)], capture_output=True, text=True, timeout=1800, env=env)
     assert r.returncode == 0, r.stderr[-3000:]
     (wheel,) = tmp_path.glob("trackedstation-*.whl")
     assert "linux_x86_64" in wheel.name or "manylinux" in wheel.name, wheel.name
@@ -164,6 +173,6 @@ def test_the_wheel_builds_and_carries_the_fmus(fmu_path, tmp_path):
         names = z.namelist()
         assert any(n.startswith("trackedstation/_native") and n.endswith(".so") for n in names), names
         for fmu in ts.KINDS.values():
-            assert z.read(f"trackedstation/fmus/{fmu}") == (ROOT / "dist" / fmu).read_bytes(), fmu
+            assert z.read(f"trackedstation/fmus/{fmu}") == (release / fmu).read_bytes(), fmu
         assert "trackedstation/cli.py" in names and not any(n.startswith(("tests/", "mbd/")) for n in names)
     shutil.rmtree(ROOT / "build", ignore_errors=True)

@@ -98,18 +98,22 @@ def peak(signal_values):
 
 def find_limit(criterion, limit, grid=SPEED_GRID, tol=SPEED_TOL):
     """The lowest speed at which criterion(speed) reaches `limit`: the criterion on the grid,
-    then Brent's method in the first bracket where it crosses. Returns a dict with the speed
-    (None outside the range), the status ('found', 'below range': already at the limit at the
-    lowest speed, 'above range': below the limit at every speed searched), and every
-    evaluation made."""
+    then Brent's method in the first bracket where it crosses, each speed simulated once.
+    Returns a dict with the speed (None outside the range), the status ('found', 'below
+    range': already at the limit at the lowest speed, 'above range': below the limit at every
+    speed searched), and every evaluation made."""
     from scipy.optimize import brentq
 
     evaluations = []
+    known = {}
 
     def f(v):
-        value = float(criterion(v))
-        evaluations.append((float(v), value))
-        return value - limit
+        # Brent's method starts from the bracket's end points, already simulated on the grid
+        v = float(v)
+        if v not in known:
+            known[v] = float(criterion(v))
+            evaluations.append((v, known[v]))
+        return known[v] - limit
 
     previous = None
     for v in grid:
