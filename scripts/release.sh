@@ -99,7 +99,7 @@ build() {
 }
 
 # The Rust suites of the model crate on each foreign platform, the panic-injection build
-# included. The deterministic fuzzer runs a tenth of its executions and the corpus replay one
+# included. The deterministic fuzzers (the station's and the hull's) run a tenth of their executions and the corpus replays one
 # input in 40 there (emulation is slow); valgrind stays native.
 cross_tests() {
   # One Wine server for all the test processes. Left to itself the server exits a few
@@ -117,7 +117,7 @@ cross_tests() {
     say "cargo test on $target (runner: $([ "$target" = "$WIN_TARGET" ] && echo wine || echo qemu-aarch64))"
     FUZZ_ITERATIONS=300 FUZZ_CORPUS_EVERY=40 cross "$target" test --quiet --release -p tracked_station
     cross "$target" test --quiet --release -p tracked_station --features panic-injection --test panics
-    cross "$target" test --quiet --release -p fmu_common -p tracked_hull -p tracked_hull_fmu
+    FUZZ_ITERATIONS=300 FUZZ_CORPUS_EVERY=40 cross "$target" test --quiet --release -p fmu_common -p tracked_hull -p tracked_hull_fmu
   done
 }
 
