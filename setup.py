@@ -30,8 +30,9 @@ class build_rust_and_fmus(build_rust):
         if source:
             folder = pathlib.Path(source).resolve()
         else:
-            subprocess.run(["cargo", "run", "--release", "--quiet", "--locked", "-p", "build_fmu"], cwd=ROOT, check=True)
-            folder = ROOT / "dist"
+            # into the build's own folder: the checkout's dist/ (perhaps the release's) is left as it is
+            folder = pathlib.Path(self.get_finalized_command("build").build_temp).resolve() / "fmus"
+            subprocess.run(["cargo", "run", "--release", "--quiet", "--locked", "-p", "build_fmu", "--", "--out", str(folder)], cwd=ROOT, check=True)
         build_lib = pathlib.Path(self.get_finalized_command("build_py").build_lib)
         dest = build_lib / "trackedstation" / "fmus"
         dest.mkdir(parents=True, exist_ok=True)

@@ -136,10 +136,13 @@ def _pip(python, *args):
 @pytest.mark.skipif(os.environ.get("TRACKEDSTATION_SKIP_INSTALL") == "1", reason="TRACKEDSTATION_SKIP_INSTALL=1")
 def test_pip_install_in_a_fresh_venv_then_mobility_quick(fmu_path, tmp_path):
     """`pip install .` into a fresh virtual environment, then, outside the repository, the
-    package finds its own FMUs and `trackedstation mobility --quick` runs."""
+    package finds its own FMUs and `trackedstation mobility --quick` runs. The build packages
+    its FMUs in its own folder, not in the checkout's dist/."""
     python = _fresh_venv(tmp_path / "venv")
+    dist = {name: (ROOT / "dist" / name).stat().st_mtime_ns for name in ts.KINDS.values()}
     _pip(python, str(ROOT))
     shutil.rmtree(ROOT / "build", ignore_errors=True)
+    assert {name: (ROOT / "dist" / name).stat().st_mtime_ns for name in ts.KINDS.values()} == dist, "the build leaves the checkout's dist/ (perhaps the release's FMUs) as it is"
     work = tmp_path / "work"
     work.mkdir()
     where = subprocess.run([python, "-c", "import json, trackedstation as t; print(json.dumps({k: t.fmu(k) for k in t.KINDS}))"], cwd=work, capture_output=True, text=True)

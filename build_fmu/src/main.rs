@@ -11,6 +11,7 @@
 //! cargo run --release -p build_fmu -- --binary linux64=a.so --binary win64=b.dll   # package these
 //! cargo run --release -p build_fmu -- --binary TrackedHull:win64=c.dll ...         # (a model's; default TrackedStation)
 //! cargo run --release -p build_fmu -- --binary aarch64-linux=d.so ...   # FMI 3.0 only (FMI 2.0 has no such folder)
+//! cargo run --release -p build_fmu -- --out DIR    # write the FMUs (and debug/) to DIR instead of dist/
 //! ```
 //!
 //! `--portable` needs `cargo-zigbuild` (crates.io) and `ziglang` (PyPI) on the PATH; the
@@ -146,7 +147,8 @@ fn main() {
         })
         .collect();
     let native = if given.is_empty() { Some(build_native(&root, &cargo, &target, portable)) } else { None };
-    let dist = root.join("dist");
+    // --out DIR writes the FMUs there instead of dist/ (the Python package's build does)
+    let dist = std::env::args().collect::<Vec<_>>().windows(2).find(|w| w[0] == "--out").map_or_else(|| root.join("dist"), |w| PathBuf::from(&w[1]));
     let debug_dir = dist.join("debug");
     fs::create_dir_all(&debug_dir).unwrap_or_else(|e| fail(e));
 
@@ -177,7 +179,7 @@ fn main() {
             // aarch64's TrackedStation.so must not overwrite x86_64's debug information
             let debug = if platform.fmi2.is_some() { format!("{file}.debug") } else { format!("{file}.{key}.debug") };
             let bytes = stripped.entry(path.clone()).or_insert_with(|| strip(platform.objcopy, path, &debug_dir.join(&debug), &dist)).clone();
-            eprintln!("build_fmu: {}: binaries/{folder}/{file}: {} bytes (debug information in dist/debug/{debug})", model.fmu, bytes.len());
+            eprintln!("build_fmu: {}: binaries/{folder}/{file}: {} bytes (debug information in {})", model.fmu, bytes.len(), debug_dir.join(&debug).display());
             entries.push((format!("binaries/{folder}/{file}"), bytes, 0o755));
             platforms.push(folder);
         }
