@@ -8,6 +8,8 @@
 mod common;
 #[path = "fuzzing/harness.rs"]
 mod harness;
+#[path = "fuzzing/surfaces.rs"]
+mod surfaces;
 
 use harness::{Rng, Tally};
 
@@ -58,6 +60,46 @@ fn random_call_sequences() {
         assert!(tally.steps_ok > iterations, "only {} successful steps", tally.steps_ok);
         assert!(tally.discards >= 10, "only {} discards", tally.discards);
         assert!(tally.errors > iterations / 4, "only {} errors", tally.errors);
+    }
+}
+
+/// Runs `iterations` executions of one harness from consecutive seeds and reports.
+fn seeded(what: &str, test: &str, run: fn(&mut Rng, &mut Tally)) -> Tally {
+    let (seed, iterations) = settings();
+    let mut tally = Tally::default();
+    let mut failing = vec![];
+    for i in 0..iterations {
+        let before = tally.findings.len();
+        run(&mut Rng::Seeded(seed + i), &mut tally);
+        if tally.findings.len() > before {
+            failing.push(seed + i);
+        }
+    }
+    report(what, test, &tally, &failing);
+    assert_eq!(tally.executions, iterations);
+    tally
+}
+
+/// Model exchange: times, states and inputs in any order, explicit Euler steps with event
+/// handling. It must have stepped, been discarded (trial states) and refused.
+#[test]
+fn random_model_exchange_sequences() {
+    let tally = seeded("model exchange", "random_model_exchange_sequences", surfaces::model_exchange);
+    if tally.executions >= 3000 {
+        assert!(tally.steps_ok > tally.executions, "only {} successful steps", tally.steps_ok);
+        assert!(tally.discards >= 10, "only {} discards", tally.discards);
+        assert!(tally.errors > tally.executions / 4, "only {} errors", tally.errors);
+    }
+}
+
+/// FMI 3.0, model exchange and co-simulation.
+#[test]
+fn random_fmi3_sequences() {
+    let tally = seeded("FMI 3.0", "random_fmi3_sequences", surfaces::fmi3);
+    if tally.executions >= 3000 {
+        assert!(tally.steps_ok > tally.executions, "only {} successful steps", tally.steps_ok);
+        assert!(tally.discards >= 10, "only {} discards", tally.discards);
+        assert!(tally.errors > tally.executions / 4, "only {} errors", tally.errors);
     }
 }
 
@@ -112,7 +154,9 @@ fn random_serialized_states() {
 fn write_seed_corpus() {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fuzz/seeds");
     std::fs::create_dir_all(dir.join("deserialize")).unwrap();
-    std::fs::create_dir_all(dir.join("calls")).unwrap();
+    for target in ["calls", "model_exchange", "fmi3"] {
+        std::fs::create_dir_all(dir.join(target)).unwrap();
+    }
     for (k, state) in harness::genuine_states().iter().enumerate() {
         let mut plain = vec![2u8];
         plain.extend_from_slice(state);
@@ -123,7 +167,9 @@ fn write_seed_corpus() {
     }
     for k in 0..32u64 {
         let mut rng = Rng::Seeded(k);
-        let bytes: Vec<u8> = (0..64).flat_map(|_| rng.next().to_le_bytes()).collect();
-        std::fs::write(dir.join(format!("calls/seed-{k}")), bytes).unwrap();
+        let bytes: Vec<u8> = (0..64).flat_map(|_| rng.word().to_le_bytes()).collect();
+        for target in ["calls", "model_exchange", "fmi3"] {
+            std::fs::write(dir.join(format!("{target}/seed-{k}")), &bytes).unwrap();
+        }
     }
 }

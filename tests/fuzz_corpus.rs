@@ -1,11 +1,13 @@
 //! Replays the committed libFuzzer corpus (`fuzz/corpus/<target>/*`, minimised from the
 //! coverage-guided runs, see docs/reliability.md) through the shared harness, in seconds.
-//! `FUZZ_FILE=path FUZZ_TARGET=calls|deserialize` replays one input (a crash artifact);
+//! `FUZZ_FILE=path FUZZ_TARGET=calls|deserialize|model_exchange|fmi3` replays one input (a crash artifact);
 //! `FUZZ_CORPUS_EVERY=k` replays every k-th input only.
 
 mod common;
 #[path = "fuzzing/harness.rs"]
 mod harness;
+#[path = "fuzzing/surfaces.rs"]
+mod surfaces;
 
 use harness::{Rng, Tally};
 use std::path::{Path, PathBuf};
@@ -14,6 +16,8 @@ fn run(target: &str, data: &[u8], tally: &mut Tally) {
     match target {
         "calls" => harness::execution(&mut Rng::Bytes(data), tally),
         "deserialize" => harness::deserialize(data, tally),
+        "model_exchange" => surfaces::model_exchange(&mut Rng::Bytes(data), tally),
+        "fmi3" => surfaces::fmi3(&mut Rng::Bytes(data), tally),
         other => panic!("unknown fuzz target {other}"),
     }
 }
@@ -48,6 +52,16 @@ fn calls_corpus_replays_without_findings() {
 #[test]
 fn deserialize_corpus_replays_without_findings() {
     replay("deserialize");
+}
+
+#[test]
+fn model_exchange_corpus_replays_without_findings() {
+    replay("model_exchange");
+}
+
+#[test]
+fn fmi3_corpus_replays_without_findings() {
+    replay("fmi3");
 }
 
 #[test]

@@ -21,61 +21,24 @@
 use super::common::*;
 use tracked_station::fmi::fmi2::ffi::*;
 use tracked_station::fmi::variables::{vr_of, VARIABLES};
-use tracked_station::physics::random_road::splitmix64;
 
-/// Where the decisions come from: a seeded generator, or a fuzzer's bytes (zeros once
-/// they run out).
-pub enum Rng<'a> {
-    Seeded(u64),
-    Bytes(&'a [u8]),
-}
+pub use fmi_testkit::fuzz::{Rng, Tally};
 
-impl Rng<'_> {
-    pub fn next(&mut self) -> u64 {
-        match self {
-            Rng::Seeded(state) => splitmix64(state),
-            Rng::Bytes(data) => {
-                let n = data.len().min(8);
-                let mut b = [0u8; 8];
-                b[..n].copy_from_slice(&data[..n]);
-                *data = &data[n..];
-                u64::from_le_bytes(b)
-            }
-        }
-    }
-    pub fn exhausted(&self) -> bool {
-        matches!(self, Rng::Bytes(d) if d.is_empty())
-    }
-    pub fn below(&mut self, n: u64) -> u64 {
-        self.next() % n
-    }
-    fn unit(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn pick<T: Copy>(&mut self, xs: &[T]) -> T {
-        xs[self.below(xs.len() as u64) as usize]
-    }
-    /// A value near a typical one, or an extreme.
-    fn real(&mut self, typical: f64) -> f64 {
-        match self.below(10) {
-            0 => self.pick(&[f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 0.0, -0.0, 1e300, -1e300, 5e-324]),
-            1 => -typical,
-            _ => typical * (0.25 + 1.75 * self.unit()),
-        }
-    }
-    fn vr(&mut self) -> u32 {
-        if self.below(12) == 0 {
-            self.pick(&[VARIABLES.len() as u32, u32::MAX, 100_000])
-        } else {
-            self.below(VARIABLES.len() as u64) as u32
-        }
+/// A value reference of the table, or one outside it.
+fn vr(rng: &mut Rng) -> u32 {
+    if rng.below(12) == 0 {
+        rng.pick(&[VARIABLES.len() as u32, u32::MAX, 100_000])
+    } else {
+        rng.below(VARIABLES.len() as u64) as u32
     }
 }
 
 /// Value references of the inputs (road.zIn, road.dzIn, hull.zIn, hull.vIn, hull.aIn).
-const INPUTS: [u32; 5] = [42, 43, 44, 45, 46];
+pub const INPUTS: [u32; 5] = [42, 43, 44, 45, 46];
 
-fn typical(vr: u32) -> f64 {
+/// A value of the size a variable has: a parameter's default (0.1 for a default of 0), 0.05
+/// for the others.
+pub fn typical(vr: u32) -> f64 {
     use tracked_station::fmi::variables::Kind;
     match VARIABLES.get(vr as usize).map(|v| v.kind) {
         Some(Kind::RealParameter { get, .. }) => {
@@ -88,16 +51,6 @@ fn typical(vr: u32) -> f64 {
         }
         _ => 0.05,
     }
-}
-
-#[derive(Default, Debug)]
-pub struct Tally {
-    pub executions: u64,
-    pub calls: u64,
-    pub steps_ok: u64,
-    pub discards: u64,
-    pub errors: u64,
-    pub findings: Vec<String>,
 }
 
 /// Outputs whose value never decreases.
@@ -131,18 +84,18 @@ pub fn execution(rng: &mut Rng, tally: &mut Tally) {
             match op {
                 0 | 1 => {
                     // mostly inputs: a parameter set after initialisation ends the sequence
-                    let vr = if rng.below(4) == 0 { rng.vr() } else { rng.pick(&INPUTS) };
+                    let vr = if rng.below(4) == 0 { vr(rng) } else { rng.pick(&INPUTS) };
                     let v = rng.real(typical(vr));
                     fmi2SetReal(f.c, &vr, 1, &v)
                 }
                 2 => {
-                    let vr = rng.vr();
+                    let vr = vr(rng);
                     let v = rng.pick(&[0, 1, 2, 3, 4, 8, 9, -1, i32::MAX]);
                     fmi2SetInteger(f.c, &vr, 1, &v)
                 }
                 3 => {
                     let k = 1 + rng.below(8) as usize;
-                    let vrs: Vec<u32> = (0..k).map(|_| rng.vr()).collect();
+                    let vrs: Vec<u32> = (0..k).map(|_| vr(rng)).collect();
                     let mut out = vec![0.0; k];
                     let s = if rng.below(20) == 0 { fmi2GetReal(f.c, std::ptr::null(), k, out.as_mut_ptr()) } else { fmi2GetReal(f.c, vrs.as_ptr(), k, out.as_mut_ptr()) };
                     if s == OK && last_step_ok {
@@ -155,12 +108,12 @@ pub fn execution(rng: &mut Rng, tally: &mut Tally) {
                     s
                 }
                 4 => {
-                    let vr = rng.vr();
+                    let vr = vr(rng);
                     let mut v = 0;
                     fmi2GetInteger(f.c, &vr, 1, &mut v)
                 }
                 5 => {
-                    let vr = rng.vr();
+                    let vr = vr(rng);
                     let mut v = 0;
                     fmi2GetBoolean(f.c, &vr, 1, &mut v)
                 }
@@ -253,7 +206,7 @@ pub fn execution(rng: &mut Rng, tally: &mut Tally) {
                     r
                 }
                 20 => {
-                    let vr = rng.vr();
+                    let vr = vr(rng);
                     let order = rng.pick(&[1, 2, 0, -1]);
                     let v = rng.real(0.1);
                     fmi2SetRealInputDerivatives(f.c, &vr, 1, &order, &v)
