@@ -28,6 +28,34 @@ def test_absorbed_power_of_sines_is_the_filter_gain():
         assert got == pytest.approx(expected, rel=0.02), f"{f} Hz"
 
 
+def test_the_absorbed_power_is_averaged_after_the_run_in():
+    """A signal at rest for 20 s, then a 2 Hz sine for 40 s: averaged after 20 s it is the
+    sine's |H|²·(A/0.3048)²/2 (within the filter's transient, 1 %), from the start half of it."""
+    num, den = limits.absorbed_power_tf()
+    dt = 1e-3
+    t = np.arange(0, 60.0, dt)
+    a = np.where(t >= 20.0, np.sin(2 * np.pi * 2.0 * (t - 20.0)), 0.0)
+    s = 2j * np.pi * 2.0
+    expected = abs(np.polyval(num, s) / np.polyval(den, s)) ** 2 / limits.FOOT**2 / 2
+    assert limits.absorbed_power(a, dt, skip=20.0) == pytest.approx(expected, rel=0.01)
+    assert limits.absorbed_power(a, dt) == pytest.approx(expected * 40.0 / 60.0, rel=0.01)
+    with pytest.raises(ValueError, match="fewer than two samples"):
+        limits.absorbed_power(a, dt, skip=60.0)
+
+
+def test_seeds_combine_into_a_mean_and_a_spread():
+    def ride(seed, speed, status="found"):
+        return {"kind": "station", "criterion": "ride", "level": 2.0, "design": {}, "seed": seed, "speed": speed, "status": status, "evaluations": [(1.0, 1.0)] * 3}
+
+    (row,) = limits.combine([ride(1, 4.0), ride(2, 5.0), ride(3, 6.0)])
+    assert (row["speed"], row["low"], row["high"], row["seeds"], row["status"], row["runs"]) == (5.0, 4.0, 6.0, [1, 2, 3], "found", 9)
+    (row,) = limits.combine([ride(1, 24.0), ride(2, None, "above range"), ride(3, 23.0)])
+    assert row["status"] == "mixed" and row["speed"] == 23.5
+    (row,) = limits.combine([ride(1, None, "above range"), ride(2, None, "above range")])
+    assert row["status"] == "above range" and row["speed"] is None
+    assert len(limits.tasks_for(["station"], rms=[1.0, 2.0], heights=[6.0])) == 2 * len(limits.RIDE_SEEDS) + 1
+
+
 def test_the_script_and_the_fmu_agree_on_absorbed_power(fmu_path):
     """One station on a 1-inch road at 10 m/s: the FMU's ride.absorbedPower (its own filter,
     advanced exactly over each step) against the script's filter on the FMU's hull.a. They

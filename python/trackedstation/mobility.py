@@ -6,10 +6,12 @@ and the 2.5 g shock-limited speed against the height of a half-round obstacle, f
                             [--scheduler ADDRESS] [--fmu PATH] [--out out/mobility]
 
 Method (docs/mobility.md):
-- ride: the vehicle drives `COURSE` m of an ISO 8608 random road whose 60-ft RMS elevation
-  is set (`road.rmsElevation`); the absorbed power is the running mean over the course of the
-  squared output of the absorbed-power filter (docs/model.md §7) applied to the vertical acceleration
-  at the driver's seat, in ft/s²;
+- ride: the vehicle drives an ISO 8608 random road whose 60-ft RMS elevation is set
+  (`road.rmsElevation`), `RIDE_RUN_IN` m from rest and then `RIDE_MEASURED` m; the absorbed
+  power is the mean over the measured stretch of the squared output of the absorbed-power
+  filter (docs/model.md §7) applied to the vertical acceleration at the driver's seat, in
+  ft/s². Each roughness is searched on `RIDE_SEEDS` roads (their phases' seeds), and the limit
+  is reported as the seeds' mean speed with their spread;
 - shock: the vehicle crosses a half-round of the given height (`road.profile = halfRound`,
   met by the road wheels' envelope); the vertical acceleration at the driver's seat is
   low-passed at 30 Hz (4th-order Butterworth, causal) and its largest magnitude taken;
@@ -21,9 +23,9 @@ Method (docs/mobility.md):
 
 The runs spread over Dask (a local cluster of `--workers` processes, or `--scheduler`): one
 task per limit, with a progress bar over the tasks. The workers import `trackedstation`: an
-existing cluster needs it installed. Each finished limit is written to `<out>/<run id>/limits/`, and a second
-invocation with the same settings skips what is there (resume). The run id covers every
-setting that changes a result. The CSV and PNG curves go to `<out>/<run id>/` and, as the
+existing cluster needs it installed. Each finished limit is written to `<out>/<run id>/limits/`, and a later
+invocation skips what is there (resume; `--quick` and `--sensitivity` share the store). The
+run id covers every setting that changes a result. The CSV and PNG curves go to `<out>/<run id>/` and, as the
 latest, to `<out>/`.
 """
 
@@ -50,12 +52,13 @@ OBSTACLE_INCHES = [4.0, 6.0, 8.0, 10.0, 12.0]
 SPEED_MIN, SPEED_MAX = 2.0, 25.0  # m/s
 SPEED_GRID = [2.0, 4.0, 7.0, 11.0, 16.0, 25.0]
 SPEED_TOL = 0.1  # m/s
-COURSE = 80.0  # m of random road per ride run
+RIDE_RUN_IN = 100.0  # m of random road from rest before the power is averaged (the suspension's and the filter's transients)
+RIDE_MEASURED = 300.0  # m over which it is averaged
+RIDE_SEEDS = (1, 2, 3)  # the road seeds of each ride limit
 VEHICLE_STEP = 2e-3  # s: the fmpy master's communication step (docs/vehicle.md: 0.4 % coupling error)
 STATION_STEP = 1e-3
 LOWPASS_HZ = 30.0
 LOWPASS_ORDER = 4
-ROAD_SEED = 1
 
 
 # ---- building blocks ---------------------------------------------------------------------
@@ -69,15 +72,19 @@ def absorbed_power_tf():
     return num, den
 
 
-def absorbed_power(acc, dt):
+def absorbed_power(acc, dt, skip=0.0):
     """Absorbed power (W) of a vertical acceleration signal (m/s², samples every dt from rest):
-    the mean over the signal of the filter's squared output, the filter from rest."""
+    the mean of the filter's squared output (the filter from rest) over the signal after its
+    first `skip` seconds."""
     from scipy import signal
 
     acc = np.asarray(acc, dtype=float)
     t = np.arange(len(acc)) * dt
     _, y, _ = signal.lsim(absorbed_power_tf(), acc / FOOT, t)
-    return float(np.trapezoid(y**2, t) / t[-1])
+    k = int(np.searchsorted(t, skip - 0.5 * dt))
+    if len(t) - k < 2:
+        raise ValueError(f"skip = {skip} s leaves fewer than two samples of a {t[-1]} s signal")
+    return float(np.trapezoid(y[k:] ** 2, t[k:]) / (t[-1] - t[k]))
 
 
 def lowpass(acc, dt, cutoff=LOWPASS_HZ, order=LOWPASS_ORDER):
@@ -186,11 +193,12 @@ def driver_acceleration(kind, road, speed, duration, fmu_path=None):
     return np.array(acc), VEHICLE_STEP
 
 
-def ride_power(kind, rms, speed, design, fmu_path=None):
-    """Absorbed power (W) at the driver over the course at this speed."""
-    road = {"road.profile": 3, "road.rmsElevation": rms, "road.seed": ROAD_SEED, "road.start": 0.0, **design}
-    acc, dt = driver_acceleration(kind, road, speed, COURSE / speed, fmu_path)
-    return absorbed_power(acc, dt)
+def ride_power(kind, rms, speed, design, fmu_path=None, seed=RIDE_SEEDS[0]):
+    """Absorbed power (W) at the driver at this speed: the mean over `RIDE_MEASURED` m of
+    road after `RIDE_RUN_IN` m from rest, on the random road of this seed."""
+    road = {"road.profile": 3, "road.rmsElevation": rms, "road.seed": seed, "road.start": 0.0, **design}
+    acc, dt = driver_acceleration(kind, road, speed, (RIDE_RUN_IN + RIDE_MEASURED) / speed, fmu_path)
+    return absorbed_power(acc, dt, skip=RIDE_RUN_IN / speed)
 
 
 def shock_g(kind, height, speed, design, fmu_path=None):
@@ -207,14 +215,16 @@ def limit_task(task, fmu_path=None):
     t0 = time.perf_counter()
     kind, criterion, level, design = task["kind"], task["criterion"], task["level"], task["design"]
     if criterion == "ride":
-        result = find_limit(lambda v: ride_power(kind, level * INCH, v, design, fmu_path), RIDE_LIMIT_W)
+        seed = task.get("seed", RIDE_SEEDS[0])
+        result = find_limit(lambda v: ride_power(kind, level * INCH, v, design, fmu_path, seed), RIDE_LIMIT_W)
     else:
         result = find_limit(lambda v: shock_g(kind, level * INCH, v, design, fmu_path), SHOCK_LIMIT_G)
     return {**task, **result, "wall_s": time.perf_counter() - t0}
 
 
-def limit(kind: str = "station", criterion: str = "shock", level: float = 6.0, design: dict | None = None, fmu_path: str | None = None) -> dict:
-    """One limit speed, in this process.
+def limit(kind: str = "station", criterion: str = "shock", level: float = 6.0, design: dict | None = None, fmu_path: str | None = None, seed: int = RIDE_SEEDS[0]) -> dict:
+    """One limit speed, in this process (for the ride, on the road of one `seed`; the
+    command's curves combine `RIDE_SEEDS`).
 
     kind: "station" (one station carrying its share of the hull) or "vehicle" (the 14-station
         vehicle in the fmpy master).
@@ -233,17 +243,22 @@ def limit(kind: str = "station", criterion: str = "shock", level: float = 6.0, d
         raise ValueError(f"criterion {criterion!r}: 'ride' or 'shock'")
     if not level > 0:
         raise ValueError(f"level {level}: an RMS elevation or an obstacle height in inches, > 0")
-    return limit_task({"kind": kind, "criterion": criterion, "level": float(level), "design": dict(design or {})}, fmu_path)
+    task = {"kind": kind, "criterion": criterion, "level": float(level), "design": dict(design or {})}
+    if criterion == "ride":
+        task["seed"] = int(seed)
+    return limit_task(task, fmu_path)
 
 
 # ---- the sweep ---------------------------------------------------------------------------
 
 
-def tasks_for(kinds, design=None, rms=RMS_INCHES, heights=OBSTACLE_INCHES):
+def tasks_for(kinds, design=None, rms=RMS_INCHES, heights=OBSTACLE_INCHES, seeds=RIDE_SEEDS):
+    """The limits to search: per kind, a ride limit per roughness and seed, a shock limit per
+    obstacle height."""
     design = design or {}
     out = []
     for kind in kinds:
-        out += [{"kind": kind, "criterion": "ride", "level": r, "design": design} for r in rms]
+        out += [{"kind": kind, "criterion": "ride", "level": r, "design": design, "seed": s} for r in rms for s in seeds]
         out += [{"kind": kind, "criterion": "shock", "level": h, "design": design} for h in heights]
     return out
 
@@ -255,12 +270,12 @@ def run_id(fmu_path, settings):
     guid = read_model_description(fmu_path or _fmus.fmu("fmi2")).guid
     key = {
         "guid": guid,
-        "course": COURSE,
+        "ride_window": [RIDE_RUN_IN, RIDE_MEASURED],
+        "ride_seeds": list(RIDE_SEEDS),
         "vehicle_step": VEHICLE_STEP,
         "station_step": STATION_STEP,
         "grid": SPEED_GRID,
         "tol": SPEED_TOL,
-        "seed": ROAD_SEED,
         "lowpass": [LOWPASS_HZ, LOWPASS_ORDER],
         **settings,
     }
@@ -292,16 +307,16 @@ def run(tasks, out, workers=2, scheduler=None, fmu_path=None, quiet=False):
         client = Client(scheduler) if scheduler else Client(cluster)
         bar = tqdm(total=len(tasks), initial=len(results), unit="limit", desc="mobility limits", disable=quiet)
         try:
-            futures = client.map(limit_task, todo, fmu_path=fmu_path, pure=False)
+            futures = {client.submit(limit_task, t, fmu_path=fmu_path, pure=False): t for t in todo}
             for future in as_completed(futures):
                 r = future.result()
-                key = task_key({k: r[k] for k in ("kind", "criterion", "level", "design")})
+                key = task_key(futures[future])
                 (done_dir / f"{key}.json").write_text(json.dumps(r))
                 results[key] = r
                 bar.update(1)
                 if not quiet:
                     speed = f"{r['speed']:.2f} m/s ({r['speed'] * 3.6:.1f} km/h)" if r["speed"] is not None else r["status"]
-                    unit = "in RMS" if r["criterion"] == "ride" else "in half-round"
+                    unit = f"in RMS, seed {r['seed']}" if r["criterion"] == "ride" else "in half-round"
                     bar.write(f"{r['kind']} {r['criterion']} {r['level']:g} {unit}: {speed}, {len(r['evaluations'])} runs, {r['wall_s']:.0f} s")
         finally:
             bar.close()
@@ -309,6 +324,38 @@ def run(tasks, out, workers=2, scheduler=None, fmu_path=None, quiet=False):
             if cluster is not None:
                 cluster.close()
     return [results[task_key(t)] for t in tasks]
+
+
+def combine(results):
+    """One row per limit: a ride limit's seeds combined into their mean speed (m/s) and its
+    spread (the lowest and highest seed's), a shock limit as it is. The status is "found"
+    when every seed found its speed; when none did and they agree, theirs; else "mixed"
+    (the found seeds' speeds are kept)."""
+    groups = {}
+    for r in results:
+        key = json.dumps([r["kind"], r["criterion"], r["level"], r["design"]], sort_keys=True)
+        groups.setdefault(key, []).append(r)
+    rows = []
+    for group in groups.values():
+        first = group[0]
+        found = [r["speed"] for r in group if r["speed"] is not None]
+        statuses = {r["status"] for r in group}
+        status = statuses.pop() if len(statuses) == 1 else "mixed"
+        rows.append(
+            {
+                "kind": first["kind"],
+                "criterion": first["criterion"],
+                "level": first["level"],
+                "design": first["design"],
+                "speed": float(np.mean(found)) if found else None,
+                "low": min(found) if found else None,
+                "high": max(found) if found else None,
+                "seeds": [r.get("seed") for r in group if "seed" in r],
+                "status": status,
+                "runs": sum(len(r["evaluations"]) for r in group),
+            }
+        )
+    return rows
 
 
 def write_outputs(results, out):
@@ -320,22 +367,18 @@ def write_outputs(results, out):
     import matplotlib.pyplot as plt
 
     out.mkdir(parents=True, exist_ok=True)
+    results = combine(results)
+
+    def kmh(v):
+        return "" if v is None else f"{v * 3.6:.2f}"
+
     with (out / "limits.csv").open("w", newline="") as fh:
         w = csv.writer(fh)
-        w.writerow(["kind", "criterion", "level_in", "speed_m_s", "speed_km_h", "status", "runs"])
+        w.writerow(["kind", "criterion", "level_in", "speed_m_s", "speed_km_h", "low_km_h", "high_km_h", "seeds", "status", "runs"])
         for r in results:
-            w.writerow(
-                [
-                    r["kind"],
-                    r["criterion"],
-                    r["level"],
-                    "" if r["speed"] is None else f"{r['speed']:.3f}",
-                    "" if r["speed"] is None else f"{r['speed'] * 3.6:.2f}",
-                    r["status"],
-                    len(r["evaluations"]),
-                ]
-            )
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+            speed = "" if r["speed"] is None else f"{r['speed']:.3f}"
+            w.writerow([r["kind"], r["criterion"], r["level"], speed, kmh(r["speed"]), kmh(r["low"]), kmh(r["high"]), " ".join(map(str, r["seeds"])), r["status"], r["runs"]])
+    fig, axes = plt.subplots(1, 2, figsize=(11, 5.2))
     for ax, criterion, xlabel, title in [
         (axes[0], "ride", "RMS elevation (in), wavelengths ≤ 60 ft", "Ride-limited speed: 6 W absorbed power at the driver"),
         (axes[1], "shock", "half-round obstacle height (in)", "Shock-limited speed: 2.5 g peak at the driver (30 Hz low-pass)"),
@@ -344,10 +387,15 @@ def write_outputs(results, out):
             rows = [r for r in results if r["kind"] == kind and r["criterion"] == criterion]
             if not rows:
                 continue
-            x = [r["level"] for r in rows if r["speed"] is not None]
-            y = [r["speed"] * 3.6 for r in rows if r["speed"] is not None]
+            shown = [r for r in rows if r["speed"] is not None]
+            x = [r["level"] for r in shown]
+            y = np.array([r["speed"] * 3.6 for r in shown])
+            spread = np.array([[r["speed"] - r["low"], r["high"] - r["speed"]] for r in shown]).T * 3.6 if shown else None
             label = "14-station vehicle" if kind == "vehicle" else "one station"
-            ax.plot(x, y, style, label=label)
+            if criterion == "ride" and shown:
+                ax.errorbar(x, y, yerr=spread, fmt=style, capsize=3, label=f"{label} (mean of {len(shown[0]['seeds'])} roads, range)")
+            else:
+                ax.plot(x, y, style, label=label)
             color = ax.lines[-1].get_color() if x else None
             lift = 1.02 if kind == "vehicle" else 0.98  # markers of the two side by side
             above = [r["level"] for r in rows if r["status"] == "above range"]
@@ -361,7 +409,8 @@ def write_outputs(results, out):
         ax.set_title(title, fontsize=10)
         ax.set_ylim(0, SPEED_MAX * 3.6 * 1.08)
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
+        # below the axes: the curves reach every corner
+        ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2, frameon=False)
     fig.tight_layout()
     fig.savefig(out / "limits.png", dpi=110)
     plt.close(fig)
@@ -399,8 +448,9 @@ def command(args: argparse.Namespace) -> None:
     if args.sensitivity:
         for _, design in SENSITIVITY[1:]:
             tasks += tasks_for(["station"], design)
-    settings = {"quick": args.quick, "sensitivity": args.sensitivity}
-    out = pathlib.Path(args.out) / run_id(fmu_path, settings)
+    # --quick and --sensitivity choose tasks, they change no task's result: every invocation
+    # with the same FMU and method shares one store of finished limits
+    out = pathlib.Path(args.out) / run_id(fmu_path, {})
     t0 = time.perf_counter()
     results = run(tasks, out, args.workers, args.scheduler, fmu_path)
     main_results = [r for r in results if not r["design"]]
@@ -415,11 +465,13 @@ def command(args: argparse.Namespace) -> None:
 
         with (pathlib.Path(args.out) / "sensitivity.csv").open("w", newline="") as fh:
             w = csv.writer(fh)
-            w.writerow(["design", "criterion", "level_in", "speed_km_h", "status"])
+            w.writerow(["design", "criterion", "level_in", "speed_km_h", "low_km_h", "high_km_h", "status"])
+            rows = combine(results)
             for name, design in SENSITIVITY:
-                for r in results:
+                for r in rows:
                     if r["kind"] == "station" and r["design"] == design:
-                        w.writerow([name, r["criterion"], r["level"], "" if r["speed"] is None else f"{r['speed'] * 3.6:.1f}", r["status"]])
+                        kmh = ["" if v is None else f"{v * 3.6:.1f}" for v in (r["speed"], r["low"], r["high"])]
+                        w.writerow([name, r["criterion"], r["level"], *kmh, r["status"]])
     print(f"{len(results)} limits in {time.perf_counter() - t0:.0f} s; curves in {args.out}/limits.csv and limits.png (run {out.name})")
 
 
