@@ -331,7 +331,12 @@ impl Instance {
         for (k, &vr) in vrs.iter().enumerate() {
             let v = self.variable(vr, BaseType::Real, Function::GetReal)?;
             values[k] = match (v.kind, v.state) {
-                (Kind::RealOutput(_), Some(i)) if self.core.continuous.is_none() => self.station()?.output_component(i),
+                (Kind::RealOutput(_), Some(i)) if self.core.continuous.is_none() => match self.station()?.output_component(i) {
+                    // the dense output of a state near the largest double can overflow
+                    // between two finite steps: the general path refuses it
+                    x if !x.is_finite() => return self.get_real_computed(vrs, values),
+                    x => x,
+                },
                 (Kind::RealParameter { get, .. }, _) => get(&self.core.params),
                 (Kind::RealInput { get, .. }, _) => get(&self.core.inputs),
                 _ => return self.get_real_computed(vrs, values),
@@ -378,8 +383,9 @@ impl Instance {
                     // model exchange: a trial state of the importer's integrator
                     return Err(self.outside_domain(v.name, values[k]));
                 }
-                // never reached by a state that `Station::valid_now` accepts; kept so that no
-                // non-finite value can ever be returned with fmi2OK
+                // reached only by a state of absurd size (an edited FMU state whose energy
+                // accumulator lies near the largest double); no non-finite value is ever
+                // returned with fmi2OK
                 let (name, x, t) = (v.name, values[k], self.now());
                 return Err(error_with(|| format!("{name} = {} at t = {} s is not a finite number; the model cannot evaluate it for these parameters", G(x), G(t))));
             }

@@ -2,7 +2,9 @@
 //! the checks a restored one must pass. Shared by the instance and the serialized codec.
 
 use super::state_machine::{Interface, State};
+use super::variables::{Kind, VARIABLES};
 use crate::physics::continuous::{Continuous, ContinuousState, NX};
+use crate::physics::num::G;
 use crate::physics::params::REL_TOL_RANGE;
 use crate::physics::station::{Inputs, Station};
 use crate::physics::Params;
@@ -78,6 +80,21 @@ impl Snapshot {
                 return Err("its station was built from other parameters than the state holds".into());
             }
             st.check_consistent(self.tolerance)?;
+            if self.continuous.is_none() {
+                // an edited state of absurd size (an arm angle of 1e160 rad, a hull 1e174 m
+                // up) passes the checks above: every output at its time must be a number
+                let outputs = st.outputs();
+                for v in VARIABLES.iter() {
+                    let x = match (v.kind, v.state) {
+                        (Kind::RealOutput(_), Some(i)) => st.output_component(i),
+                        (Kind::RealOutput(get), None) => get(&outputs),
+                        _ => continue,
+                    };
+                    if !x.is_finite() {
+                        return Err(format!("its output {} = {} is not a finite number", v.name, G(x)));
+                    }
+                }
+            }
         } else if matches!(self.state, State::StepComplete | State::StepFailed | State::Terminated) {
             return Err(format!("state {:?} without an initialised station", self.state));
         }
