@@ -228,7 +228,7 @@ def test_libcosim_steps_the_fmu_to_the_same_answer(fmu_path):
 def test_readme_example_runs(fmu_path, monkeypatch):
     """The fmpy example of the README, executed as written."""
     text = (ROOT / "README.md").read_text()
-    code = re.search(r"```python\n(.*?)```", text, re.S).group(1)
+    code = next(block for block in re.findall(r"```python\n(.*?)```", text, re.S) if "simulate_fmu" in block)
     monkeypatch.chdir(ROOT)
     namespace = {}
     exec(compile(code, "README.md", "exec"), namespace)

@@ -51,6 +51,19 @@ def test_simulate_agrees_with_fmpy_and_carries_units(fmu_path):
     assert np.ptp(r["hull.z"]) > 1e-3, "the sine road moves the hull"
 
 
+def test_the_readme_package_example_runs(fmu_path):
+    """The README's package example, executed as written."""
+    import re
+
+    text = (ROOT / "README.md").read_text()
+    code = next(block for block in re.findall(r"```python\n(.*?)```", text, re.S) if "import trackedstation" in block)
+    namespace = {}
+    exec(compile(code, "README.md", "exec"), namespace)
+    r = namespace["r"]
+    assert r.units["ride.awRms"] == "m/s2" and 0.1 < r["ride.awRms"][-1] < 5.0
+    assert r.time[-1] == pytest.approx(10.0)
+
+
 def test_refusals_name_the_parameter(fmu_path):
     with pytest.raises(ts.FMUError, match=r"hull.mass = -1 is refused: a mass must be > 0 kg"):
         ts.simulate({"hull.mass": -1.0}, t_end=0.1)
