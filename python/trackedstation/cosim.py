@@ -11,6 +11,7 @@ and `cosim_<road>.png` to `--out`.
 from __future__ import annotations
 
 import argparse
+import sys
 import pathlib
 
 import numpy as np
@@ -61,13 +62,12 @@ def command(args: argparse.Namespace) -> None:
     print(f"wrote {png}")
 
 
-def main(argv=None) -> None:
-    from trackedstation.cli import HelpFormatter
+def main(argv=None) -> int:
+    """`python -m trackedstation.cosim`: the same as `trackedstation cosim`."""
+    from trackedstation.cli import main as cli
 
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0], formatter_class=HelpFormatter)
-    add_arguments(parser)
-    command(parser.parse_args(argv))
+    return cli(["cosim", *(sys.argv[1:] if argv is None else argv)])
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

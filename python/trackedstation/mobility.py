@@ -32,6 +32,7 @@ latest, to `<out>/`.
 from __future__ import annotations
 
 import argparse
+import sys
 import hashlib
 import json
 import pathlib
@@ -475,13 +476,12 @@ def command(args: argparse.Namespace) -> None:
     print(f"{len(results)} limits in {time.perf_counter() - t0:.0f} s; curves in {args.out}/limits.csv and limits.png (run {out.name})")
 
 
-def main(argv=None) -> None:
-    from trackedstation.cli import HelpFormatter
+def main(argv=None) -> int:
+    """`python -m trackedstation.mobility`: the same as `trackedstation mobility`."""
+    from trackedstation.cli import main as cli
 
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0], formatter_class=HelpFormatter)
-    add_arguments(parser)
-    command(parser.parse_args(argv))
+    return cli(["mobility", *(sys.argv[1:] if argv is None else argv)])
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

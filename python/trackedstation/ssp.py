@@ -22,6 +22,7 @@ same binary): libcosim ignores FMI 2.0 Enumeration variables, so `coupling` and
 from __future__ import annotations
 
 import argparse
+import sys
 import pathlib
 import xml.etree.ElementTree as ET
 import zipfile
@@ -190,13 +191,12 @@ def command(args: argparse.Namespace) -> None:
     print(build(args.out, road=args.road, interface=not args.no_interface))
 
 
-def main(argv=None) -> None:
-    from trackedstation.cli import HelpFormatter
+def main(argv=None) -> int:
+    """`python -m trackedstation.ssp`: the same as `trackedstation ssp`."""
+    from trackedstation.cli import main as cli
 
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0], formatter_class=HelpFormatter)
-    add_arguments(parser)
-    command(parser.parse_args(argv))
+    return cli(["ssp", *(sys.argv[1:] if argv is None else argv)])
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

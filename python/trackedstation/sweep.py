@@ -308,13 +308,12 @@ def command(args: argparse.Namespace) -> None:
     print(json.dumps(stats))
 
 
-def main(argv=None) -> None:
-    from trackedstation.cli import HelpFormatter
+def main(argv=None) -> int:
+    """`python -m trackedstation.sweep`: the same as `trackedstation sweep`."""
+    from trackedstation.cli import main as cli
 
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0], formatter_class=HelpFormatter)
-    add_arguments(parser)
-    command(parser.parse_args(argv))
+    return cli(["sweep", *(sys.argv[1:] if argv is None else argv)])
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -24,6 +24,7 @@ advanced with the same constant accelerations. The scheme is first order in h.
 from __future__ import annotations
 
 import argparse
+import sys
 import dataclasses
 import pathlib
 import shutil
@@ -262,12 +263,11 @@ def command(args: argparse.Namespace) -> None:
     figure(_fmus.docs_folder() / "figures" if args.docs else pathlib.Path(args.out), args.h, roads, csv=not args.docs)
 
 
-def main(argv=None) -> None:
-    from trackedstation.cli import HelpFormatter
+def main(argv=None) -> int:
+    """`python -m trackedstation.vehicle`: the same as `trackedstation vehicle`."""
+    from trackedstation.cli import main as cli
 
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0], formatter_class=HelpFormatter)
-    add_arguments(parser)
-    command(parser.parse_args(argv))
+    return cli(["vehicle", *(sys.argv[1:] if argv is None else argv)])
 
 
 def write_csv(path: pathlib.Path, rows, record):
@@ -317,4 +317,4 @@ def figure(out: pathlib.Path, h: float, roads=("bump", "random"), csv=True):
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())
