@@ -269,7 +269,7 @@ fn each_output_tier_computes_its_output() {
         let mut s = Station::new(&p, Inputs::default(), 0.0, None).unwrap();
         for k in 1..=300 {
             let mut i = s.inputs;
-            i.hull = HullInput { z: 1e-4 * k as f64, v: 0.01, a: 0.3 };
+            i.hull = HullInput { z: 1e-4 * k as f64, v: 0.01, a: 0.3, ..Default::default() };
             i.road.z = 2e-4 * k as f64;
             s.set_inputs(i);
             s.advance(k as f64 * 1e-3).unwrap();

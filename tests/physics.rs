@@ -169,7 +169,7 @@ fn couplings_agree() {
         for k in 1..=n {
             let of = free.outputs();
             let mut inputs = driven.inputs;
-            inputs.hull = tracked_station::physics::station::HullInput { z: of.hull_z, v: of.hull_v, a: of.hull_a };
+            inputs.hull = tracked_station::physics::station::HullInput { z: of.hull_z, v: of.hull_v, a: of.hull_a, ..Default::default() };
             driven.set_inputs(inputs);
             let od = driven.outputs();
             worst_theta = worst_theta.max((od.arm_angle - of.arm_angle).abs());
@@ -655,7 +655,7 @@ fn the_equivalent_model_is_the_two_mass_model_written_out() {
     use tracked_station::physics::station::HullInput;
     for coupling in [1, 2] {
         let p = Params { model: 2, coupling, damping_bump: 0.75e5, damping_rebound: 3e5, track_damping: 4e3, road_profile: RoadProfile::Input as i32, ..Params::default() };
-        let hull_in = HullInput { z: 0.01, v: -0.2, a: 1.7 };
+        let hull_in = HullInput { z: 0.01, v: -0.2, a: 1.7, ..Default::default() };
         let inputs = Inputs { hull: hull_in, ..Inputs::default() };
         let s = Station::new(&p, inputs, 0.0, None).unwrap();
         let c = &s.config;

@@ -66,6 +66,8 @@ pub struct Hull {
     pub cg_z: f64,
     /// the stations in use, `1..=MAX_STATIONS`
     pub station_count: usize,
+    /// 1: the stations' loads held over a step; 2: extrapolated linearly ([`advance_linear`])
+    pub coupling_order: usize,
     /// pivot positions (x, z) in the datum frame; only the first `station_count` are used
     pub pivots: [(f64, f64); MAX_STATIONS],
     /// where the driver's vertical acceleration is reported (datum x)
@@ -136,8 +138,8 @@ impl Hull {
 }
 
 /// Advance the motion by h with the accelerations (z̈, φ̈) held, exactly:
-/// `z ← z + h·ż + h²·z̈/2`, `ż ← ż + h·z̈`, the same for φ. A station in `hullDriven`
-/// extrapolates its pivot with the same held acceleration, so both sides agree on the
+/// `z ← z + h·ż + h²·z̈/2`, `ż ← ż + h·z̈`, the same for φ (coupling.order = 1). A station
+/// in `hullDriven` with coupling.order = 1 extrapolates its pivot with the same held acceleration, so both sides agree on the
 /// pivot's path over the step. Returns the work the stations' loads, held over the step, do
 /// on the hull: `Σ F_i·Δz_Pi + Σ (M_i − z_i·F_x,i)·Δφ`, which equals the change of
 /// [`Hull::energy`] exactly (for held accelerations the kinetic energy changes by m·z̈·Δz).
@@ -158,12 +160,56 @@ pub fn advance(hull: &Hull, m: &mut Motion, acc: (f64, f64), loads: &[Loads], h:
     work
 }
 
+/// Advance the motion by h with the stations' loads varying linearly over the step, from
+/// `loads0` with the accelerations `acc0` (the loads' and the accelerations' of the step's
+/// start) to `loads1` with `acc1` (those the loads extrapolated to the step's end give).
+/// The hull's equations are linear in the loads, so the accelerations vary linearly too and
+/// the motion follows exactly: `z ← z + h·ż + h²·(z̈₀/3 + z̈₁/6)`, `ż ← ż + h·(z̈₀ + z̈₁)/2`,
+/// the same for φ. A station in `hullDriven` with coupling.order = 2 extrapolates its pivot's
+/// acceleration linearly as well. Returns the loads' work on the hull,
+/// `∫ Σ F_i·ż_Pi + (M_i − z_i·F_x,i)·φ̇ dt`: its integrand is a cubic in time, so Simpson's
+/// rule gives it exactly, and it equals the change of [`Hull::energy`] (to rounding).
+pub fn advance_linear(hull: &Hull, m: &mut Motion, (acc0, loads0): ((f64, f64), &[Loads]), (acc1, loads1): ((f64, f64), &[Loads]), h: f64) -> f64 {
+    let (z0, p0) = acc0;
+    let (z1, p1) = acc1;
+    // pivot loads at both ends: (F_i, M_i − z_i·F_x,i)
+    let ends = |loads: &[Loads], (zdd, pdd): (f64, f64), i: usize| {
+        let (x, z) = hull.arm(i);
+        let [f, fx, mom] = loads[i].at(zdd + x * pdd);
+        (f, mom - z * fx)
+    };
+    // (ż, φ̇) at the fraction s of the step
+    let rates = |s: f64| {
+        let tau = s * h;
+        let vz = m.v + tau * z0 + 0.5 * tau * s * (z1 - z0);
+        let vp = m.pitch_rate + tau * p0 + 0.5 * tau * s * (p1 - p0);
+        (vz, vp)
+    };
+    let power = |s: f64| {
+        let (vz, vp) = rates(s);
+        let mut p = 0.0;
+        for i in 0..hull.station_count {
+            let (fa, ma) = ends(loads0, acc0, i);
+            let (fb, mb) = ends(loads1, acc1, i);
+            let (x, _) = hull.arm(i);
+            p += (fa + s * (fb - fa)) * (vz + x * vp) + (ma + s * (mb - ma)) * vp;
+        }
+        p
+    };
+    let work = h / 6.0 * (power(0.0) + 4.0 * power(0.5) + power(1.0));
+    m.z += h * m.v + h * h * (z0 / 3.0 + z1 / 6.0);
+    m.v += 0.5 * h * (z0 + z1);
+    m.pitch += h * m.pitch_rate + h * h * (p0 / 3.0 + p1 / 6.0);
+    m.pitch_rate += 0.5 * h * (p0 + p1);
+    work
+}
+
 // ---- persistence (FMU states): each type's fields, in order ---------------------------------
 
 fmu_common::persist_fields!(Loads { force0, force_x0, moment0, force_slope, force_x_slope, moment_slope });
 fmu_common::persist_fields!(Motion { z, v, pitch, pitch_rate });
 // the station count's range (1 to MAX_STATIONS) is the variable table's, checked on restore
-fmu_common::persist_fields!(Hull { mass, pitch_inertia, cg_x, cg_z, station_count, pivots, driver_x });
+fmu_common::persist_fields!(Hull { mass, pitch_inertia, cg_x, cg_z, station_count, coupling_order, pivots, driver_x });
 
 #[cfg(test)]
 mod tests {
@@ -174,7 +220,7 @@ mod tests {
         for (i, p) in pivots.iter_mut().enumerate().take(n) {
             *p = (1.5 - i as f64, -0.6);
         }
-        Hull { mass: 1000.0, pitch_inertia: 800.0, cg_x: -0.2, cg_z: 0.1, station_count: n, pivots, driver_x: 1.0 }
+        Hull { mass: 1000.0, pitch_inertia: 800.0, cg_x: -0.2, cg_z: 0.1, station_count: n, coupling_order: 2, pivots, driver_x: 1.0 }
     }
 
     /// Free fall of a hull whose stations add mass m_a each (slope −m_a, no load):
@@ -227,6 +273,41 @@ mod tests {
         let acc = h.accelerations(&loads).unwrap();
         let w = advance(&h, &mut m, acc, &loads, 0.01);
         assert!((h.energy(&m) - e0 - w).abs() < 1e-12 * (h.mass * G * 0.01), "{} vs {}", h.energy(&m) - e0, w);
+    }
+
+    /// Over a step with loads varying linearly, the hull's energy changes by the work
+    /// `advance_linear` returns, and the motion is that of accelerations linear in time
+    /// (closed form: z̈(τ) = z̈₀ + (z̈₁ − z̈₀)·τ/h integrated twice).
+    #[test]
+    fn a_linear_step_keeps_the_energy_balance_and_follows_the_linear_acceleration() {
+        let h = hull(3);
+        let l0 = [
+            Loads { force0: 4000.0, force_x0: 100.0, moment0: 50.0, force_slope: -80.0, force_x_slope: 3.0, moment_slope: 0.0 },
+            Loads { force0: 3000.0, force_x0: -20.0, moment0: -70.0, force_slope: -80.0, force_x_slope: -3.0, moment_slope: 0.0 },
+            Loads { force0: 3500.0, force_x0: 0.0, moment0: 10.0, force_slope: -60.0, force_x_slope: 1.0, moment_slope: 0.0 },
+        ];
+        let mut l1 = l0;
+        for (k, l) in l1.iter_mut().enumerate() {
+            l.force0 += 900.0 - 400.0 * k as f64;
+            l.moment0 -= 30.0;
+            l.force_slope -= 5.0;
+        }
+        let start = Motion { z: 0.01, v: -0.3, pitch: 0.002, pitch_rate: 0.05 };
+        let mut m = start;
+        let e0 = h.energy(&m);
+        let (a0, a1) = (h.accelerations(&l0).unwrap(), h.accelerations(&l1).unwrap());
+        let dt = 0.01;
+        let w = advance_linear(&h, &mut m, (a0, &l0), (a1, &l1), dt);
+        assert!((h.energy(&m) - e0 - w).abs() < 1e-12 * (h.mass * G * 0.01), "{} vs {}", h.energy(&m) - e0, w);
+        let z = start.z + start.v * dt + a0.0 * dt * dt / 2.0 + (a1.0 - a0.0) * dt * dt / 6.0;
+        let v = start.v + a0.0 * dt + (a1.0 - a0.0) * dt / 2.0;
+        assert!((m.z - z).abs() < 1e-15 && (m.v - v).abs() < 1e-14, "{m:?}");
+        // equal ends: the held step
+        let mut held = start;
+        let mut lin = start;
+        let w_held = advance(&h, &mut held, a0, &l0, dt);
+        let w_lin = advance_linear(&h, &mut lin, (a0, &l0), (a0, &l0), dt);
+        assert!((held.z - lin.z).abs() < 1e-15 && (w_held - w_lin).abs() < 1e-9 * w_held.abs(), "{held:?} {lin:?} {w_held} {w_lin}");
     }
 
     #[test]

@@ -1,11 +1,12 @@
 //! TrackedHull as a model of the FMI core (`fmu_common::model::Model`): the hull's
 //! parameters, motion and the stations' loads, read and written through the variable table,
-//! started, and stepped with the accelerations of the loads at the step's start held
-//! ([`body::advance`]). Everything FMI (the state machine, the checks of every call, FMU
+//! started, and stepped with the stations' loads held at their values of the step's start
+//! ([`body::advance`], coupling.order = 1) or extrapolated linearly over the step from the
+//! last two communication points ([`body::advance_linear`], coupling.order = 2). Everything FMI (the state machine, the checks of every call, FMU
 //! states) is the core's.
 
-use crate::body::{advance, Hull, Loads, Motion, MAX_STATIONS};
-use crate::variables::{self, default_hull, Role};
+use crate::body::{advance, advance_linear, Hull, Loads, Motion, MAX_STATIONS};
+use crate::variables::{self, default_hull, HullOutput, Role};
 use fmu_common::model::{BaseType, Causality, Fault, Initialized, Model, StepFailure, Var};
 use fmu_common::state_machine::{Interface, Standard};
 use fmu_common::status::Status;
@@ -49,6 +50,19 @@ impl Fault for HullError {
     }
 }
 
+/// The loads `r` steps past `now` on the line through `before` (one step earlier) and `now`:
+/// `now + (now − before)·r`, every one of the six.
+fn extrapolate(now: &[Loads; MAX_STATIONS], before: &[Loads; MAX_STATIONS], r: f64) -> [Loads; MAX_STATIONS] {
+    let mut out = *now;
+    for (o, b) in out.iter_mut().zip(before) {
+        for j in 0..6 {
+            let x = variables::load_value(o, j);
+            *variables::load_field(o, j) = x + (x - variables::load_value(b, j)) * r;
+        }
+    }
+    out
+}
+
 /// The hull and what it carries between calls.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TrackedHull {
@@ -67,6 +81,8 @@ pub struct TrackedHull {
     pub last_step: Option<f64>,
     /// an input was set since the last step
     pub inputs_fresh: bool,
+    /// (z̈, φ̈) at the last step's start, from the loads set then
+    pub step_start: Option<(f64, f64)>,
 }
 
 impl TrackedHull {
@@ -78,17 +94,7 @@ impl TrackedHull {
     /// start. Before two steps have been made the inputs are used as they are.
     pub fn loads_now(&self) -> [Loads; MAX_STATIONS] {
         match (self.inputs_fresh, &self.before, self.last_step) {
-            (false, Some((before, h_before)), Some(h_last)) => {
-                let r = h_last / h_before;
-                let mut out = self.loads;
-                for (o, b) in out.iter_mut().zip(before) {
-                    for j in 0..6 {
-                        let now = variables::load_value(o, j);
-                        *variables::load_field(o, j) = now + (now - variables::load_value(b, j)) * r;
-                    }
-                }
-                out
-            }
+            (false, Some((before, h_before)), Some(h_last)) => extrapolate(&self.loads, before, h_last / h_before),
             _ => self.loads,
         }
     }
@@ -116,8 +122,9 @@ impl Model for TrackedHull {
     const INSTANCE_MAGIC: u64 = 0x5472_6b48_756c_6c49; // "TrkHullI"
     const STATE_MAGIC: u64 = 0x5472_6b48_756c_6c53; // "TrkHullS"
     const FORMAT_MAGIC: &'static [u8; 8] = b"TrkHull2";
-    /// 2: the FMI core's frame (length, GUID, checksum) around the hull's own fields
-    const FORMAT_VERSION: u32 = 2;
+    /// 2: the FMI core's frame (length, GUID, checksum) around the hull's own fields;
+    /// 3: coupling.order, the accelerations of the last step's start
+    const FORMAT_VERSION: u32 = 3;
 
     type Error = HullError;
 
@@ -139,6 +146,7 @@ impl Model for TrackedHull {
             step_loads: [Loads::default(); MAX_STATIONS],
             last_step: None,
             inputs_fresh: false,
+            step_start: None,
         }
     }
 
@@ -167,6 +175,13 @@ impl Model for TrackedHull {
             let role = variables::role_of(vr).expect("checked by the instance");
             *value = match role {
                 Role::Load(k, j) => variables::load_value(&self.loads[k], j),
+                Role::Output(HullOutput::AStepStart | HullOutput::PitchAccStepStart | HullOutput::DriverAStepStart) => {
+                    let a = match self.step_start {
+                        Some(a) => a,
+                        None => self.accelerations_with(t, &self.loads)?,
+                    };
+                    variables::output(&self.hull, &self.motion, a, self.work, role)
+                }
                 Role::Output(_) | Role::PivotMotion(..) => {
                     let a = if role.feeds_through() {
                         match acc {
@@ -197,14 +212,22 @@ impl Model for TrackedHull {
     }
 
     fn get_integer(&mut self, _t: f64, vrs: &[u32], values: &mut [i32]) -> Result<(), HullError> {
-        // the one Integer is stationCount (checked by the instance)
-        values[..vrs.len()].fill(self.hull.station_count as i32);
+        // the Integers are stationCount and coupling.order (checked by the instance)
+        for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
+            *value = match variables::role_of(vr) {
+                Some(Role::CouplingOrder) => self.hull.coupling_order as i32,
+                _ => self.hull.station_count as i32,
+            };
+        }
         Ok(())
     }
 
-    fn set_integer(&mut self, _vrs: &[u32], values: &[i32]) {
-        if let Some(&n) = values.last() {
-            self.hull.station_count = n as usize;
+    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) {
+        for (&vr, &n) in vrs.iter().zip(values) {
+            match variables::role_of(vr) {
+                Some(Role::CouplingOrder) => self.hull.coupling_order = n as usize,
+                _ => self.hull.station_count = n as usize,
+            }
         }
     }
 
@@ -216,13 +239,23 @@ impl Model for TrackedHull {
         Ok(Initialized { summary: format!("initialised: {} stations, hull mass {} kg, pitch inertia {} kg.m2", h.station_count, G(h.mass), G(h.pitch_inertia)), warnings: vec![] })
     }
 
-    /// One step with the accelerations of the loads at its start held (`body::advance`),
-    /// all or nothing: a step that fails leaves the hull as it was.
+    /// One step, all or nothing: a step that fails leaves the hull as it was. With
+    /// coupling.order = 1 the accelerations of the loads at its start are held
+    /// (`body::advance`); with 2, once a step has been made, the loads are extrapolated to its
+    /// end on the line through the last step's loads and these (`body::advance_linear`), so
+    /// that the accelerations the hull reports right after the step are the step's own end.
     fn step(&mut self, from: f64, _to: f64, h: f64) -> Result<(), StepFailure<HullError>> {
         let fail = |error| StepFailure { error, last_good_time: from };
         let acc = self.accelerations_with(from, &self.loads).map_err(fail)?;
         let mut next = self.clone();
-        next.work += advance(&next.hull, &mut next.motion, acc, &next.loads, h);
+        match (self.hull.coupling_order, self.last_step) {
+            (2, Some(h_last)) => {
+                let end = extrapolate(&self.loads, &self.step_loads, h / h_last);
+                let acc_end = self.accelerations_with(from + h, &end).map_err(fail)?;
+                next.work += advance_linear(&next.hull, &mut next.motion, (acc, &self.loads), (acc_end, &end), h);
+            }
+            _ => next.work += advance(&next.hull, &mut next.motion, acc, &next.loads, h),
+        }
         if !next.finite() {
             return Err(fail(HullError::NotFinite { t: from, h }));
         }
@@ -230,6 +263,7 @@ impl Model for TrackedHull {
         next.step_loads = next.loads;
         next.last_step = Some(h);
         next.inputs_fresh = false;
+        next.step_start = Some(acc);
         *self = next;
         Ok(())
     }
@@ -239,8 +273,8 @@ impl Model for TrackedHull {
     fn check(&self) -> Result<(), String> {
         let positive = |h: f64| h.is_finite() && h > 0.0;
         let finite_loads = |l: &[Loads; MAX_STATIONS]| l.iter().all(|l| (0..6).all(|j| variables::load_value(l, j).is_finite()));
-        if !self.finite() {
-            return Err("its hull motion or work is not a finite number".into());
+        if !self.finite() || !self.step_start.is_none_or(|(a, b)| a.is_finite() && b.is_finite()) {
+            return Err("its hull motion, work or accelerations are not finite numbers".into());
         }
         if !finite_loads(&self.step_loads) || !self.before.as_ref().is_none_or(|(l, h)| finite_loads(l) && positive(*h)) || !self.last_step.is_none_or(positive) {
             return Err("its record of the last steps' loads holds a value that is not finite or a step size that is not > 0".into());
@@ -249,4 +283,4 @@ impl Model for TrackedHull {
     }
 }
 
-fmu_common::persist_fields!(TrackedHull { hull, motion, loads, work, before, step_loads, last_step, inputs_fresh });
+fmu_common::persist_fields!(TrackedHull { hull, motion, loads, work, before, step_loads, last_step, inputs_fresh, step_start });

@@ -27,6 +27,7 @@ fn start(v: &Variable) -> Option<String> {
     let h = default_hull();
     match v.role {
         Role::StationCount => Some(h.station_count.to_string()),
+        Role::CouplingOrder => Some(h.coupling_order.to_string()),
         Role::Load(..) => Some("0".into()),
         Role::Output(_) | Role::PivotMotion(..) => None,
         role => Some(format!("{:?}", variables::get_parameter(&h, role))),

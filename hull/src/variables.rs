@@ -4,7 +4,7 @@
 //! on demand, so the library owns no heap memory between calls).
 //!
 //! Value references: 0–4 the hull's Real parameters, 5 `stationCount`, 6–14 the hull's
-//! outputs, and from 100 on 20 per station k = 1…16: its pivot position (two parameters),
+//! outputs, 15 `coupling.order`, 16–18 the accelerations of the last step's start, and from 100 on 20 per station k = 1…16: its pivot position (two parameters),
 //! its six load inputs and its three pivot-motion outputs.
 
 use crate::body::{Hull, Loads, Motion, MAX_STATIONS};
@@ -21,6 +21,10 @@ pub enum HullOutput {
     DriverA,
     EnergyMechanical,
     EnergyStationWork,
+    /// the accelerations at the last step's start, exact for the loads set then
+    AStepStart,
+    PitchAccStepStart,
+    DriverAStepStart,
 }
 
 /// What a value reference designates.
@@ -32,6 +36,7 @@ pub enum Role {
     CgZ,
     DriverX,
     StationCount,
+    CouplingOrder,
     Output(HullOutput),
     PivotX(usize),
     PivotZ(usize),
@@ -51,7 +56,7 @@ impl Role {
     }
 
     pub fn is_integer(self) -> bool {
-        self == Role::StationCount
+        matches!(self, Role::StationCount | Role::CouplingOrder)
     }
 
     /// Outputs that depend on the inputs of the instant (the accelerations do).
@@ -88,6 +93,18 @@ const HULL_OUTPUTS: [(HullOutput, &str, &str, &str); 9] = [
     (HullOutput::EnergyStationWork, "energy.stationWork", "J", "work of the stations' loads on the hull since the start; equals energy.mechanical's change"),
 ];
 
+/// The accelerations at the last step's start (value references 16–18).
+const STEP_START_OUTPUTS: [(HullOutput, &str, &str, &str); 3] = [
+    (HullOutput::AStepStart, "hull.aStepStart", "m/s2", "hull.a at the start of the last step, from the stations' loads set then (exact, one communication step late; before the first step: hull.a)"),
+    (HullOutput::PitchAccStepStart, "hull.pitchAccStepStart", "rad/s2", "hull.pitchAcc at the start of the last step (exact, one communication step late)"),
+    (
+        HullOutput::DriverAStepStart,
+        "driver.aStepStart",
+        "m/s2",
+        "driver.a at the start of the last step (exact, one communication step late: for ride metrics, which a delay does not change, in engines that read the outputs right after a step)",
+    ),
+];
+
 /// One row: the name, role, unit and description.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Variable {
@@ -118,6 +135,7 @@ pub fn default_hull() -> Hull {
         cg_x: -0.474_108_740_274_502,
         cg_z: 0.0,
         station_count: 14,
+        coupling_order: 2,
         pivots,
         driver_x: 2.6 - 0.474_108_740_274_502,
     }
@@ -134,6 +152,8 @@ pub fn role_of(vr: u32) -> Option<Role> {
         4 => Some(Role::DriverX),
         5 => Some(Role::StationCount),
         6..=14 => Some(Role::Output(HULL_OUTPUTS[(vr - 6) as usize].0)),
+        15 => Some(Role::CouplingOrder),
+        16..=18 => Some(Role::Output(STEP_START_OUTPUTS[(vr - 16) as usize].0)),
         _ if vr >= STATION_BASE && vr < STATION_BASE + STATION_STRIDE * MAX_STATIONS as u32 => {
             let k = ((vr - STATION_BASE) / STATION_STRIDE) as usize;
             match (vr - STATION_BASE) % STATION_STRIDE {
@@ -155,6 +175,7 @@ pub fn range_of(role: Role) -> Option<(f64, f64)> {
         Role::PitchInertia => Some((1.0, 1e9)),
         Role::CgX | Role::CgZ | Role::DriverX | Role::PivotX(_) | Role::PivotZ(_) => Some((-50.0, 50.0)),
         Role::StationCount => Some((1.0, MAX_STATIONS as f64)),
+        Role::CouplingOrder => Some((1.0, 2.0)),
         _ => None,
     }
 }
@@ -173,6 +194,16 @@ pub fn variable(vr: u32) -> Option<Variable> {
         5 => row(Role::StationCount, "stationCount", None, "stations carried: station1 … stationN are used, the others ignored"),
         6..=14 => {
             let (out, name, unit, description) = HULL_OUTPUTS[(vr - 6) as usize];
+            row(Role::Output(out), name, Some(unit), description)
+        }
+        15 => row(
+            Role::CouplingOrder,
+            "coupling.order",
+            None,
+            "the stations' loads over a step: 1 holds them (first order in the step), 2 extends them linearly through their values at the last two communication points (second order)",
+        ),
+        16..=18 => {
+            let (out, name, unit, description) = STEP_START_OUTPUTS[(vr - 16) as usize];
             row(Role::Output(out), name, Some(unit), description)
         }
         _ if vr >= STATION_BASE && vr < STATION_BASE + STATION_STRIDE * MAX_STATIONS as u32 => {
@@ -200,7 +231,7 @@ pub fn variable(vr: u32) -> Option<Variable> {
 
 /// Every value reference, in table order.
 pub fn all() -> impl Iterator<Item = u32> {
-    (0..15).chain((0..MAX_STATIONS as u32).flat_map(|k| (0..11).map(move |j| STATION_BASE + k * STATION_STRIDE + j)))
+    (0..19).chain((0..MAX_STATIONS as u32).flat_map(|k| (0..11).map(move |j| STATION_BASE + k * STATION_STRIDE + j)))
 }
 
 /// The value reference of a name (tests and tools; linear in the table).
@@ -267,6 +298,10 @@ pub fn output(h: &Hull, m: &Motion, acc: (f64, f64), work: f64, role: Role) -> f
             HullOutput::DriverA => acc.0 + (h.driver_x - h.cg_x) * acc.1,
             HullOutput::EnergyMechanical => h.energy(m),
             HullOutput::EnergyStationWork => work,
+            // the caller passes the accelerations of the last step's start
+            HullOutput::AStepStart => acc.0,
+            HullOutput::PitchAccStepStart => acc.1,
+            HullOutput::DriverAStepStart => acc.0 + (h.driver_x - h.cg_x) * acc.1,
         },
         Role::PivotMotion(k, j) => {
             let (z, v) = h.pivot(m, k);
@@ -284,7 +319,7 @@ mod tests {
     #[test]
     fn names_and_references_are_unique_and_round_trip() {
         let rows: Vec<Variable> = all().map(|vr| variable(vr).expect("a row")).collect();
-        assert_eq!(rows.len(), 15 + 11 * MAX_STATIONS);
+        assert_eq!(rows.len(), 19 + 11 * MAX_STATIONS);
         let mut names: Vec<&str> = rows.iter().map(|r| r.name.as_str()).collect();
         names.sort();
         names.dedup();
@@ -294,6 +329,6 @@ mod tests {
             assert_eq!(role_of(r.vr), Some(r.role));
         }
         assert!((0..5000).filter(|&vr| role_of(vr).is_some()).count() == rows.len());
-        assert!(variable(15).is_none() && variable(111).is_none() && variable(100 + 20 * 16).is_none());
+        assert!(variable(19).is_none() && variable(111).is_none() && variable(100 + 20 * 16).is_none());
     }
 }

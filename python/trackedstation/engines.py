@@ -6,17 +6,20 @@ error tables against the communication step, and where stability ends.
 Runs, on the 0.1 m bump at 8 m/s and the class D road at 10 m/s (`trackedstation.vehicle.CASES`):
 
 - libcosim (libcosimpy), loading `TrackedVehicle.ssp` (`trackedstation.ssp`) with its fixed-step
-  algorithm, with the affine interface and without it (the stations' plain loads);
+  algorithm: with the affine interface at coupling.order 2 and 1, and with the stations'
+  plain loads;
 - fmpy's SSP support (`fmpy.ssp.simulation.simulate_ssp`) on the same file;
-- the fmpy master of `trackedstation.vehicle` at the same steps.
+- the fmpy master of `trackedstation.vehicle` at the same steps, at order 2 and 1.
 
-The reference is the fmpy master at 0.25 and 0.125 ms, extrapolated (Richardson, first
-order: 2·r(h/2) − r(h)). Errors are the largest deviation over the run divided by the
-reference's peak, for the bounce and pitch at the CG and the driver's vertical acceleration.
-Stability is scanned at long steps for the default vehicle, and for a light hull (40 kg per
-station, less than the 171 kg each station's arm and wheel add at that hull's static state,
-where the arms rest on their rebound stops), where the coupling without the interface stops
-being stable.
+The reference is the second-order fmpy master at 0.25 and 0.125 ms, extrapolated
+(Richardson: (4·r(h/2) − r(h))/3). Errors are the largest deviation over the run divided by
+the reference's peak, for the bounce and pitch at the CG and the driver's vertical
+acceleration; for libcosim, which reads the hull right after each step, the driver's
+acceleration is the hull's prediction `driver.a`, and in parentheses `driver.aStepStart`
+(exact, one step late) compared at its own time. Stability is scanned at long steps for the
+default vehicle, and for a light hull (40 kg per station, less than the 171 kg each
+station's arm and wheel add at that hull's static state, where the arms rest on their
+rebound stops), where the coupling without the interface stops being stable.
 
 Writes `engines.json` and `engines.md` (the tables) to `--out`; `--docs` also puts the
 tables into docs/vehicle.md between its `engines:begin` and `engines:end` markers.
@@ -36,7 +39,7 @@ from trackedstation import ssp as sspgen
 from trackedstation import vehicle as V
 from trackedstation import _fmus
 
-STEPS = [1e-3, 2e-3, 5e-3, 1e-2, 2e-2]
+STEPS = [1e-3, 2.5e-3, 5e-3, 1e-2, 2e-2]
 SIGNALS = ["z", "pitch", "acc"]
 
 
@@ -48,24 +51,30 @@ class Run:
     acc: np.ndarray
     wall: float
     failed: str = ""
+    # libcosim: the hull's driver.aStepStart, exact and one step late, at its own time
+    acc_start: np.ndarray | None = None
+    t_start: np.ndarray | None = None
 
 
-def master(vehicle, road, h, t_end=None) -> Run:
+def master(vehicle, road, h, t_end=None, order=2) -> Run:
     title, params, speed, t_case = V.CASES[road]
     t0 = time.perf_counter()
-    rows = V.simulate(vehicle, params, speed, t_end or t_case, h, record=("hull.z",))
+    rows = V.simulate(vehicle, params, speed, t_end or t_case, h, record=("hull.z",), order=order)
     wall = time.perf_counter() - t0
     t = np.array([r["t"] for r in rows])
-    # the acceleration of a row is the one held over its step: that of the step's start
-    acc = np.interp(t, t - h, [r["driver_acc"] for r in rows])
+    acc = np.array([r["driver_acc"] for r in rows])
+    if order == 1:
+        # the acceleration of a row is the one held over its step: that of the step's start
+        acc = np.interp(t, t - h, acc)
     return Run(t, np.array([r["z"] for r in rows]), np.array([r["phi"] for r in rows]), acc, wall)
 
 
 def reference(vehicle, road, t_end=None) -> Run:
-    """Richardson extrapolation of the first-order master from 0.25 and 0.125 ms."""
+    """Richardson extrapolation of the second-order master from 0.25 and 0.125 ms:
+    (4·r(h/2) − r(h))/3."""
     a, b = master(vehicle, road, 2.5e-4, t_end), master(vehicle, road, 1.25e-4, t_end)
     fine = {s: np.interp(a.t, b.t, getattr(b, s)) for s in SIGNALS}
-    return Run(a.t, *(2 * fine[s] - getattr(a, s) for s in SIGNALS), a.wall + b.wall)
+    return Run(a.t, *((4 * fine[s] - getattr(a, s)) / 3 for s in SIGNALS), a.wall + b.wall)
 
 
 def libcosim(ssp_path, h, t_end) -> Run:
@@ -79,7 +88,7 @@ def libcosim(ssp_path, h, t_end) -> Run:
     obs = CosimObserver.create_last_value()
     ex.add_observer(obs)
     refs = {v.name.decode(): v.reference for v in ex.slave_variables(idx["hull"])}
-    vrs = [refs[n] for n in ("hull.z", "hull.pitch", "driver.a")]
+    vrs = [refs[n] for n in ("hull.z", "hull.pitch", "driver.a", "driver.aStepStart")]
     out, failed = [], ""
     t0 = time.perf_counter()
     for n in range(int(round(t_end / h))):
@@ -88,8 +97,8 @@ def libcosim(ssp_path, h, t_end) -> Run:
             break
         out.append([(n + 1) * h, *obs.last_real_values(idx["hull"], vrs)])
     wall = time.perf_counter() - t0
-    o = np.array(out).reshape(-1, 4)
-    return Run(o[:, 0], o[:, 1], o[:, 2], o[:, 3], wall, failed)
+    o = np.array(out).reshape(-1, 5)
+    return Run(o[:, 0], o[:, 1], o[:, 2], o[:, 3], wall, failed, acc_start=o[:, 4], t_start=o[:, 0] - h)
 
 
 def fmpy_ssp(ssp_path, h, t_end) -> Run:
@@ -114,6 +123,10 @@ def errors(run: Run, ref: Run) -> dict:
     for s in SIGNALS:
         r = np.interp(run.t, ref.t, getattr(ref, s))
         out[s] = float(np.abs(getattr(run, s) - r).max() / np.abs(getattr(ref, s)).max())
+    if run.acc_start is not None:
+        keep = run.t_start >= ref.t[0]
+        r = np.interp(run.t_start[keep], ref.t, ref.acc)
+        out["acc_start"] = float(np.abs(run.acc_start[keep] - r).max() / np.abs(ref.acc).max())
     return out
 
 
@@ -147,7 +160,13 @@ def table(title, rows) -> str:
         cells = []
         for r in rows.values():
             e = r.get(h)
-            cells.append("" if e is None else ("diverges" if not e["stable"] else " / ".join(percent(e[s]) for s in SIGNALS)))
+            if e is None:
+                cells.append("")
+            elif not e["stable"]:
+                cells.append("diverges")
+            else:
+                cell = " / ".join(percent(e[s]) for s in SIGNALS)
+                cells.append(cell + (f" ({percent(e['acc_start'])})" if "acc_start" in e else ""))
         s += f"| {h * 1e3:g} ms | " + " | ".join(cells) + " |\n"
     return s
 
@@ -169,15 +188,19 @@ def main(argv=None):
         t_end = V.CASES[road][3]
         veh = V.Vehicle()
         ref = reference(veh, road)
-        ssp_if = sspgen.build(out / f"TrackedVehicle_{road}.ssp", veh, road, True)
-        ssp_plain = sspgen.build(out / f"TrackedVehicle_{road}_plain.ssp", veh, road, False)
-        rows = {"libcosim, affine interface": {}, "libcosim, plain loads": {}, "fmpy SSP, affine interface": {}, "fmpy master": {}}
+        ssps = {
+            "libcosim, order 2": sspgen.build(out / f"TrackedVehicle_{road}.ssp", veh, road, True, 2),
+            "libcosim, order 1": sspgen.build(out / f"TrackedVehicle_{road}_order1.ssp", veh, road, True, 1),
+            "libcosim, plain loads, order 2": sspgen.build(out / f"TrackedVehicle_{road}_plain.ssp", veh, road, False, 2),
+        }
+        rows = {name: {} for name in [*ssps, "fmpy SSP, order 2", "fmpy master, order 2", "fmpy master, order 1"]}
         for h in steps:
-            rows["libcosim, affine interface"][h] = errors(libcosim(ssp_if, h, t_end), ref)
-            rows["libcosim, plain loads"][h] = errors(libcosim(ssp_plain, h, t_end), ref)
+            for name, path in ssps.items():
+                rows[name][h] = errors(libcosim(path, h, t_end), ref)
             if h <= 5e-3:
-                rows["fmpy SSP, affine interface"][h] = errors(fmpy_ssp(ssp_if, h, t_end), ref)
-            rows["fmpy master"][h] = errors(master(veh, road, h), ref)
+                rows["fmpy SSP, order 2"][h] = errors(fmpy_ssp(ssps["libcosim, order 2"], h, t_end), ref)
+            for order in (2, 1):
+                rows[f"fmpy master, order {order}"][h] = errors(master(veh, road, h, order=order), ref)
             print(road, h, {k: v.get(h) for k, v in rows.items()}, flush=True)
         results[road] = {k: {str(h): e for h, e in v.items()} for k, v in rows.items()}
         md += table(V.CASES[road][0], rows)
@@ -185,11 +208,11 @@ def main(argv=None):
     # stations' added mass
     light = V.Vehicle(hull_mass_per_station=40.0)
     scan = {}
-    cases = [("default vehicle, bump (4 s)", V.Vehicle(), 4.0, [5e-2, 1e-1, 2e-1]), ("560 kg hull, bump (1 s)", light, 1.0, [2.5e-4, 1e-3, 5e-3])]
+    cases = [("default vehicle, bump (4 s)", V.Vehicle(), 4.0, [5e-2, 1e-1, 2e-1]), ("560 kg hull, bump (1 s)", light, 1.0, [1e-3, 5e-3, 2e-2, 5e-2])]
     for label, veh, t_end, hs in cases:
-        for interface in (True, False):
-            name = f"{label}, {'affine interface' if interface else 'plain loads'}"
-            path = sspgen.build(out / f"scan_{interface}.ssp", veh, "bump", interface)
+        for interface, order in ((True, 2), (True, 1), (False, 2)):
+            name = f"{label}, {'affine interface' if interface else 'plain loads'}, order {order}"
+            path = sspgen.build(out / f"scan_{interface}_{order}.ssp", veh, "bump", interface, order)
             scan[name] = {h: stability(libcosim(path, h, t_end)) for h in hs}
             print(name, scan[name], flush=True)
     results["stability"] = {k: {str(h): e for h, e in v.items()} for k, v in scan.items()}

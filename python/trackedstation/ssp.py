@@ -44,13 +44,13 @@ NS = {
 LOADS = ["force0", "forceX0", "moment0", "forceSlope", "forceXSlope", "momentSlope"]
 PLAIN = {"force0": "hull.force", "forceX0": "hull.forceX", "moment0": "hull.moment"}
 MOTION = [("zOut", "hull.zIn"), ("vOut", "hull.vIn"), ("aOut", "hull.aIn")]
-INTEGERS = {"coupling", "road.profile", "road.isoClass", "road.seed", "model", "solver.method"}
+INTEGERS = {"coupling", "coupling.order", "road.profile", "road.isoClass", "road.seed", "model", "solver.method"}
 
 
-def station_parameters(vehicle: Vehicle, road: dict, speed: float, x: float) -> dict:
-    """One station's parameters: hullDriven, its share of the hull, the road delayed by its
-    position (road.offset = its pivot's x from the CG, as vehicle.py)."""
-    return {"coupling": 2, "road.speed": speed, "road.offset": float(x), "hull.mass": vehicle.hull_mass_per_station, **road}
+def station_parameters(vehicle: Vehicle, road: dict, speed: float, x: float, order: int = 2) -> dict:
+    """One station's parameters: hullDriven, the coupling's order, its share of the hull, the
+    road delayed by its position (road.offset = its pivot's x from the CG, as vehicle.py)."""
+    return {"coupling": 2, "coupling.order": order, "road.speed": speed, "road.offset": float(x), "hull.mass": vehicle.hull_mass_per_station, **road}
 
 
 def station_fmu() -> pathlib.Path:
@@ -81,9 +81,9 @@ def static_loads(vehicle: Vehicle, road: dict, speed: float, fmu=None):
     return loads
 
 
-def hull_parameters(vehicle: Vehicle, x) -> dict:
+def hull_parameters(vehicle: Vehicle, x, order: int = 2) -> dict:
     """The hull's parameters, its datum at the CG."""
-    p = {"stationCount": len(x), "hull.mass": vehicle.mass, "hull.pitchInertia": vehicle.inertia, "hull.cgX": 0.0, "hull.cgZ": 0.0, "driver.x": vehicle.driver_x}
+    p = {"stationCount": len(x), "coupling.order": order, "hull.mass": vehicle.mass, "hull.pitchInertia": vehicle.inertia, "hull.cgX": 0.0, "hull.cgZ": 0.0, "driver.x": vehicle.driver_x}
     for k, xk in enumerate(x, start=1):
         p[f"station{k}.pivotX"] = float(xk)
         p[f"station{k}.pivotZ"] = -vehicle.pivot_below_cg
@@ -112,8 +112,10 @@ def _component(system_elements, name, source, connectors, params):
             ET.SubElement(p, _q("ssv", "Real"), value=repr(float(value)))
 
 
-def system_structure(vehicle: Vehicle, road_name: str = "bump", interface: bool = True) -> str:
-    """SystemStructure.ssd as text."""
+def system_structure(vehicle: Vehicle, road_name: str = "bump", interface: bool = True, order: int = 2) -> str:
+    """SystemStructure.ssd as text. `order`: the coupling.order of every component, 2 (the
+    pivots' accelerations and the stations' loads extrapolated linearly over a step) or 1
+    (held)."""
     title, road, speed, t_end = CASES[road_name]
     fz, fx, mom = static_loads(vehicle, road, speed)
     x = pivot_positions(vehicle, fz, fx, mom)
@@ -137,13 +139,13 @@ def system_structure(vehicle: Vehicle, road_name: str = "bump", interface: bool 
             station,
             "resources/TrackedStation-integers.fmu",
             [(n, "output") for n in outs] + [(i, "input") for _, i in MOTION],
-            station_parameters(vehicle, road, speed, xk),
+            station_parameters(vehicle, road, speed, xk, order),
         )
         for n in used:
             connections.append((station, "hull." + n if interface else PLAIN[n], "hull", f"{prefix}.{n}"))
         for out, inp in MOTION:
             connections.append(("hull", f"{prefix}.{out}", station, inp))
-    _component(elements, "hull", "resources/TrackedHull.fmu", hull_connectors, hull_parameters(vehicle, x))
+    _component(elements, "hull", "resources/TrackedHull.fmu", hull_connectors, hull_parameters(vehicle, x, order))
     cons = ET.SubElement(system, _q("ssd", "Connections"))
     for a, ca, b, cb in connections:
         ET.SubElement(cons, _q("ssd", "Connection"), startElement=a, startConnector=ca, endElement=b, endConnector=cb)
@@ -161,14 +163,15 @@ def validate(ssd_text: str) -> list[str]:
     return [] if schema.validate(doc) else [str(e) for e in schema.error_log]
 
 
-def build(out=SSP, vehicle: Vehicle | None = None, road: str = "bump", interface: bool = True) -> pathlib.Path:
+def build(out=SSP, vehicle: Vehicle | None = None, road: str = "bump", interface: bool = True, order: int = 2) -> pathlib.Path:
     """Write the vehicle on `road` (a name of `CASES`) as an SSP at `out`; its path. With
-    `interface` the hull takes the stations' affine loads, else their plain loads."""
+    `interface` the hull takes the stations' affine loads, else their plain loads; `order` is
+    the coupling's (`system_structure`)."""
     vehicle = vehicle or Vehicle()
     if road not in CASES:
         raise SystemExit(f"unknown road {road!r}: one of {', '.join(sorted(CASES))}")
     station, hull = station_fmu(), hull_fmu()
-    text = system_structure(vehicle, road, interface)
+    text = system_structure(vehicle, road, interface, order)
     errors = validate(text)
     if errors:
         raise SystemExit("SystemStructure.ssd does not validate:\n" + "\n".join(errors))

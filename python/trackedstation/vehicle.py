@@ -17,8 +17,11 @@ arm's inertia). That dependence is affine, and each station reports it: its load
 pivot acceleration and their slopes (hull.force0, hull.forceSlope, …; no direct
 feedthrough). The master solves the hull's two equations together with it for a consistent
 (z̈, φ̈), hands each station its consistent pivot acceleration, and steps everyone
-over [t_n, t_n + h] with the accelerations held, as the stations extrapolate. The hull is
-advanced with the same constant accelerations. The scheme is first order in h.
+over [t_n, t_n + h]. With `order = 2` (the default) the accelerations vary linearly over the
+step, along the line through their values at t_{n-1} and t_n: the master gives each station
+the derivative of its pivot acceleration (fmi2SetRealInputDerivatives on hull.aIn) and
+advances the hull with the same linear accelerations, a scheme of second order in h. With
+`order = 1` they are held over the step, as the stations then hold them: first order.
 """
 
 from __future__ import annotations
@@ -81,8 +84,11 @@ def pivot_positions(vehicle: Vehicle, fz: float, fx: float, moment: float) -> np
 class Master:
     OUT = ["hull.force", "hull.forceX", "hull.moment"]
 
-    def __init__(self, vehicle: Vehicle, road: dict, speed: float, tolerance: float = 1e-6, fmu_path: str | None = None, uniform_road: bool = False):
+    def __init__(self, vehicle: Vehicle, road: dict, speed: float, tolerance: float = 1e-6, fmu_path: str | None = None, uniform_road: bool = False, order: int = 2):
+        if order not in (1, 2):
+            raise ValueError(f"order = {order!r}: the coupling is of order 1 (accelerations held over a step) or 2 (extrapolated linearly)")
         self.v = vehicle
+        self.order = order
         fmu_path = fmu_path or _fmus.fmu("fmi2")
         self.md = read_model_description(fmu_path)
         self.vr = {var.name: var.valueReference for var in self.md.modelVariables}
@@ -103,6 +109,8 @@ class Master:
         self.t = 0.0
         self.q = np.zeros(4)  # z, ż, φ, φ̇ of the CG, from static
         self.acc = np.zeros(2)  # z̈, φ̈
+        self.before = None  # (z̈, φ̈) at the previous communication point and the step since it
+        self.pending = None  # (accelerations, loads) solved at the current time (order 2)
         self.pitch_work = 0.0  # ∫ φ̇·Σ(M_i − z_P·F_x,i) dt: station moments on the pitching hull
         self.interface_work = 0.0  # ∫ Σ F_z,i·v_P,i dt: station loads on the hull at the pivots
 
@@ -111,9 +119,9 @@ class Master:
         fmu.instantiate()
         fmu.setupExperiment(tolerance=self.tolerance, startTime=0.0)
         offset = 0.0 if self.uniform else float(xi)  # uniform: the same road under every station
-        params = {"coupling": 2, "road.speed": self.speed, "road.offset": offset, "hull.mass": self.v.hull_mass_per_station, **self.road}
+        params = {"coupling": 2, "coupling.order": self.order, "road.speed": self.speed, "road.offset": offset, "hull.mass": self.v.hull_mass_per_station, **self.road}
         for name, value in params.items():
-            if isinstance(value, int) and not isinstance(value, bool) and name in ("coupling", "road.profile", "road.isoClass", "road.seed", "model"):
+            if isinstance(value, int) and not isinstance(value, bool) and name in ("coupling", "coupling.order", "road.profile", "road.isoClass", "road.seed", "model"):
                 fmu.setInteger([self.vr[name]], [value])
             else:
                 fmu.setReal([self.vr[name]], [float(value)])
@@ -156,6 +164,11 @@ class Master:
         return acc, loads
 
     def step(self, h):
+        """One communication step. Returns the accelerations and the loads the row of the
+        step's end shows: with order 2 those solved at the end, with order 1 those held over
+        the step."""
+        if self.order == 2:
+            return self.step_linear(h)
         acc, loads = self.solve_accelerations()
         for k, fmu in enumerate(self.stations):
             zp, vp = self.pivot(k)
@@ -170,6 +183,45 @@ class Master:
         self.q = np.array([z + h * zd + 0.5 * h * h * acc[0], zd + h * acc[0], phi + h * phid + 0.5 * h * h * acc[1], phid + h * acc[1]])
         self.t += h
         return acc, loads
+
+    def step_linear(self, h):
+        """Second order: over [t_n, t_n + h] the accelerations follow the line through
+        their values at t_{n-1} and t_n (held in the first step), z̈(τ) = z̈_n + j·τ; the
+        stations get the pivot's j_i = j_z + x_i·j_φ as the derivative of hull.aIn, and the
+        hull advances exactly along it. The loads' work over the step, with the loads linear
+        between those solved at both ends, is a cubic in τ: Simpson's rule."""
+        if self.pending is None:
+            self.pending = self.solve_accelerations()
+        acc, loads = self.pending
+        jerk = np.zeros(2) if self.before is None else (acc - self.before[0]) / self.before[1]
+        avr = [self.vin[2]]
+        for k, fmu in enumerate(self.stations):
+            zp, vp = self.pivot(k)
+            fmu.setReal(self.vin, [zp, vp, acc[0] + self.x[k] * acc[1]])
+            fmu.setRealInputDerivatives(avr, [1], [jerk[0] + self.x[k] * jerk[1]])
+            fmu.doStep(currentCommunicationPoint=self.t, communicationStepSize=h)
+        z, zd, phi, phid = self.q
+
+        def rates(tau):
+            return zd + tau * acc[0] + 0.5 * tau * tau * jerk[0], phid + tau * acc[1] + 0.5 * tau * tau * jerk[1]
+
+        self.q = np.array(
+            [
+                z + h * zd + h * h * (0.5 * acc[0] + h * jerk[0] / 6),
+                zd + h * (acc[0] + 0.5 * h * jerk[0]),
+                phi + h * phid + h * h * (0.5 * acc[1] + h * jerk[1] / 6),
+                phid + h * (acc[1] + 0.5 * h * jerk[1]),
+            ]
+        )
+        self.t += h
+        self.before = (acc, h)
+        acc1, loads1 = self.pending = self.solve_accelerations()
+        for s, weight in ((0.0, 1.0), (0.5, 4.0), (1.0, 1.0)):
+            vz, vphi = rates(s * h)
+            lo = (1 - s) * loads + s * loads1
+            self.interface_work += weight * h / 6 * (lo[:, 0] * (vz + self.x * vphi)).sum()
+            self.pitch_work += weight * h / 6 * vphi * (lo[:, 2] - self.zp * lo[:, 1]).sum()
+        return acc1, loads1
 
     def station_values(self, names):
         vrs = [self.vr[n] for n in names]
@@ -199,14 +251,15 @@ class Master:
         shutil.rmtree(self.dir, ignore_errors=True)
 
 
-def simulate(vehicle, road, speed, t_end, h, record=("hull.z", "track.force"), tolerance=1e-6, uniform_road=False, progress=False):
+def simulate(vehicle, road, speed, t_end, h, record=("hull.z", "track.force"), tolerance=1e-6, uniform_road=False, progress=False, order=2):
     """The vehicle on `road` (a dict of the stations' road.* parameters) at `speed` m/s for
     `t_end` s in master steps of `h` s. One row per step: time t (s), pitch-free bounce z
     (m), pitch phi (rad), their accelerations acc_z (m/s²) and acc_phi (rad/s²), the
     driver's vertical acceleration driver_acc (m/s²), the stations' loads, the `record`ed
     station outputs, the energy balance (J) and the exchanged work (J). `progress`: a tqdm
-    bar per 100 steps."""
-    m = Master(vehicle, road, speed, tolerance, uniform_road=uniform_road)
+    bar per 100 steps. `order`: the coupling's, 2 (accelerations extrapolated linearly over
+    a step) or 1 (held)."""
+    m = Master(vehicle, road, speed, tolerance, uniform_road=uniform_road, order=order)
     rows = []
     n = int(round(t_end / h))
     e0 = m.energy()

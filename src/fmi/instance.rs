@@ -482,6 +482,13 @@ impl Instance {
                             road.derivative = None;
                         }
                         road.since = now;
+                    } else if v.name == "hull.aIn" {
+                        let now = self.now();
+                        let hull = &mut self.core.inputs.hull;
+                        if hull.derivative.is_some() && hull.since != now {
+                            hull.derivative = None;
+                        }
+                        hull.since = now;
                     }
                     self.inputs_set();
                 }
@@ -539,6 +546,12 @@ impl Instance {
                 road.derivative = Some(x);
                 road.since = now;
                 self.inputs_set();
+            } else if v.name == "hull.aIn" && order == 1 {
+                let now = self.now();
+                let hull = &mut self.core.inputs.hull;
+                hull.derivative = Some(x);
+                hull.since = now;
+                self.inputs_set();
             } else {
                 self.log(
                     Status::Warning,
@@ -593,11 +606,9 @@ impl Instance {
                 }
             }
         }
-        if let Some(d) = self.core.inputs.road.derivative {
-            if !d.is_finite() {
-                return Err(error_with(|| {
-                    format!("the derivative of road.zIn = {} is not a finite number; the step is refused and the state is unchanged at t = {} s", G(d), G(t))
-                }));
+        for (name, d) in [("road.zIn", self.core.inputs.road.derivative), ("hull.aIn", self.core.inputs.hull.derivative)] {
+            if let Some(d) = d.filter(|d| !d.is_finite()) {
+                return Err(error_with(|| format!("the derivative of {name} = {} is not a finite number; the step is refused and the state is unchanged at t = {} s", G(d), G(t))));
             }
         }
         Ok(t_end)

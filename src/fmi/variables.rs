@@ -492,6 +492,13 @@ pub static VARIABLES: &[Variable] = &[
     derivative!(19, "der(state.ride.aw2Integral)"),
     derivative!(20, "der(state.ride.aw4Integral)"),
     derivative!(21, "der(state.ride.ap2Integral)"),
+    int_param!(
+        "coupling.order",
+        coupling_order,
+        "coupling = hullDriven: the pivot's acceleration over a communication step; 1 holds hull.aIn (first order in the step), 2 extends it linearly, along the input derivative the importer gives where it gives one, otherwise through its values at the last two communication points (second order)",
+        Some(1.0),
+        Some(2.0)
+    ),
 ];
 
 /// Items of an enumeration type: (name, value, description).

@@ -48,6 +48,23 @@ pub struct HullInput {
     pub z: f64,
     pub v: f64,
     pub a: f64,
+    /// the rate of `a` over the step (m/s³): the importer's derivative of `hull.aIn`
+    /// (fmi2SetRealInputDerivatives), or the station's own extrapolation; None: `a` is held
+    pub derivative: Option<f64>,
+    /// time at which `a` was given (s)
+    pub since: f64,
+}
+
+impl HullInput {
+    /// The pivot's acceleration at t (docs/model.md §9.3): `a`, held or extended along its
+    /// derivative.
+    #[inline(always)]
+    pub fn acceleration(&self, t: f64) -> f64 {
+        match self.derivative {
+            Some(d) => self.a + d * (t - self.since),
+            None => self.a,
+        }
+    }
 }
 
 /// Everything the importer feeds in.
@@ -62,7 +79,7 @@ impl Inputs {
     #[inline]
     pub fn all_finite(&self) -> bool {
         let (r, h) = (&self.road, &self.hull);
-        [r.z, r.dz, h.z, h.v, h.a].iter().all(|x| x.is_finite())
+        [r.z, r.dz, h.z, h.v, h.a].iter().all(|x| x.is_finite()) && h.derivative.is_none_or(f64::is_finite)
     }
 }
 
@@ -512,8 +529,8 @@ impl Config {
         let (road_z, road_dz) = self.road.at(t, &inputs.road, random);
         let road = (road_z, road_dz, self.road.height_rate(&inputs.road, road_dz));
         match self.modes.model {
-            Model::TrailingArm => self.evaluate_arm(y, inputs, road, branches, memo),
-            Model::EquivalentVertical => Ok(self.evaluate_equivalent(y, inputs, road, branches)),
+            Model::TrailingArm => self.evaluate_arm(y, inputs.hull.acceleration(t), road, branches, memo),
+            Model::EquivalentVertical => Ok(self.evaluate_equivalent(y, inputs.hull.acceleration(t), road, branches)),
         }
     }
 
@@ -521,7 +538,7 @@ impl Config {
     fn evaluate_arm(
         &self,
         y: &[f64; NS],
-        inputs: &Inputs,
+        hull_a: f64,
         (road_z, road_dz, height_dz): (f64, f64, f64),
         branches: Option<&Branches>,
         memo: &GasMemo,
@@ -555,7 +572,7 @@ impl Config {
         let m = &self.inertia;
         let q_theta = strut_force * pose.ratio + self.g * m.first_moment * pose.cos - fc * big_l * pose.cos + stop.torque;
         let (zdd, qdd) = if self.driven() {
-            (inputs.hull.a, m.driven_acceleration(pose.cos, inputs.hull.a, q_theta))
+            (hull_a, m.driven_acceleration(pose.cos, hull_a, q_theta))
         } else {
             m.free_accelerations(pose.cos, pose.sin, omega, fc - m.total * self.g, q_theta)
         };
@@ -596,7 +613,7 @@ impl Config {
     /// `M_s·z̈ = F_s − M_s·g`, `m_u·z̈_u = F_c − m_u·g − F_s`, where, with the compression
     /// `x = z_u − z`, `F_s = M_s·g + k_eq·x + c_eq·ẋ` (c_eq in bump while ẋ > 0).
     #[inline]
-    fn evaluate_equivalent(&self, y: &[f64; NS], inputs: &Inputs, (road_z, road_dz, height_dz): (f64, f64, f64), branches: Option<&Branches>) -> Evaluation {
+    fn evaluate_equivalent(&self, y: &[f64; NS], hull_a: f64, (road_z, road_dz, height_dz): (f64, f64, f64), branches: Option<&Branches>) -> Evaluation {
         let (z, zd, zu, zud) = (y[Z], y[ZD], y[Q], y[QD]);
         let eq = &self.equivalent;
         let m = &self.inertia;
@@ -611,7 +628,7 @@ impl Config {
             None => self.contact.load(penetration, road_dz - zud),
             Some(b) => self.contact.load_on(b.contact, penetration, road_dz - zud),
         };
-        let zdd = if self.driven() { inputs.hull.a } else { (spring - m.hull * self.g) / m.hull };
+        let zdd = if self.driven() { hull_a } else { (spring - m.hull * self.g) / m.hull };
         let qdd = (contact.force - m.unsprung * self.g - spring) / m.unsprung;
         let s = &self.statics;
         let external_power = road_power(&contact, road_dz, height_dz) + if self.driven() { -spring * zd } else { 0.0 };
@@ -788,5 +805,5 @@ impl Config {
 }
 
 // FMU states
-fmu_common::persist_fields!(HullInput { z, v, a });
+fmu_common::persist_fields!(HullInput { z, v, a, derivative, since });
 fmu_common::persist_fields!(Inputs { road, hull });

@@ -90,6 +90,9 @@ pub struct Params {
     pub solver_method: i32,
     pub solver_rel_tol: f64,
     pub solver_fixed_step: f64,
+    /// hullDriven: the pivot's acceleration over a communication step, held (1) or
+    /// extrapolated linearly (2)
+    pub coupling_order: i32,
 }
 
 impl Default for Params {
@@ -138,6 +141,7 @@ impl Default for Params {
             init_hull_offset: 0.0,
             init_hull_velocity: 0.0,
             solver_method: SolverMethod::Adaptive as i32,
+            coupling_order: 2,
             solver_rel_tol: 1e-6,
             solver_fixed_step: 1e-4,
         }
@@ -442,6 +446,9 @@ impl Params {
                 format!("a fixed step must be >= {} s (10⁷ steps per simulated second; the model's fastest modes need no smaller step)", G(MIN_FIXED_STEP)),
             ));
         }
+        if !(1..=2).contains(&self.coupling_order) {
+            bad(refuse("coupling.order", self.coupling_order as f64, "must be 1 (hull.aIn held over a communication step) or 2 (extrapolated linearly)"));
+        }
         if !(1..=8).contains(&self.road_iso_class) {
             bad(refuse("road.isoClass", self.road_iso_class as f64, "must be 1…8 (ISO 8608 classes A…H)"));
         }
@@ -539,4 +546,5 @@ fmu_common::persist_fields!(Params {
     solver_method,
     solver_rel_tol,
     solver_fixed_step,
+    coupling_order,
 });

@@ -175,6 +175,9 @@ pub struct Station {
     /// the largest `energy.dissipated` reported so far (J): the output never decreases
     /// although the integrator's estimate of it may dip by a rounding of its local error
     dissipated: f64,
+    /// hullDriven: (time, `hull.aIn`) at the communication point before the one of
+    /// `inputs.hull.since`, for the linear extrapolation of coupling.order = 2
+    hull_before: Option<(f64, f64)>,
 }
 
 /// Nominal magnitudes of the states, for the absolute tolerances.
@@ -216,8 +219,10 @@ impl Station {
                 refused.push(ParamError::input(name, x, "an input must be a finite number"));
             }
         }
-        if let Some(d) = inputs.road.derivative.filter(|d| !d.is_finite()) {
-            refused.push(ParamError::input("road.zIn", d, "its derivative, set by the importer, must be a finite number"));
+        for (name, d) in [("road.zIn", inputs.road.derivative), ("hull.aIn", inputs.hull.derivative)] {
+            if let Some(d) = d.filter(|d| !d.is_finite()) {
+                refused.push(ParamError::input(name, d, "its derivative, set by the importer, must be a finite number"));
+            }
         }
         let (lo, hi) = super::params::REL_TOL_RANGE;
         if let Some(t) = tolerance.filter(|t| !(lo..=hi).contains(t)) {
@@ -282,6 +287,7 @@ impl Station {
             end_eval: EndEvaluation::none(),
             audit0: 0.0,
             dissipated: 0.0,
+            hull_before: None,
         };
         // refuse a start that is already impossible (for instance an offset through the gas)
         let ev = station.config.evaluate(start_time, &station.y, &station.inputs, station.random.as_deref()).map_err(|e| {
@@ -360,6 +366,7 @@ impl Station {
     /// constant-acceleration extrapolation from `hull.zIn`, `hull.vIn`; without new inputs
     /// the extrapolation simply continues over the next step.
     pub fn set_inputs(&mut self, inputs: Inputs) {
+        let inputs = self.extrapolated(inputs);
         // RK4's energy audit judges the integration only: the energy that new inputs move
         // at the communication point (a road height that jumps, a hull reset) is the
         // importer's, and rebases the audit
@@ -368,6 +375,27 @@ impl Station {
         if let (Some(before), Some(after)) = (audit_before, audit_before.and_then(|_| self.audit_energy())) {
             self.audit0 += after - before;
         }
+    }
+
+    /// The pivot's acceleration over the coming step (hullDriven, docs/model.md §9.3): the
+    /// importer's derivative of `hull.aIn` where given; otherwise, with coupling.order = 2,
+    /// the line through `hull.aIn` at the last two communication points at which it was
+    /// given (`z̈_P = a_n + (a_n − a_{n−1})·(t − t_n)/(t_n − t_{n−1})`); held otherwise, and
+    /// before a second point.
+    fn extrapolated(&mut self, mut inputs: Inputs) -> Inputs {
+        if self.config.modes.coupling != Coupling::HullDriven {
+            return inputs;
+        }
+        let (now, last) = (inputs.hull.since, self.inputs.hull.since);
+        if now > last {
+            self.hull_before = Some((last, self.inputs.hull.a));
+        }
+        if inputs.hull.derivative.is_none() && self.config.params.coupling_order == 2 {
+            if let Some((t0, a0)) = self.hull_before.filter(|&(t0, _)| now > t0) {
+                inputs.hull.derivative = Some((inputs.hull.a - a0) / (now - t0));
+            }
+        }
+        inputs
     }
 
     /// Mechanical energy at the current state and inputs (RK4 mode: y is at `time`).
@@ -731,7 +759,9 @@ impl Station {
                 .chain(r.input)
                 .chain(ride_values(&r.start))
                 .chain(ride_values(&r.end))
-                .all(|x| x.is_finite());
+                .chain(self.hull_before.map(|(t, a)| [t, a]).into_iter().flatten())
+                .all(|x| x.is_finite())
+            && self.inputs.hull.derivative.is_none_or(f64::is_finite);
         if !finite {
             return Err("the state holds a non-finite number".into());
         }
@@ -796,6 +826,7 @@ impl Persist for Station {
         self.random.is_some().write(w);
         self.ride.write(w);
         [self.audit0, self.dissipated].write(w);
+        self.hull_before.write(w);
     }
 
     fn read(r: &mut Reader<'_>) -> Result<Self, Refused> {
@@ -811,6 +842,7 @@ impl Persist for Station {
         let random = has_random.then(|| Box::new(RandomRoad::for_params(&params)));
         let ride = RideTrack::read(r)?;
         let [audit0, dissipated] = Persist::read(r)?;
+        let hull_before = Persist::read(r)?;
         Ok(Station {
             config,
             inputs,
@@ -828,6 +860,7 @@ impl Persist for Station {
             end_eval: EndEvaluation::none(),
             audit0,
             dissipated,
+            hull_before,
         })
     }
 }
@@ -866,7 +899,7 @@ mod tests {
                 let t = k as f64 * h;
                 let w = 2.0 * std::f64::consts::PI * 1.5;
                 let mut inputs = s.inputs;
-                inputs.hull = HullInput { z: 0.02 * math::sin(w * t), v: 0.02 * w * math::cos(w * t), a: -0.02 * w * w * math::sin(w * t) };
+                inputs.hull = HullInput { z: 0.02 * math::sin(w * t), v: 0.02 * w * math::cos(w * t), a: -0.02 * w * w * math::sin(w * t), ..Default::default() };
                 s.set_inputs(inputs);
                 s.advance(t + h).unwrap();
                 reused += s.end_evaluation().is_some() as u32;

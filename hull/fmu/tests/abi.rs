@@ -76,6 +76,13 @@ impl Hull {
         unsafe { fmi2SetInteger(self.c, &r, 1, &v) }
     }
 
+    fn get_int(&self, name: &str) -> i32 {
+        let r = vr(name);
+        let mut v = -1;
+        assert_eq!(unsafe { fmi2GetInteger(self.c, &r, 1, &mut v) }, OK, "{name}: {}", self.last());
+        v
+    }
+
     fn get(&self, name: &str) -> f64 {
         let r = vr(name);
         let mut v = f64::NAN;
@@ -366,10 +373,10 @@ fn a_restored_state_obeys_the_setters_rules() {
         assert!(message.contains(&format!("{name} = ")), "{name}: {message}");
     }
     let mut older = bytes.clone();
-    older[8..12].copy_from_slice(&1u32.to_le_bytes());
+    older[8..12].copy_from_slice(&2u32.to_le_bytes());
     let (status, message) = deserialize(&other, &resealed(older));
     assert_eq!(status, ERROR);
-    assert!(message.contains("format version 1") && message.contains("reads version 2"), "{message}");
+    assert!(message.contains("format version 2") && message.contains("reads version 3"), "{message}");
 }
 
 // ---- motion against closed forms ----------------------------------------------------
@@ -474,4 +481,67 @@ fn accelerations_read_before_the_new_loads_are_extrapolated() {
     // a new load replaces the extrapolation at once
     assert_eq!(h.set("station1.force0", 0.0), OK);
     assert!((h.get("hull.a") - (load(t - 0.015) - 1000.0 * G) / 1000.0).abs() < 1e-12);
+}
+
+/// coupling.order = 2: over a step the loads follow the line through the last two steps'
+/// loads, so loads linear in time are followed exactly after the first step (which holds
+/// them: there is nothing to extrapolate from yet). Closed form for stations under the CG:
+/// z̈(t) = (Σ F(t) − m·g)/m with F linear in t, so z is a cubic; the only error left is the
+/// first step's, δv = −c·h²/2 and δz = −c·h³/6 (c = ż̈), carried on exactly as a free motion.
+/// coupling.order = 1 holds each step's loads and is off by O(h) (here 40× more).
+#[test]
+fn the_second_order_coupling_follows_loads_linear_in_time_exactly() {
+    let (m, h_step) = (1000.0, 0.01);
+    let load = |t: f64| 4000.0 + 2500.0 * t;
+    let c = 2.0 * 2500.0 / m;
+    let a0 = (2.0 * load(0.0) - m * G) / m;
+    let exact = |t: f64| 0.5 * a0 * t * t + c * t * t * t / 6.0;
+    let run = |order: i32| {
+        assert_eq!(Hull::started(&[], 14).get_int("coupling.order"), 2, "the default");
+        let h = Hull::new();
+        assert_eq!(unsafe { fmi2SetupExperiment(h.c, 0, 0.0, 0.0, 0, 0.0) }, OK);
+        for (name, x) in [("hull.mass", m), ("hull.cgX", 0.0), ("station1.pivotX", 0.0), ("station2.pivotX", 0.0)] {
+            assert_eq!(h.set(name, x), OK);
+        }
+        assert_eq!(h.set_int("stationCount", 2), OK);
+        assert_eq!(h.set_int("coupling.order", order), OK);
+        assert_eq!(unsafe { fmi2EnterInitializationMode(h.c) }, OK);
+        assert_eq!(unsafe { fmi2ExitInitializationMode(h.c) }, OK);
+        let mut t = 0.0;
+        for _ in 0..100 {
+            for k in 1..=2 {
+                assert_eq!(h.set(&format!("station{k}.force0"), load(t)), OK);
+            }
+            assert_eq!(h.step(t, h_step), OK);
+            t += h_step;
+        }
+        let out = (h.get("hull.z"), h.get("hull.v"), t);
+        assert_eq!(h.set_int("coupling.order", 3 - order), ERROR, "coupling.order is fixed after initialisation");
+        out
+    };
+    let (z2, v2, t) = run(2);
+    let (dz, dv) = (-c * h_step * h_step * h_step / 6.0, -c * h_step * h_step / 2.0);
+    let z_expected = exact(t) + dz + dv * (t - h_step);
+    assert!((z2 - z_expected).abs() < 1e-12, "order 2: z = {z2}, closed form {z_expected}");
+    assert!((v2 - (0.5 * c * t * t + a0 * t + dv)).abs() < 1e-12, "order 2: v = {v2}");
+    let (z1, _, _) = run(1);
+    assert!((z1 - exact(t)).abs() > 40.0 * (z2 - exact(t)).abs(), "order 1 {z1} vs order 2 {z2}, exact {}", exact(t));
+}
+
+/// driver.aStepStart, read after a step, is the driver.a of that step's start with the loads
+/// set then: what a sequential master reads before the step, exactly, one step late.
+#[test]
+fn the_step_start_accelerations_are_those_of_the_loads_set_then() {
+    let h = Hull::started(&[], 14);
+    let mut t = 0.0;
+    for i in 0..5 {
+        for k in 1..=14 {
+            assert_eq!(h.set(&format!("station{k}.force0"), 36_300.0 + 500.0 * (i * k) as f64), OK);
+        }
+        let before = [h.get("hull.a"), h.get("hull.pitchAcc"), h.get("driver.a")];
+        assert_eq!(h.step(t, 0.005), OK);
+        t += 0.005;
+        let after = [h.get("hull.aStepStart"), h.get("hull.pitchAccStepStart"), h.get("driver.aStepStart")];
+        assert_eq!(before, after, "step {i}");
+    }
 }
