@@ -4,7 +4,10 @@
 - libcosim at communication steps of 1–20 ms, with coupling.order 2 (the pivots'
   accelerations and the stations' loads extrapolated linearly over a step) and 1 (held),
   each unpinned and pinned to one core (taskset -c 0);
-- the fmpy master of `trackedstation.vehicle` at the same steps, order 2 and 1.
+- the fmpy master of `trackedstation.vehicle` at the same steps, order 2 and 1;
+- libcosim's floor at the same steps, pinned and unpinned: the same system made of trivial
+  FMUs that only store their values (`bench/vehicle_cosim.py`), the peer for the speeds,
+  since this machine is shared and its speed varies from run to run.
 
     .venv/bin/python bench/vehicle_work_precision.py [--out out/bench] [--rounds 3] [--docs]
 
@@ -13,9 +16,11 @@ and pitch at the CG and the driver's vertical acceleration (`trackedstation.engi
 for libcosim the driver's acceleration is `driver.aStepStart`, exact and one step late,
 compared at its own time; the prediction `driver.a` read after each step is in the JSON as
 `acc`). Reference: the second-order fmpy master at 0.25 and 0.125 ms, Richardson-
-extrapolated (`engines.reference`). CPU: the process time of the stepping loop (all the
-engine's threads), per simulated second; the real-time factor is from the wall time. Each
-libcosim case runs in its own process, in alternating rounds, and the medians are reported.
+extrapolated (`engines.reference`). CPU: the process time of the run (all the engine's
+threads; libcosim steps the whole run in one call and records the outputs with its own
+time-series observer), per simulated second; the real-time factor is from the wall time.
+Each libcosim case runs in its own process, in alternating rounds, and the medians are
+reported.
 
 Writes vehicle_work_precision.json and .png to --out; --docs also writes the figure to
 docs/figures/vehicle_work_precision.png and the table into docs/vehicle.md (tracked files).
@@ -45,26 +50,34 @@ TARGET = (0.005, 100.0)  # ≤ 0.5 % in bounce and pitch at ≥ 100× real time,
 
 
 def one(ssp: str, h: float, t_end: float, npz: str) -> None:
-    """One libcosim run in this process: signals, wall and CPU time of the stepping loop."""
+    """One libcosim run in this process: the whole run in one `step` call, the hull's outputs
+    recorded by libcosim's own time-series observer (no Python between steps); signals, wall
+    and CPU time of that call."""
+    from libcosimpy.CosimEnums import CosimVariableType
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
 
     log_output_level(CosimLogLevel.ERROR)
     ex = CosimExecution.from_ssp_file(ssp, step_size=int(round(h * 1e9)))
-    idx = {i.name.decode(): i.index for i in ex.slave_infos()}
-    obs = CosimObserver.create_last_value()
-    ex.add_observer(obs)
-    refs = {v.name.decode(): v.reference for v in ex.slave_variables(idx["hull"])}
-    vrs = [refs[n] for n in ("hull.z", "hull.pitch", "driver.a", "driver.aStepStart")]
+    hull = {i.name.decode(): i.index for i in ex.slave_infos()}["hull"]
     n = int(round(t_end / h))
-    out = np.empty((n, 5))
+    obs = CosimObserver.create_time_series(buffer_size=n + 10)
+    ex.add_observer(obs)
+    refs = {v.name.decode(): v.reference for v in ex.slave_variables(hull)}
+    vrs = [refs[name] for name in ("hull.z", "hull.pitch", "driver.a", "driver.aStepStart")]
+    for vr in vrs:
+        assert obs.start_time_series(hull, vr, CosimVariableType.REAL)
     wall0, cpu0 = time.perf_counter(), time.process_time()
-    for k in range(n):
-        if not ex.step(1):
-            raise SystemExit(f"libcosim step failed at t = {k * h:g} s")
-        out[k] = [(k + 1) * h, *obs.last_real_values(idx["hull"], vrs)]
+    if not ex.step(step_count=n):
+        raise SystemExit(f"libcosim failed within {t_end:g} s at {h * 1e3:g} ms steps")
     wall, cpu = time.perf_counter() - wall0, time.process_time() - cpu0
+    columns = []
+    for vr in vrs:
+        times, _, samples = obs.time_series_real_samples(hull, vr, from_step=1, sample_count=n)
+        columns.append(samples)
+    t = np.array(times) * 1e-9
+    out = np.column_stack([t, *columns])
     np.savez(npz, out=out, wall=wall, cpu=cpu)
 
 
@@ -91,7 +104,12 @@ def measure(rounds: int, out: pathlib.Path) -> dict:
     t_end = V.CASES[ROAD][3]
     ref = E.reference(V.Vehicle(), ROAD)
     ssps = {order: S.build(out / f"wp_order{order}.ssp", V.Vehicle(), ROAD, True, order) for order in (2, 1)}
+    sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+    import vehicle_cosim
+
+    ssps["floor"] = vehicle_cosim.build()["trivial"]
     cases = [(f"libcosim, order {o}, {'pinned' if p else 'unpinned'}", o, p) for o in (2, 1) for p in (True, False)]
+    cases += [(f"libcosim floor (trivial FMUs), {'pinned' if p else 'unpinned'}", "floor", p) for p in (True, False)]
     samples: dict = {name: {h: [] for h in STEPS} for name, _, _ in cases}
     samples |= {f"fmpy master, order {o}": {h: [] for h in STEPS} for o in (2, 1)}
     result: dict = {}
@@ -106,7 +124,8 @@ def measure(rounds: int, out: pathlib.Path) -> dict:
     for name, by_h in samples.items():
         result[name] = {}
         for h, runs in by_h.items():
-            e = E.errors(runs[0][0], ref)
+            # the floor's FMUs only store values: its errors mean nothing
+            e = {s: None for s in ("z", "pitch", "acc")} if "floor" in name else E.errors(runs[0][0], ref)
             acc_key = "acc_start" if "acc_start" in e else "acc"
             walls = [run.wall for run, _ in runs]
             cpus = [cpu for _, cpu in runs]
@@ -125,29 +144,37 @@ def measure(rounds: int, out: pathlib.Path) -> dict:
 
 def table(result: dict) -> str:
     s = (
-        "| case | h | bounce | pitch | driver's acc. | CPU s per simulated s | real-time factor |\n"
-        "|---|---|---|---|---|---|---|\n"
+        "| case | h | bounce | pitch | driver's acc. | CPU s per simulated s | real-time factor | wall / the floor's |\n"
+        "|---|---|---|---|---|---|---|---|\n"
     )
     for name, by_h in result.items():
+        floor = result[f"libcosim floor (trivial FMUs), {'unpinned' if 'unpinned' in name else 'pinned'}"] if name.startswith("libcosim") else None
         for h, r in by_h.items():
-            s += f"| {name} | {float(h) * 1e3:g} ms | {E.percent(r['z'])} | {E.percent(r['pitch'])} | {E.percent(r['driver'])} | {r['cpu per s']:.3g} | {r['real-time factor']:.3g}× |\n"
+            errs = ["", "", ""] if "floor" in name else [E.percent(r[k]) for k in ("z", "pitch", "driver")]
+            ratio = f"{floor[h]['real-time factor'] / r['real-time factor']:.3g}" if floor else ""
+            s += f"| {name} | {float(h) * 1e3:g} ms | {' | '.join(errs)} | {r['cpu per s']:.3g} | {r['real-time factor']:.3g}× | {ratio} |\n"
     return s
 
 
 def best(result: dict) -> str:
-    """The fastest pinned libcosim case within the target's error."""
+    """The fastest pinned libcosim case within the target's error, and the floor's speed at
+    the same step, measured in the same run."""
     ok = [
-        (r["real-time factor"], name, float(h))
+        (r["real-time factor"], name, h)
         for name, by_h in result.items()
-        if "pinned" in name and "unpinned" not in name
+        if name.startswith("libcosim, order") and name.endswith(", pinned")
         for h, r in by_h.items()
         if r["z"] is not None and max(r["z"], r["pitch"]) <= TARGET[0]
     ]
     if not ok:
         return "No pinned libcosim case is within 0.5 % in bounce and pitch."
     rt, name, h = max(ok)
+    floor = result["libcosim floor (trivial FMUs), pinned"][h]["real-time factor"]
     verdict = "meets" if rt >= TARGET[1] else "misses"
-    return f"Fastest pinned libcosim case within 0.5 % in bounce and pitch: {name} at {h * 1e3:g} ms, {rt:.3g}× real time ({verdict} the 100× target)."
+    return (
+        f"Fastest pinned libcosim case within 0.5 % in bounce and pitch: {name} at {float(h) * 1e3:g} ms, "
+        f"{rt:.3g}× real time ({verdict} the 100× target); libcosim's floor at that step, pinned, in the same run: {floor:.3g}×."
+    )
 
 
 def figure(result: dict, path: pathlib.Path) -> None:
@@ -167,6 +194,8 @@ def figure(result: dict, path: pathlib.Path) -> None:
     }
     for ax, key, label in zip(axes, ("z", "pitch", "driver"), ("bounce at the CG", "pitch", "driver's vertical acceleration"), strict=True):
         for name, by_h in result.items():
+            if name not in styles:
+                continue
             color, ls, marker = styles[name]
             pts = [(r["cpu per s"], r[key], float(h)) for h, r in by_h.items() if r[key] is not None]
             if not pts:
@@ -176,7 +205,7 @@ def figure(result: dict, path: pathlib.Path) -> None:
             if name == "libcosim, order 2, pinned":
                 for xi, yi, hi in pts:
                     ax.annotate(f"{hi * 1e3:g} ms", (xi, 100 * yi), textcoords="offset points", xytext=(4, 4), fontsize=7, color=color)
-        ax.axhline(50 if key == "driver" else 0.5, color="0.6", lw=0.8)
+        ax.axhline(2.0 if key == "driver" else 0.5, color="0.6", lw=0.8)
         ax.set_title(label, fontsize=10)
         ax.set_xlabel("CPU s per simulated s")
         ax.grid(alpha=0.3, which="both")
@@ -184,7 +213,7 @@ def figure(result: dict, path: pathlib.Path) -> None:
     axes[1].axvline(1 / TARGET[1], color="0.6", lw=0.8, ls="--")
     axes[0].set_ylabel("largest error / reference peak (%)")
     axes[2].legend(fontsize=7, loc="lower left")
-    fig.suptitle("The vehicle (14 TrackedStation + TrackedHull) on the 0.1 m bump at 8 m/s: error against CPU time\n(grey: 0.5 % and 1/100 s per s, the target; libcosim's driver's acceleration is driver.aStepStart)", fontsize=10)
+    fig.suptitle("The vehicle (14 TrackedStation + TrackedHull) on the 0.1 m bump at 8 m/s: error against CPU time\n(grey: the targets, 0.5 % in bounce and pitch, 2 % in the driver's acceleration, and 1/100 s per s; libcosim's driver's acceleration is driver.aStepStart)", fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)

@@ -8,8 +8,10 @@
 //!
 //! The arguments: the number of instances stepped in turn (default 1), `evict` to sweep
 //! 1 MiB of memory between two instances' steps, as the engine's thread switches and the
-//! other FMUs do (the step then starts with cold first-level caches), and `rk4` for
-//! `solver.method = fixedStep` at `solver.fixedStep` = 1 ms instead of the adaptive solver.
+//! other FMUs do (the step then starts with cold first-level caches), `rk4` for
+//! `solver.method = fixedStep` at `solver.fixedStep` = 1 ms instead of the adaptive solver,
+//! `h=<s>` for another communication step (the same 10 s), and `order=1` for the held
+//! coupling (coupling.order = 1; the default is 2).
 //!
 //! It also times one evaluation of the right-hand side in a dependent chain, each
 //! evaluation's state taken from the one before, as a step's stages are.
@@ -26,16 +28,17 @@ fn main() {
     let evict = args.iter().any(|a| a == "evict");
     let mut sweep = vec![0u64; 1 << 17];
     let rk4 = args.iter().any(|a| a == "rk4");
-    let stations: Vec<_> = (0..count).map(|_| instantiate(rk4)).collect();
+    let order: i32 = if args.iter().any(|a| a == "order=1") { 1 } else { 2 };
+    let h: f64 = args.iter().find_map(|a| a.strip_prefix("h=")).map_or(1e-3, |x| x.parse().expect("h=<seconds>"));
+    let stations: Vec<_> = (0..count).map(|_| instantiate(rk4, order)).collect();
     let vr = |n: &str| vr_of(n).unwrap();
     let inputs = [vr("hull.zIn"), vr("hull.vIn"), vr("hull.aIn")];
     let loads = ["hull.force0", "hull.forceX0", "hull.moment0", "hull.forceSlope", "hull.forceXSlope", "hull.momentSlope"].map(vr);
-    let h = 1e-3;
     let w = 2.0 * std::f64::consts::PI * 1.5;
     let mut out = [0.0; 6];
     let mut check = 0.0;
     let mut busy = std::time::Duration::ZERO;
-    let n = 10_000;
+    let n = (10.0 / h).round() as usize;
     for k in 0..n {
         let t = k as f64 * h;
         let (sn, cs) = (math::sin(w * t), math::cos(w * t));
@@ -58,7 +61,8 @@ fn main() {
     }
     let per_step = busy.as_secs_f64() / (n * count) as f64 * 1e9;
     println!(
-        "{per_step:.0} ns per step (set 3 inputs, fmi2DoStep, get 6 loads; {count} instance(s){}{}); checksum {check:.6e} {}",
+        "{per_step:.0} ns per step of {} ms (set 3 inputs, fmi2DoStep, get 6 loads; {count} instance(s), coupling.order {order}{}{}); checksum {check:.6e} {}",
+        h * 1e3,
         if evict { ", caches evicted before each" } else { "" },
         if rk4 { ", RK4 at 1 ms" } else { "" },
         sweep[8]
@@ -90,8 +94,9 @@ fn chained_evaluation() -> f64 {
     t0.elapsed().as_secs_f64() / n as f64 * 1e9
 }
 
-/// A station in hullDriven at 8 m/s, initialised; on RK4 at 1 ms if `rk4`.
-fn instantiate(rk4: bool) -> fmi2Component {
+/// A station in hullDriven at 8 m/s at the given coupling.order, initialised; on RK4 at 1 ms
+/// if `rk4`.
+fn instantiate(rk4: bool, order: i32) -> fmi2Component {
     let name = CString::new("cost").unwrap();
     let g = CString::new(guid()).unwrap();
     let cb = fmi2CallbackFunctions { logger: None, allocateMemory: None, freeMemory: None, stepFinished: None, componentEnvironment: std::ptr::null_mut() };
@@ -102,6 +107,7 @@ fn instantiate(rk4: bool) -> fmi2Component {
         assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), 0);
         assert_eq!(fmi2SetInteger(c, &coupling, 1, &2), 0);
         assert_eq!(fmi2SetReal(c, &speed, 1, &8.0), 0);
+        assert_eq!(fmi2SetInteger(c, &vr_of("coupling.order").unwrap(), 1, &order), 0);
         if rk4 {
             assert_eq!(fmi2SetInteger(c, &vr_of("solver.method").unwrap(), 1, &2), 0);
             assert_eq!(fmi2SetReal(c, &vr_of("solver.fixedStep").unwrap(), 1, &1e-3), 0);

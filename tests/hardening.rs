@@ -564,3 +564,34 @@ fn restored_states_are_checked_against_their_parameters() {
     assert_eq!(deserialize(&f, &fatal), ERROR);
     assert!(f.last_message().contains("no FMU state can be saved"), "{}", f.last_message());
 }
+
+/// An edited, resealed state of absurd size (the arm at 1e160 rad, the hull 1e174 m up) is
+/// refused at restore, naming what is not finite, or, if restored, never gives a non-finite
+/// output with fmi2OK: the guarantee the `deserialize` fuzzer once broke (energy.externalWork
+/// = inf after a step).
+#[test]
+fn a_restored_state_of_absurd_size_never_reads_non_finite_with_ok() {
+    let f = Fmu::started(&[], &[("road.profile", 0)], None);
+    for k in 0..50 {
+        assert_eq!(f.step(k as f64 * 0.01, 0.01), OK);
+    }
+    let bytes = serialized(&f);
+    let (angle, z) = (f.real("arm.angle"), f.real("hull.z"));
+    for forged in [edited(&bytes, angle, 1e160), edited(&edited(&bytes, angle, 1e160), z, 1e174)] {
+        if deserialize(&f, &forged) == ERROR {
+            assert!(f.last_message().contains("not a finite number") || f.last_message().contains("non-finite"), "{}", f.last_message());
+            assert_eq!(unsafe { fmi2Reset(f.c) }, OK);
+            continue;
+        }
+        if f.step(0.5, 0.01) == OK {
+            for name in ["arm.angle", "hull.z", "energy.externalWork", "energy.mechanical", "energy.dissipated"] {
+                let r = tracked_station::fmi::variables::vr_of(name).unwrap();
+                let mut v = 0.0;
+                if unsafe { fmi2GetReal(f.c, &r, 1, &mut v) } == OK {
+                    assert!(v.is_finite(), "{name} = {v} with fmi2OK");
+                }
+            }
+        }
+        assert_eq!(unsafe { fmi2Reset(f.c) }, OK);
+    }
+}

@@ -22,12 +22,6 @@ HULL = ROOT / "dist" / "TrackedHull.fmu"
 INTEGERS = ROOT / "dist" / "TrackedStation-integers.fmu"
 
 
-@pytest.fixture(scope="module")
-def built(fmu_path):
-    if not (HULL.exists() and INTEGERS.exists()):
-        subprocess.run(["cargo", "run", "--release", "--quiet", "-p", "build_fmu"], cwd=ROOT, check=True)
-    return fmu_path
-
 
 def test_the_hull_and_the_integer_station_validate_clean(built):
     for fmu in (HULL, INTEGERS):
@@ -115,11 +109,11 @@ def bump_reference(built):
 
 def test_libcosim_runs_the_vehicle_as_the_fmpy_master_does(built, bump_reference, tmp_path):
     """1 s of the bump (the front stations meet it at 0.15 s) in libcosim from the SSP at 1 ms,
-    against the reference. The bounce and pitch errors are the first-order hold's, as in the
-    fmpy master at the same step: both are asserted within 1.5× the master's own error, and
-    the master's within 3 % of the peak (measured 0.25 % and 0.43 %). The driver's
-    acceleration, read right after each step, is the hull's extrapolation to the new time:
-    within 2 % of the peak (measured 0.5 %); held instead, it would lag a step (7 %)."""
+    against the reference. The bounce and pitch errors are the second-order coupling's, as in
+    the fmpy master at the same step: both are asserted within 1.5× the master's own error
+    (+ 1e-4 of the peak), and the master's within 3 % of the peak (measured 0.006 %). The
+    driver's acceleration, read right after each step, is the hull's extrapolation to the new
+    time: within 2 % of the peak (measured 0.4 %); held instead, it would lag a step (7 %)."""
     ssp_path = sspgen.build(tmp_path / "v.ssp")
     cosim = engines.libcosim(ssp_path, 1e-3, 1.0)
     master = engines.master(V.Vehicle(), "bump", 1e-3, 1.0)

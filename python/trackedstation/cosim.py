@@ -1,7 +1,7 @@
 """The full vehicle in DNV's libcosim, from the SSP file: 14 TrackedStation FMUs under a
 TrackedHull FMU, connected once per step by libcosim's fixed-step algorithm.
 
-    trackedstation cosim [--road bump|random] [--h 0.001] [--out out/vehicle]
+    trackedstation cosim [--road bump|random] [--h 0.005] [--order 2] [--out out/vehicle]
 
 builds `TrackedVehicle_<road>.ssp` (`trackedstation.ssp`), runs it and writes
 `cosim_<road>.csv` (time, bounce and pitch at the CG, the driver's vertical acceleration)
@@ -23,7 +23,8 @@ from trackedstation import vehicle as V
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--road", choices=sorted(V.CASES), default="bump", help="the road (trackedstation.vehicle.CASES)")
-    parser.add_argument("--h", type=float, default=1e-3, help="libcosim's step in s (docs/vehicle.md gives the error against it)")
+    parser.add_argument("--h", type=float, default=5e-3, help="libcosim's step in s (docs/vehicle.md gives the error against it)")
+    parser.add_argument("--order", type=int, choices=(1, 2), default=2, help="coupling.order of the hull and the stations: 2 extrapolates their inputs linearly over a step, 1 holds them")
     parser.add_argument("--out", default="out/vehicle", help="folder for the SSP, the CSV and the figure")
 
 
@@ -33,7 +34,7 @@ def command(args: argparse.Namespace) -> None:
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     title, _, _, t_end = V.CASES[args.road]
-    path = sspgen.build(out / f"TrackedVehicle_{args.road}.ssp", road=args.road)
+    path = sspgen.build(out / f"TrackedVehicle_{args.road}.ssp", road=args.road, order=args.order)
     run = engines.libcosim(path, args.h, t_end)
     if run.failed:
         raise SystemExit(run.failed)

@@ -56,7 +56,12 @@ SPEED_TOL = 0.1  # m/s
 RIDE_RUN_IN = 100.0  # m of random road from rest before the power is averaged (the suspension's and the filter's transients)
 RIDE_MEASURED = 300.0  # m over which it is averaged
 RIDE_SEEDS = (1, 2, 3)  # the road seeds of each ride limit
-VEHICLE_STEP = 2e-3  # s: the fmpy master's communication step (docs/vehicle.md: 0.4 % coupling error)
+# s: the fmpy master's communication step, at its second-order coupling. From the work against
+# precision (docs/vehicle.md): a coupling error of 0.025 % of the bounce, pitch and driver's
+# acceleration on the bump; the criteria sample the driver's acceleration at this step, and
+# at 2 ms the ride power is within 0.2 % and the shock peak within 0.05 % of their values at
+# 1 ms (at 5 ms: 1.5 % and 0.4 %, too coarse for the 0.1 m/s speed search)
+VEHICLE_STEP = 2e-3
 STATION_STEP = 1e-3
 LOWPASS_HZ = 30.0
 LOWPASS_ORDER = 4

@@ -187,11 +187,12 @@ def build(out=SSP, vehicle: Vehicle | None = None, road: str = "bump", interface
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--road", choices=sorted(CASES), default="bump", help="the road the stations run on (trackedstation.vehicle.CASES)")
     parser.add_argument("--no-interface", action="store_true", help="connect the stations' plain loads instead of the affine interface (the classic explicit coupling)")
+    parser.add_argument("--order", type=int, choices=(1, 2), default=2, help="coupling.order of the hull and the stations: 2 extrapolates their inputs linearly over a step, 1 holds them")
     parser.add_argument("--out", default=str(SSP), help="the SSP file to write")
 
 
 def command(args: argparse.Namespace) -> None:
-    print(build(args.out, road=args.road, interface=not args.no_interface))
+    print(build(args.out, road=args.road, interface=not args.no_interface, order=args.order))
 
 
 def main(argv=None) -> int:

@@ -546,7 +546,7 @@ impl Instance {
                 road.derivative = Some(x);
                 road.since = now;
                 self.inputs_set();
-            } else if v.name == "hull.aIn" && order == 1 {
+            } else if v.name == "hull.aIn" && order == 1 && self.core.params.coupling_order == 2 {
                 let now = self.now();
                 let hull = &mut self.core.inputs.hull;
                 hull.derivative = Some(x);

@@ -7,8 +7,8 @@
 //! (`RideTrack`), driven by the hull acceleration over the step.
 //!
 //! In hullDriven, z and ż are reset to the inputs `hull.zIn`, `hull.vIn` at every
-//! communication point and follow `z̈ = hull.aIn` in between: the constant-acceleration
-//! extrapolation of docs/model.md §9.3.
+//! communication point and follow `z̈ = hull.aIn`, held or extended linearly
+//! (`coupling.order`), in between: the extrapolation of docs/model.md §9.3.
 
 pub use super::equations::*;
 use super::gas_spring::GasMemo;
@@ -363,8 +363,9 @@ impl Station {
     }
 
     /// New inputs at the current communication point. In hullDriven this restarts the
-    /// constant-acceleration extrapolation from `hull.zIn`, `hull.vIn`; without new inputs
-    /// the extrapolation simply continues over the next step.
+    /// extrapolation of the pivot's motion from `hull.zIn`, `hull.vIn`, `hull.aIn`
+    /// (`extrapolated`); without new inputs the extrapolation simply continues over the next
+    /// step.
     pub fn set_inputs(&mut self, inputs: Inputs) {
         let inputs = self.extrapolated(inputs);
         // RK4's energy audit judges the integration only: the energy that new inputs move
@@ -390,7 +391,9 @@ impl Station {
         if now > last {
             self.hull_before = Some((last, self.inputs.hull.a));
         }
-        if inputs.hull.derivative.is_none() && self.config.params.coupling_order == 2 {
+        if self.config.params.coupling_order != 2 {
+            inputs.hull.derivative = None;
+        } else if inputs.hull.derivative.is_none() {
             if let Some((t0, a0)) = self.hull_before.filter(|&(t0, _)| now > t0) {
                 inputs.hull.derivative = Some((inputs.hull.a - a0) / (now - t0));
             }
