@@ -29,9 +29,11 @@ for w in 1 2; do
 done
 echo "== the vehicle in libcosim against libcosim's floor (unpinned and pinned) ==" >&2
 .venv/bin/python bench/vehicle_cosim.py
+echo "== the vehicle's work against precision (libcosim at both coupling orders, pinned and unpinned, the fmpy master) ==" >&2
+.venv/bin/python bench/vehicle_work_precision.py --out "$R"
 if [ "${1:-}" = --record ]; then
   mkdir -p bench/results
-  for f in native.json road_cost.txt work_precision.json work_precision.png work_precision_10ms.json work_precision_10ms.png fmi_floor.json sweep_1_workers.json sweep_2_workers.json vehicle_cosim.json; do
+  for f in native.json road_cost.txt work_precision.json work_precision.png work_precision_10ms.json work_precision_10ms.png fmi_floor.json sweep_1_workers.json sweep_2_workers.json vehicle_cosim.json vehicle_work_precision.json vehicle_work_precision.png; do
     [ -f "$R/$f" ] && cp "$R/$f" bench/results/
   done
   echo "bench: copied into bench/results/" >&2

@@ -105,3 +105,40 @@ fn a_non_finite_derivative_of_the_pivot_acceleration_is_refused_by_name() {
     assert_ne!(f.step(0.0, H), OK);
     assert!(f.last_message().contains("derivative of hull.aIn"), "{}", f.last_message());
 }
+
+/// FMI 3.0 co-simulation has no input derivatives: the station's own extrapolation gives it
+/// the second order all the same (the same closed form through fmi3SetFloat64/fmi3DoStep).
+#[test]
+fn fmi3_co_simulation_extrapolates_on_its_own() {
+    use std::ffi::CString;
+    use tracked_station::fmi::fmi2::model_description::guid;
+    use tracked_station::fmi::fmi3::ffi::*;
+    let name = CString::new("fmi3").unwrap();
+    let token = CString::new(guid()).unwrap();
+    let c = unsafe { fmi3InstantiateCoSimulation(name.as_ptr(), token.as_ptr(), std::ptr::null(), 0, 0, 0, 0, std::ptr::null(), 0, std::ptr::null_mut(), None, None) };
+    assert!(!c.is_null());
+    let (coupling, order) = (vr("coupling"), vr("coupling.order"));
+    assert_eq!(unsafe { fmi3SetInt64(c, &coupling, 1, &2, 1) }, OK);
+    assert_eq!(unsafe { fmi3SetInt32(c, &order, 1, &2, 1) }, OK);
+    assert_eq!(unsafe { fmi3EnterInitializationMode(c, 1, 1e-10, 0.0, 0, 0.0) }, OK);
+    assert_eq!(unsafe { fmi3ExitInitializationMode(c) }, OK);
+    let vrs = [vr("hull.zIn"), vr("hull.vIn"), vr("hull.aIn")];
+    let hull_z = vr("hull.z");
+    let hold = C * H * H * H / 6.0;
+    let (mut event, mut terminate, mut early, mut last) = (0u8, 0u8, 0u8, 0.0);
+    for k in 0..5 {
+        let t = k as f64 * H;
+        let (z, v, a) = exact(t);
+        assert_eq!(unsafe { fmi3SetFloat64(c, vrs.as_ptr(), 3, [z, v, a].as_ptr(), 3) }, OK);
+        assert_eq!(unsafe { fmi3DoStep(c, t, H, 0, &mut event, &mut terminate, &mut early, &mut last) }, OK);
+        let mut got = 0.0;
+        assert_eq!(unsafe { fmi3GetFloat64(c, &hull_z, 1, &mut got, 1) }, OK);
+        let error = (got - exact(t + H).0).abs();
+        if k == 0 {
+            assert!((error - hold).abs() < 1e-3 * hold, "first step (held): {error} vs {hold}");
+        } else {
+            assert!(error < 1e-6 * hold, "step {k}: {error}");
+        }
+    }
+    unsafe { fmi3FreeInstance(c) };
+}
