@@ -56,12 +56,16 @@ SPEED_TOL = 0.1  # m/s
 RIDE_RUN_IN = 100.0  # m of random road from rest before the power is averaged (the suspension's and the filter's transients)
 RIDE_MEASURED = 300.0  # m over which it is averaged
 RIDE_SEEDS = (1, 2, 3)  # the road seeds of each ride limit
-# s: the fmpy master's communication step, at its second-order coupling. From the work against
-# precision (docs/vehicle.md): a coupling error of 0.025 % of the bounce, pitch and driver's
-# acceleration on the bump; the criteria sample the driver's acceleration at this step, and
-# at 2 ms the ride power is within 0.2 % and the shock peak within 0.05 % of their values at
-# 1 ms (at 5 ms: 1.5 % and 0.4 %, too coarse for the 0.1 m/s speed search)
+# s: the fmpy master's communication step for the ride criterion, at its second-order
+# coupling. From the work against precision (docs/vehicle.md): a coupling error of 0.025 % of
+# the bounce, pitch and driver's acceleration on the bump; the ride power at 2 ms is within
+# 0.2 % of its value at 1 ms (at 5 ms 1.5 %, too coarse for the 0.1 m/s speed search)
 VEHICLE_STEP = 2e-3
+# s: the step for the shock criterion. An obstacle's impacts are shorter than a millisecond,
+# and the hull receives the stations' loads at the communication points only: the 2.5 g peak
+# over a 12-in half-round at 47.6 km/h reads 2.22 g at 2 ms, 2.42 at 1 ms, 2.52, 2.47 and 2.50
+# at 0.5, 0.25 and 0.125 ms (at either coupling order), so the shock runs at 0.25 ms
+VEHICLE_SHOCK_STEP = 2.5e-4
 STATION_STEP = 1e-3
 LOWPASS_HZ = 30.0
 LOWPASS_ORDER = 4
@@ -180,8 +184,9 @@ def station_run(params, duration, h, fmu_path=None, outputs=("hull.a",)):
         shutil.rmtree(unzipdir, ignore_errors=True)
 
 
-def driver_acceleration(kind, road, speed, duration, fmu_path=None):
-    """The vertical acceleration at the driver's seat (m/s²) and its sample interval."""
+def driver_acceleration(kind, road, speed, duration, fmu_path=None, vehicle_step=VEHICLE_STEP):
+    """The vertical acceleration at the driver's seat (m/s²) and its sample interval (the
+    vehicle's at `vehicle_step`)."""
     if kind == "station":
         rows = station_run({**road, "road.speed": speed}, duration, STATION_STEP, fmu_path)
         return rows[:, 0], STATION_STEP
@@ -191,12 +196,12 @@ def driver_acceleration(kind, road, speed, duration, fmu_path=None):
     m = veh.Master(v, road, speed, fmu_path=fmu_path)
     try:
         acc = []
-        for _ in range(int(round(duration / VEHICLE_STEP))):
-            a, _ = m.step(VEHICLE_STEP)
+        for _ in range(int(round(duration / vehicle_step))):
+            a, _ = m.step(vehicle_step)
             acc.append(a[0] + v.driver_x * a[1])
     finally:
         m.close()
-    return np.array(acc), VEHICLE_STEP
+    return np.array(acc), vehicle_step
 
 
 def ride_power(kind, rms, speed, design, fmu_path=None, seed=RIDE_SEEDS[0]):
@@ -212,7 +217,7 @@ def shock_g(kind, height, speed, design, fmu_path=None):
     start = 4.0  # m: every road wheel is behind the obstacle at the start (the front pivot is 2.3 m ahead of the CG)
     length = start + 2.0 * height + (6.0 if kind == "vehicle" else 0.0) + 4.0
     road = {"road.profile": 4, "road.bumpHeight": height, "road.start": start, **design}
-    acc, dt = driver_acceleration(kind, road, speed, length / speed, fmu_path)
+    acc, dt = driver_acceleration(kind, road, speed, length / speed, fmu_path, VEHICLE_SHOCK_STEP)
     return peak(lowpass(acc, dt))[0] / G
 
 
@@ -279,6 +284,7 @@ def run_id(fmu_path, settings):
         "ride_window": [RIDE_RUN_IN, RIDE_MEASURED],
         "ride_seeds": list(RIDE_SEEDS),
         "vehicle_step": VEHICLE_STEP,
+        "vehicle_shock_step": VEHICLE_SHOCK_STEP,
         "station_step": STATION_STEP,
         "grid": SPEED_GRID,
         "tol": SPEED_TOL,
