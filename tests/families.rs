@@ -1,7 +1,7 @@
 //! The test families every FMU of the workspace runs (fmi_testkit), on the station's FMI 2.0
-//! functions.
+//! and FMI 3.0 functions.
 
-use fmi_testkit::{fmi2_api, Fixture};
+use fmi_testkit::{fmi2_api, fmi3_api, Fixture};
 use tracked_station::fmi::fmi2::model_description::guid;
 use tracked_station::fmi::variables::{vr_of, VARIABLES};
 
@@ -35,4 +35,20 @@ fn misuse_is_refused_by_name_and_changes_nothing() {
 #[test]
 fn fmu_states_round_trip_and_damage_is_refused() {
     fmi_testkit::fmu_states(&fmi2_api!(tracked_station::fmi::fmi2::ffi), &fixture());
+}
+
+#[test]
+fn fmi3_every_function_in_every_state() {
+    fmi_testkit::fmi3::state_machine(&fmi3_api!(tracked_station::fmi::fmi3::ffi), &fixture());
+}
+
+#[test]
+fn fmi3_misuse_is_refused_by_name_and_changes_nothing() {
+    let time = tracked_station::fmi::fmi3::model_description::TIME_VR;
+    fmi_testkit::fmi3::misuse(&fmi3_api!(tracked_station::fmi::fmi3::ffi), &fixture(), |vr| VARIABLES[vr as usize].name.to_string(), time);
+}
+
+#[test]
+fn fmi3_fmu_states_round_trip_and_damage_is_refused() {
+    fmi_testkit::fmi3::fmu_states(&fmi3_api!(tracked_station::fmi::fmi3::ffi), &fixture());
 }

@@ -1,5 +1,6 @@
-"""QuarterCar, the FMI core's test fixture (fixtures/quarter_car), as an FMU in fmpy: its
-model description validates, and co-simulation and model exchange follow the closed-form
+"""QuarterCar, the FMI core's test fixture (fixtures/quarter_car), as an FMU in fmpy, through
+FMI 2.0 and FMI 3.0: its model descriptions validate, and co-simulation and model exchange
+follow the closed-form
 free response of the linear quarter car, x(t) = expm(A·t)·x0 (scipy's matrix exponential,
 independent of the FMU's RK4 and of fmpy's CVode).
 """
@@ -19,21 +20,25 @@ from fmpy.validation import validate_fmu
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 
 
-@pytest.fixture(scope="module")
-def quarter_car(tmp_path_factory) -> pathlib.Path:
-    """The fixture built and packaged: the library and the description it prints."""
+@pytest.fixture(scope="module", params=["2.0", "3.0"])
+def quarter_car(request, tmp_path_factory) -> pathlib.Path:
+    """The fixture built and packaged for one FMI version: the library (it exports both
+    versions' functions) and the description it prints."""
+    version = request.param
     subprocess.run(["cargo", "build", "--release", "--quiet", "-p", "quarter_car"], cwd=ROOT, check=True)
+    flag = ["--fmi3"] if version == "3.0" else []
     xml = subprocess.run(
-        ["cargo", "run", "--release", "--quiet", "-p", "quarter_car", "--bin", "quarter_car_description"], cwd=ROOT, check=True, capture_output=True, text=True
+        ["cargo", "run", "--release", "--quiet", "-p", "quarter_car", "--bin", "quarter_car_description", "--", *flag], cwd=ROOT, check=True, capture_output=True, text=True
     ).stdout
     meta = json.loads(subprocess.run(["cargo", "metadata", "--format-version", "1", "--no-deps"], cwd=ROOT, check=True, capture_output=True, text=True).stdout)
     library = pathlib.Path(meta["target_directory"]) / "release" / "libquarter_car.so"
     out = tmp_path_factory.mktemp("quarter_car")
     shutil.copy(library, out / "QuarterCar.so")
     fmu = out / "QuarterCar.fmu"
+    platform = "x86_64-linux" if version == "3.0" else "linux64"
     with zipfile.ZipFile(fmu, "w") as z:
         z.writestr("modelDescription.xml", xml)
-        z.write(out / "QuarterCar.so", "binaries/linux64/QuarterCar.so")
+        z.write(out / "QuarterCar.so", f"binaries/{platform}/QuarterCar.so")
     return fmu
 
 
@@ -56,6 +61,10 @@ def test_the_fixture_validates_clean(quarter_car):
     md = read_model_description(str(quarter_car))
     assert md.modelExchange is not None and md.coSimulation is not None
     assert len(md.derivatives) == 4
+    if md.fmiVersion == "3.0":
+        # the independent variable, above the model's value references
+        time = next(v for v in md.modelVariables if v.causality == "independent")
+        assert (time.name, time.valueReference) == ("time", 18)
 
 
 @pytest.mark.parametrize("fmi_type", ["CoSimulation", "ModelExchange"])

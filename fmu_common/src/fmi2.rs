@@ -12,8 +12,9 @@
 
 use crate::c_api::{
     fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2EventInfo, fmi2FMUstate, fmi2Integer, fmi2Real, fmi2Status, fmi2String, fmi2ValueReference, foreign_state,
-    free_state, guarded, null_argument, ok, sink, slice, slice_mut, state_box, store, Logger,
+    free_state, null_argument, ok, sink, slice, slice_mut, state_box, store, Logger,
 };
+use crate::handle::call;
 use crate::instance::{Core, Instance};
 use crate::model::Model;
 use crate::state_machine::{Function, Interface, Standard};
@@ -21,39 +22,6 @@ use crate::status::{Failure, Status, StatusKind};
 use libc::{c_char, c_int, size_t};
 use std::ffi::{CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
-
-/// What an fmi2Component points to.
-struct Handle<M: Model> {
-    magic: u64,
-    instance: Instance<M>,
-}
-
-/// The instance behind a component pointer, or None for NULL or a live pointer of another
-/// kind (its magic number differs). A freed or foreign pointer cannot be made safe: reading
-/// one is undefined behaviour, which FMI leaves to the importer.
-///
-/// # Safety
-/// `c` must be NULL or a pointer returned by [`instantiate`] for `M` and not yet freed.
-pub unsafe fn instance<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Instance<M>> {
-    if c.is_null() {
-        return None;
-    }
-    // SAFETY: per the contract, c points to a live Handle<M>.
-    let h = unsafe { &mut *(c as *mut Handle<M>) };
-    (h.magic == M::INSTANCE_MAGIC).then_some(&mut h.instance)
-}
-
-/// Run `body` on the instance under the state machine, catching panics.
-///
-/// # Safety
-/// As for [`instance`].
-pub unsafe fn call<M: Model>(c: fmi2Component, f: Function, body: impl FnOnce(&mut Instance<M>) -> Result<Status, Failure>) -> fmi2Status {
-    // SAFETY: forwarded contract.
-    let Some(inst) = (unsafe { instance::<M>(c) }) else {
-        return Status::Error as fmi2Status;
-    };
-    guarded(inst, |inst| inst.fname(f), |inst| inst.run(f, body), |inst, text| inst.poison(text))
-}
 
 pub fn get_types_platform() -> *const c_char {
     c"default".as_ptr()
@@ -115,7 +83,7 @@ pub unsafe fn instantiate<M: Model>(
             return refuse(format!("fmuGUID {given} does not match this binary's {}", M::guid()));
         }
         let instance = Instance::<M>::new(name, loggingOn != 0, make_sink(), interface, Standard::Fmi2);
-        Box::into_raw(Box::new(Handle { magic: M::INSTANCE_MAGIC, instance })) as fmi2Component
+        crate::handle::into_pointer(instance) as fmi2Component
     }));
     result.unwrap_or(std::ptr::null_mut())
 }
@@ -124,14 +92,7 @@ pub unsafe fn instantiate<M: Model>(
 /// `c` must be NULL or a live instance; it is invalid after this call.
 pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
     // SAFETY: forwarded contract.
-    if unsafe { instance::<M>(c) }.is_none() {
-        return;
-    }
-    // SAFETY: c is a live Handle<M> made by Box::into_raw in `instantiate`.
-    let mut h = unsafe { Box::from_raw(c as *mut Handle<M>) };
-    h.magic = 0;
-    // a panic while dropping is caught; the memory is released either way by the unwinding
-    let _ = catch_unwind(AssertUnwindSafe(move || drop(h)));
+    unsafe { crate::handle::free::<M>(c) }
 }
 
 /// # Safety

@@ -159,6 +159,11 @@ impl<M: Model> Instance<M> {
         f.c_name_in(self.standard)
     }
 
+    /// The C ABI the instance was created through.
+    pub fn standard(&self) -> Standard {
+        self.standard
+    }
+
     /// Send a message if its category is enabled (see `set_debug_logging`).
     pub fn log(&self, status: Status, message: &str) {
         if let (Some(category), Some(sink)) = (self.categories.enabled(status), &self.sink) {
@@ -238,7 +243,7 @@ impl<M: Model> Instance<M> {
     fn variable(&self, vr: u32, want: BaseType, call: Function) -> Result<Var, Failure> {
         let v = M::variable(vr).ok_or_else(|| error_with(|| format!("value reference {vr} is not a variable of {}", M::NAME)))?;
         if v.base != want {
-            return Err(error_with(|| format!("{} is {}, not {} ({})", M::name(vr), v.base.with_article(), want.with_article(), self.fname(call))));
+            return Err(error_with(|| format!("{} is {}, not {} ({})", M::name(vr), v.base.with_article_in(self.standard), want.with_article_in(self.standard), self.fname(call))));
         }
         Ok(v)
     }
@@ -321,7 +326,7 @@ impl<M: Model> Instance<M> {
         match vrs.first() {
             None => Ok(()),
             Some(&vr) => Err(match M::variable(vr) {
-                Some(v) => error(format!("{} is {}: {} has no String variables", M::name(vr), v.base.with_article(), M::NAME)),
+                Some(v) => error(format!("{} is {}: {} has no String variables", M::name(vr), v.base.with_article_in(self.standard), M::NAME)),
                 None => error(format!("value reference {vr} is not a variable of {} (it has no String variables)", M::NAME)),
             }),
         }

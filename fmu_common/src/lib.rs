@@ -11,6 +11,8 @@
 
 pub mod c_api;
 pub mod fmi2;
+pub mod fmi3;
+pub mod handle;
 pub mod instance;
 pub mod model;
 pub mod persist;

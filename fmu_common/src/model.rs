@@ -31,6 +31,17 @@ impl BaseType {
             BaseType::Boolean => "a Boolean",
         }
     }
+
+    /// The type with its article as a version names it ("a Real" in FMI 2.0, "a Float64"
+    /// in FMI 3.0).
+    pub fn with_article_in(self, standard: Standard) -> &'static str {
+        match (standard, self) {
+            (Standard::Fmi2, _) => self.with_article(),
+            (Standard::Fmi3, BaseType::Real) => "a Float64",
+            (Standard::Fmi3, BaseType::Integer) => "an Int32",
+            (Standard::Fmi3, BaseType::Boolean) => "a Boolean",
+        }
+    }
 }
 
 /// FMI causality of a variable.

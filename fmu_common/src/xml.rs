@@ -212,3 +212,142 @@ pub fn co_simulation(model_identifier: &'static str, can_interpolate_inputs: boo
         ("providesDirectionalDerivative", "false"),
     ]
 }
+
+/// One variable of an FMI 3.0 model description: its element (`Float64`, `Int32`,
+/// `Boolean`, `Enumeration`) and its attributes in order.
+pub struct Variable3 {
+    pub tag: &'static str,
+    pub attributes: Vec<(&'static str, String)>,
+}
+
+/// The independent variable every FMI 3.0 description declares, at the value reference
+/// the core's FMI 3.0 ABI reads it from (`crate::fmi3::time_vr`).
+pub fn time_variable(vr: u32) -> Variable3 {
+    let attributes =
+        [("name", "time"), ("valueReference", &vr.to_string()), ("description", "simulation time"), ("causality", "independent"), ("variability", "continuous"), ("unit", "s")];
+    Variable3 { tag: "Float64", attributes: attributes.iter().map(|(k, v)| (*k, v.to_string())).collect() }
+}
+
+/// One element of an FMI 3.0 ModelStructure: the unknown's value reference and, when
+/// declared, its dependencies and their kinds (space-separated lists).
+pub struct Unknown3 {
+    pub vr: u32,
+    pub dependencies: Option<String>,
+    pub kinds: Option<String>,
+}
+
+impl Unknown3 {
+    /// An unknown that declares no dependencies (it may depend on every known).
+    pub fn of(vr: u32) -> Self {
+        Unknown3 { vr, dependencies: None, kinds: None }
+    }
+}
+
+/// Everything an FMI 3.0 model description holds, in the order it is written; the
+/// instantiation token is given to [`Fmi3Description::write`].
+pub struct Fmi3Description<'a> {
+    /// the root's attributes but `fmiVersion` (written first) and the instantiation token
+    /// (written third)
+    pub root: Vec<(&'static str, String)>,
+    /// `ModelExchange` and/or `CoSimulation`, each with its attributes
+    pub interfaces: Vec<(&'static str, Vec<(&'static str, &'static str)>)>,
+    pub units: &'a [Unit],
+    pub enumerations: &'a [Enumeration<'a>],
+    pub default_experiment: Vec<(&'static str, &'static str)>,
+    pub variables: Vec<Variable3>,
+    pub outputs: Vec<Unknown3>,
+    pub derivatives: Vec<Unknown3>,
+    pub initial_unknowns: Vec<Unknown3>,
+    pub event_indicators: Vec<Unknown3>,
+}
+
+impl Fmi3Description<'_> {
+    pub fn write(&self, token: &str) -> String {
+        use quick_xml::events::BytesDecl;
+        let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+        w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))).expect("in-memory write");
+        let mut root = pairs(&self.root);
+        root.insert(0, ("fmiVersion", "3.0"));
+        root.insert(2.min(root.len()), ("instantiationToken", token));
+        open(&mut w, "fmiModelDescription", &root);
+        for (tag, attrs) in &self.interfaces {
+            element(&mut w, tag, attrs);
+        }
+        units(&mut w, self.units);
+        if !self.enumerations.is_empty() {
+            open(&mut w, "TypeDefinitions", &[]);
+            for (name, items) in self.enumerations {
+                open(&mut w, "EnumerationType", &[("name", name)]);
+                for (item, value, description) in items.iter() {
+                    let v = value.to_string();
+                    element(&mut w, "Item", &[("name", item), ("value", &v), ("description", description)]);
+                }
+                close(&mut w, "EnumerationType");
+            }
+            close(&mut w, "TypeDefinitions");
+        }
+        log_categories(&mut w, Standard::Fmi3);
+        element(&mut w, "DefaultExperiment", &self.default_experiment);
+        open(&mut w, "ModelVariables", &[]);
+        for v in &self.variables {
+            element(&mut w, v.tag, &pairs(&v.attributes));
+        }
+        close(&mut w, "ModelVariables");
+        open(&mut w, "ModelStructure", &[]);
+        for (tag, list) in
+            [("Output", &self.outputs), ("ContinuousStateDerivative", &self.derivatives), ("InitialUnknown", &self.initial_unknowns), ("EventIndicator", &self.event_indicators)]
+        {
+            for u in list {
+                let vr = u.vr.to_string();
+                let mut a = vec![("valueReference", vr.as_str())];
+                a.extend(u.dependencies.as_deref().map(|d| ("dependencies", d)));
+                a.extend(u.kinds.as_deref().map(|k| ("dependenciesKind", k)));
+                element(&mut w, tag, &a);
+            }
+        }
+        close(&mut w, "ModelStructure");
+        close(&mut w, "fmiModelDescription");
+        let mut text = String::from_utf8(w.into_inner()).expect("XML is UTF-8");
+        text.push('\n');
+        text
+    }
+}
+
+/// The FMI 3.0 attributes shared by `ModelExchange` and `CoSimulation` for every FMU on the
+/// core: FMU states get, set and serialized, no directional, adjoint or per-element
+/// derivatives.
+fn fmi3_common(model_identifier: &'static str) -> Vec<(&'static str, &'static str)> {
+    vec![
+        ("modelIdentifier", model_identifier),
+        ("needsExecutionTool", "false"),
+        ("canBeInstantiatedOnlyOncePerProcess", "false"),
+        ("canGetAndSetFMUState", "true"),
+        ("canSerializeFMUState", "true"),
+        ("providesDirectionalDerivatives", "false"),
+        ("providesAdjointDerivatives", "false"),
+        ("providesPerElementDependencies", "false"),
+    ]
+}
+
+/// The FMI 3.0 `ModelExchange` element's attributes of every FMU on the core.
+pub fn fmi3_model_exchange(model_identifier: &'static str) -> Vec<(&'static str, &'static str)> {
+    let mut a = fmi3_common(model_identifier);
+    a.extend([("needsCompletedIntegratorStep", "false"), ("providesEvaluateDiscreteStates", "false")]);
+    a
+}
+
+/// The FMI 3.0 `CoSimulation` element's attributes of every FMU on the core: variable
+/// steps, no output derivatives, intermediate update, early return or event mode.
+pub fn fmi3_co_simulation(model_identifier: &'static str) -> Vec<(&'static str, &'static str)> {
+    let mut a = fmi3_common(model_identifier);
+    a.extend([
+        ("canHandleVariableCommunicationStepSize", "true"),
+        ("maxOutputDerivativeOrder", "0"),
+        ("providesIntermediateUpdate", "false"),
+        ("mightReturnEarlyFromDoStep", "false"),
+        ("canReturnEarlyAfterIntermediateUpdate", "false"),
+        ("hasEventMode", "false"),
+        ("providesEvaluateDiscreteStates", "false"),
+    ]);
+    a
+}

@@ -21,79 +21,15 @@ use crate::fmi::instance::{Failure, Instance, Snapshot, Status};
 use crate::fmi::state_machine::{Function, Interface, Standard, State};
 use crate::physics::continuous::{NX, NZ};
 use fmu_common::c_api::{foreign_state, null_argument, ok, slice, slice_mut};
-use fmu_common::status::LogSink;
-use libc::{c_char, c_int, c_void, size_t};
-use std::ffi::{CStr, CString};
+use libc::{c_char, c_void, size_t};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-pub type fmi3Instance = *mut c_void;
-pub type fmi3InstanceEnvironment = *mut c_void;
-pub type fmi3FMUState = *mut c_void;
-pub type fmi3ValueReference = u32;
-pub type fmi3Float32 = f32;
-pub type fmi3Float64 = f64;
-pub type fmi3Int8 = i8;
-pub type fmi3UInt8 = u8;
-pub type fmi3Int16 = i16;
-pub type fmi3UInt16 = u16;
-pub type fmi3Int32 = i32;
-pub type fmi3UInt32 = u32;
-pub type fmi3Int64 = i64;
-pub type fmi3UInt64 = u64;
-/// C99 `bool`, taken as the byte it is: an importer may pass any byte, and any non-zero byte
-/// is true (reading a byte other than 0 or 1 as a Rust `bool` would be undefined behaviour).
-pub type fmi3Boolean = u8;
-
-/// An `fmi3Boolean` argument's truth.
-#[inline]
-fn truth(b: fmi3Boolean) -> bool {
-    b != 0
-}
-pub type fmi3Char = c_char;
-pub type fmi3String = *const fmi3Char;
-pub type fmi3Byte = u8;
-pub type fmi3Binary = *const fmi3Byte;
-pub type fmi3Clock = bool;
-pub type fmi3Status = c_int;
-pub type fmi3DependencyKind = c_int;
-pub type fmi3IntervalQualifier = c_int;
-
-/// `fmi3LogMessageCallback`: the message is plain text (no format).
-pub type fmi3LogMessageCallback = unsafe extern "C" fn(fmi3InstanceEnvironment, fmi3Status, fmi3String, fmi3String);
-/// `fmi3IntermediateUpdateCallback` (never called: intermediate update is not offered).
-pub type fmi3IntermediateUpdateCallback =
-    unsafe extern "C" fn(fmi3InstanceEnvironment, fmi3Float64, fmi3Boolean, fmi3Boolean, fmi3Boolean, fmi3Boolean, *mut fmi3Boolean, *mut fmi3Float64);
-pub type fmi3ClockUpdateCallback = unsafe extern "C" fn(fmi3InstanceEnvironment);
-pub type fmi3LockPreemptionCallback = unsafe extern "C" fn();
-pub type fmi3UnlockPreemptionCallback = unsafe extern "C" fn();
-
-/// The importer's logger and environment, carried into the safe sink.
-struct Logger3 {
-    callback: fmi3LogMessageCallback,
-    environment: fmi3InstanceEnvironment,
-}
-
-// SAFETY: the environment pointer is only handed back to the importer's own callback; FMI
-// lets an instance be used from any thread as long as calls to it are not concurrent.
-unsafe impl Send for Logger3 {}
-
-fn sink3(logger: Logger3) -> LogSink {
-    Box::new(move |status: Status, category: &str, message: &str| {
-        let logger = &logger;
-        let category = CString::new(category).unwrap_or_default();
-        let message = CString::new(message.replace('\0', "")).unwrap_or_default();
-        // SAFETY: the callback is the importer's fmi3LogMessageCallback; both strings are
-        // valid NUL-terminated strings that outlive the call.
-        unsafe { (logger.callback)(logger.environment, status as c_int, category.as_ptr(), message.as_ptr()) }
-    })
-}
-
-/// # Safety
-/// `p` must be NULL or a NUL-terminated string.
-unsafe fn text(p: fmi3String) -> Option<String> {
-    // SAFETY: forwarded contract.
-    (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
-}
+pub use fmu_common::fmi3::{
+    fmi3Binary, fmi3Boolean, fmi3Byte, fmi3Char, fmi3Clock, fmi3ClockUpdateCallback, fmi3DependencyKind, fmi3FMUState, fmi3Float32, fmi3Float64, fmi3Instance,
+    fmi3InstanceEnvironment, fmi3Int16, fmi3Int32, fmi3Int64, fmi3Int8, fmi3IntermediateUpdateCallback, fmi3IntervalQualifier, fmi3LockPreemptionCallback, fmi3LogMessageCallback,
+    fmi3Status, fmi3String, fmi3UInt16, fmi3UInt32, fmi3UInt64, fmi3UInt8, fmi3UnlockPreemptionCallback, fmi3ValueReference,
+};
+use fmu_common::fmi3::{out_pointers, sink3, text, truth, Logger3};
 
 /// The checks both instantiation functions share; the instance, or NULL after a message.
 ///
@@ -135,14 +71,6 @@ unsafe fn instantiate(
         Box::into_raw(Box::new(Handle { magic: INSTANCE_MAGIC, instance })) as fmi3Instance
     }));
     result.unwrap_or(std::ptr::null_mut())
-}
-
-/// Out-arguments that must not be NULL.
-fn out_pointers(pointers: &[(*const c_void, &str)]) -> Result<(), Failure> {
-    match pointers.iter().find(|(p, _)| p.is_null()) {
-        Some((_, what)) => Err(null_argument(what)),
-        None => Ok(()),
-    }
 }
 
 // ---- inquire version, logging, instances -------------------------------------------------

@@ -125,11 +125,4 @@ pub fn get_float64(inst: &mut Instance, vrs: &[u32], values: &mut [f64]) -> Resu
     Ok(())
 }
 
-/// FMI 3.0 passes an array's length beside its value references; every variable here is a
-/// scalar, so the two must agree.
-pub fn check_scalars(n_vr: usize, n_values: usize) -> Result<(), Failure> {
-    if n_vr != n_values {
-        return Err(error_with(|| format!("nValues = {n_values} with {n_vr} value references: every variable of this FMU is a scalar, so the two must be equal")));
-    }
-    Ok(())
-}
+pub use fmu_common::fmi3::check_scalars;
