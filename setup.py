@@ -16,7 +16,7 @@ from setuptools import setup
 from setuptools_rust import Binding, RustExtension, build_rust
 
 ROOT = pathlib.Path(__file__).resolve().parent
-FMUS = ("TrackedStation.fmu", "TrackedStation-fmi3.fmu", "TrackedStation-integers.fmu", "TrackedHull.fmu")
+FMUS = ("TrackedStation.fmu", "TrackedStation-fmi3.fmu", "TrackedStation-integers.fmu", "TrackedHull.fmu", "TrackedHull-fmi3.fmu")
 
 
 class build_rust_and_fmus(build_rust):

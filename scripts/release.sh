@@ -4,6 +4,7 @@
 #   dist/TrackedStation-fmi3.fmu   FMI 3.0: the same binaries (x86_64-linux, x86_64-windows) and
 #                                  aarch64-linux, a folder FMI 2.0 does not have
 #   dist/TrackedHull.fmu           the same platforms as TrackedStation.fmu
+#   dist/TrackedHull-fmi3.fmu      FMI 3.0: the same platforms as TrackedStation-fmi3.fmu
 #   dist/debug/                    their debug information
 #   dist/aarch64-linux/            an aarch64 Linux build, for the cross-platform tests only
 #
@@ -95,7 +96,8 @@ build() {
     --binary win64="$CROSS_DIR/$WIN_TARGET/release/tracked_station.dll" \
     --binary aarch64-linux="$CROSS_DIR/$ARM_TARGET/release/libtracked_station.so" \
     --binary TrackedHull:linux64="$portable/libtracked_hull_fmu.so" \
-    --binary TrackedHull:win64="$CROSS_DIR/$WIN_TARGET/release/tracked_hull_fmu.dll"
+    --binary TrackedHull:win64="$CROSS_DIR/$WIN_TARGET/release/tracked_hull_fmu.dll" \
+    --binary TrackedHull:aarch64-linux="$CROSS_DIR/$ARM_TARGET/release/libtracked_hull_fmu.so"
 }
 
 # The Rust suites of the model crate on each foreign platform, the panic-injection build

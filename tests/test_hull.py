@@ -19,6 +19,7 @@ from trackedstation import vehicle as V
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 
 HULL = ROOT / "dist" / "TrackedHull.fmu"
+HULL3 = ROOT / "dist" / "TrackedHull-fmi3.fmu"
 INTEGERS = ROOT / "dist" / "TrackedStation-integers.fmu"
 
 
@@ -28,6 +29,32 @@ def test_the_hull_and_the_integer_station_validate_clean(built):
         assert validate_fmu(str(fmu)) == [], fmu
     out = subprocess.run([str(ROOT / ".venv" / "bin" / "fmpy"), "validate", str(HULL)], capture_output=True, text=True)
     assert "No problems found" in out.stdout, out.stdout + out.stderr
+
+
+def test_the_fmi3_hull_validates_and_declares_the_fmi2_hulls_variables(built):
+    out = subprocess.run([str(ROOT / ".venv" / "bin" / "fmpy"), "validate", str(HULL3)], capture_output=True, text=True)
+    assert "No problems found" in out.stdout, out.stdout + out.stderr
+    two = {v.name: v for v in read_model_description(str(HULL)).modelVariables}
+    three = {v.name: v for v in read_model_description(str(HULL3)).modelVariables}
+    assert three.pop("time").causality == "independent"
+    assert two.keys() == three.keys()
+    for n, v in two.items():
+        w = three[n]
+        assert (w.valueReference, w.causality, w.start) == (v.valueReference, v.causality, v.start), n
+        assert w.type == {"Real": "Float64", "Integer": "Int32"}[v.type], n
+    assert read_model_description(str(HULL3)).instantiationToken == read_model_description(str(HULL)).guid
+
+
+def test_the_fmi3_hull_gives_the_fmi2_hulls_bits(built):
+    """The same binary through either ABI: a hull carried by two stations' constant loads
+    (their slopes giving added mass), pitched by their difference, 1 s at 1 ms."""
+    start = {"stationCount": 2, "station1.force0": 3.2e4, "station2.force0": 2.6e4, "station1.forceSlope": -250.0, "station2.forceSlope": -250.0}
+    names = ["hull.z", "hull.v", "hull.pitch", "hull.a", "energy.mechanical", "energy.stationWork"]
+    a = simulate_fmu(str(HULL), stop_time=1.0, step_size=1e-3, output_interval=1e-3, start_values=start, output=names)
+    b = simulate_fmu(str(HULL3), stop_time=1.0, step_size=1e-3, output_interval=1e-3, start_values=start, output=names)
+    for n in names:
+        assert np.array_equal(a[n], b[n]), n
+    assert np.abs(a["hull.z"]).max() > 1e-2 and np.abs(a["hull.pitch"]).max() > 1e-4
 
 
 def test_the_integer_station_declares_the_same_variables_as_integers(built):

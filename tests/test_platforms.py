@@ -369,8 +369,9 @@ def test_fmi3_outputs_are_the_fmi2_bits_on_every_platform(binaries, binaries3, n
 
 def test_release_hull_fmu_carries_both_binaries_with_the_stations_host_needs():
     """TrackedHull.fmu of the release: linux64 and win64, stripped, the DLL importing only
-    system DLLs and exporting the 34 functions of FMI 2.0 co-simulation, the .so needing at most
-    GLIBC_2.17 (as the station's: docs/platforms.md)."""
+    system DLLs and exporting the 34 functions of FMI 2.0 co-simulation and the 75 of FMI 3.0,
+    the .so needing at most GLIBC_2.17 (as the station's: docs/platforms.md); the FMI 3.0
+    hull carries the same binaries and aarch64 Linux's."""
     hull = ROOT / "dist" / "TrackedHull.fmu"
     need(hull.exists(), f"{hull} is missing")
     z = zipfile.ZipFile(hull)
@@ -388,4 +389,9 @@ def test_release_hull_fmu_carries_both_binaries_with_the_stations_host_needs():
     assert dlls <= {"advapi32.dll", "kernel32.dll", "msvcrt.dll", "ntdll.dll", "userenv.dll", "ws2_32.dll", "bcryptprimitives.dll"}, dlls
     exports = set(re.findall(r"\]\s+(fmi2\w+)", listing))
     assert len(exports) == 34, sorted(exports)
+    assert len(set(re.findall(r"\]\s+(fmi3\w+)", listing))) == 75
     assert ".debug_info" not in listing
+    hull3 = zipfile.ZipFile(ROOT / "dist" / "TrackedHull-fmi3.fmu")
+    assert hull3.read("binaries/x86_64-windows/TrackedHull.dll") == z.read("binaries/win64/TrackedHull.dll")
+    assert hull3.read("binaries/x86_64-linux/TrackedHull.so") == so
+    assert "binaries/aarch64-linux/TrackedHull.so" in hull3.namelist()

@@ -146,6 +146,13 @@ fn platform_section(platforms: &[&str]) -> String {
     h + "</table>\n<p>The model computes its elementary functions itself (a pure-Rust libm), so every platform gives the same bits for the same inputs.</p>\n"
 }
 
+/// The FMI 3.0 hull's: the same page, in that version's words.
+pub fn hull_page3(platforms: &[&str]) -> String {
+    hull_page(platforms)
+        .replace("FMI 2.0 co-simulation; SI units.", "FMI 3.0 co-simulation (the FMI 2.0 FMU carries the same binary); SI units.")
+        .replace("<p>GUID ", "<p>Instantiation token ")
+}
+
 /// TrackedHull's `documentation/_main.html`, from its variable table.
 pub fn hull_page(platforms: &[&str]) -> String {
     use tracked_hull::model_description::{guid, VERSION};
@@ -170,8 +177,10 @@ station inputs <code>hull.zIn</code>, <code>hull.vIn</code>, <code>hull.aIn</cod
 <p>The station's loads on the hull are affine in its pivot's acceleration a:
 F = F0 + D&middot;a (and likewise F<sub>x</sub>, M). The hull solves m&middot;z&#776; = &Sigma;F &minus; m&middot;g and
 J&middot;&phi;&#776; = &Sigma;(x&middot;F &minus; z&middot;F<sub>x</sub> + M) with a = z&#776; + x&middot;&phi;&#776; substituted: the stations'
-inertia enters exactly (added mass &minus;D), without iteration. Each step holds the
-accelerations of the loads at its start, as the stations do. The accelerations
+inertia enters exactly (added mass &minus;D), without iteration. With
+<code>coupling.order</code> = 2 (the default) a step extends the loads along the line through
+the last two communication points, as the stations extend their pivot's acceleration; with
+1 both hold them over the step. The accelerations
 (<code>hull.a</code>, <code>hull.pitchAcc</code>, <code>stationk.aOut</code>, <code>driver.a</code>) depend
 directly on the inputs; positions and velocities do not.</p>
 <p>Without the slopes (leave <code>stationk.*Slope</code> at 0 and connect <code>hull.force</code>,

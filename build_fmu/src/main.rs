@@ -62,7 +62,7 @@ struct Model {
 /// The station page's figures: the default experiment, and the FMU against the multibody model.
 const STATION_FIGURES: &[&str] = &["default_experiment.png", "fig3_fmu_vs_mbd.png"];
 
-const MODELS: [Model; 4] = [
+const MODELS: [Model; 5] = [
     Model {
         name: MODEL_NAME,
         fmu: "TrackedStation.fmu",
@@ -108,6 +108,18 @@ const MODELS: [Model; 4] = [
         page: docs::hull_page,
         figures: &["vehicle.png"],
         fmi: 2,
+    },
+    // FMI 3.0: the same binary (it exports both versions' functions)
+    Model {
+        name: tracked_hull::model_description::MODEL_NAME,
+        fmu: "TrackedHull-fmi3.fmu",
+        krate: "tracked_hull_fmu",
+        stem: "tracked_hull_fmu",
+        xml: tracked_hull::model_description::model_description_fmi3,
+        committed: "modelDescription/TrackedHull-fmi3.xml",
+        page: docs::hull_page3,
+        figures: &["vehicle.png"],
+        fmi: 3,
     },
 ];
 

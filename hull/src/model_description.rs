@@ -1,8 +1,9 @@
-//! TrackedHull's `modelDescription.xml`, written from the variable table
-//! (`variables::variable`); the GUID hashes the document written without it.
+//! TrackedHull's `modelDescription.xml`, FMI 2.0's and FMI 3.0's, written from the variable
+//! table (`variables::variable`); the GUID hashes the FMI 2.0 document written without it,
+//! and is FMI 3.0's instantiation token (both describe the same binary and variables).
 
 use crate::variables::{self, default_hull, Role, Variable};
-use fmu_common::xml::{Fmi2Description, GuidCell, ScalarVariable, Unit, Unknown};
+use fmu_common::xml::{Fmi2Description, Fmi3Description, GuidCell, ScalarVariable, Unit, Unknown, Unknown3, Variable3};
 
 pub const MODEL_NAME: &str = "TrackedHull";
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");
@@ -34,12 +35,14 @@ fn start(v: &Variable) -> Option<String> {
     }
 }
 
+const DESCRIPTION: &str = "The rigid hull of a tracked vehicle in bounce and pitch, carried by TrackedStation FMUs (coupling = hullDriven) through their affine load outputs: the stations' inertia enters the hull's equations exactly, without iteration";
+
 fn document(guid: Option<&str>) -> String {
     let rows: Vec<Variable> = variables::all().filter_map(variables::variable).collect();
     let root = vec![
         ("fmiVersion", "2.0".to_string()),
         ("modelName", MODEL_NAME.to_string()),
-        ("description", "The rigid hull of a tracked vehicle in bounce and pitch, carried by TrackedStation FMUs (coupling = hullDriven) through their affine load outputs: the stations' inertia enters the hull's equations exactly, without iteration".to_string()),
+        ("description", DESCRIPTION.to_string()),
         ("generationTool", concat!("TrackedStation build_fmu ", env!("CARGO_PKG_VERSION")).to_string()),
         ("version", VERSION.to_string()),
         ("variableNamingConvention", "structured".to_string()),
@@ -99,6 +102,54 @@ fn scalar_variable(v: &Variable) -> ScalarVariable {
         values.extend(x.map(|x| (k, x)));
     }
     ScalarVariable { attributes, tag: if v.role.is_integer() { "Integer" } else { "Real" }, values }
+}
+
+/// One variable of the FMI 3.0 description: the FMI 2.0 attributes, the type element's
+/// merged into the variable's (Float64, or Int32 for the Integer parameters).
+fn variable3(v: &Variable) -> Variable3 {
+    let sv = scalar_variable(v);
+    let mut attributes = sv.attributes;
+    attributes.extend(sv.values);
+    Variable3 { tag: if v.role.is_integer() { "Int32" } else { "Float64" }, attributes }
+}
+
+/// TrackedHull's FMI 3.0 `modelDescription.xml`: the variables of FMI 2.0's with the same
+/// value references, `time` above them; the dependencies as value references.
+pub fn model_description_fmi3() -> String {
+    let rows: Vec<Variable> = variables::all().filter_map(variables::variable).collect();
+    let mut units: Vec<Unit> = UNITS.to_vec();
+    units.push(("s", &[("s", "1")], None));
+    let mut variables = vec![fmu_common::xml::time_variable(fmu_common::fmi3::time_vr::<crate::model::TrackedHull>())];
+    variables.extend(rows.iter().map(variable3));
+    let inputs: Vec<String> = rows.iter().filter(|r| r.role.causality() == "input").map(|r| r.vr.to_string()).collect();
+    let all_inputs = inputs.join(" ");
+    let kinds = vec!["dependent"; inputs.len()].join(" ");
+    let outputs: Vec<&Variable> = rows.iter().filter(|r| r.role.causality() == "output").collect();
+    Fmi3Description {
+        root: vec![
+            ("modelName", MODEL_NAME.to_string()),
+            ("description", DESCRIPTION.to_string()),
+            ("generationTool", concat!("TrackedStation build_fmu ", env!("CARGO_PKG_VERSION")).to_string()),
+            ("version", VERSION.to_string()),
+            ("variableNamingConvention", "structured".to_string()),
+        ],
+        interfaces: vec![("CoSimulation", fmu_common::xml::fmi3_co_simulation(MODEL_NAME))],
+        units: &units,
+        enumerations: &[],
+        default_experiment: vec![("startTime", "0"), ("stopTime", "4"), ("stepSize", "0.001")],
+        variables,
+        outputs: outputs
+            .iter()
+            .map(|v| match v.role.feeds_through() {
+                true => Unknown3 { vr: v.vr, dependencies: Some(all_inputs.clone()), kinds: Some(kinds.clone()) },
+                false => Unknown3 { vr: v.vr, dependencies: Some(String::new()), kinds: None },
+            })
+            .collect(),
+        derivatives: vec![],
+        initial_unknowns: outputs.iter().map(|v| Unknown3::of(v.vr)).collect(),
+        event_indicators: vec![],
+    }
+    .write(guid())
 }
 
 /// The GUID: a hash of the document written without it.

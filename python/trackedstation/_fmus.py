@@ -6,12 +6,14 @@ import os
 import pathlib
 
 #: the FMUs by kind: the station in FMI 2.0 and 3.0, the station with its enumerations
-#: declared as Integer (for engines that ignore FMI 2.0 enumerations), and the hull
+#: declared as Integer (for engines that ignore FMI 2.0 enumerations), and the hull in FMI
+#: 2.0 and 3.0
 KINDS = {
     "fmi2": "TrackedStation.fmu",
     "fmi3": "TrackedStation-fmi3.fmu",
     "integers": "TrackedStation-integers.fmu",
     "hull": "TrackedHull.fmu",
+    "hull3": "TrackedHull-fmi3.fmu",
 }
 
 _HERE = pathlib.Path(__file__).resolve().parent
@@ -31,7 +33,7 @@ def folders() -> list[pathlib.Path]:
 
 
 def fmu(kind: str = "fmi2") -> str:
-    """The path of an FMU: `kind` is "fmi2", "fmi3", "integers" or "hull".
+    """The path of an FMU: `kind` is "fmi2", "fmi3", "integers", "hull" or "hull3".
 
     Raises ValueError for another kind, FileNotFoundError when the FMU is nowhere (a
     checkout without `bash scripts/setup.sh`)."""
