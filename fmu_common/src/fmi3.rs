@@ -177,15 +177,17 @@ fn type_name(b: BaseType) -> (&'static str, &'static str) {
 /// variables of); `call` names the function. The extra variables are Float64.
 fn check_types<M: Model>(vrs: &[u32], want: Option<BaseType>, call: &str) -> Result<(), Failure> {
     for &vr in vrs {
-        let (name, have) = match (M::variable(vr), Extra::of::<M>(vr)) {
-            (Some(v), _) => (None, v.base),
-            (None, Some(e)) => (Some(e.name()), BaseType::Real),
-            (None, None) => return Err(error_with(|| format!("value reference {vr} is not a variable of {}", M::NAME))),
+        let (extra, have) = match M::variable(vr) {
+            Some(v) => (None, v.base),
+            None => match Extra::of::<M>(vr) {
+                Some(e) => (Some(e), BaseType::Real),
+                None => return Err(error_with(|| format!("value reference {vr} is not a variable of {}", M::NAME))),
+            },
         };
         if Some(have) != want {
             return Err(error_with(|| {
                 let (ty, accessors) = type_name(have);
-                let name = name.unwrap_or_else(|| M::name(vr));
+                let name = extra.map_or_else(|| M::name(vr), Extra::name);
                 let article = if ty.starts_with(['A', 'E', 'I', 'O', 'U']) { "an" } else { "a" };
                 format!("{name} (value reference {vr}) is {article} {ty} variable: {call} cannot access it (use {accessors})")
             }));
