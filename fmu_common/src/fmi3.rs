@@ -216,7 +216,7 @@ pub fn get_version() -> *const c_char {
 pub unsafe fn set_debug_logging<M: Model>(c: fmi3Instance, loggingOn: fmi3Boolean, n: size_t, categories: *const fmi3String) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<M>(c, Function::SetDebugLogging, |inst| {
+        call::<Instance<M>>(c, Function::SetDebugLogging, |inst| {
             let mut names = Vec::with_capacity(n);
             for &p in slice(categories, n, "categories[]")? {
                 names.push(text(p).ok_or_else(|| null_argument("a category name"))?);
@@ -282,7 +282,7 @@ fn interface_element(interface: Interface) -> &'static str {
 /// `c` must be NULL or a live instance; it is invalid after this call.
 pub unsafe fn free_instance<M: Model>(c: fmi3Instance) {
     // SAFETY: forwarded contract.
-    unsafe { crate::handle::free::<M>(c) }
+    unsafe { crate::handle::free::<Instance<M>>(c, "fmi3FreeInstance") }
 }
 
 // ---- life cycle --------------------------------------------------------------------------
@@ -301,7 +301,7 @@ pub unsafe fn enter_initialization_mode<M: Model>(
 ) -> fmi3Status {
     // SAFETY: forwarded contract.
     let setup = unsafe {
-        call::<M>(c, Function::SetupExperiment, |inst| {
+        call::<Instance<M>>(c, Function::SetupExperiment, |inst| {
             ok(inst.setup_experiment(truth(toleranceDefined).then_some(tolerance), startTime, truth(stopTimeDefined).then_some(stopTime)))
         })
     };
@@ -309,7 +309,7 @@ pub unsafe fn enter_initialization_mode<M: Model>(
         return setup;
     }
     // SAFETY: forwarded contract.
-    let enter = unsafe { call::<M>(c, Function::EnterInitializationMode, |inst| ok(inst.enter_initialization_mode())) };
+    let enter = unsafe { call::<Instance<M>>(c, Function::EnterInitializationMode, |inst| ok(inst.enter_initialization_mode())) };
     setup.max(enter)
 }
 
@@ -317,7 +317,7 @@ pub unsafe fn enter_initialization_mode<M: Model>(
 /// `c` must be NULL or a live instance.
 pub unsafe fn exit_initialization_mode<M: Model>(c: fmi3Instance) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::ExitInitializationMode, |inst| inst.exit_initialization_mode()) }
+    unsafe { call::<Instance<M>>(c, Function::ExitInitializationMode, |inst| inst.exit_initialization_mode()) }
 }
 
 /// FMI 3.0's event-mode functions are common to both interfaces; a co-simulation instance
@@ -328,7 +328,7 @@ pub unsafe fn exit_initialization_mode<M: Model>(c: fmi3Instance) -> fmi3Status 
 /// `c` must be NULL or a live instance.
 unsafe fn no_event_mode_in_co_simulation<M: Model>(c: fmi3Instance, name: &'static str) -> Option<fmi3Status> {
     // SAFETY: forwarded contract.
-    let inst = unsafe { crate::handle::instance::<M>(c) }?;
+    let inst = unsafe { crate::handle::instance::<Instance<M>>(c) }?;
     (inst.core.interface == Interface::CoSimulation)
         .then(|| unsafe { not_offered::<M>(c, name, "co-simulation's event mode (hasEventMode = false): a step always ends at its communication point") })
 }
@@ -337,21 +337,21 @@ unsafe fn no_event_mode_in_co_simulation<M: Model>(c: fmi3Instance, name: &'stat
 /// `c` must be NULL or a live instance.
 pub unsafe fn enter_event_mode<M: Model>(c: fmi3Instance) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { no_event_mode_in_co_simulation::<M>(c, "fmi3EnterEventMode").unwrap_or_else(|| call::<M>(c, Function::EnterEventMode, |inst| ok(inst.enter_event_mode()))) }
+    unsafe { no_event_mode_in_co_simulation::<M>(c, "fmi3EnterEventMode").unwrap_or_else(|| call::<Instance<M>>(c, Function::EnterEventMode, |inst| ok(inst.enter_event_mode()))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance.
 pub unsafe fn terminate<M: Model>(c: fmi3Instance) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::Terminate, |inst| ok(inst.terminate())) }
+    unsafe { call::<Instance<M>>(c, Function::Terminate, |inst| ok(inst.terminate())) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance.
 pub unsafe fn reset<M: Model>(c: fmi3Instance) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::Reset, |inst| ok(inst.reset())) }
+    unsafe { call::<Instance<M>>(c, Function::Reset, |inst| ok(inst.reset())) }
 }
 
 // ---- getters and setters -----------------------------------------------------------------
@@ -386,7 +386,7 @@ fn get_float64_of<M: Model>(inst: &mut Instance<M>, vrs: &[u32], values: &mut [f
 pub unsafe fn get_float64<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *mut fmi3Float64, nValues: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<M>(c, Function::GetReal, |inst| {
+        call::<Instance<M>>(c, Function::GetReal, |inst| {
             check_scalars(nvr, nValues)?;
             let vrs = slice(vr, nvr, "valueReferences[]")?;
             check_types::<M>(vrs, Some(BaseType::Real), "fmi3GetFloat64")?;
@@ -400,7 +400,7 @@ pub unsafe fn get_float64<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReferen
 pub unsafe fn get_int32<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *mut fmi3Int32, nValues: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<M>(c, Function::GetInteger, |inst| {
+        call::<Instance<M>>(c, Function::GetInteger, |inst| {
             check_scalars(nvr, nValues)?;
             let vrs = slice(vr, nvr, "valueReferences[]")?;
             check_types::<M>(vrs, Some(BaseType::Integer), "fmi3GetInt32")?;
@@ -414,7 +414,7 @@ pub unsafe fn get_int32<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference
 pub unsafe fn get_boolean<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *mut fmi3Boolean, nValues: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<M>(c, Function::GetBoolean, |inst| {
+        call::<Instance<M>>(c, Function::GetBoolean, |inst| {
             check_scalars(nvr, nValues)?;
             let vrs = slice(vr, nvr, "valueReferences[]")?;
             check_types::<M>(vrs, Some(BaseType::Boolean), "fmi3GetBoolean")?;
@@ -438,7 +438,7 @@ pub unsafe fn get_boolean<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReferen
 pub unsafe fn set_float64<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *const fmi3Float64, nValues: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<M>(c, Function::SetReal, |inst| {
+        call::<Instance<M>>(c, Function::SetReal, |inst| {
             check_scalars(nvr, nValues)?;
             let vrs = slice(vr, nvr, "valueReferences[]")?;
             check_types::<M>(vrs, Some(BaseType::Real), "fmi3SetFloat64")?;
@@ -453,7 +453,7 @@ pub unsafe fn set_float64<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReferen
 pub unsafe fn set_int32<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *const fmi3Int32, nValues: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<M>(c, Function::SetInteger, |inst| {
+        call::<Instance<M>>(c, Function::SetInteger, |inst| {
             check_scalars(nvr, nValues)?;
             let vrs = slice(vr, nvr, "valueReferences[]")?;
             check_types::<M>(vrs, Some(BaseType::Integer), "fmi3SetInt32")?;
@@ -469,7 +469,7 @@ pub unsafe fn set_int32<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference
 pub unsafe fn set_boolean<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *const fmi3Boolean, nValues: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<M>(c, Function::SetBoolean, |inst| {
+        call::<Instance<M>>(c, Function::SetBoolean, |inst| {
             check_scalars(nvr, nValues)?;
             let vrs = slice(vr, nvr, "valueReferences[]")?;
             check_types::<M>(vrs, Some(BaseType::Boolean), "fmi3SetBoolean")?;
@@ -486,7 +486,7 @@ pub unsafe fn set_boolean<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReferen
 /// `c` must be NULL or a live instance; `vr` NULL or `nvr` elements.
 pub unsafe fn get_absent<M: Model>(c: fmi3Instance, name: &'static str, vr: *const fmi3ValueReference, nvr: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::GetOtherType(name), |_| ok(check_types::<M>(slice(vr, nvr, "valueReferences[]")?, None, name))) }
+    unsafe { call::<Instance<M>>(c, Function::GetOtherType(name), |_| ok(check_types::<M>(slice(vr, nvr, "valueReferences[]")?, None, name))) }
 }
 
 /// The setter of such a type.
@@ -495,7 +495,7 @@ pub unsafe fn get_absent<M: Model>(c: fmi3Instance, name: &'static str, vr: *con
 /// As for [`get_absent`].
 pub unsafe fn set_absent<M: Model>(c: fmi3Instance, name: &'static str, vr: *const fmi3ValueReference, nvr: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::SetOtherType(name), |_| ok(check_types::<M>(slice(vr, nvr, "valueReferences[]")?, None, name))) }
+    unsafe { call::<Instance<M>>(c, Function::SetOtherType(name), |_| ok(check_types::<M>(slice(vr, nvr, "valueReferences[]")?, None, name))) }
 }
 
 /// A function of a feature the core does not offer: fmi3Error with the reason, in every
@@ -505,7 +505,7 @@ pub unsafe fn set_absent<M: Model>(c: fmi3Instance, name: &'static str, vr: *con
 /// `c` must be NULL or a live instance.
 pub unsafe fn not_offered<M: Model>(c: fmi3Instance, name: &'static str, why: &'static str) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::NotOffered(name), |_| Err(Failure::new(Status::Error, format!("not offered by this FMU: {why}")))) }
+    unsafe { call::<Instance<M>>(c, Function::NotOffered(name), |_| Err(Failure::new(Status::Error, format!("not offered by this FMU: {why}")))) }
 }
 
 // ---- FMU state ---------------------------------------------------------------------------
@@ -522,7 +522,7 @@ unsafe fn saved<'a, M: Model>(s: fmi3FMUState) -> Result<&'a Core<M>, Failure> {
 pub unsafe fn get_fmu_state<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<M>(c, Function::GetFMUstate, |inst| {
+        call::<Instance<M>>(c, Function::GetFMUstate, |inst| {
             if state.is_null() {
                 return Err(null_argument("FMUState"));
             }
@@ -535,14 +535,14 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState)
 /// `c` must be NULL or a live instance; `state` NULL or ours.
 pub unsafe fn set_fmu_state<M: Model>(c: fmi3Instance, state: fmi3FMUState) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::SetFMUstate, |inst| ok(inst.restore(saved::<M>(state)?))) }
+    unsafe { call::<Instance<M>>(c, Function::SetFMUstate, |inst| ok(inst.restore(saved::<M>(state)?))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `state` NULL or writable, `*state` NULL or ours.
 pub unsafe fn free_fmu_state<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::FreeFMUstate, |_| free_state::<Core<M>>(state, M::STATE_MAGIC)) }
+    unsafe { call::<Instance<M>>(c, Function::FreeFMUstate, |_| free_state::<Core<M>>(state, M::STATE_MAGIC)) }
 }
 
 /// # Safety
@@ -550,7 +550,7 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState
 pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi3Instance, state: fmi3FMUState, size: *mut size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<M>(c, Function::SerializedFMUstateSize, |_| {
+        call::<Instance<M>>(c, Function::SerializedFMUstateSize, |_| {
             let s = saved::<M>(state)?;
             out_pointers(&[(size as *const c_void, "size")])?;
             *size = Instance::<M>::serialize(s).len();
@@ -565,7 +565,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi3Instance, state: fmi3FM
 pub unsafe fn serialize_fmu_state<M: Model>(c: fmi3Instance, state: fmi3FMUState, bytes: *mut fmi3Byte, size: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<M>(c, Function::SerializeFMUstate, |inst| {
+        call::<Instance<M>>(c, Function::SerializeFMUstate, |inst| {
             let b = Instance::<M>::serialize(saved::<M>(state)?);
             if size != b.len() {
                 return Err(Failure::new(
@@ -585,7 +585,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(c: fmi3Instance, state: fmi3FMUState
 pub unsafe fn deserialize_fmu_state<M: Model>(c: fmi3Instance, bytes: *const fmi3Byte, size: size_t, state: *mut fmi3FMUState) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<M>(c, Function::DeSerializeFMUstate, |_| {
+        call::<Instance<M>>(c, Function::DeSerializeFMUstate, |_| {
             if state.is_null() {
                 return Err(null_argument("FMUState"));
             }
@@ -614,7 +614,7 @@ pub unsafe fn do_step<M: Model>(
 ) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<M>(c, Function::DoStep, |inst| {
+        call::<Instance<M>>(c, Function::DoStep, |inst| {
             out_pointers(&[
                 (eventHandlingNeeded as *const c_void, "eventHandlingNeeded"),
                 (terminateSimulation as *const c_void, "terminateSimulation"),
@@ -650,7 +650,7 @@ pub unsafe fn update_discrete_states<M: Model>(
     }
     // SAFETY: forwarded contract; the pointers are checked for NULL before they are written.
     unsafe {
-        call::<M>(c, Function::NewDiscreteStates, |inst| {
+        call::<Instance<M>>(c, Function::NewDiscreteStates, |inst| {
             out_pointers(&[
                 (discreteStatesNeedUpdate as *const c_void, "discreteStatesNeedUpdate"),
                 (terminateSimulation as *const c_void, "terminateSimulation"),
@@ -687,7 +687,7 @@ pub unsafe fn evaluate_discrete_states<M: Model>(c: fmi3Instance) -> fmi3Status 
 /// `c` must be NULL or a live instance.
 pub unsafe fn enter_continuous_time_mode<M: Model>(c: fmi3Instance) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::EnterContinuousTimeMode, |inst| ok(inst.enter_continuous_time_mode())) }
+    unsafe { call::<Instance<M>>(c, Function::EnterContinuousTimeMode, |inst| ok(inst.enter_continuous_time_mode())) }
 }
 
 /// # Safety
@@ -695,7 +695,7 @@ pub unsafe fn enter_continuous_time_mode<M: Model>(c: fmi3Instance) -> fmi3Statu
 pub unsafe fn completed_integrator_step<M: Model>(c: fmi3Instance, enterEventMode: *mut fmi3Boolean, terminateSimulation: *mut fmi3Boolean) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<M>(c, Function::CompletedIntegratorStep, |_| {
+        call::<Instance<M>>(c, Function::CompletedIntegratorStep, |_| {
             out_pointers(&[(enterEventMode as *const c_void, "enterEventMode"), (terminateSimulation as *const c_void, "terminateSimulation")])?;
             // nothing happens at a completed step (needsCompletedIntegratorStep = false)
             *enterEventMode = 0;
@@ -709,42 +709,42 @@ pub unsafe fn completed_integrator_step<M: Model>(c: fmi3Instance, enterEventMod
 /// `c` must be NULL or a live instance.
 pub unsafe fn set_time<M: Model>(c: fmi3Instance, time: fmi3Float64) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::SetTime, |inst| ok(inst.set_time(time))) }
+    unsafe { call::<Instance<M>>(c, Function::SetTime, |inst| ok(inst.set_time(time))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `x` NULL or `n` elements.
 pub unsafe fn set_continuous_states<M: Model>(c: fmi3Instance, x: *const fmi3Float64, n: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::SetContinuousStates, |inst| ok(inst.set_continuous_states(slice(x, n, "continuousStates[]")?))) }
+    unsafe { call::<Instance<M>>(c, Function::SetContinuousStates, |inst| ok(inst.set_continuous_states(slice(x, n, "continuousStates[]")?))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `dx` NULL or `n` writable elements.
 pub unsafe fn get_continuous_state_derivatives<M: Model>(c: fmi3Instance, dx: *mut fmi3Float64, n: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::GetDerivatives, |inst| ok(inst.get_derivatives(slice_mut(dx, n, "derivatives[]")?))) }
+    unsafe { call::<Instance<M>>(c, Function::GetDerivatives, |inst| ok(inst.get_derivatives(slice_mut(dx, n, "derivatives[]")?))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `z` NULL or `n` writable elements.
 pub unsafe fn get_event_indicators<M: Model>(c: fmi3Instance, z: *mut fmi3Float64, n: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::GetEventIndicators, |inst| ok(inst.get_event_indicators(slice_mut(z, n, "eventIndicators[]")?))) }
+    unsafe { call::<Instance<M>>(c, Function::GetEventIndicators, |inst| ok(inst.get_event_indicators(slice_mut(z, n, "eventIndicators[]")?))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `x` NULL or `n` writable elements.
 pub unsafe fn get_continuous_states<M: Model>(c: fmi3Instance, x: *mut fmi3Float64, n: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::GetContinuousStates, |inst| ok(inst.get_continuous_states(slice_mut(x, n, "continuousStates[]")?))) }
+    unsafe { call::<Instance<M>>(c, Function::GetContinuousStates, |inst| ok(inst.get_continuous_states(slice_mut(x, n, "continuousStates[]")?))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `x` NULL or `n` writable elements.
 pub unsafe fn get_nominals_of_continuous_states<M: Model>(c: fmi3Instance, x: *mut fmi3Float64, n: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::GetNominalsOfContinuousStates, |inst| ok(inst.get_nominals(slice_mut(x, n, "nominals[]")?))) }
+    unsafe { call::<Instance<M>>(c, Function::GetNominalsOfContinuousStates, |inst| ok(inst.get_nominals(slice_mut(x, n, "nominals[]")?))) }
 }
 
 /// # Safety
@@ -752,7 +752,7 @@ pub unsafe fn get_nominals_of_continuous_states<M: Model>(c: fmi3Instance, x: *m
 pub unsafe fn get_number_of_event_indicators<M: Model>(c: fmi3Instance, n: *mut size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<M>(c, Function::GetNumberOfEventIndicators, |_| {
+        call::<Instance<M>>(c, Function::GetNumberOfEventIndicators, |_| {
             out_pointers(&[(n as *const c_void, "nEventIndicators")])?;
             *n = M::NZ;
             Ok(Status::Ok)
@@ -765,7 +765,7 @@ pub unsafe fn get_number_of_event_indicators<M: Model>(c: fmi3Instance, n: *mut 
 pub unsafe fn get_number_of_continuous_states<M: Model>(c: fmi3Instance, n: *mut size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<M>(c, Function::GetNumberOfContinuousStates, |_| {
+        call::<Instance<M>>(c, Function::GetNumberOfContinuousStates, |_| {
             out_pointers(&[(n as *const c_void, "nContinuousStates")])?;
             *n = M::NX;
             Ok(Status::Ok)

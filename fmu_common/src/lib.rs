@@ -10,6 +10,7 @@
 #![deny(unsafe_op_in_unsafe_fn)]
 
 pub mod c_api;
+pub mod component;
 pub mod fmi2;
 pub mod fmi3;
 pub mod handle;

@@ -404,8 +404,9 @@ impl Instance {
         Ok(())
     }
 
-    /// Booleans as fmi2Boolean (0/1) integers, written in place (no allocation).
-    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Failure> {
+    /// Booleans in the ABI's type (fmi2Boolean 0/1, fmi3Boolean), written in place (no
+    /// allocation).
+    pub fn get_boolean<B: From<bool>>(&mut self, vrs: &[u32], values: &mut [B]) -> Result<(), Failure> {
         let mut outputs: Option<Outputs> = None;
         for (k, &vr) in vrs.iter().enumerate() {
             let v = self.variable(vr, BaseType::Boolean, Function::GetBoolean)?;
@@ -414,9 +415,9 @@ impl Instance {
                     if outputs.is_none() {
                         outputs = Some(self.outputs(Needs::FORCES)?);
                     }
-                    get(outputs.as_ref().expect("set above")) as i32
+                    B::from(get(outputs.as_ref().expect("set above")))
                 }
-                Kind::BooleanParameter { get, .. } => get(&self.core.params) as i32,
+                Kind::BooleanParameter { get, .. } => B::from(get(&self.core.params)),
                 _ => unreachable!("type checked"),
             };
         }
@@ -514,12 +515,13 @@ impl Instance {
         Ok(())
     }
 
-    /// fmi2Boolean values: 0 is false, anything else true (FMI 2.0 §2.1.2).
-    pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Failure> {
+    /// The ABIs pass fmi2Boolean and fmi3Boolean as truth values: 0 is false, anything else
+    /// true (FMI 2.0 §2.1.2).
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), Failure> {
         self.check_settable(vrs, BaseType::Boolean, Function::SetBoolean)?;
         for (&vr, &x) in vrs.iter().zip(values) {
             if let Kind::BooleanParameter { set, .. } = self.variable(vr, BaseType::Boolean, Function::SetBoolean)?.kind {
-                set(&mut self.core.params, x != 0);
+                set(&mut self.core.params, x);
                 self.core.station = None;
             }
         }
@@ -881,5 +883,166 @@ impl Instance {
         let snapshot = serialize::decode(bytes).map_err(|e| error(format!("serialized FMU state refused: {e}")))?;
         snapshot.check().map_err(|e| error(format!("serialized FMU state refused: {e}")))?;
         Ok(snapshot)
+    }
+}
+
+/// Test-only (feature `panic-injection`): the C function that panics on its next calls.
+#[cfg(feature = "panic-injection")]
+static PANIC_AT: std::sync::Mutex<Option<String>> = std::sync::Mutex::new(None);
+
+/// Make the named C function (`"fmi2DoStep"`, …) panic on entry from now on, or none.
+#[cfg(feature = "panic-injection")]
+pub fn inject_panic(at: Option<&str>) {
+    *PANIC_AT.lock().unwrap_or_else(|e| e.into_inner()) = at.map(str::to_owned);
+}
+
+/// The station behind the core's C ABIs (`fmu_common::fmi2`, exported by `export_fmi2!`).
+impl fmu_common::component::Component for Instance {
+    const NAME: &'static str = "TrackedStation";
+    const INSTANCE_MAGIC: u64 = 0x5472_6b53_7461_7469; // "TrkStati"
+    const STATE_MAGIC: u64 = 0x5472_6b53_7461_7465; // "TrkState"
+    type Saved = Snapshot;
+
+    fn interfaces() -> &'static [Interface] {
+        &[Interface::ModelExchange, Interface::CoSimulation]
+    }
+    fn guid() -> &'static str {
+        super::fmi2::model_description::guid()
+    }
+    /// Both model descriptions of the one binary: FMI enumerations, and Integers for
+    /// engines that ignore enumerations.
+    fn accepts(token: &str) -> bool {
+        use super::fmi2::model_description::{guid, guid_of_flavour, Flavour};
+        token == guid() || token == guid_of_flavour(Flavour::IntegerEnums)
+    }
+    fn create(name: String, logging_on: bool, sink: Option<LogSink>, interface: Interface, standard: Standard) -> Self {
+        Instance::new(name, logging_on, sink, interface).for_standard(standard)
+    }
+    fn fname(&self, f: Function) -> &'static str {
+        Instance::fname(self, f)
+    }
+    fn poison(&mut self, what: &str) {
+        Instance::poison(self, what)
+    }
+    #[cfg(feature = "panic-injection")]
+    const ENTRY_HOOK: bool = true;
+    #[cfg(feature = "panic-injection")]
+    fn entered(function: &str) {
+        if PANIC_AT.lock().unwrap_or_else(|e| e.into_inner()).as_deref() == Some(function) {
+            panic!("injected panic in {function}");
+        }
+    }
+    fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), Failure> {
+        Instance::set_debug_logging(self, on, categories)
+    }
+    fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<Status, Failure> {
+        Instance::setup_experiment(self, tolerance, start, stop)
+    }
+    fn enter_initialization_mode(&mut self) -> Result<(), Failure> {
+        Instance::enter_initialization_mode(self)
+    }
+    fn exit_initialization_mode(&mut self) -> Result<Status, Failure> {
+        Instance::exit_initialization_mode(self)
+    }
+    fn terminate(&mut self) -> Result<(), Failure> {
+        Instance::terminate(self)
+    }
+    fn reset(&mut self) -> Result<(), Failure> {
+        Instance::reset(self)
+    }
+    #[inline]
+    fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
+        Instance::get_real(self, vrs, values)
+    }
+    #[inline]
+    fn get_real_fast(&mut self, vrs: &[u32], values: &mut [f64]) -> Option<Status> {
+        Instance::get_real_fast(self, vrs, values)
+    }
+    fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Failure> {
+        Instance::get_integer(self, vrs, values)
+    }
+    fn get_boolean<B: From<bool>>(&mut self, vrs: &[u32], values: &mut [B]) -> Result<(), Failure> {
+        Instance::get_boolean(self, vrs, values)
+    }
+    fn no_strings(&self, vrs: &[u32]) -> Result<(), Failure> {
+        match vrs.first() {
+            None => Ok(()),
+            Some(v) => Err(error(format!("value reference {v} is not a String: this FMU has no String variables"))),
+        }
+    }
+    #[inline]
+    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Failure> {
+        Instance::set_real(self, vrs, values)
+    }
+    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Failure> {
+        Instance::set_integer(self, vrs, values)
+    }
+    fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), Failure> {
+        Instance::set_boolean(self, vrs, values)
+    }
+    fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Result<Status, Failure> {
+        Instance::set_real_input_derivatives(self, vrs, orders, values)
+    }
+    #[inline]
+    fn do_step(&mut self, tc: f64, h: f64) -> Result<(), Failure> {
+        Instance::do_step(self, tc, h)
+    }
+    #[inline]
+    fn do_step_fast(&mut self, tc: f64, h: f64) -> Option<Status> {
+        Instance::do_step_fast(self, tc, h)
+    }
+    fn get_status(&self, kind: StatusKind) -> Result<Status, Failure> {
+        Instance::get_status(self, kind)
+    }
+    fn get_real_status(&self, kind: StatusKind) -> Result<f64, Failure> {
+        Instance::get_real_status(self, kind)
+    }
+    fn get_integer_status(&self, kind: StatusKind) -> Result<i32, Failure> {
+        Instance::get_integer_status(self, kind)
+    }
+    fn get_boolean_status(&self, kind: StatusKind) -> Result<bool, Failure> {
+        Instance::get_boolean_status(self, kind)
+    }
+    fn get_string_status(&self, kind: StatusKind) -> Result<(), Failure> {
+        Instance::get_string_status(self, kind)
+    }
+    fn enter_event_mode(&mut self) -> Result<(), Failure> {
+        Instance::enter_event_mode(self)
+    }
+    fn enter_continuous_time_mode(&mut self) -> Result<(), Failure> {
+        Instance::enter_continuous_time_mode(self)
+    }
+    fn new_discrete_states(&mut self) -> Result<(EventInfo, Status), Failure> {
+        Instance::new_discrete_states(self)
+    }
+    fn set_time(&mut self, t: f64) -> Result<(), Failure> {
+        Instance::set_time(self, t)
+    }
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), Failure> {
+        Instance::set_continuous_states(self, x)
+    }
+    fn get_continuous_states(&mut self, x: &mut [f64]) -> Result<(), Failure> {
+        Instance::get_continuous_states(self, x)
+    }
+    fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<(), Failure> {
+        Instance::get_derivatives(self, dx)
+    }
+    fn get_event_indicators(&mut self, z: &mut [f64]) -> Result<(), Failure> {
+        Instance::get_event_indicators(self, z)
+    }
+    fn get_nominals(&self, x: &mut [f64]) -> Result<(), Failure> {
+        Instance::get_nominals(self, x)
+    }
+    fn snapshot(&self) -> Snapshot {
+        Instance::snapshot(self)
+    }
+    fn restore(&mut self, s: &Snapshot) -> Result<(), Failure> {
+        Instance::restore(self, s)
+    }
+    fn serialize(s: &Snapshot) -> Vec<u8> {
+        Instance::serialize(s)
+    }
+    fn deserialize(bytes: &[u8]) -> Result<Snapshot, Failure> {
+        Instance::deserialize(bytes)
     }
 }

@@ -1,7 +1,7 @@
 //! The C ABI of FMI 3.0, co-simulation and model exchange: every function of
-//! `fmi3Functions.h`, each a thin conversion onto the common `Instance`. The pointer
-//! checks, the panic guard and the state machine are FMI 2.0's (`fmi2::ffi::call`), so both
-//! ABIs behave alike under misuse.
+//! `fmi3Functions.h`, each a thin conversion onto the common `Instance`. The instance
+//! pointer, the panic guard and the state machine are the core's (`fmu_common::handle`),
+//! as for FMI 2.0, so both ABIs behave alike under misuse.
 //!
 //! Offered: co-simulation with variable communication steps, model exchange, FMU state
 //! get/set/serialize. Not offered (each such function returns fmi3Error with a message):
@@ -15,12 +15,13 @@
 #![allow(non_snake_case, non_camel_case_types)]
 
 use super::{check_scalars, check_types, get_float64, refuse_extras, Type3};
-use crate::fmi::fmi2::ffi::{call, call_fast, maybe_panic_named, state_box, store, Handle, INSTANCE_MAGIC};
 use crate::fmi::fmi2::model_description::guid;
 use crate::fmi::instance::{Failure, Instance, Snapshot, Status};
 use crate::fmi::state_machine::{Function, Interface, Standard, State};
 use crate::physics::continuous::{NX, NZ};
-use fmu_common::c_api::{foreign_state, null_argument, ok, slice, slice_mut};
+use fmu_common::c_api::{foreign_state, null_argument, ok, slice, slice_mut, StateBox};
+use fmu_common::component::Component;
+use fmu_common::handle;
 use libc::{c_char, c_void, size_t};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
@@ -30,6 +31,39 @@ pub use fmu_common::fmi3::{
     fmi3Status, fmi3String, fmi3UInt16, fmi3UInt32, fmi3UInt64, fmi3UInt8, fmi3UnlockPreemptionCallback, fmi3ValueReference,
 };
 use fmu_common::fmi3::{out_pointers, sink3, text, truth, Logger3};
+
+/// Run `body` on the instance under the state machine, catching panics.
+///
+/// # Safety
+/// `c` must be NULL or a live instance.
+unsafe fn call(c: fmi3Instance, f: Function, body: impl FnOnce(&mut Instance) -> Result<Status, Failure>) -> fmi3Status {
+    // SAFETY: forwarded contract.
+    unsafe { handle::call::<Instance>(c, f, body) }
+}
+
+/// As `call`, trying `fast` first (`fmu_common::handle::call_fast`).
+///
+/// # Safety
+/// `c` must be NULL or a live instance.
+#[inline]
+unsafe fn call_fast(c: fmi3Instance, f: Function, fast: impl FnOnce(&mut Instance) -> Option<Status>, body: impl FnOnce(&mut Instance) -> Result<Status, Failure>) -> fmi3Status {
+    // SAFETY: forwarded contract.
+    unsafe { handle::call_fast::<Instance>(c, f, fast, body) }
+}
+
+/// # Safety
+/// As for `fmu_common::c_api::state_box`.
+unsafe fn state_box<'a>(s: fmi3FMUState) -> Option<&'a mut StateBox<Snapshot>> {
+    // SAFETY: forwarded contract.
+    unsafe { fmu_common::c_api::state_box(s, Instance::STATE_MAGIC) }
+}
+
+/// # Safety
+/// As for `fmu_common::c_api::store`.
+unsafe fn store(target: *mut fmi3FMUState, snapshot: Snapshot) -> Result<Status, Failure> {
+    // SAFETY: forwarded contract.
+    unsafe { fmu_common::c_api::store(target, snapshot, Instance::STATE_MAGIC) }
+}
 
 /// The checks both instantiation functions share; the instance, or NULL after a message.
 ///
@@ -45,7 +79,7 @@ unsafe fn instantiate(
     refusal: Option<String>,
 ) -> fmi3Instance {
     let result = catch_unwind(AssertUnwindSafe(|| {
-        maybe_panic_named(call_name);
+        Instance::entered(call_name);
         let make_sink = || logMessage.map(|callback| sink3(Logger3 { callback, environment: instanceEnvironment }));
         let refuse = |message: String| {
             if let Some(s) = make_sink() {
@@ -68,7 +102,7 @@ unsafe fn instantiate(
             return refuse(format!("instantiationToken {token} does not match this binary's {}", guid()));
         }
         let instance = Instance::new(name, truth(loggingOn), make_sink(), interface).for_standard(Standard::Fmi3);
-        Box::into_raw(Box::new(Handle { magic: INSTANCE_MAGIC, instance })) as fmi3Instance
+        handle::into_pointer(instance) as fmi3Instance
     }));
     result.unwrap_or(std::ptr::null_mut())
 }
@@ -162,8 +196,8 @@ pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
 /// `c` must be NULL or a live instance; it is invalid after this call.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3FreeInstance(c: fmi3Instance) {
-    // SAFETY: forwarded contract (the same handle as FMI 2.0's).
-    unsafe { crate::fmi::fmi2::ffi::fmi2FreeInstance(c) }
+    // SAFETY: forwarded contract.
+    unsafe { handle::free::<Instance>(c, "fmi3FreeInstance") }
 }
 
 // ---- life cycle --------------------------------------------------------------------------
@@ -217,7 +251,7 @@ pub unsafe extern "C" fn fmi3EnterEventMode(c: fmi3Instance) -> fmi3Status {
 /// `c` must be NULL or a live instance.
 unsafe fn no_event_mode_in_co_simulation(c: fmi3Instance, name: &'static str) -> Option<fmi3Status> {
     // SAFETY: forwarded contract.
-    let inst = unsafe { crate::fmi::fmi2::ffi::instance(c) }?;
+    let inst = unsafe { handle::instance::<Instance>(c) }?;
     (inst.interface() == Interface::CoSimulation)
         .then(|| unsafe { not_offered(c, name, "co-simulation's event mode (hasEventMode = false): the station handles its contact and stops inside each step") })
 }
@@ -313,15 +347,7 @@ pub unsafe extern "C" fn fmi3GetBoolean(c: fmi3Instance, vr: *const fmi3ValueRef
             let vrs = slice(vr, nvr, "valueReferences[]")?;
             check_types(vrs, Some(Type3::Boolean), "fmi3GetBoolean")?;
             let values = slice_mut(values, nvr, "values[]")?;
-            // fmi3Boolean is one byte: read through FMI 2.0's integers, a block at a time
-            let mut block = [0i32; 32];
-            for (vrs, values) in vrs.chunks(block.len()).zip(values.chunks_mut(block.len())) {
-                inst.get_boolean(vrs, &mut block[..vrs.len()])?;
-                for (b, v) in values.iter_mut().zip(&block) {
-                    *b = (*v != 0) as fmi3Boolean;
-                }
-            }
-            Ok(Status::Ok)
+            ok(inst.get_boolean(vrs, values))
         })
     }
 }
@@ -392,7 +418,7 @@ pub unsafe extern "C" fn fmi3SetBoolean(c: fmi3Instance, vr: *const fmi3ValueRef
             check_scalars(nvr, nValues)?;
             let vrs = slice(vr, nvr, "valueReferences[]")?;
             check_types(vrs, Some(Type3::Boolean), "fmi3SetBoolean")?;
-            let values: Vec<i32> = slice(values, nvr, "values[]")?.iter().map(|&b| i32::from(b)).collect();
+            let values: Vec<bool> = slice(values, nvr, "values[]")?.iter().map(|&b| b != 0).collect();
             ok(inst.set_boolean(vrs, &values))
         })
     }
@@ -519,7 +545,7 @@ not_offered!(
 #[no_mangle]
 pub unsafe extern "C" fn fmi3GetFMUState(c: fmi3Instance, FMUState: *mut fmi3FMUState) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { crate::fmi::fmi2::ffi::fmi2GetFMUstate(c, FMUState) }
+    unsafe { fmu_common::fmi2::get_fmu_state::<Instance>(c, FMUState) }
 }
 
 /// # Safety
@@ -527,7 +553,7 @@ pub unsafe extern "C" fn fmi3GetFMUState(c: fmi3Instance, FMUState: *mut fmi3FMU
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SetFMUState(c: fmi3Instance, FMUState: fmi3FMUState) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { crate::fmi::fmi2::ffi::fmi2SetFMUstate(c, FMUState) }
+    unsafe { fmu_common::fmi2::set_fmu_state::<Instance>(c, FMUState) }
 }
 
 /// # Safety
@@ -535,7 +561,7 @@ pub unsafe extern "C" fn fmi3SetFMUState(c: fmi3Instance, FMUState: fmi3FMUState
 #[no_mangle]
 pub unsafe extern "C" fn fmi3FreeFMUState(c: fmi3Instance, FMUState: *mut fmi3FMUState) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { crate::fmi::fmi2::ffi::fmi2FreeFMUstate(c, FMUState) }
+    unsafe { fmu_common::fmi2::free_fmu_state::<Instance>(c, FMUState) }
 }
 
 /// # Safety
@@ -543,7 +569,7 @@ pub unsafe extern "C" fn fmi3FreeFMUState(c: fmi3Instance, FMUState: *mut fmi3FM
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SerializedFMUStateSize(c: fmi3Instance, FMUState: fmi3FMUState, size: *mut size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { crate::fmi::fmi2::ffi::fmi2SerializedFMUstateSize(c, FMUState, size) }
+    unsafe { fmu_common::fmi2::serialized_fmu_state_size::<Instance>(c, FMUState, size) }
 }
 
 /// # Safety

@@ -1,0 +1,239 @@
+//! What the C ABIs ask of an instance: [`Component`], the FMI semantics of every call in
+//! safe Rust. The ABIs ([`crate::fmi2`], [`crate::fmi3`]) convert pointers and run these
+//! methods under the state machine and the panic guard ([`crate::handle`]); they know
+//! nothing else of the instance.
+//!
+//! The core's generic [`Instance`] is a component for any [`Model`]. An FMU whose
+//! instance needs semantics of its own (the station keeps values it refuses only when
+//! they are used, for one) implements the trait on its own instance type and is exported
+//! by the same ABIs.
+
+use crate::instance::{Core, Instance};
+use crate::model::Model;
+use crate::state_machine::{Function, Interface, Standard, State};
+use crate::status::{error, EventInfo, Failure, LogSink, Machine, Status, StatusKind};
+
+/// An FMU instance behind the C ABIs. Every method runs inside the state machine's check
+/// for its function (the ABI does it); a refusal is a [`Failure`] whose text the ABI logs
+/// prefixed with the function's name.
+pub trait Component: Machine + Sized + 'static {
+    /// The model's name (modelName): the logger's instance name when the importer gives none.
+    const NAME: &'static str;
+    /// Tags a live instance pointer, so that a pointer of another kind is recognised.
+    const INSTANCE_MAGIC: u64;
+    /// Tags a live FMU-state pointer.
+    const STATE_MAGIC: u64;
+    /// What an FMU state holds.
+    type Saved: 'static;
+
+    /// The interfaces the FMU offers.
+    fn interfaces() -> &'static [Interface];
+    /// The GUID (FMI 2.0) or instantiation token (FMI 3.0) the instance is created for.
+    fn guid() -> &'static str;
+    /// Whether an importer's GUID or token names this binary's model description (one
+    /// binary may serve more than one description).
+    fn accepts(token: &str) -> bool {
+        token == Self::guid()
+    }
+    /// A new instance, created through `standard`'s C ABI.
+    fn create(name: String, logging_on: bool, sink: Option<LogSink>, interface: Interface, standard: Standard) -> Self;
+
+    /// A function's name in this instance's C ABI, for messages.
+    fn fname(&self, f: Function) -> &'static str {
+        f.c_name_in(self.standard())
+    }
+    /// Mark the instance fatal (after a caught panic).
+    fn poison(&mut self, what: &str) {
+        self.set_state(State::Fatal);
+        self.log(Status::Fatal, what);
+    }
+    /// Whether [`entered`](Component::entered) does anything: the C functions name
+    /// themselves to it only then (finding the name costs a lookup per call).
+    const ENTRY_HOOK: bool = false;
+    /// Called on entry to every C function, by its name, when [`ENTRY_HOOK`] is set: a test
+    /// build may panic there to prove the guard. Nothing by default.
+    ///
+    /// [`ENTRY_HOOK`]: Component::ENTRY_HOOK
+    #[inline(always)]
+    fn entered(_function: &str) {}
+
+    fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), Failure>;
+    /// fmi2SetupExperiment (FMI 3.0 passes the same values to fmi3EnterInitializationMode);
+    /// fmi2Warning where a value is adjusted.
+    fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<Status, Failure>;
+    fn enter_initialization_mode(&mut self) -> Result<(), Failure>;
+    fn exit_initialization_mode(&mut self) -> Result<Status, Failure>;
+    fn terminate(&mut self) -> Result<(), Failure>;
+    fn reset(&mut self) -> Result<(), Failure>;
+
+    fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure>;
+    /// A shortcut for the common case, tried first: None sends the call to [`get_real`]
+    /// (any check that fails, any work to do).
+    ///
+    /// [`get_real`]: Component::get_real
+    #[inline(always)]
+    fn get_real_fast(&mut self, _vrs: &[u32], _values: &mut [f64]) -> Option<Status> {
+        None
+    }
+    fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Failure>;
+    /// Booleans in the ABI's own type (fmi2Boolean or fmi3Boolean), written in place.
+    fn get_boolean<B: From<bool>>(&mut self, vrs: &[u32], values: &mut [B]) -> Result<(), Failure>;
+    /// Strings, which no FMU of the workspace has: an empty call is fine, any reference refused.
+    fn no_strings(&self, vrs: &[u32]) -> Result<(), Failure>;
+    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Failure>;
+    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Failure>;
+    fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), Failure>;
+    /// fmi2SetRealInputDerivatives; refused unless the FMU declares canInterpolateInputs.
+    fn set_real_input_derivatives(&mut self, _vrs: &[u32], _orders: &[i32], _values: &[f64]) -> Result<Status, Failure> {
+        Err(error("input derivatives are not used (canInterpolateInputs = false)"))
+    }
+
+    fn do_step(&mut self, tc: f64, h: f64) -> Result<(), Failure>;
+    /// As [`get_real_fast`](Component::get_real_fast), for the step.
+    #[inline(always)]
+    fn do_step_fast(&mut self, _tc: f64, _h: f64) -> Option<Status> {
+        None
+    }
+    fn get_status(&self, kind: StatusKind) -> Result<Status, Failure>;
+    fn get_real_status(&self, kind: StatusKind) -> Result<f64, Failure>;
+    fn get_integer_status(&self, kind: StatusKind) -> Result<i32, Failure>;
+    fn get_boolean_status(&self, kind: StatusKind) -> Result<bool, Failure>;
+    fn get_string_status(&self, kind: StatusKind) -> Result<(), Failure>;
+
+    fn enter_event_mode(&mut self) -> Result<(), Failure>;
+    fn enter_continuous_time_mode(&mut self) -> Result<(), Failure>;
+    /// The event update, and the status to return with it (fmi2Warning where the instance
+    /// warns, as of a simulation that must end).
+    fn new_discrete_states(&mut self) -> Result<(EventInfo, Status), Failure>;
+    fn set_time(&mut self, t: f64) -> Result<(), Failure>;
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), Failure>;
+    fn get_continuous_states(&mut self, x: &mut [f64]) -> Result<(), Failure>;
+    fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<(), Failure>;
+    fn get_event_indicators(&mut self, z: &mut [f64]) -> Result<(), Failure>;
+    fn get_nominals(&self, x: &mut [f64]) -> Result<(), Failure>;
+
+    fn snapshot(&self) -> Self::Saved;
+    /// Restore an FMU state after checking it; a refused one leaves the instance as it was.
+    fn restore(&mut self, s: &Self::Saved) -> Result<(), Failure>;
+    fn serialize(s: &Self::Saved) -> Vec<u8>;
+    /// The state in `bytes`, checked as a restored state is.
+    fn deserialize(bytes: &[u8]) -> Result<Self::Saved, Failure>;
+}
+
+impl<M: Model> Component for Instance<M> {
+    const NAME: &'static str = M::NAME;
+    const INSTANCE_MAGIC: u64 = M::INSTANCE_MAGIC;
+    const STATE_MAGIC: u64 = M::STATE_MAGIC;
+    type Saved = Core<M>;
+
+    fn interfaces() -> &'static [Interface] {
+        M::interfaces()
+    }
+    fn guid() -> &'static str {
+        M::guid()
+    }
+    fn create(name: String, logging_on: bool, sink: Option<LogSink>, interface: Interface, standard: Standard) -> Self {
+        Instance::new(name, logging_on, sink, interface, standard)
+    }
+    fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), Failure> {
+        Instance::set_debug_logging(self, on, categories)
+    }
+    fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<Status, Failure> {
+        Instance::setup_experiment(self, tolerance, start, stop).map(|()| Status::Ok)
+    }
+    fn enter_initialization_mode(&mut self) -> Result<(), Failure> {
+        Instance::enter_initialization_mode(self)
+    }
+    fn exit_initialization_mode(&mut self) -> Result<Status, Failure> {
+        Instance::exit_initialization_mode(self)
+    }
+    fn terminate(&mut self) -> Result<(), Failure> {
+        Instance::terminate(self)
+    }
+    fn reset(&mut self) -> Result<(), Failure> {
+        Instance::reset(self)
+    }
+    fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
+        Instance::get_real(self, vrs, values)
+    }
+    fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Failure> {
+        Instance::get_integer(self, vrs, values)
+    }
+    fn get_boolean<B: From<bool>>(&mut self, vrs: &[u32], values: &mut [B]) -> Result<(), Failure> {
+        let mut b = vec![false; vrs.len()];
+        Instance::get_boolean(self, vrs, &mut b)?;
+        for (o, v) in values.iter_mut().zip(b) {
+            *o = B::from(v);
+        }
+        Ok(())
+    }
+    fn no_strings(&self, vrs: &[u32]) -> Result<(), Failure> {
+        Instance::no_strings(self, vrs)
+    }
+    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Failure> {
+        Instance::set_real(self, vrs, values)
+    }
+    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Failure> {
+        Instance::set_integer(self, vrs, values)
+    }
+    fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), Failure> {
+        Instance::set_boolean(self, vrs, values)
+    }
+    fn do_step(&mut self, tc: f64, h: f64) -> Result<(), Failure> {
+        Instance::do_step(self, tc, h)
+    }
+    fn get_status(&self, kind: StatusKind) -> Result<Status, Failure> {
+        Instance::get_status(self, kind)
+    }
+    fn get_real_status(&self, kind: StatusKind) -> Result<f64, Failure> {
+        Instance::get_real_status(self, kind)
+    }
+    fn get_integer_status(&self, kind: StatusKind) -> Result<i32, Failure> {
+        Instance::get_integer_status(self, kind)
+    }
+    fn get_boolean_status(&self, kind: StatusKind) -> Result<bool, Failure> {
+        Instance::get_boolean_status(self, kind)
+    }
+    fn get_string_status(&self, kind: StatusKind) -> Result<(), Failure> {
+        Instance::get_string_status(self, kind)
+    }
+    fn enter_event_mode(&mut self) -> Result<(), Failure> {
+        Instance::enter_event_mode(self)
+    }
+    fn enter_continuous_time_mode(&mut self) -> Result<(), Failure> {
+        Instance::enter_continuous_time_mode(self)
+    }
+    fn new_discrete_states(&mut self) -> Result<(EventInfo, Status), Failure> {
+        Instance::new_discrete_states(self).map(|e| (e, Status::Ok))
+    }
+    fn set_time(&mut self, t: f64) -> Result<(), Failure> {
+        Instance::set_time(self, t)
+    }
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), Failure> {
+        Instance::set_continuous_states(self, x)
+    }
+    fn get_continuous_states(&mut self, x: &mut [f64]) -> Result<(), Failure> {
+        Instance::get_continuous_states(self, x)
+    }
+    fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<(), Failure> {
+        Instance::get_derivatives(self, dx)
+    }
+    fn get_event_indicators(&mut self, z: &mut [f64]) -> Result<(), Failure> {
+        Instance::get_event_indicators(self, z)
+    }
+    fn get_nominals(&self, x: &mut [f64]) -> Result<(), Failure> {
+        Instance::get_nominals(self, x)
+    }
+    fn snapshot(&self) -> Core<M> {
+        Instance::snapshot(self)
+    }
+    fn restore(&mut self, s: &Core<M>) -> Result<(), Failure> {
+        Instance::restore(self, s)
+    }
+    fn serialize(s: &Core<M>) -> Vec<u8> {
+        Instance::<M>::serialize(s)
+    }
+    fn deserialize(bytes: &[u8]) -> Result<Core<M>, Failure> {
+        Instance::<M>::deserialize(bytes)
+    }
+}
