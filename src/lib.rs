@@ -4,10 +4,10 @@
 //!
 //! - [`physics`]: the model, in safe Rust, knowing nothing of FMI;
 //! - [`solver`]: the integrators;
-//! - [`fmi`]: the variable table, the model description, the FMI instance and its C ABI.
+//! - [`fmi`]: the variable table, the model description and the FMI instance, exported
+//!   through the FMI core's C ABIs (`fmu_common`, which holds all the `unsafe` code).
 
-#![deny(unsafe_code)]
-#![deny(unsafe_op_in_unsafe_fn)]
+#![forbid(unsafe_code)]
 // `!(x > 0.0)` is how this crate refuses NaN along with the values out of a rule: the
 // negated comparison is deliberate wherever it appears.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]

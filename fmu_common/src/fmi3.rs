@@ -1,12 +1,14 @@
-//! The C ABI of FMI 3.0, co-simulation and model exchange, for any [`Model`]: the C types,
-//! the importer's logger, one generic function per FMI 3.0 function, and
+//! The C ABI of FMI 3.0, co-simulation and model exchange, for any [`Component3`]: the C
+//! types, the importer's logger, one generic function per FMI 3.0 function, and
 //! [`export_fmi3!`](crate::export_fmi3) to export all 75 functions of `fmi3Functions.h`
 //! under their C names.
 //!
 //! Each function null-checks its pointers, turns them into slices and strings, runs the call
 //! under the state machine inside the panic guard ([`crate::handle::call`]) on the same
-//! generic [`Instance`] as FMI 2.0, created with [`Standard::Fmi3`] so that every message
-//! names FMI 3.0's functions and types. What FMI 3.0 adds over FMI 2.0's semantics is here:
+//! instance as FMI 2.0, created with [`Standard::Fmi3`] so that every message names FMI
+//! 3.0's functions and types. [`Component3`] is what FMI 3.0 asks of an instance beyond
+//! [`Component`]: its typing of the variables. For the core's generic [`Instance`] of any
+//! [`Model`] it is here:
 //! - its typing of the model's variables: Float64 for Real, Int32 for Integer, Boolean; a
 //!   getter or setter of a type the model has none of says so, naming the variable;
 //! - the variables FMI 3.0 makes explicit, with value references just above the model's
@@ -25,8 +27,9 @@
 #![allow(non_snake_case, non_camel_case_types, clippy::missing_safety_doc)]
 
 use crate::c_api::{foreign_state, free_state, null_argument, ok, slice, slice_mut, state_box, store};
-use crate::handle::call;
-use crate::instance::{Core, Instance};
+use crate::component::Component;
+use crate::handle::{call, call_fast};
+use crate::instance::Instance;
 use crate::model::{BaseType, Model};
 use crate::state_machine::{Function, Interface, Standard, State};
 use crate::status::{error_with, Failure, LogSink, Status};
@@ -205,6 +208,78 @@ fn refuse_extras<M: Model>(vrs: &[u32]) -> Result<(), Failure> {
     }
 }
 
+/// The accessor family of an FMI 3.0 getter or setter that the core's components have
+/// variables for (the others, `fmi3GetFloat32` and the like, find none).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Access3 {
+    Float64,
+    Int32,
+    /// FMI 3.0 reads and writes enumerations as Int64
+    Int64,
+    Boolean,
+}
+
+/// What the FMI 3.0 ABI asks of an instance beyond [`Component`]: the FMI 3.0 typing of its
+/// variables, the variables FMI 3.0 makes explicit (`time`, the event indicators), and the
+/// counts of model exchange.
+pub trait Component3: Component {
+    /// The number of continuous states.
+    const NX: usize;
+    /// The number of event indicators.
+    const NZ: usize;
+    /// Why co-simulation has no event mode, for the refusal of its functions.
+    const NO_EVENT_MODE: &'static str = "co-simulation's event mode (hasEventMode = false): a step always ends at its communication point";
+    /// Why fmi3EvaluateDiscreteStates is not offered.
+    const NO_EVALUATE_DISCRETE_STATES: &'static str = "the evaluation of discrete states (providesEvaluateDiscreteStates = false)";
+
+    /// Every value reference names a variable the accessor `want` reads (None: a getter or
+    /// setter of a type the FMU has no variables of); `call` names the function. Refused
+    /// with the variable's name and type.
+    fn check_types(vrs: &[u32], want: Option<Access3>, call: &str) -> Result<(), Failure>;
+    /// The variables FMI 3.0 makes explicit cannot be set.
+    fn refuse_extras(vrs: &[u32]) -> Result<(), Failure>;
+    /// fmi3GetFloat64 of references that may include the explicit variables.
+    fn get_float64(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure>;
+    /// fmi3GetInt64 of references [`check_types`](Component3::check_types) accepted.
+    fn get_int64(&mut self, _vrs: &[u32], _values: &mut [i64]) -> Result<(), Failure> {
+        Ok(())
+    }
+    /// fmi3SetInt64 of references [`check_types`](Component3::check_types) accepted.
+    fn set_int64(&mut self, _vrs: &[u32], _values: &[i64]) -> Result<(), Failure> {
+        Ok(())
+    }
+    /// fmi3DoStep's lastSuccessfulTime after a step: the step's end, or after fmi3Discard
+    /// the last time the instance reached.
+    fn last_successful_time(&self) -> f64;
+}
+
+impl<M: Model> Component3 for Instance<M> {
+    const NX: usize = M::NX;
+    const NZ: usize = M::NZ;
+    fn check_types(vrs: &[u32], want: Option<Access3>, call: &str) -> Result<(), Failure> {
+        let base = want.and_then(|a| match a {
+            Access3::Float64 => Some(BaseType::Real),
+            Access3::Int32 => Some(BaseType::Integer),
+            Access3::Boolean => Some(BaseType::Boolean),
+            Access3::Int64 => None,
+        });
+        check_types::<M>(vrs, base, call)
+    }
+    fn refuse_extras(vrs: &[u32]) -> Result<(), Failure> {
+        refuse_extras::<M>(vrs)
+    }
+    fn get_float64(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
+        get_float64_of(self, vrs, values)
+    }
+    fn last_successful_time(&self) -> f64 {
+        if self.core.state == State::StepFailed {
+            self.core.last_successful_time
+        } else {
+            self.core.time
+        }
+    }
+}
+
 // ---- inquire version, logging, instances -------------------------------------------------
 
 pub fn get_version() -> *const c_char {
@@ -213,10 +288,10 @@ pub fn get_version() -> *const c_char {
 
 /// # Safety
 /// `c` must be NULL or a live instance; `categories` NULL or `n` strings.
-pub unsafe fn set_debug_logging<M: Model>(c: fmi3Instance, loggingOn: fmi3Boolean, n: size_t, categories: *const fmi3String) -> fmi3Status {
+pub unsafe fn set_debug_logging<C: Component3>(c: fmi3Instance, loggingOn: fmi3Boolean, n: size_t, categories: *const fmi3String) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<Instance<M>>(c, Function::SetDebugLogging, |inst| {
+        call::<C>(c, Function::SetDebugLogging, |inst| {
             let mut names = Vec::with_capacity(n);
             for &p in slice(categories, n, "categories[]")? {
                 names.push(text(p).ok_or_else(|| null_argument("a category name"))?);
@@ -231,7 +306,7 @@ pub unsafe fn set_debug_logging<M: Model>(c: fmi3Instance, loggingOn: fmi3Boolea
 ///
 /// # Safety
 /// The strings must be NULL or NUL-terminated; `logMessage`, if set, has the FMI signature.
-pub unsafe fn instantiate<M: Model>(
+pub unsafe fn instantiate<C: Component3>(
     call_name: &str,
     instanceName: fmi3String,
     instantiationToken: fmi3String,
@@ -241,6 +316,7 @@ pub unsafe fn instantiate<M: Model>(
     refusal: Option<String>,
 ) -> fmi3Instance {
     let result = catch_unwind(AssertUnwindSafe(|| {
+        C::entered(call_name);
         let make_sink = || logMessage.map(|callback| sink3(Logger3 { callback, environment: instanceEnvironment }));
         let refuse = |message: String| {
             if let Some(s) = make_sink() {
@@ -251,8 +327,8 @@ pub unsafe fn instantiate<M: Model>(
         if let Some(message) = refusal {
             return refuse(message);
         }
-        if !M::interfaces().contains(&interface) {
-            return refuse(format!("{} does not offer {} (no {} element in its model description)", M::NAME, interface.name(), interface_element(interface)));
+        if !C::interfaces().contains(&interface) {
+            return refuse(format!("{} does not offer {} (no {} element in its model description)", C::NAME, interface.name(), interface_element(interface)));
         }
         // SAFETY: forwarded contract.
         let Some(name) = unsafe { text(instanceName) }.filter(|n| !n.trim().is_empty()) else {
@@ -262,10 +338,10 @@ pub unsafe fn instantiate<M: Model>(
         let Some(token) = (unsafe { text(instantiationToken) }) else {
             return refuse("instantiationToken is NULL".into());
         };
-        if token != M::guid() {
-            return refuse(format!("instantiationToken {token} does not match this binary's {}", M::guid()));
+        if !C::accepts(&token) {
+            return refuse(format!("instantiationToken {token} does not match this binary's {}", C::guid()));
         }
-        let instance = Instance::<M>::new(name, truth(loggingOn), make_sink(), interface, Standard::Fmi3);
+        let instance = C::create(name, truth(loggingOn), make_sink(), interface, Standard::Fmi3);
         crate::handle::into_pointer(instance)
     }));
     result.unwrap_or(std::ptr::null_mut())
@@ -280,9 +356,9 @@ fn interface_element(interface: Interface) -> &'static str {
 
 /// # Safety
 /// `c` must be NULL or a live instance; it is invalid after this call.
-pub unsafe fn free_instance<M: Model>(c: fmi3Instance) {
+pub unsafe fn free_instance<C: Component3>(c: fmi3Instance) {
     // SAFETY: forwarded contract.
-    unsafe { crate::handle::free::<Instance<M>>(c, "fmi3FreeInstance") }
+    unsafe { crate::handle::free::<C>(c, "fmi3FreeInstance") }
 }
 
 // ---- life cycle --------------------------------------------------------------------------
@@ -291,7 +367,7 @@ pub unsafe fn free_instance<M: Model>(c: fmi3Instance) {
 ///
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn enter_initialization_mode<M: Model>(
+pub unsafe fn enter_initialization_mode<C: Component3>(
     c: fmi3Instance,
     toleranceDefined: fmi3Boolean,
     tolerance: fmi3Float64,
@@ -301,23 +377,21 @@ pub unsafe fn enter_initialization_mode<M: Model>(
 ) -> fmi3Status {
     // SAFETY: forwarded contract.
     let setup = unsafe {
-        call::<Instance<M>>(c, Function::SetupExperiment, |inst| {
-            ok(inst.setup_experiment(truth(toleranceDefined).then_some(tolerance), startTime, truth(stopTimeDefined).then_some(stopTime)))
-        })
+        call::<C>(c, Function::SetupExperiment, |inst| inst.setup_experiment(truth(toleranceDefined).then_some(tolerance), startTime, truth(stopTimeDefined).then_some(stopTime)))
     };
     if setup > Status::Warning as fmi3Status {
         return setup;
     }
     // SAFETY: forwarded contract.
-    let enter = unsafe { call::<Instance<M>>(c, Function::EnterInitializationMode, |inst| ok(inst.enter_initialization_mode())) };
+    let enter = unsafe { call::<C>(c, Function::EnterInitializationMode, |inst| ok(inst.enter_initialization_mode())) };
     setup.max(enter)
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn exit_initialization_mode<M: Model>(c: fmi3Instance) -> fmi3Status {
+pub unsafe fn exit_initialization_mode<C: Component3>(c: fmi3Instance) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<Instance<M>>(c, Function::ExitInitializationMode, |inst| inst.exit_initialization_mode()) }
+    unsafe { call::<C>(c, Function::ExitInitializationMode, |inst| inst.exit_initialization_mode()) }
 }
 
 /// FMI 3.0's event-mode functions are common to both interfaces; a co-simulation instance
@@ -326,32 +400,31 @@ pub unsafe fn exit_initialization_mode<M: Model>(c: fmi3Instance) -> fmi3Status 
 ///
 /// # Safety
 /// `c` must be NULL or a live instance.
-unsafe fn no_event_mode_in_co_simulation<M: Model>(c: fmi3Instance, name: &'static str) -> Option<fmi3Status> {
+unsafe fn no_event_mode_in_co_simulation<C: Component3>(c: fmi3Instance, name: &'static str) -> Option<fmi3Status> {
     // SAFETY: forwarded contract.
-    let inst = unsafe { crate::handle::instance::<Instance<M>>(c) }?;
-    (inst.core.interface == Interface::CoSimulation)
-        .then(|| unsafe { not_offered::<M>(c, name, "co-simulation's event mode (hasEventMode = false): a step always ends at its communication point") })
+    let inst = unsafe { crate::handle::instance::<C>(c) }?;
+    (inst.interface() == Interface::CoSimulation).then(|| unsafe { not_offered::<C>(c, name, C::NO_EVENT_MODE) })
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn enter_event_mode<M: Model>(c: fmi3Instance) -> fmi3Status {
+pub unsafe fn enter_event_mode<C: Component3>(c: fmi3Instance) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { no_event_mode_in_co_simulation::<M>(c, "fmi3EnterEventMode").unwrap_or_else(|| call::<Instance<M>>(c, Function::EnterEventMode, |inst| ok(inst.enter_event_mode()))) }
+    unsafe { no_event_mode_in_co_simulation::<C>(c, "fmi3EnterEventMode").unwrap_or_else(|| call::<C>(c, Function::EnterEventMode, |inst| ok(inst.enter_event_mode()))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn terminate<M: Model>(c: fmi3Instance) -> fmi3Status {
+pub unsafe fn terminate<C: Component3>(c: fmi3Instance) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<Instance<M>>(c, Function::Terminate, |inst| ok(inst.terminate())) }
+    unsafe { call::<C>(c, Function::Terminate, |inst| ok(inst.terminate())) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn reset<M: Model>(c: fmi3Instance) -> fmi3Status {
+pub unsafe fn reset<C: Component3>(c: fmi3Instance) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<Instance<M>>(c, Function::Reset, |inst| ok(inst.reset())) }
+    unsafe { call::<C>(c, Function::Reset, |inst| ok(inst.reset())) }
 }
 
 // ---- getters and setters -----------------------------------------------------------------
@@ -383,27 +456,35 @@ fn get_float64_of<M: Model>(inst: &mut Instance<M>, vrs: &[u32], values: &mut [f
 /// # Safety
 /// `c` must be NULL or a live instance; `vr` NULL or `nvr` elements; `values` NULL or
 /// `nValues` writable elements.
-pub unsafe fn get_float64<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *mut fmi3Float64, nValues: size_t) -> fmi3Status {
+pub unsafe fn get_float64<C: Component3>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *mut fmi3Float64, nValues: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<Instance<M>>(c, Function::GetReal, |inst| {
-            check_scalars(nvr, nValues)?;
-            let vrs = slice(vr, nvr, "valueReferences[]")?;
-            check_types::<M>(vrs, Some(BaseType::Real), "fmi3GetFloat64")?;
-            ok(get_float64_of(inst, vrs, slice_mut(values, nvr, "values[]")?))
-        })
+        call_fast::<C>(
+            c,
+            Function::GetReal,
+            |inst| match (nvr == nValues, slice(vr, nvr, "valueReferences[]"), slice_mut(values, nvr, "values[]")) {
+                (true, Ok(vrs), Ok(values)) => inst.get_real_fast(vrs, values),
+                _ => None,
+            },
+            |inst| {
+                check_scalars(nvr, nValues)?;
+                let vrs = slice(vr, nvr, "valueReferences[]")?;
+                C::check_types(vrs, Some(Access3::Float64), "fmi3GetFloat64")?;
+                ok(inst.get_float64(vrs, slice_mut(values, nvr, "values[]")?))
+            },
+        )
     }
 }
 
 /// # Safety
 /// As for [`get_float64`].
-pub unsafe fn get_int32<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *mut fmi3Int32, nValues: size_t) -> fmi3Status {
+pub unsafe fn get_int32<C: Component3>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *mut fmi3Int32, nValues: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<Instance<M>>(c, Function::GetInteger, |inst| {
+        call::<C>(c, Function::GetInteger, |inst| {
             check_scalars(nvr, nValues)?;
             let vrs = slice(vr, nvr, "valueReferences[]")?;
-            check_types::<M>(vrs, Some(BaseType::Integer), "fmi3GetInt32")?;
+            C::check_types(vrs, Some(Access3::Int32), "fmi3GetInt32")?;
             ok(inst.get_integer(vrs, slice_mut(values, nvr, "values[]")?))
         })
     }
@@ -411,23 +492,30 @@ pub unsafe fn get_int32<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference
 
 /// # Safety
 /// As for [`get_float64`].
-pub unsafe fn get_boolean<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *mut fmi3Boolean, nValues: size_t) -> fmi3Status {
+pub unsafe fn get_boolean<C: Component3>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *mut fmi3Boolean, nValues: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<Instance<M>>(c, Function::GetBoolean, |inst| {
+        call::<C>(c, Function::GetBoolean, |inst| {
             check_scalars(nvr, nValues)?;
             let vrs = slice(vr, nvr, "valueReferences[]")?;
-            check_types::<M>(vrs, Some(BaseType::Boolean), "fmi3GetBoolean")?;
-            let values = slice_mut(values, nvr, "values[]")?;
-            // a block at a time, without allocating
-            let mut block = [false; 32];
-            for (vrs, values) in vrs.chunks(block.len()).zip(values.chunks_mut(block.len())) {
-                inst.get_boolean(vrs, &mut block[..vrs.len()])?;
-                for (b, v) in values.iter_mut().zip(&block) {
-                    *b = *v as fmi3Boolean;
-                }
-            }
-            Ok(Status::Ok)
+            C::check_types(vrs, Some(Access3::Boolean), "fmi3GetBoolean")?;
+            ok(inst.get_boolean(vrs, slice_mut(values, nvr, "values[]")?))
+        })
+    }
+}
+
+/// Enumerations, as FMI 3.0 reads them.
+///
+/// # Safety
+/// As for [`get_float64`].
+pub unsafe fn get_int64<C: Component3>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *mut fmi3Int64, nValues: size_t) -> fmi3Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        call::<C>(c, Function::GetInt64, |inst| {
+            check_scalars(nvr, nValues)?;
+            let vrs = slice(vr, nvr, "valueReferences[]")?;
+            C::check_types(vrs, Some(Access3::Int64), "fmi3GetInt64")?;
+            ok(inst.get_int64(vrs, slice_mut(values, nvr, "values[]")?))
         })
     }
 }
@@ -435,14 +523,14 @@ pub unsafe fn get_boolean<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReferen
 /// # Safety
 /// `c` must be NULL or a live instance; `vr` NULL or `nvr` elements; `values` NULL or
 /// `nValues` readable elements.
-pub unsafe fn set_float64<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *const fmi3Float64, nValues: size_t) -> fmi3Status {
+pub unsafe fn set_float64<C: Component3>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *const fmi3Float64, nValues: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<Instance<M>>(c, Function::SetReal, |inst| {
+        call::<C>(c, Function::SetReal, |inst| {
             check_scalars(nvr, nValues)?;
             let vrs = slice(vr, nvr, "valueReferences[]")?;
-            check_types::<M>(vrs, Some(BaseType::Real), "fmi3SetFloat64")?;
-            refuse_extras::<M>(vrs)?;
+            C::check_types(vrs, Some(Access3::Float64), "fmi3SetFloat64")?;
+            C::refuse_extras(vrs)?;
             ok(inst.set_real(vrs, slice(values, nvr, "values[]")?))
         })
     }
@@ -450,13 +538,13 @@ pub unsafe fn set_float64<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReferen
 
 /// # Safety
 /// As for [`set_float64`].
-pub unsafe fn set_int32<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *const fmi3Int32, nValues: size_t) -> fmi3Status {
+pub unsafe fn set_int32<C: Component3>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *const fmi3Int32, nValues: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<Instance<M>>(c, Function::SetInteger, |inst| {
+        call::<C>(c, Function::SetInteger, |inst| {
             check_scalars(nvr, nValues)?;
             let vrs = slice(vr, nvr, "valueReferences[]")?;
-            check_types::<M>(vrs, Some(BaseType::Integer), "fmi3SetInt32")?;
+            C::check_types(vrs, Some(Access3::Int32), "fmi3SetInt32")?;
             ok(inst.set_integer(vrs, slice(values, nvr, "values[]")?))
         })
     }
@@ -466,15 +554,31 @@ pub unsafe fn set_int32<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference
 ///
 /// # Safety
 /// As for [`set_float64`].
-pub unsafe fn set_boolean<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *const fmi3Boolean, nValues: size_t) -> fmi3Status {
+pub unsafe fn set_boolean<C: Component3>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *const fmi3Boolean, nValues: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<Instance<M>>(c, Function::SetBoolean, |inst| {
+        call::<C>(c, Function::SetBoolean, |inst| {
             check_scalars(nvr, nValues)?;
             let vrs = slice(vr, nvr, "valueReferences[]")?;
-            check_types::<M>(vrs, Some(BaseType::Boolean), "fmi3SetBoolean")?;
+            C::check_types(vrs, Some(Access3::Boolean), "fmi3SetBoolean")?;
             let values: Vec<bool> = slice(values, nvr, "values[]")?.iter().map(|&b| truth(b)).collect();
             ok(inst.set_boolean(vrs, &values))
+        })
+    }
+}
+
+/// Enumerations, as FMI 3.0 writes them.
+///
+/// # Safety
+/// As for [`set_float64`].
+pub unsafe fn set_int64<C: Component3>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *const fmi3Int64, nValues: size_t) -> fmi3Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        call::<C>(c, Function::SetInt64, |inst| {
+            check_scalars(nvr, nValues)?;
+            let vrs = slice(vr, nvr, "valueReferences[]")?;
+            C::check_types(vrs, Some(Access3::Int64), "fmi3SetInt64")?;
+            ok(inst.set_int64(vrs, slice(values, nvr, "values[]")?))
         })
     }
 }
@@ -484,18 +588,18 @@ pub unsafe fn set_boolean<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReferen
 ///
 /// # Safety
 /// `c` must be NULL or a live instance; `vr` NULL or `nvr` elements.
-pub unsafe fn get_absent<M: Model>(c: fmi3Instance, name: &'static str, vr: *const fmi3ValueReference, nvr: size_t) -> fmi3Status {
+pub unsafe fn get_absent<C: Component3>(c: fmi3Instance, name: &'static str, vr: *const fmi3ValueReference, nvr: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<Instance<M>>(c, Function::GetOtherType(name), |_| ok(check_types::<M>(slice(vr, nvr, "valueReferences[]")?, None, name))) }
+    unsafe { call::<C>(c, Function::GetOtherType(name), |_| ok(C::check_types(slice(vr, nvr, "valueReferences[]")?, None, name))) }
 }
 
 /// The setter of such a type.
 ///
 /// # Safety
 /// As for [`get_absent`].
-pub unsafe fn set_absent<M: Model>(c: fmi3Instance, name: &'static str, vr: *const fmi3ValueReference, nvr: size_t) -> fmi3Status {
+pub unsafe fn set_absent<C: Component3>(c: fmi3Instance, name: &'static str, vr: *const fmi3ValueReference, nvr: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<Instance<M>>(c, Function::SetOtherType(name), |_| ok(check_types::<M>(slice(vr, nvr, "valueReferences[]")?, None, name))) }
+    unsafe { call::<C>(c, Function::SetOtherType(name), |_| ok(C::check_types(slice(vr, nvr, "valueReferences[]")?, None, name))) }
 }
 
 /// A function of a feature the core does not offer: fmi3Error with the reason, in every
@@ -503,57 +607,57 @@ pub unsafe fn set_absent<M: Model>(c: fmi3Instance, name: &'static str, vr: *con
 ///
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn not_offered<M: Model>(c: fmi3Instance, name: &'static str, why: &'static str) -> fmi3Status {
+pub unsafe fn not_offered<C: Component3>(c: fmi3Instance, name: &'static str, why: &'static str) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<Instance<M>>(c, Function::NotOffered(name), |_| Err(Failure::new(Status::Error, format!("not offered by this FMU: {why}")))) }
+    unsafe { call::<C>(c, Function::NotOffered(name), |_| Err(Failure::new(Status::Error, format!("not offered by this FMU: {why}")))) }
 }
 
 // ---- FMU state ---------------------------------------------------------------------------
 
 /// # Safety
 /// `s` NULL or an FMU state of `M` not yet freed.
-unsafe fn saved<'a, M: Model>(s: fmi3FMUState) -> Result<&'a Core<M>, Failure> {
+unsafe fn saved<'a, C: Component>(s: fmi3FMUState) -> Result<&'a C::Saved, Failure> {
     // SAFETY: forwarded contract.
-    unsafe { state_box::<Core<M>>(s, M::STATE_MAGIC) }.map(|b| &b.snapshot).ok_or_else(foreign_state)
+    unsafe { state_box::<C::Saved>(s, C::STATE_MAGIC) }.map(|b| &b.snapshot).ok_or_else(foreign_state)
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `state` NULL or writable, `*state` NULL or ours.
-pub unsafe fn get_fmu_state<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
+pub unsafe fn get_fmu_state<C: Component3>(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<Instance<M>>(c, Function::GetFMUstate, |inst| {
+        call::<C>(c, Function::GetFMUstate, |inst| {
             if state.is_null() {
                 return Err(null_argument("FMUState"));
             }
-            store(state, inst.snapshot(), M::STATE_MAGIC)
+            store(state, inst.snapshot(), C::STATE_MAGIC)
         })
     }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `state` NULL or ours.
-pub unsafe fn set_fmu_state<M: Model>(c: fmi3Instance, state: fmi3FMUState) -> fmi3Status {
+pub unsafe fn set_fmu_state<C: Component3>(c: fmi3Instance, state: fmi3FMUState) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<Instance<M>>(c, Function::SetFMUstate, |inst| ok(inst.restore(saved::<M>(state)?))) }
+    unsafe { call::<C>(c, Function::SetFMUstate, |inst| ok(inst.restore(saved::<C>(state)?))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `state` NULL or writable, `*state` NULL or ours.
-pub unsafe fn free_fmu_state<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
+pub unsafe fn free_fmu_state<C: Component3>(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<Instance<M>>(c, Function::FreeFMUstate, |_| free_state::<Core<M>>(state, M::STATE_MAGIC)) }
+    unsafe { call::<C>(c, Function::FreeFMUstate, |_| free_state::<C::Saved>(state, C::STATE_MAGIC)) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `state` NULL or ours; `size` NULL or writable.
-pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi3Instance, state: fmi3FMUState, size: *mut size_t) -> fmi3Status {
+pub unsafe fn serialized_fmu_state_size<C: Component3>(c: fmi3Instance, state: fmi3FMUState, size: *mut size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<Instance<M>>(c, Function::SerializedFMUstateSize, |_| {
-            let s = saved::<M>(state)?;
+        call::<C>(c, Function::SerializedFMUstateSize, |_| {
+            let s = saved::<C>(state)?;
             out_pointers(&[(size as *const c_void, "size")])?;
-            *size = Instance::<M>::serialize(s).len();
+            *size = C::serialize(s).len();
             Ok(Status::Ok)
         })
     }
@@ -562,11 +666,11 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi3Instance, state: fmi3FM
 /// # Safety
 /// `c` must be NULL or a live instance; `state` NULL or ours; `bytes` NULL or `size`
 /// writable bytes.
-pub unsafe fn serialize_fmu_state<M: Model>(c: fmi3Instance, state: fmi3FMUState, bytes: *mut fmi3Byte, size: size_t) -> fmi3Status {
+pub unsafe fn serialize_fmu_state<C: Component3>(c: fmi3Instance, state: fmi3FMUState, bytes: *mut fmi3Byte, size: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<Instance<M>>(c, Function::SerializeFMUstate, |inst| {
-            let b = Instance::<M>::serialize(saved::<M>(state)?);
+        call::<C>(c, Function::SerializeFMUstate, |inst| {
+            let b = C::serialize(saved::<C>(state)?);
             if size != b.len() {
                 return Err(Failure::new(
                     Status::Error,
@@ -582,15 +686,15 @@ pub unsafe fn serialize_fmu_state<M: Model>(c: fmi3Instance, state: fmi3FMUState
 /// # Safety
 /// `c` must be NULL or a live instance; `bytes` NULL or `size` readable bytes; `state`
 /// NULL or writable, `*state` NULL or ours.
-pub unsafe fn deserialize_fmu_state<M: Model>(c: fmi3Instance, bytes: *const fmi3Byte, size: size_t, state: *mut fmi3FMUState) -> fmi3Status {
+pub unsafe fn deserialize_fmu_state<C: Component3>(c: fmi3Instance, bytes: *const fmi3Byte, size: size_t, state: *mut fmi3FMUState) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<Instance<M>>(c, Function::DeSerializeFMUstate, |_| {
+        call::<C>(c, Function::DeSerializeFMUstate, |_| {
             if state.is_null() {
                 return Err(null_argument("FMUState"));
             }
-            let s = Instance::<M>::deserialize(slice(bytes, size, "serializedState")?)?;
-            store(state, s, M::STATE_MAGIC)
+            let s = C::deserialize(slice(bytes, size, "serializedState")?)?;
+            store(state, s, C::STATE_MAGIC)
         })
     }
 }
@@ -603,7 +707,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(c: fmi3Instance, bytes: *const fmi
 ///
 /// # Safety
 /// `c` must be NULL or a live instance; the four out-arguments NULL or writable.
-pub unsafe fn do_step<M: Model>(
+pub unsafe fn do_step<C: Component3>(
     c: fmi3Instance,
     tc: fmi3Float64,
     h: fmi3Float64,
@@ -612,22 +716,38 @@ pub unsafe fn do_step<M: Model>(
     earlyReturn: *mut fmi3Boolean,
     lastSuccessfulTime: *mut fmi3Float64,
 ) -> fmi3Status {
+    let outs = [
+        (eventHandlingNeeded as *const c_void, "eventHandlingNeeded"),
+        (terminateSimulation as *const c_void, "terminateSimulation"),
+        (earlyReturn as *const c_void, "earlyReturn"),
+        (lastSuccessfulTime as *const c_void, "lastSuccessfulTime"),
+    ];
+    // SAFETY: the pointers are checked for NULL before they are written; writable per the
+    // contract.
+    let report = |inst: &C| unsafe {
+        *eventHandlingNeeded = 0;
+        *terminateSimulation = 0;
+        *earlyReturn = 0;
+        *lastSuccessfulTime = inst.last_successful_time();
+    };
     // SAFETY: forwarded contract.
     unsafe {
-        call::<Instance<M>>(c, Function::DoStep, |inst| {
-            out_pointers(&[
-                (eventHandlingNeeded as *const c_void, "eventHandlingNeeded"),
-                (terminateSimulation as *const c_void, "terminateSimulation"),
-                (earlyReturn as *const c_void, "earlyReturn"),
-                (lastSuccessfulTime as *const c_void, "lastSuccessfulTime"),
-            ])?;
-            let result = inst.do_step(tc, h);
-            *eventHandlingNeeded = 0;
-            *terminateSimulation = 0;
-            *earlyReturn = 0;
-            *lastSuccessfulTime = if inst.core.state == State::StepFailed { inst.core.last_successful_time } else { inst.core.time };
-            ok(result)
-        })
+        call_fast::<C>(
+            c,
+            Function::DoStep,
+            |inst| {
+                out_pointers(&outs).ok()?;
+                let status = inst.do_step_fast(tc, h)?;
+                report(inst);
+                Some(status)
+            },
+            |inst| {
+                out_pointers(&outs)?;
+                let result = inst.do_step(tc, h);
+                report(inst);
+                ok(result)
+            },
+        )
     }
 }
 
@@ -635,7 +755,7 @@ pub unsafe fn do_step<M: Model>(
 
 /// # Safety
 /// `c` must be NULL or a live instance; the six out-arguments NULL or writable.
-pub unsafe fn update_discrete_states<M: Model>(
+pub unsafe fn update_discrete_states<C: Component3>(
     c: fmi3Instance,
     discreteStatesNeedUpdate: *mut fmi3Boolean,
     terminateSimulation: *mut fmi3Boolean,
@@ -645,12 +765,12 @@ pub unsafe fn update_discrete_states<M: Model>(
     nextEventTime: *mut fmi3Float64,
 ) -> fmi3Status {
     // SAFETY: forwarded contract.
-    if let Some(refused) = unsafe { no_event_mode_in_co_simulation::<M>(c, "fmi3UpdateDiscreteStates") } {
+    if let Some(refused) = unsafe { no_event_mode_in_co_simulation::<C>(c, "fmi3UpdateDiscreteStates") } {
         return refused;
     }
     // SAFETY: forwarded contract; the pointers are checked for NULL before they are written.
     unsafe {
-        call::<Instance<M>>(c, Function::NewDiscreteStates, |inst| {
+        call::<C>(c, Function::NewDiscreteStates, |inst| {
             out_pointers(&[
                 (discreteStatesNeedUpdate as *const c_void, "discreteStatesNeedUpdate"),
                 (terminateSimulation as *const c_void, "terminateSimulation"),
@@ -659,14 +779,14 @@ pub unsafe fn update_discrete_states<M: Model>(
                 (nextEventTimeDefined as *const c_void, "nextEventTimeDefined"),
                 (nextEventTime as *const c_void, "nextEventTime"),
             ])?;
-            let e = inst.new_discrete_states()?;
+            let (e, status) = inst.new_discrete_states()?;
             *discreteStatesNeedUpdate = e.new_discrete_states_needed as fmi3Boolean;
             *terminateSimulation = e.terminate_simulation as fmi3Boolean;
             *nominalsOfContinuousStatesChanged = e.nominals_changed as fmi3Boolean;
             *valuesOfContinuousStatesChanged = e.values_changed as fmi3Boolean;
             *nextEventTimeDefined = e.next_event_time.is_some() as fmi3Boolean;
             *nextEventTime = e.next_event_time.unwrap_or(0.0);
-            Ok(Status::Ok)
+            Ok(status)
         })
     }
 }
@@ -675,27 +795,26 @@ pub unsafe fn update_discrete_states<M: Model>(
 ///
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn evaluate_discrete_states<M: Model>(c: fmi3Instance) -> fmi3Status {
+pub unsafe fn evaluate_discrete_states<C: Component3>(c: fmi3Instance) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        no_event_mode_in_co_simulation::<M>(c, "fmi3EvaluateDiscreteStates")
-            .unwrap_or_else(|| not_offered::<M>(c, "fmi3EvaluateDiscreteStates", "the evaluation of discrete states (providesEvaluateDiscreteStates = false)"))
+        no_event_mode_in_co_simulation::<C>(c, "fmi3EvaluateDiscreteStates").unwrap_or_else(|| not_offered::<C>(c, "fmi3EvaluateDiscreteStates", C::NO_EVALUATE_DISCRETE_STATES))
     }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn enter_continuous_time_mode<M: Model>(c: fmi3Instance) -> fmi3Status {
+pub unsafe fn enter_continuous_time_mode<C: Component3>(c: fmi3Instance) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<Instance<M>>(c, Function::EnterContinuousTimeMode, |inst| ok(inst.enter_continuous_time_mode())) }
+    unsafe { call::<C>(c, Function::EnterContinuousTimeMode, |inst| ok(inst.enter_continuous_time_mode())) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; the two flags NULL or writable.
-pub unsafe fn completed_integrator_step<M: Model>(c: fmi3Instance, enterEventMode: *mut fmi3Boolean, terminateSimulation: *mut fmi3Boolean) -> fmi3Status {
+pub unsafe fn completed_integrator_step<C: Component3>(c: fmi3Instance, enterEventMode: *mut fmi3Boolean, terminateSimulation: *mut fmi3Boolean) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<Instance<M>>(c, Function::CompletedIntegratorStep, |_| {
+        call::<C>(c, Function::CompletedIntegratorStep, |_| {
             out_pointers(&[(enterEventMode as *const c_void, "enterEventMode"), (terminateSimulation as *const c_void, "terminateSimulation")])?;
             // nothing happens at a completed step (needsCompletedIntegratorStep = false)
             *enterEventMode = 0;
@@ -707,54 +826,54 @@ pub unsafe fn completed_integrator_step<M: Model>(c: fmi3Instance, enterEventMod
 
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn set_time<M: Model>(c: fmi3Instance, time: fmi3Float64) -> fmi3Status {
+pub unsafe fn set_time<C: Component3>(c: fmi3Instance, time: fmi3Float64) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<Instance<M>>(c, Function::SetTime, |inst| ok(inst.set_time(time))) }
+    unsafe { call::<C>(c, Function::SetTime, |inst| ok(inst.set_time(time))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `x` NULL or `n` elements.
-pub unsafe fn set_continuous_states<M: Model>(c: fmi3Instance, x: *const fmi3Float64, n: size_t) -> fmi3Status {
+pub unsafe fn set_continuous_states<C: Component3>(c: fmi3Instance, x: *const fmi3Float64, n: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<Instance<M>>(c, Function::SetContinuousStates, |inst| ok(inst.set_continuous_states(slice(x, n, "continuousStates[]")?))) }
+    unsafe { call::<C>(c, Function::SetContinuousStates, |inst| ok(inst.set_continuous_states(slice(x, n, "continuousStates[]")?))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `dx` NULL or `n` writable elements.
-pub unsafe fn get_continuous_state_derivatives<M: Model>(c: fmi3Instance, dx: *mut fmi3Float64, n: size_t) -> fmi3Status {
+pub unsafe fn get_continuous_state_derivatives<C: Component3>(c: fmi3Instance, dx: *mut fmi3Float64, n: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<Instance<M>>(c, Function::GetDerivatives, |inst| ok(inst.get_derivatives(slice_mut(dx, n, "derivatives[]")?))) }
+    unsafe { call::<C>(c, Function::GetDerivatives, |inst| ok(inst.get_derivatives(slice_mut(dx, n, "derivatives[]")?))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `z` NULL or `n` writable elements.
-pub unsafe fn get_event_indicators<M: Model>(c: fmi3Instance, z: *mut fmi3Float64, n: size_t) -> fmi3Status {
+pub unsafe fn get_event_indicators<C: Component3>(c: fmi3Instance, z: *mut fmi3Float64, n: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<Instance<M>>(c, Function::GetEventIndicators, |inst| ok(inst.get_event_indicators(slice_mut(z, n, "eventIndicators[]")?))) }
+    unsafe { call::<C>(c, Function::GetEventIndicators, |inst| ok(inst.get_event_indicators(slice_mut(z, n, "eventIndicators[]")?))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `x` NULL or `n` writable elements.
-pub unsafe fn get_continuous_states<M: Model>(c: fmi3Instance, x: *mut fmi3Float64, n: size_t) -> fmi3Status {
+pub unsafe fn get_continuous_states<C: Component3>(c: fmi3Instance, x: *mut fmi3Float64, n: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<Instance<M>>(c, Function::GetContinuousStates, |inst| ok(inst.get_continuous_states(slice_mut(x, n, "continuousStates[]")?))) }
+    unsafe { call::<C>(c, Function::GetContinuousStates, |inst| ok(inst.get_continuous_states(slice_mut(x, n, "continuousStates[]")?))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `x` NULL or `n` writable elements.
-pub unsafe fn get_nominals_of_continuous_states<M: Model>(c: fmi3Instance, x: *mut fmi3Float64, n: size_t) -> fmi3Status {
+pub unsafe fn get_nominals_of_continuous_states<C: Component3>(c: fmi3Instance, x: *mut fmi3Float64, n: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<Instance<M>>(c, Function::GetNominalsOfContinuousStates, |inst| ok(inst.get_nominals(slice_mut(x, n, "nominals[]")?))) }
+    unsafe { call::<C>(c, Function::GetNominalsOfContinuousStates, |inst| ok(inst.get_nominals(slice_mut(x, n, "nominals[]")?))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `n` NULL or writable.
-pub unsafe fn get_number_of_event_indicators<M: Model>(c: fmi3Instance, n: *mut size_t) -> fmi3Status {
+pub unsafe fn get_number_of_event_indicators<C: Component3>(c: fmi3Instance, n: *mut size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<Instance<M>>(c, Function::GetNumberOfEventIndicators, |_| {
+        call::<C>(c, Function::GetNumberOfEventIndicators, |_| {
             out_pointers(&[(n as *const c_void, "nEventIndicators")])?;
-            *n = M::NZ;
+            *n = C::NZ;
             Ok(Status::Ok)
         })
     }
@@ -762,12 +881,12 @@ pub unsafe fn get_number_of_event_indicators<M: Model>(c: fmi3Instance, n: *mut 
 
 /// # Safety
 /// `c` must be NULL or a live instance; `n` NULL or writable.
-pub unsafe fn get_number_of_continuous_states<M: Model>(c: fmi3Instance, n: *mut size_t) -> fmi3Status {
+pub unsafe fn get_number_of_continuous_states<C: Component3>(c: fmi3Instance, n: *mut size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<Instance<M>>(c, Function::GetNumberOfContinuousStates, |_| {
+        call::<C>(c, Function::GetNumberOfContinuousStates, |_| {
             out_pointers(&[(n as *const c_void, "nContinuousStates")])?;
-            *n = M::NX;
+            *n = C::NX;
             Ok(Status::Ok)
         })
     }
@@ -781,14 +900,27 @@ pub unsafe fn get_number_of_continuous_states<M: Model>(c: fmi3Instance, n: *mut
 /// both versions.
 #[macro_export]
 macro_rules! export_fmi3 {
+    (component $component:ty) => {
+        type Fmi3Component = $component;
+        $crate::export_fmi3_functions!();
+    };
     ($model:ty) => {
-        type Fmi3Model = $model;
+        type Fmi3Component = $crate::instance::Instance<$model>;
+        $crate::export_fmi3_functions!();
+    };
+}
+
+/// The 75 functions of [`export_fmi3!`], for the component it named.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! export_fmi3_functions {
+    () => {
         mod fmi3_exports {
             #![allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
             use $crate::fmi3 as abi;
             use $crate::fmi3::*;
             use $crate::libc::{c_char, size_t};
-            type M = super::Fmi3Model;
+            type C = super::Fmi3Component;
             use $crate::state_machine::Interface;
 
             #[no_mangle]
@@ -797,7 +929,7 @@ macro_rules! export_fmi3 {
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetDebugLogging(c: fmi3Instance, on: fmi3Boolean, n: size_t, categories: *const fmi3String) -> fmi3Status {
-                unsafe { abi::set_debug_logging::<M>(c, on, n, categories) }
+                unsafe { abi::set_debug_logging::<C>(c, on, n, categories) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3InstantiateModelExchange(
@@ -809,7 +941,7 @@ macro_rules! export_fmi3 {
                 environment: fmi3InstanceEnvironment,
                 log: Option<fmi3LogMessageCallback>,
             ) -> fmi3Instance {
-                unsafe { abi::instantiate::<M>("fmi3InstantiateModelExchange", name, token, logging_on, (environment, log), Interface::ModelExchange, None) }
+                unsafe { abi::instantiate::<C>("fmi3InstantiateModelExchange", name, token, logging_on, (environment, log), Interface::ModelExchange, None) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
@@ -827,7 +959,7 @@ macro_rules! export_fmi3 {
                 _intermediate_update: Option<fmi3IntermediateUpdateCallback>,
             ) -> fmi3Instance {
                 let refusal = truth(event_mode_used).then(|| "eventModeUsed = true is refused: this FMU has no event mode in co-simulation (hasEventMode = false)".to_string());
-                unsafe { abi::instantiate::<M>("fmi3InstantiateCoSimulation", name, token, logging_on, (environment, log), Interface::CoSimulation, refusal) }
+                unsafe { abi::instantiate::<C>("fmi3InstantiateCoSimulation", name, token, logging_on, (environment, log), Interface::CoSimulation, refusal) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
@@ -843,55 +975,63 @@ macro_rules! export_fmi3 {
                 _unlock: Option<fmi3UnlockPreemptionCallback>,
             ) -> fmi3Instance {
                 let refusal = Some("scheduled execution is not offered by this FMU (no ScheduledExecution element)".to_string());
-                unsafe { abi::instantiate::<M>("fmi3InstantiateScheduledExecution", name, token, logging_on, (environment, log), Interface::CoSimulation, refusal) }
+                unsafe { abi::instantiate::<C>("fmi3InstantiateScheduledExecution", name, token, logging_on, (environment, log), Interface::CoSimulation, refusal) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3FreeInstance(c: fmi3Instance) {
-                unsafe { abi::free_instance::<M>(c) }
+                unsafe { abi::free_instance::<C>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3EnterInitializationMode(c: fmi3Instance, tol_defined: fmi3Boolean, tol: fmi3Float64, start: fmi3Float64, stop_defined: fmi3Boolean, stop: fmi3Float64) -> fmi3Status {
-                unsafe { abi::enter_initialization_mode::<M>(c, tol_defined, tol, start, stop_defined, stop) }
+                unsafe { abi::enter_initialization_mode::<C>(c, tol_defined, tol, start, stop_defined, stop) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3ExitInitializationMode(c: fmi3Instance) -> fmi3Status {
-                unsafe { abi::exit_initialization_mode::<M>(c) }
+                unsafe { abi::exit_initialization_mode::<C>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3EnterEventMode(c: fmi3Instance) -> fmi3Status {
-                unsafe { abi::enter_event_mode::<M>(c) }
+                unsafe { abi::enter_event_mode::<C>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3Terminate(c: fmi3Instance) -> fmi3Status {
-                unsafe { abi::terminate::<M>(c) }
+                unsafe { abi::terminate::<C>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3Reset(c: fmi3Instance) -> fmi3Status {
-                unsafe { abi::reset::<M>(c) }
+                unsafe { abi::reset::<C>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetFloat64(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, v: *mut fmi3Float64, nv: size_t) -> fmi3Status {
-                unsafe { abi::get_float64::<M>(c, vr, nvr, v, nv) }
+                unsafe { abi::get_float64::<C>(c, vr, nvr, v, nv) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetInt32(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, v: *mut fmi3Int32, nv: size_t) -> fmi3Status {
-                unsafe { abi::get_int32::<M>(c, vr, nvr, v, nv) }
+                unsafe { abi::get_int32::<C>(c, vr, nvr, v, nv) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetBoolean(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, v: *mut fmi3Boolean, nv: size_t) -> fmi3Status {
-                unsafe { abi::get_boolean::<M>(c, vr, nvr, v, nv) }
+                unsafe { abi::get_boolean::<C>(c, vr, nvr, v, nv) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetInt64(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, v: *mut fmi3Int64, nv: size_t) -> fmi3Status {
+                unsafe { abi::get_int64::<C>(c, vr, nvr, v, nv) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3SetInt64(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, v: *const fmi3Int64, nv: size_t) -> fmi3Status {
+                unsafe { abi::set_int64::<C>(c, vr, nvr, v, nv) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetFloat64(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, v: *const fmi3Float64, nv: size_t) -> fmi3Status {
-                unsafe { abi::set_float64::<M>(c, vr, nvr, v, nv) }
+                unsafe { abi::set_float64::<C>(c, vr, nvr, v, nv) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetInt32(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, v: *const fmi3Int32, nv: size_t) -> fmi3Status {
-                unsafe { abi::set_int32::<M>(c, vr, nvr, v, nv) }
+                unsafe { abi::set_int32::<C>(c, vr, nvr, v, nv) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetBoolean(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, v: *const fmi3Boolean, nv: size_t) -> fmi3Status {
-                unsafe { abi::set_boolean::<M>(c, vr, nvr, v, nv) }
+                unsafe { abi::set_boolean::<C>(c, vr, nvr, v, nv) }
             }
             $crate::export_fmi3_absent!(
                 fmi3GetFloat32 fmi3SetFloat32 fmi3Float32,
@@ -900,17 +1040,16 @@ macro_rules! export_fmi3 {
                 fmi3GetInt16 fmi3SetInt16 fmi3Int16,
                 fmi3GetUInt16 fmi3SetUInt16 fmi3UInt16,
                 fmi3GetUInt32 fmi3SetUInt32 fmi3UInt32,
-                fmi3GetInt64 fmi3SetInt64 fmi3Int64,
                 fmi3GetUInt64 fmi3SetUInt64 fmi3UInt64,
                 fmi3GetString fmi3SetString fmi3String
             );
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetBinary(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, _sizes: *mut size_t, _v: *mut fmi3Binary, _nv: size_t) -> fmi3Status {
-                unsafe { abi::get_absent::<M>(c, "fmi3GetBinary", vr, nvr) }
+                unsafe { abi::get_absent::<C>(c, "fmi3GetBinary", vr, nvr) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetBinary(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, _sizes: *const size_t, _v: *const fmi3Binary, _nv: size_t) -> fmi3Status {
-                unsafe { abi::set_absent::<M>(c, "fmi3SetBinary", vr, nvr) }
+                unsafe { abi::set_absent::<C>(c, "fmi3SetBinary", vr, nvr) }
             }
             $crate::export_fmi3_not_offered!(
                 fmi3GetClock(vr: *const fmi3ValueReference, nvr: size_t, values: *mut fmi3Clock) "it has no clocks";
@@ -935,27 +1074,27 @@ macro_rules! export_fmi3 {
             );
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetFMUState(c: fmi3Instance, s: *mut fmi3FMUState) -> fmi3Status {
-                unsafe { abi::get_fmu_state::<M>(c, s) }
+                unsafe { abi::get_fmu_state::<C>(c, s) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetFMUState(c: fmi3Instance, s: fmi3FMUState) -> fmi3Status {
-                unsafe { abi::set_fmu_state::<M>(c, s) }
+                unsafe { abi::set_fmu_state::<C>(c, s) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3FreeFMUState(c: fmi3Instance, s: *mut fmi3FMUState) -> fmi3Status {
-                unsafe { abi::free_fmu_state::<M>(c, s) }
+                unsafe { abi::free_fmu_state::<C>(c, s) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SerializedFMUStateSize(c: fmi3Instance, s: fmi3FMUState, size: *mut size_t) -> fmi3Status {
-                unsafe { abi::serialized_fmu_state_size::<M>(c, s, size) }
+                unsafe { abi::serialized_fmu_state_size::<C>(c, s, size) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SerializeFMUState(c: fmi3Instance, s: fmi3FMUState, bytes: *mut fmi3Byte, size: size_t) -> fmi3Status {
-                unsafe { abi::serialize_fmu_state::<M>(c, s, bytes, size) }
+                unsafe { abi::serialize_fmu_state::<C>(c, s, bytes, size) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3DeserializeFMUState(c: fmi3Instance, bytes: *const fmi3Byte, size: size_t, s: *mut fmi3FMUState) -> fmi3Status {
-                unsafe { abi::deserialize_fmu_state::<M>(c, bytes, size, s) }
+                unsafe { abi::deserialize_fmu_state::<C>(c, bytes, size, s) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3DoStep(
@@ -968,7 +1107,7 @@ macro_rules! export_fmi3 {
                 early_return: *mut fmi3Boolean,
                 last_successful_time: *mut fmi3Float64,
             ) -> fmi3Status {
-                unsafe { abi::do_step::<M>(c, tc, h, event_handling_needed, terminate, early_return, last_successful_time) }
+                unsafe { abi::do_step::<C>(c, tc, h, event_handling_needed, terminate, early_return, last_successful_time) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
@@ -980,51 +1119,51 @@ macro_rules! export_fmi3 {
                 next_defined: *mut fmi3Boolean,
                 next: *mut fmi3Float64,
             ) -> fmi3Status {
-                unsafe { abi::update_discrete_states::<M>(c, need_update, terminate, nominals_changed, values_changed, next_defined, next) }
+                unsafe { abi::update_discrete_states::<C>(c, need_update, terminate, nominals_changed, values_changed, next_defined, next) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(c: fmi3Instance) -> fmi3Status {
-                unsafe { abi::evaluate_discrete_states::<M>(c) }
+                unsafe { abi::evaluate_discrete_states::<C>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(c: fmi3Instance) -> fmi3Status {
-                unsafe { abi::enter_continuous_time_mode::<M>(c) }
+                unsafe { abi::enter_continuous_time_mode::<C>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3CompletedIntegratorStep(c: fmi3Instance, _no_set_prior: fmi3Boolean, enter_event_mode: *mut fmi3Boolean, terminate: *mut fmi3Boolean) -> fmi3Status {
-                unsafe { abi::completed_integrator_step::<M>(c, enter_event_mode, terminate) }
+                unsafe { abi::completed_integrator_step::<C>(c, enter_event_mode, terminate) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetTime(c: fmi3Instance, time: fmi3Float64) -> fmi3Status {
-                unsafe { abi::set_time::<M>(c, time) }
+                unsafe { abi::set_time::<C>(c, time) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetContinuousStates(c: fmi3Instance, x: *const fmi3Float64, n: size_t) -> fmi3Status {
-                unsafe { abi::set_continuous_states::<M>(c, x, n) }
+                unsafe { abi::set_continuous_states::<C>(c, x, n) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(c: fmi3Instance, dx: *mut fmi3Float64, n: size_t) -> fmi3Status {
-                unsafe { abi::get_continuous_state_derivatives::<M>(c, dx, n) }
+                unsafe { abi::get_continuous_state_derivatives::<C>(c, dx, n) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetEventIndicators(c: fmi3Instance, z: *mut fmi3Float64, n: size_t) -> fmi3Status {
-                unsafe { abi::get_event_indicators::<M>(c, z, n) }
+                unsafe { abi::get_event_indicators::<C>(c, z, n) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetContinuousStates(c: fmi3Instance, x: *mut fmi3Float64, n: size_t) -> fmi3Status {
-                unsafe { abi::get_continuous_states::<M>(c, x, n) }
+                unsafe { abi::get_continuous_states::<C>(c, x, n) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(c: fmi3Instance, x: *mut fmi3Float64, n: size_t) -> fmi3Status {
-                unsafe { abi::get_nominals_of_continuous_states::<M>(c, x, n) }
+                unsafe { abi::get_nominals_of_continuous_states::<C>(c, x, n) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(c: fmi3Instance, n: *mut size_t) -> fmi3Status {
-                unsafe { abi::get_number_of_event_indicators::<M>(c, n) }
+                unsafe { abi::get_number_of_event_indicators::<C>(c, n) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(c: fmi3Instance, n: *mut size_t) -> fmi3Status {
-                unsafe { abi::get_number_of_continuous_states::<M>(c, n) }
+                unsafe { abi::get_number_of_continuous_states::<C>(c, n) }
             }
         }
         pub use fmi3_exports::*;
@@ -1039,11 +1178,11 @@ macro_rules! export_fmi3_absent {
         $(
             #[no_mangle]
             pub unsafe extern "C" fn $get(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, _v: *mut $ty, _nv: size_t) -> fmi3Status {
-                unsafe { abi::get_absent::<M>(c, stringify!($get), vr, nvr) }
+                unsafe { abi::get_absent::<C>(c, stringify!($get), vr, nvr) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn $set(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, _v: *const $ty, _nv: size_t) -> fmi3Status {
-                unsafe { abi::set_absent::<M>(c, stringify!($set), vr, nvr) }
+                unsafe { abi::set_absent::<C>(c, stringify!($set), vr, nvr) }
             }
         )*
     };
@@ -1058,7 +1197,7 @@ macro_rules! export_fmi3_not_offered {
             #[no_mangle]
             pub unsafe extern "C" fn $name(c: fmi3Instance $(, $arg: $ty)*) -> fmi3Status {
                 $(let _ = $arg;)*
-                unsafe { abi::not_offered::<M>(c, stringify!($name), $why) }
+                unsafe { abi::not_offered::<C>(c, stringify!($name), $why) }
             }
         )*
     };
