@@ -1,11 +1,12 @@
-//! The C ABI of FMI 2.0 co-simulation for any [`Model`]: one generic function per FMI
-//! function, and [`export_fmi2!`](crate::export_fmi2) to export them under their C
-//! names from the model's library.
+//! The C ABI of FMI 2.0, co-simulation and model exchange, for any [`Component`]: one
+//! generic function per FMI function, and [`export_fmi2!`](crate::export_fmi2) to export
+//! them under their C names from the model's library.
 //!
 //! Every function null-checks its pointers (and builds no slice when a count is 0), turns
 //! them into slices and strings, runs the call under the state machine inside the panic
 //! guard, and maps the result to an `fmi2Status`. All semantics live in the safe
-//! [`Instance`].
+//! component: the core's generic [`Instance`](crate::instance::Instance) for a
+//! [`Model`](crate::model::Model), or a model's own.
 
 #![allow(unsafe_code)]
 #![allow(non_snake_case, clippy::missing_safety_doc)]
@@ -524,11 +525,12 @@ pub unsafe fn get_nominals_of_continuous_states<C: Component>(c: fmi2Component, 
     unsafe { call::<C>(c, Function::GetNominalsOfContinuousStates, |inst| ok(inst.get_nominals(slice_mut(x, nx, "x_nominal[]")?))) }
 }
 
-/// Export the FMI 2.0 functions for a [`Model`] under their C names, each a one-line forward
-/// to this module's generic function of the same name: `export_fmi2!(M)` for co-simulation
-/// and model exchange, `export_fmi2!(M, co_simulation)` for an FMU that offers co-simulation
-/// only (it exports no model-exchange function). Invoke it once, in the crate that builds the
-/// model's shared library.
+/// Export the FMI 2.0 functions for a [`Model`](crate::model::Model) under their C names,
+/// each a one-line forward to this module's generic function of the same name:
+/// `export_fmi2!(M)` for co-simulation and model exchange, `export_fmi2!(M, co_simulation)`
+/// for an FMU that offers co-simulation only (it exports no model-exchange function), and
+/// `export_fmi2!(component T)` for a [`Component`] of the model's own (both interfaces).
+/// Invoke it once, in the crate that builds the model's shared library.
 #[macro_export]
 macro_rules! export_fmi2 {
     (component $component:ty) => {

@@ -893,7 +893,8 @@ pub unsafe fn get_number_of_continuous_states<C: Component3>(c: fmi3Instance, n:
 }
 
 /// Export the 75 functions of FMI 3.0's `fmi3Functions.h` for a [`Model`] under their C
-/// names, each a one-line forward to this module's generic function: `export_fmi3!(M)`.
+/// names, each a one-line forward to this module's generic function: `export_fmi3!(M)`, or
+/// `export_fmi3!(component T)` for a [`Component3`] of the model's own.
 /// Every function is exported whatever the model offers (importers resolve them all); an
 /// interface the model does not offer is refused at instantiation. Invoke it once, in the
 /// crate that builds the model's shared library, beside `export_fmi2!` if the FMU offers

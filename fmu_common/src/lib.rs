@@ -1,10 +1,12 @@
 //! The FMI core of the workspace's FMUs, knowing nothing of any model: the [`model::Model`]
 //! trait a model implements, the generic [`instance::Instance`] with the semantics of every
-//! call, FMU states and their persistence ([`persist`]), the FMI 2.0 state machines,
-//! statuses and failures with their messages, the log categories, numbers printed like
-//! `%g`, model-description writing, and the C ABI: the C types with the panic guard
-//! (`c_api`) and FMI 2.0 co-simulation for any model (`fmi2`, exported by
-//! [`export_fmi2!`]). Only `c_api` and `fmi2` hold `unsafe` code.
+//! call, FMU states and their persistence ([`persist`]), the FMI 2.0 and 3.0 state
+//! machines, statuses and failures with their messages, the log categories, numbers printed
+//! like `%g`, model-description writing, and the C ABIs over any
+//! [`component::Component`] (the generic instance is one): the C types with the panic
+//! guard (`c_api`), the instance handle (`handle`), FMI 2.0 (`fmi2`, exported by
+//! [`export_fmi2!`]) and FMI 3.0 (`fmi3`, exported by [`export_fmi3!`]), co-simulation and
+//! model exchange. Only `c_api`, `handle`, `fmi2` and `fmi3` hold `unsafe` code.
 
 #![deny(unsafe_code)]
 #![deny(unsafe_op_in_unsafe_fn)]
