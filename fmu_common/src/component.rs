@@ -159,11 +159,14 @@ impl<M: Model> Component for Instance<M> {
     fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Failure> {
         Instance::get_integer(self, vrs, values)
     }
+    /// A block at a time, without allocating.
     fn get_boolean<B: From<bool>>(&mut self, vrs: &[u32], values: &mut [B]) -> Result<(), Failure> {
-        let mut b = vec![false; vrs.len()];
-        Instance::get_boolean(self, vrs, &mut b)?;
-        for (o, v) in values.iter_mut().zip(b) {
-            *o = B::from(v);
+        let mut block = [false; 32];
+        for (vrs, values) in vrs.chunks(block.len()).zip(values.chunks_mut(block.len())) {
+            Instance::get_boolean(self, vrs, &mut block[..vrs.len()])?;
+            for (o, &v) in values.iter_mut().zip(&block) {
+                *o = B::from(v);
+            }
         }
         Ok(())
     }
