@@ -3,15 +3,16 @@
 //! methods under the state machine and the panic guard ([`crate::handle`]); they know
 //! nothing else of the instance.
 //!
-//! The core's generic [`Instance`] is a component for any [`Model`]. An FMU whose
-//! instance needs semantics of its own (the station keeps values it refuses only when
-//! they are used, for one) implements the trait on its own instance type and is exported
-//! by the same ABIs.
+//! The core's generic [`Instance`](crate::instance::Instance) is a component for any
+//! [`Model`](crate::model::Model) (its impl is beside it). An FMU whose instance needs
+//! semantics of its own (the station keeps values it refuses only when they are used, for
+//! one) implements the trait on its own instance type, on the core's
+//! [`Shell`], and is exported by the same ABIs. What is the same for every instance is
+//! provided here: logging, fmi2Terminate, the mode changes of model exchange and the
+//! status inquiries of co-simulation.
 
-use crate::instance::{Core, Instance};
-use crate::model::Model;
 use crate::state_machine::{Function, Interface, Standard, State};
-use crate::status::{error, EventInfo, Failure, LogSink, Machine, Status, StatusKind};
+use crate::status::{error, step_status, EventInfo, Failure, LogSink, Machine, Shell, Status, StatusKind};
 
 /// An FMU instance behind the C ABIs. Every method runs inside the state machine's check
 /// for its function (the ABI does it); a refusal is a [`Failure`] whose text the ABI logs
@@ -57,13 +58,24 @@ pub trait Component: Machine + Sized + 'static {
     #[inline(always)]
     fn entered(_function: &str) {}
 
-    fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), Failure>;
+    /// The [`Shell`] to change (its log categories).
+    fn shell_mut(&mut self) -> &mut Shell;
+    /// fmi2LastSuccessfulTime: the end of the last step completed, or after fmi2Discard the
+    /// last time the instance reached.
+    fn last_successful_time(&self) -> f64;
+
+    fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), Failure> {
+        self.shell_mut().set_debug_logging(on, categories)
+    }
     /// fmi2SetupExperiment (FMI 3.0 passes the same values to fmi3EnterInitializationMode);
     /// fmi2Warning where a value is adjusted.
     fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<Status, Failure>;
     fn enter_initialization_mode(&mut self) -> Result<(), Failure>;
     fn exit_initialization_mode(&mut self) -> Result<Status, Failure>;
-    fn terminate(&mut self) -> Result<(), Failure>;
+    fn terminate(&mut self) -> Result<(), Failure> {
+        self.set_state(State::Terminated);
+        Ok(())
+    }
     fn reset(&mut self) -> Result<(), Failure>;
 
     fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure>;
@@ -94,14 +106,34 @@ pub trait Component: Machine + Sized + 'static {
     fn do_step_fast(&mut self, _tc: f64, _h: f64) -> Option<Status> {
         None
     }
-    fn get_status(&self, kind: StatusKind) -> Result<Status, Failure>;
-    fn get_real_status(&self, kind: StatusKind) -> Result<f64, Failure>;
-    fn get_integer_status(&self, kind: StatusKind) -> Result<i32, Failure>;
-    fn get_boolean_status(&self, kind: StatusKind) -> Result<bool, Failure>;
-    fn get_string_status(&self, kind: StatusKind) -> Result<(), Failure>;
 
-    fn enter_event_mode(&mut self) -> Result<(), Failure>;
-    fn enter_continuous_time_mode(&mut self) -> Result<(), Failure>;
+    // FMI 2.0 §2.1.3 (co-simulation status inquiries): a kind the FMU cannot provide is
+    // answered with fmi2Discard, and the instance stays usable.
+
+    fn get_status(&self, kind: StatusKind) -> Result<Status, Failure> {
+        step_status::status(kind, self.state())
+    }
+    fn get_real_status(&self, kind: StatusKind) -> Result<f64, Failure> {
+        step_status::real(kind, self.last_successful_time())
+    }
+    fn get_integer_status(&self, kind: StatusKind) -> Result<i32, Failure> {
+        step_status::none(kind)
+    }
+    fn get_boolean_status(&self, kind: StatusKind) -> Result<bool, Failure> {
+        step_status::boolean(kind)
+    }
+    fn get_string_status(&self, kind: StatusKind) -> Result<(), Failure> {
+        step_status::none(kind)
+    }
+
+    fn enter_event_mode(&mut self) -> Result<(), Failure> {
+        self.set_state(State::EventMode);
+        Ok(())
+    }
+    fn enter_continuous_time_mode(&mut self) -> Result<(), Failure> {
+        self.set_state(State::ContinuousTimeMode);
+        Ok(())
+    }
     /// The event update, and the status to return with it (fmi2Warning where the instance
     /// warns, as of a simulation that must end).
     fn new_discrete_states(&mut self) -> Result<(EventInfo, Status), Failure>;
@@ -118,125 +150,4 @@ pub trait Component: Machine + Sized + 'static {
     fn serialize(s: &Self::Saved) -> Vec<u8>;
     /// The state in `bytes`, checked as a restored state is.
     fn deserialize(bytes: &[u8]) -> Result<Self::Saved, Failure>;
-}
-
-impl<M: Model> Component for Instance<M> {
-    const NAME: &'static str = M::NAME;
-    const INSTANCE_MAGIC: u64 = M::INSTANCE_MAGIC;
-    const STATE_MAGIC: u64 = M::STATE_MAGIC;
-    type Saved = Core<M>;
-
-    fn interfaces() -> &'static [Interface] {
-        M::interfaces()
-    }
-    fn guid() -> &'static str {
-        M::guid()
-    }
-    fn create(name: String, logging_on: bool, sink: Option<LogSink>, interface: Interface, standard: Standard) -> Self {
-        Instance::new(name, logging_on, sink, interface, standard)
-    }
-    fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), Failure> {
-        Instance::set_debug_logging(self, on, categories)
-    }
-    fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<Status, Failure> {
-        Instance::setup_experiment(self, tolerance, start, stop).map(|()| Status::Ok)
-    }
-    fn enter_initialization_mode(&mut self) -> Result<(), Failure> {
-        Instance::enter_initialization_mode(self)
-    }
-    fn exit_initialization_mode(&mut self) -> Result<Status, Failure> {
-        Instance::exit_initialization_mode(self)
-    }
-    fn terminate(&mut self) -> Result<(), Failure> {
-        Instance::terminate(self)
-    }
-    fn reset(&mut self) -> Result<(), Failure> {
-        Instance::reset(self)
-    }
-    fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
-        Instance::get_real(self, vrs, values)
-    }
-    fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Failure> {
-        Instance::get_integer(self, vrs, values)
-    }
-    /// A block at a time, without allocating.
-    fn get_boolean<B: From<bool>>(&mut self, vrs: &[u32], values: &mut [B]) -> Result<(), Failure> {
-        let mut block = [false; 32];
-        for (vrs, values) in vrs.chunks(block.len()).zip(values.chunks_mut(block.len())) {
-            Instance::get_boolean(self, vrs, &mut block[..vrs.len()])?;
-            for (o, &v) in values.iter_mut().zip(&block) {
-                *o = B::from(v);
-            }
-        }
-        Ok(())
-    }
-    fn no_strings(&self, vrs: &[u32]) -> Result<(), Failure> {
-        Instance::no_strings(self, vrs)
-    }
-    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Failure> {
-        Instance::set_real(self, vrs, values)
-    }
-    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Failure> {
-        Instance::set_integer(self, vrs, values)
-    }
-    fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), Failure> {
-        Instance::set_boolean(self, vrs, values)
-    }
-    fn do_step(&mut self, tc: f64, h: f64) -> Result<(), Failure> {
-        Instance::do_step(self, tc, h)
-    }
-    fn get_status(&self, kind: StatusKind) -> Result<Status, Failure> {
-        Instance::get_status(self, kind)
-    }
-    fn get_real_status(&self, kind: StatusKind) -> Result<f64, Failure> {
-        Instance::get_real_status(self, kind)
-    }
-    fn get_integer_status(&self, kind: StatusKind) -> Result<i32, Failure> {
-        Instance::get_integer_status(self, kind)
-    }
-    fn get_boolean_status(&self, kind: StatusKind) -> Result<bool, Failure> {
-        Instance::get_boolean_status(self, kind)
-    }
-    fn get_string_status(&self, kind: StatusKind) -> Result<(), Failure> {
-        Instance::get_string_status(self, kind)
-    }
-    fn enter_event_mode(&mut self) -> Result<(), Failure> {
-        Instance::enter_event_mode(self)
-    }
-    fn enter_continuous_time_mode(&mut self) -> Result<(), Failure> {
-        Instance::enter_continuous_time_mode(self)
-    }
-    fn new_discrete_states(&mut self) -> Result<(EventInfo, Status), Failure> {
-        Instance::new_discrete_states(self).map(|e| (e, Status::Ok))
-    }
-    fn set_time(&mut self, t: f64) -> Result<(), Failure> {
-        Instance::set_time(self, t)
-    }
-    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), Failure> {
-        Instance::set_continuous_states(self, x)
-    }
-    fn get_continuous_states(&mut self, x: &mut [f64]) -> Result<(), Failure> {
-        Instance::get_continuous_states(self, x)
-    }
-    fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<(), Failure> {
-        Instance::get_derivatives(self, dx)
-    }
-    fn get_event_indicators(&mut self, z: &mut [f64]) -> Result<(), Failure> {
-        Instance::get_event_indicators(self, z)
-    }
-    fn get_nominals(&self, x: &mut [f64]) -> Result<(), Failure> {
-        Instance::get_nominals(self, x)
-    }
-    fn snapshot(&self) -> Core<M> {
-        Instance::snapshot(self)
-    }
-    fn restore(&mut self, s: &Core<M>) -> Result<(), Failure> {
-        Instance::restore(self, s)
-    }
-    fn serialize(s: &Core<M>) -> Vec<u8> {
-        Instance::<M>::serialize(s)
-    }
-    fn deserialize(bytes: &[u8]) -> Result<Core<M>, Failure> {
-        Instance::<M>::deserialize(bytes)
-    }
 }

@@ -250,7 +250,7 @@ pub trait Component3: Component {
     }
     /// fmi3DoStep's lastSuccessfulTime after a step: the step's end, or after fmi3Discard
     /// the last time the instance reached.
-    fn last_successful_time(&self) -> f64;
+    fn time_reached(&self) -> f64;
 }
 
 impl<M: Model> Component3 for Instance<M> {
@@ -271,7 +271,7 @@ impl<M: Model> Component3 for Instance<M> {
     fn get_float64(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
         get_float64_of(self, vrs, values)
     }
-    fn last_successful_time(&self) -> f64 {
+    fn time_reached(&self) -> f64 {
         if self.core.state == State::StepFailed {
             self.core.last_successful_time
         } else {
@@ -728,7 +728,7 @@ pub unsafe fn do_step<C: Component3>(
         *eventHandlingNeeded = 0;
         *terminateSimulation = 0;
         *earlyReturn = 0;
-        *lastSuccessfulTime = inst.last_successful_time();
+        *lastSuccessfulTime = inst.time_reached();
     };
     // SAFETY: forwarded contract.
     unsafe {

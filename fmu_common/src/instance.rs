@@ -1,12 +1,13 @@
-//! One FMU instance of any [`Model`], in safe Rust: the FMI semantics of every call — the
-//! state machine (checked in [`Instance::run`]), the checks of every argument and value, the
-//! statuses, logging, and FMU states with their serialization. The ABIs (`crate::fmi2`)
-//! only convert pointers and call these methods.
+//! One FMU instance of any [`Model`], in safe Rust: the FMI semantics of every call (its
+//! [`Component`] impl) — the checks of every argument and value, the statuses, logging, and
+//! FMU states with their serialization; the ABIs (`crate::fmi2`, `crate::fmi3`) convert
+//! pointers and run these methods under the state machine ([`crate::status::run`]).
 
+use crate::component::Component;
 use crate::model::{BaseType, Causality, Fault, Model, Var};
 use crate::persist::{self, Format};
 use crate::state_machine::{Function, Interface, Standard, State};
-use crate::status::{error, error_with, step_status, Categories, EventInfo, Failure, LogSink, Machine, Status, StatusKind};
+use crate::status::{error, error_with, EventInfo, Failure, LogSink, Machine, Shell, Status};
 use crate::text::G;
 
 /// Relative tolerance on the communication point (s per s of time).
@@ -16,6 +17,71 @@ pub const TIME_TOLERANCE: f64 = 1e-9;
 pub fn ulp(t: f64) -> f64 {
     let a = t.abs();
     f64::from_bits(a.to_bits() + 1) - a
+}
+
+/// The rules of an experiment's settings (fmi2SetupExperiment's arguments, those of FMI
+/// 3.0's fmi3EnterInitializationMode): a finite start time, a tolerance finite and > 0, a
+/// stop time finite and not before the start. Every instance's.
+pub fn experiment_rules(tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<(), Failure> {
+    if !start.is_finite() {
+        return Err(error(format!("startTime = {} is refused: it must be a finite number", G(start))));
+    }
+    if let Some(t) = tolerance {
+        if !(t.is_finite() && t > 0.0) {
+            return Err(error(format!("tolerance = {} is refused: it must be a finite number > 0", G(t))));
+        }
+    }
+    if let Some(s) = stop {
+        if !(s.is_finite() && s >= start) {
+            return Err(error(format!("stopTime = {} is refused: it must be finite and >= startTime = {}", G(s), G(start))));
+        }
+    }
+    Ok(())
+}
+
+/// The end of a step from the FMU's time `t`, or why it is refused (the state is then
+/// unchanged): a finite step > 0 from a communication point that is the FMU's time (within
+/// [`TIME_TOLERANCE`]), not past the stop time (named with the function of the `shell`'s ABI that set it),
+/// and that moves time. The rules of every instance's step.
+#[inline(always)]
+pub fn step_end(t: f64, stop_time: Option<f64>, tc: f64, h: f64, shell: &Shell) -> Result<f64, Failure> {
+    if !(h.is_finite() && h > 0.0) {
+        return Err(error_with(|| format!("communicationStepSize = {} is refused: it must be a finite number > 0", G(h))));
+    }
+    if !tc.is_finite() {
+        return Err(error_with(|| format!("currentCommunicationPoint = {} is refused: it must be finite", G(tc))));
+    }
+    if (tc - t).abs() > TIME_TOLERANCE * t.abs().max(1.0) {
+        return Err(error_with(|| format!("currentCommunicationPoint = {} s does not match the FMU's time {} s", G(tc), G(t))));
+    }
+    let mut t_end = tc + h;
+    if let Some(stop) = stop_time {
+        if t_end > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
+            return Err(error_with(|| format!("the step to {} s goes past the stopTime {} s set in {}", G(t_end), G(stop), Function::SetupExperiment.c_name_in(shell.standard()))));
+        }
+        t_end = t_end.min(stop);
+    }
+    if t_end <= t {
+        return Err(error_with(|| {
+            format!(
+                "communicationStepSize = {} s does not advance time: at t = {} s the spacing of doubles is {} s, so the step ends at {} s; the step is refused and the state is unchanged",
+                G(h),
+                G(t),
+                G(ulp(t)),
+                G(t_end)
+            )
+        }));
+    }
+    Ok(t_end)
+}
+
+/// An array of model exchange's, `n` long where the FMU has `want` (`what` names its
+/// length argument: nx, ni).
+pub fn check_count(n: usize, want: usize, what: &str) -> Result<(), Failure> {
+    if n != want {
+        return Err(error_with(|| format!("{what} = {n}, but the FMU has {want}")));
+    }
+    Ok(())
 }
 
 /// Everything an FMU state holds: the instance but its name, logger and logging settings.
@@ -116,12 +182,10 @@ fn value_rule(v: &Var, x: f64) -> Result<(), String> {
 // interface and state first, then the times, then the model
 crate::persist_fields!([M: Model] Core<M> { interface, state, time, start_time, stop_time, tolerance, last_successful_time, model });
 
-/// An FMU instance: its name, its logging, the ABI it was created through, and its core.
+/// An FMU instance: its name, its logging and the ABI it was created through (its
+/// [`Shell`]), and its core.
 pub struct Instance<M: Model> {
-    pub name: String,
-    categories: Categories,
-    sink: Option<LogSink>,
-    standard: Standard,
+    pub shell: Shell,
     pub core: Core<M>,
 }
 
@@ -135,11 +199,8 @@ impl<M: Model> Machine for Instance<M> {
     fn interface(&self) -> Interface {
         self.core.interface
     }
-    fn log(&self, status: Status, message: &str) {
-        Instance::log(self, status, message)
-    }
-    fn standard(&self) -> Standard {
-        self.standard
+    fn shell(&self) -> &Shell {
+        &self.shell
     }
 }
 
@@ -151,90 +212,7 @@ fn fault<E: Fault>(e: E, standard: Standard) -> Failure {
 impl<M: Model> Instance<M> {
     /// Logging as `Categories::new` sets it from the instantiation's loggingOn.
     pub fn new(name: String, logging_on: bool, sink: Option<LogSink>, interface: Interface, standard: Standard) -> Self {
-        Instance { name, categories: Categories::new(logging_on), sink, standard, core: Core::fresh(interface) }
-    }
-
-    /// A function's name in this instance's C ABI, for messages.
-    pub fn fname(&self, f: Function) -> &'static str {
-        f.c_name_in(self.standard)
-    }
-
-    /// The C ABI the instance was created through.
-    pub fn standard(&self) -> Standard {
-        self.standard
-    }
-
-    /// Send a message if its category is enabled (see `set_debug_logging`).
-    pub fn log(&self, status: Status, message: &str) {
-        if let (Some(category), Some(sink)) = (self.categories.enabled(status), &self.sink) {
-            sink(status, category, message);
-        }
-    }
-
-    /// Run one FMI call under the state machine (`crate::status::run`).
-    pub fn run<T>(&mut self, f: Function, body: impl FnOnce(&mut Self) -> Result<T, Failure>) -> Result<T, Status> {
-        crate::status::run(self, f, body)
-    }
-
-    /// Mark the instance fatal (after a caught panic).
-    pub fn poison(&mut self, what: &str) {
-        self.core.state = State::Fatal;
-        self.log(Status::Fatal, what);
-    }
-
-    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), Failure> {
-        self.categories.set(on, categories)
-    }
-
-    // ---- life cycle ------------------------------------------------------------------
-
-    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<(), Failure> {
-        if !start.is_finite() {
-            return Err(error(format!("startTime = {} is refused: it must be a finite number", G(start))));
-        }
-        if let Some(t) = tolerance {
-            if !(t.is_finite() && t > 0.0) {
-                return Err(error(format!("tolerance = {} is refused: it must be a finite number > 0", G(t))));
-            }
-        }
-        if let Some(s) = stop {
-            if !(s.is_finite() && s >= start) {
-                return Err(error(format!("stopTime = {} is refused: it must be finite and >= startTime = {}", G(s), G(start))));
-            }
-        }
-        let c = &mut self.core;
-        (c.tolerance, c.start_time, c.time, c.last_successful_time, c.stop_time) = (tolerance, start, start, start, stop);
-        Ok(())
-    }
-
-    pub fn enter_initialization_mode(&mut self) -> Result<(), Failure> {
-        self.core.state = State::InitializationMode;
-        Ok(())
-    }
-
-    /// The model checks its parameters together and starts; fmi2Warning with its
-    /// plausibility warnings, if any.
-    pub fn exit_initialization_mode(&mut self) -> Result<Status, Failure> {
-        let standard = self.standard;
-        let c = &mut self.core;
-        let done = c.model.initialize(c.start_time, c.tolerance).map_err(|e| fault(e, standard))?;
-        c.state = if c.interface == Interface::ModelExchange { State::EventMode } else { State::StepComplete };
-        self.log(Status::Ok, &done.summary);
-        for w in &done.warnings {
-            self.log(Status::Warning, &format!("{}: {w}", self.fname(Function::ExitInitializationMode)));
-        }
-        Ok(if done.warnings.is_empty() { Status::Ok } else { Status::Warning })
-    }
-
-    pub fn terminate(&mut self) -> Result<(), Failure> {
-        self.core.state = State::Terminated;
-        Ok(())
-    }
-
-    pub fn reset(&mut self) -> Result<(), Failure> {
-        self.core = Core::fresh(self.core.interface);
-        self.log(Status::Ok, "reset to the instantiated state with default values");
-        Ok(())
+        Instance { shell: Shell::new(name, logging_on, sink, standard), core: Core::fresh(interface) }
     }
 
     // ---- values ----------------------------------------------------------------------
@@ -243,7 +221,9 @@ impl<M: Model> Instance<M> {
     fn variable(&self, vr: u32, want: BaseType, call: Function) -> Result<Var, Failure> {
         let v = M::variable(vr).ok_or_else(|| error_with(|| format!("value reference {vr} is not a variable of {}", M::NAME)))?;
         if v.base != want {
-            return Err(error_with(|| format!("{} is {}, not {} ({})", M::name(vr), v.base.with_article_in(self.standard), want.with_article_in(self.standard), self.fname(call))));
+            return Err(error_with(|| {
+                format!("{} is {}, not {} ({})", M::name(vr), v.base.with_article_in(self.shell.standard()), want.with_article_in(self.shell.standard()), self.fname(call))
+            }));
         }
         Ok(v)
     }
@@ -282,90 +262,20 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
-        self.check_readable(vrs, BaseType::Real, Function::GetReal)?;
-        let c = &mut self.core;
-        c.model.get_real(c.time, vrs, values).map_err(|e| fault(e, self.standard))?;
-        self.check_finite(vrs, values)
-    }
-
-    pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Failure> {
-        self.check_readable(vrs, BaseType::Integer, Function::GetInteger)?;
-        let c = &mut self.core;
-        c.model.get_integer(c.time, vrs, values).map_err(|e| fault(e, self.standard))
-    }
-
-    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<(), Failure> {
+    /// Booleans as the model gives them (the ABIs convert them, a block at a time).
+    fn booleans(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<(), Failure> {
         self.check_readable(vrs, BaseType::Boolean, Function::GetBoolean)?;
         let c = &mut self.core;
-        c.model.get_boolean(c.time, vrs, values).map_err(|e| fault(e, self.standard))
-    }
-
-    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Failure> {
-        self.check_settable(vrs, values, BaseType::Real, Function::SetReal)?;
-        self.core.model.set_real(vrs, values);
-        Ok(())
-    }
-
-    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Failure> {
-        let reals: Vec<f64> = values.iter().map(|&x| x as f64).collect();
-        self.check_settable(vrs, &reals, BaseType::Integer, Function::SetInteger)?;
-        self.core.model.set_integer(vrs, values);
-        Ok(())
-    }
-
-    /// Booleans as FMI passes them: 0 is false, anything else true.
-    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), Failure> {
-        self.check_settable(vrs, &vec![0.0; values.len()], BaseType::Boolean, Function::SetBoolean)?;
-        self.core.model.set_boolean(vrs, values);
-        Ok(())
-    }
-
-    /// Strings: the FMU has none.
-    pub fn no_strings(&self, vrs: &[u32]) -> Result<(), Failure> {
-        match vrs.first() {
-            None => Ok(()),
-            Some(&vr) => Err(match M::variable(vr) {
-                Some(v) => error(format!("{} is {}: {} has no String variables", M::name(vr), v.base.with_article_in(self.standard), M::NAME)),
-                None => error(format!("value reference {vr} is not a variable of {} (it has no String variables)", M::NAME)),
-            }),
-        }
+        c.model.get_boolean(c.time, vrs, values).map_err(|e| fault(e, self.shell.standard()))
     }
 
     // ---- stepping --------------------------------------------------------------------
 
     /// The end of the step and the length to integrate, or why the step is refused (the
-    /// state is then unchanged): a finite step > 0 from the FMU's own time (within
-    /// `TIME_TOLERANCE`), not past the stop time, that moves time.
+    /// state is then unchanged; [`step_end`]).
     fn step_end(&self, tc: f64, h: f64) -> Result<(f64, f64), Failure> {
-        if !(h.is_finite() && h > 0.0) {
-            return Err(error_with(|| format!("communicationStepSize = {} is refused: it must be a finite number > 0", G(h))));
-        }
-        if !tc.is_finite() {
-            return Err(error_with(|| format!("currentCommunicationPoint = {} is refused: it must be finite", G(tc))));
-        }
         let t = self.core.time;
-        if (tc - t).abs() > TIME_TOLERANCE * t.abs().max(1.0) {
-            return Err(error_with(|| format!("currentCommunicationPoint = {} s does not match the FMU's time {} s", G(tc), G(t))));
-        }
-        let mut t_end = tc + h;
-        if let Some(stop) = self.core.stop_time {
-            if t_end > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
-                return Err(error_with(|| format!("the step to {} s goes past the stopTime {} s set in {}", G(t_end), G(stop), self.fname(Function::SetupExperiment))));
-            }
-            t_end = t_end.min(stop);
-        }
-        if t_end <= t {
-            return Err(error_with(|| {
-                format!(
-                    "communicationStepSize = {} s does not advance time: at t = {} s the spacing of doubles is {} s, so the step ends at {} s; the step is refused and the state is unchanged",
-                    G(h),
-                    G(t),
-                    G(ulp(t)),
-                    G(t_end)
-                )
-            }));
-        }
+        let t_end = step_end(t, self.core.stop_time, tc, h, &self.shell)?;
         // every input is finite here: a setter refuses a non-finite value, and a restored
         // state is checked (`Core::check`), so the step does not scan them again
         // the length integrated is the time the FMU's clock moves; exactly h when the
@@ -373,8 +283,129 @@ impl<M: Model> Instance<M> {
         let length = if tc == t && t_end == tc + h { h } else { t_end - t };
         Ok((t_end, length))
     }
+}
 
-    pub fn do_step(&mut self, tc: f64, h: f64) -> Result<(), Failure> {
+impl<M: Model> Component for Instance<M> {
+    const NAME: &'static str = M::NAME;
+    const INSTANCE_MAGIC: u64 = M::INSTANCE_MAGIC;
+    const STATE_MAGIC: u64 = M::STATE_MAGIC;
+    type Saved = Core<M>;
+
+    fn interfaces() -> &'static [Interface] {
+        M::interfaces()
+    }
+
+    fn guid() -> &'static str {
+        M::guid()
+    }
+
+    fn create(name: String, logging_on: bool, sink: Option<LogSink>, interface: Interface, standard: Standard) -> Self {
+        Instance::new(name, logging_on, sink, interface, standard)
+    }
+
+    fn shell_mut(&mut self) -> &mut Shell {
+        &mut self.shell
+    }
+
+    fn last_successful_time(&self) -> f64 {
+        self.core.last_successful_time
+    }
+
+    // ---- life cycle ------------------------------------------------------------------
+
+    fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<Status, Failure> {
+        experiment_rules(tolerance, start, stop)?;
+        let c = &mut self.core;
+        (c.tolerance, c.start_time, c.time, c.last_successful_time, c.stop_time) = (tolerance, start, start, start, stop);
+        Ok(Status::Ok)
+    }
+
+    fn enter_initialization_mode(&mut self) -> Result<(), Failure> {
+        self.core.state = State::InitializationMode;
+        Ok(())
+    }
+
+    /// The model checks its parameters together and starts; fmi2Warning with its
+    /// plausibility warnings, if any.
+    fn exit_initialization_mode(&mut self) -> Result<Status, Failure> {
+        let standard = self.shell.standard();
+        let c = &mut self.core;
+        let done = c.model.initialize(c.start_time, c.tolerance).map_err(|e| fault(e, standard))?;
+        c.state = if c.interface == Interface::ModelExchange { State::EventMode } else { State::StepComplete };
+        self.log(Status::Ok, &done.summary);
+        for w in &done.warnings {
+            self.log(Status::Warning, &format!("{}: {w}", self.fname(Function::ExitInitializationMode)));
+        }
+        Ok(if done.warnings.is_empty() { Status::Ok } else { Status::Warning })
+    }
+
+    fn reset(&mut self) -> Result<(), Failure> {
+        self.core = Core::fresh(self.core.interface);
+        self.log(Status::Ok, "reset to the instantiated state with default values");
+        Ok(())
+    }
+
+    // ---- values ----------------------------------------------------------------------
+
+    fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
+        self.check_readable(vrs, BaseType::Real, Function::GetReal)?;
+        let c = &mut self.core;
+        c.model.get_real(c.time, vrs, values).map_err(|e| fault(e, self.shell.standard()))?;
+        self.check_finite(vrs, values)
+    }
+
+    fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Failure> {
+        self.check_readable(vrs, BaseType::Integer, Function::GetInteger)?;
+        let c = &mut self.core;
+        c.model.get_integer(c.time, vrs, values).map_err(|e| fault(e, self.shell.standard()))
+    }
+
+    /// A block at a time, without allocating.
+    fn get_boolean<B: From<bool>>(&mut self, vrs: &[u32], values: &mut [B]) -> Result<(), Failure> {
+        let mut block = [false; 32];
+        for (vrs, values) in vrs.chunks(block.len()).zip(values.chunks_mut(block.len())) {
+            self.booleans(vrs, &mut block[..vrs.len()])?;
+            for (o, &v) in values.iter_mut().zip(&block) {
+                *o = B::from(v);
+            }
+        }
+        Ok(())
+    }
+
+    /// Strings: the FMU has none.
+    fn no_strings(&self, vrs: &[u32]) -> Result<(), Failure> {
+        match vrs.first() {
+            None => Ok(()),
+            Some(&vr) => Err(match M::variable(vr) {
+                Some(v) => error(format!("{} is {}: {} has no String variables", M::name(vr), v.base.with_article_in(self.shell.standard()), M::NAME)),
+                None => error(format!("value reference {vr} is not a variable of {} (it has no String variables)", M::NAME)),
+            }),
+        }
+    }
+
+    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Failure> {
+        self.check_settable(vrs, values, BaseType::Real, Function::SetReal)?;
+        self.core.model.set_real(vrs, values);
+        Ok(())
+    }
+
+    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Failure> {
+        let reals: Vec<f64> = values.iter().map(|&x| x as f64).collect();
+        self.check_settable(vrs, &reals, BaseType::Integer, Function::SetInteger)?;
+        self.core.model.set_integer(vrs, values);
+        Ok(())
+    }
+
+    /// Booleans as FMI passes them: 0 is false, anything else true.
+    fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), Failure> {
+        self.check_settable(vrs, &vec![0.0; values.len()], BaseType::Boolean, Function::SetBoolean)?;
+        self.core.model.set_boolean(vrs, values);
+        Ok(())
+    }
+
+    // ---- stepping --------------------------------------------------------------------
+
+    fn do_step(&mut self, tc: f64, h: f64) -> Result<(), Failure> {
         let (t_end, length) = self.step_end(tc, h)?;
         let c = &mut self.core;
         match c.model.step(c.time, t_end, length) {
@@ -390,63 +421,31 @@ impl<M: Model> Instance<M> {
                     c.time = fail.last_good_time;
                     c.last_successful_time = fail.last_good_time;
                 }
-                Err(fault(fail.error, self.standard))
+                Err(fault(fail.error, self.shell.standard()))
             }
         }
     }
 
-    // FMI 2.0 §2.1.3 (co-simulation status inquiries): a kind the FMU cannot provide is
-    // answered with fmi2Discard, and the instance stays usable.
-
-    pub fn get_real_status(&self, kind: StatusKind) -> Result<f64, Failure> {
-        step_status::real(kind, self.core.last_successful_time)
-    }
-
-    pub fn get_boolean_status(&self, kind: StatusKind) -> Result<bool, Failure> {
-        step_status::boolean(kind)
-    }
-
-    pub fn get_status(&self, kind: StatusKind) -> Result<Status, Failure> {
-        step_status::status(kind, self.core.state)
-    }
-
-    pub fn get_integer_status(&self, kind: StatusKind) -> Result<i32, Failure> {
-        step_status::none(kind)
-    }
-
-    pub fn get_string_status(&self, kind: StatusKind) -> Result<(), Failure> {
-        step_status::none(kind)
-    }
-
-    // ---- model exchange -------------------------------------------------------------
-
-    pub fn enter_event_mode(&mut self) -> Result<(), Failure> {
-        self.core.state = State::EventMode;
-        Ok(())
-    }
-
-    pub fn enter_continuous_time_mode(&mut self) -> Result<(), Failure> {
-        self.core.state = State::ContinuousTimeMode;
-        Ok(())
-    }
+    // ---- model exchange --------------------------------------------------------------
 
     /// fmi2NewDiscreteStates: one update settles the model (no further iteration needed).
-    pub fn new_discrete_states(&mut self) -> Result<EventInfo, Failure> {
+    fn new_discrete_states(&mut self) -> Result<(EventInfo, Status), Failure> {
         let c = &mut self.core;
-        let u = c.model.update_discrete_states(c.time).map_err(|e| fault(e, self.standard))?;
+        let u = c.model.update_discrete_states(c.time).map_err(|e| fault(e, self.shell.standard()))?;
         if let Some(t) = u.next_event_time.filter(|t| !t.is_finite()) {
             return Err(error_with(|| format!("the model's next time event {} is not a finite time", G(t))));
         }
-        Ok(EventInfo {
+        let info = EventInfo {
             new_discrete_states_needed: false,
             terminate_simulation: u.terminate,
             nominals_changed: u.nominals_changed,
             values_changed: u.values_changed,
             next_event_time: u.next_event_time,
-        })
+        };
+        Ok((info, Status::Ok))
     }
 
-    pub fn set_time(&mut self, t: f64) -> Result<(), Failure> {
+    fn set_time(&mut self, t: f64) -> Result<(), Failure> {
         if !t.is_finite() {
             return Err(error_with(|| format!("time = {} is refused: it must be a finite number", G(t))));
         }
@@ -454,16 +453,9 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    fn check_count(n: usize, want: usize, what: &str) -> Result<(), Failure> {
-        if n != want {
-            return Err(error_with(|| format!("{what} = {n}, but the FMU has {want}")));
-        }
-        Ok(())
-    }
-
     /// A non-finite state is a solver in trouble: fmi2Discard, and the states stay as they were.
-    pub fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), Failure> {
-        Self::check_count(x.len(), M::NX, "nx")?;
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), Failure> {
+        check_count(x.len(), M::NX, "nx")?;
         if let Some(k) = x.iter().position(|v| !v.is_finite()) {
             return Err(Failure::new(Status::Discard, format!("continuous state {k} = {} is not a finite number; the continuous states are unchanged", G(x[k]))));
         }
@@ -471,17 +463,17 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    pub fn get_continuous_states(&mut self, x: &mut [f64]) -> Result<(), Failure> {
-        Self::check_count(x.len(), M::NX, "nx")?;
+    fn get_continuous_states(&mut self, x: &mut [f64]) -> Result<(), Failure> {
+        check_count(x.len(), M::NX, "nx")?;
         self.core.model.continuous_states(x);
         Ok(())
     }
 
     /// Derivatives; one that is not finite is fmi2Discard (the importer reduces its step).
-    pub fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<(), Failure> {
-        Self::check_count(dx.len(), M::NX, "nx")?;
+    fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<(), Failure> {
+        check_count(dx.len(), M::NX, "nx")?;
         let c = &mut self.core;
-        c.model.derivatives(c.time, dx).map_err(|e| fault(e, self.standard))?;
+        c.model.derivatives(c.time, dx).map_err(|e| fault(e, self.shell.standard()))?;
         match dx.iter().position(|d| !d.is_finite()) {
             None => Ok(()),
             Some(k) => Err(Failure::new(
@@ -492,31 +484,31 @@ impl<M: Model> Instance<M> {
     }
 
     /// Event indicators; one that is not finite is fmi2Discard.
-    pub fn get_event_indicators(&mut self, z: &mut [f64]) -> Result<(), Failure> {
-        Self::check_count(z.len(), M::NZ, "ni")?;
+    fn get_event_indicators(&mut self, z: &mut [f64]) -> Result<(), Failure> {
+        check_count(z.len(), M::NZ, "ni")?;
         let c = &mut self.core;
-        c.model.event_indicators(c.time, z).map_err(|e| fault(e, self.standard))?;
+        c.model.event_indicators(c.time, z).map_err(|e| fault(e, self.shell.standard()))?;
         match z.iter().position(|d| !d.is_finite()) {
             None => Ok(()),
             Some(k) => Err(Failure::new(Status::Discard, format!("at t = {} s event indicator {k} is {}: the state is outside the model's domain", G(c.time), G(z[k])))),
         }
     }
 
-    pub fn get_nominals(&self, x: &mut [f64]) -> Result<(), Failure> {
-        Self::check_count(x.len(), M::NX, "nx")?;
+    fn get_nominals(&self, x: &mut [f64]) -> Result<(), Failure> {
+        check_count(x.len(), M::NX, "nx")?;
         self.core.model.nominals(x);
         Ok(())
     }
 
     // ---- FMU state -------------------------------------------------------------------
 
-    pub fn snapshot(&self) -> Core<M> {
+    fn snapshot(&self) -> Core<M> {
         self.core.clone()
     }
 
     /// Restore an FMU state after checking it (`Core::check`); a refused one leaves the
     /// instance as it was.
-    pub fn restore(&mut self, s: &Core<M>) -> Result<(), Failure> {
+    fn restore(&mut self, s: &Core<M>) -> Result<(), Failure> {
         if s.interface != self.core.interface {
             return Err(error(format!("FMU state refused: it was saved by a {} instance, and this one is {}", s.interface.name(), self.core.interface.name())));
         }
@@ -526,12 +518,12 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    pub fn serialize(s: &Core<M>) -> Vec<u8> {
+    fn serialize(s: &Core<M>) -> Vec<u8> {
         persist::seal(&Core::<M>::format(), s)
     }
 
     /// The state in `bytes`, checked as a restored state is.
-    pub fn deserialize(bytes: &[u8]) -> Result<Core<M>, Failure> {
+    fn deserialize(bytes: &[u8]) -> Result<Core<M>, Failure> {
         let refused = |e: String| error(format!("serialized FMU state refused: {e}"));
         let s: Core<M> = persist::unseal(&Core::<M>::format(), bytes).map_err(|e| refused(e.0))?;
         s.check().map_err(refused)?;

@@ -169,16 +169,53 @@ impl Categories {
     }
 }
 
-/// What [`run`] needs of an instance: its state, its interface and its logger.
+/// What every instance holds besides its state: its name, its log categories and logger,
+/// and the C ABI it was created through (which names the functions in its messages).
+pub struct Shell {
+    pub name: String,
+    categories: Categories,
+    sink: Option<LogSink>,
+    standard: Standard,
+}
+
+impl Shell {
+    /// Logging as [`Categories::new`] sets it from the instantiation's loggingOn.
+    pub fn new(name: String, logging_on: bool, sink: Option<LogSink>, standard: Standard) -> Self {
+        Shell { name, categories: Categories::new(logging_on), sink, standard }
+    }
+
+    /// Send a message if its category is enabled.
+    pub fn log(&self, status: Status, message: &str) {
+        if let (Some(category), Some(sink)) = (self.categories.enabled(status), &self.sink) {
+            sink(status, category, message);
+        }
+    }
+
+    /// The C ABI the instance was created through.
+    #[inline]
+    pub fn standard(&self) -> Standard {
+        self.standard
+    }
+
+    /// fmi2SetDebugLogging ([`Categories::set`]).
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), Failure> {
+        self.categories.set(on, categories)
+    }
+}
+
+/// What [`run`] needs of an instance: its state, its interface and its [`Shell`].
 pub trait Machine {
     fn state(&self) -> State;
     fn set_state(&mut self, state: State);
     fn interface(&self) -> Interface;
+    fn shell(&self) -> &Shell;
     /// Send a message if its category is enabled.
-    fn log(&self, status: Status, message: &str);
+    fn log(&self, status: Status, message: &str) {
+        self.shell().log(status, message)
+    }
     /// The C ABI the instance was created through (names the functions in messages).
     fn standard(&self) -> Standard {
-        Standard::Fmi2
+        self.shell().standard()
     }
 }
 

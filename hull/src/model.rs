@@ -1,8 +1,8 @@
 //! TrackedHull as a model of the FMI core (`fmu_common::model::Model`): the hull's
 //! parameters, motion and the stations' loads, read and written through the variable table,
 //! started, and stepped with the stations' loads held at their values of the step's start
-//! ([`body::advance`], coupling.order = 1) or extrapolated linearly over the step from the
-//! last two communication points ([`body::advance_linear`], coupling.order = 2). Everything FMI (the state machine, the checks of every call, FMU
+//! ([`body::advance`](crate::body::advance), coupling.order = 1) or extrapolated linearly over the step from the
+//! last two communication points ([`body::advance_linear`](crate::body::advance_linear), coupling.order = 2). Everything FMI (the state machine, the checks of every call, FMU
 //! states) is the core's.
 
 use crate::body::{advance, advance_linear, Hull, Loads, Motion, MAX_STATIONS};

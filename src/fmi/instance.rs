@@ -11,8 +11,10 @@ use crate::physics::params::{fixed_step_resolution, REL_TOL_RANGE};
 use crate::physics::station::{Breakdown, Needs, Outputs, Station};
 use crate::physics::SolverMethod;
 
+use fmu_common::component::Component;
+use fmu_common::instance::{check_count, experiment_rules};
 pub use fmu_common::status::{error, error_with, EventInfo, Failure, FailureText, LogSink, Status, StatusKind};
-use fmu_common::status::{step_status, Categories, Machine};
+use fmu_common::status::{Machine, Shell};
 
 /// fmi2Discard for equations the model cannot evaluate at the importer's state.
 #[cold]
@@ -35,20 +37,15 @@ impl Machine for Instance {
     fn interface(&self) -> Interface {
         self.core.interface
     }
-    fn log(&self, status: Status, message: &str) {
-        Instance::log(self, status, message)
-    }
-    fn standard(&self) -> Standard {
-        self.standard
+    fn shell(&self) -> &Shell {
+        &self.shell
     }
 }
 
+/// The station's instance: its name, logging and C ABI (the core's [`Shell`]), and what an
+/// FMU state holds.
 pub struct Instance {
-    pub name: String,
-    categories: Categories,
-    sink: Option<LogSink>,
-    /// the C ABI the instance was created through
-    standard: Standard,
+    pub shell: Shell,
     pub core: Snapshot,
 }
 
@@ -64,9 +61,6 @@ fn inputs() -> &'static [Variable] {
     &super::variables::VARIABLES[a..b]
 }
 
-/// Relative tolerance on the communication point (s per s of time).
-const TIME_TOLERANCE: f64 = 1e-9;
-
 /// "an output", "a parameter": the causality with its article.
 fn article(causality: &str) -> String {
     let vowel = causality.starts_with(['a', 'e', 'i', 'o', 'u']);
@@ -74,19 +68,9 @@ fn article(causality: &str) -> String {
 }
 
 impl Instance {
-    /// Logging as `Categories::new` sets it from fmi2Instantiate's loggingOn.
-    pub fn new(name: String, logging_on: bool, sink: Option<LogSink>, interface: Interface) -> Self {
-        Instance { name, categories: Categories::new(logging_on), sink, standard: Standard::Fmi2, core: Snapshot::fresh(interface) }
-    }
-
-    /// The same instance, created through another version's C ABI.
-    pub fn for_standard(self, standard: Standard) -> Self {
-        Instance { standard, ..self }
-    }
-
-    /// A function's name in this instance's C ABI, for messages.
-    pub fn fname(&self, f: Function) -> &'static str {
-        f.c_name_in(self.standard)
+    /// Logging as `Categories::new` sets it from the instantiation's loggingOn.
+    pub fn new(name: String, logging_on: bool, sink: Option<LogSink>, interface: Interface, standard: Standard) -> Self {
+        Instance { shell: Shell::new(name, logging_on, sink, standard), core: Snapshot::fresh(interface) }
     }
 
     pub fn interface(&self) -> Interface {
@@ -97,81 +81,7 @@ impl Instance {
         self.core.state
     }
 
-    /// Send a message if its category is enabled (see `set_debug_logging`).
-    pub fn log(&self, status: Status, message: &str) {
-        if let (Some(category), Some(sink)) = (self.categories.enabled(status), &self.sink) {
-            sink(status, category, message);
-        }
-    }
-
-    /// Run one FMI call under the state machine (`fmu_common::status::run`).
-    pub fn run<T>(&mut self, f: Function, body: impl FnOnce(&mut Self) -> Result<T, Failure>) -> Result<T, Status> {
-        fmu_common::status::run(self, f, body)
-    }
-
-    /// Mark the instance fatal (after a caught panic).
-    pub fn poison(&mut self, what: &str) {
-        self.core.state = State::Fatal;
-        self.log(Status::Fatal, what);
-    }
-
-    // ---- logging ---------------------------------------------------------------------
-
-    /// fmi2SetDebugLogging (`Categories::set`).
-    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), Failure> {
-        self.categories.set(on, categories)
-    }
-
-    // ---- life cycle ------------------------------------------------------------------
-
-    /// A tolerance outside `REL_TOL_RANGE` is clamped into it with a warning: importers pass
-    /// their own default tolerance, and refusing it would make the FMU unusable there.
-    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<Status, Failure> {
-        if !start.is_finite() {
-            return Err(error(format!("startTime = {} is refused: it must be a finite number", G(start))));
-        }
-        let mut status = Status::Ok;
-        let mut tolerance = tolerance;
-        if let Some(t) = tolerance {
-            if !(t.is_finite() && t > 0.0) {
-                return Err(error(format!("tolerance = {} is refused: it must be a finite number > 0", G(t))));
-            }
-            let (lo, hi) = REL_TOL_RANGE;
-            let clamped = t.clamp(lo, hi);
-            if clamped != t {
-                self.log(
-                    Status::Warning,
-                    &format!(
-                        "{}: tolerance = {} lies outside the range the solver accepts, [{}, {}]; {} is used",
-                        self.fname(Function::SetupExperiment),
-                        G(t),
-                        G(lo),
-                        G(hi),
-                        G(clamped)
-                    ),
-                );
-                status = Status::Warning;
-                tolerance = Some(clamped);
-            }
-        }
-        if let Some(s) = stop {
-            if !(s.is_finite() && s >= start) {
-                return Err(error(format!("stopTime = {} is refused: it must be finite and >= startTime = {}", G(s), G(start))));
-            }
-        }
-        self.core.tolerance = tolerance;
-        self.core.start_time = start;
-        self.core.stop_time = stop;
-        self.core.last_successful_time = start;
-        Ok(status)
-    }
-
-    pub fn enter_initialization_mode(&mut self) -> Result<(), Failure> {
-        self.core.state = State::InitializationMode;
-        self.core.station = None;
-        self.core.continuous = None;
-        Ok(())
-    }
+    // ---- the station -----------------------------------------------------------------
 
     /// Build the station from the current parameters and inputs (validates, docs/model.md §13).
     fn build(&self) -> Result<Station, Failure> {
@@ -199,47 +109,6 @@ impl Instance {
             core.inputs_changed = false;
         }
         Ok(st)
-    }
-
-    /// Build and check the station (every refused parameter and input at once); then
-    /// fmi2Warning with the plausibility warnings, if any (`Config::warnings`).
-    pub fn exit_initialization_mode(&mut self) -> Result<Status, Failure> {
-        let station = self.build()?;
-        let s = station.config.statics;
-        let warnings = station.config.warnings();
-        if self.core.interface == Interface::ModelExchange {
-            let view = Continuous { config: &station.config, inputs: &self.core.inputs, random: station.random.as_deref(), start_time: station.start_time };
-            self.core.continuous = Some(view.start(&station).map_err(|e| breakdown(e, station.start_time))?);
-        }
-        self.core.station = Some(station);
-        self.core.inputs_changed = false;
-        self.core.state = if self.core.interface == Interface::ModelExchange { State::EventMode } else { State::StepComplete };
-        self.core.last_successful_time = self.core.start_time;
-        self.log(
-            Status::Ok,
-            &format!(
-                "initialised at t = {} s: static arm angle {:.4}°, gas pressure {:.2} bar, wheel load {:.1} N",
-                G(self.core.start_time),
-                s.arm_angle.to_degrees(),
-                s.gas_pressure / 1e5,
-                s.wheel_load
-            ),
-        );
-        for w in &warnings {
-            self.log(Status::Warning, &format!("{}: {w}", self.fname(Function::ExitInitializationMode)));
-        }
-        Ok(if warnings.is_empty() { Status::Ok } else { Status::Warning })
-    }
-
-    pub fn terminate(&mut self) -> Result<(), Failure> {
-        self.core.state = State::Terminated;
-        Ok(())
-    }
-
-    pub fn reset(&mut self) -> Result<(), Failure> {
-        self.core = Snapshot::fresh(self.core.interface);
-        self.log(Status::Ok, "reset to the instantiated state with default values");
-        Ok(())
     }
 
     #[cold]
@@ -326,25 +195,6 @@ impl Instance {
         Ok((x, dx))
     }
 
-    pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
-        // fast path: parameters, inputs and the outputs that are integrator states
-        for (k, &vr) in vrs.iter().enumerate() {
-            let v = self.variable(vr, BaseType::Real, Function::GetReal)?;
-            values[k] = match (v.kind, v.state) {
-                (Kind::RealOutput(_), Some(i)) if self.core.continuous.is_none() => match self.station()?.output_component(i) {
-                    // the dense output of a state near the largest double can overflow
-                    // between two finite steps: the general path refuses it
-                    x if !x.is_finite() => return self.get_real_computed(vrs, values),
-                    x => x,
-                },
-                (Kind::RealParameter { get, .. }, _) => get(&self.core.params),
-                (Kind::RealInput { get, .. }, _) => get(&self.core.inputs),
-                _ => return self.get_real_computed(vrs, values),
-            };
-        }
-        Ok(())
-    }
-
     /// fmi2GetReal when outputs computed from the state are asked for.
     #[inline(never)]
     fn get_real_computed(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
@@ -393,37 +243,6 @@ impl Instance {
         Ok(())
     }
 
-    pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Failure> {
-        for (k, &vr) in vrs.iter().enumerate() {
-            let v = self.variable(vr, BaseType::Integer, Function::GetInteger)?;
-            values[k] = match v.kind {
-                Kind::IntegerParameter { get, .. } | Kind::EnumParameter { get, .. } => get(&self.core.params),
-                _ => unreachable!("type checked"),
-            };
-        }
-        Ok(())
-    }
-
-    /// Booleans in the ABI's type (fmi2Boolean 0/1, fmi3Boolean), written in place (no
-    /// allocation).
-    pub fn get_boolean<B: From<bool>>(&mut self, vrs: &[u32], values: &mut [B]) -> Result<(), Failure> {
-        let mut outputs: Option<Outputs> = None;
-        for (k, &vr) in vrs.iter().enumerate() {
-            let v = self.variable(vr, BaseType::Boolean, Function::GetBoolean)?;
-            values[k] = match v.kind {
-                Kind::BooleanOutput(get) => {
-                    if outputs.is_none() {
-                        outputs = Some(self.outputs(Needs::FORCES)?);
-                    }
-                    B::from(get(outputs.as_ref().expect("set above")))
-                }
-                Kind::BooleanParameter { get, .. } => B::from(get(&self.core.params)),
-                _ => unreachable!("type checked"),
-            };
-        }
-        Ok(())
-    }
-
     fn check_fixed(&self, v: &Variable) -> Result<(), Failure> {
         if matches!(self.core.state, State::Instantiated | State::InitializationMode) {
             Ok(())
@@ -463,7 +282,284 @@ impl Instance {
         Ok(())
     }
 
-    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Failure> {
+    // ---- stepping --------------------------------------------------------------------
+
+    /// The rules of fmi2DoStep's arguments and inputs, the one source for both paths: the
+    /// end of the step, or why it is refused (the state is then unchanged).
+    #[inline(always)]
+    fn step_end(&self, tc: f64, h: f64) -> Result<f64, Failure> {
+        let t = self.now();
+        let t_end = fmu_common::instance::step_end(t, self.core.stop_time, tc, h, &self.shell)?;
+        if !self.core.inputs.all_finite() {
+            for v in inputs() {
+                if let Kind::RealInput { get, .. } = v.kind {
+                    let x = get(&self.core.inputs);
+                    if !x.is_finite() {
+                        return Err(error_with(|| format!("input {} = {} is not a finite number; the step is refused and the state is unchanged at t = {} s", v.name, G(x), G(t))));
+                    }
+                }
+            }
+        }
+        for (name, d) in [("road.zIn", self.core.inputs.road.derivative), ("hull.aIn", self.core.inputs.hull.derivative)] {
+            if let Some(d) = d.filter(|d| !d.is_finite()) {
+                return Err(error_with(|| format!("the derivative of {name} = {} is not a finite number; the step is refused and the state is unchanged at t = {} s", G(d), G(t))));
+            }
+        }
+        Ok(t_end)
+    }
+
+    /// fmi2GetReal of co-simulation outputs, inputs and parameters, in a state that allows
+    /// it, with the station up to date: the outputs computed once for all the references
+    /// (from the evaluation the last step left, when there is one). None otherwise, and for
+    /// a value that is not finite: the general path, which reports what is wrong.
+    #[inline]
+    pub fn get_real_fast(&self, vrs: &[u32], values: &mut [f64]) -> Option<Status> {
+        if !Function::GetReal.allows_in(self.core.state, self.shell.standard()) || self.core.inputs_changed || self.core.continuous.is_some() {
+            return None;
+        }
+        let st = self.core.station.as_ref()?;
+        let mut needs = None;
+        for &vr in vrs {
+            let v = by_vr(vr)?;
+            match (v.kind, v.state) {
+                (Kind::RealOutput(_), Some(_)) | (Kind::RealParameter { .. } | Kind::RealInput { .. }, _) => {}
+                (Kind::RealOutput(_), None) => needs = Some(needs.unwrap_or(Needs::NONE).union(v.needs)),
+                _ => return None,
+            }
+        }
+        let outputs = needs.map(|n| st.outputs_for(n));
+        for (k, &vr) in vrs.iter().enumerate() {
+            let v = by_vr(vr)?;
+            values[k] = match (v.kind, v.state, &outputs) {
+                (Kind::RealOutput(_), Some(i), _) => st.output_component(i),
+                (Kind::RealOutput(get), None, Some(o)) => get(o),
+                (Kind::RealParameter { get, .. }, ..) => get(&self.core.params),
+                (Kind::RealInput { get, .. }, ..) => get(&self.core.inputs),
+                _ => return None,
+            };
+            if !values[k].is_finite() {
+                return None;
+            }
+        }
+        Some(Status::Ok)
+    }
+
+    // ---- model exchange -------------------------------------------------------------
+
+    fn continuous_mut(&mut self) -> Result<&mut ContinuousState, Failure> {
+        let exit = self.fname(Function::ExitInitializationMode);
+        self.core.continuous.as_mut().ok_or_else(|| error(format!("the instance is not initialised ({exit})")))
+    }
+
+    /// The event indicators of the co-simulation station's current state, on the branches
+    /// that state is on (FMI 3.0 declares the indicators as variables).
+    pub fn station_indicators(&mut self, z: &mut [f64; NZ]) -> Result<(), Failure> {
+        let inputs = self.core.inputs;
+        let st = self.station()?;
+        let view = Continuous { config: &st.config, inputs: &inputs, random: st.random.as_deref(), start_time: st.start_time };
+        let (x, t) = (Continuous::states_of(st), st.time());
+        let b = view.branches_at(t, &x).map_err(|e| breakdown(e, t))?;
+        view.indicators(t, &x, &b, z).map_err(|e| breakdown(e, t))
+    }
+}
+
+/// Test-only (feature `panic-injection`): the C function that panics on its next calls.
+#[cfg(feature = "panic-injection")]
+static PANIC_AT: std::sync::Mutex<Option<String>> = std::sync::Mutex::new(None);
+
+/// Make the named C function (`"fmi2DoStep"`, …) panic on entry from now on, or none.
+#[cfg(feature = "panic-injection")]
+pub fn inject_panic(at: Option<&str>) {
+    *PANIC_AT.lock().unwrap_or_else(|e| e.into_inner()) = at.map(str::to_owned);
+}
+
+/// The station behind the core's C ABIs (`fmu_common::fmi2`, exported by `export_fmi2!`).
+impl Component for Instance {
+    const NAME: &'static str = "TrackedStation";
+    const INSTANCE_MAGIC: u64 = 0x5472_6b53_7461_7469; // "TrkStati"
+    const STATE_MAGIC: u64 = 0x5472_6b53_7461_7465; // "TrkState"
+    type Saved = Snapshot;
+
+    fn interfaces() -> &'static [Interface] {
+        &[Interface::ModelExchange, Interface::CoSimulation]
+    }
+
+    fn guid() -> &'static str {
+        super::fmi2::model_description::guid()
+    }
+
+    /// Both model descriptions of the one binary: FMI enumerations, and Integers for
+    /// engines that ignore enumerations.
+    fn accepts(token: &str) -> bool {
+        use super::fmi2::model_description::{guid, guid_of_flavour, Flavour};
+        token == guid() || token == guid_of_flavour(Flavour::IntegerEnums)
+    }
+
+    fn create(name: String, logging_on: bool, sink: Option<LogSink>, interface: Interface, standard: Standard) -> Self {
+        Instance::new(name, logging_on, sink, interface, standard)
+    }
+
+    fn shell_mut(&mut self) -> &mut Shell {
+        &mut self.shell
+    }
+
+    fn last_successful_time(&self) -> f64 {
+        self.core.last_successful_time
+    }
+
+    #[cfg(feature = "panic-injection")]
+    const ENTRY_HOOK: bool = true;
+    #[cfg(feature = "panic-injection")]
+    fn entered(function: &str) {
+        if PANIC_AT.lock().unwrap_or_else(|e| e.into_inner()).as_deref() == Some(function) {
+            panic!("injected panic in {function}");
+        }
+    }
+
+    // ---- life cycle ------------------------------------------------------------------
+
+    /// A tolerance outside `REL_TOL_RANGE` is clamped into it with a warning: importers pass
+    /// their own default tolerance, and refusing it would make the FMU unusable there.
+    fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<Status, Failure> {
+        experiment_rules(tolerance, start, stop)?;
+        let mut status = Status::Ok;
+        let mut tolerance = tolerance;
+        if let Some(t) = tolerance {
+            let (lo, hi) = REL_TOL_RANGE;
+            let clamped = t.clamp(lo, hi);
+            if clamped != t {
+                self.log(
+                    Status::Warning,
+                    &format!(
+                        "{}: tolerance = {} lies outside the range the solver accepts, [{}, {}]; {} is used",
+                        self.fname(Function::SetupExperiment),
+                        G(t),
+                        G(lo),
+                        G(hi),
+                        G(clamped)
+                    ),
+                );
+                status = Status::Warning;
+                tolerance = Some(clamped);
+            }
+        }
+        self.core.tolerance = tolerance;
+        self.core.start_time = start;
+        self.core.stop_time = stop;
+        self.core.last_successful_time = start;
+        Ok(status)
+    }
+
+    fn enter_initialization_mode(&mut self) -> Result<(), Failure> {
+        self.core.state = State::InitializationMode;
+        self.core.station = None;
+        self.core.continuous = None;
+        Ok(())
+    }
+
+    /// Build and check the station (every refused parameter and input at once); then
+    /// fmi2Warning with the plausibility warnings, if any (`Config::warnings`).
+    fn exit_initialization_mode(&mut self) -> Result<Status, Failure> {
+        let station = self.build()?;
+        let s = station.config.statics;
+        let warnings = station.config.warnings();
+        if self.core.interface == Interface::ModelExchange {
+            let view = Continuous { config: &station.config, inputs: &self.core.inputs, random: station.random.as_deref(), start_time: station.start_time };
+            self.core.continuous = Some(view.start(&station).map_err(|e| breakdown(e, station.start_time))?);
+        }
+        self.core.station = Some(station);
+        self.core.inputs_changed = false;
+        self.core.state = if self.core.interface == Interface::ModelExchange { State::EventMode } else { State::StepComplete };
+        self.core.last_successful_time = self.core.start_time;
+        self.log(
+            Status::Ok,
+            &format!(
+                "initialised at t = {} s: static arm angle {:.4}°, gas pressure {:.2} bar, wheel load {:.1} N",
+                G(self.core.start_time),
+                s.arm_angle.to_degrees(),
+                s.gas_pressure / 1e5,
+                s.wheel_load
+            ),
+        );
+        for w in &warnings {
+            self.log(Status::Warning, &format!("{}: {w}", self.fname(Function::ExitInitializationMode)));
+        }
+        Ok(if warnings.is_empty() { Status::Ok } else { Status::Warning })
+    }
+
+    fn reset(&mut self) -> Result<(), Failure> {
+        self.core = Snapshot::fresh(self.core.interface);
+        self.log(Status::Ok, "reset to the instantiated state with default values");
+        Ok(())
+    }
+
+    // ---- values ----------------------------------------------------------------------
+
+    #[inline]
+    fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
+        // fast path: parameters, inputs and the outputs that are integrator states
+        for (k, &vr) in vrs.iter().enumerate() {
+            let v = self.variable(vr, BaseType::Real, Function::GetReal)?;
+            values[k] = match (v.kind, v.state) {
+                (Kind::RealOutput(_), Some(i)) if self.core.continuous.is_none() => match self.station()?.output_component(i) {
+                    // the dense output of a state near the largest double can overflow
+                    // between two finite steps: the general path refuses it
+                    x if !x.is_finite() => return self.get_real_computed(vrs, values),
+                    x => x,
+                },
+                (Kind::RealParameter { get, .. }, _) => get(&self.core.params),
+                (Kind::RealInput { get, .. }, _) => get(&self.core.inputs),
+                _ => return self.get_real_computed(vrs, values),
+            };
+        }
+        Ok(())
+    }
+
+    #[inline]
+    fn get_real_fast(&mut self, vrs: &[u32], values: &mut [f64]) -> Option<Status> {
+        Instance::get_real_fast(self, vrs, values)
+    }
+
+    fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Failure> {
+        for (k, &vr) in vrs.iter().enumerate() {
+            let v = self.variable(vr, BaseType::Integer, Function::GetInteger)?;
+            values[k] = match v.kind {
+                Kind::IntegerParameter { get, .. } | Kind::EnumParameter { get, .. } => get(&self.core.params),
+                _ => unreachable!("type checked"),
+            };
+        }
+        Ok(())
+    }
+
+    /// Booleans in the ABI's type (fmi2Boolean 0/1, fmi3Boolean), written in place (no
+    /// allocation).
+    fn get_boolean<B: From<bool>>(&mut self, vrs: &[u32], values: &mut [B]) -> Result<(), Failure> {
+        let mut outputs: Option<Outputs> = None;
+        for (k, &vr) in vrs.iter().enumerate() {
+            let v = self.variable(vr, BaseType::Boolean, Function::GetBoolean)?;
+            values[k] = match v.kind {
+                Kind::BooleanOutput(get) => {
+                    if outputs.is_none() {
+                        outputs = Some(self.outputs(Needs::FORCES)?);
+                    }
+                    B::from(get(outputs.as_ref().expect("set above")))
+                }
+                Kind::BooleanParameter { get, .. } => B::from(get(&self.core.params)),
+                _ => unreachable!("type checked"),
+            };
+        }
+        Ok(())
+    }
+
+    fn no_strings(&self, vrs: &[u32]) -> Result<(), Failure> {
+        match vrs.first() {
+            None => Ok(()),
+            Some(v) => Err(error(format!("value reference {v} is not a String: this FMU has no String variables"))),
+        }
+    }
+
+    #[inline]
+    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Failure> {
         self.check_settable(vrs, BaseType::Real, Function::SetReal)?;
         for (&vr, &x) in vrs.iter().zip(values) {
             let v = self.variable(vr, BaseType::Real, Function::SetReal)?;
@@ -499,7 +595,7 @@ impl Instance {
         Ok(())
     }
 
-    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Failure> {
+    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Failure> {
         self.check_settable(vrs, BaseType::Integer, Function::SetInteger)?;
         for (&vr, &x) in vrs.iter().zip(values) {
             let v = self.variable(vr, BaseType::Integer, Function::SetInteger)?;
@@ -517,7 +613,7 @@ impl Instance {
 
     /// The ABIs pass fmi2Boolean and fmi3Boolean as truth values: 0 is false, anything else
     /// true (FMI 2.0 §2.1.2).
-    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), Failure> {
+    fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), Failure> {
         self.check_settable(vrs, BaseType::Boolean, Function::SetBoolean)?;
         for (&vr, &x) in vrs.iter().zip(values) {
             if let Kind::BooleanParameter { set, .. } = self.variable(vr, BaseType::Boolean, Function::SetBoolean)?.kind {
@@ -528,7 +624,7 @@ impl Instance {
         Ok(())
     }
 
-    pub fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Result<Status, Failure> {
+    fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Result<Status, Failure> {
         let mut status = Status::Ok;
         // all checked before any is written
         for (&vr, &order) in vrs.iter().zip(orders) {
@@ -567,56 +663,8 @@ impl Instance {
 
     // ---- stepping --------------------------------------------------------------------
 
-    /// The rules of fmi2DoStep's arguments and inputs, the one source for both paths: the
-    /// end of the step, or why it is refused (the state is then unchanged).
-    #[inline(always)]
-    fn step_end(&self, tc: f64, h: f64) -> Result<f64, Failure> {
-        if !(h.is_finite() && h > 0.0) {
-            return Err(error_with(|| format!("communicationStepSize = {} is refused: it must be a finite number > 0", G(h))));
-        }
-        if !tc.is_finite() {
-            return Err(error_with(|| format!("currentCommunicationPoint = {} is refused: it must be finite", G(tc))));
-        }
-        let t = self.now();
-        if (tc - t).abs() > TIME_TOLERANCE * t.abs().max(1.0) {
-            return Err(error_with(|| format!("currentCommunicationPoint = {} s does not match the FMU's time {} s", G(tc), G(t))));
-        }
-        let mut t_end = tc + h;
-        if let Some(stop) = self.core.stop_time {
-            if t_end > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
-                return Err(error_with(|| format!("the step to {} s goes past the stopTime {} s set in {}", G(t_end), G(stop), self.fname(Function::SetupExperiment))));
-            }
-            t_end = t_end.min(stop);
-        }
-        if t_end <= t {
-            return Err(error_with(|| {
-                format!(
-                    "communicationStepSize = {} s does not advance time: at t = {} s the spacing of doubles is {} s, so t + h = t; the step is refused and the state is unchanged",
-                    G(h),
-                    G(t),
-                    G(crate::physics::params::ulp(t))
-                )
-            }));
-        }
-        if !self.core.inputs.all_finite() {
-            for v in inputs() {
-                if let Kind::RealInput { get, .. } = v.kind {
-                    let x = get(&self.core.inputs);
-                    if !x.is_finite() {
-                        return Err(error_with(|| format!("input {} = {} is not a finite number; the step is refused and the state is unchanged at t = {} s", v.name, G(x), G(t))));
-                    }
-                }
-            }
-        }
-        for (name, d) in [("road.zIn", self.core.inputs.road.derivative), ("hull.aIn", self.core.inputs.hull.derivative)] {
-            if let Some(d) = d.filter(|d| !d.is_finite()) {
-                return Err(error_with(|| format!("the derivative of {name} = {} is not a finite number; the step is refused and the state is unchanged at t = {} s", G(d), G(t))));
-            }
-        }
-        Ok(t_end)
-    }
-
-    pub fn do_step(&mut self, tc: f64, h: f64) -> Result<(), Failure> {
+    #[inline]
+    fn do_step(&mut self, tc: f64, h: f64) -> Result<(), Failure> {
         let t_end = self.step_end(tc, h)?;
         let station = self.station()?;
         match station.advance(t_end) {
@@ -636,7 +684,7 @@ impl Instance {
     /// inside the integrator's last step (dense mode). None sends the call down the general
     /// path, which reports what failed or does the work.
     #[inline]
-    pub fn do_step_fast(&mut self, tc: f64, h: f64) -> Option<Status> {
+    fn do_step_fast(&mut self, tc: f64, h: f64) -> Option<Status> {
         if self.core.state != State::StepComplete || self.core.inputs_changed {
             return None;
         }
@@ -648,86 +696,12 @@ impl Instance {
         Some(Status::Ok)
     }
 
-    /// fmi2GetReal of co-simulation outputs, inputs and parameters, in a state that allows
-    /// it, with the station up to date: the outputs computed once for all the references
-    /// (from the evaluation the last step left, when there is one). None otherwise, and for
-    /// a value that is not finite: the general path, which reports what is wrong.
-    #[inline]
-    pub fn get_real_fast(&self, vrs: &[u32], values: &mut [f64]) -> Option<Status> {
-        if !Function::GetReal.allows_in(self.core.state, self.standard) || self.core.inputs_changed || self.core.continuous.is_some() {
-            return None;
-        }
-        let st = self.core.station.as_ref()?;
-        let mut needs = None;
-        for &vr in vrs {
-            let v = by_vr(vr)?;
-            match (v.kind, v.state) {
-                (Kind::RealOutput(_), Some(_)) | (Kind::RealParameter { .. } | Kind::RealInput { .. }, _) => {}
-                (Kind::RealOutput(_), None) => needs = Some(needs.unwrap_or(Needs::NONE).union(v.needs)),
-                _ => return None,
-            }
-        }
-        let outputs = needs.map(|n| st.outputs_for(n));
-        for (k, &vr) in vrs.iter().enumerate() {
-            let v = by_vr(vr)?;
-            values[k] = match (v.kind, v.state, &outputs) {
-                (Kind::RealOutput(_), Some(i), _) => st.output_component(i),
-                (Kind::RealOutput(get), None, Some(o)) => get(o),
-                (Kind::RealParameter { get, .. }, ..) => get(&self.core.params),
-                (Kind::RealInput { get, .. }, ..) => get(&self.core.inputs),
-                _ => return None,
-            };
-            if !values[k].is_finite() {
-                return None;
-            }
-        }
-        Some(Status::Ok)
-    }
-
-    // FMI 2.0 §2.1.3 (co-simulation status inquiries): a kind the slave cannot provide is
-    // answered with fmi2Discard, and the instance stays usable.
-
-    pub fn get_real_status(&self, kind: StatusKind) -> Result<f64, Failure> {
-        step_status::real(kind, self.core.last_successful_time)
-    }
-
-    pub fn get_boolean_status(&self, kind: StatusKind) -> Result<bool, Failure> {
-        step_status::boolean(kind)
-    }
-
-    pub fn get_status(&self, kind: StatusKind) -> Result<Status, Failure> {
-        step_status::status(kind, self.core.state)
-    }
-
-    pub fn get_integer_status(&self, kind: StatusKind) -> Result<i32, Failure> {
-        step_status::none(kind)
-    }
-
-    pub fn get_string_status(&self, kind: StatusKind) -> Result<(), Failure> {
-        step_status::none(kind)
-    }
-
-    // ---- model exchange -------------------------------------------------------------
-
-    fn continuous_mut(&mut self) -> Result<&mut ContinuousState, Failure> {
-        let exit = self.fname(Function::ExitInitializationMode);
-        self.core.continuous.as_mut().ok_or_else(|| error(format!("the instance is not initialised ({exit})")))
-    }
-
-    pub fn enter_event_mode(&mut self) -> Result<(), Failure> {
-        self.core.state = State::EventMode;
-        Ok(())
-    }
-
-    pub fn enter_continuous_time_mode(&mut self) -> Result<(), Failure> {
-        self.core.state = State::ContinuousTimeMode;
-        Ok(())
-    }
+    // ---- model exchange --------------------------------------------------------------
 
     /// fmi2NewDiscreteStates: move every switch whose indicator crossed to its other branch
     /// (one pass settles them: `Continuous::update`), and report the next road feature.
     /// fmi2Warning with terminateSimulation when the unit has bottomed, else fmi2OK.
-    pub fn new_discrete_states(&mut self) -> Result<(EventInfo, Status), Failure> {
+    fn new_discrete_states(&mut self) -> Result<(EventInfo, Status), Failure> {
         self.check_me_inputs()?;
         let (view, c) = self.model_exchange().ok_or_else(|| error(format!("the instance is not initialised ({})", self.fname(Function::ExitInitializationMode))))?;
         let (t, x) = (c.t, c.x);
@@ -769,7 +743,7 @@ impl Instance {
         ))
     }
 
-    pub fn set_time(&mut self, t: f64) -> Result<(), Failure> {
+    fn set_time(&mut self, t: f64) -> Result<(), Failure> {
         if !t.is_finite() {
             return Err(error_with(|| format!("time = {} is refused: it must be a finite number", G(t))));
         }
@@ -777,16 +751,9 @@ impl Instance {
         Ok(())
     }
 
-    fn check_nx(n: usize, want: usize, what: &str) -> Result<(), Failure> {
-        if n != want {
-            return Err(error_with(|| format!("{what} = {n}, but the FMU has {want}")));
-        }
-        Ok(())
-    }
-
     /// A non-finite state is a solver in trouble: fmi2Discard, and the states stay as they were.
-    pub fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), Failure> {
-        Self::check_nx(x.len(), NX, "nx")?;
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), Failure> {
+        check_count(x.len(), NX, "nx")?;
         if let Some(k) = x.iter().position(|v| !v.is_finite()) {
             let (name, value) = (crate::physics::continuous::STATES[k].name, x[k]);
             return Err(Failure::new(Status::Discard, format!("{name} = {} is not a finite number; the continuous states are unchanged", G(value))));
@@ -795,9 +762,18 @@ impl Instance {
         Ok(())
     }
 
-    #[inline]
-    pub fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<(), Failure> {
-        Self::check_nx(dx.len(), NX, "nx")?;
+    fn get_continuous_states(&mut self, x: &mut [f64]) -> Result<(), Failure> {
+        check_count(x.len(), NX, "nx")?;
+        if let Some(c) = &self.core.continuous {
+            x.copy_from_slice(&c.x);
+        } else {
+            x.copy_from_slice(&Continuous::states_of(self.station()?));
+        }
+        Ok(())
+    }
+
+    fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<(), Failure> {
+        check_count(dx.len(), NX, "nx")?;
         self.check_me_inputs()?;
         let (view, c) = self.model_exchange().ok_or_else(|| error(format!("the instance is not initialised ({})", self.fname(Function::ExitInitializationMode))))?;
         let out: &mut [f64; NX] = dx.try_into().expect("length checked");
@@ -808,9 +784,8 @@ impl Instance {
         }
     }
 
-    #[inline]
-    pub fn get_event_indicators(&mut self, z: &mut [f64]) -> Result<(), Failure> {
-        Self::check_nx(z.len(), NZ, "ni")?;
+    fn get_event_indicators(&mut self, z: &mut [f64]) -> Result<(), Failure> {
+        check_count(z.len(), NZ, "ni")?;
         let out: &mut [f64; NZ] = z.try_into().expect("length checked");
         if self.core.continuous.is_some() {
             self.check_me_inputs()?;
@@ -830,42 +805,21 @@ impl Instance {
         view.indicators(c.t, &c.x, &c.branches, out).map_err(|e| breakdown(e, c.t))
     }
 
-    /// The event indicators of the co-simulation station's current state, on the branches
-    /// that state is on (FMI 3.0 declares the indicators as variables).
-    pub fn station_indicators(&mut self, z: &mut [f64; NZ]) -> Result<(), Failure> {
-        let inputs = self.core.inputs;
-        let st = self.station()?;
-        let view = Continuous { config: &st.config, inputs: &inputs, random: st.random.as_deref(), start_time: st.start_time };
-        let (x, t) = (Continuous::states_of(st), st.time());
-        let b = view.branches_at(t, &x).map_err(|e| breakdown(e, t))?;
-        view.indicators(t, &x, &b, z).map_err(|e| breakdown(e, t))
-    }
-
-    pub fn get_continuous_states(&mut self, x: &mut [f64]) -> Result<(), Failure> {
-        Self::check_nx(x.len(), NX, "nx")?;
-        if let Some(c) = &self.core.continuous {
-            x.copy_from_slice(&c.x);
-        } else {
-            x.copy_from_slice(&Continuous::states_of(self.station()?));
-        }
-        Ok(())
-    }
-
-    pub fn get_nominals(&self, x: &mut [f64]) -> Result<(), Failure> {
-        Self::check_nx(x.len(), NX, "nx")?;
+    fn get_nominals(&self, x: &mut [f64]) -> Result<(), Failure> {
+        check_count(x.len(), NX, "nx")?;
         x.copy_from_slice(&Continuous::nominals());
         Ok(())
     }
 
     // ---- FMU state -------------------------------------------------------------------
 
-    pub fn snapshot(&self) -> Snapshot {
+    fn snapshot(&self) -> Snapshot {
         self.core.clone()
     }
 
     /// Restore an FMU state after checking it (`Snapshot::check`); a refused one leaves the
     /// instance as it was.
-    pub fn restore(&mut self, s: &Snapshot) -> Result<(), Failure> {
+    fn restore(&mut self, s: &Snapshot) -> Result<(), Failure> {
         if s.interface != self.core.interface {
             return Err(error(format!("FMU state refused: it was saved by a {} instance, and this one is {}", s.interface.name(), self.core.interface.name())));
         }
@@ -875,174 +829,13 @@ impl Instance {
         Ok(())
     }
 
-    pub fn serialize(s: &Snapshot) -> Vec<u8> {
+    fn serialize(s: &Snapshot) -> Vec<u8> {
         serialize::encode(s)
     }
 
-    pub fn deserialize(bytes: &[u8]) -> Result<Snapshot, Failure> {
+    fn deserialize(bytes: &[u8]) -> Result<Snapshot, Failure> {
         let snapshot = serialize::decode(bytes).map_err(|e| error(format!("serialized FMU state refused: {e}")))?;
         snapshot.check().map_err(|e| error(format!("serialized FMU state refused: {e}")))?;
         Ok(snapshot)
-    }
-}
-
-/// Test-only (feature `panic-injection`): the C function that panics on its next calls.
-#[cfg(feature = "panic-injection")]
-static PANIC_AT: std::sync::Mutex<Option<String>> = std::sync::Mutex::new(None);
-
-/// Make the named C function (`"fmi2DoStep"`, …) panic on entry from now on, or none.
-#[cfg(feature = "panic-injection")]
-pub fn inject_panic(at: Option<&str>) {
-    *PANIC_AT.lock().unwrap_or_else(|e| e.into_inner()) = at.map(str::to_owned);
-}
-
-/// The station behind the core's C ABIs (`fmu_common::fmi2`, exported by `export_fmi2!`).
-impl fmu_common::component::Component for Instance {
-    const NAME: &'static str = "TrackedStation";
-    const INSTANCE_MAGIC: u64 = 0x5472_6b53_7461_7469; // "TrkStati"
-    const STATE_MAGIC: u64 = 0x5472_6b53_7461_7465; // "TrkState"
-    type Saved = Snapshot;
-
-    fn interfaces() -> &'static [Interface] {
-        &[Interface::ModelExchange, Interface::CoSimulation]
-    }
-    fn guid() -> &'static str {
-        super::fmi2::model_description::guid()
-    }
-    /// Both model descriptions of the one binary: FMI enumerations, and Integers for
-    /// engines that ignore enumerations.
-    fn accepts(token: &str) -> bool {
-        use super::fmi2::model_description::{guid, guid_of_flavour, Flavour};
-        token == guid() || token == guid_of_flavour(Flavour::IntegerEnums)
-    }
-    fn create(name: String, logging_on: bool, sink: Option<LogSink>, interface: Interface, standard: Standard) -> Self {
-        Instance::new(name, logging_on, sink, interface).for_standard(standard)
-    }
-    fn fname(&self, f: Function) -> &'static str {
-        Instance::fname(self, f)
-    }
-    fn poison(&mut self, what: &str) {
-        Instance::poison(self, what)
-    }
-    #[cfg(feature = "panic-injection")]
-    const ENTRY_HOOK: bool = true;
-    #[cfg(feature = "panic-injection")]
-    fn entered(function: &str) {
-        if PANIC_AT.lock().unwrap_or_else(|e| e.into_inner()).as_deref() == Some(function) {
-            panic!("injected panic in {function}");
-        }
-    }
-    fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), Failure> {
-        Instance::set_debug_logging(self, on, categories)
-    }
-    fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<Status, Failure> {
-        Instance::setup_experiment(self, tolerance, start, stop)
-    }
-    fn enter_initialization_mode(&mut self) -> Result<(), Failure> {
-        Instance::enter_initialization_mode(self)
-    }
-    fn exit_initialization_mode(&mut self) -> Result<Status, Failure> {
-        Instance::exit_initialization_mode(self)
-    }
-    fn terminate(&mut self) -> Result<(), Failure> {
-        Instance::terminate(self)
-    }
-    fn reset(&mut self) -> Result<(), Failure> {
-        Instance::reset(self)
-    }
-    #[inline]
-    fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
-        Instance::get_real(self, vrs, values)
-    }
-    #[inline]
-    fn get_real_fast(&mut self, vrs: &[u32], values: &mut [f64]) -> Option<Status> {
-        Instance::get_real_fast(self, vrs, values)
-    }
-    fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Failure> {
-        Instance::get_integer(self, vrs, values)
-    }
-    fn get_boolean<B: From<bool>>(&mut self, vrs: &[u32], values: &mut [B]) -> Result<(), Failure> {
-        Instance::get_boolean(self, vrs, values)
-    }
-    fn no_strings(&self, vrs: &[u32]) -> Result<(), Failure> {
-        match vrs.first() {
-            None => Ok(()),
-            Some(v) => Err(error(format!("value reference {v} is not a String: this FMU has no String variables"))),
-        }
-    }
-    #[inline]
-    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Failure> {
-        Instance::set_real(self, vrs, values)
-    }
-    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Failure> {
-        Instance::set_integer(self, vrs, values)
-    }
-    fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), Failure> {
-        Instance::set_boolean(self, vrs, values)
-    }
-    fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Result<Status, Failure> {
-        Instance::set_real_input_derivatives(self, vrs, orders, values)
-    }
-    #[inline]
-    fn do_step(&mut self, tc: f64, h: f64) -> Result<(), Failure> {
-        Instance::do_step(self, tc, h)
-    }
-    #[inline]
-    fn do_step_fast(&mut self, tc: f64, h: f64) -> Option<Status> {
-        Instance::do_step_fast(self, tc, h)
-    }
-    fn get_status(&self, kind: StatusKind) -> Result<Status, Failure> {
-        Instance::get_status(self, kind)
-    }
-    fn get_real_status(&self, kind: StatusKind) -> Result<f64, Failure> {
-        Instance::get_real_status(self, kind)
-    }
-    fn get_integer_status(&self, kind: StatusKind) -> Result<i32, Failure> {
-        Instance::get_integer_status(self, kind)
-    }
-    fn get_boolean_status(&self, kind: StatusKind) -> Result<bool, Failure> {
-        Instance::get_boolean_status(self, kind)
-    }
-    fn get_string_status(&self, kind: StatusKind) -> Result<(), Failure> {
-        Instance::get_string_status(self, kind)
-    }
-    fn enter_event_mode(&mut self) -> Result<(), Failure> {
-        Instance::enter_event_mode(self)
-    }
-    fn enter_continuous_time_mode(&mut self) -> Result<(), Failure> {
-        Instance::enter_continuous_time_mode(self)
-    }
-    fn new_discrete_states(&mut self) -> Result<(EventInfo, Status), Failure> {
-        Instance::new_discrete_states(self)
-    }
-    fn set_time(&mut self, t: f64) -> Result<(), Failure> {
-        Instance::set_time(self, t)
-    }
-    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), Failure> {
-        Instance::set_continuous_states(self, x)
-    }
-    fn get_continuous_states(&mut self, x: &mut [f64]) -> Result<(), Failure> {
-        Instance::get_continuous_states(self, x)
-    }
-    fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<(), Failure> {
-        Instance::get_derivatives(self, dx)
-    }
-    fn get_event_indicators(&mut self, z: &mut [f64]) -> Result<(), Failure> {
-        Instance::get_event_indicators(self, z)
-    }
-    fn get_nominals(&self, x: &mut [f64]) -> Result<(), Failure> {
-        Instance::get_nominals(self, x)
-    }
-    fn snapshot(&self) -> Snapshot {
-        Instance::snapshot(self)
-    }
-    fn restore(&mut self, s: &Snapshot) -> Result<(), Failure> {
-        Instance::restore(self, s)
-    }
-    fn serialize(s: &Snapshot) -> Vec<u8> {
-        Instance::serialize(s)
-    }
-    fn deserialize(bytes: &[u8]) -> Result<Snapshot, Failure> {
-        Instance::deserialize(bytes)
     }
 }

@@ -15,6 +15,7 @@ use super::{check_types, get_float64, refuse_extras, Type3};
 use crate::fmi::instance::{Failure, Instance, Status};
 use crate::fmi::state_machine::State;
 use crate::physics::continuous::{NX, NZ};
+use fmu_common::component::Component;
 pub use fmu_common::fmi3::{
     fmi3Binary, fmi3Boolean, fmi3Byte, fmi3Char, fmi3Clock, fmi3ClockUpdateCallback, fmi3DependencyKind, fmi3FMUState, fmi3Float32, fmi3Float64, fmi3Instance,
     fmi3InstanceEnvironment, fmi3Int16, fmi3Int32, fmi3Int64, fmi3Int8, fmi3IntermediateUpdateCallback, fmi3IntervalQualifier, fmi3LockPreemptionCallback, fmi3LogMessageCallback,
@@ -65,7 +66,7 @@ impl Component3 for Instance {
         }
         self.set_integer(vrs, &narrow)
     }
-    fn last_successful_time(&self) -> f64 {
+    fn time_reached(&self) -> f64 {
         if self.state() == State::StepFailed {
             self.core.last_successful_time
         } else {

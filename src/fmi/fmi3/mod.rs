@@ -11,6 +11,7 @@ use super::instance::{error_with, Failure, Instance};
 use super::state_machine::Interface;
 use super::variables::{by_vr, BaseType, Kind, Variable};
 use crate::physics::continuous::NZ;
+use fmu_common::component::Component;
 use model_description::Extra;
 
 /// The FMI 3.0 type of a variable of the table.
