@@ -44,7 +44,7 @@ from trackedstation import engines as E
 from trackedstation import ssp as S
 from trackedstation import vehicle as V
 
-STEPS = [1e-3, 2e-3, 5e-3, 1e-2, 2e-2]
+STEPS = [1e-3, 2e-3, 5e-3, 8e-3, 1e-2, 2e-2]
 ROAD = "bump"
 TARGET = (0.005, 100.0)  # ≤ 0.5 % in bounce and pitch at ≥ 100× real time, one core
 
