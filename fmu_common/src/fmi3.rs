@@ -453,6 +453,19 @@ fn get_float64_of<M: Model>(inst: &mut Instance<M>, vrs: &[u32], values: &mut [f
     Ok(())
 }
 
+/// The value references of a typed getter or setter, checked: as many values as references
+/// (every variable is a scalar), a readable array, each a variable of the accessor's type.
+///
+/// # Safety
+/// `vr` NULL or `nvr` elements.
+unsafe fn typed<'a, C: Component3>(vr: *const fmi3ValueReference, nvr: size_t, nValues: size_t, access: Access3, call: &str) -> Result<&'a [u32], Failure> {
+    check_scalars(nvr, nValues)?;
+    // SAFETY: forwarded contract.
+    let vrs = unsafe { slice(vr, nvr, "valueReferences[]") }?;
+    C::check_types(vrs, Some(access), call)?;
+    Ok(vrs)
+}
+
 /// # Safety
 /// `c` must be NULL or a live instance; `vr` NULL or `nvr` elements; `values` NULL or
 /// `nValues` writable elements.
@@ -466,12 +479,7 @@ pub unsafe fn get_float64<C: Component3>(c: fmi3Instance, vr: *const fmi3ValueRe
                 (true, Ok(vrs), Ok(values)) => inst.get_real_fast(vrs, values),
                 _ => None,
             },
-            |inst| {
-                check_scalars(nvr, nValues)?;
-                let vrs = slice(vr, nvr, "valueReferences[]")?;
-                C::check_types(vrs, Some(Access3::Float64), "fmi3GetFloat64")?;
-                ok(inst.get_float64(vrs, slice_mut(values, nvr, "values[]")?))
-            },
+            |inst| ok(inst.get_float64(typed::<C>(vr, nvr, nValues, Access3::Float64, "fmi3GetFloat64")?, slice_mut(values, nvr, "values[]")?)),
         )
     }
 }
@@ -480,14 +488,7 @@ pub unsafe fn get_float64<C: Component3>(c: fmi3Instance, vr: *const fmi3ValueRe
 /// As for [`get_float64`].
 pub unsafe fn get_int32<C: Component3>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *mut fmi3Int32, nValues: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe {
-        call::<C>(c, Function::GetInteger, |inst| {
-            check_scalars(nvr, nValues)?;
-            let vrs = slice(vr, nvr, "valueReferences[]")?;
-            C::check_types(vrs, Some(Access3::Int32), "fmi3GetInt32")?;
-            ok(inst.get_integer(vrs, slice_mut(values, nvr, "values[]")?))
-        })
-    }
+    unsafe { call::<C>(c, Function::GetInteger, |inst| ok(inst.get_integer(typed::<C>(vr, nvr, nValues, Access3::Int32, "fmi3GetInt32")?, slice_mut(values, nvr, "values[]")?))) }
 }
 
 /// # Safety
@@ -495,12 +496,7 @@ pub unsafe fn get_int32<C: Component3>(c: fmi3Instance, vr: *const fmi3ValueRefe
 pub unsafe fn get_boolean<C: Component3>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *mut fmi3Boolean, nValues: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<C>(c, Function::GetBoolean, |inst| {
-            check_scalars(nvr, nValues)?;
-            let vrs = slice(vr, nvr, "valueReferences[]")?;
-            C::check_types(vrs, Some(Access3::Boolean), "fmi3GetBoolean")?;
-            ok(inst.get_boolean(vrs, slice_mut(values, nvr, "values[]")?))
-        })
+        call::<C>(c, Function::GetBoolean, |inst| ok(inst.get_boolean(typed::<C>(vr, nvr, nValues, Access3::Boolean, "fmi3GetBoolean")?, slice_mut(values, nvr, "values[]")?)))
     }
 }
 
@@ -510,14 +506,7 @@ pub unsafe fn get_boolean<C: Component3>(c: fmi3Instance, vr: *const fmi3ValueRe
 /// As for [`get_float64`].
 pub unsafe fn get_int64<C: Component3>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *mut fmi3Int64, nValues: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe {
-        call::<C>(c, Function::GetInt64, |inst| {
-            check_scalars(nvr, nValues)?;
-            let vrs = slice(vr, nvr, "valueReferences[]")?;
-            C::check_types(vrs, Some(Access3::Int64), "fmi3GetInt64")?;
-            ok(inst.get_int64(vrs, slice_mut(values, nvr, "values[]")?))
-        })
-    }
+    unsafe { call::<C>(c, Function::GetInt64, |inst| ok(inst.get_int64(typed::<C>(vr, nvr, nValues, Access3::Int64, "fmi3GetInt64")?, slice_mut(values, nvr, "values[]")?))) }
 }
 
 /// # Safety
@@ -527,9 +516,7 @@ pub unsafe fn set_float64<C: Component3>(c: fmi3Instance, vr: *const fmi3ValueRe
     // SAFETY: forwarded contract.
     unsafe {
         call::<C>(c, Function::SetReal, |inst| {
-            check_scalars(nvr, nValues)?;
-            let vrs = slice(vr, nvr, "valueReferences[]")?;
-            C::check_types(vrs, Some(Access3::Float64), "fmi3SetFloat64")?;
+            let vrs = typed::<C>(vr, nvr, nValues, Access3::Float64, "fmi3SetFloat64")?;
             C::refuse_extras(vrs)?;
             ok(inst.set_real(vrs, slice(values, nvr, "values[]")?))
         })
@@ -540,14 +527,7 @@ pub unsafe fn set_float64<C: Component3>(c: fmi3Instance, vr: *const fmi3ValueRe
 /// As for [`set_float64`].
 pub unsafe fn set_int32<C: Component3>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *const fmi3Int32, nValues: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe {
-        call::<C>(c, Function::SetInteger, |inst| {
-            check_scalars(nvr, nValues)?;
-            let vrs = slice(vr, nvr, "valueReferences[]")?;
-            C::check_types(vrs, Some(Access3::Int32), "fmi3SetInt32")?;
-            ok(inst.set_integer(vrs, slice(values, nvr, "values[]")?))
-        })
-    }
+    unsafe { call::<C>(c, Function::SetInteger, |inst| ok(inst.set_integer(typed::<C>(vr, nvr, nValues, Access3::Int32, "fmi3SetInt32")?, slice(values, nvr, "values[]")?))) }
 }
 
 /// Any non-zero byte is true.
@@ -558,9 +538,7 @@ pub unsafe fn set_boolean<C: Component3>(c: fmi3Instance, vr: *const fmi3ValueRe
     // SAFETY: forwarded contract.
     unsafe {
         call::<C>(c, Function::SetBoolean, |inst| {
-            check_scalars(nvr, nValues)?;
-            let vrs = slice(vr, nvr, "valueReferences[]")?;
-            C::check_types(vrs, Some(Access3::Boolean), "fmi3SetBoolean")?;
+            let vrs = typed::<C>(vr, nvr, nValues, Access3::Boolean, "fmi3SetBoolean")?;
             let values: Vec<bool> = slice(values, nvr, "values[]")?.iter().map(|&b| truth(b)).collect();
             ok(inst.set_boolean(vrs, &values))
         })
@@ -573,14 +551,7 @@ pub unsafe fn set_boolean<C: Component3>(c: fmi3Instance, vr: *const fmi3ValueRe
 /// As for [`set_float64`].
 pub unsafe fn set_int64<C: Component3>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *const fmi3Int64, nValues: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe {
-        call::<C>(c, Function::SetInt64, |inst| {
-            check_scalars(nvr, nValues)?;
-            let vrs = slice(vr, nvr, "valueReferences[]")?;
-            C::check_types(vrs, Some(Access3::Int64), "fmi3SetInt64")?;
-            ok(inst.set_int64(vrs, slice(values, nvr, "values[]")?))
-        })
-    }
+    unsafe { call::<C>(c, Function::SetInt64, |inst| ok(inst.set_int64(typed::<C>(vr, nvr, nValues, Access3::Int64, "fmi3SetInt64")?, slice(values, nvr, "values[]")?))) }
 }
 
 /// A getter of a type no model on the core has variables of (fmi3GetFloat32, …, String,
