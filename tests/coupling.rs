@@ -58,6 +58,55 @@ fn the_second_order_extrapolation_follows_a_linear_pivot_acceleration() {
     assert!(held.iter().all(|&e| (e - hold).abs() < 1e-3 * hold), "{held:?}");
 }
 
+/// A long step after a very short one across a jump in hull.aIn (a master that shortened its
+/// step to the jump): the station follows the line through its last two points for two of
+/// the short intervals (ρ = 2δ, docs/model.md §9.3) and holds it beyond, instead of taking
+/// the short interval's slope over the whole step; an importer's derivative is followed
+/// over any step. Closed form: z̈ = a₂ + d·min(τ, ρ), d = (a₂ − a₁)/δ, from rest, integrated
+/// twice; bound: 1e-6 of the motion (the integrator meets its tolerance, 1e-10, at about
+/// 1e-8 across the kink at τ = ρ; the slope over the whole step would be 15 times off).
+#[test]
+fn a_long_step_after_a_short_one_follows_the_line_two_short_intervals_and_holds_beyond() {
+    let (a1, a2, delta, long) = (0.4, 1.4, 1e-4, 0.01);
+    let vrs = [vr("hull.zIn"), vr("hull.vIn"), vr("hull.aIn")];
+    let at_rest_with = |f: &Fmu, a: f64| assert_eq!(unsafe { fmi2SetReal(f.c, vrs.as_ptr(), 3, [0.0, 0.0, a].as_ptr()) }, OK);
+    let prepared = || {
+        let f = station(2);
+        at_rest_with(&f, a1);
+        assert_eq!(f.step(0.0, H), OK);
+        at_rest_with(&f, a1);
+        assert_eq!(f.step(H, delta), OK);
+        at_rest_with(&f, a2);
+        f
+    };
+    let t = H + delta;
+    let f = prepared();
+    let mut state = std::ptr::null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(f.c, &mut state) }, OK);
+    assert_eq!(f.step(t, long), OK, "{}", f.last_message());
+    let (d, rho) = ((a2 - a1) / delta, 2.0 * delta);
+    let v = a2 * long + d * (rho * rho / 2.0 + rho * (long - rho));
+    let z = a2 * long * long / 2.0 + d * (rho * rho * rho / 6.0 + rho * rho / 2.0 * (long - rho) + rho * (long - rho) * (long - rho) / 2.0);
+    let (zs, vs) = (f.real("hull.z"), f.real("hull.v"));
+    assert!((vs - v).abs() < 1e-6 * v && (zs - z).abs() < 1e-6 * z, "hull.v = {vs} vs {v}, hull.z = {zs} vs {z}");
+    // the slope over the whole step would give v = a₂·h + d·h²/2 = 0.51 m/s
+    assert!(v < 0.04, "{v}");
+    // the reach is part of the FMU state
+    let first = f.reals(&["hull.z", "hull.v", "arm.angle", "hull.force"]);
+    assert_eq!(unsafe { fmi2SetFMUstate(f.c, state) }, OK);
+    assert_eq!(f.step(t, long), OK);
+    let again = f.reals(&["hull.z", "hull.v", "arm.angle", "hull.force"]);
+    assert_eq!(first.iter().map(|x| x.to_bits()).collect::<Vec<_>>(), again.iter().map(|x| x.to_bits()).collect::<Vec<_>>());
+    assert_eq!(unsafe { fmi2FreeFMUstate(f.c, &mut state) }, OK);
+    // the importer's derivative at the same point is followed over the whole step
+    let f = prepared();
+    let ain = vrs[2];
+    assert_eq!(unsafe { fmi2SetRealInputDerivatives(f.c, &ain, 1, &1, &C) }, OK);
+    assert_eq!(f.step(t, long), OK);
+    let v = a2 * long + C * long * long / 2.0;
+    assert!((f.real("hull.v") - v).abs() < 1e-6 * v, "hull.v = {} vs {v}", f.real("hull.v"));
+}
+
 #[test]
 fn order_1_ignores_the_derivative_and_order_2_takes_it() {
     for (order, used) in [(1, false), (2, true)] {

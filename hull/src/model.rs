@@ -50,6 +50,12 @@ impl Fault for HullError {
     }
 }
 
+/// How many of the last step's lengths the line through the last two steps' loads is followed
+/// past the last (docs/model.md §9.3), beyond which the loads are held: the reach the stations
+/// give their extrapolation of `hull.aIn` (`tracked_station::physics::equations::EXTRAPOLATION_REACH`),
+/// so that a long step after a very short one is not handed the short step's slope.
+pub const EXTRAPOLATION_REACH: f64 = 2.0;
+
 /// The loads `r` steps past `now` on the line through `before` (one step earlier) and `now`:
 /// `now + (now − before)·r`, every one of the six.
 fn extrapolate(now: &[Loads; MAX_STATIONS], before: &[Loads; MAX_STATIONS], r: f64) -> [Loads; MAX_STATIONS] {
@@ -94,7 +100,7 @@ impl TrackedHull {
     /// start. Before two steps have been made the inputs are used as they are.
     pub fn loads_now(&self) -> [Loads; MAX_STATIONS] {
         match (self.inputs_fresh, &self.before, self.last_step) {
-            (false, Some((before, h_before)), Some(h_last)) => extrapolate(&self.loads, before, h_last / h_before),
+            (false, Some((before, h_before)), Some(h_last)) => extrapolate(&self.loads, before, (h_last / h_before).min(EXTRAPOLATION_REACH)),
             _ => self.loads,
         }
     }
@@ -243,16 +249,23 @@ impl Model for TrackedHull {
     /// coupling.order = 1 the accelerations of the loads at its start are held
     /// (`body::advance`); with 2, once a step has been made, the loads are extrapolated to its
     /// end on the line through the last step's loads and these (`body::advance_linear`), so
-    /// that the accelerations the hull reports right after the step are the step's own end.
+    /// that the accelerations the hull reports right after the step are the step's own end;
+    /// a step longer than [`EXTRAPOLATION_REACH`] last steps follows the line that far and
+    /// holds the loads over the rest (`body::advance`).
     fn step(&mut self, from: f64, _to: f64, h: f64) -> Result<(), StepFailure<HullError>> {
         let fail = |error| StepFailure { error, last_good_time: from };
         let acc = self.accelerations_with(from, &self.loads).map_err(fail)?;
         let mut next = self.clone();
         match (self.hull.coupling_order, self.last_step) {
             (2, Some(h_last)) => {
-                let end = extrapolate(&self.loads, &self.step_loads, h / h_last);
-                let acc_end = self.accelerations_with(from + h, &end).map_err(fail)?;
-                next.work += advance_linear(&next.hull, &mut next.motion, (acc, &self.loads), (acc_end, &end), h);
+                // along the line for at most EXTRAPOLATION_REACH last steps, held beyond
+                let span = h.min(EXTRAPOLATION_REACH * h_last);
+                let end = extrapolate(&self.loads, &self.step_loads, span / h_last);
+                let acc_end = self.accelerations_with(from + span, &end).map_err(fail)?;
+                next.work += advance_linear(&next.hull, &mut next.motion, (acc, &self.loads), (acc_end, &end), span);
+                if span < h {
+                    next.work += advance(&next.hull, &mut next.motion, acc_end, &end, h - span);
+                }
             }
             _ => next.work += advance(&next.hull, &mut next.motion, acc, &next.loads, h),
         }

@@ -584,6 +584,7 @@ impl Component for Instance {
                         let hull = &mut self.core.inputs.hull;
                         if hull.derivative.is_some() && hull.since != now {
                             hull.derivative = None;
+                            hull.reach = None;
                         }
                         hull.since = now;
                     }
@@ -648,6 +649,7 @@ impl Component for Instance {
                 let now = self.now();
                 let hull = &mut self.core.inputs.hull;
                 hull.derivative = Some(x);
+                hull.reach = None;
                 hull.since = now;
                 self.inputs_set();
             } else {

@@ -13,8 +13,9 @@ use fmu_common::persist::{self, fnv1a, Format};
 const MAGIC: &[u8; 8] = b"TSFMUST\0";
 /// The serialized format's version (9: each type persists itself; the station carries its
 /// own parameters; an option is a flag and, when set, its value; 10: the hull input's
-/// derivative and the memory of its extrapolation, coupling.order).
-pub const VERSION: u32 = 10;
+/// derivative and the memory of its extrapolation, coupling.order; 11: the reach of the
+/// extrapolation).
+pub const VERSION: u32 = 11;
 const HEADER: usize = 8 + 4 + 8 + 38;
 
 fn format() -> Format {

@@ -51,18 +51,30 @@ pub struct HullInput {
     /// the rate of `a` over the step (m/s³): the importer's derivative of `hull.aIn`
     /// (fmi2SetRealInputDerivatives), or the station's own extrapolation; None: `a` is held
     pub derivative: Option<f64>,
+    /// how long after `since` the station's own extrapolation is followed before it is held
+    /// (s; [`EXTRAPOLATION_REACH`] times the interval it was fitted on); None: the
+    /// importer's derivative, followed over any step
+    pub reach: Option<f64>,
     /// time at which `a` was given (s)
     pub since: f64,
 }
 
+/// How many of the intervals it was fitted on a line through the last two communication
+/// points is followed past the last (docs/model.md §9.3): a master that doubles its step gets
+/// the full second order, and one that takes a long step after a very short one (across a
+/// jump in `hull.aIn`, say) is not handed the short interval's slope over the long step. The
+/// hull applies the same reach to the stations' loads.
+pub const EXTRAPOLATION_REACH: f64 = 2.0;
+
 impl HullInput {
     /// The pivot's acceleration at t (docs/model.md §9.3): `a`, held or extended along its
-    /// derivative.
+    /// derivative, for at most `reach` past `since`.
     #[inline(always)]
     pub fn acceleration(&self, t: f64) -> f64 {
-        match self.derivative {
-            Some(d) => self.a + d * (t - self.since),
-            None => self.a,
+        match (self.derivative, self.reach) {
+            (Some(d), None) => self.a + d * (t - self.since),
+            (Some(d), Some(reach)) => self.a + d * (t - self.since).min(reach),
+            (None, _) => self.a,
         }
     }
 }
@@ -805,5 +817,5 @@ impl Config {
 }
 
 // FMU states
-fmu_common::persist_fields!(HullInput { z, v, a, derivative, since });
+fmu_common::persist_fields!(HullInput { z, v, a, derivative, reach, since });
 fmu_common::persist_fields!(Inputs { road, hull });

@@ -381,8 +381,9 @@ impl Station {
     /// The pivot's acceleration over the coming step (hullDriven, docs/model.md §9.3): the
     /// importer's derivative of `hull.aIn` where given; otherwise, with coupling.order = 2,
     /// the line through `hull.aIn` at the last two communication points at which it was
-    /// given (`z̈_P = a_n + (a_n − a_{n−1})·(t − t_n)/(t_n − t_{n−1})`); held otherwise, and
-    /// before a second point.
+    /// given (`z̈_P = a_n + (a_n − a_{n−1})·(t − t_n)/(t_n − t_{n−1})`), for at most
+    /// [`EXTRAPOLATION_REACH`] times `t_n − t_{n−1}` past `t_n` and held beyond; held
+    /// otherwise, and before a second point.
     fn extrapolated(&mut self, mut inputs: Inputs) -> Inputs {
         if self.config.modes.coupling != Coupling::HullDriven {
             return inputs;
@@ -393,9 +394,11 @@ impl Station {
         }
         if self.config.params.coupling_order != 2 {
             inputs.hull.derivative = None;
+            inputs.hull.reach = None;
         } else if inputs.hull.derivative.is_none() {
             if let Some((t0, a0)) = self.hull_before.filter(|&(t0, _)| now > t0) {
                 inputs.hull.derivative = Some((inputs.hull.a - a0) / (now - t0));
+                inputs.hull.reach = Some(EXTRAPOLATION_REACH * (now - t0));
             }
         }
         inputs
@@ -764,7 +767,8 @@ impl Station {
                 .chain(ride_values(&r.end))
                 .chain(self.hull_before.map(|(t, a)| [t, a]).into_iter().flatten())
                 .all(|x| x.is_finite())
-            && self.inputs.hull.derivative.is_none_or(f64::is_finite);
+            && self.inputs.hull.derivative.is_none_or(f64::is_finite)
+            && self.inputs.hull.reach.is_none_or(|r| r.is_finite() && r > 0.0);
         if !finite {
             return Err("the state holds a non-finite number".into());
         }

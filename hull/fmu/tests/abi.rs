@@ -528,6 +528,39 @@ fn the_second_order_coupling_follows_loads_linear_in_time_exactly() {
     assert!((z1 - exact(t)).abs() > 40.0 * (z2 - exact(t)).abs(), "order 1 {z1} vs order 2 {z2}, exact {}", exact(t));
 }
 
+/// A long step after a very short one (a master that shortened its step to a jump in the
+/// loads): the loads follow the line through the last two steps' loads for two of the short
+/// steps (docs/model.md §9.3) and are held beyond, rather than taking the short step's slope
+/// over the whole long step. Closed form for two stations under the CG with the force
+/// F(τ) = F₂ + s·min(τ, ρ), s = (F₂ − F₁)/δ, ρ = 2δ: z̈ = (2F − m·g)/m, integrated twice.
+/// The stations' work still equals the change of the hull's energy.
+#[test]
+fn a_long_step_after_a_short_one_follows_the_line_two_short_steps_and_holds_beyond() {
+    let m = 1000.0;
+    let h = Hull::started(&[("hull.mass", m), ("hull.cgX", 0.0), ("station1.pivotX", 0.0), ("station2.pivotX", 0.0)], 2);
+    let set_loads = |f: f64| (1..=2).for_each(|k| assert_eq!(h.set(&format!("station{k}.force0"), f), OK));
+    let (f1, f2, delta, long) = (4000.0, 4500.0, 1e-4, 0.01);
+    set_loads(3900.0);
+    assert_eq!(h.step(0.0, 0.01), OK);
+    set_loads(f1);
+    assert_eq!(h.step(0.01, delta), OK);
+    let t = 0.01 + delta;
+    set_loads(f2);
+    let (v0, e0, w0) = (h.get("hull.v"), h.get("energy.mechanical"), h.get("energy.stationWork"));
+    assert_eq!(h.step(t, long), OK);
+    let (s, rho) = ((f2 - f1) / delta, 2.0 * delta);
+    let a2 = (2.0 * f2 - m * G) / m;
+    let dv = a2 * long + 2.0 * s / m * (rho * rho / 2.0 + rho * (long - rho));
+    assert!((h.get("hull.v") - v0 - dv).abs() < 1e-12, "Δv = {}, closed form {dv}", h.get("hull.v") - v0);
+    // without the reach the slope s over the whole step would add 2·s·h²/(2m) = 0.5 m/s
+    assert!(dv.abs() < 0.02, "{dv}");
+    // read right after the step, the loads are extrapolated as far, no further
+    let a_after = (2.0 * (f2 + s * rho) - m * G) / m;
+    assert!((h.get("hull.a") - a_after).abs() < 1e-9, "hull.a = {} vs {a_after}", h.get("hull.a"));
+    let (de, dw) = (h.get("energy.mechanical") - e0, h.get("energy.stationWork") - w0);
+    assert!((de - dw).abs() < 1e-9 * dw.abs().max(1.0), "ΔE = {de}, work {dw}");
+}
+
 /// driver.aStepStart, read after a step, is the driver.a of that step's start with the loads
 /// set then: what a sequential master reads before the step, exactly, one step late.
 #[test]
