@@ -8,11 +8,28 @@
 //! semantics of its own (the station keeps values it refuses only when they are used, for
 //! one) implements the trait on its own instance type, on the core's
 //! [`Shell`], and is exported by the same ABIs. What is the same for every instance is
-//! provided here: logging, fmi2Terminate, the mode changes of model exchange and the
-//! status inquiries of co-simulation.
+//! provided here: logging, fmi2Terminate, the mode changes of model exchange, the status
+//! inquiries of co-simulation, and FMU states (saved, checked, restored and serialized in the
+//! core's frame, [`SavedState`]).
 
+use crate::persist::{self, Format, Persist};
 use crate::state_machine::{Function, Interface, Standard, State};
 use crate::status::{error, step_status, EventInfo, Failure, LogSink, Machine, Shell, Status, StatusKind};
+use crate::text::G;
+
+/// What an FMU state is to the core: everything of an instance but its [`Shell`], written in
+/// the core's frame ([`persist::seal`]: magic, format version, length, GUID, checksum) and
+/// checked before it is restored, whether it comes from fmi2GetFMUstate or from bytes.
+pub trait SavedState: Clone + Persist + 'static {
+    /// The identity of its serialized form.
+    fn format() -> Format;
+    /// The interface of the instance that saved it.
+    fn interface(&self) -> Interface;
+    /// The instance's time in it, for the log.
+    fn time(&self) -> f64;
+    /// Its invariants (a state this FMU could have saved); the reason where one fails.
+    fn check(&self) -> Result<(), String>;
+}
 
 /// An FMU instance behind the C ABIs. Every method runs inside the state machine's check
 /// for its function (the ABI does it); a refusal is a [`Failure`] whose text the ABI logs
@@ -24,8 +41,8 @@ pub trait Component: Machine + Sized + 'static {
     const INSTANCE_MAGIC: u64;
     /// Tags a live FMU-state pointer.
     const STATE_MAGIC: u64;
-    /// What an FMU state holds.
-    type Saved: 'static;
+    /// What an FMU state holds: the instance but its [`Shell`].
+    type Saved: SavedState;
 
     /// The interfaces the FMU offers.
     fn interfaces() -> &'static [Interface];
@@ -144,10 +161,32 @@ pub trait Component: Machine + Sized + 'static {
     fn get_event_indicators(&mut self, z: &mut [f64]) -> Result<(), Failure>;
     fn get_nominals(&self, x: &mut [f64]) -> Result<(), Failure>;
 
-    fn snapshot(&self) -> Self::Saved;
-    /// Restore an FMU state after checking it; a refused one leaves the instance as it was.
-    fn restore(&mut self, s: &Self::Saved) -> Result<(), Failure>;
-    fn serialize(s: &Self::Saved) -> Vec<u8>;
+    /// The instance's FMU state as it stands.
+    fn saved(&self) -> &Self::Saved;
+    fn saved_mut(&mut self) -> &mut Self::Saved;
+
+    fn snapshot(&self) -> Self::Saved {
+        self.saved().clone()
+    }
+    /// Restore an FMU state after checking it (an instance of the same interface saved it,
+    /// and it passes [`SavedState::check`]); a refused one leaves the instance as it was.
+    fn restore(&mut self, s: &Self::Saved) -> Result<(), Failure> {
+        if s.interface() != self.interface() {
+            return Err(error(format!("FMU state refused: it was saved by a {} instance, and this one is {}", s.interface().name(), self.interface().name())));
+        }
+        s.check().map_err(|e| error(format!("FMU state refused: {e}")))?;
+        *self.saved_mut() = s.clone();
+        self.log(Status::Ok, &format!("FMU state restored at t = {} s", G(s.time())));
+        Ok(())
+    }
+    fn serialize(s: &Self::Saved) -> Vec<u8> {
+        persist::seal(&Self::Saved::format(), s)
+    }
     /// The state in `bytes`, checked as a restored state is.
-    fn deserialize(bytes: &[u8]) -> Result<Self::Saved, Failure>;
+    fn deserialize(bytes: &[u8]) -> Result<Self::Saved, Failure> {
+        let refused = |e: String| error(format!("serialized FMU state refused: {e}"));
+        let s: Self::Saved = persist::unseal(&Self::Saved::format(), bytes).map_err(|e| refused(e.0))?;
+        s.check().map_err(refused)?;
+        Ok(s)
+    }
 }

@@ -3,9 +3,9 @@
 //! FMU states with their serialization; the ABIs (`crate::fmi2`, `crate::fmi3`) convert
 //! pointers and run these methods under the state machine ([`crate::status::run`]).
 
-use crate::component::Component;
+use crate::component::{Component, SavedState};
 use crate::model::{BaseType, Causality, Fault, Model, Var};
-use crate::persist::{self, Format};
+use crate::persist::Format;
 use crate::state_machine::{Function, Interface, Standard, State};
 use crate::status::{error, error_with, EventInfo, Failure, LogSink, Machine, Shell, Status};
 use crate::text::G;
@@ -101,16 +101,26 @@ impl<M: Model> Core<M> {
     pub fn fresh(interface: Interface) -> Self {
         Core { state: State::Instantiated, interface, time: 0.0, start_time: 0.0, stop_time: None, tolerance: None, last_successful_time: 0.0, model: M::new() }
     }
+}
 
+impl<M: Model> SavedState for Core<M> {
     /// The serialized form's identity.
-    pub fn format() -> Format {
+    fn format() -> Format {
         Format { name: M::NAME, magic: M::FORMAT_MAGIC, version: M::FORMAT_VERSION, guid: M::guid() }
+    }
+
+    fn interface(&self) -> Interface {
+        self.interface
+    }
+
+    fn time(&self) -> f64 {
+        self.time
     }
 
     /// A state an instance can be in: the states in which fmi2GetFMUstate is allowed, times
     /// in order, every parameter and input finite and in its range, and the model's own
     /// invariants.
-    pub fn check(&self) -> Result<(), String> {
+    fn check(&self) -> Result<(), String> {
         if !M::interfaces().contains(&self.interface) {
             return Err(format!("it is of the {} interface, which {} does not offer", self.interface.name(), M::NAME));
         }
@@ -502,31 +512,10 @@ impl<M: Model> Component for Instance<M> {
 
     // ---- FMU state -------------------------------------------------------------------
 
-    fn snapshot(&self) -> Core<M> {
-        self.core.clone()
+    fn saved(&self) -> &Core<M> {
+        &self.core
     }
-
-    /// Restore an FMU state after checking it (`Core::check`); a refused one leaves the
-    /// instance as it was.
-    fn restore(&mut self, s: &Core<M>) -> Result<(), Failure> {
-        if s.interface != self.core.interface {
-            return Err(error(format!("FMU state refused: it was saved by a {} instance, and this one is {}", s.interface.name(), self.core.interface.name())));
-        }
-        s.check().map_err(|e| error(format!("FMU state refused: {e}")))?;
-        self.core = s.clone();
-        self.log(Status::Ok, &format!("FMU state restored at t = {} s", G(self.core.time)));
-        Ok(())
-    }
-
-    fn serialize(s: &Core<M>) -> Vec<u8> {
-        persist::seal(&Core::<M>::format(), s)
-    }
-
-    /// The state in `bytes`, checked as a restored state is.
-    fn deserialize(bytes: &[u8]) -> Result<Core<M>, Failure> {
-        let refused = |e: String| error(format!("serialized FMU state refused: {e}"));
-        let s: Core<M> = persist::unseal(&Core::<M>::format(), bytes).map_err(|e| refused(e.0))?;
-        s.check().map_err(refused)?;
-        Ok(s)
+    fn saved_mut(&mut self) -> &mut Core<M> {
+        &mut self.core
     }
 }

@@ -1,7 +1,6 @@
 //! One FMU instance in safe Rust: the FMI semantics of every call, with the state machine
 //! checked in `run`. The C ABI (`ffi`) only converts pointers and calls these methods.
 
-use super::serialize;
 pub use super::snapshot::Snapshot;
 use super::state_machine::{Function, Interface, Standard, State};
 use super::variables::{by_vr, BaseType, Kind, Variable};
@@ -11,7 +10,7 @@ use crate::physics::params::{fixed_step_resolution, REL_TOL_RANGE};
 use crate::physics::station::{Breakdown, Needs, Outputs, Station};
 use crate::physics::SolverMethod;
 
-use fmu_common::component::Component;
+use fmu_common::component::{Component, SavedState};
 use fmu_common::instance::{check_count, experiment_rules};
 pub use fmu_common::status::{error, error_with, EventInfo, Failure, FailureText, LogSink, Status, StatusKind};
 use fmu_common::status::{Machine, Shell};
@@ -253,11 +252,7 @@ impl Instance {
 
     /// Current time of the instance (s).
     pub fn now(&self) -> f64 {
-        match (&self.core.continuous, &self.core.station) {
-            (Some(c), _) => c.t,
-            (None, Some(s)) => s.time(),
-            (None, None) => self.core.start_time,
-        }
+        self.core.time()
     }
 
     fn inputs_set(&mut self) {
@@ -815,29 +810,10 @@ impl Component for Instance {
 
     // ---- FMU state -------------------------------------------------------------------
 
-    fn snapshot(&self) -> Snapshot {
-        self.core.clone()
+    fn saved(&self) -> &Snapshot {
+        &self.core
     }
-
-    /// Restore an FMU state after checking it (`Snapshot::check`); a refused one leaves the
-    /// instance as it was.
-    fn restore(&mut self, s: &Snapshot) -> Result<(), Failure> {
-        if s.interface != self.core.interface {
-            return Err(error(format!("FMU state refused: it was saved by a {} instance, and this one is {}", s.interface.name(), self.core.interface.name())));
-        }
-        s.check().map_err(|e| error(format!("FMU state refused: {e}")))?;
-        self.core = s.clone();
-        self.log(Status::Ok, &format!("FMU state restored at t = {} s", G(self.now())));
-        Ok(())
-    }
-
-    fn serialize(s: &Snapshot) -> Vec<u8> {
-        serialize::encode(s)
-    }
-
-    fn deserialize(bytes: &[u8]) -> Result<Snapshot, Failure> {
-        let snapshot = serialize::decode(bytes).map_err(|e| error(format!("serialized FMU state refused: {e}")))?;
-        snapshot.check().map_err(|e| error(format!("serialized FMU state refused: {e}")))?;
-        Ok(snapshot)
+    fn saved_mut(&mut self) -> &mut Snapshot {
+        &mut self.core
     }
 }

@@ -7,8 +7,7 @@
 //! for bit.
 
 use super::fmi2::model_description::guid;
-use super::snapshot::Snapshot;
-use fmu_common::persist::{self, fnv1a, Format};
+use fmu_common::persist::{fnv1a, Format};
 
 const MAGIC: &[u8; 8] = b"TSFMUST\0";
 /// The serialized format's version (9: each type persists itself; the station carries its
@@ -18,7 +17,7 @@ const MAGIC: &[u8; 8] = b"TSFMUST\0";
 pub const VERSION: u32 = 11;
 const HEADER: usize = 8 + 4 + 8 + 38;
 
-fn format() -> Format {
+pub(crate) fn format() -> Format {
     Format { name: "TrackedStation", magic: MAGIC, version: VERSION, guid: guid() }
 }
 
@@ -32,12 +31,4 @@ pub fn reseal(bytes: &mut Vec<u8>) {
     bytes[12..20].copy_from_slice(&len.to_le_bytes());
     let sum = fnv1a(bytes);
     bytes.extend_from_slice(&sum.to_le_bytes());
-}
-
-pub fn encode(s: &Snapshot) -> Vec<u8> {
-    persist::seal(&format(), s)
-}
-
-pub fn decode(bytes: &[u8]) -> Result<Snapshot, String> {
-    persist::unseal(&format(), bytes).map_err(|e| e.0)
 }

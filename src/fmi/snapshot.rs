@@ -8,6 +8,8 @@ use crate::physics::num::G;
 use crate::physics::params::REL_TOL_RANGE;
 use crate::physics::station::{Inputs, Station};
 use crate::physics::Params;
+use fmu_common::component::SavedState;
+use fmu_common::persist::Format;
 
 /// Everything an FMU state holds: the instance minus its name and logger.
 #[derive(Clone, Debug, PartialEq)]
@@ -39,12 +41,31 @@ pub fn station_params(interface: Interface, params: &Params) -> Params {
     }
 }
 
-impl Snapshot {
+impl SavedState for Snapshot {
+    /// The serialized form's identity (`super::serialize`).
+    fn format() -> Format {
+        super::serialize::format()
+    }
+
+    fn interface(&self) -> Interface {
+        self.interface
+    }
+
+    /// The importer's time in model exchange, the station's in co-simulation, the start
+    /// time before the station is built.
+    fn time(&self) -> f64 {
+        match (&self.continuous, &self.station) {
+            (Some(c), _) => c.t,
+            (None, Some(s)) => s.time(),
+            (None, None) => self.start_time,
+        }
+    }
+
     /// A restored state must be one this FMU could have saved: finite, its times in order,
     /// its station built from its own parameters (`Station::check_consistent`). The
     /// serialized form's checksum guards against corrupted bytes; none of this detects a
     /// deliberately forged state that is self-consistent.
-    pub fn check(&self) -> Result<(), String> {
+    fn check(&self) -> Result<(), String> {
         // fmi2GetFMUstate is refused in these states, so no genuine state holds them
         if matches!(self.state, State::Fatal | State::StepInProgress | State::StepCanceled) {
             return Err(format!("it holds the state {:?}, in which no FMU state can be saved", self.state));
@@ -100,7 +121,9 @@ impl Snapshot {
         }
         Ok(())
     }
+}
 
+impl Snapshot {
     pub(crate) fn fresh(interface: Interface) -> Self {
         Snapshot {
             interface,
