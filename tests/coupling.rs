@@ -107,6 +107,13 @@ fn a_long_step_after_a_short_one_follows_the_line_two_short_intervals_and_holds_
     assert!((f.real("hull.v") - v).abs() < 1e-6 * v, "hull.v = {} vs {v}", f.real("hull.v"));
 }
 
+/// The stations and the hull follow their lines equally far (docs/model.md §9.3), so that
+/// both sides of a long step extrapolate alike.
+#[test]
+fn the_stations_and_the_hull_extrapolate_equally_far() {
+    assert_eq!(tracked_station::physics::equations::EXTRAPOLATION_REACH, tracked_hull::model::EXTRAPOLATION_REACH);
+}
+
 #[test]
 fn order_1_ignores_the_derivative_and_order_2_takes_it() {
     for (order, used) in [(1, false), (2, true)] {
