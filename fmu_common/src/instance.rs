@@ -149,6 +149,9 @@ impl<M: Model> SavedState for Core<M> {
                 return Err(format!("its tolerance {} is not a finite number > 0", G(tol)));
             }
         }
+        if M::VALUES_CHECKED_AT_USE {
+            return self.model.check();
+        }
         let mut model = self.model.clone();
         for vr in M::value_references() {
             let Some(v) = M::variable(vr) else { continue };
@@ -257,16 +260,18 @@ impl<M: Model> Instance<M> {
                 }
                 other => return Err(error_with(|| format!("{} is {} and cannot be set", M::name(vr), other.with_article()))),
             }
-            if want != BaseType::Boolean {
+            if want != BaseType::Boolean && !M::VALUES_CHECKED_AT_USE {
                 value_rule(&v, x).map_err(|rule| error_with(|| format!("{} = {} is refused: {rule}; nothing was set", M::name(vr), G(x))))?;
             }
         }
         Ok(())
     }
 
-    /// Every value read with OK is finite.
+    /// Every value read with OK is finite, but for a parameter or input of a model that
+    /// [checks values at use](Model::VALUES_CHECKED_AT_USE): that reads back as it was set.
     fn check_finite(&self, vrs: &[u32], values: &[f64]) -> Result<(), Failure> {
-        match vrs.iter().zip(values).find(|(_, x)| !x.is_finite()) {
+        let echo = |vr: u32| M::VALUES_CHECKED_AT_USE && M::variable(vr).is_some_and(|v| matches!(v.causality, Causality::Parameter | Causality::Input));
+        match vrs.iter().zip(values).find(|&(&vr, x)| !x.is_finite() && !echo(vr)) {
             None => Ok(()),
             Some((&vr, &x)) => Err(error_with(|| format!("{} = {} at t = {} s is not a finite number", M::name(vr), G(x), G(self.core.time)))),
         }
@@ -287,7 +292,8 @@ impl<M: Model> Instance<M> {
         let t = self.core.time;
         let t_end = step_end(t, self.core.stop_time, tc, h, &self.shell)?;
         // every input is finite here: a setter refuses a non-finite value, and a restored
-        // state is checked (`Core::check`), so the step does not scan them again
+        // state is checked (`Core::check`), so the step does not scan them again (a model
+        // that checks its values at use checks them in its step)
         // the length integrated is the time the FMU's clock moves; exactly h when the
         // communication point is the FMU's time
         let length = if tc == t && t_end == tc + h { h } else { t_end - t };
@@ -323,11 +329,24 @@ impl<M: Model> Component for Instance<M> {
 
     // ---- life cycle ------------------------------------------------------------------
 
+    /// A tolerance outside the model's [`TOLERANCE_RANGE`](Model::TOLERANCE_RANGE) is
+    /// clamped into it, with fmi2Warning.
     fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<Status, Failure> {
         experiment_rules(tolerance, start, stop)?;
+        let mut status = Status::Ok;
+        let mut tolerance = tolerance;
+        if let (Some(t), Some((lo, hi))) = (tolerance, M::TOLERANCE_RANGE) {
+            let clamped = t.clamp(lo, hi);
+            if clamped != t {
+                let call = self.fname(Function::SetupExperiment);
+                self.log(Status::Warning, &format!("{call}: tolerance = {} lies outside the range the solver accepts, [{}, {}]; {} is used", G(t), G(lo), G(hi), G(clamped)));
+                status = Status::Warning;
+                tolerance = Some(clamped);
+            }
+        }
         let c = &mut self.core;
         (c.tolerance, c.start_time, c.time, c.last_successful_time, c.stop_time) = (tolerance, start, start, start, stop);
-        Ok(Status::Ok)
+        Ok(status)
     }
 
     fn enter_initialization_mode(&mut self) -> Result<(), Failure> {
@@ -395,7 +414,8 @@ impl<M: Model> Component for Instance<M> {
 
     fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Failure> {
         self.check_settable(vrs, values, BaseType::Real, Function::SetReal)?;
-        self.core.model.set_real(vrs, values);
+        let c = &mut self.core;
+        c.model.set_real(c.time, vrs, values);
         Ok(())
     }
 
@@ -411,6 +431,37 @@ impl<M: Model> Component for Instance<M> {
         self.check_settable(vrs, &vec![0.0; values.len()], BaseType::Boolean, Function::SetBoolean)?;
         self.core.model.set_boolean(vrs, values);
         Ok(())
+    }
+
+    /// fmi2SetRealInputDerivatives, for a model that [interpolates its
+    /// inputs](Model::INTERPOLATES_INPUTS): every reference a Real input, every order >= 1
+    /// and every value finite, all checked before any is passed on; a derivative the model
+    /// does not use is ignored with fmi2Warning.
+    fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Result<Status, Failure> {
+        if !M::INTERPOLATES_INPUTS {
+            return Err(error("input derivatives are not used (canInterpolateInputs = false)"));
+        }
+        for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
+            let v = self.variable(vr, BaseType::Real, Function::SetRealInputDerivatives)?;
+            if v.causality != Causality::Input {
+                return Err(error_with(|| format!("{} is {}, not an input", M::name(vr), v.causality.with_article())));
+            }
+            if order < 1 {
+                return Err(error_with(|| format!("derivative order {order} of {} must be >= 1", M::name(vr))));
+            }
+            if !x.is_finite() {
+                return Err(error_with(|| format!("the derivative of {} = {} is refused: it must be a finite number; nothing was set", M::name(vr), G(x))));
+            }
+        }
+        let mut status = Status::Ok;
+        for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
+            if !self.core.model.set_input_derivative(self.core.time, vr, order, x) {
+                let call = self.fname(Function::SetRealInputDerivatives);
+                self.log(Status::Warning, &format!("{call}: the order-{order} derivative of {} is not used by the model and is ignored", M::name(vr)));
+                status = Status::Warning;
+            }
+        }
+        Ok(status)
     }
 
     // ---- stepping --------------------------------------------------------------------
@@ -439,11 +490,22 @@ impl<M: Model> Component for Instance<M> {
     // ---- model exchange --------------------------------------------------------------
 
     /// fmi2NewDiscreteStates: one update settles the model (no further iteration needed).
+    /// The model's note of what happened is logged; its warning makes the call's status
+    /// fmi2Warning.
     fn new_discrete_states(&mut self) -> Result<(EventInfo, Status), Failure> {
         let c = &mut self.core;
         let u = c.model.update_discrete_states(c.time).map_err(|e| fault(e, self.shell.standard()))?;
         if let Some(t) = u.next_event_time.filter(|t| !t.is_finite()) {
             return Err(error_with(|| format!("the model's next time event {} is not a finite time", G(t))));
+        }
+        if let Some(note) = &u.note {
+            self.log(Status::Ok, note);
+        }
+        let mut status = Status::Ok;
+        if let Some(warning) = &u.warning {
+            let call = self.fname(Function::NewDiscreteStates);
+            self.log(Status::Warning, &format!("{call}: {warning}"));
+            status = Status::Warning;
         }
         let info = EventInfo {
             new_discrete_states_needed: false,
@@ -452,7 +514,7 @@ impl<M: Model> Component for Instance<M> {
             values_changed: u.values_changed,
             next_event_time: u.next_event_time,
         };
-        Ok((info, Status::Ok))
+        Ok((info, status))
     }
 
     fn set_time(&mut self, t: f64) -> Result<(), Failure> {
@@ -467,7 +529,7 @@ impl<M: Model> Component for Instance<M> {
     fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), Failure> {
         check_count(x.len(), M::NX, "nx")?;
         if let Some(k) = x.iter().position(|v| !v.is_finite()) {
-            return Err(Failure::new(Status::Discard, format!("continuous state {k} = {} is not a finite number; the continuous states are unchanged", G(x[k]))));
+            return Err(Failure::new(Status::Discard, format!("{} = {} is not a finite number; the continuous states are unchanged", M::state_name(k), G(x[k]))));
         }
         self.core.model.set_continuous_states(x);
         Ok(())
@@ -488,7 +550,7 @@ impl<M: Model> Component for Instance<M> {
             None => Ok(()),
             Some(k) => Err(Failure::new(
                 Status::Discard,
-                format!("at t = {} s the derivative of continuous state {k} is {}: the state is outside the model's domain", G(c.time), G(dx[k])),
+                format!("at t = {} s the derivative of {} is {}: the state is outside the model's domain", G(c.time), M::state_name(k), G(dx[k])),
             )),
         }
     }

@@ -104,13 +104,17 @@ pub struct Initialized {
 
 /// What an event update reports (fmi2NewDiscreteStates' eventInfo, but for the flag the core
 /// owns): whether the simulation must end, whether the continuous states or their nominals
-/// changed (the importer's integrator must then restart), and the next time event.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+/// changed (the importer's integrator must then restart), and the next time event; and what
+/// the log says of it: a line of what happened (logged with fmi2OK), and a warning (the call
+/// then returns fmi2Warning), as of a simulation that must end.
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct EventUpdate {
     pub terminate: bool,
     pub values_changed: bool,
     pub nominals_changed: bool,
     pub next_event_time: Option<f64>,
+    pub note: Option<String>,
+    pub warning: Option<String>,
 }
 
 /// A model behind the FMI core. The model is the part of an FMU state that is not FMI's
@@ -146,9 +150,10 @@ pub trait Model: Clone + Persist + Send + 'static {
 
     /// Values at time `t`. Every reference is of the type asked for (checked).
     fn get_real(&mut self, t: f64, vrs: &[u32], values: &mut [f64]) -> Result<(), Self::Error>;
-    /// Every reference is a Real the instance's state lets be set, every value finite and
-    /// in its range (checked).
-    fn set_real(&mut self, vrs: &[u32], values: &[f64]);
+    /// Values set at time `t`. Every reference is a Real the instance's state lets be set,
+    /// every value finite and in its range (checked, unless the model [checks values at
+    /// use](Model::VALUES_CHECKED_AT_USE)).
+    fn set_real(&mut self, t: f64, vrs: &[u32], values: &[f64]);
     fn get_integer(&mut self, _t: f64, _vrs: &[u32], _values: &mut [i32]) -> Result<(), Self::Error> {
         Ok(())
     }
@@ -157,6 +162,31 @@ pub trait Model: Clone + Persist + Send + 'static {
         Ok(())
     }
     fn set_boolean(&mut self, _vrs: &[u32], _values: &[bool]) {}
+
+    /// Whether the model checks its parameters and inputs when it uses them rather than when
+    /// they are set: a setter then stores any value of the right type (the importer may set
+    /// parameters in any order, through combinations the rules refuse), the model refuses
+    /// every value that breaks a rule at once in [`initialize`](Model::initialize) and a
+    /// non-finite input at [`step`](Model::step), and a restored state is held to
+    /// [`check`](Model::check) only. False: each value is checked against its variable's range
+    /// as it is set.
+    const VALUES_CHECKED_AT_USE: bool = false;
+
+    /// The relative tolerances the model's solver accepts: an importer's tolerance outside
+    /// them is clamped into them with a warning (importers pass their own default, and
+    /// refusing it would make the FMU unusable there). None: any tolerance > 0 is used as
+    /// given.
+    const TOLERANCE_RANGE: Option<(f64, f64)> = None;
+
+    /// Whether the model follows derivatives of its Real inputs over a step (the model
+    /// description's canInterpolateInputs); fmi2SetRealInputDerivatives is refused otherwise.
+    const INTERPOLATES_INPUTS: bool = false;
+    /// The order-`order` derivative of the input `vr`, given at time `t` for the coming step
+    /// (a Real input, an order >= 1 and a finite value: checked). True when the model uses
+    /// it, false when it does not (the instance then warns that it is ignored).
+    fn set_input_derivative(&mut self, _t: f64, _vr: u32, _order: i32, _value: f64) -> bool {
+        false
+    }
 
     /// fmi2ExitInitializationMode: check the parameters together and start at `t`.
     fn initialize(&mut self, t: f64, tolerance: Option<f64>) -> Result<Initialized, Self::Error>;
@@ -179,6 +209,11 @@ pub trait Model: Clone + Persist + Send + 'static {
     const NX: usize = 0;
     /// The number of event indicators.
     const NZ: usize = 0;
+    /// Continuous state `k`'s name, in messages.
+    #[cold]
+    fn state_name(k: usize) -> String {
+        format!("continuous state {k}")
+    }
     /// The continuous states, `NX` of them (checked).
     fn continuous_states(&self, _x: &mut [f64]) {}
     /// Every value finite (checked).

@@ -7,13 +7,13 @@
 
 #![allow(non_snake_case)]
 
-use fmu_common::c_api::{fmi2CallbackFunctions, fmi2CallbackLogger, fmi2Component, fmi2FMUstate};
+use fmu_common::c_api::fmi2FMUstate;
 use fmu_common::fmi3::fmi3Instance;
 use fmu_common::model::{BaseType, Causality, Fault, Initialized, Model, StepFailure, Var};
 use fmu_common::persist::{Persist, Reader, Refused, Writer};
 use fmu_common::state_machine::{Interface, Standard};
 use fmu_common::status::Status;
-use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::ffi::{c_char, c_int, c_void, CString};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 
@@ -123,7 +123,7 @@ impl Model for Brittle {
         }
         Ok(())
     }
-    fn set_real(&mut self, vrs: &[u32], values: &[f64]) {
+    fn set_real(&mut self, _t: f64, vrs: &[u32], values: &[f64]) {
         trip("set_real");
         for (&vr, &v) in vrs.iter().zip(values) {
             if vr == 0 {
@@ -180,71 +180,8 @@ fmu_common::export_fmi3!(Brittle);
 
 // ---- an importer ----------------------------------------------------------------------
 
-type Log = Mutex<Vec<String>>;
-
-unsafe extern "C" fn record2(env: *mut c_void, _name: *const c_char, _status: c_int, _category: *const c_char, message: *const c_char) {
-    // SAFETY: env is the instance's Log, message a NUL-terminated string.
-    let (log, text) = unsafe { (&*(env as *const Log), CStr::from_ptr(message).to_string_lossy().into_owned()) };
-    log.lock().unwrap_or_else(|e| e.into_inner()).push(text);
-}
-
-unsafe extern "C" fn record3(env: *mut c_void, _status: c_int, _category: *const c_char, message: *const c_char) {
-    // SAFETY: as for record2.
-    unsafe { record2(env, std::ptr::null(), 0, std::ptr::null(), message) }
-}
-
-/// The logger as FMI 2.0 declares it (variadic); the callee never reads the variadic part.
-fn logger2() -> fmi2CallbackLogger {
-    type Fixed = unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char);
-    // SAFETY: see above.
-    unsafe { std::mem::transmute::<Fixed, fmi2CallbackLogger>(record2) }
-}
-
-fn last(log: &Log) -> String {
-    log.lock().unwrap_or_else(|e| e.into_inner()).last().cloned().unwrap_or_default()
-}
-
-/// An FMI 2.0 instance (fmuType 0 model exchange, 1 co-simulation), initialised at t = 0
-/// unless `init` is false.
-struct Fmu2 {
-    c: fmi2Component,
-    log: Box<Log>,
-    _callbacks: Box<fmi2CallbackFunctions>,
-}
-
-impl Fmu2 {
-    fn new(fmu_type: c_int, init: bool) -> Fmu2 {
-        let log: Box<Log> = Box::default();
-        let callbacks = Box::new(fmi2CallbackFunctions {
-            logger: Some(logger2()),
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: &*log as *const Log as *mut c_void,
-        });
-        let (name, guid) = (CString::new("brittle").unwrap(), CString::new(GUID).unwrap());
-        // SAFETY: valid strings and callbacks that outlive the instance.
-        let c = unsafe { fmi2Instantiate(name.as_ptr(), fmu_type, guid.as_ptr(), std::ptr::null(), &*callbacks, 0, 1) };
-        assert!(!c.is_null());
-        let f = Fmu2 { c, log, _callbacks: callbacks };
-        if init {
-            // SAFETY: a live instance.
-            unsafe {
-                assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
-                assert_eq!(fmi2EnterInitializationMode(c), OK);
-                assert_eq!(fmi2ExitInitializationMode(c), OK, "{}", last(&f.log));
-            }
-        }
-        f
-    }
-}
-
-impl Drop for Fmu2 {
-    fn drop(&mut self) {
-        // SAFETY: a live instance, freed once.
-        unsafe { fmi2FreeInstance(self.c) }
-    }
-}
+mod common;
+use common::{last, record3, Fmu2, Log};
 
 /// What the instance answers after a panic: it refuses further work.
 fn poisoned2(f: &Fmu2, interface: c_int) -> i32 {
@@ -335,7 +272,7 @@ fn a_panic_in_any_model_callback_is_contained_by_the_fmi2_functions() {
     arm(Some("new"));
     let (name, guid) = (CString::new("brittle").unwrap(), CString::new(GUID).unwrap());
     // SAFETY: valid strings; no callbacks are needed to be refused.
-    let c = unsafe { fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), std::ptr::null(), &*other._callbacks, 0, 1) };
+    let c = unsafe { fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), std::ptr::null(), &*other.callbacks, 0, 1) };
     arm(None);
     assert!(c.is_null(), "a panic in the model's construction: no instance");
     let f = Fmu2::new(1, true);

@@ -205,7 +205,7 @@ impl Model for TrackedHull {
         Ok(())
     }
 
-    fn set_real(&mut self, vrs: &[u32], values: &[f64]) {
+    fn set_real(&mut self, _t: f64, vrs: &[u32], values: &[f64]) {
         for (&vr, &x) in vrs.iter().zip(values) {
             match variables::role_of(vr).expect("checked by the instance") {
                 Role::Load(k, j) => {
