@@ -74,7 +74,7 @@ fn null_and_unknown_arguments() {
     assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
     let bad = 100_000u32;
     assert_eq!(unsafe { fmi2GetReal(f.c, &bad, 1, &mut v) }, ERROR);
-    assert!(f.last_message().contains("unknown value reference 100000"));
+    assert!(f.last_message().contains("value reference 100000 is not a variable of TrackedStation"), "{}", f.last_message());
     assert_eq!(unsafe { fmi2Reset(f.c) }, OK);
     let vr_int = vr("road.isoClass");
     assert_eq!(unsafe { fmi2SetReal(f.c, &vr_int, 1, &1.0) }, ERROR);

@@ -128,14 +128,10 @@ pub fn check_scalars(n_vr: usize, n_values: usize) -> Result<(), Failure> {
 
 // ---- the variables FMI 3.0 makes explicit ------------------------------------------------
 
-/// The value reference of the independent variable `time`: one above the model's largest.
+/// The value reference of the independent variable `time`: the model's
+/// [`TIME_VR3`](Model::TIME_VR3), by default one above its largest.
 pub fn time_vr<M: Model>() -> u32 {
-    M::value_references().max().map_or(0, |v| v + 1)
-}
-
-/// The name of event indicator `k`'s variable.
-pub fn indicator_name(k: usize) -> String {
-    format!("eventIndicator{k}")
+    M::TIME_VR3.unwrap_or_else(|| M::value_references().max().map_or(0, |v| v + 1))
 }
 
 /// What a value reference that is not one of the model's names.
@@ -159,38 +155,49 @@ impl Extra {
         }
     }
 
-    pub fn name(self) -> String {
+    pub fn name<M: Model>(self) -> String {
         match self {
             Extra::Time => "time".into(),
-            Extra::Indicator(k) => indicator_name(k),
+            Extra::Indicator(k) => M::indicator_name(k),
         }
     }
 }
 
-/// The FMI 3.0 type name of a base type, and its accessors.
-fn type_name(b: BaseType) -> (&'static str, &'static str) {
-    match b {
-        BaseType::Real => ("Float64", "fmi3GetFloat64/fmi3SetFloat64"),
-        BaseType::Integer => ("Int32", "fmi3GetInt32/fmi3SetInt32"),
-        BaseType::Boolean => ("Boolean", "fmi3GetBoolean/fmi3SetBoolean"),
+/// The FMI 3.0 type name of a variable's accessor family, and its accessors.
+fn type_name(a: Access3) -> (&'static str, &'static str) {
+    match a {
+        Access3::Float64 => ("Float64", "fmi3GetFloat64/fmi3SetFloat64"),
+        Access3::Int32 => ("Int32", "fmi3GetInt32/fmi3SetInt32"),
+        Access3::Int64 => ("Enumeration", "fmi3GetInt64/fmi3SetInt64"),
+        Access3::Boolean => ("Boolean", "fmi3GetBoolean/fmi3SetBoolean"),
     }
 }
 
-/// Every value reference names a variable of `want` (None: a type the model has no
-/// variables of); `call` names the function. The extra variables are Float64.
-fn check_types<M: Model>(vrs: &[u32], want: Option<BaseType>, call: &str) -> Result<(), Failure> {
+/// The accessor family of a model's variable in FMI 3.0: enumerations are Int64.
+fn access_of<M: Model>(vr: u32, base: BaseType) -> Access3 {
+    match base {
+        BaseType::Real => Access3::Float64,
+        BaseType::Integer if M::is_enumeration(vr) => Access3::Int64,
+        BaseType::Integer => Access3::Int32,
+        BaseType::Boolean => Access3::Boolean,
+    }
+}
+
+/// Every value reference names a variable the accessor `want` reads (None: a type the
+/// model has no variables of); `call` names the function. The extra variables are Float64.
+fn check_types<M: Model>(vrs: &[u32], want: Option<Access3>, call: &str) -> Result<(), Failure> {
     for &vr in vrs {
         let (extra, have) = match M::variable(vr) {
-            Some(v) => (None, v.base),
+            Some(v) => (None, access_of::<M>(vr, v.base)),
             None => match Extra::of::<M>(vr) {
-                Some(e) => (Some(e), BaseType::Real),
+                Some(e) => (Some(e), Access3::Float64),
                 None => return Err(error_with(|| format!("value reference {vr} is not a variable of {}", M::NAME))),
             },
         };
         if Some(have) != want {
             return Err(error_with(|| {
                 let (ty, accessors) = type_name(have);
-                let name = extra.map_or_else(|| M::name(vr), Extra::name);
+                let name = extra.map_or_else(|| M::name(vr), Extra::name::<M>);
                 let article = if ty.starts_with(['A', 'E', 'I', 'O', 'U']) { "an" } else { "a" };
                 format!("{name} (value reference {vr}) is {article} {ty} variable: {call} cannot access it (use {accessors})")
             }));
@@ -203,7 +210,7 @@ fn check_types<M: Model>(vrs: &[u32], want: Option<BaseType>, call: &str) -> Res
 fn refuse_extras<M: Model>(vrs: &[u32]) -> Result<(), Failure> {
     match vrs.iter().find_map(|&vr| Extra::of::<M>(vr)) {
         Some(Extra::Time) => Err(error_with(|| "time is the independent variable: it cannot be set (the importer gives it with fmi3DoStep or fmi3SetTime)".to_string())),
-        Some(e) => Err(error_with(|| format!("{} is a local (an event indicator) and cannot be set", e.name()))),
+        Some(e) => Err(error_with(|| format!("{} is a local (an event indicator) and cannot be set", e.name::<M>()))),
         None => Ok(()),
     }
 }
@@ -256,14 +263,30 @@ pub trait Component3: Component {
 impl<M: Model> Component3 for Instance<M> {
     const NX: usize = M::NX;
     const NZ: usize = M::NZ;
+    const NO_EVENT_MODE: &'static str = M::NO_EVENT_MODE;
+    const NO_EVALUATE_DISCRETE_STATES: &'static str = M::NO_EVALUATE_DISCRETE_STATES;
     fn check_types(vrs: &[u32], want: Option<Access3>, call: &str) -> Result<(), Failure> {
-        let base = want.and_then(|a| match a {
-            Access3::Float64 => Some(BaseType::Real),
-            Access3::Int32 => Some(BaseType::Integer),
-            Access3::Boolean => Some(BaseType::Boolean),
-            Access3::Int64 => None,
-        });
-        check_types::<M>(vrs, base, call)
+        check_types::<M>(vrs, want, call)
+    }
+    /// Enumerations, as the model's Integers, a block at a time (no allocation).
+    fn get_int64(&mut self, vrs: &[u32], values: &mut [i64]) -> Result<(), Failure> {
+        let mut block = [0i32; 32];
+        for (vrs, values) in vrs.chunks(block.len()).zip(values.chunks_mut(block.len())) {
+            self.get_integer(vrs, &mut block[..vrs.len()])?;
+            for (v, &x) in values.iter_mut().zip(&block) {
+                *v = i64::from(x);
+            }
+        }
+        Ok(())
+    }
+    /// A value outside Int32 is refused by name (no enumeration item has one); all are
+    /// checked before any is stored, as fmi3SetInt32 does.
+    fn set_int64(&mut self, vrs: &[u32], values: &[i64]) -> Result<(), Failure> {
+        let mut narrow = Vec::with_capacity(values.len());
+        for (&vr, &x) in vrs.iter().zip(values) {
+            narrow.push(i32::try_from(x).map_err(|_| error_with(|| format!("{} = {x} is refused: it is not one of the enumeration's items", M::name(vr))))?);
+        }
+        self.set_integer(vrs, &narrow)
     }
     fn refuse_extras(vrs: &[u32]) -> Result<(), Failure> {
         refuse_extras::<M>(vrs)

@@ -99,7 +99,7 @@ pub struct Core<M> {
 
 impl<M: Model> Core<M> {
     pub fn fresh(interface: Interface) -> Self {
-        Core { state: State::Instantiated, interface, time: 0.0, start_time: 0.0, stop_time: None, tolerance: None, last_successful_time: 0.0, model: M::new() }
+        Core { state: State::Instantiated, interface, time: 0.0, start_time: 0.0, stop_time: None, tolerance: None, last_successful_time: 0.0, model: M::new_for(interface) }
     }
 }
 
@@ -127,6 +127,11 @@ impl<M: Model> SavedState for Core<M> {
         if !Function::GetFMUstate.allows(self.state) {
             return Err(format!("it holds the instance state {:?}, in which no FMU state can be saved", self.state));
         }
+        let me_only = matches!(self.state, State::EventMode | State::ContinuousTimeMode);
+        let cs_only = matches!(self.state, State::StepComplete | State::StepFailed | State::StepCanceled);
+        if (me_only && self.interface != Interface::ModelExchange) || (cs_only && self.interface != Interface::CoSimulation) {
+            return Err(format!("it holds the state {:?}, which a {} instance never reaches", self.state, self.interface.name()));
+        }
         let times = [self.time, self.start_time, self.last_successful_time];
         // in model exchange the importer sets the time; in co-simulation the steps order it
         let ordered =
@@ -150,7 +155,7 @@ impl<M: Model> SavedState for Core<M> {
             }
         }
         if M::VALUES_CHECKED_AT_USE {
-            return self.model.check();
+            return self.model.check(self.state, self.time);
         }
         let mut model = self.model.clone();
         for vr in M::value_references() {
@@ -175,7 +180,7 @@ impl<M: Model> SavedState for Core<M> {
                 return Err(format!("it holds {} = {}, and {rule}", M::name(vr), G(x)));
             }
         }
-        self.model.check()
+        self.model.check(self.state, self.time)
     }
 }
 
@@ -315,6 +320,16 @@ impl<M: Model> Component for Instance<M> {
         M::guid()
     }
 
+    fn accepts(token: &str) -> bool {
+        M::accepts(token)
+    }
+
+    const ENTRY_HOOK: bool = M::ENTRY_HOOK;
+    #[inline(always)]
+    fn entered(function: &str) {
+        M::entered(function)
+    }
+
     fn create(name: String, logging_on: bool, sink: Option<LogSink>, interface: Interface, standard: Standard) -> Self {
         Instance::new(name, logging_on, sink, interface, standard)
     }
@@ -346,11 +361,13 @@ impl<M: Model> Component for Instance<M> {
         }
         let c = &mut self.core;
         (c.tolerance, c.start_time, c.time, c.last_successful_time, c.stop_time) = (tolerance, start, start, start, stop);
+        c.model.experiment(start, stop, tolerance);
         Ok(status)
     }
 
     fn enter_initialization_mode(&mut self) -> Result<(), Failure> {
         self.core.state = State::InitializationMode;
+        self.core.model.enter_initialization();
         Ok(())
     }
 
@@ -381,6 +398,15 @@ impl<M: Model> Component for Instance<M> {
         let c = &mut self.core;
         c.model.get_real(c.time, vrs, values).map_err(|e| fault(e, self.shell.standard()))?;
         self.check_finite(vrs, values)
+    }
+
+    /// The model's shortcut ([`Model::get_real_fast`]), in a state that allows the call.
+    #[inline(always)]
+    fn get_real_fast(&mut self, vrs: &[u32], values: &mut [f64]) -> Option<Status> {
+        if !Function::GetReal.allows_in(self.core.state, self.shell.standard()) {
+            return None;
+        }
+        self.core.model.get_real_fast(vrs, values).then_some(Status::Ok)
     }
 
     fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Failure> {
@@ -435,8 +461,8 @@ impl<M: Model> Component for Instance<M> {
 
     /// fmi2SetRealInputDerivatives, for a model that [interpolates its
     /// inputs](Model::INTERPOLATES_INPUTS): every reference a Real input, every order >= 1
-    /// and every value finite, all checked before any is passed on; a derivative the model
-    /// does not use is ignored with fmi2Warning.
+    /// and every value finite (unless the model checks values at use), all checked before
+    /// any is passed on; a derivative the model does not use is ignored with fmi2Warning.
     fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Result<Status, Failure> {
         if !M::INTERPOLATES_INPUTS {
             return Err(error("input derivatives are not used (canInterpolateInputs = false)"));
@@ -449,7 +475,7 @@ impl<M: Model> Component for Instance<M> {
             if order < 1 {
                 return Err(error_with(|| format!("derivative order {order} of {} must be >= 1", M::name(vr))));
             }
-            if !x.is_finite() {
+            if !x.is_finite() && !M::VALUES_CHECKED_AT_USE {
                 return Err(error_with(|| format!("the derivative of {} = {} is refused: it must be a finite number; nothing was set", M::name(vr), G(x))));
             }
         }
@@ -485,6 +511,23 @@ impl<M: Model> Component for Instance<M> {
                 Err(fault(fail.error, self.shell.standard()))
             }
         }
+    }
+
+    /// The model's shortcut ([`Model::step_fast`]) for a step that passes every rule of
+    /// [`step_end`] from Step Complete.
+    #[inline(always)]
+    fn do_step_fast(&mut self, tc: f64, h: f64) -> Option<Status> {
+        if self.core.state != State::StepComplete {
+            return None;
+        }
+        let (t_end, _) = self.step_end(tc, h).ok()?;
+        let c = &mut self.core;
+        if !c.model.step_fast(c.time, t_end) {
+            return None;
+        }
+        c.time = t_end;
+        c.last_successful_time = t_end;
+        Some(Status::Ok)
     }
 
     // ---- model exchange --------------------------------------------------------------
@@ -537,8 +580,7 @@ impl<M: Model> Component for Instance<M> {
 
     fn get_continuous_states(&mut self, x: &mut [f64]) -> Result<(), Failure> {
         check_count(x.len(), M::NX, "nx")?;
-        self.core.model.continuous_states(x);
-        Ok(())
+        self.core.model.continuous_states(x).map_err(|e| fault(e, self.shell.standard()))
     }
 
     /// Derivatives; one that is not finite is fmi2Discard (the importer reduces its step).

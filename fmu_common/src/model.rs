@@ -11,7 +11,7 @@
 //! - the model computes, and says in a typed error what it cannot compute ([`Fault`]).
 
 use crate::persist::Persist;
-use crate::state_machine::{Interface, Standard};
+use crate::state_machine::{Interface, Standard, State};
 use crate::status::Status;
 
 /// FMI base type of a variable.
@@ -140,6 +140,16 @@ pub trait Model: Clone + Persist + Send + 'static {
     fn interfaces() -> &'static [Interface];
     /// A model with its default parameters and inputs.
     fn new() -> Self;
+    /// A model for an instance of `interface` (the instantiation's fmuType): [`new`](Model::new)
+    /// unless the model depends on it.
+    fn new_for(_interface: Interface) -> Self {
+        Self::new()
+    }
+    /// Whether an importer's GUID or instantiation token names this binary's model
+    /// description (one binary may serve more than one description).
+    fn accepts(token: &str) -> bool {
+        token == Self::guid()
+    }
 
     /// The variable of a value reference, or None.
     fn variable(vr: u32) -> Option<Var>;
@@ -188,6 +198,14 @@ pub trait Model: Clone + Persist + Send + 'static {
         false
     }
 
+    /// The experiment's settings (fmi2SetupExperiment, FMI 3.0's
+    /// fmi3EnterInitializationMode), the tolerance clamped into
+    /// [`TOLERANCE_RANGE`](Model::TOLERANCE_RANGE): for a model that uses them before it is
+    /// initialised.
+    fn experiment(&mut self, _start: f64, _stop: Option<f64>, _tolerance: Option<f64>) {}
+    /// fmi2EnterInitializationMode.
+    fn enter_initialization(&mut self) {}
+
     /// fmi2ExitInitializationMode: check the parameters together and start at `t`.
     fn initialize(&mut self, t: f64, tolerance: Option<f64>) -> Result<Initialized, Self::Error>;
 
@@ -196,14 +214,55 @@ pub trait Model: Clone + Persist + Send + 'static {
     /// error the state is at the failure's `last_good_time`.
     fn step(&mut self, from: f64, to: f64, h: f64) -> Result<(), StepFailure<Self::Error>>;
 
-    /// The invariants of a restored state that its values' ranges do not cover; the reason
-    /// otherwise.
-    fn check(&self) -> Result<(), String> {
+    /// A shortcut for fmi2GetReal in the common case, tried first in a state that allows the
+    /// call: true when it wrote every value, finite; false sends the call down the general
+    /// path ([`get_real`](Model::get_real)), which reports what is wrong or does the work.
+    #[inline(always)]
+    fn get_real_fast(&self, _vrs: &[u32], _values: &mut [f64]) -> bool {
+        false
+    }
+    /// A shortcut for fmi2DoStep from `from` to `to` when the step needs no computing (within
+    /// an integrator step already taken): true when it was made; false sends the step to
+    /// [`step`](Model::step).
+    #[inline(always)]
+    fn step_fast(&mut self, _from: f64, _to: f64) -> bool {
+        false
+    }
+
+    /// Whether [`entered`](Model::entered) does anything.
+    const ENTRY_HOOK: bool = false;
+    /// Called on entry to every C function, by its name, when [`ENTRY_HOOK`](Model::ENTRY_HOOK)
+    /// is set: a test build may panic there to prove the guard.
+    #[inline(always)]
+    fn entered(_function: &str) {}
+
+    /// The invariants of a restored state that its values' ranges do not cover, given the
+    /// instance state and time it holds; the reason otherwise.
+    fn check(&self, _state: State, _time: f64) -> Result<(), String> {
         Ok(())
     }
 
     // ---- model exchange: a model that offers `Interface::ModelExchange` implements these;
     // the defaults are a model without continuous states or events -------------------------
+
+    // ---- FMI 3.0's typing --------------------------------------------------------------
+
+    /// Whether an Integer variable is an enumeration (FMI 3.0 reads and writes it as Int64).
+    fn is_enumeration(_vr: u32) -> bool {
+        false
+    }
+    /// The value reference of FMI 3.0's `time`; the event indicators follow it. None: one
+    /// above the model's largest value reference.
+    const TIME_VR3: Option<u32> = None;
+    /// Event indicator `k`'s variable name in FMI 3.0.
+    #[cold]
+    fn indicator_name(k: usize) -> String {
+        format!("eventIndicator{k}")
+    }
+    /// Why FMI 3.0 co-simulation has no event mode, for the refusal of its functions.
+    const NO_EVENT_MODE: &'static str = "co-simulation's event mode (hasEventMode = false): a step always ends at its communication point";
+    /// Why fmi3EvaluateDiscreteStates is not offered.
+    const NO_EVALUATE_DISCRETE_STATES: &'static str = "the evaluation of discrete states (providesEvaluateDiscreteStates = false)";
 
     /// The number of continuous states.
     const NX: usize = 0;
@@ -215,7 +274,9 @@ pub trait Model: Clone + Persist + Send + 'static {
         format!("continuous state {k}")
     }
     /// The continuous states, `NX` of them (checked).
-    fn continuous_states(&self, _x: &mut [f64]) {}
+    fn continuous_states(&mut self, _x: &mut [f64]) -> Result<(), Self::Error> {
+        Ok(())
+    }
     /// Every value finite (checked).
     fn set_continuous_states(&mut self, _x: &[f64]) {}
     /// The derivatives at `t` and the current states and inputs.

@@ -49,7 +49,7 @@ impl Ramp {
 #[derive(Debug)]
 enum RampError {
     Refused(String),
-    Input { u: f64, t: f64 },
+    Input { name: &'static str, value: f64, t: f64 },
 }
 
 impl Fault for RampError {
@@ -59,7 +59,7 @@ impl Fault for RampError {
     fn describe(&self, _: Standard) -> String {
         match self {
             RampError::Refused(e) => e.clone(),
-            RampError::Input { u, t } => format!("input u = {} is not a finite number; the step is refused and the state is unchanged at t = {} s", G(*u), G(*t)),
+            RampError::Input { name, value, t } => format!("{name} = {} is not a finite number; the step is refused and the state is unchanged at t = {} s", G(*value), G(*t)),
         }
     }
 }
@@ -133,7 +133,10 @@ impl Model for Ramp {
     }
     fn step(&mut self, from: f64, to: f64, h: f64) -> Result<(), StepFailure<RampError>> {
         if !self.u.is_finite() {
-            return Err(StepFailure { error: RampError::Input { u: self.u, t: from }, last_good_time: from });
+            return Err(StepFailure { error: RampError::Input { name: "u", value: self.u, t: from }, last_good_time: from });
+        }
+        if let Some(r) = self.rate.filter(|r| !r.is_finite()) {
+            return Err(StepFailure { error: RampError::Input { name: "the derivative of u", value: r, t: from }, last_good_time: from });
         }
         // ∫ u(t) dt over the step, exactly
         let (a, b) = (from - self.since, to - self.since);
@@ -143,8 +146,9 @@ impl Model for Ramp {
     fn state_name(_k: usize) -> String {
         "x".into()
     }
-    fn continuous_states(&self, x: &mut [f64]) {
+    fn continuous_states(&mut self, x: &mut [f64]) -> Result<(), Self::Error> {
         x[0] = self.x;
+        Ok(())
     }
     fn set_continuous_states(&mut self, x: &[f64]) {
         self.x = x[0];
@@ -230,13 +234,8 @@ fn an_input_derivative_is_followed_over_the_step_until_the_input_is_set_again() 
 }
 
 #[test]
-fn a_derivative_of_anything_but_an_input_or_of_order_below_1_or_not_finite_is_refused_by_name() {
-    let refused = [
-        (X, 1, 1.0, "x is an output, not an input"),
-        (U, 0, 1.0, "derivative order 0 of u must be >= 1"),
-        (U, 1, f64::NAN, "the derivative of u = NaN is refused: it must be a finite number; nothing was set"),
-        (7, 1, 1.0, "value reference 7 is not a variable of Ramp"),
-    ];
+fn a_derivative_of_anything_but_an_input_or_of_order_below_1_is_refused_by_name() {
+    let refused = [(X, 1, 1.0, "x is an output, not an input"), (U, 0, 1.0, "derivative order 0 of u must be >= 1"), (7, 1, 1.0, "value reference 7 is not a variable of Ramp")];
     for (vr, order, value, why) in refused {
         let f = Fmu2::new(1, true);
         // a good derivative first: the call is refused as a whole
@@ -277,7 +276,13 @@ fn values_checked_at_use_are_stored_as_set_and_refused_when_used() {
     assert_eq!(set(&f, U, f64::NAN), OK);
     assert_eq!(get(&f, U).to_bits(), f64::NAN.to_bits());
     assert_eq!(step(&f, 0.0, 0.1), ERROR);
-    assert_eq!(last(&f.log), "fmi2DoStep: input u = NaN is not a finite number; the step is refused and the state is unchanged at t = 0 s");
+    assert_eq!(last(&f.log), "fmi2DoStep: u = NaN is not a finite number; the step is refused and the state is unchanged at t = 0 s");
+    assert_eq!(get(&f, X), 0.0);
+    // and so is a non-finite input derivative
+    let f = Fmu2::new(1, true);
+    assert_eq!(derivative(&f, &[U], &[1], &[f64::INFINITY]), OK);
+    assert_eq!(step(&f, 0.0, 0.1), ERROR);
+    assert_eq!(last(&f.log), "fmi2DoStep: the derivative of u = inf is not a finite number; the step is refused and the state is unchanged at t = 0 s");
     assert_eq!(get(&f, X), 0.0);
 }
 

@@ -11,7 +11,7 @@ use fmu_common::c_api::fmi2FMUstate;
 use fmu_common::fmi3::fmi3Instance;
 use fmu_common::model::{BaseType, Causality, Fault, Initialized, Model, StepFailure, Var};
 use fmu_common::persist::{Persist, Reader, Refused, Writer};
-use fmu_common::state_machine::{Interface, Standard};
+use fmu_common::state_machine::{Interface, Standard, State};
 use fmu_common::status::Status;
 use std::ffi::{c_char, c_int, c_void, CString};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -143,13 +143,14 @@ impl Model for Brittle {
         self.x += h * (self.u - self.k * self.x);
         Ok(())
     }
-    fn check(&self) -> Result<(), String> {
+    fn check(&self, _state: State, _time: f64) -> Result<(), String> {
         trip("check");
         Ok(())
     }
-    fn continuous_states(&self, x: &mut [f64]) {
+    fn continuous_states(&mut self, x: &mut [f64]) -> Result<(), Self::Error> {
         trip("continuous_states");
         x[0] = self.x;
+        Ok(())
     }
     fn set_continuous_states(&mut self, x: &[f64]) {
         trip("set_continuous_states");

@@ -8,7 +8,7 @@
 use crate::body::{advance, advance_linear, Hull, Loads, Motion, MAX_STATIONS};
 use crate::variables::{self, default_hull, HullOutput, Role};
 use fmu_common::model::{BaseType, Causality, Fault, Initialized, Model, StepFailure, Var};
-use fmu_common::state_machine::{Interface, Standard};
+use fmu_common::state_machine::{Interface, Standard, State};
 use fmu_common::status::Status;
 use fmu_common::text::G;
 
@@ -283,7 +283,7 @@ impl Model for TrackedHull {
 
     /// Besides the ranges of the parameters and inputs (the instance checks those): a finite
     /// motion and work, finite loads of the past steps and positive step sizes.
-    fn check(&self) -> Result<(), String> {
+    fn check(&self, _state: State, _time: f64) -> Result<(), String> {
         let positive = |h: f64| h.is_finite() && h > 0.0;
         let finite_loads = |l: &[Loads; MAX_STATIONS]| l.iter().all(|l| (0..6).all(|j| variables::load_value(l, j).is_finite()));
         if !self.finite() || !self.step_start.is_none_or(|(a, b)| a.is_finite() && b.is_finite()) {
