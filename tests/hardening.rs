@@ -525,7 +525,7 @@ fn edited_nth(bytes: &[u8], from: f64, to: f64, n: usize) -> Vec<u8> {
     let at = (58..bytes.len() - 8).filter(|&i| bytes[i..i + 8] == pattern).nth(n).expect("value present");
     let mut b = bytes[..bytes.len() - 8].to_vec();
     b[at..at + 8].copy_from_slice(&to.to_bits().to_le_bytes());
-    tracked_station::fmi::serialize::reseal(&mut b);
+    fmi_testkit::sealed(&mut b);
     b
 }
 
@@ -560,7 +560,7 @@ fn restored_states_are_checked_against_their_parameters() {
     // state's index follows the interface byte at offset 58
     let mut fatal = bytes[..bytes.len() - 8].to_vec();
     fatal[59..63].copy_from_slice(&8i32.to_le_bytes());
-    tracked_station::fmi::serialize::reseal(&mut fatal);
+    fmi_testkit::sealed(&mut fatal);
     assert_eq!(deserialize(&f, &fatal), ERROR);
     assert!(f.last_message().contains("no FMU state can be saved"), "{}", f.last_message());
 }

@@ -216,7 +216,8 @@ pub struct Format {
 }
 
 const GUID_LEN: usize = 38;
-const HEADER: usize = 8 + 4 + 8 + GUID_LEN;
+/// The frame's header: magic, format version, total length, GUID.
+pub const HEADER: usize = 8 + 4 + 8 + GUID_LEN;
 
 /// `value` in the frame of the module's doc comment.
 pub fn seal<T: Persist>(format: &Format, value: &T) -> Vec<u8> {

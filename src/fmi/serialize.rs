@@ -6,8 +6,6 @@
 //! configuration is rebuilt from its parameters (a deterministic computation) and its
 //! dynamic part (time, states, integrator) is written bit for bit.
 
-use fmu_common::persist::fnv1a;
-
 /// The first bytes of a serialized state.
 pub const MAGIC: &[u8; 8] = b"TSFMUST\0";
 /// The serialized format's version (9: each type persists itself; the station carries its
@@ -16,16 +14,3 @@ pub const MAGIC: &[u8; 8] = b"TSFMUST\0";
 /// extrapolation; 12: the FMI core's instance state (interface, state, times) before the
 /// station's).
 pub const VERSION: u32 = 12;
-const HEADER: usize = 8 + 4 + 8 + 38;
-
-/// Rewrite the length field and the checksum of a (possibly edited) serialized state, so
-/// that a fuzzer's mutations reach the payload checks behind them. For testing tools.
-pub fn reseal(bytes: &mut Vec<u8>) {
-    if bytes.len() < HEADER {
-        return;
-    }
-    let len = (bytes.len() + 8) as u64;
-    bytes[12..20].copy_from_slice(&len.to_le_bytes());
-    let sum = fnv1a(bytes);
-    bytes.extend_from_slice(&sum.to_le_bytes());
-}

@@ -270,7 +270,7 @@ pub fn deserialize(data: &[u8], tally: &mut Tally) {
         bytes[20..58].copy_from_slice(tracked_station::fmi::fmi2::model_description::guid().as_bytes());
     }
     if mode & 1 == 1 {
-        tracked_station::fmi::serialize::reseal(&mut bytes);
+        fmi_testkit::sealed(&mut bytes);
     }
     tally.executions += 1;
     let mut s: fmi2FMUstate = std::ptr::null_mut();

@@ -315,15 +315,6 @@ fn deserialize(h: &Hull, bytes: &[u8]) -> (i32, String) {
     (status, h.last())
 }
 
-/// The bytes with the checksum of their last 8 bytes recomputed (64-bit FNV-1a, written
-/// here from its definition), as a deliberate edit would leave them.
-fn resealed(mut bytes: Vec<u8>) -> Vec<u8> {
-    let n = bytes.len() - 8;
-    let sum = bytes[..n].iter().fold(0xcbf2_9ce4_8422_2325u64, |h, b| (h ^ *b as u64).wrapping_mul(0x100_0000_01b3));
-    bytes[n..].copy_from_slice(&sum.to_le_bytes());
-    bytes
-}
-
 /// Replace the one occurrence of `from`'s bytes with `to`'s.
 fn replaced(bytes: &[u8], from: f64, to: f64) -> Vec<u8> {
     let pat = from.to_le_bytes();
@@ -366,15 +357,15 @@ fn a_restored_state_obeys_the_setters_rules() {
     assert_eq!(h.step(0.0, 0.01), OK);
     let bytes = serialized_state(&h);
     let other = Hull::new();
-    assert_eq!(deserialize(&other, &resealed(bytes.clone())).0, OK);
+    assert_eq!(deserialize(&other, &fmi_testkit::resealed(bytes.clone())).0, OK);
     for (name, from, to) in [("hull.mass", 12345.678, 1e-300), ("hull.mass", 12345.678, 1e300), ("hull.cgX", 0.123456789, 1e200), ("hull.pitchInertia", 98765.4321, f64::NAN)] {
-        let (status, message) = deserialize(&other, &resealed(replaced(&bytes, from, to)));
+        let (status, message) = deserialize(&other, &fmi_testkit::resealed(replaced(&bytes, from, to)));
         assert_eq!(status, ERROR, "{name} = {to:e} accepted");
         assert!(message.contains(&format!("{name} = ")), "{name}: {message}");
     }
     let mut older = bytes.clone();
     older[8..12].copy_from_slice(&2u32.to_le_bytes());
-    let (status, message) = deserialize(&other, &resealed(older));
+    let (status, message) = deserialize(&other, &fmi_testkit::resealed(older));
     assert_eq!(status, ERROR);
     assert!(message.contains("format version 2") && message.contains("reads version 3"), "{message}");
 }
