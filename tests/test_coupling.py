@@ -80,3 +80,37 @@ def test_the_light_hull_is_stable_to_5_ms_at_second_order(built, tmp_path):
     for h in (1e-3, 5e-3):
         outcome = engines.stability(engines.libcosim(path, h, 1.0))
         assert outcome["stable"] and outcome["peak_z"] < 0.2, (h, outcome)
+
+
+def test_the_light_hulls_implicit_balances_against_closed_forms(fmu_path):
+    """The linear model of bench/light_hull_coupling.py (docs/vehicle.md, Stability), checked
+    against independent results: its added mass against the station FMU's hull.forceSlope at
+    rest; the impulse balance's limit against the closed form for a mass on a spring whose
+    step is integrated exactly along a path of constant acceleration (the step's matrix has
+    determinant 1 and trace 2 − c·h², c = ω²/(1 + ω²h²/6), so it holds while ωh ≤ √12); the
+    trapezoidal balance bounded at every step and of second order against the monolithic
+    solution (matrix exponential)."""
+    import importlib.util
+    import pathlib
+
+    from fmpy import read_model_description
+    from fmpy.simulation import simulate_fmu
+
+    spec = importlib.util.spec_from_file_location("light_hull_coupling", pathlib.Path(__file__).parent.parent / "bench" / "light_hull_coupling.py")
+    bench = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bench)
+    md = read_model_description(fmu_path)
+    params = {v.name: float(v.start) for v in md.modelVariables if v.causality == "parameter" and v.type == "Real"}
+    lin = bench.Linear(params)
+
+    start = {"coupling": 2, "hull.mass": bench.HULL_SHARE}
+    slope = simulate_fmu(fmu_path, stop_time=1e-3, output_interval=1e-3, start_values=start, output=["hull.forceSlope"])["hull.forceSlope"][0]
+    assert abs(lin.slope / slope - 1) < 0.01, (lin.slope, slope)
+
+    limit = np.sqrt(12.0) / (2 * np.pi * lin.modes_hz[0])
+    assert bench.radius(lin.implicit_impulse(0.97 * limit, 0.0)) < 1.0
+    assert bench.radius(lin.implicit_impulse(1.03 * limit, 0.0)) > 1.0
+    assert all(bench.radius(lin.implicit_trapezoidal(h)) < 1.0 for h in (1e-3, 5e-3, 2e-2, 5e-2, 0.1, 0.2, 0.5))
+    errors = [lin.trapezoidal_error(h) for h in (2e-3, 1e-3, 5e-4)]
+    for coarse, fine in zip(errors[:-1], errors[1:], strict=True):
+        assert 1.8 < observed_order(coarse, fine) < 2.2, errors
