@@ -44,13 +44,16 @@ with the hull's acceleration as the unknown:
 import argparse
 import json
 import pathlib
+import sys
 
 import numpy as np
 from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave
 from scipy.linalg import expm
 
 from trackedstation import _fmus
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import light_hull_sensitivity  # noqa: E402  (the station's setup, shared)
 
 G = 9.80665
 HULL_SHARE = 40.0  # kg per station: the light hull of docs/vehicle.md
@@ -146,22 +149,14 @@ def radius(m):
     return float(max(abs(np.linalg.eigvals(m))))
 
 
-class Station:
-    """TrackedStation.fmu in hullDriven with the pivot's acceleration held over each step."""
+class Station(light_hull_sensitivity.Station):
+    """TrackedStation.fmu in hullDriven over the 10 mm bump with the pivot's acceleration held
+    over each step (coupling.order = 1)."""
 
     def __init__(self, md, unzipped):
-        self.vr = {v.name: v.valueReference for v in md.modelVariables}
-        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier="TrackedStation", instanceName="station")
-        f, vr = self.fmu, self.vr
-        f.instantiate()
-        f.setupExperiment(tolerance=1e-6, startTime=0.0)
-        f.setInteger([vr["coupling"], vr["coupling.order"], vr["road.profile"]], [2, 1, 2])
-        f.setReal([vr[n] for n in ("hull.mass", "road.speed", "road.start", "road.bumpHeight")], [HULL_SHARE, 8.0, 4.0, 0.01])
-        f.enterInitializationMode()
-        f.exitInitializationMode()
-        self.vin = [vr["hull.zIn"], vr["hull.vIn"], vr["hull.aIn"]]
-        self.vout = [vr["hull.force0"], vr["hull.forceSlope"]]
-        self.contact = vr["track.inContact"]
+        super().__init__(None, md, unzipped, HULL_SHARE, order=1)
+        self.vout = self.vaffine
+        self.contact = self.vr["track.inContact"]
 
     def load(self, a):
         """The load on the hull at the pivot acceleration a."""
@@ -183,10 +178,6 @@ class Station:
             impulse += 0.5 * dt * (before + after)
             before = after
         return before, impulse
-
-    def close(self):
-        self.fmu.terminate()
-        self.fmu.freeInstance()
 
 
 SCHEMES = {

@@ -31,13 +31,16 @@ STEPS = (0.005, 0.01, 0.02, 0.05)
 
 
 class Station:
-    def __init__(self, path, md, unzipped, hull_mass):
+    """TrackedStation.fmu in hullDriven over the 10 mm bump at 8 m/s, with `coupling.order`
+    = order (2: hull.aIn extrapolated linearly over a step, 1: held)."""
+
+    def __init__(self, path, md, unzipped, hull_mass, order=2):
         self.vr = {v.name: v.valueReference for v in md.modelVariables}
         self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier="TrackedStation", instanceName="station")
         f, vr = self.fmu, self.vr
         f.instantiate()
         f.setupExperiment(tolerance=1e-6, startTime=0.0)
-        f.setInteger([vr["coupling"], vr["coupling.order"], vr["road.profile"]], [2, 2, 2])
+        f.setInteger([vr["coupling"], vr["coupling.order"], vr["road.profile"]], [2, order, 2])
         f.setReal([vr[n] for n in ("hull.mass", "road.speed", "road.start", "road.bumpHeight")], [hull_mass, 8.0, 4.0, 0.01])
         f.enterInitializationMode()
         f.exitInitializationMode()
