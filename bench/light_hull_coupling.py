@@ -201,7 +201,9 @@ def run(station, h, scheme, solves, t_end=4.0, trial=1.0):
     with the station's exact sensitivity), further ones are secant steps (an iterated step)."""
     beta, substeps = SCHEMES[scheme]
     z = v = t = 0.0
-    a = station.load(0.0) / HULL_SHARE - G  # trapezoidal: z̈ at the step's start
+    # z̈ at the start: for the impulse balances only the first step's trial value; for the
+    # trapezoidal one it enters the first step's path, so it is the hull's at rest
+    a = station.load(0.0) / HULL_SHARE - G
     if beta is None:
         f0, slope = station.fmu.getReal(station.vout)
         a = (f0 - HULL_SHARE * G) / (HULL_SHARE - slope)
@@ -212,9 +214,8 @@ def run(station, h, scheme, solves, t_end=4.0, trial=1.0):
         def path(x, a=a):
             return 0.5 * (a + x) if beta is None else x
 
-        def residual(x, start=start, t=t, z=z, v=v, a=a, restore=True):
-            if restore:
-                station.fmu.setFMUstate(start)
+        def residual(x, start=start, t=t, z=z, v=v, a=a):
+            station.fmu.setFMUstate(start)
             end, impulse = station.step(t, h, z, v, path(x), substeps)
             if beta is None:  # the end load at the end acceleration x, not the path's mean
                 return end + (x - path(x)) * station.fmu.getReal(station.vout)[1] - HULL_SHARE * (G + x)
@@ -230,11 +231,10 @@ def run(station, h, scheme, solves, t_end=4.0, trial=1.0):
             r1 = residual(x1)
             if abs(r1) < 1e-6 * HULL_SHARE * G:
                 break
+        # the last evaluation was at x1: the station is at the step's end for it
         worst = max(worst, abs(r1))
-        station.fmu.setFMUstate(start)
         station.fmu.freeFMUstate(start)
         mean = path(x1)
-        residual(x1, restore=False)
         airborne += not station.fmu.getBoolean([station.contact])[0]
         z, v, a = z + h * v + 0.5 * h * h * mean, v + h * mean, x1
         t += h
