@@ -69,40 +69,73 @@ fn extrapolate(now: &[Loads; MAX_STATIONS], before: &[Loads; MAX_STATIONS], r: f
     out
 }
 
+/// The hull's own extrapolation of one load input since the importer last set it
+/// (coupling.order = 2, docs/model.md §9.3): the line through the value it was set to and
+/// the load `fit` seconds earlier, followed for at most [`EXTRAPOLATION_REACH`] times `fit`
+/// past the time it was set and held beyond. `fit = 0`: no line (held).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Line {
+    /// the load `fit` before the value was set
+    pub before: f64,
+    /// the interval the line was fitted on (s)
+    pub fit: f64,
+    /// the time from the value's setting to the last step's start (s)
+    pub age: f64,
+}
+
+impl Line {
+    /// The load `tau` after the last step's start, the input having been set to `x`.
+    #[inline]
+    fn at(&self, x: f64, tau: f64) -> f64 {
+        if self.fit > 0.0 {
+            x + (x - self.before) * ((self.age + tau).min(EXTRAPOLATION_REACH * self.fit) / self.fit)
+        } else {
+            x
+        }
+    }
+}
+
 /// The hull and what it carries between calls.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TrackedHull {
     pub hull: Hull,
     pub motion: Motion,
-    /// the stations' loads, the inputs
+    /// the stations' loads, the inputs, as the importer last set them
     pub loads: [Loads; MAX_STATIONS],
     /// ∫ of the stations' power on the hull (energy.stationWork)
     pub work: f64,
-    /// the loads of the step before the last, and that step's size; the last step's loads
-    /// are `loads` until an input is set (see [`TrackedHull::loads_now`])
-    pub before: Option<([Loads; MAX_STATIONS], f64)>,
-    /// the loads the last step used
+    /// which of the loads were set since the last step; one not set continues its line
+    pub fresh: [[bool; 6]; MAX_STATIONS],
+    /// each load's line since the importer last set it
+    pub lines: [[Line; 6]; MAX_STATIONS],
+    /// the loads the last step started from
     pub step_loads: [Loads; MAX_STATIONS],
     /// the last step's size
     pub last_step: Option<f64>,
-    /// an input was set since the last step
-    pub inputs_fresh: bool,
-    /// (z̈, φ̈) at the last step's start, from the loads set then
+    /// (z̈, φ̈) at the last step's start, from the loads then
     pub step_start: Option<(f64, f64)>,
 }
 
 impl TrackedHull {
-    /// The stations' loads at the current time: the inputs, once any has been set since the
-    /// last step. Right after a step, before the importer has set the loads of the new time
-    /// (as a master that exchanges all values at once, libcosim's, reads the outputs), they
-    /// are extrapolated linearly from the last two steps' loads, so that the accelerations
-    /// read then are those of the new time to second order rather than those of the step's
-    /// start. Before two steps have been made the inputs are used as they are.
+    /// The stations' loads at the current time. A load set since the last step is the
+    /// importer's value; one not set (no load at all, right after a step, as a master that
+    /// exchanges all values at once, libcosim's, reads the outputs; or only the loads that
+    /// changed, as other masters set them) continues the hull's line through its last two
+    /// values (coupling.order = 2, [`Line`]), so that the accelerations read then are those of
+    /// the new time to second order and the step that follows starts from them. With
+    /// coupling.order = 1, and before two steps have been made, the inputs are used as they are.
     pub fn loads_now(&self) -> [Loads; MAX_STATIONS] {
-        match (self.inputs_fresh, &self.before, self.last_step) {
-            (false, Some((before, h_before)), Some(h_last)) => extrapolate(&self.loads, before, (h_last / h_before).min(EXTRAPOLATION_REACH)),
-            _ => self.loads,
+        let (Some(h_last), 2) = (self.last_step, self.hull.coupling_order) else { return self.loads };
+        let mut out = self.loads;
+        for (k, o) in out.iter_mut().enumerate().take(self.hull.station_count) {
+            for j in 0..6 {
+                if !self.fresh[k][j] {
+                    let x = variables::load_value(o, j);
+                    *variables::load_field(o, j) = self.lines[k][j].at(x, h_last);
+                }
+            }
         }
+        out
     }
 
     /// (z̈, φ̈) at `t` from the given loads.
@@ -129,8 +162,9 @@ impl Model for TrackedHull {
     const STATE_MAGIC: u64 = 0x5472_6b48_756c_6c53; // "TrkHullS"
     const FORMAT_MAGIC: &'static [u8; 8] = b"TrkHull2";
     /// 2: the FMI core's frame (length, GUID, checksum) around the hull's own fields;
-    /// 3: coupling.order, the accelerations of the last step's start
-    const FORMAT_VERSION: u32 = 3;
+    /// 3: coupling.order, the accelerations of the last step's start; 4: each load's line
+    /// since it was last set
+    const FORMAT_VERSION: u32 = 4;
 
     type Error = HullError;
 
@@ -148,10 +182,10 @@ impl Model for TrackedHull {
             motion: Motion::default(),
             loads: [Loads::default(); MAX_STATIONS],
             work: 0.0,
-            before: None,
+            fresh: [[false; 6]; MAX_STATIONS],
+            lines: [[Line::default(); 6]; MAX_STATIONS],
             step_loads: [Loads::default(); MAX_STATIONS],
             last_step: None,
-            inputs_fresh: false,
             step_start: None,
         }
     }
@@ -210,7 +244,7 @@ impl Model for TrackedHull {
             match variables::role_of(vr).expect("checked by the instance") {
                 Role::Load(k, j) => {
                     *variables::load_field(&mut self.loads[k], j) = x;
-                    self.inputs_fresh = true;
+                    self.fresh[k][j] = true;
                 }
                 role => variables::set_parameter(&mut self.hull, role, x),
             }
@@ -254,28 +288,48 @@ impl Model for TrackedHull {
     /// holds the loads over the rest (`body::advance`).
     fn step(&mut self, from: f64, _to: f64, h: f64) -> Result<(), StepFailure<HullError>> {
         let fail = |error| StepFailure { error, last_good_time: from };
-        let acc = self.accelerations_with(from, &self.loads).map_err(fail)?;
+        let start = self.loads_now();
+        let acc = self.accelerations_with(from, &start).map_err(fail)?;
         let mut next = self.clone();
         match (self.hull.coupling_order, self.last_step) {
             (2, Some(h_last)) => {
                 // along the line for at most EXTRAPOLATION_REACH last steps, held beyond
                 let span = h.min(EXTRAPOLATION_REACH * h_last);
-                let end = extrapolate(&self.loads, &self.step_loads, span / h_last);
+                let mut end = extrapolate(&start, &self.step_loads, span / h_last);
+                // a load not set since the last step follows its own line (its reach)
+                for (k, e) in end.iter_mut().enumerate().take(self.hull.station_count) {
+                    for j in 0..6 {
+                        if !self.fresh[k][j] {
+                            *variables::load_field(e, j) = self.lines[k][j].at(variables::load_value(&self.loads[k], j), h_last + span);
+                        }
+                    }
+                }
                 let acc_end = self.accelerations_with(from + span, &end).map_err(fail)?;
-                next.work += advance_linear(&next.hull, &mut next.motion, (acc, &self.loads), (acc_end, &end), span);
+                next.work += advance_linear(&next.hull, &mut next.motion, (acc, &start), (acc_end, &end), span);
                 if span < h {
                     next.work += advance(&next.hull, &mut next.motion, acc_end, &end, h - span);
                 }
             }
-            _ => next.work += advance(&next.hull, &mut next.motion, acc, &next.loads, h),
+            _ => next.work += advance(&next.hull, &mut next.motion, acc, &start, h),
         }
         if !next.finite() {
             return Err(fail(HullError::NotFinite { t: from, h }));
         }
-        next.before = next.last_step.map(|h_before| (next.step_loads, h_before));
-        next.step_loads = next.loads;
+        for k in 0..MAX_STATIONS {
+            for j in 0..6 {
+                let line = &mut next.lines[k][j];
+                match (self.fresh[k][j], self.last_step) {
+                    // set at this step's start: a new line, through the last step's start
+                    (true, Some(h_last)) => *line = Line { before: variables::load_value(&self.step_loads[k], j), fit: h_last, age: 0.0 },
+                    (true, None) => *line = Line::default(),
+                    (false, Some(h_last)) => line.age += h_last,
+                    (false, None) => {}
+                }
+            }
+        }
+        next.fresh = [[false; 6]; MAX_STATIONS];
+        next.step_loads = start;
         next.last_step = Some(h);
-        next.inputs_fresh = false;
         next.step_start = Some(acc);
         *self = next;
         Ok(())
@@ -289,11 +343,13 @@ impl Model for TrackedHull {
         if !self.finite() || !self.step_start.is_none_or(|(a, b)| a.is_finite() && b.is_finite()) {
             return Err("its hull motion, work or accelerations are not finite numbers".into());
         }
-        if !finite_loads(&self.step_loads) || !self.before.as_ref().is_none_or(|(l, h)| finite_loads(l) && positive(*h)) || !self.last_step.is_none_or(positive) {
+        let lines_ok = self.lines.iter().flatten().all(|l| l.before.is_finite() && l.fit.is_finite() && l.fit >= 0.0 && l.age.is_finite() && l.age >= 0.0);
+        if !finite_loads(&self.step_loads) || !lines_ok || !self.last_step.is_none_or(positive) {
             return Err("its record of the last steps' loads holds a value that is not finite or a step size that is not > 0".into());
         }
         Ok(())
     }
 }
 
-fmu_common::persist_fields!(TrackedHull { hull, motion, loads, work, before, step_loads, last_step, inputs_fresh, step_start });
+fmu_common::persist_fields!(Line { before, fit, age });
+fmu_common::persist_fields!(TrackedHull { hull, motion, loads, work, fresh, lines, step_loads, last_step, step_start });

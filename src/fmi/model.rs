@@ -101,6 +101,8 @@ pub struct TrackedStation {
     pub inputs: Inputs,
     /// inputs set since they were last handed to the station
     pub inputs_changed: bool,
+    /// of these, `hull.zIn` and `hull.vIn`: an input not set is not re-applied (docs/model.md §9.3)
+    pub pivot_set: [bool; 2],
     pub start_time: f64,
     pub stop_time: Option<f64>,
     pub tolerance: Option<f64>,
@@ -114,7 +116,7 @@ pub struct TrackedStation {
 
 // FMU states: the interface first, then the parameters, the inputs, the times, the station
 // and model exchange's states.
-fmu_common::persist_fields!(TrackedStation { interface, params, inputs, inputs_changed, start_time, stop_time, tolerance, initialized, station, continuous });
+fmu_common::persist_fields!(TrackedStation { interface, params, inputs, inputs_changed, pivot_set, start_time, stop_time, tolerance, initialized, station, continuous });
 
 /// Test-only (feature `panic-injection`): the C function that panics on its next calls.
 #[cfg(feature = "panic-injection")]
@@ -146,11 +148,13 @@ impl TrackedStation {
         if self.station.is_none() {
             self.station = Some(self.build()?);
             self.inputs_changed = false;
+            self.pivot_set = [false; 2];
         }
         let st = self.station.as_mut().expect("built above");
         if self.inputs_changed {
-            st.set_inputs(self.inputs);
+            st.set_some_inputs(self.inputs, self.pivot_set);
             self.inputs_changed = false;
+            self.pivot_set = [false; 2];
         }
         Ok(st)
     }
@@ -330,6 +334,7 @@ impl Model for TrackedStation {
             params: Params::default(),
             inputs: Inputs::default(),
             inputs_changed: false,
+            pivot_set: [false; 2],
             start_time: 0.0,
             stop_time: None,
             tolerance: None,
@@ -471,6 +476,10 @@ impl Model for TrackedStation {
                             hull.reach = None;
                         }
                         hull.since = t;
+                    } else if v.name == "hull.zIn" {
+                        self.pivot_set[0] = true;
+                    } else if v.name == "hull.vIn" {
+                        self.pivot_set[1] = true;
                     }
                     self.inputs_set();
                 }
@@ -567,6 +576,7 @@ impl Model for TrackedStation {
         }
         self.station = Some(station);
         self.inputs_changed = false;
+        self.pivot_set = [false; 2];
         self.initialized = true;
         let summary = format!(
             "initialised at t = {} s: static arm angle {:.4}°, gas pressure {:.2} bar, wheel load {:.1} N",

@@ -367,12 +367,21 @@ impl Station {
     /// (`extrapolated`); without new inputs the extrapolation simply continues over the next
     /// step.
     pub fn set_inputs(&mut self, inputs: Inputs) {
+        self.set_some_inputs(inputs, [true, true]);
+    }
+
+    /// New inputs at the current communication point, of which the pivot's position
+    /// `hull.zIn` and velocity `hull.vIn` were set as `pivot_set` says (docs/model.md §9.3):
+    /// one the importer did not set is not reset to its old value but continues the pivot's
+    /// motion over the last step, as when no input is set at all. `hull.aIn` restarts its
+    /// extrapolation only when it was set (`inputs.hull.since`), the road's inputs are held.
+    pub fn set_some_inputs(&mut self, inputs: Inputs, pivot_set: [bool; 2]) {
         let inputs = self.extrapolated(inputs);
         // RK4's energy audit judges the integration only: the energy that new inputs move
         // at the communication point (a road height that jumps, a hull reset) is the
         // importer's, and rebases the audit
         let audit_before = if self.fixed_step.is_some() { self.audit_energy() } else { None };
-        self.apply_inputs(inputs);
+        self.apply_inputs(inputs, pivot_set);
         if let (Some(before), Some(after)) = (audit_before, audit_before.and_then(|_| self.audit_energy())) {
             self.audit0 += after - before;
         }
@@ -410,15 +419,32 @@ impl Station {
         Some(self.config.mechanical_energy(&self.y, &ev))
     }
 
-    fn apply_inputs(&mut self, inputs: Inputs) {
-        if inputs != self.inputs {
-            self.inputs = inputs;
+    fn apply_inputs(&mut self, inputs: Inputs, [z_set, v_set]: [bool; 2]) {
+        // the integrator restarts only where the equations see a change: the pivot's
+        // position and velocity enter as the reset of the states below, and the time of
+        // road.zIn only through its derivative
+        let seen = |i: &Inputs| {
+            let mut i = *i;
+            (i.hull.z, i.hull.v) = (0.0, 0.0);
+            if i.road.derivative.is_none() {
+                i.road.since = 0.0;
+            }
+            i
+        };
+        if seen(&inputs) != seen(&self.inputs) {
             self.solver.invalidate();
         }
-        if self.config.modes.coupling == Coupling::HullDriven && (self.y[Z] != inputs.hull.z || self.y[ZD] != inputs.hull.v) {
-            self.y[Z] = inputs.hull.z;
-            self.y[ZD] = inputs.hull.v;
-            self.solver.invalidate();
+        self.inputs = inputs;
+        if self.config.modes.coupling == Coupling::HullDriven {
+            // hullDriven lands on every communication point: y is at `time`
+            if z_set && self.y[Z] != inputs.hull.z {
+                self.y[Z] = inputs.hull.z;
+                self.solver.invalidate();
+            }
+            if v_set && self.y[ZD] != inputs.hull.v {
+                self.y[ZD] = inputs.hull.v;
+                self.solver.invalidate();
+            }
         }
     }
 

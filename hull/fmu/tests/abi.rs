@@ -367,7 +367,7 @@ fn a_restored_state_obeys_the_setters_rules() {
     older[8..12].copy_from_slice(&2u32.to_le_bytes());
     let (status, message) = deserialize(&other, &fmi_testkit::resealed(older));
     assert_eq!(status, ERROR);
-    assert!(message.contains("format version 2") && message.contains("reads version 3"), "{message}");
+    assert!(message.contains("format version 2") && message.contains("reads version 4"), "{message}");
 }
 
 // ---- motion against closed forms ----------------------------------------------------
@@ -469,9 +469,10 @@ fn accelerations_read_before_the_new_loads_are_extrapolated() {
     }
     // the inputs themselves read back as set, not extrapolated
     assert_eq!(h.get("station1.force0"), load(t - 0.015));
-    // a new load replaces the extrapolation at once
+    // a new load replaces its own extrapolation at once; the load not set goes on along
+    // its line (an importer that sets only the values that changed)
     assert_eq!(h.set("station1.force0", 0.0), OK);
-    assert!((h.get("hull.a") - (load(t - 0.015) - 1000.0 * G) / 1000.0).abs() < 1e-12);
+    assert!((h.get("hull.a") - (load(t) - 1000.0 * G) / 1000.0).abs() < 1e-9, "{}", h.get("hull.a"));
 }
 
 /// coupling.order = 2: over a step the loads follow the line through the last two steps'
@@ -568,4 +569,45 @@ fn the_step_start_accelerations_are_those_of_the_loads_set_then() {
         let after = [h.get("hull.aStepStart"), h.get("hull.pitchAccStepStart"), h.get("driver.aStepStart")];
         assert_eq!(before, after, "step {i}");
     }
+}
+
+/// A step taken without new loads starts from the accelerations the hull reported before it
+/// (the loads along their lines), not from the loads of the last exchange; and a load not set
+/// while another is goes on along its own line (an importer that sets only what changed).
+/// Reference: with loads linear in time the line is exact, z̈(t) = (Σ F(t) − m·g)/m for
+/// stations under the CG (closed form), and the motion that of a run that sets every load at
+/// every step.
+#[test]
+fn a_step_without_new_loads_starts_where_the_hull_reported() {
+    let params = [("hull.mass", 1000.0), ("hull.cgX", 0.0), ("station1.pivotX", 0.0), ("station2.pivotX", 0.0)];
+    let h = Hull::started(&params, 2);
+    let full = Hull::started(&params, 2);
+    let load = |t: f64| 4000.0 + 2500.0 * t;
+    let exact = |t: f64| (2.0 * load(t) - 1000.0 * G) / 1000.0;
+    let set_all = |f: &Hull, t: f64| {
+        for s in 1..=2 {
+            assert_eq!(f.set(&format!("station{s}.force0"), load(t)), OK);
+        }
+    };
+    for t in [0.0, 0.01] {
+        set_all(&h, t);
+        assert_eq!(h.step(t, 0.01), OK);
+    }
+    for t in [0.0, 0.01, 0.02] {
+        set_all(&full, t);
+        assert_eq!(full.step(t, 0.01), OK);
+    }
+    // no loads set at t = 0.02: the hull reports the line, and the step starts from it
+    let reported = h.get("hull.a");
+    assert!((reported - exact(0.02)).abs() < 1e-9, "{reported} vs {}", exact(0.02));
+    assert_eq!(h.step(0.02, 0.01), OK);
+    assert_eq!(h.get("hull.aStepStart").to_bits(), reported.to_bits(), "{} vs {reported}", h.get("hull.aStepStart"));
+    assert!((h.get("hull.a") - exact(0.03)).abs() < 1e-9);
+    assert!((h.get("hull.z") - full.get("hull.z")).abs() < 1e-12, "{} vs {}", h.get("hull.z"), full.get("hull.z"));
+    assert!((h.get("hull.v") - full.get("hull.v")).abs() < 1e-12);
+    // only station 1's load set at t = 0.03 (on the line): station 2's goes on along its own
+    assert_eq!(h.set("station1.force0", load(0.03)), OK);
+    assert!((h.get("hull.a") - exact(0.03)).abs() < 1e-9, "{} vs {}", h.get("hull.a"), exact(0.03));
+    assert_eq!(h.step(0.03, 0.01), OK);
+    assert!((h.get("hull.aStepStart") - exact(0.03)).abs() < 1e-9);
 }
