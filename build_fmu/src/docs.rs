@@ -156,7 +156,7 @@ pub fn hull_page3(platforms: &[&str]) -> String {
 /// TrackedHull's `documentation/_main.html`, from its variable table.
 pub fn hull_page(platforms: &[&str]) -> String {
     use tracked_hull::model_description::{guid, VERSION};
-    use tracked_hull::variables::{all, default_hull, get_parameter, variable, Role};
+    use tracked_hull::variables::{all, default_hull, variable, Role};
     let h0 = default_hull();
     let mut h = format!(
         r#"<!DOCTYPE html>
@@ -200,10 +200,10 @@ pivots 0.6 m below the CG, {} kg of hull, the CG where the default stations bala
         if matches!(v.role, Role::PivotX(k) | Role::PivotZ(k) | Role::Load(k, _) | Role::PivotMotion(k, _) if k > 0) {
             continue;
         }
-        let start = match v.role {
-            Role::Output(_) | Role::PivotMotion(..) => String::new(),
-            Role::Load(..) => "0".into(),
-            role => G(get_parameter(&h0, role)).to_string(),
+        // the description's start, in the page's number format
+        let start = match tracked_hull::model_description::start(&v) {
+            Some(text) => text.parse::<f64>().map_or(text, |x| G(x).to_string()),
+            None => String::new(),
         };
         let range = v.range.map(|(a, b)| format!("{} … {}", G(a), G(b))).unwrap_or_default();
         h += &format!(

@@ -83,10 +83,13 @@ pub struct Motion {
     pub pitch_rate: f64,
 }
 
-/// The 2 × 2 system has no usable solution: its determinant, in words for the message.
+/// The 2 × 2 system has no usable solution: its determinant, in words for the message, and
+/// whether the effective inertia was usable (the loads then are too large for a finite
+/// acceleration).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Singular {
     pub determinant: f64,
+    pub inertia_usable: bool,
 }
 
 impl Hull {
@@ -115,12 +118,12 @@ impl Hull {
         let det = a11 * a22 - a12 * a21;
         // a positive effective mass and inertia, and a solvable system
         if !(a11 > 0.0 && a22 > 0.0 && det > 0.0 && det.is_finite()) {
-            return Err(Singular { determinant: det });
+            return Err(Singular { determinant: det, inertia_usable: false });
         }
         let zdd = (b1 * a22 - a12 * b2) / det;
         let pdd = (a11 * b2 - a21 * b1) / det;
         if !(zdd.is_finite() && pdd.is_finite()) {
-            return Err(Singular { determinant: det });
+            return Err(Singular { determinant: det, inertia_usable: true });
         }
         Ok((zdd, pdd))
     }

@@ -18,6 +18,9 @@ pub enum HullError {
     /// At `t` the hull's 2 × 2 system (body.rs) has no usable solution for the stations'
     /// loads: a wiring fault (slopes that cancel the hull's mass), refused.
     Singular { t: f64, determinant: f64, mass: f64, added_mass: f64, stations: usize },
+    /// At `t` the stations' loads are too large for a finite acceleration (the effective
+    /// inertia is usable): the load of the largest size, by name, refused.
+    LoadsTooLarge { t: f64, station: usize, load: usize, value: f64 },
     /// The step of `h` from `t` would end in a state that is not finite: the importer may
     /// retry with a shorter step.
     NotFinite { t: f64, h: f64 },
@@ -26,7 +29,7 @@ pub enum HullError {
 impl Fault for HullError {
     fn status(&self) -> Status {
         match self {
-            HullError::Singular { .. } => Status::Error,
+            HullError::Singular { .. } | HullError::LoadsTooLarge { .. } => Status::Error,
             HullError::NotFinite { .. } => Status::Discard,
         }
     }
@@ -39,6 +42,14 @@ impl Fault for HullError {
                 G(determinant),
                 G(mass),
                 G(added_mass)
+            ),
+            HullError::LoadsTooLarge { t, station, load, value } => format!(
+                "at t = {} s the stations' loads give the hull no finite acceleration: station{}.{} = {} {} is the largest of them; the loads must be finite and of a size whose sums over the stations are finite numbers",
+                G(t),
+                station + 1,
+                variables::LOAD_NAMES[load].0,
+                G(value),
+                variables::LOAD_NAMES[load].1
             ),
             HullError::NotFinite { t, h } => format!(
                 "a step of {} s from t = {} s would take the hull to a state that is not a finite number; the step is refused and the state is unchanged at t = {} s: use shorter communication steps",
@@ -140,12 +151,22 @@ impl TrackedHull {
 
     /// (z̈, φ̈) at `t` from the given loads.
     fn accelerations_with(&self, t: f64, loads: &[Loads]) -> Result<(f64, f64), HullError> {
-        self.hull.accelerations(loads).map_err(|s| HullError::Singular {
-            t,
-            determinant: s.determinant,
-            mass: self.hull.mass,
-            added_mass: loads.iter().take(self.hull.station_count).map(|l| -l.force_slope).sum(),
-            stations: self.hull.station_count,
+        self.hull.accelerations(loads).map_err(|s| {
+            if s.inertia_usable {
+                let n = self.hull.station_count;
+                let (station, load, value) = (0..n)
+                    .flat_map(|k| (0..6).map(move |j| (k, j)))
+                    .map(|(k, j)| (k, j, variables::load_value(&loads[k], j)))
+                    .fold((0, 0, 0.0_f64), |best, x| if x.2.abs() > best.2.abs() || x.2.is_nan() && !best.2.is_nan() { x } else { best });
+                return HullError::LoadsTooLarge { t, station, load, value };
+            }
+            HullError::Singular {
+                t,
+                determinant: s.determinant,
+                mass: self.hull.mass,
+                added_mass: loads.iter().take(self.hull.station_count).map(|l| -l.force_slope).sum(),
+                stations: self.hull.station_count,
+            }
         })
     }
 

@@ -23,8 +23,9 @@ const UNITS: &[Unit] = &[
     ("J", &[("kg", "1"), ("m", "2"), ("s", "-2")], None),
 ];
 
-/// Start value of a parameter or input, as text.
-fn start(v: &Variable) -> Option<String> {
+/// Start value of a parameter or input, as text: the description's and the documentation
+/// page's.
+pub fn start(v: &Variable) -> Option<String> {
     let h = default_hull();
     match v.role {
         Role::StationCount => Some(h.station_count.to_string()),

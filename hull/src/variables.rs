@@ -248,6 +248,7 @@ pub fn get_parameter(h: &Hull, role: Role) -> f64 {
         Role::CgZ => h.cg_z,
         Role::DriverX => h.driver_x,
         Role::StationCount => h.station_count as f64,
+        Role::CouplingOrder => h.coupling_order as f64,
         Role::PivotX(k) => h.pivots[k].0,
         Role::PivotZ(k) => h.pivots[k].1,
         _ => f64::NAN,

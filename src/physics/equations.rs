@@ -199,6 +199,9 @@ pub struct Evaluation {
     pub hull_force: f64,
     pub hull_force_x: f64,
     pub hull_moment: f64,
+    /// the trailing arm's generalised force Q_θ (N·m; docs/model.md §3), from which the
+    /// loads at zero pivot acceleration follow; NaN in the equivalent model
+    pub q_theta: f64,
     /// power dissipated (W) and power fed in by prescribed motions (W)
     pub dissipation: f64,
     pub external_power: f64,
@@ -613,6 +616,7 @@ impl Config {
             hull_force,
             hull_force_x,
             hull_moment: -(strut_force * pose.ratio + stop.torque),
+            q_theta,
             dissipation: damper_power + contact.dissipation + stop.dissipation,
             external_power,
             sin_q: pose.sin,
@@ -667,6 +671,7 @@ impl Config {
             hull_force_x: 0.0,
             // the equivalent spring stands at the wheel's static position x_W = −L·cos θ_s
             hull_moment: -self.geometry.arm_length * s.cos * spring,
+            q_theta: f64::NAN,
             dissipation: c * xd * xd + contact.dissipation,
             external_power,
             sin_q: s.sin,
@@ -695,6 +700,7 @@ impl Config {
             hull_force: f64::NAN,
             hull_force_x: f64::NAN,
             hull_moment: f64::NAN,
+            q_theta: f64::NAN,
             sin_q: f64::NAN,
             cos_q: f64::NAN,
             ..Evaluation::default()
@@ -724,6 +730,7 @@ impl Config {
             Model::EquivalentVertical => (s.arm_angle, 0.0, y[Q] - y[Z], y[Q], c.equivalent.stiffness),
         };
         let slopes = if needs.forces { c.load_slopes_at(sin, cos) } else { [f64::NAN; 3] };
+        let zero_acceleration = c.loads_at_zero_acceleration(&ev, sin, cos, y[QD]);
         Outputs {
             hull_z: y[Z],
             hull_v: y[ZD],
@@ -746,9 +753,9 @@ impl Config {
             hull_force: ev.hull_force,
             hull_force_x: ev.hull_force_x,
             hull_moment: ev.hull_moment,
-            hull_force0: ev.hull_force - slopes[0] * ev.zdd,
-            hull_force_x0: ev.hull_force_x - slopes[1] * ev.zdd,
-            hull_moment0: ev.hull_moment - slopes[2] * ev.zdd,
+            hull_force0: zero_acceleration[0],
+            hull_force_x0: zero_acceleration[1],
+            hull_moment0: zero_acceleration[2],
             hull_force_slope: slopes[0],
             hull_force_x_slope: slopes[1],
             hull_moment_slope: slopes[2],
@@ -774,6 +781,23 @@ impl Config {
     pub fn load_slopes(&self, y: &[f64; NS]) -> [f64; 3] {
         let (sin, cos) = math::sin_cos(y[Q]);
         self.load_slopes_at(sin, cos)
+    }
+
+    /// (F_z, F_x, M) at zero pivot acceleration, the affine part of the loads on the hull
+    /// (docs/model.md §3): for the trailing arm `F_z = F_c − m_u·g + S·(cos θ·θ̈₀ − sin θ·θ̇²)`,
+    /// `F_x = −S·(sin θ·θ̈₀ + cos θ·θ̇²)` with `θ̈₀ = Q_θ/J_p`, and the moment, which does not
+    /// depend on the acceleration; the equivalent model's loads do not depend on it either.
+    /// Computed from the forces of the instant, not as `F − (∂F/∂a)·a`, so that they do not
+    /// depend on `hull.aIn` at all, as declared.
+    pub fn loads_at_zero_acceleration(&self, ev: &Evaluation, sin: f64, cos: f64, omega: f64) -> [f64; 3] {
+        match self.modes.model {
+            Model::TrailingArm => {
+                let m = &self.inertia;
+                let (f, fx) = m.hull_force(cos, sin, omega, m.driven_acceleration(cos, 0.0, ev.q_theta), 0.0, ev.contact.force, self.g);
+                [f, fx, ev.hull_moment]
+            }
+            Model::EquivalentVertical => [ev.hull_force, ev.hull_force_x, ev.hull_moment],
+        }
     }
 
     /// `load_slopes` at an arm angle given by its sine and cosine.

@@ -195,6 +195,27 @@ fn singular_slopes_are_refused_alike_by_every_call() {
     assert_eq!(step.get("energy.stationWork"), read.get("energy.stationWork"));
 }
 
+/// Loads too large for a finite acceleration (1e303 N: Σ F overflows) are refused by name,
+/// the load of the largest size with its value, not as an inertia that is not usable.
+#[test]
+fn loads_too_large_are_refused_naming_the_load() {
+    let h = initialised();
+    assert_eq!(h.step(0.0, 0.01), OK);
+    assert_eq!(h.set("station3.force0", 1e303), OK);
+    assert_eq!(h.set("station4.force0", 1e303), OK);
+    assert_eq!(h.set("station5.moment0", -1e308), OK);
+    let (r, mut x) = (vr("hull.a"), 0.0);
+    assert_eq!(unsafe { fmi2GetReal(h.c, &r, 1, &mut x) }, ERROR);
+    let m = h.last();
+    assert!(m.contains("station5.moment0 = -1e308 N.m") && !m.contains("inertia"), "{m}");
+    let step = initialised();
+    assert_eq!(step.step(0.0, 0.01), OK);
+    assert_eq!(step.set("station2.force0", 1.5e308), OK);
+    assert_eq!(step.set("station3.force0", 1e308), OK);
+    assert_eq!(step.step(0.01, 0.01), ERROR);
+    assert!(step.last().contains("station2.force0 = 1.5e308 N"), "{}", step.last());
+}
+
 /// A step whose end is not a finite state (fmi2DoStep(0, 1e160): h² overflows) is a
 /// Discard with the last good time, and the hull stays where it was; a step from another
 /// time than the FMU's is refused.
