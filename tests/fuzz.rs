@@ -8,6 +8,8 @@
 mod common;
 #[path = "fuzzing/harness.rs"]
 mod harness;
+#[path = "fuzzing/inputs.rs"]
+mod inputs;
 #[path = "fuzzing/surfaces.rs"]
 mod surfaces;
 
@@ -172,4 +174,25 @@ fn write_seed_corpus() {
             std::fs::write(dir.join(format!("{target}/seed-{k}")), &bytes).unwrap();
         }
     }
+}
+
+/// An importer that sets only some inputs between steps gets what it would get by setting
+/// every other input to the value the station carries on with (`tests/fuzzing/inputs.rs`),
+/// bit for bit. Besides "no finding", the run must have stepped.
+#[test]
+fn random_subsets_of_the_inputs_mean_only_themselves() {
+    let (seed, iterations) = settings();
+    let iterations = iterations / 10;
+    let mut tally = Tally::default();
+    let mut failing = vec![];
+    for i in 0..iterations {
+        let before = tally.findings.len();
+        inputs::input_sets(&mut Rng::Seeded(seed + i), &mut tally);
+        if tally.findings.len() > before {
+            failing.push(seed + i);
+        }
+    }
+    report("input subsets", "random_subsets_of_the_inputs_mean_only_themselves", &tally, &failing);
+    assert_eq!(tally.executions, iterations);
+    assert!(tally.steps_ok > 5 * iterations, "only {} successful steps", tally.steps_ok);
 }

@@ -1,11 +1,13 @@
 //! Replays the committed libFuzzer corpus (`fuzz/corpus/<target>/*`, minimised from the
 //! coverage-guided runs, see docs/reliability.md) through the shared harness, in seconds.
-//! `FUZZ_FILE=path FUZZ_TARGET=calls|deserialize|model_exchange|fmi3` replays one input (a crash artifact);
+//! `FUZZ_FILE=path FUZZ_TARGET=calls|deserialize|model_exchange|fmi3|inputs` replays one input (a crash artifact);
 //! `FUZZ_CORPUS_EVERY=k` replays every k-th input only.
 
 mod common;
 #[path = "fuzzing/harness.rs"]
 mod harness;
+#[path = "fuzzing/inputs.rs"]
+mod inputs;
 #[path = "fuzzing/surfaces.rs"]
 mod surfaces;
 
@@ -18,6 +20,7 @@ fn run(target: &str, data: &[u8], tally: &mut Tally) {
         "deserialize" => harness::deserialize(data, tally),
         "model_exchange" => surfaces::model_exchange(&mut Rng::Bytes(data), tally),
         "fmi3" => surfaces::fmi3(&mut Rng::Bytes(data), tally),
+        "inputs" => inputs::input_sets(&mut Rng::Bytes(data), tally),
         other => panic!("unknown fuzz target {other}"),
     }
 }
@@ -71,4 +74,9 @@ fn one_input_from_the_environment() {
     run(&target, &std::fs::read(&file).expect("readable"), &mut tally);
     println!("{file}: {tally:?}");
     assert!(tally.findings.is_empty(), "{file}: {:#?}", tally.findings);
+}
+
+#[test]
+fn inputs_corpus_replays_without_findings() {
+    replay("inputs");
 }

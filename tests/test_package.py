@@ -92,7 +92,7 @@ def test_command_refuses_bad_arguments_with_a_message(fmu_path, tmp_path):
         (["run", "--set", "hull.mass=-1", "--out", str(tmp_path)], 1, "hull.mass = -1 is refused: a mass must be > 0 kg"),
         (["run", "--set", "hull.mass", "--out", str(tmp_path)], 2, "expected NAME=VALUE"),
         (["run", "--set", "nothing=1", "--out", str(tmp_path)], 1, "the FMU has no variable 'nothing'"),
-        (["run", "--h", "-1", "--out", str(tmp_path)], 1, "--h -1.0: must be > 0 s"),
+        (["run", "--h", "-1", "--out", str(tmp_path)], 2, "argument --h: -1: must be a finite number > 0 (s)"),
         (["vehicle", "--road", "gravel"], 2, "invalid choice: 'gravel'"),
         (["mobility", "--workers", "0", "--out", str(tmp_path)], 1, "--workers 0: at least 1"),
         (["sweep", "--distance", "-5", "--out", str(tmp_path)], 1, "--distance -5.0: must be > 0 m"),

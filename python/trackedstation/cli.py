@@ -53,6 +53,10 @@ def parser() -> argparse.ArgumentParser:
 
 
 def main(argv=None) -> int:
+    """Run one command: 0 when it succeeded, 1 with one line on stderr when it was refused
+    (a bad value, a file that cannot be read or written, an FMU's refusal, a missing extra),
+    2 for options argparse refuses (its usage and one line)."""
+    from trackedstation._checks import MissingExtra
     from trackedstation.station import FMUError
 
     args = parser().parse_args(argv)
@@ -61,8 +65,15 @@ def main(argv=None) -> int:
     except FMUError as e:
         print(f"trackedstation {args.command}: the FMU refused: {e}", file=sys.stderr)
         return 1
-    except (FileNotFoundError, KeyError, ValueError) as e:
+    except MissingExtra as e:
+        print(f"trackedstation {args.command}: {e}", file=sys.stderr)
+        return 1
+    except (KeyError, ValueError, TypeError) as e:
         print(f"trackedstation {args.command}: error: {e.args[0] if isinstance(e, KeyError) else e}", file=sys.stderr)
+        return 1
+    except OSError as e:
+        where = f" {e.filename!r}" if e.filename else ""
+        print(f"trackedstation {args.command}: error:{where} {e.strerror or e}", file=sys.stderr)
         return 1
     return 0
 

@@ -12,28 +12,27 @@ from __future__ import annotations
 
 import argparse
 import sys
-import pathlib
 
 import numpy as np
 
-from trackedstation import engines
+from trackedstation import _checks, engines
 from trackedstation import ssp as sspgen
 from trackedstation import vehicle as V
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--road", choices=sorted(V.CASES), default="bump", help="the road (trackedstation.vehicle.CASES)")
-    parser.add_argument("--h", type=float, default=5e-3, help="libcosim's step in s (docs/vehicle.md gives the error against it)")
+    parser.add_argument("--h", type=_checks.seconds, default=5e-3, help="libcosim's step in s (docs/vehicle.md gives the error against it)")
     parser.add_argument("--order", type=int, choices=(1, 2), default=2, help="coupling.order of the hull and the stations: 2 extrapolates their inputs linearly over a step, 1 holds them")
     parser.add_argument("--out", default="out/vehicle", help="folder for the SSP, the CSV and the figure")
 
 
 def command(args: argparse.Namespace) -> None:
-    if not args.h > 0:
-        raise SystemExit(f"--h {args.h}: the step must be > 0 s")
-    out = pathlib.Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
+    _checks.require("libcosimpy", "trackedstation cosim")
     title, _, _, t_end = V.CASES[args.road]
+    engines.check_libcosim_step(args.h, t_end)
+    out = _checks.out_folder("--out", args.out)
+    out.mkdir(parents=True, exist_ok=True)
     path = sspgen.build(out / f"TrackedVehicle_{args.road}.ssp", road=args.road, order=args.order)
     run = engines.libcosim(path, args.h, t_end)
     if run.failed:

@@ -37,7 +37,7 @@ import numpy as np
 
 from trackedstation import ssp as sspgen
 from trackedstation import vehicle as V
-from trackedstation import _fmus
+from trackedstation import _checks, _fmus
 
 STEPS = [1e-3, 2.5e-3, 5e-3, 1e-2, 2e-2]
 SIGNALS = ["z", "pitch", "acc"]
@@ -77,7 +77,19 @@ def reference(vehicle, road, t_end=None) -> Run:
     return Run(a.t, *((4 * fine[s] - getattr(a, s)) / 3 for s in SIGNALS), a.wall + b.wall)
 
 
+def check_libcosim_step(h, t_end):
+    """libcosim's step is a whole number of nanoseconds, and the run a whole number of steps."""
+    h = _checks.real("h", h, unit="s", positive=True)
+    t_end = _checks.real("t_end", t_end, unit="s", positive=True)
+    if not h >= 1e-9:
+        raise ValueError(f"h = {h:g} s: libcosim's step is a whole number of nanoseconds, at least 1e-9 s")
+    _checks.points(0.0, t_end, h, "the libcosim run")
+    return h, t_end
+
+
 def libcosim(ssp_path, h, t_end) -> Run:
+    h, t_end = check_libcosim_step(h, t_end)
+    _checks.require("libcosimpy", "trackedstation.engines.libcosim")
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver

@@ -11,8 +11,8 @@ Without options it is the FMU's default experiment (the model description's): 0 
 from __future__ import annotations
 
 import argparse
-import pathlib
 
+from trackedstation import _checks
 from trackedstation.station import OUTPUTS, ROADS, simulate
 
 
@@ -30,8 +30,8 @@ def parameter(text: str) -> tuple[str, float]:
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--road", choices=sorted(ROADS), default="bump", help="the road profile; its other road.* parameters keep their start values unless --set")
     parser.add_argument("--set", type=parameter, action="append", default=[], metavar="NAME=VALUE", help="a parameter (docs/variables.md), repeatable")
-    parser.add_argument("--t-end", type=float, default=None, help="end time in s (default: the default experiment's, 10 s)")
-    parser.add_argument("--h", type=float, default=None, help="communication step in s (default: the default experiment's, 0.001 s)")
+    parser.add_argument("--t-end", type=_checks.seconds, default=None, help="end time in s (default: the default experiment's, 10 s)")
+    parser.add_argument("--h", type=_checks.seconds, default=None, help="communication step in s (default: the default experiment's, 0.001 s)")
     parser.add_argument("--fmu", default=None, help="the station FMU (default: the package's)")
     parser.add_argument("--out", default="out", help="folder of the CSV and the PNG")
     parser.add_argument("--name", default="default_experiment", help="file name of the CSV and the PNG, without extension")
@@ -44,11 +44,11 @@ def command(args: argparse.Namespace) -> None:
     import matplotlib.pyplot as plt
     import numpy as np
 
-    for value, what in ((args.t_end, "--t-end"), (args.h, "--h")):
-        if value is not None and not value > 0:
-            raise SystemExit(f"{what} {value}: must be > 0 s")
+    # the output folder is checked before the run, so that no result is lost
+    out = _checks.out_folder("--out", args.out)
+    if args.fmu is not None:
+        _checks.fmu_file("--fmu", args.fmu)
     result = simulate(dict(args.set), road=args.road, t_end=args.t_end, h=args.h, fmu_path=args.fmu, progress=True)
-    out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     csv = out / f"{args.name}.csv"
     names = ["time", *OUTPUTS]

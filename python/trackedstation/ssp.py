@@ -30,7 +30,7 @@ import zipfile
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
-from trackedstation import _fmus
+from trackedstation import _checks, _fmus
 from trackedstation.vehicle import CASES, Vehicle, pivot_positions
 
 SSP = pathlib.Path("out") / "TrackedVehicle.ssp"
@@ -168,14 +168,19 @@ def build(out=SSP, vehicle: Vehicle | None = None, road: str = "bump", interface
     `interface` the hull takes the stations' affine loads, else their plain loads; `order` is
     the coupling's (`system_structure`)."""
     vehicle = vehicle or Vehicle()
+    if not isinstance(vehicle, Vehicle):
+        raise TypeError(f"vehicle = {vehicle!r}: must be a trackedstation.vehicle.Vehicle")
     if road not in CASES:
-        raise SystemExit(f"unknown road {road!r}: one of {', '.join(sorted(CASES))}")
+        raise ValueError(f"unknown road {road!r}: one of {', '.join(sorted(CASES))}")
+    interface = _checks.boolean("interface", interface)
+    order = _checks.integer("order", order, choices=(1, 2))
+    out = pathlib.Path(out)
+    _checks.out_folder("out", out, file=True)
     station, hull = station_fmu(), hull_fmu()
     text = system_structure(vehicle, road, interface, order)
     errors = validate(text)
     if errors:
-        raise SystemExit("SystemStructure.ssd does not validate:\n" + "\n".join(errors))
-    out = pathlib.Path(out)
+        raise RuntimeError("SystemStructure.ssd does not validate:\n" + "\n".join(errors))
     out.parent.mkdir(parents=True, exist_ok=True)
     with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:
         z.writestr("SystemStructure.ssd", text)

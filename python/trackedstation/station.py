@@ -9,6 +9,7 @@ from __future__ import annotations
 import ctypes
 import itertools
 import shutil
+from collections.abc import Mapping
 
 import numpy as np
 from fmpy import extract, read_model_description
@@ -16,7 +17,8 @@ from fmpy.fmi1 import printLogMessage
 from fmpy.fmi2 import FMU2Slave, defaultCallbacks, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 from fmpy.logging import addLoggerProxy
 
-from trackedstation import _fmus
+from trackedstation import _checks, _fmus
+from trackedstation._checks import MAX_POINTS  # noqa: F401 (the API's limit)
 
 #: the outputs `simulate` records unless told otherwise
 OUTPUTS = ("road.z", "hull.z", "hull.a", "wheel.z", "wheel.travel", "arm.angle", "track.force", "hsu.gasPressure", "ride.awRms")
@@ -70,26 +72,47 @@ class FMUError(RuntimeError):
         self.messages = messages
 
 
+_INT32 = (-(2**31), 2**31 - 1)
+
+
 class Station:
     """One co-simulation instance of the station FMU, initialised with `params` (variable
-    name → value) at `start` s, stepped by `step(h)`. `close()` frees it."""
+    name → value) at `start` s, stepped by `step(h)`. `close()` frees it (a second `close()`
+    does nothing; any other call on a closed station is a `ValueError`). Also a context
+    manager: `with Station(...) as s:` closes it at the end of the block.
+
+    Values are checked before the FMU sees them: a Real is a finite number, an Integer or
+    enumeration an integer (never rounded, truncated or wrapped), a Boolean True or False;
+    anything else is a `TypeError` or `ValueError` naming the variable, its value and the
+    rule. What the FMU refuses (a range, a fixed parameter after initialisation) is an
+    `FMUError` with the FMU's message."""
 
     def __init__(self, fmu_path=None, params=None, tolerance=None, start=0.0, stop=None, inputs=None, name="station"):
-        fmu_path = fmu_path or _fmus.fmu("fmi2")
+        self._closed = True
+        fmu_path = _checks.fmu_file("fmu_path", fmu_path or _fmus.fmu("fmi2"))
+        start = _checks.real("start", start, unit="s")
+        stop = None if stop is None else _checks.real("stop", stop, unit="s")
+        tolerance = None if tolerance is None else _checks.real("tolerance", tolerance, positive=True)
+        for what, values in (("params", params), ("inputs", inputs)):
+            if values is not None and not isinstance(values, Mapping):
+                raise TypeError(f"{what} = {values!r}: must be a mapping of variable names to values")
         self.md = read_model_description(fmu_path)
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.types = {v.name: v.type for v in self.md.modelVariables}
         self.units = {v.name: v.unit or v.declaredType and v.declaredType.unit or "" for v in self.md.modelVariables}
+        # every value checked before the FMU is loaded
+        checked = [self._checked(n, x) for values in (params or {}, inputs or {}) for n, x in values.items()]
         self.dir = extract(fmu_path)
         self.messages: list[str] = []
         self.name = f"{name}.{next(_SERIAL)}"
         _MESSAGES[self.name] = self.messages
         self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir, modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=self.name)
         self.fmu.instantiate(loggingOn=False, callbacks=_callbacks())
+        self._closed = False
         try:
             self.fmu.setupExperiment(tolerance=tolerance, startTime=start, stopTime=stop)
-            self.set(params or {})
-            self.set(inputs or {})
+            for name_, kind, value in checked:
+                self._set_one(name_, kind, value)
             self.fmu.enterInitializationMode()
             self.fmu.exitInitializationMode()
         except Exception as e:
@@ -98,27 +121,82 @@ class Station:
             raise error from None
         self.t = start
 
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def _live(self):
+        if self._closed:
+            raise ValueError(f"the station {getattr(self, 'name', '')!r} is closed: make a new Station")
+
     def _error(self, e: Exception) -> Exception:
         """The FMU's reason for a refused call, or `e` itself when it is not the FMU's."""
         if type(e).__name__ != "FMICallException" and type(e) is not Exception:
             return e
         return FMUError(self.messages[-1] if self.messages else str(e), list(self.messages))
 
+    def _kind(self, name: str) -> str:
+        if not isinstance(name, str) or name not in self.vr:
+            raise KeyError(f"the FMU has no variable {name!r} (docs/variables.md lists them)")
+        return self.types[name]
+
+    def _checked(self, name, value):
+        """(name, type, value) with the value checked for the variable's type."""
+        kind = self._kind(name)
+        if kind == "Real":
+            return name, kind, _checks.real(name, value)
+        if kind in ("Integer", "Enumeration"):
+            return name, kind, _checks.integer(name, value, lo=_INT32[0], hi=_INT32[1])
+        if kind == "Boolean":
+            return name, kind, _checks.boolean(name, value)
+        raise TypeError(f"{name} is a {kind} variable, which the package does not set")
+
+    def _set_one(self, name, kind, value):
+        vr = [self.vr[name]]
+        if kind == "Real":
+            self.fmu.setReal(vr, [value])
+        elif kind == "Boolean":
+            self.fmu.setBoolean(vr, [value])
+        else:
+            self.fmu.setInteger(vr, [value])
+
     def set(self, values):
-        """Set variables by name (Real or Integer/enumeration)."""
-        for name, value in values.items():
-            if name not in self.vr:
-                raise KeyError(f"the FMU has no variable {name!r} (docs/variables.md lists them)")
-            if self.types[name] == "Real":
-                self.fmu.setReal([self.vr[name]], [float(value)])
-            else:
-                self.fmu.setInteger([self.vr[name]], [int(value)])
+        """Set variables by name (Real, Integer, enumeration or Boolean); every value is
+        checked before any is set."""
+        self._live()
+        if not isinstance(values, Mapping):
+            raise TypeError(f"values = {values!r}: must be a mapping of variable names to values")
+        checked = [self._checked(n, x) for n, x in values.items()]
+        try:
+            for name, kind, value in checked:
+                self._set_one(name, kind, value)
+        except Exception as e:
+            raise self._error(e) from None
 
     def get(self, names):
-        """The Real variables' values, in the order of `names`."""
-        return self.fmu.getReal([self.vr[n] for n in names])
+        """The variables' values, in the order of `names`: floats for Reals, ints for Integers
+        and enumerations, bools for Booleans."""
+        self._live()
+        if isinstance(names, str):
+            raise TypeError(f"names = {names!r}: must be a list of variable names, not one name")
+        names = list(names)
+        kinds = [self._kind(n) for n in names]
+        out = [None] * len(names)
+        try:
+            for kind, getter in (("Real", self.fmu.getReal), ("Integer", self.fmu.getInteger), ("Enumeration", self.fmu.getInteger), ("Boolean", self.fmu.getBoolean)):
+                idx = [k for k, t in enumerate(kinds) if t == kind]
+                if idx:
+                    for k, x in zip(idx, getter([self.vr[names[k]] for k in idx]), strict=False):
+                        out[k] = bool(x) if kind == "Boolean" else x
+        except Exception as e:
+            raise self._error(e) from None
+        return out
 
     def step(self, h):
+        self._live()
+        h = _checks.real("h", h, unit="s", positive=True)
         try:
             self.fmu.doStep(currentCommunicationPoint=self.t, communicationStepSize=h)
         except Exception as e:
@@ -127,26 +205,41 @@ class Station:
 
     def run(self, names, t_end, h, progress=None):
         """Step to `t_end` in steps of `h`; the rows (t, *names) at every communication
-        point, from the current one. The time of step k is t0 + k·h (no accumulated
-        rounding). `progress(n)` is called every 1 000 steps with the steps done since."""
-        rows = [[self.t, *self.get(names)]]
-        n = int(round((t_end - self.t) / h))
+        point, from the current one to `t_end` itself: the time of step k is t0 + k·h (no
+        accumulated rounding), and the last step is shorter where `t_end − t0` is not a
+        multiple of `h`. `progress(n)` is called every 1 000 steps with the steps done
+        since. At most `MAX_POINTS` rows (10 million)."""
+        self._live()
+        t_end = _checks.real("t_end", t_end, unit="s")
+        h = _checks.real("h", h, unit="s", positive=True)
+        names = list(names)
+        for n_ in names:
+            self._kind(n_)
+        n, multiple = _checks.points(self.t, t_end, h)
+        rows = np.empty((n + 1, 1 + len(names)))
+        rows[0] = [self.t, *self.get(names)]
         t0 = self.t
         for k in range(1, n + 1):
+            t = t_end if k == n and not multiple else t0 + k * h
             try:
-                self.fmu.doStep(currentCommunicationPoint=self.t, communicationStepSize=t0 + k * h - self.t)
+                self.fmu.doStep(currentCommunicationPoint=self.t, communicationStepSize=t - self.t)
             except Exception as e:
                 raise self._error(e) from None
-            self.t = t0 + k * h
-            rows.append([self.t, *self.get(names)])
+            self.t = t
+            rows[k, 0] = t
+            rows[k, 1:] = self.get(names)
             if progress is not None and k % 1000 == 0:
                 progress(1000)
         if progress is not None and n % 1000:
             progress(n % 1000)
-        return np.array(rows)
+        return rows
 
     def close(self):
-        """Terminate (when the instance allows it) and free the instance."""
+        """Terminate (when the instance allows it) and free the instance; a second call does
+        nothing."""
+        if self._closed:
+            return
+        self._closed = True
         try:
             self.fmu.terminate()
         except Exception:
@@ -178,9 +271,10 @@ def simulate(params=None, road="bump", t_end=None, h=None, outputs=OUTPUTS, tole
     road: a name of `ROADS` ("bump", "sine", "random", "halfRound") or a dict of `road.*`
         parameters (e.g. {"road.profile": 3, "road.isoClass": 5, "road.speed": 10.0});
         values in `params` win.
-    t_end, h: end time and communication step (s); default the FMU's default experiment
-        (10 s, 1 ms).
-    outputs: the Real variables to record.
+    t_end, h: end time and communication step (s), finite and > 0; default the FMU's
+        default experiment (10 s, 1 ms). The run ends at `t_end`, with a last shorter step
+        where `t_end` is not a multiple of `h`; at most `MAX_POINTS` (10 million) points.
+    outputs: the variables to record (Booleans as 0 and 1).
     progress: a tqdm bar per 1 000 steps.
 
     Returns a `Result`: `result["time"]` (s) and each output, with `result.units`.
@@ -189,23 +283,32 @@ def simulate(params=None, road="bump", t_end=None, h=None, outputs=OUTPUTS, tole
         if road not in ROADS:
             raise ValueError(f"unknown road {road!r}: one of {', '.join(ROADS)}, or a dict of road.* parameters")
         road = ROADS[road]
-    fmu_path = fmu_path or _fmus.fmu("fmi2")
+    elif not isinstance(road, Mapping):
+        raise TypeError(f"road = {road!r}: a name of ROADS or a dict of road.* parameters")
+    if params is not None and not isinstance(params, Mapping):
+        raise TypeError(f"params = {params!r}: must be a mapping of variable names to values")
+    outputs = outputs if isinstance(outputs, str) else tuple(outputs)
+    if isinstance(outputs, str) or not all(isinstance(n, str) for n in outputs) or not outputs:
+        raise TypeError(f"outputs = {outputs!r}: must be a non-empty list of variable names")
+    if not isinstance(progress, bool):
+        raise TypeError(f"progress = {progress!r}: must be True or False")
+    fmu_path = _checks.fmu_file("fmu_path", fmu_path or _fmus.fmu("fmi2"))
     md = read_model_description(fmu_path)
     de = md.defaultExperiment
-    t_end = float(de.stopTime) if t_end is None else float(t_end)
-    h = float(de.stepSize) if h is None else float(h)
-    if not (h > 0 and t_end > 0):
-        raise ValueError(f"t_end = {t_end} s and h = {h} s must be > 0")
-    unknown = [n for n in outputs if n not in {v.name for v in md.modelVariables}]
+    t_end = float(de.stopTime) if t_end is None else _checks.real("t_end", t_end, unit="s", positive=True)
+    h = float(de.stepSize) if h is None else _checks.real("h", h, unit="s", positive=True)
+    tolerance = float(de.tolerance) if tolerance is None else _checks.real("tolerance", tolerance, positive=True)
+    n, _ = _checks.points(0.0, t_end, h)
+    unknown = [n_ for n_ in outputs if n_ not in {v.name for v in md.modelVariables}]
     if unknown:
         raise KeyError(f"the FMU has no variable {', '.join(map(repr, unknown))} (docs/variables.md lists them)")
-    station = Station(fmu_path, params={**road, **(params or {})}, tolerance=tolerance if tolerance is not None else float(de.tolerance))
+    station = Station(fmu_path, params={**road, **(params or {})}, tolerance=tolerance)
     try:
         bar = None
         if progress:
             from tqdm import tqdm
 
-            bar = tqdm(total=int(round(t_end / h)), unit="step", desc="station", leave=False)
+            bar = tqdm(total=n, unit="step", desc="station", leave=False)
         rows = station.run(list(outputs), t_end, h, progress=bar.update if bar else None)
         if bar:
             bar.close()

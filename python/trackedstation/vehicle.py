@@ -36,7 +36,7 @@ import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
-from trackedstation import _fmus
+from trackedstation import _checks, _fmus
 
 G = 9.80665
 
@@ -259,9 +259,20 @@ def simulate(vehicle, road, speed, t_end, h, record=("hull.z", "track.force"), t
     station outputs, the energy balance (J) and the exchanged work (J). `progress`: a tqdm
     bar per 100 steps. `order`: the coupling's, 2 (accelerations extrapolated linearly over
     a step) or 1 (held)."""
+    if not isinstance(vehicle, Vehicle):
+        raise TypeError(f"vehicle = {vehicle!r}: must be a trackedstation.vehicle.Vehicle")
+    if not isinstance(road, dict):
+        raise TypeError(f"road = {road!r}: must be a dict of the stations' road.* parameters")
+    speed = _checks.real("speed", speed, unit="m/s", positive=True)
+    t_end = _checks.real("t_end", t_end, unit="s", positive=True)
+    h = _checks.real("h", h, unit="s", positive=True)
+    tolerance = _checks.real("tolerance", tolerance, positive=True)
+    order = _checks.integer("order", order, choices=(1, 2))
+    n, multiple = _checks.points(0.0, t_end, h, "the vehicle's run")
+    if isinstance(record, str) or not all(isinstance(r, str) for r in record):
+        raise TypeError(f"record = {record!r}: must be a list of the stations' variable names")
     m = Master(vehicle, road, speed, tolerance, uniform_road=uniform_road, order=order)
     rows = []
-    n = int(round(t_end / h))
     e0 = m.energy()
     bar = None
     if progress:
@@ -271,7 +282,8 @@ def simulate(vehicle, road, speed, t_end, h, record=("hull.z", "track.force"), t
     for k in range(n):
         if bar is not None and k % 100 == 0:
             bar.update(min(100, n - k))
-        acc, loads = m.step(h)
+        # the last step ends at t_end (the shorter rest where t_end is not a multiple of h)
+        acc, loads = m.step(h if multiple or k < n - 1 else t_end - m.t)
         z, zd, phi, phid = m.q
         st = m.station_values(list(record))
         driver_acc = acc[0] + vehicle.driver_x * acc[1]
@@ -304,14 +316,12 @@ CASES = {
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--road", choices=["bump", "random", "both"], default="bump", help="the 0.1 m bump at 8 m/s, the class D road at 10 m/s, or both side by side")
-    parser.add_argument("--h", type=float, default=1e-3, help="the master's communication step in s (docs/vehicle.md gives the error against it)")
+    parser.add_argument("--h", type=_checks.seconds, default=1e-3, help="the master's communication step in s (docs/vehicle.md gives the error against it)")
     parser.add_argument("--out", default="out/vehicle", help="folder for the figure and the CSV")
     parser.add_argument("--docs", action="store_true", help="write the figure of both roads to docs/figures/vehicle.png (tracked, in a checkout) instead of --out")
 
 
 def command(args: argparse.Namespace) -> None:
-    if not args.h > 0:
-        raise SystemExit(f"--h {args.h}: the step must be > 0 s")
     roads = ["bump", "random"] if args.docs or args.road == "both" else [args.road]
     figure(_fmus.docs_folder() / "figures" if args.docs else pathlib.Path(args.out), args.h, roads, csv=not args.docs)
 

@@ -68,3 +68,40 @@ fn one_input_from_the_environment() {
     run(&mut Rng::Bytes(&std::fs::read(&file).expect("readable")), &mut tally);
     assert!(tally.findings.is_empty(), "{file}: {:#?}", tally.findings);
 }
+
+/// An importer that sets only some of the stations' loads between steps gets, with
+/// coupling.order = 1 (loads held), what it gets by setting every other load to the value
+/// it reads back, bit for bit (`fmi_testkit::fuzz::input_subsets`). With order 2 a load set
+/// restarts its line by design (docs/model.md §9.3); `abi.rs` checks that a load not set
+/// goes on along its own line against the closed form.
+#[test]
+fn random_subsets_of_the_loads_mean_only_themselves() {
+    use fmi_testkit::fuzz::{input_subsets, Carried, Input, Subsets};
+    let seed = std::env::var("FUZZ_SEED").ok().and_then(|s| s.parse().ok()).unwrap_or(20261213u64);
+    let iterations = std::env::var("FUZZ_ITERATIONS").ok().and_then(|s| s.parse().ok()).unwrap_or(3000u64) / 10;
+    let fx = hull::fixture();
+    let inputs: Vec<Input> = (1..=4)
+        .flat_map(|k| [("force0", 3.6e4), ("forceX0", 500.0), ("moment0", 500.0), ("forceSlope", 300.0)].map(move |(n, typical)| (k, n, typical)))
+        .map(|(k, n, typical)| Input { vr: hull::vr(&format!("station{k}.{n}")), typical, carried: Carried::ReadBack })
+        .collect();
+    let outputs = ["hull.z", "hull.v", "hull.a", "hull.pitch", "hull.pitchAcc", "driver.a", "station2.aOut", "energy.stationWork"].map(hull::vr);
+    let integers = [(hull::vr("stationCount"), 4), (hull::vr("coupling.order"), 1)];
+    let run = Subsets { reals: &[], integers: &integers, inputs: &inputs, outputs: &outputs };
+    let mut tally = Tally::default();
+    let mut failing = None;
+    for i in 0..iterations {
+        let before = tally.findings.len();
+        input_subsets(&fmi2_api!(tracked_hull_fmu), &fx, &run, &mut Rng::Seeded(seed + i), &mut tally);
+        if tally.findings.len() > before && failing.is_none() {
+            failing = Some(seed + i);
+        }
+    }
+    println!("fuzz hull load subsets: {tally:?}");
+    if let Some(seed) = failing {
+        panic!(
+            "{:#?}\nreproduce the first: FUZZ_SEED={seed} FUZZ_ITERATIONS=10 cargo test --release -p tracked_hull_fmu --test fuzz random_subsets_of_the_loads",
+            &tally.findings[..tally.findings.len().min(10)]
+        );
+    }
+    assert!(tally.steps_ok > 5 * iterations, "only {} successful steps", tally.steps_ok);
+}
