@@ -273,3 +273,27 @@ def test_misuse_is_refused_with_messages(fmus):
         with pytest.raises(Exception, match="Failed to instantiate"):
             Slave(fmus[1], "refused", token=token, event_mode=event_mode, messages=messages)
         assert messages and said in messages[-1][1], messages
+
+
+def test_an_input_set_means_only_itself_through_fmi3(fmus):
+    """A hullDriven station moving under hull.aIn: setting road.dzIn alone (or hull.aIn alone
+    at its value, with coupling.order = 1) changes no output bit, through fmi3SetFloat64 and
+    fmi3DoStep as through FMI 2.0 (docs/model.md §9.3). Reference: a second instance that is
+    not told anything."""
+    names = ["hull.z", "hull.v", "hull.force", "hull.force0", "arm.angle", "track.force"]
+    for alone, value in (("road.dzIn", 0.0), ("hull.aIn", 0.4)):
+        a, b = (Slave(fmus[1], name=f"alone{k}") for k in range(2))
+        try:
+            for s in (a, b):
+                s.fmu.setInt32([s.vr["coupling.order"]], [1])
+                s.start(enums={"coupling": 2})
+            for s in (a, b):
+                s.fmu.setFloat64([s.vr["hull.zIn"], s.vr["hull.vIn"], s.vr["hull.aIn"]], [0.0, 0.05, 0.4])
+                s.run(0.0, 20, 1e-3)
+            a.fmu.setFloat64([a.vr[alone]], [value])
+            assert a.get(names) == b.get(names), alone
+            ra, rb = a.run(0.02, 10, 1e-3), b.run(0.02, 10, 1e-3)
+            assert ra.tobytes() == rb.tobytes(), alone
+        finally:
+            a.close()
+            b.close()
