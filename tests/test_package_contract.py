@@ -225,6 +225,10 @@ def test_the_command_prints_one_line_never_a_traceback(fmu_path, tmp_path, capsy
         (["ssp", "--out", "README.md/v.ssp"], "'README.md' is a file, not a folder"),
         (["vehicle", "--h", "1e-12"], "at most 10,000,000"),
         (["cosim", "--h", "1e-10"], "whole number of nanoseconds"),
+        (["sweep", "--distance", "inf"], "--distance inf: must be > 0 m and finite"),
+        (["sweep", "--fmu", "README.md"], "--fmu = 'README.md': not an FMU"),
+        (["mobility", "--quick", "--fmu", "README.md"], "--fmu = 'README.md': not an FMU"),
+        (["mobility", "--quick", "--out", "README.md"], "'README.md' is a file, not a folder"),
     ],
 )
 def test_the_command_refuses_bad_numbers_and_paths_in_one_line(built, capsys, monkeypatch, argv, says):

@@ -65,6 +65,12 @@ def main(argv=None) -> int:
     except FMUError as e:
         print(f"trackedstation {args.command}: the FMU refused: {e}", file=sys.stderr)
         return 1
+    except SystemExit as e:
+        if not isinstance(e.code, str):
+            raise
+        # a command's own refusal of an option
+        print(f"trackedstation {args.command}: error: {e.code}", file=sys.stderr)
+        return 1
     except MissingExtra as e:
         print(f"trackedstation {args.command}: {e}", file=sys.stderr)
         return 1

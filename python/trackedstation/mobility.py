@@ -40,7 +40,7 @@ import time
 
 import numpy as np
 
-from trackedstation import _fmus
+from trackedstation import _checks, _fmus
 
 G = 9.80665
 FOOT = 0.3048
@@ -450,9 +450,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def command(args: argparse.Namespace) -> None:
     if args.workers < 1:
         raise SystemExit(f"--workers {args.workers}: at least 1")
-    fmu_path = str(pathlib.Path(args.fmu).resolve()) if args.fmu else _fmus.fmu("fmi2")
-    if not pathlib.Path(fmu_path).is_file():
-        raise SystemExit(f"--fmu {args.fmu}: no such file")
+    fmu_path = str(_checks.fmu_file("--fmu", args.fmu).resolve()) if args.fmu else _fmus.fmu("fmi2")
+    _checks.out_folder("--out", args.out)
     if args.quick:
         tasks = tasks_for(["station"], rms=[1.0, 3.0], heights=[6.0, 10.0])
     else:

@@ -296,12 +296,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def command(args: argparse.Namespace) -> None:
     if args.workers < 1:
         raise SystemExit(f"--workers {args.workers}: at least 1")
-    if not args.distance > 0:
-        raise SystemExit(f"--distance {args.distance}: must be > 0 m")
-    fmu_path = str(pathlib.Path(args.fmu).resolve()) if args.fmu else _fmus.fmu("fmi2")
-    if not pathlib.Path(fmu_path).is_file():
-        raise SystemExit(f"--fmu {args.fmu}: no such file")
-    out = pathlib.Path(args.out)
+    import math
+
+    from trackedstation import _checks
+
+    if not (math.isfinite(args.distance) and args.distance > 0):
+        raise SystemExit(f"--distance {args.distance}: must be > 0 m" + ("" if math.isfinite(args.distance) else " and finite"))
+    fmu_path = str(_checks.fmu_file("--fmu", args.fmu).resolve()) if args.fmu else _fmus.fmu("fmi2")
+    out = _checks.out_folder("--out", args.out)
     stats = run_sweep(FULL if args.grid == "full" else SMALL, out, args.workers, args.scheduler, args.distance, fmu_path=fmu_path)
     heatmaps(out)
     (out / "stats.json").write_text(json.dumps(stats, indent=2) + "\n")
