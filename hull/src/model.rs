@@ -132,11 +132,12 @@ impl TrackedHull {
     /// importer's value; one not set (no load at all, right after a step, as a master that
     /// exchanges all values at once, libcosim's, reads the outputs; or only the loads that
     /// changed, as other masters set them) continues the hull's line through its last two
-    /// values (coupling.order = 2, [`Line`]), so that the accelerations read then are those of
-    /// the new time to second order and the step that follows starts from them. With
-    /// coupling.order = 1, and before two steps have been made, the inputs are used as they are.
+    /// values ([`Line`]), so that the accelerations read then are those of the new time to
+    /// second order and the step that follows starts from them (with coupling.order = 1 it
+    /// then holds them over the step). Before two steps have been made the inputs are used as
+    /// they are.
     pub fn loads_now(&self) -> [Loads; MAX_STATIONS] {
-        let (Some(h_last), 2) = (self.last_step, self.hull.coupling_order) else { return self.loads };
+        let Some(h_last) = self.last_step else { return self.loads };
         let mut out = self.loads;
         for (k, o) in out.iter_mut().enumerate().take(self.hull.station_count) {
             for j in 0..6 {
