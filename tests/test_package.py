@@ -167,6 +167,10 @@ def test_pip_install_in_a_fresh_venv_then_mobility_quick(fmu_path, tmp_path):
     limits = (work / "out" / "mobility" / "limits.csv").read_text().splitlines()
     assert len(limits) == 1 + 4 and all(",found," in row for row in limits[1:]), limits
     assert (work / "out" / "mobility" / "limits.png").stat().st_size > 20_000
+    # without the cosim extra, the command that needs it says which, in one line
+    r = subprocess.run([str(tmp_path / "venv" / "bin" / "trackedstation"), "cosim"], cwd=work, capture_output=True, text=True, timeout=600)
+    assert r.returncode == 1 and "Traceback" not in r.stderr, r.stderr[-3000:]
+    assert r.stderr.strip().endswith("pip install 'trackedstation[cosim]'") and len(r.stderr.strip().splitlines()) == 1, r.stderr
 
 
 @pytest.mark.skipif(os.environ.get("TRACKEDSTATION_SKIP_INSTALL") == "1", reason="TRACKEDSTATION_SKIP_INSTALL=1")

@@ -106,8 +106,14 @@ class Station:
         self.messages: list[str] = []
         self.name = f"{name}.{next(_SERIAL)}"
         _MESSAGES[self.name] = self.messages
-        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir, modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=self.name)
-        self.fmu.instantiate(loggingOn=False, callbacks=_callbacks())
+        try:
+            self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir, modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=self.name)
+            self.fmu.instantiate(loggingOn=False, callbacks=_callbacks())
+        except Exception as e:
+            # nothing to free but the extracted files
+            _MESSAGES.pop(self.name, None)
+            shutil.rmtree(self.dir, ignore_errors=True)
+            raise self._error(e) from None
         self._closed = False
         try:
             self.fmu.setupExperiment(tolerance=tolerance, startTime=start, stopTime=stop)
