@@ -34,8 +34,8 @@ def require(module: str, what: str):
         raise MissingExtra(f"{what} needs the Python package {module}, which is not installed: {hint}") from None
 
 
-def real(name: str, value, *, unit: str = "", positive: bool = False, minimum: float | None = None) -> float:
-    """A finite real number (and > 0, or ≥ minimum), as float."""
+def real(name: str, value, *, unit: str = "", positive: bool = False) -> float:
+    """A finite real number (and > 0 where `positive`), as float."""
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
         raise TypeError(f"{name} = {value!r}: must be a real number{f' in {unit}' if unit else ''}")
     x = float(value)
@@ -44,8 +44,6 @@ def real(name: str, value, *, unit: str = "", positive: bool = False, minimum: f
         raise ValueError(f"{name} = {x!r}: must be a finite number{f' (in {unit})' if unit else ''}")
     if positive and not x > 0:
         raise ValueError(f"{name} = {x:g}{u}: must be > 0")
-    if minimum is not None and not x >= minimum:
-        raise ValueError(f"{name} = {x:g}{u}: must be ≥ {minimum:g}{u}")
     return x
 
 
@@ -154,5 +152,3 @@ def _positive(text: str, unit: str) -> float:
 
 #: a time in s, finite and > 0
 seconds = _arg(lambda text: _positive(text, " (s)"))
-#: a finite number > 0
-positive = _arg(lambda text: _positive(text, ""))
