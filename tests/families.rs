@@ -52,3 +52,11 @@ fn fmi3_misuse_is_refused_by_name_and_changes_nothing() {
 fn fmi3_fmu_states_round_trip_and_damage_is_refused() {
     fmi_testkit::fmi3::fmu_states(&fmi3_api!(tracked_station::fmi::fmi3::ffi), &fixture());
 }
+
+/// Every function of `fmi2Functions.h` and `fmi3Functions.h`, typed as the headers type it
+/// (fmi_testkit::c_abi): a mismatch does not compile.
+#[test]
+fn every_exported_function_has_the_signature_of_the_standard_headers() {
+    assert_eq!(fmi_testkit::fmi2_c_abi!(tracked_station::fmi::fmi2::ffi), 44);
+    assert_eq!(fmi_testkit::fmi3_c_abi!(tracked_station::fmi::fmi3::ffi), 75);
+}

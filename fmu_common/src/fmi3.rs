@@ -58,7 +58,8 @@ pub type fmi3Char = c_char;
 pub type fmi3String = *const fmi3Char;
 pub type fmi3Byte = u8;
 pub type fmi3Binary = *const fmi3Byte;
-pub type fmi3Clock = bool;
+/// C99 `bool` too, taken as its byte for the same reason (no model on the core has clocks).
+pub type fmi3Clock = u8;
 pub type fmi3Status = c_int;
 pub type fmi3DependencyKind = c_int;
 pub type fmi3IntervalQualifier = c_int;

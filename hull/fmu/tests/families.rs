@@ -38,3 +38,12 @@ fn fmi3_misuse_is_refused_by_name_and_changes_nothing() {
 fn fmi3_fmu_states_round_trip_and_damage_is_refused() {
     fmi_testkit::fmi3::fmu_states(&fmi3_api!(tracked_hull_fmu), &fixture());
 }
+
+/// Every function of `fmi2Functions.h` but model exchange's, and every one of
+/// `fmi3Functions.h`, typed as the headers type it (fmi_testkit::c_abi): a mismatch does not
+/// compile.
+#[test]
+fn every_exported_function_has_the_signature_of_the_standard_headers() {
+    assert_eq!(fmi_testkit::fmi2_c_abi!(tracked_hull_fmu, co_simulation), 34);
+    assert_eq!(fmi_testkit::fmi3_c_abi!(tracked_hull_fmu), 75);
+}
