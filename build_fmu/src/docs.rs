@@ -20,7 +20,8 @@ fn shown(x: f64, unit: Option<&str>, display: Option<&str>) -> String {
 
 fn table(title: &str, causality: &str) -> String {
     let mut h = format!("<h2>{title}</h2>\n<table>\n<tr><th>name</th><th>vr</th><th>type</th><th>unit</th><th>start</th><th>range</th><th>description</th></tr>\n");
-    for (vr, v) in VARIABLES.iter().enumerate().filter(|(_, v)| v.causality() == causality) {
+    for v in VARIABLES.iter().filter(|v| v.causality() == causality) {
+        let vr = v.vr;
         let ty = match v.kind {
             Kind::EnumParameter { declared_type, .. } => {
                 let items = ENUMERATIONS.iter().find(|(n, _)| *n == declared_type).map(|(_, i)| *i).unwrap_or(&[]);

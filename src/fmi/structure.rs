@@ -1,23 +1,23 @@
 //! The model structure both versions' model descriptions declare, in value references: what
 //! each output and each state derivative may depend on, and the initial unknowns. FMI 2.0
-//! writes these as 1-based indices into ModelVariables (`vr + 1`: the value reference is the
-//! row's position), FMI 3.0 as the value references themselves.
+//! writes these as 1-based indices into ModelVariables (`vr + 1`: the rows of the table stand in
+//! value-reference order, without gaps, which `variables` checks at compile time), FMI 3.0 as the value references themselves.
 
 use super::variables::{Kind, Variable, VARIABLES};
 
 /// The value reference of continuous state `k`'s variable.
 pub fn state_vr(k: usize) -> usize {
-    VARIABLES.iter().position(|v| matches!(v.kind, Kind::RealState(i) if i == k)).expect("every state has its row")
+    VARIABLES.iter().find(|v| matches!(v.kind, Kind::RealState(i) if i == k)).expect("every state has its row").vr as usize
 }
 
 /// The value reference of a variable of the table, by name.
 fn vr_named(name: &str) -> usize {
-    VARIABLES.iter().position(|v| v.name == name).expect("dependency names a variable of the table")
+    VARIABLES.iter().find(|v| v.name == name).expect("dependency names a variable of the table").vr as usize
 }
 
 /// The value references of the inputs.
 fn inputs() -> Vec<usize> {
-    VARIABLES.iter().enumerate().filter(|(_, v)| v.causality() == "input").map(|(k, _)| k).collect()
+    VARIABLES.iter().filter(|v| v.causality() == "input").map(|v| v.vr as usize).collect()
 }
 
 /// The continuous states an output may depend on: the mechanical and energy ones, and the
@@ -70,11 +70,7 @@ pub fn derivative_dependencies(i: usize) -> Vec<usize> {
 
 /// The initial unknowns: outputs, calculated parameters, the states and their derivatives.
 pub fn initial_unknowns() -> impl Iterator<Item = usize> {
-    VARIABLES
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| matches!(v.causality(), "output" | "calculatedParameter") || matches!(v.kind, Kind::RealState(_) | Kind::RealDerivative(_)))
-        .map(|(k, _)| k)
+    VARIABLES.iter().filter(|v| matches!(v.causality(), "output" | "calculatedParameter") || matches!(v.kind, Kind::RealState(_) | Kind::RealDerivative(_))).map(|v| v.vr as usize)
 }
 
 /// `dependencies` and `dependenciesKind` of one ModelStructure entry, each reference

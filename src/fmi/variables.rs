@@ -1,4 +1,4 @@
-//! The one variable table. Name, value reference (the row's position), type, causality,
+//! The one variable table. Name, value reference (declared in the row), type, causality,
 //! variability, unit and description live here; `modelDescription.xml` is generated from
 //! it, get/set dispatch goes through it, and start values are read from
 //! `Params::default()` and `Inputs::default()` through the same accessors.
@@ -52,6 +52,9 @@ pub enum BaseType {
 /// One row of the table.
 #[derive(Clone, Copy)]
 pub struct Variable {
+    /// the value reference, declared with the row and never reused (the rows stand in its
+    /// order, which a compile-time check enforces)
+    pub vr: u32,
     pub name: &'static str,
     pub kind: Kind,
     pub unit: Option<&'static str>,
@@ -167,11 +170,12 @@ pub fn real_text(v: f64) -> String {
 }
 
 macro_rules! real_param {
-    ($name:literal, $field:ident, $unit:expr, $display:expr, $desc:literal) => {
-        real_param!($name, $field, $unit, $display, $desc, None, None)
+    ($vr:literal, $name:literal, $field:ident, $unit:expr, $display:expr, $desc:literal) => {
+        real_param!($vr, $name, $field, $unit, $display, $desc, None, None)
     };
-    ($name:literal, $field:ident, $unit:expr, $display:expr, $desc:literal, $min:expr, $max:expr) => {
+    ($vr:literal, $name:literal, $field:ident, $unit:expr, $display:expr, $desc:literal, $min:expr, $max:expr) => {
         Variable {
+            vr: $vr,
             name: $name,
             kind: Kind::RealParameter { get: |p| p.$field, set: |p, v| p.$field = v },
             unit: $unit,
@@ -187,8 +191,9 @@ macro_rules! real_param {
 }
 
 macro_rules! enum_param {
-    ($name:literal, $field:ident, $ty:literal, $desc:literal) => {
+    ($vr:literal, $name:literal, $field:ident, $ty:literal, $desc:literal) => {
         Variable {
+            vr: $vr,
             name: $name,
             kind: Kind::EnumParameter { get: |p| p.$field, set: |p, v| p.$field = v, declared_type: $ty },
             unit: None,
@@ -204,8 +209,9 @@ macro_rules! enum_param {
 }
 
 macro_rules! int_param {
-    ($name:literal, $field:ident, $desc:literal, $min:expr, $max:expr) => {
+    ($vr:literal, $name:literal, $field:ident, $desc:literal, $min:expr, $max:expr) => {
         Variable {
+            vr: $vr,
             name: $name,
             kind: Kind::IntegerParameter { get: |p| p.$field, set: |p, v| p.$field = v },
             unit: None,
@@ -221,8 +227,9 @@ macro_rules! int_param {
 }
 
 macro_rules! input {
-    ($name:literal, $($path:ident).+, $unit:literal, $desc:literal) => {
+    ($vr:literal, $name:literal, $($path:ident).+, $unit:literal, $desc:literal) => {
         Variable {
+            vr: $vr,
             name: $name,
             kind: Kind::RealInput { get: |i| i.$($path).+, set: |i, v| i.$($path).+ = v },
             unit: Some($unit),
@@ -238,8 +245,9 @@ macro_rules! input {
 }
 
 macro_rules! calculated {
-    ($name:literal, $get:expr, $unit:literal, $display:expr, $desc:literal) => {
+    ($vr:literal, $name:literal, $get:expr, $unit:literal, $display:expr, $desc:literal) => {
         Variable {
+            vr: $vr,
             name: $name,
             kind: Kind::RealCalculated($get),
             unit: Some($unit),
@@ -255,11 +263,12 @@ macro_rules! calculated {
 }
 
 macro_rules! output {
-    ($name:literal, $field:ident, $unit:expr, $display:expr, $deps:expr, $desc:literal) => {
-        output!($name, $field, $unit, $display, $deps, $desc, Needs::FORCES)
+    ($vr:literal, $name:literal, $field:ident, $unit:expr, $display:expr, $deps:expr, $desc:literal) => {
+        output!($vr, $name, $field, $unit, $display, $deps, $desc, Needs::FORCES)
     };
-    ($name:literal, $field:ident, $unit:expr, $display:expr, $deps:expr, $desc:literal, $needs:expr) => {
+    ($vr:literal, $name:literal, $field:ident, $unit:expr, $display:expr, $deps:expr, $desc:literal, $needs:expr) => {
         Variable {
+            vr: $vr,
             name: $name,
             kind: Kind::RealOutput(|o| o.$field),
             unit: $unit,
@@ -276,8 +285,9 @@ macro_rules! output {
 
 /// An output that is the integrator's state component `$state`.
 macro_rules! state_output {
-    ($name:literal, $field:ident, $unit:expr, $deps:expr, $desc:literal, $state:expr) => {
+    ($vr:literal, $name:literal, $field:ident, $unit:expr, $deps:expr, $desc:literal, $state:expr) => {
         Variable {
+            vr: $vr,
             name: $name,
             kind: Kind::RealOutput(|o| o.$field),
             unit: $unit,
@@ -294,8 +304,9 @@ macro_rules! state_output {
 
 /// A continuous state (Model Exchange; in co-simulation it reads the same physical state).
 macro_rules! state {
-    ($k:expr) => {
+    ($vr:literal, $k:expr) => {
         Variable {
+            vr: $vr,
             name: STATES[$k].name,
             kind: Kind::RealState($k),
             unit: STATES[$k].unit,
@@ -312,8 +323,9 @@ macro_rules! state {
 
 /// The derivative of continuous state `$k`, named `der(<state>)`.
 macro_rules! derivative {
-    ($k:expr, $name:literal) => {
+    ($vr:literal, $k:expr, $name:literal) => {
         Variable {
+            vr: $vr,
             name: $name,
             kind: Kind::RealDerivative($k),
             unit: STATES[$k].derivative_unit,
@@ -335,76 +347,90 @@ const HULL_ROAD: &[&str] = &["road.zIn", "road.dzIn", "hull.zIn", "hull.vIn", "h
 const CONTACT: &[&str] = &["road.zIn", "road.dzIn", "hull.zIn", "hull.vIn"];
 
 /// Every variable (docs/variables.md), in value-reference order.
-pub static VARIABLES: &[Variable] = &[
-    real_param!("hull.mass", hull_mass, Some("kg"), None, "sprung-mass share of this station"),
-    real_param!("wheel.mass", wheel_mass, Some("kg"), None, "road wheel with hub (point mass at the wheel centre)"),
-    real_param!("wheel.radius", wheel_radius, Some("m"), None, "road-wheel radius R"),
-    real_param!("arm.mass", arm_mass, Some("kg"), None, "road-arm mass"),
-    real_param!("arm.length", arm_length, Some("m"), None, "pivot to wheel centre, L"),
-    real_param!("arm.cgDistance", arm_cg_distance, Some("m"), None, "pivot to arm centre of mass, Lc"),
-    real_param!("arm.inertia", arm_inertia, Some("kg.m2"), None, "arm moment of inertia about its centre of mass"),
-    real_param!("arm.bumpStopAngle", bump_stop_angle, Some("rad"), DEG, "arm angle below which the bump stop acts"),
-    real_param!("arm.reboundStopAngle", rebound_stop_angle, Some("rad"), DEG, "arm angle above which the rebound stop acts; also the HSU charging position"),
-    real_param!("stop.stiffness", stop_stiffness, Some("N.m/rad"), None, "rubber stop stiffness on the arm angle"),
-    real_param!("stop.damping", stop_damping, Some("N.m.s/rad"), None, "rubber stop damping on the arm angle"),
-    real_param!("hsu.crankRadius", crank_radius, Some("m"), None, "pivot to crank point B, r"),
-    real_param!("hsu.crankAngle", crank_angle, Some("rad"), DEG, "angle of the crank PB from the arm, gamma"),
-    real_param!("hsu.mountX", mount_x, Some("m"), None, "HSU cylinder mount A, x from the pivot (forward)"),
-    real_param!("hsu.mountZ", mount_z, Some("m"), None, "HSU cylinder mount A, z from the pivot (up)"),
-    real_param!("hsu.pistonDiameter", piston_diameter, Some("m"), None, "piston diameter D"),
-    real_param!("hsu.chargePressure", charge_pressure, Some("Pa"), BAR, "absolute gas charging pressure at full rebound"),
-    real_param!("hsu.chargeVolume", charge_volume, Some("m3"), None, "gas volume at full rebound"),
-    real_param!("hsu.polytropicIndex", polytropic_index, None, None, "polytropic index n of the gas", Some(1.0), Some(2.0)),
-    real_param!("hsu.atmosphericPressure", atmospheric_pressure, Some("Pa"), BAR, "atmospheric pressure acting on the piston's rod side"),
-    real_param!("hsu.dampingBump", damping_bump, Some("N.s/m"), None, "equivalent viscous damping along the strut while it shortens"),
-    real_param!("hsu.dampingRebound", damping_rebound, Some("N.s/m"), None, "equivalent viscous damping along the strut while it lengthens"),
-    real_param!("track.stiffness", track_stiffness, Some("N/m"), None, "radial stiffness of road-wheel rubber and track pad"),
-    real_param!("track.damping", track_damping, Some("N.s/m"), None, "damping of road-wheel rubber and track pad"),
-    real_param!("g", g, Some("m/s2"), None, "gravitational acceleration"),
-    enum_param!("model", model, "Model", "equations of motion: trailing arm or equivalent vertical spring"),
-    enum_param!("coupling", coupling, "Coupling", "hull as a free mass, or hull motion given as input"),
-    enum_param!("road.profile", road_profile, "RoadProfile", "road excitation under the wheel"),
-    real_param!("road.speed", road_speed, Some("m/s"), None, "vehicle speed"),
-    real_param!("road.start", road_start, Some("m"), None, "distance to the start of the profile"),
-    real_param!("road.offset", road_offset, Some("m"), None, "station position ahead of the vehicle reference point"),
-    real_param!("road.amplitude", road_amplitude, Some("m"), None, "sine road amplitude"),
-    real_param!("road.wavelength", road_wavelength, Some("m"), None, "sine road wavelength"),
-    real_param!("road.bumpHeight", road_bump_height, Some("m"), None, "height of the (1 - cos) bump"),
-    real_param!("road.bumpLength", road_bump_length, Some("m"), None, "length of the (1 - cos) bump"),
-    int_param!("road.isoClass", road_iso_class, "ISO 8608 road class of the random road, 1 to 8 = A to H", Some(1.0), Some(8.0)),
-    int_param!("road.seed", road_seed, "seed of the random road's phases (SplitMix64)", None, None),
-    real_param!("init.hullOffset", init_hull_offset, Some("m"), None, "initial hull displacement from equilibrium (the station moves with it)"),
-    real_param!("init.hullVelocity", init_hull_velocity, Some("m/s"), None, "initial hull velocity (the station moves with it)"),
-    enum_param!("solver.method", solver_method, "SolverMethod", "integration method"),
-    real_param!("solver.relTol", solver_rel_tol, None, None, "relative tolerance of the adaptive solver when the importer sets none"),
-    real_param!("solver.fixedStep", solver_fixed_step, Some("s"), None, "step of the fixed-step RK4 solver"),
-    input!("road.zIn", road.z, "m", "road height under the wheel when road.profile = input"),
-    input!("road.dzIn", road.dz, "m/s", "rate of road.zIn (used by the contact damping)"),
-    input!("hull.zIn", hull.z, "m", "hull vertical displacement at the pivot when coupling = hullDriven"),
-    input!("hull.vIn", hull.v, "m/s", "hull vertical velocity at the pivot when coupling = hullDriven"),
-    input!("hull.aIn", hull.a, "m/s2", "hull vertical acceleration at the pivot when coupling = hullDriven"),
-    calculated!("static.armAngle", |c| c.statics.arm_angle, "rad", DEG, "static arm angle theta_s"),
-    calculated!("static.gasPressure", |c| c.statics.gas_pressure, "Pa", BAR, "absolute gas pressure at theta_s"),
-    calculated!("static.wheelLoad", |c| c.statics.wheel_load, "N", None, "static wheel load M g"),
-    calculated!("equiv.stiffness", |c| c.equivalent.stiffness, "N/m", None, "equivalent vertical wheel rate k_eq at theta_s"),
-    calculated!("equiv.dampingBump", |c| c.equivalent.damping_bump, "N.s/m", None, "equivalent vertical damping in bump"),
-    calculated!("equiv.dampingRebound", |c| c.equivalent.damping_rebound, "N.s/m", None, "equivalent vertical damping in rebound"),
-    calculated!("equiv.naturalFrequency", |c| c.equivalent.natural_frequency, "Hz", None, "hull natural frequency of the equivalent model, sqrt(k_eq/Ms)/2pi"),
-    state_output!("hull.z", hull_z, Some("m"), &["hull.zIn"], "hull (sprung mass CG) vertical displacement from static", station::Z),
-    state_output!("hull.v", hull_v, Some("m/s"), &["hull.vIn"], "hull vertical velocity", station::ZD),
-    output!("hull.a", hull_a, Some("m/s2"), None, HULL_ROAD, "hull vertical acceleration"),
-    output!("arm.angle", arm_angle, Some("rad"), DEG, &[], "arm angle theta", Needs::NONE),
-    output!("arm.angularVelocity", arm_angular_velocity, Some("rad/s"), None, &[], "arm angular velocity", Needs::NONE),
-    output!("wheel.z", wheel_z, Some("m"), None, &["hull.zIn"], "wheel centre vertical displacement from static", Needs::NONE),
-    output!("wheel.travel", wheel_travel, Some("m"), None, &["hull.zIn"], "wheel centre relative to the hull from static, positive in bump", Needs::NONE),
-    output!("hsu.length", hsu_length, Some("m"), None, &[], "strut length l"),
-    output!("hsu.velocity", hsu_velocity, Some("m/s"), None, &[], "strut velocity"),
-    output!("hsu.gasPressure", hsu_gas_pressure, Some("Pa"), BAR, &[], "absolute gas pressure"),
-    output!("hsu.gasVolume", hsu_gas_volume, Some("m3"), None, &[], "gas volume"),
-    output!("hsu.force", hsu_force, Some("N"), None, &[], "strut force F_s (gas + damper), positive extending"),
-    output!("hsu.wheelRate", hsu_wheel_rate, Some("N/m"), None, &[], "slope of the static vertical wheel-load curve at the current arm angle", Needs::RATE),
-    output!("track.force", track_force, Some("N"), None, CONTACT, "contact force on the wheel, upward"),
+pub static VARIABLES: &[Variable] = ROWS;
+
+/// Each row's value reference is its own and stays with its variable: the committed model
+/// descriptions' references are a ledger (`tests/value-references.txt`) that a test holds
+/// them to. A new variable takes the next free reference, at the end of the table.
+const _: () = {
+    let mut i = 0;
+    while i < ROWS.len() {
+        assert!(ROWS[i].vr as usize == i, "the rows of VARIABLES stand in the order of their value references, without gaps");
+        i += 1;
+    }
+};
+
+const ROWS: &[Variable] = &[
+    real_param!(0, "hull.mass", hull_mass, Some("kg"), None, "sprung-mass share of this station"),
+    real_param!(1, "wheel.mass", wheel_mass, Some("kg"), None, "road wheel with hub (point mass at the wheel centre)"),
+    real_param!(2, "wheel.radius", wheel_radius, Some("m"), None, "road-wheel radius R"),
+    real_param!(3, "arm.mass", arm_mass, Some("kg"), None, "road-arm mass"),
+    real_param!(4, "arm.length", arm_length, Some("m"), None, "pivot to wheel centre, L"),
+    real_param!(5, "arm.cgDistance", arm_cg_distance, Some("m"), None, "pivot to arm centre of mass, Lc"),
+    real_param!(6, "arm.inertia", arm_inertia, Some("kg.m2"), None, "arm moment of inertia about its centre of mass"),
+    real_param!(7, "arm.bumpStopAngle", bump_stop_angle, Some("rad"), DEG, "arm angle below which the bump stop acts"),
+    real_param!(8, "arm.reboundStopAngle", rebound_stop_angle, Some("rad"), DEG, "arm angle above which the rebound stop acts; also the HSU charging position"),
+    real_param!(9, "stop.stiffness", stop_stiffness, Some("N.m/rad"), None, "rubber stop stiffness on the arm angle"),
+    real_param!(10, "stop.damping", stop_damping, Some("N.m.s/rad"), None, "rubber stop damping on the arm angle"),
+    real_param!(11, "hsu.crankRadius", crank_radius, Some("m"), None, "pivot to crank point B, r"),
+    real_param!(12, "hsu.crankAngle", crank_angle, Some("rad"), DEG, "angle of the crank PB from the arm, gamma"),
+    real_param!(13, "hsu.mountX", mount_x, Some("m"), None, "HSU cylinder mount A, x from the pivot (forward)"),
+    real_param!(14, "hsu.mountZ", mount_z, Some("m"), None, "HSU cylinder mount A, z from the pivot (up)"),
+    real_param!(15, "hsu.pistonDiameter", piston_diameter, Some("m"), None, "piston diameter D"),
+    real_param!(16, "hsu.chargePressure", charge_pressure, Some("Pa"), BAR, "absolute gas charging pressure at full rebound"),
+    real_param!(17, "hsu.chargeVolume", charge_volume, Some("m3"), None, "gas volume at full rebound"),
+    real_param!(18, "hsu.polytropicIndex", polytropic_index, None, None, "polytropic index n of the gas", Some(1.0), Some(2.0)),
+    real_param!(19, "hsu.atmosphericPressure", atmospheric_pressure, Some("Pa"), BAR, "atmospheric pressure acting on the piston's rod side"),
+    real_param!(20, "hsu.dampingBump", damping_bump, Some("N.s/m"), None, "equivalent viscous damping along the strut while it shortens"),
+    real_param!(21, "hsu.dampingRebound", damping_rebound, Some("N.s/m"), None, "equivalent viscous damping along the strut while it lengthens"),
+    real_param!(22, "track.stiffness", track_stiffness, Some("N/m"), None, "radial stiffness of road-wheel rubber and track pad"),
+    real_param!(23, "track.damping", track_damping, Some("N.s/m"), None, "damping of road-wheel rubber and track pad"),
+    real_param!(24, "g", g, Some("m/s2"), None, "gravitational acceleration"),
+    enum_param!(25, "model", model, "Model", "equations of motion: trailing arm or equivalent vertical spring"),
+    enum_param!(26, "coupling", coupling, "Coupling", "hull as a free mass, or hull motion given as input"),
+    enum_param!(27, "road.profile", road_profile, "RoadProfile", "road excitation under the wheel"),
+    real_param!(28, "road.speed", road_speed, Some("m/s"), None, "vehicle speed"),
+    real_param!(29, "road.start", road_start, Some("m"), None, "distance to the start of the profile"),
+    real_param!(30, "road.offset", road_offset, Some("m"), None, "station position ahead of the vehicle reference point"),
+    real_param!(31, "road.amplitude", road_amplitude, Some("m"), None, "sine road amplitude"),
+    real_param!(32, "road.wavelength", road_wavelength, Some("m"), None, "sine road wavelength"),
+    real_param!(33, "road.bumpHeight", road_bump_height, Some("m"), None, "height of the (1 - cos) bump"),
+    real_param!(34, "road.bumpLength", road_bump_length, Some("m"), None, "length of the (1 - cos) bump"),
+    int_param!(35, "road.isoClass", road_iso_class, "ISO 8608 road class of the random road, 1 to 8 = A to H", Some(1.0), Some(8.0)),
+    int_param!(36, "road.seed", road_seed, "seed of the random road's phases (SplitMix64)", None, None),
+    real_param!(37, "init.hullOffset", init_hull_offset, Some("m"), None, "initial hull displacement from equilibrium (the station moves with it)"),
+    real_param!(38, "init.hullVelocity", init_hull_velocity, Some("m/s"), None, "initial hull velocity (the station moves with it)"),
+    enum_param!(39, "solver.method", solver_method, "SolverMethod", "integration method"),
+    real_param!(40, "solver.relTol", solver_rel_tol, None, None, "relative tolerance of the adaptive solver when the importer sets none"),
+    real_param!(41, "solver.fixedStep", solver_fixed_step, Some("s"), None, "step of the fixed-step RK4 solver"),
+    input!(42, "road.zIn", road.z, "m", "road height under the wheel when road.profile = input"),
+    input!(43, "road.dzIn", road.dz, "m/s", "rate of road.zIn (used by the contact damping)"),
+    input!(44, "hull.zIn", hull.z, "m", "hull vertical displacement at the pivot when coupling = hullDriven"),
+    input!(45, "hull.vIn", hull.v, "m/s", "hull vertical velocity at the pivot when coupling = hullDriven"),
+    input!(46, "hull.aIn", hull.a, "m/s2", "hull vertical acceleration at the pivot when coupling = hullDriven"),
+    calculated!(47, "static.armAngle", |c| c.statics.arm_angle, "rad", DEG, "static arm angle theta_s"),
+    calculated!(48, "static.gasPressure", |c| c.statics.gas_pressure, "Pa", BAR, "absolute gas pressure at theta_s"),
+    calculated!(49, "static.wheelLoad", |c| c.statics.wheel_load, "N", None, "static wheel load M g"),
+    calculated!(50, "equiv.stiffness", |c| c.equivalent.stiffness, "N/m", None, "equivalent vertical wheel rate k_eq at theta_s"),
+    calculated!(51, "equiv.dampingBump", |c| c.equivalent.damping_bump, "N.s/m", None, "equivalent vertical damping in bump"),
+    calculated!(52, "equiv.dampingRebound", |c| c.equivalent.damping_rebound, "N.s/m", None, "equivalent vertical damping in rebound"),
+    calculated!(53, "equiv.naturalFrequency", |c| c.equivalent.natural_frequency, "Hz", None, "hull natural frequency of the equivalent model, sqrt(k_eq/Ms)/2pi"),
+    state_output!(54, "hull.z", hull_z, Some("m"), &["hull.zIn"], "hull (sprung mass CG) vertical displacement from static", station::Z),
+    state_output!(55, "hull.v", hull_v, Some("m/s"), &["hull.vIn"], "hull vertical velocity", station::ZD),
+    output!(56, "hull.a", hull_a, Some("m/s2"), None, HULL_ROAD, "hull vertical acceleration"),
+    output!(57, "arm.angle", arm_angle, Some("rad"), DEG, &[], "arm angle theta", Needs::NONE),
+    output!(58, "arm.angularVelocity", arm_angular_velocity, Some("rad/s"), None, &[], "arm angular velocity", Needs::NONE),
+    output!(59, "wheel.z", wheel_z, Some("m"), None, &["hull.zIn"], "wheel centre vertical displacement from static", Needs::NONE),
+    output!(60, "wheel.travel", wheel_travel, Some("m"), None, &["hull.zIn"], "wheel centre relative to the hull from static, positive in bump", Needs::NONE),
+    output!(61, "hsu.length", hsu_length, Some("m"), None, &[], "strut length l"),
+    output!(62, "hsu.velocity", hsu_velocity, Some("m/s"), None, &[], "strut velocity"),
+    output!(63, "hsu.gasPressure", hsu_gas_pressure, Some("Pa"), BAR, &[], "absolute gas pressure"),
+    output!(64, "hsu.gasVolume", hsu_gas_volume, Some("m3"), None, &[], "gas volume"),
+    output!(65, "hsu.force", hsu_force, Some("N"), None, &[], "strut force F_s (gas + damper), positive extending"),
+    output!(66, "hsu.wheelRate", hsu_wheel_rate, Some("N/m"), None, &[], "slope of the static vertical wheel-load curve at the current arm angle", Needs::RATE),
+    output!(67, "track.force", track_force, Some("N"), None, CONTACT, "contact force on the wheel, upward"),
     Variable {
+        vr: 68,
         name: "track.inContact",
         kind: Kind::BooleanOutput(|o| o.track_in_contact),
         unit: None,
@@ -416,49 +442,50 @@ pub static VARIABLES: &[Variable] = &[
         needs: Needs::FORCES,
         state: None,
     },
-    output!("stop.torque", stop_torque, Some("N.m"), None, &[], "stop torque on the arm, positive in the +theta sense"),
-    output!("road.z", road_z, Some("m"), None, &["road.zIn"], "road height actually applied"),
-    output!("road.dz", road_dz, Some("m/s"), None, ROAD, "road rate actually applied"),
-    output!("hull.force", hull_force, Some("N"), None, HULL_ROAD, "vertical load of the station on the hull at the pivot"),
-    output!("hull.forceX", hull_force_x, Some("N"), None, HULL_ROAD, "horizontal load of the station on the hull at the pivot"),
-    output!("hull.moment", hull_moment, Some("N.m"), None, HULL_ROAD, "moment of the station on the hull about the pivot, nose-up positive"),
-    output!("ride.aw", ride_aw, Some("m/s2"), None, &[], "hull acceleration weighted with ISO 2631-1 Wk", Needs::RIDE),
-    output!("ride.awRms", ride_aw_rms, Some("m/s2"), None, &[], "running r.m.s. of ride.aw since the start", Needs::RIDE),
-    output!("ride.vdv", ride_vdv, Some("m/s1.75"), None, &[], "vibration dose value of ride.aw since the start", Needs::RIDE),
-    output!("ride.absorbedPower", ride_absorbed_power, Some("W"), None, &[], "vertical absorbed power (6-watt criterion), running mean since the start", Needs::RIDE),
-    output!("energy.mechanical", energy_mechanical, Some("J"), None, CONTACT, "kinetic + gravity + gas + contact + stop energy", Needs::ENERGY),
-    state_output!("energy.dissipated", energy_dissipated, Some("J"), &[], "work dissipated by the damper, the contact and the stops", station::E_DISS),
-    state_output!("energy.externalWork", energy_external_work, Some("J"), &[], "work done on the station by the road (and in hullDriven by the hull)", station::W_EXT),
-    state!(0),
-    state!(1),
-    state!(2),
-    state!(3),
-    state!(4),
-    state!(5),
-    state!(6),
-    state!(7),
-    state!(8),
-    state!(9),
-    state!(10),
-    state!(11),
-    state!(12),
-    state!(13),
-    state!(14),
-    state!(15),
-    state!(16),
-    state!(17),
-    state!(18),
-    state!(19),
-    state!(20),
-    state!(21),
-    output!("hull.force0", hull_force0, Some("N"), None, CONTACT, "hull.force at zero pivot acceleration: hull.force = hull.force0 + hull.forceSlope * hull.aIn (no direct feedthrough)"),
-    output!("hull.forceX0", hull_force_x0, Some("N"), None, CONTACT, "hull.forceX at zero pivot acceleration"),
-    output!("hull.moment0", hull_moment0, Some("N.m"), None, CONTACT, "hull.moment at zero pivot acceleration"),
-    output!("hull.forceSlope", hull_force_slope, Some("kg"), None, &[], "derivative of hull.force with respect to the pivot's vertical acceleration (the arm and wheel inertia the hull feels)"),
-    output!("hull.forceXSlope", hull_force_x_slope, Some("kg"), None, &[], "derivative of hull.forceX with respect to the pivot's vertical acceleration"),
-    output!("hull.momentSlope", hull_moment_slope, Some("kg.m"), None, &[], "derivative of hull.moment with respect to the pivot's vertical acceleration (0: the moment is the strut's and the stop's)"),
-    real_param!("road.rmsElevation", road_rms_elevation, Some("m"), None, "random road: RMS elevation of its wavelengths up to 60 ft (18.288 m); > 0 rescales the ISO 8608 spectrum to it and road.isoClass is ignored; 0 keeps the class"),
+    output!(69, "stop.torque", stop_torque, Some("N.m"), None, &[], "stop torque on the arm, positive in the +theta sense"),
+    output!(70, "road.z", road_z, Some("m"), None, &["road.zIn"], "road height actually applied"),
+    output!(71, "road.dz", road_dz, Some("m/s"), None, ROAD, "road rate actually applied"),
+    output!(72, "hull.force", hull_force, Some("N"), None, HULL_ROAD, "vertical load of the station on the hull at the pivot"),
+    output!(73, "hull.forceX", hull_force_x, Some("N"), None, HULL_ROAD, "horizontal load of the station on the hull at the pivot"),
+    output!(74, "hull.moment", hull_moment, Some("N.m"), None, HULL_ROAD, "moment of the station on the hull about the pivot, nose-up positive"),
+    output!(75, "ride.aw", ride_aw, Some("m/s2"), None, &[], "hull acceleration weighted with ISO 2631-1 Wk", Needs::RIDE),
+    output!(76, "ride.awRms", ride_aw_rms, Some("m/s2"), None, &[], "running r.m.s. of ride.aw since the start", Needs::RIDE),
+    output!(77, "ride.vdv", ride_vdv, Some("m/s1.75"), None, &[], "vibration dose value of ride.aw since the start", Needs::RIDE),
+    output!(78, "ride.absorbedPower", ride_absorbed_power, Some("W"), None, &[], "vertical absorbed power (6-watt criterion), running mean since the start", Needs::RIDE),
+    output!(79, "energy.mechanical", energy_mechanical, Some("J"), None, CONTACT, "kinetic + gravity + gas + contact + stop energy", Needs::ENERGY),
+    state_output!(80, "energy.dissipated", energy_dissipated, Some("J"), &[], "work dissipated by the damper, the contact and the stops", station::E_DISS),
+    state_output!(81, "energy.externalWork", energy_external_work, Some("J"), &[], "work done on the station by the road (and in hullDriven by the hull)", station::W_EXT),
+    state!(82, 0),
+    state!(83, 1),
+    state!(84, 2),
+    state!(85, 3),
+    state!(86, 4),
+    state!(87, 5),
+    state!(88, 6),
+    state!(89, 7),
+    state!(90, 8),
+    state!(91, 9),
+    state!(92, 10),
+    state!(93, 11),
+    state!(94, 12),
+    state!(95, 13),
+    state!(96, 14),
+    state!(97, 15),
+    state!(98, 16),
+    state!(99, 17),
+    state!(100, 18),
+    state!(101, 19),
+    state!(102, 20),
+    state!(103, 21),
+    output!(104, "hull.force0", hull_force0, Some("N"), None, CONTACT, "hull.force at zero pivot acceleration: hull.force = hull.force0 + hull.forceSlope * hull.aIn (no direct feedthrough)"),
+    output!(105, "hull.forceX0", hull_force_x0, Some("N"), None, CONTACT, "hull.forceX at zero pivot acceleration"),
+    output!(106, "hull.moment0", hull_moment0, Some("N.m"), None, CONTACT, "hull.moment at zero pivot acceleration"),
+    output!(107, "hull.forceSlope", hull_force_slope, Some("kg"), None, &[], "derivative of hull.force with respect to the pivot's vertical acceleration (the arm and wheel inertia the hull feels)"),
+    output!(108, "hull.forceXSlope", hull_force_x_slope, Some("kg"), None, &[], "derivative of hull.forceX with respect to the pivot's vertical acceleration"),
+    output!(109, "hull.momentSlope", hull_moment_slope, Some("kg.m"), None, &[], "derivative of hull.moment with respect to the pivot's vertical acceleration (0: the moment is the strut's and the stop's)"),
+    real_param!(110, "road.rmsElevation", road_rms_elevation, Some("m"), None, "random road: RMS elevation of its wavelengths up to 60 ft (18.288 m); > 0 rescales the ISO 8608 spectrum to it and road.isoClass is ignored; 0 keeps the class"),
     Variable {
+        vr: 111,
         name: "wheel.envelope",
         kind: Kind::BooleanParameter { get: |p| p.wheel_envelope, set: |p, v| p.wheel_envelope = v },
         unit: None,
@@ -470,29 +497,29 @@ pub static VARIABLES: &[Variable] = &[
         needs: Needs::NONE,
         state: None,
     },
-    derivative!(0, "der(state.hull.z)"),
-    derivative!(1, "der(state.hull.v)"),
-    derivative!(2, "der(state.arm.angle)"),
-    derivative!(3, "der(state.arm.angularVelocity)"),
-    derivative!(4, "der(state.unsprung.z)"),
-    derivative!(5, "der(state.unsprung.v)"),
-    derivative!(6, "der(state.energy.dissipated)"),
-    derivative!(7, "der(state.energy.externalWork)"),
-    derivative!(8, "der(state.ride.wk1.re)"),
-    derivative!(9, "der(state.ride.wk1.im)"),
-    derivative!(10, "der(state.ride.wk2.re)"),
-    derivative!(11, "der(state.ride.wk2.im)"),
-    derivative!(12, "der(state.ride.wk3.re)"),
-    derivative!(13, "der(state.ride.wk3.im)"),
-    derivative!(14, "der(state.ride.wk4.re)"),
-    derivative!(15, "der(state.ride.wk4.im)"),
-    derivative!(16, "der(state.ride.ap1)"),
-    derivative!(17, "der(state.ride.ap2.re)"),
-    derivative!(18, "der(state.ride.ap2.im)"),
-    derivative!(19, "der(state.ride.aw2Integral)"),
-    derivative!(20, "der(state.ride.aw4Integral)"),
-    derivative!(21, "der(state.ride.ap2Integral)"),
-    int_param!(
+    derivative!(112, 0, "der(state.hull.z)"),
+    derivative!(113, 1, "der(state.hull.v)"),
+    derivative!(114, 2, "der(state.arm.angle)"),
+    derivative!(115, 3, "der(state.arm.angularVelocity)"),
+    derivative!(116, 4, "der(state.unsprung.z)"),
+    derivative!(117, 5, "der(state.unsprung.v)"),
+    derivative!(118, 6, "der(state.energy.dissipated)"),
+    derivative!(119, 7, "der(state.energy.externalWork)"),
+    derivative!(120, 8, "der(state.ride.wk1.re)"),
+    derivative!(121, 9, "der(state.ride.wk1.im)"),
+    derivative!(122, 10, "der(state.ride.wk2.re)"),
+    derivative!(123, 11, "der(state.ride.wk2.im)"),
+    derivative!(124, 12, "der(state.ride.wk3.re)"),
+    derivative!(125, 13, "der(state.ride.wk3.im)"),
+    derivative!(126, 14, "der(state.ride.wk4.re)"),
+    derivative!(127, 15, "der(state.ride.wk4.im)"),
+    derivative!(128, 16, "der(state.ride.ap1)"),
+    derivative!(129, 17, "der(state.ride.ap2.re)"),
+    derivative!(130, 18, "der(state.ride.ap2.im)"),
+    derivative!(131, 19, "der(state.ride.aw2Integral)"),
+    derivative!(132, 20, "der(state.ride.aw4Integral)"),
+    derivative!(133, 21, "der(state.ride.ap2Integral)"),
+    int_param!(134,
         "coupling.order",
         coupling_order,
         "coupling = hullDriven: the pivot's acceleration over a communication step; 1 holds hull.aIn (first order in the step), 2 extends it linearly, along the input derivative the importer gives where it gives one, otherwise through its values at the last two communication points (second order)",
@@ -555,12 +582,13 @@ pub static ENUMERATIONS: &[(&str, EnumItems)] = &[
 
 /// The row of a value reference.
 pub fn by_vr(vr: u32) -> Option<&'static Variable> {
+    // the rows stand in value-reference order (checked at compile time above)
     VARIABLES.get(vr as usize)
 }
 
 /// The value reference of a name.
 pub fn vr_of(name: &str) -> Option<u32> {
-    VARIABLES.iter().position(|v| v.name == name).map(|i| i as u32)
+    VARIABLES.iter().find(|v| v.name == name).map(|v| v.vr)
 }
 
 #[cfg(test)]

@@ -160,13 +160,14 @@ pub fn variables_markdown() -> String {
         "# Variables\n\nEvery variable of the FMU, generated from its variable table (the same table as\n\
          `modelDescription.xml`; a test fails when this page drifts from it). Units are SI: angles in\n\
          rad (importers show deg), pressures in Pa, absolute (importers show bar). Parameters are fixed:\n\
-         they are set before `fmi2ExitInitializationMode`. The value reference is the row's position.\n",
+         they are set before `fmi2ExitInitializationMode`. Each value reference is declared with its variable and stays with it.\n",
     );
     let sections =
         [("Parameters", "parameter"), ("Inputs", "input"), ("Calculated parameters", "calculatedParameter"), ("Outputs", "output"), ("Model Exchange states (locals)", "local")];
     for (title, causality) in sections {
         s += &format!("\n## {title}\n\n| vr | name | type | unit | start | range | description |\n|---:|---|---|---|---|---|---|\n");
-        for (vr, v) in VARIABLES.iter().enumerate().filter(|(_, v)| v.causality() == causality) {
+        for v in VARIABLES.iter().filter(|v| v.causality() == causality) {
+            let vr = v.vr;
             let ty = match v.kind {
                 Kind::EnumParameter { declared_type, .. } => {
                     let items = ENUMERATIONS.iter().find(|(n, _)| *n == declared_type).map(|(_, i)| *i).unwrap_or(&[]);

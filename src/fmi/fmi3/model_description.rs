@@ -159,8 +159,8 @@ fn document() -> String {
         "Float64",
         &[("name", "time"), ("valueReference", &time_vr), ("description", "simulation time"), ("causality", "independent"), ("variability", "continuous"), ("unit", "s")],
     );
-    for (vr, v) in VARIABLES.iter().enumerate() {
-        write_variable(&mut w, vr, v);
+    for v in VARIABLES {
+        write_variable(&mut w, v.vr as usize, v);
     }
     for (k, name) in INDICATOR_NAMES.iter().enumerate() {
         let vr = (INDICATOR_VR + k as u32).to_string();
@@ -173,16 +173,16 @@ fn document() -> String {
     }
     close(&mut w, "ModelVariables");
     open(&mut w, "ModelStructure", &[]);
-    for (vr, v) in VARIABLES.iter().enumerate() {
+    for v in VARIABLES {
         if v.causality() == "output" {
-            let vr_text = vr.to_string();
+            let vr_text = v.vr.to_string();
             let (deps, kinds) = structure::dependency_lists(&structure::output_dependencies(v), 0);
             element(&mut w, "Output", &[("valueReference", &vr_text), ("dependencies", &deps), ("dependenciesKind", &kinds)]);
         }
     }
-    for (vr, v) in VARIABLES.iter().enumerate() {
+    for v in VARIABLES {
         if let Kind::RealDerivative(i) = v.kind {
-            let vr_text = vr.to_string();
+            let vr_text = v.vr.to_string();
             let (deps, kinds) = structure::dependency_lists(&structure::derivative_dependencies(i), 0);
             element(&mut w, "ContinuousStateDerivative", &[("valueReference", &vr_text), ("dependencies", &deps), ("dependenciesKind", &kinds)]);
         }
