@@ -4,32 +4,11 @@
 //! through the FMI core without touching the heap, as the station's do (tests/no_alloc.rs
 //! of the station). A counting global allocator watches each thread.
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
+use fmi_testkit::alloc::{allocations, Counting};
 use std::ffi::CString;
 use tracked_hull::model_description::guid;
 use tracked_hull::variables::vr_of;
 use tracked_hull_fmu::*;
-
-struct Counting;
-
-thread_local! {
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-fn allocations() -> usize {
-    ALLOCATIONS.with(|c| c.get())
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.with(|c| c.set(c.get() + 1));
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
 
 #[global_allocator]
 static GLOBAL: Counting = Counting;
