@@ -120,7 +120,7 @@ pub fn model_description_fmi3() -> String {
     let rows: Vec<Variable> = variables::all().filter_map(variables::variable).collect();
     let mut units: Vec<Unit> = UNITS.to_vec();
     units.push(("s", &[("s", "1")], None));
-    let mut variables = vec![fmu_common::xml::time_variable(fmu_common::fmi3::time_vr::<crate::model::TrackedHull>())];
+    let mut variables = vec![fmu_common::xml::time_variable(variables::TIME_VR)];
     variables.extend(rows.iter().map(variable3));
     let inputs: Vec<String> = rows.iter().filter(|r| r.role.causality() == "input").map(|r| r.vr.to_string()).collect();
     let all_inputs = inputs.join(" ");

@@ -81,6 +81,10 @@ const MOTION_NAMES: [(&str, &str, &str); 3] = [("zOut", "m", "hull.zIn"), ("vOut
 const STATION_BASE: u32 = 100;
 const STATION_STRIDE: u32 = 20;
 
+/// FMI 3.0's `time`, above every other value reference (the event indicators would follow
+/// it; the hull has none).
+pub const TIME_VR: u32 = 411;
+
 const HULL_OUTPUTS: [(HullOutput, &str, &str, &str); 9] = [
     (HullOutput::Z, "hull.z", "m", "bounce of the CG from its start position, up +"),
     (HullOutput::V, "hull.v", "m/s", "bounce velocity of the CG"),
@@ -315,6 +319,12 @@ pub fn output(h: &Hull, m: &Motion, acc: (f64, f64), work: f64, role: Role) -> f
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn time_stands_above_every_other_value_reference() {
+        assert_eq!(all().max().map(|v| v + 1), Some(TIME_VR));
+    }
+
     use super::*;
 
     #[test]

@@ -21,6 +21,7 @@
 //! road was read before: the table is a pure function of class and seed.
 
 use crate::math;
+use crate::physics::params::Params;
 use std::f64::consts::PI;
 
 pub const HARMONICS: usize = 500;
@@ -114,7 +115,7 @@ impl RandomRoad {
 
     /// The road a station's parameters describe: its class, or the level its
     /// `road.rmsElevation` asks for when that is > 0.
-    pub fn for_params(p: &super::Params) -> Self {
+    pub fn for_params(p: &Params) -> Self {
         let level = if p.road_rms_elevation > 0.0 { level_for_rms(p.road_rms_elevation) } else { class_psd(p.road_iso_class) };
         Self::with_level(level, p.road_seed)
     }
