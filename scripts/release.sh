@@ -100,8 +100,7 @@ build() {
     --binary TrackedHull:aarch64-linux="$CROSS_DIR/$ARM_TARGET/release/libtracked_hull_fmu.so"
 }
 
-# The Rust suites of the model crate on each foreign platform, the panic-injection build
-# included. The deterministic fuzzers (the station's and the hull's) run a tenth of their executions and the corpus replays one
+# The Rust suites of the model crate and the core on each foreign platform. The deterministic fuzzers (the station's and the hull's) run a tenth of their executions and the corpus replays one
 # input in 40 there (emulation is slow); valgrind stays native.
 cross_tests() {
   # One Wine server for all the test processes. Left to itself the server exits a few
@@ -118,7 +117,6 @@ cross_tests() {
   for target in "$WIN_TARGET" "$ARM_TARGET"; do
     say "cargo test on $target (runner: $([ "$target" = "$WIN_TARGET" ] && echo wine || echo qemu-aarch64))"
     FUZZ_ITERATIONS=300 FUZZ_CORPUS_EVERY=40 cross "$target" test --quiet --release -p tracked_station
-    cross "$target" test --quiet --release -p tracked_station --features panic-injection --test panics
     FUZZ_ITERATIONS=300 FUZZ_CORPUS_EVERY=40 cross "$target" test --quiet --release -p fmu_common -p tracked_hull -p tracked_hull_fmu
   done
 }

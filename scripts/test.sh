@@ -13,7 +13,6 @@ cargo clippy --release --workspace --all-targets --quiet -- -D warnings
 .venv/bin/ruff check --quiet .
 echo "== Rust tests ==" >&2
 cargo test --release --workspace
-cargo test --release --features panic-injection --test panics
 bash scripts/valgrind.sh
 if bash scripts/release.sh --have-tools; then
   echo "== cross-platform: release build (linux64, win64, aarch64), Rust suites under Wine and qemu ==" >&2

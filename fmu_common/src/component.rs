@@ -65,16 +65,6 @@ pub trait Component: Machine + Sized + 'static {
         self.set_state(State::Fatal);
         self.log(Status::Fatal, what);
     }
-    /// Whether [`entered`](Component::entered) does anything: the C functions name
-    /// themselves to it only then (finding the name costs a lookup per call).
-    const ENTRY_HOOK: bool = false;
-    /// Called on entry to every C function, by its name, when [`ENTRY_HOOK`] is set: a test
-    /// build may panic there to prove the guard. Nothing by default.
-    ///
-    /// [`ENTRY_HOOK`]: Component::ENTRY_HOOK
-    #[inline(always)]
-    fn entered(_function: &str) {}
-
     /// The [`Shell`] to change (its log categories).
     fn shell_mut(&mut self) -> &mut Shell;
     /// fmi2LastSuccessfulTime: the end of the last step completed, or after fmi2Discard the

@@ -42,7 +42,6 @@ pub unsafe fn instantiate<C: Component>(
     loggingOn: fmi2Boolean,
 ) -> fmi2Component {
     let result = catch_unwind(AssertUnwindSafe(|| {
-        C::entered("fmi2Instantiate");
         if functions.is_null() {
             return std::ptr::null_mut();
         }
@@ -93,7 +92,7 @@ pub unsafe fn instantiate<C: Component>(
 /// `c` must be NULL or a live instance; it is invalid after this call.
 pub unsafe fn free_instance<C: Component>(c: fmi2Component) {
     // SAFETY: forwarded contract.
-    unsafe { crate::handle::free::<C>(c, "fmi2FreeInstance") }
+    unsafe { crate::handle::free::<C>(c) }
 }
 
 /// # Safety

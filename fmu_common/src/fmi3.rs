@@ -340,7 +340,6 @@ pub unsafe fn instantiate<C: Component3>(
     refusal: Option<String>,
 ) -> fmi3Instance {
     let result = catch_unwind(AssertUnwindSafe(|| {
-        C::entered(call_name);
         let make_sink = || logMessage.map(|callback| sink3(Logger3 { callback, environment: instanceEnvironment }));
         let refuse = |message: String| {
             if let Some(s) = make_sink() {
@@ -382,7 +381,7 @@ fn interface_element(interface: Interface) -> &'static str {
 /// `c` must be NULL or a live instance; it is invalid after this call.
 pub unsafe fn free_instance<C: Component3>(c: fmi3Instance) {
     // SAFETY: forwarded contract.
-    unsafe { crate::handle::free::<C>(c, "fmi3FreeInstance") }
+    unsafe { crate::handle::free::<C>(c) }
 }
 
 // ---- life cycle --------------------------------------------------------------------------

@@ -43,7 +43,7 @@ pub unsafe fn instance<'a, C: Component>(c: *mut c_void) -> Option<&'a mut C> {
 ///
 /// # Safety
 /// As for [`instance`]; `c` is invalid after this call.
-pub unsafe fn free<C: Component>(c: *mut c_void, function: &str) {
+pub unsafe fn free<C: Component>(c: *mut c_void) {
     // SAFETY: forwarded contract.
     if unsafe { instance::<C>(c) }.is_none() {
         return;
@@ -52,10 +52,7 @@ pub unsafe fn free<C: Component>(c: *mut c_void, function: &str) {
     let mut h = unsafe { Box::from_raw(c as *mut Handle<C>) };
     h.magic = 0;
     // a panic while dropping is caught; the memory is released either way by the unwinding
-    let _ = catch_unwind(AssertUnwindSafe(move || {
-        C::entered(function);
-        drop(h)
-    }));
+    let _ = catch_unwind(AssertUnwindSafe(move || drop(h)));
 }
 
 /// Run `body` on the instance under the state machine, catching panics; the status as the
@@ -83,14 +80,9 @@ pub unsafe fn call_fast<C: Component>(c: *mut c_void, f: Function, fast: impl Fn
     guarded(
         inst,
         |inst| inst.fname(f),
-        |inst| {
-            if C::ENTRY_HOOK {
-                C::entered(inst.fname(f));
-            }
-            match fast(inst) {
-                Some(status) => Ok(status),
-                None => crate::status::run(inst, f, body),
-            }
+        |inst| match fast(inst) {
+            Some(status) => Ok(status),
+            None => crate::status::run(inst, f, body),
         },
         |inst, text| inst.poison(text),
     )

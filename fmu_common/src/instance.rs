@@ -324,12 +324,6 @@ impl<M: Model> Component for Instance<M> {
         M::accepts(token)
     }
 
-    const ENTRY_HOOK: bool = M::ENTRY_HOOK;
-    #[inline(always)]
-    fn entered(function: &str) {
-        M::entered(function)
-    }
-
     fn create(name: String, logging_on: bool, sink: Option<LogSink>, interface: Interface, standard: Standard) -> Self {
         Instance::new(name, logging_on, sink, interface, standard)
     }

@@ -229,13 +229,6 @@ pub trait Model: Clone + Persist + Send + 'static {
         false
     }
 
-    /// Whether [`entered`](Model::entered) does anything.
-    const ENTRY_HOOK: bool = false;
-    /// Called on entry to every C function, by its name, when [`ENTRY_HOOK`](Model::ENTRY_HOOK)
-    /// is set: a test build may panic there to prove the guard.
-    #[inline(always)]
-    fn entered(_function: &str) {}
-
     /// The invariants of a restored state that its values' ranges do not cover, given the
     /// instance state and time it holds; the reason otherwise.
     fn check(&self, _state: State, _time: f64) -> Result<(), String> {

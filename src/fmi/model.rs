@@ -118,16 +118,6 @@ pub struct TrackedStation {
 // and model exchange's states.
 fmu_common::persist_fields!(TrackedStation { interface, params, inputs, inputs_changed, pivot_set, start_time, stop_time, tolerance, initialized, station, continuous });
 
-/// Test-only (feature `panic-injection`): the C function that panics on its next calls.
-#[cfg(feature = "panic-injection")]
-static PANIC_AT: std::sync::Mutex<Option<String>> = std::sync::Mutex::new(None);
-
-/// Make the named C function (`"fmi2DoStep"`, …) panic on entry from now on, or none.
-#[cfg(feature = "panic-injection")]
-pub fn inject_panic(at: Option<&str>) {
-    *PANIC_AT.lock().unwrap_or_else(|e| e.into_inner()) = at.map(str::to_owned);
-}
-
 impl TrackedStation {
     /// Build the station from the current parameters and inputs (validates, docs/model.md §13).
     fn build(&self) -> Result<Station, StationError> {
@@ -383,15 +373,6 @@ impl Model for TrackedStation {
     #[cold]
     fn state_name(k: usize) -> String {
         STATES[k].name.to_string()
-    }
-
-    #[cfg(feature = "panic-injection")]
-    const ENTRY_HOOK: bool = true;
-    #[cfg(feature = "panic-injection")]
-    fn entered(function: &str) {
-        if PANIC_AT.lock().unwrap_or_else(|e| e.into_inner()).as_deref() == Some(function) {
-            panic!("injected panic in {function}");
-        }
     }
 
     // ---- values ----------------------------------------------------------------------

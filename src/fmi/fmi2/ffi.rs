@@ -3,8 +3,6 @@
 //! Every function null-checks its pointers, runs the call under the state machine inside the
 //! panic guard and maps the result to an `fmi2Status`; all semantics live in safe Rust.
 
-#[cfg(feature = "panic-injection")]
-pub use crate::fmi::model::inject_panic;
 use crate::fmi::model::TrackedStation;
 pub use fmu_common::c_api::{
     escape, fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2CallbackLogger, fmi2Component, fmi2ComponentEnvironment, fmi2EventInfo, fmi2FMUstate, fmi2Integer, fmi2Real,
