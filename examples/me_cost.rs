@@ -8,7 +8,7 @@ use std::hint::black_box;
 use std::time::Instant;
 use tracked_station::fmi::fmi2::ffi::*;
 use tracked_station::fmi::fmi2::model_description::guid;
-use tracked_station::physics::station::{Inputs, Station};
+use tracked_station::physics::station::{Inputs, Station, Q, QD, Z, ZD};
 use tracked_station::physics::Params;
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -57,9 +57,10 @@ fn main() {
         assert_eq!(fmi2SetTime(c, 0.5), 0);
         assert_eq!(fmi2SetContinuousStates(c, x.as_ptr(), 22), 0);
     }
-    let mut station = Station::new(&Params::default(), Inputs::default(), 0.0, None).unwrap();
-    station.set_mechanical_state(x[0], x[2], x[1], x[3]);
-    let y = station.state();
+    let station = Station::new(&Params::default(), Inputs::default(), 0.0, None).unwrap();
+    // the model-exchange state's mechanical part (x: z, ż, θ, θ̇) in the station's order
+    let mut y = station.state();
+    (y[Z], y[Q], y[ZD], y[QD]) = (x[0], x[2], x[1], x[3]);
     let config = station.config;
     let inputs = Inputs::default();
     for round in 0..3 {

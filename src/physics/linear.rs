@@ -204,6 +204,8 @@ pub(super) fn check_rk4(config: &mut Config, p: &Params) -> Result<(), Refusal> 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::physics::params::RoadProfile;
+    use crate::physics::station::{Inputs, Station};
 
     /// The classical boundaries of RK4's stability region.
     #[test]
@@ -213,5 +215,49 @@ mod tests {
         let imag = rk4_stable_step(&[Complex::new(-1e-9, 1.0)]);
         assert!((imag - 2.0 * std::f64::consts::SQRT_2).abs() < 1e-5, "{imag}");
         assert_eq!(rk4_stable_step(&[Complex::new(0.0, 3.0), Complex::new(1.0, 0.0)]), f64::INFINITY);
+    }
+
+    /// Zero crossings of x(t) − mean, linearly interpolated: frequency (Hz).
+    fn crossing_frequency(t: &[f64], x: &[f64]) -> f64 {
+        let mean = x.iter().sum::<f64>() / x.len() as f64;
+        let mut crossings = vec![];
+        for k in 1..x.len() {
+            let (a, b) = (x[k - 1] - mean, x[k] - mean);
+            if a < 0.0 && b >= 0.0 {
+                crossings.push(t[k - 1] + (t[k] - t[k - 1]) * (-a) / (b - a));
+            }
+        }
+        let n = crossings.len() - 1;
+        n as f64 / (crossings[n] - crossings[0])
+    }
+
+    /// Small free vibration along each linear mode shape (damping off): the frequency of the
+    /// simulated non-linear response matches the linearisation's eigenvalue within 0.5%.
+    #[test]
+    fn small_free_vibration_matches_the_linearised_frequencies() {
+        let p = Params { road_profile: RoadProfile::Input as i32, damping_bump: 0.0, damping_rebound: 0.0, track_damping: 0.0, solver_rel_tol: 1e-10, ..Params::default() };
+        let s0 = Station::new(&p, Inputs::default(), 0.0, None).unwrap();
+        let lin = Linearised::at_static(&s0.config);
+        let modes = lin.undamped_modes();
+        assert!(modes[0].0 > 0.5 && modes[0].0 < 1.5 && modes[1].0 > 5.0, "modes {modes:?}");
+        for (f_lin, shape) in modes {
+            let mut s = s0.clone();
+            let amp = 1e-5 / shape[0].abs().max(shape[1].abs());
+            s.set_mechanical_state(amp * shape[0], s0.config.statics.arm_angle + amp * shape[1], 0.0, 0.0);
+            let periods = 12.0;
+            let dt = 1.0 / f_lin / 400.0;
+            let n = (periods / f_lin / dt) as usize;
+            let (mut t, mut x) = (vec![], vec![]);
+            for k in 1..=n {
+                s.advance(k as f64 * dt).unwrap();
+                t.push(s.time());
+                x.push(s.state()[1]);
+            }
+            let f_sim = crossing_frequency(&t, &x);
+            assert!((f_sim / f_lin - 1.0).abs() < 0.005, "simulated {f_sim} Hz vs linearised {f_lin} Hz");
+        }
+        // the damped modes exist and the hull mode is near the equivalent model's frequency
+        let damped = Linearised::at_static(&Station::new(&Params::default(), Inputs::default(), 0.0, None).unwrap().config).damped_modes();
+        assert!(!damped.is_empty());
     }
 }

@@ -345,8 +345,9 @@ impl Station {
         self.component(E_DISS).max(self.dissipated)
     }
 
-    /// Replace the mechanical state (tests, linearisation checks).
-    pub fn set_mechanical_state(&mut self, z: f64, q: f64, zd: f64, qd: f64) {
+    /// Replace the mechanical state (the unit tests' initial conditions).
+    #[cfg(test)]
+    pub(crate) fn set_mechanical_state(&mut self, z: f64, q: f64, zd: f64, qd: f64) {
         self.y = self.state();
         self.ride = RideTrack::at_rest(self.time, self.ride_state());
         self.t_int = self.time;
@@ -833,8 +834,8 @@ impl Station {
         self.config.outputs_at(&at, &self.state(), ride, self.dissipated(), needs)
     }
 
-    /// The full evaluation at the current point (for tests and diagnostics).
-    pub fn evaluation(&self) -> Result<Evaluation, Breakdown> {
+    /// The full evaluation at the current point.
+    pub(crate) fn evaluation(&self) -> Result<Evaluation, Breakdown> {
         self.config.evaluate(self.time, &self.state(), &self.inputs, self.random.as_deref())
     }
 }
