@@ -1,12 +1,11 @@
-//! The C ABI of FMI 2.0, co-simulation and model exchange, for any [`Component`]: one
+//! The C ABI of FMI 2.0, co-simulation and model exchange, for any [`Model`]: one
 //! generic function per FMI function, and [`export_fmi2!`](crate::export_fmi2) to export
 //! them under their C names from the model's library.
 //!
 //! Every function null-checks its pointers (and builds no slice when a count is 0), turns
 //! them into slices and strings, runs the call under the state machine inside the panic
 //! guard, and maps the result to an `fmi2Status`. All semantics live in the safe
-//! component: the core's generic [`Instance`](crate::instance::Instance) for a
-//! [`Model`](crate::model::Model), or a model's own.
+//! generic [`Instance`] of the model.
 
 #![allow(unsafe_code)]
 #![allow(non_snake_case, clippy::missing_safety_doc)]
@@ -15,8 +14,9 @@ use crate::c_api::{
     fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2EventInfo, fmi2FMUstate, fmi2Integer, fmi2Real, fmi2Status, fmi2String, fmi2ValueReference, foreign_state,
     free_state, null_argument, ok, sink, slice, slice_mut, state_box, store, Logger,
 };
-use crate::component::Component;
 use crate::handle::{call, call_fast};
+use crate::instance::{Core, Instance};
+use crate::model::Model;
 use crate::state_machine::{Function, Interface, Standard};
 use crate::status::{Failure, Status, StatusKind};
 use libc::{c_char, c_int, size_t};
@@ -34,7 +34,7 @@ pub fn get_version() -> *const c_char {
 /// # Safety
 /// String arguments must be NULL or NUL-terminated; `functions` must be NULL or point to
 /// an `fmi2CallbackFunctions` whose logger, if set, has the FMI signature.
-pub unsafe fn instantiate<C: Component>(
+pub unsafe fn instantiate<M: Model>(
     instanceName: fmi2String,
     fmuType: c_int,
     fmuGUID: fmi2String,
@@ -49,7 +49,7 @@ pub unsafe fn instantiate<C: Component>(
         let f = unsafe { &*functions };
         // SAFETY: NULL or NUL-terminated per the contract.
         let name = (!instanceName.is_null()).then(|| unsafe { CStr::from_ptr(instanceName) }.to_string_lossy().into_owned());
-        let shown = name.clone().filter(|n| !n.is_empty()).unwrap_or_else(|| C::NAME.into());
+        let shown = name.clone().filter(|n| !n.is_empty()).unwrap_or_else(|| M::NAME.into());
         let make_sink = || f.logger.map(|callback| sink(Logger { callback, environment: f.componentEnvironment, name: CString::new(shown.clone()).unwrap_or_default() }));
         let refuse = |message: String| {
             if let Some(s) = make_sink() {
@@ -60,7 +60,7 @@ pub unsafe fn instantiate<C: Component>(
         let Some(name) = name.filter(|n| !n.is_empty()) else {
             return refuse("the instance name is NULL or empty".into());
         };
-        let offered = C::interfaces();
+        let offered = M::interfaces();
         let interface = match fmuType {
             0 => Interface::ModelExchange,
             1 => Interface::CoSimulation,
@@ -68,8 +68,8 @@ pub unsafe fn instantiate<C: Component>(
         };
         if !(0..=1).contains(&fmuType) || !offered.contains(&interface) {
             let rule = match offered {
-                [Interface::CoSimulation] => format!("{} is a co-simulation FMU (fmi2CoSimulation = 1)", C::NAME),
-                [Interface::ModelExchange] => format!("{} is a model-exchange FMU (fmi2ModelExchange = 0)", C::NAME),
+                [Interface::CoSimulation] => format!("{} is a co-simulation FMU (fmi2CoSimulation = 1)", M::NAME),
+                [Interface::ModelExchange] => format!("{} is a model-exchange FMU (fmi2ModelExchange = 0)", M::NAME),
                 _ => "it must be fmi2ModelExchange (0) or fmi2CoSimulation (1)".into(),
             };
             return refuse(format!("fmuType = {fmuType} is refused: {rule}"));
@@ -79,10 +79,10 @@ pub unsafe fn instantiate<C: Component>(
         }
         // SAFETY: non-null NUL-terminated string per the contract.
         let given = unsafe { CStr::from_ptr(fmuGUID) }.to_string_lossy();
-        if !C::accepts(&given) {
-            return refuse(format!("fmuGUID {given} does not match this binary's {}", C::guid()));
+        if !M::accepts(&given) {
+            return refuse(format!("fmuGUID {given} does not match this binary's {}", M::guid()));
         }
-        let instance = C::create(name, loggingOn != 0, make_sink(), interface, Standard::Fmi2);
+        let instance = Instance::<M>::new(name, loggingOn != 0, make_sink(), interface, Standard::Fmi2);
         crate::handle::into_pointer(instance) as fmi2Component
     }));
     result.unwrap_or(std::ptr::null_mut())
@@ -90,18 +90,18 @@ pub unsafe fn instantiate<C: Component>(
 
 /// # Safety
 /// `c` must be NULL or a live instance; it is invalid after this call.
-pub unsafe fn free_instance<C: Component>(c: fmi2Component) {
+pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
     // SAFETY: forwarded contract.
-    unsafe { crate::handle::free::<C>(c) }
+    unsafe { crate::handle::free::<M>(c) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `categories` NULL or `n` NULL or NUL-terminated
 /// strings.
-pub unsafe fn set_debug_logging<C: Component>(c: fmi2Component, loggingOn: fmi2Boolean, n: size_t, categories: *const fmi2String) -> fmi2Status {
+pub unsafe fn set_debug_logging<M: Model>(c: fmi2Component, loggingOn: fmi2Boolean, n: size_t, categories: *const fmi2String) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<C>(c, Function::SetDebugLogging, |inst| {
+        call::<M>(c, Function::SetDebugLogging, |inst| {
             let mut names = Vec::with_capacity(n);
             for &p in slice(categories, n, "categories[]")? {
                 if p.is_null() {
@@ -117,7 +117,7 @@ pub unsafe fn set_debug_logging<C: Component>(c: fmi2Component, loggingOn: fmi2B
 
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn setup_experiment<C: Component>(
+pub unsafe fn setup_experiment<M: Model>(
     c: fmi2Component,
     toleranceDefined: fmi2Boolean,
     tolerance: fmi2Real,
@@ -126,45 +126,45 @@ pub unsafe fn setup_experiment<C: Component>(
     stop: fmi2Real,
 ) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::SetupExperiment, |inst| inst.setup_experiment((toleranceDefined != 0).then_some(tolerance), start, (stopDefined != 0).then_some(stop))) }
+    unsafe { call::<M>(c, Function::SetupExperiment, |inst| inst.setup_experiment((toleranceDefined != 0).then_some(tolerance), start, (stopDefined != 0).then_some(stop))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn enter_initialization_mode<C: Component>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::EnterInitializationMode, |inst| ok(inst.enter_initialization_mode())) }
+    unsafe { call::<M>(c, Function::EnterInitializationMode, |inst| ok(inst.enter_initialization_mode())) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn exit_initialization_mode<C: Component>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::ExitInitializationMode, |inst| inst.exit_initialization_mode()) }
+    unsafe { call::<M>(c, Function::ExitInitializationMode, |inst| inst.exit_initialization_mode()) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn terminate<C: Component>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::Terminate, |inst| ok(inst.terminate())) }
+    unsafe { call::<M>(c, Function::Terminate, |inst| ok(inst.terminate())) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn reset<C: Component>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::Reset, |inst| ok(inst.reset())) }
+    unsafe { call::<M>(c, Function::Reset, |inst| ok(inst.reset())) }
 }
 
 // ---- getters and setters -----------------------------------------------------------------
 
 /// # Safety
 /// `c` must be NULL or a live instance; `vr` and `value` NULL or `nvr` elements long.
-pub unsafe fn get_real<C: Component>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: size_t, value: *mut fmi2Real) -> fmi2Status {
+pub unsafe fn get_real<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: size_t, value: *mut fmi2Real) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call_fast::<C>(
+        call_fast::<M>(
             c,
             Function::GetReal,
             |inst| match (slice(vr, nvr, "vr[]"), slice_mut(value, nvr, "value[]")) {
@@ -178,24 +178,24 @@ pub unsafe fn get_real<C: Component>(c: fmi2Component, vr: *const fmi2ValueRefer
 
 /// # Safety
 /// As for [`get_real`].
-pub unsafe fn get_integer<C: Component>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: size_t, value: *mut fmi2Integer) -> fmi2Status {
+pub unsafe fn get_integer<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: size_t, value: *mut fmi2Integer) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::GetInteger, |inst| ok(inst.get_integer(slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?))) }
+    unsafe { call::<M>(c, Function::GetInteger, |inst| ok(inst.get_integer(slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?))) }
 }
 
 /// # Safety
 /// As for [`get_real`].
-pub unsafe fn get_boolean<C: Component>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: size_t, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe fn get_boolean<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: size_t, value: *mut fmi2Boolean) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::GetBoolean, |inst| ok(inst.get_boolean(slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?))) }
+    unsafe { call::<M>(c, Function::GetBoolean, |inst| ok(inst.get_boolean(slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?))) }
 }
 
 /// # Safety
 /// As for [`get_real`].
-pub unsafe fn get_string<C: Component>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: size_t, value: *mut fmi2String) -> fmi2Status {
+pub unsafe fn get_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: size_t, value: *mut fmi2String) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<C>(c, Function::GetString, |inst| {
+        call::<M>(c, Function::GetString, |inst| {
             slice_mut(value, nvr, "value[]")?;
             ok(inst.no_strings(slice(vr, nvr, "vr[]")?))
         })
@@ -204,24 +204,24 @@ pub unsafe fn get_string<C: Component>(c: fmi2Component, vr: *const fmi2ValueRef
 
 /// # Safety
 /// As for [`get_real`], with `value` read.
-pub unsafe fn set_real<C: Component>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: size_t, value: *const fmi2Real) -> fmi2Status {
+pub unsafe fn set_real<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: size_t, value: *const fmi2Real) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::SetReal, |inst| ok(inst.set_real(slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?))) }
+    unsafe { call::<M>(c, Function::SetReal, |inst| ok(inst.set_real(slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?))) }
 }
 
 /// # Safety
 /// As for [`set_real`].
-pub unsafe fn set_integer<C: Component>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: size_t, value: *const fmi2Integer) -> fmi2Status {
+pub unsafe fn set_integer<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: size_t, value: *const fmi2Integer) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::SetInteger, |inst| ok(inst.set_integer(slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?))) }
+    unsafe { call::<M>(c, Function::SetInteger, |inst| ok(inst.set_integer(slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?))) }
 }
 
 /// # Safety
 /// As for [`set_real`]. Any non-zero fmi2Boolean is true.
-pub unsafe fn set_boolean<C: Component>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: size_t, value: *const fmi2Boolean) -> fmi2Status {
+pub unsafe fn set_boolean<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: size_t, value: *const fmi2Boolean) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<C>(c, Function::SetBoolean, |inst| {
+        call::<M>(c, Function::SetBoolean, |inst| {
             let values: Vec<bool> = slice(value, nvr, "value[]")?.iter().map(|&b| b != 0).collect();
             ok(inst.set_boolean(slice(vr, nvr, "vr[]")?, &values))
         })
@@ -230,10 +230,10 @@ pub unsafe fn set_boolean<C: Component>(c: fmi2Component, vr: *const fmi2ValueRe
 
 /// # Safety
 /// As for [`set_real`].
-pub unsafe fn set_string<C: Component>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: size_t, value: *const fmi2String) -> fmi2Status {
+pub unsafe fn set_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: size_t, value: *const fmi2String) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<C>(c, Function::SetString, |inst| {
+        call::<M>(c, Function::SetString, |inst| {
             slice(value, nvr, "value[]")?;
             ok(inst.no_strings(slice(vr, nvr, "vr[]")?))
         })
@@ -244,50 +244,50 @@ pub unsafe fn set_string<C: Component>(c: fmi2Component, vr: *const fmi2ValueRef
 
 /// # Safety
 /// `s` NULL or an FMU state of `M` not yet freed.
-unsafe fn saved<'a, C: Component>(s: fmi2FMUstate) -> Result<&'a C::Saved, Failure> {
+unsafe fn saved<'a, M: Model>(s: fmi2FMUstate) -> Result<&'a Core<M>, Failure> {
     // SAFETY: forwarded contract.
-    unsafe { state_box::<C::Saved>(s, C::STATE_MAGIC) }.map(|b| &b.snapshot).ok_or_else(foreign_state)
+    unsafe { state_box::<Core<M>>(s, M::STATE_MAGIC) }.map(|b| &b.snapshot).ok_or_else(foreign_state)
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `state` NULL or writable, `*state` NULL or ours.
-pub unsafe fn get_fmu_state<C: Component>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<C>(c, Function::GetFMUstate, |inst| {
+        call::<M>(c, Function::GetFMUstate, |inst| {
             if state.is_null() {
                 return Err(null_argument("the FMU-state pointer"));
             }
-            store(state, inst.snapshot(), C::STATE_MAGIC)
+            store(state, inst.snapshot(), M::STATE_MAGIC)
         })
     }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `state` NULL or ours.
-pub unsafe fn set_fmu_state<C: Component>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::SetFMUstate, |inst| ok(inst.restore(saved::<C>(state)?))) }
+    unsafe { call::<M>(c, Function::SetFMUstate, |inst| ok(inst.restore(saved::<M>(state)?))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `state` NULL or writable, `*state` NULL or ours.
-pub unsafe fn free_fmu_state<C: Component>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::FreeFMUstate, |_| free_state::<C::Saved>(state, C::STATE_MAGIC)) }
+    unsafe { call::<M>(c, Function::FreeFMUstate, |_| free_state::<Core<M>>(state, M::STATE_MAGIC)) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `state` NULL or ours; `size` NULL or writable.
-pub unsafe fn serialized_fmu_state_size<C: Component>(c: fmi2Component, state: fmi2FMUstate, size: *mut size_t) -> fmi2Status {
+pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi2Component, state: fmi2FMUstate, size: *mut size_t) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<C>(c, Function::SerializedFMUstateSize, |_| {
-            let s = saved::<C>(state)?;
+        call::<M>(c, Function::SerializedFMUstateSize, |_| {
+            let s = saved::<M>(state)?;
             if size.is_null() {
                 return Err(null_argument("size"));
             }
-            *size = C::serialize(s).len();
+            *size = Instance::<M>::serialize(s).len();
             Ok(Status::Ok)
         })
     }
@@ -296,11 +296,11 @@ pub unsafe fn serialized_fmu_state_size<C: Component>(c: fmi2Component, state: f
 /// # Safety
 /// `c` must be NULL or a live instance; `state` NULL or ours; `bytes` NULL or `size`
 /// writable bytes.
-pub unsafe fn serialize_fmu_state<C: Component>(c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: size_t) -> fmi2Status {
+pub unsafe fn serialize_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: size_t) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<C>(c, Function::SerializeFMUstate, |inst| {
-            let b = C::serialize(saved::<C>(state)?);
+        call::<M>(c, Function::SerializeFMUstate, |inst| {
+            let b = Instance::<M>::serialize(saved::<M>(state)?);
             if size != b.len() {
                 return Err(Failure::new(
                     Status::Error,
@@ -316,40 +316,34 @@ pub unsafe fn serialize_fmu_state<C: Component>(c: fmi2Component, state: fmi2FMU
 /// # Safety
 /// `c` must be NULL or a live instance; `bytes` NULL or `size` readable bytes; `state`
 /// NULL or writable, `*state` NULL or ours.
-pub unsafe fn deserialize_fmu_state<C: Component>(c: fmi2Component, bytes: *const fmi2Byte, size: size_t, state: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe fn deserialize_fmu_state<M: Model>(c: fmi2Component, bytes: *const fmi2Byte, size: size_t, state: *mut fmi2FMUstate) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<C>(c, Function::DeSerializeFMUstate, |_| {
+        call::<M>(c, Function::DeSerializeFMUstate, |_| {
             if state.is_null() {
                 return Err(null_argument("the FMU-state pointer"));
             }
-            let s = C::deserialize(slice(bytes as *const u8, size, "serializedState")?)?;
-            store(state, s, C::STATE_MAGIC)
+            let s = Instance::<M>::deserialize(slice(bytes as *const u8, size, "serializedState")?)?;
+            store(state, s, M::STATE_MAGIC)
         })
     }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn get_directional_derivative<C: Component>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn get_directional_derivative<M: Model>(c: fmi2Component) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::GetDirectionalDerivative, |_| Err(Failure::new(Status::Error, "not provided by this FMU (providesDirectionalDerivative = false)"))) }
+    unsafe { call::<M>(c, Function::GetDirectionalDerivative, |_| Err(Failure::new(Status::Error, "not provided by this FMU (providesDirectionalDerivative = false)"))) }
 }
 
 // ---- co-simulation -----------------------------------------------------------------------
 
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn set_real_input_derivatives<C: Component>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: size_t,
-    order: *const fmi2Integer,
-    value: *const fmi2Real,
-) -> fmi2Status {
+pub unsafe fn set_real_input_derivatives<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: size_t, order: *const fmi2Integer, value: *const fmi2Real) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<C>(c, Function::SetRealInputDerivatives, |inst| {
+        call::<M>(c, Function::SetRealInputDerivatives, |inst| {
             inst.set_real_input_derivatives(slice(vr, nvr, "vr[]")?, slice(order, nvr, "order[]")?, slice(value, nvr, "value[]")?)
         })
     }
@@ -357,31 +351,31 @@ pub unsafe fn set_real_input_derivatives<C: Component>(
 
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn get_real_output_derivatives<C: Component>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn get_real_output_derivatives<M: Model>(c: fmi2Component) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::GetRealOutputDerivatives, |_| Err(Failure::new(Status::Error, "output derivatives are not provided (maxOutputDerivativeOrder = 0)"))) }
+    unsafe { call::<M>(c, Function::GetRealOutputDerivatives, |_| Err(Failure::new(Status::Error, "output derivatives are not provided (maxOutputDerivativeOrder = 0)"))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn do_step<C: Component>(c: fmi2Component, tc: fmi2Real, h: fmi2Real) -> fmi2Status {
+pub unsafe fn do_step<M: Model>(c: fmi2Component, tc: fmi2Real, h: fmi2Real) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { call_fast::<C>(c, Function::DoStep, |inst| inst.do_step_fast(tc, h), |inst| ok(inst.do_step(tc, h))) }
+    unsafe { call_fast::<M>(c, Function::DoStep, |inst| inst.do_step_fast(tc, h), |inst| ok(inst.do_step(tc, h))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn cancel_step<C: Component>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn cancel_step<M: Model>(c: fmi2Component) -> fmi2Status {
     // SAFETY: forwarded contract. (Allowed only in StepInProgress, which never occurs.)
-    unsafe { call::<C>(c, Function::CancelStep, |_| Ok(Status::Ok)) }
+    unsafe { call::<M>(c, Function::CancelStep, |_| Ok(Status::Ok)) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `value` NULL or writable.
-unsafe fn status_into<C: Component, T>(c: fmi2Component, f: Function, value: *mut T, get: impl FnOnce(&C) -> Result<T, Failure>) -> fmi2Status {
+unsafe fn status_into<M: Model, T>(c: fmi2Component, f: Function, value: *mut T, get: impl FnOnce(&Instance<M>) -> Result<T, Failure>) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<C>(c, f, |inst| {
+        call::<M>(c, f, |inst| {
             if value.is_null() {
                 return Err(null_argument("value"));
             }
@@ -393,54 +387,54 @@ unsafe fn status_into<C: Component, T>(c: fmi2Component, f: Function, value: *mu
 
 /// # Safety
 /// `c` must be NULL or a live instance; `value` NULL or writable.
-pub unsafe fn get_status<C: Component>(c: fmi2Component, s: c_int, value: *mut fmi2Status) -> fmi2Status {
+pub unsafe fn get_status<M: Model>(c: fmi2Component, s: c_int, value: *mut fmi2Status) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { status_into::<C, _>(c, Function::GetStatus, value, |inst| inst.get_status(StatusKind::from_c(s)).map(|v| v as fmi2Status)) }
+    unsafe { status_into::<M, _>(c, Function::GetStatus, value, |inst| inst.get_status(StatusKind::from_c(s)).map(|v| v as fmi2Status)) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `value` NULL or writable.
-pub unsafe fn get_real_status<C: Component>(c: fmi2Component, s: c_int, value: *mut fmi2Real) -> fmi2Status {
+pub unsafe fn get_real_status<M: Model>(c: fmi2Component, s: c_int, value: *mut fmi2Real) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { status_into::<C, _>(c, Function::GetRealStatus, value, |inst| inst.get_real_status(StatusKind::from_c(s))) }
+    unsafe { status_into::<M, _>(c, Function::GetRealStatus, value, |inst| inst.get_real_status(StatusKind::from_c(s))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `value` NULL or writable.
-pub unsafe fn get_boolean_status<C: Component>(c: fmi2Component, s: c_int, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe fn get_boolean_status<M: Model>(c: fmi2Component, s: c_int, value: *mut fmi2Boolean) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { status_into::<C, _>(c, Function::GetBooleanStatus, value, |inst| inst.get_boolean_status(StatusKind::from_c(s)).map(|b| b as fmi2Boolean)) }
+    unsafe { status_into::<M, _>(c, Function::GetBooleanStatus, value, |inst| inst.get_boolean_status(StatusKind::from_c(s)).map(|b| b as fmi2Boolean)) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn get_integer_status<C: Component>(c: fmi2Component, s: c_int) -> fmi2Status {
+pub unsafe fn get_integer_status<M: Model>(c: fmi2Component, s: c_int) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::GetIntegerStatus, |inst| inst.get_integer_status(StatusKind::from_c(s)).map(|_| Status::Ok)) }
+    unsafe { call::<M>(c, Function::GetIntegerStatus, |inst| inst.get_integer_status(StatusKind::from_c(s)).map(|_| Status::Ok)) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn get_string_status<C: Component>(c: fmi2Component, s: c_int) -> fmi2Status {
+pub unsafe fn get_string_status<M: Model>(c: fmi2Component, s: c_int) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::GetStringStatus, |inst| inst.get_string_status(StatusKind::from_c(s)).map(|()| Status::Ok)) }
+    unsafe { call::<M>(c, Function::GetStringStatus, |inst| inst.get_string_status(StatusKind::from_c(s)).map(|()| Status::Ok)) }
 }
 
 // ---- model exchange ----------------------------------------------------------------------
 
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn enter_event_mode<C: Component>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn enter_event_mode<M: Model>(c: fmi2Component) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::EnterEventMode, |inst| ok(inst.enter_event_mode())) }
+    unsafe { call::<M>(c, Function::EnterEventMode, |inst| ok(inst.enter_event_mode())) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `info` NULL or writable.
-pub unsafe fn new_discrete_states<C: Component>(c: fmi2Component, info: *mut fmi2EventInfo) -> fmi2Status {
+pub unsafe fn new_discrete_states<M: Model>(c: fmi2Component, info: *mut fmi2EventInfo) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<C>(c, Function::NewDiscreteStates, |inst| {
+        call::<M>(c, Function::NewDiscreteStates, |inst| {
             if info.is_null() {
                 return Err(null_argument("eventInfo"));
             }
@@ -460,17 +454,17 @@ pub unsafe fn new_discrete_states<C: Component>(c: fmi2Component, info: *mut fmi
 
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn enter_continuous_time_mode<C: Component>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn enter_continuous_time_mode<M: Model>(c: fmi2Component) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::EnterContinuousTimeMode, |inst| ok(inst.enter_continuous_time_mode())) }
+    unsafe { call::<M>(c, Function::EnterContinuousTimeMode, |inst| ok(inst.enter_continuous_time_mode())) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; the two flags NULL or writable.
-pub unsafe fn completed_integrator_step<C: Component>(c: fmi2Component, enter_event_mode: *mut fmi2Boolean, terminate: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe fn completed_integrator_step<M: Model>(c: fmi2Component, enter_event_mode: *mut fmi2Boolean, terminate: *mut fmi2Boolean) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<C>(c, Function::CompletedIntegratorStep, |_| {
+        call::<M>(c, Function::CompletedIntegratorStep, |_| {
             if enter_event_mode.is_null() || terminate.is_null() {
                 return Err(null_argument("enterEventMode or terminateSimulation"));
             }
@@ -484,70 +478,65 @@ pub unsafe fn completed_integrator_step<C: Component>(c: fmi2Component, enter_ev
 
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn set_time<C: Component>(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+pub unsafe fn set_time<M: Model>(c: fmi2Component, time: fmi2Real) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::SetTime, |inst| ok(inst.set_time(time))) }
+    unsafe { call::<M>(c, Function::SetTime, |inst| ok(inst.set_time(time))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `x` NULL or `nx` elements.
-pub unsafe fn set_continuous_states<C: Component>(c: fmi2Component, x: *const fmi2Real, nx: size_t) -> fmi2Status {
+pub unsafe fn set_continuous_states<M: Model>(c: fmi2Component, x: *const fmi2Real, nx: size_t) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::SetContinuousStates, |inst| ok(inst.set_continuous_states(slice(x, nx, "x[]")?))) }
+    unsafe { call::<M>(c, Function::SetContinuousStates, |inst| ok(inst.set_continuous_states(slice(x, nx, "x[]")?))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `dx` NULL or `nx` writable elements.
-pub unsafe fn get_derivatives<C: Component>(c: fmi2Component, dx: *mut fmi2Real, nx: size_t) -> fmi2Status {
+pub unsafe fn get_derivatives<M: Model>(c: fmi2Component, dx: *mut fmi2Real, nx: size_t) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::GetDerivatives, |inst| ok(inst.get_derivatives(slice_mut(dx, nx, "derivatives[]")?))) }
+    unsafe { call::<M>(c, Function::GetDerivatives, |inst| ok(inst.get_derivatives(slice_mut(dx, nx, "derivatives[]")?))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `z` NULL or `ni` writable elements.
-pub unsafe fn get_event_indicators<C: Component>(c: fmi2Component, z: *mut fmi2Real, ni: size_t) -> fmi2Status {
+pub unsafe fn get_event_indicators<M: Model>(c: fmi2Component, z: *mut fmi2Real, ni: size_t) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::GetEventIndicators, |inst| ok(inst.get_event_indicators(slice_mut(z, ni, "eventIndicators[]")?))) }
+    unsafe { call::<M>(c, Function::GetEventIndicators, |inst| ok(inst.get_event_indicators(slice_mut(z, ni, "eventIndicators[]")?))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `x` NULL or `nx` writable elements.
-pub unsafe fn get_continuous_states<C: Component>(c: fmi2Component, x: *mut fmi2Real, nx: size_t) -> fmi2Status {
+pub unsafe fn get_continuous_states<M: Model>(c: fmi2Component, x: *mut fmi2Real, nx: size_t) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::GetContinuousStates, |inst| ok(inst.get_continuous_states(slice_mut(x, nx, "x[]")?))) }
+    unsafe { call::<M>(c, Function::GetContinuousStates, |inst| ok(inst.get_continuous_states(slice_mut(x, nx, "x[]")?))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `x` NULL or `nx` writable elements.
-pub unsafe fn get_nominals_of_continuous_states<C: Component>(c: fmi2Component, x: *mut fmi2Real, nx: size_t) -> fmi2Status {
+pub unsafe fn get_nominals_of_continuous_states<M: Model>(c: fmi2Component, x: *mut fmi2Real, nx: size_t) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::GetNominalsOfContinuousStates, |inst| ok(inst.get_nominals(slice_mut(x, nx, "x_nominal[]")?))) }
+    unsafe { call::<M>(c, Function::GetNominalsOfContinuousStates, |inst| ok(inst.get_nominals(slice_mut(x, nx, "x_nominal[]")?))) }
 }
 
 /// Export the FMI 2.0 functions for a [`Model`](crate::model::Model) under their C names,
 /// each a one-line forward to this module's generic function of the same name:
-/// `export_fmi2!(M)` for co-simulation and model exchange, `export_fmi2!(M, co_simulation)`
-/// for an FMU that offers co-simulation only (it exports no model-exchange function), and
-/// `export_fmi2!(component T)` for a [`Component`] of the model's own (both interfaces).
+/// `export_fmi2!(M)` for co-simulation and model exchange, and
+/// `export_fmi2!(M, co_simulation)` for an FMU that offers co-simulation only (it exports no
+/// model-exchange function).
 /// Invoke it once, in the crate that builds the model's shared library.
 #[macro_export]
 macro_rules! export_fmi2 {
-    (component $component:ty) => {
-        type Fmi2Component = $component;
-        $crate::export_fmi2_co_simulation!();
-        $crate::export_fmi2_model_exchange!();
-    };
     ($model:ty) => {
         $crate::export_fmi2!($model, co_simulation);
         $crate::export_fmi2_model_exchange!();
     };
     ($model:ty, co_simulation) => {
-        type Fmi2Component = $crate::instance::Instance<$model>;
+        type Fmi2Model = $model;
         $crate::export_fmi2_co_simulation!();
     };
 }
 
-/// The co-simulation functions of [`export_fmi2!`], for the component it named.
+/// The co-simulation functions of [`export_fmi2!`], for the model it named.
 #[doc(hidden)]
 #[macro_export]
 macro_rules! export_fmi2_co_simulation {
@@ -557,7 +546,7 @@ macro_rules! export_fmi2_co_simulation {
             use $crate::c_api::{fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2Integer, fmi2Real, fmi2Status, fmi2String, fmi2ValueReference};
             use $crate::fmi2 as abi;
             use $crate::libc::{c_char, c_int, size_t};
-            type C = super::Fmi2Component;
+            type M = super::Fmi2Model;
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
@@ -577,15 +566,15 @@ macro_rules! export_fmi2_co_simulation {
                 _visible: fmi2Boolean,
                 logging_on: fmi2Boolean,
             ) -> fmi2Component {
-                unsafe { abi::instantiate::<C>(name, fmu_type, guid, functions, logging_on) }
+                unsafe { abi::instantiate::<M>(name, fmu_type, guid, functions, logging_on) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-                unsafe { abi::free_instance::<C>(c) }
+                unsafe { abi::free_instance::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, on: fmi2Boolean, n: size_t, categories: *const fmi2String) -> fmi2Status {
-                unsafe { abi::set_debug_logging::<C>(c, on, n, categories) }
+                unsafe { abi::set_debug_logging::<M>(c, on, n, categories) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetupExperiment(
@@ -596,79 +585,79 @@ macro_rules! export_fmi2_co_simulation {
                 stop_defined: fmi2Boolean,
                 stop: fmi2Real,
             ) -> fmi2Status {
-                unsafe { abi::setup_experiment::<C>(c, tol_defined, tol, start, stop_defined, stop) }
+                unsafe { abi::setup_experiment::<M>(c, tol_defined, tol, start, stop_defined, stop) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-                unsafe { abi::enter_initialization_mode::<C>(c) }
+                unsafe { abi::enter_initialization_mode::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-                unsafe { abi::exit_initialization_mode::<C>(c) }
+                unsafe { abi::exit_initialization_mode::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-                unsafe { abi::terminate::<C>(c) }
+                unsafe { abi::terminate::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-                unsafe { abi::reset::<C>(c) }
+                unsafe { abi::reset::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: size_t, v: *mut fmi2Real) -> fmi2Status {
-                unsafe { abi::get_real::<C>(c, vr, n, v) }
+                unsafe { abi::get_real::<M>(c, vr, n, v) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: size_t, v: *mut fmi2Integer) -> fmi2Status {
-                unsafe { abi::get_integer::<C>(c, vr, n, v) }
+                unsafe { abi::get_integer::<M>(c, vr, n, v) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: size_t, v: *mut fmi2Boolean) -> fmi2Status {
-                unsafe { abi::get_boolean::<C>(c, vr, n, v) }
+                unsafe { abi::get_boolean::<M>(c, vr, n, v) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, n: size_t, v: *mut fmi2String) -> fmi2Status {
-                unsafe { abi::get_string::<C>(c, vr, n, v) }
+                unsafe { abi::get_string::<M>(c, vr, n, v) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: size_t, v: *const fmi2Real) -> fmi2Status {
-                unsafe { abi::set_real::<C>(c, vr, n, v) }
+                unsafe { abi::set_real::<M>(c, vr, n, v) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: size_t, v: *const fmi2Integer) -> fmi2Status {
-                unsafe { abi::set_integer::<C>(c, vr, n, v) }
+                unsafe { abi::set_integer::<M>(c, vr, n, v) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: size_t, v: *const fmi2Boolean) -> fmi2Status {
-                unsafe { abi::set_boolean::<C>(c, vr, n, v) }
+                unsafe { abi::set_boolean::<M>(c, vr, n, v) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, n: size_t, v: *const fmi2String) -> fmi2Status {
-                unsafe { abi::set_string::<C>(c, vr, n, v) }
+                unsafe { abi::set_string::<M>(c, vr, n, v) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
-                unsafe { abi::get_fmu_state::<C>(c, s) }
+                unsafe { abi::get_fmu_state::<M>(c, s) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
-                unsafe { abi::set_fmu_state::<C>(c, s) }
+                unsafe { abi::set_fmu_state::<M>(c, s) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
-                unsafe { abi::free_fmu_state::<C>(c, s) }
+                unsafe { abi::free_fmu_state::<M>(c, s) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, s: fmi2FMUstate, size: *mut size_t) -> fmi2Status {
-                unsafe { abi::serialized_fmu_state_size::<C>(c, s, size) }
+                unsafe { abi::serialized_fmu_state_size::<M>(c, s, size) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, s: fmi2FMUstate, bytes: *mut fmi2Byte, size: size_t) -> fmi2Status {
-                unsafe { abi::serialize_fmu_state::<C>(c, s, bytes, size) }
+                unsafe { abi::serialize_fmu_state::<M>(c, s, bytes, size) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, bytes: *const fmi2Byte, size: size_t, s: *mut fmi2FMUstate) -> fmi2Status {
-                unsafe { abi::deserialize_fmu_state::<C>(c, bytes, size, s) }
+                unsafe { abi::deserialize_fmu_state::<M>(c, bytes, size, s) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
@@ -680,7 +669,7 @@ macro_rules! export_fmi2_co_simulation {
                 _dv_known: *const fmi2Real,
                 _dv_unknown: *mut fmi2Real,
             ) -> fmi2Status {
-                unsafe { abi::get_directional_derivative::<C>(c) }
+                unsafe { abi::get_directional_derivative::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
@@ -690,7 +679,7 @@ macro_rules! export_fmi2_co_simulation {
                 order: *const fmi2Integer,
                 v: *const fmi2Real,
             ) -> fmi2Status {
-                unsafe { abi::set_real_input_derivatives::<C>(c, vr, n, order, v) }
+                unsafe { abi::set_real_input_derivatives::<M>(c, vr, n, order, v) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
@@ -700,35 +689,35 @@ macro_rules! export_fmi2_co_simulation {
                 _order: *const fmi2Integer,
                 _v: *mut fmi2Real,
             ) -> fmi2Status {
-                unsafe { abi::get_real_output_derivatives::<C>(c) }
+                unsafe { abi::get_real_output_derivatives::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2DoStep(c: fmi2Component, tc: fmi2Real, h: fmi2Real, _no_set_prior: fmi2Boolean) -> fmi2Status {
-                unsafe { abi::do_step::<C>(c, tc, h) }
+                unsafe { abi::do_step::<M>(c, tc, h) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-                unsafe { abi::cancel_step::<C>(c) }
+                unsafe { abi::cancel_step::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: c_int, v: *mut fmi2Status) -> fmi2Status {
-                unsafe { abi::get_status::<C>(c, s, v) }
+                unsafe { abi::get_status::<M>(c, s, v) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: c_int, v: *mut fmi2Real) -> fmi2Status {
-                unsafe { abi::get_real_status::<C>(c, s, v) }
+                unsafe { abi::get_real_status::<M>(c, s, v) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, s: c_int, _v: *mut fmi2Integer) -> fmi2Status {
-                unsafe { abi::get_integer_status::<C>(c, s) }
+                unsafe { abi::get_integer_status::<M>(c, s) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: c_int, v: *mut fmi2Boolean) -> fmi2Status {
-                unsafe { abi::get_boolean_status::<C>(c, s, v) }
+                unsafe { abi::get_boolean_status::<M>(c, s, v) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: c_int, _v: *mut fmi2String) -> fmi2Status {
-                unsafe { abi::get_string_status::<C>(c, s) }
+                unsafe { abi::get_string_status::<M>(c, s) }
             }
         }
         pub use fmi2_exports::*;
@@ -745,19 +734,19 @@ macro_rules! export_fmi2_model_exchange {
             use $crate::c_api::{fmi2Boolean, fmi2Component, fmi2Real, fmi2Status};
             use $crate::fmi2 as abi;
             use $crate::libc::size_t;
-            type C = super::Fmi2Component;
+            type M = super::Fmi2Model;
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
-                unsafe { abi::enter_event_mode::<C>(c) }
+                unsafe { abi::enter_event_mode::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, info: *mut $crate::c_api::fmi2EventInfo) -> fmi2Status {
-                unsafe { abi::new_discrete_states::<C>(c, info) }
+                unsafe { abi::new_discrete_states::<M>(c, info) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
-                unsafe { abi::enter_continuous_time_mode::<C>(c) }
+                unsafe { abi::enter_continuous_time_mode::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
@@ -766,31 +755,31 @@ macro_rules! export_fmi2_model_exchange {
                 enter_event_mode: *mut fmi2Boolean,
                 terminate: *mut fmi2Boolean,
             ) -> fmi2Status {
-                unsafe { abi::completed_integrator_step::<C>(c, enter_event_mode, terminate) }
+                unsafe { abi::completed_integrator_step::<M>(c, enter_event_mode, terminate) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
-                unsafe { abi::set_time::<C>(c, time) }
+                unsafe { abi::set_time::<M>(c, time) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetContinuousStates(c: fmi2Component, x: *const fmi2Real, nx: size_t) -> fmi2Status {
-                unsafe { abi::set_continuous_states::<C>(c, x, nx) }
+                unsafe { abi::set_continuous_states::<M>(c, x, nx) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, dx: *mut fmi2Real, nx: size_t) -> fmi2Status {
-                unsafe { abi::get_derivatives::<C>(c, dx, nx) }
+                unsafe { abi::get_derivatives::<M>(c, dx, nx) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetEventIndicators(c: fmi2Component, z: *mut fmi2Real, ni: size_t) -> fmi2Status {
-                unsafe { abi::get_event_indicators::<C>(c, z, ni) }
+                unsafe { abi::get_event_indicators::<M>(c, z, ni) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetContinuousStates(c: fmi2Component, x: *mut fmi2Real, nx: size_t) -> fmi2Status {
-                unsafe { abi::get_continuous_states::<C>(c, x, nx) }
+                unsafe { abi::get_continuous_states::<M>(c, x, nx) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(c: fmi2Component, x: *mut fmi2Real, nx: size_t) -> fmi2Status {
-                unsafe { abi::get_nominals_of_continuous_states::<C>(c, x, nx) }
+                unsafe { abi::get_nominals_of_continuous_states::<M>(c, x, nx) }
             }
         }
         pub use fmi2_model_exchange_exports::*;

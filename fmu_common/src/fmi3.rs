@@ -1,4 +1,4 @@
-//! The C ABI of FMI 3.0, co-simulation and model exchange, for any [`Component3`]: the C
+//! The C ABI of FMI 3.0, co-simulation and model exchange, for any [`Model`]: the C
 //! types, the importer's logger, one generic function per FMI 3.0 function, and
 //! [`export_fmi3!`](crate::export_fmi3) to export all 75 functions of `fmi3Functions.h`
 //! under their C names.
@@ -27,9 +27,8 @@
 #![allow(non_snake_case, non_camel_case_types, clippy::missing_safety_doc)]
 
 use crate::c_api::{foreign_state, free_state, null_argument, ok, slice, slice_mut, state_box, store};
-use crate::component::Component;
 use crate::handle::{call, call_fast};
-use crate::instance::Instance;
+use crate::instance::{Core, Instance};
 use crate::model::{BaseType, Model};
 use crate::state_machine::{Function, Interface, Standard, State};
 use crate::status::{error_with, Failure, LogSink, Status};
@@ -227,50 +226,11 @@ pub enum Access3 {
     Boolean,
 }
 
-/// What the FMI 3.0 ABI asks of an instance beyond [`Component`]: the FMI 3.0 typing of its
-/// variables, the variables FMI 3.0 makes explicit (`time`, the event indicators), and the
-/// counts of model exchange.
-pub trait Component3: Component {
-    /// The number of continuous states.
-    const NX: usize;
-    /// The number of event indicators.
-    const NZ: usize;
-    /// Why co-simulation has no event mode, for the refusal of its functions.
-    const NO_EVENT_MODE: &'static str = "co-simulation's event mode (hasEventMode = false): a step always ends at its communication point";
-    /// Why fmi3EvaluateDiscreteStates is not offered.
-    const NO_EVALUATE_DISCRETE_STATES: &'static str = "the evaluation of discrete states (providesEvaluateDiscreteStates = false)";
-
-    /// Every value reference names a variable the accessor `want` reads (None: a getter or
-    /// setter of a type the FMU has no variables of); `call` names the function. Refused
-    /// with the variable's name and type.
-    fn check_types(vrs: &[u32], want: Option<Access3>, call: &str) -> Result<(), Failure>;
-    /// The variables FMI 3.0 makes explicit cannot be set.
-    fn refuse_extras(vrs: &[u32]) -> Result<(), Failure>;
-    /// fmi3GetFloat64 of references that may include the explicit variables.
-    fn get_float64(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure>;
-    /// fmi3GetInt64 of references [`check_types`](Component3::check_types) accepted.
-    fn get_int64(&mut self, _vrs: &[u32], _values: &mut [i64]) -> Result<(), Failure> {
-        Ok(())
-    }
-    /// fmi3SetInt64 of references [`check_types`](Component3::check_types) accepted.
-    fn set_int64(&mut self, _vrs: &[u32], _values: &[i64]) -> Result<(), Failure> {
-        Ok(())
-    }
-    /// fmi3DoStep's lastSuccessfulTime after a step: the step's end, or after fmi3Discard
-    /// the last time the instance reached.
-    fn time_reached(&self) -> f64;
-}
-
-impl<M: Model> Component3 for Instance<M> {
-    const NX: usize = M::NX;
-    const NZ: usize = M::NZ;
-    const NO_EVENT_MODE: &'static str = M::NO_EVENT_MODE;
-    const NO_EVALUATE_DISCRETE_STATES: &'static str = M::NO_EVALUATE_DISCRETE_STATES;
-    fn check_types(vrs: &[u32], want: Option<Access3>, call: &str) -> Result<(), Failure> {
-        check_types::<M>(vrs, want, call)
-    }
-    /// Enumerations, as the model's Integers, a block at a time (no allocation).
-    fn get_int64(&mut self, vrs: &[u32], values: &mut [i64]) -> Result<(), Failure> {
+/// What the FMI 3.0 ABI asks of an instance beyond FMI 2.0's calls: FMI 3.0's typing of its
+/// variables and the variables FMI 3.0 makes explicit (`time`, the event indicators).
+impl<M: Model> Instance<M> {
+    /// fmi3GetInt64: enumerations, as the model's Integers, a block at a time (no allocation).
+    pub fn get_int64(&mut self, vrs: &[u32], values: &mut [i64]) -> Result<(), Failure> {
         let mut block = [0i32; 32];
         for (vrs, values) in vrs.chunks(block.len()).zip(values.chunks_mut(block.len())) {
             self.get_integer(vrs, &mut block[..vrs.len()])?;
@@ -282,20 +242,20 @@ impl<M: Model> Component3 for Instance<M> {
     }
     /// A value outside Int32 is refused by name (no enumeration item has one); all are
     /// checked before any is stored, as fmi3SetInt32 does.
-    fn set_int64(&mut self, vrs: &[u32], values: &[i64]) -> Result<(), Failure> {
+    pub fn set_int64(&mut self, vrs: &[u32], values: &[i64]) -> Result<(), Failure> {
         let mut narrow = Vec::with_capacity(values.len());
         for (&vr, &x) in vrs.iter().zip(values) {
             narrow.push(i32::try_from(x).map_err(|_| error_with(|| format!("{} = {x} is refused: it is not one of the enumeration's items", M::name(vr))))?);
         }
         self.set_integer(vrs, &narrow)
     }
-    fn refuse_extras(vrs: &[u32]) -> Result<(), Failure> {
-        refuse_extras::<M>(vrs)
-    }
-    fn get_float64(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
+    /// fmi3GetFloat64 of references that may include the explicit variables.
+    pub fn get_float64(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
         get_float64_of(self, vrs, values)
     }
-    fn time_reached(&self) -> f64 {
+    /// fmi3DoStep's lastSuccessfulTime after a step: the step's end, or after fmi3Discard
+    /// the last time the instance reached.
+    pub fn time_reached(&self) -> f64 {
         if self.core.state == State::StepFailed {
             self.core.last_successful_time
         } else {
@@ -312,10 +272,10 @@ pub fn get_version() -> *const c_char {
 
 /// # Safety
 /// `c` must be NULL or a live instance; `categories` NULL or `n` strings.
-pub unsafe fn set_debug_logging<C: Component3>(c: fmi3Instance, loggingOn: fmi3Boolean, n: size_t, categories: *const fmi3String) -> fmi3Status {
+pub unsafe fn set_debug_logging<M: Model>(c: fmi3Instance, loggingOn: fmi3Boolean, n: size_t, categories: *const fmi3String) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<C>(c, Function::SetDebugLogging, |inst| {
+        call::<M>(c, Function::SetDebugLogging, |inst| {
             let mut names = Vec::with_capacity(n);
             for &p in slice(categories, n, "categories[]")? {
                 names.push(text(p).ok_or_else(|| null_argument("a category name"))?);
@@ -330,7 +290,7 @@ pub unsafe fn set_debug_logging<C: Component3>(c: fmi3Instance, loggingOn: fmi3B
 ///
 /// # Safety
 /// The strings must be NULL or NUL-terminated; `logMessage`, if set, has the FMI signature.
-pub unsafe fn instantiate<C: Component3>(
+pub unsafe fn instantiate<M: Model>(
     call_name: &str,
     instanceName: fmi3String,
     instantiationToken: fmi3String,
@@ -350,8 +310,8 @@ pub unsafe fn instantiate<C: Component3>(
         if let Some(message) = refusal {
             return refuse(message);
         }
-        if !C::interfaces().contains(&interface) {
-            return refuse(format!("{} does not offer {} (no {} element in its model description)", C::NAME, interface.name(), interface_element(interface)));
+        if !M::interfaces().contains(&interface) {
+            return refuse(format!("{} does not offer {} (no {} element in its model description)", M::NAME, interface.name(), interface_element(interface)));
         }
         // SAFETY: forwarded contract.
         let Some(name) = unsafe { text(instanceName) }.filter(|n| !n.trim().is_empty()) else {
@@ -361,10 +321,10 @@ pub unsafe fn instantiate<C: Component3>(
         let Some(token) = (unsafe { text(instantiationToken) }) else {
             return refuse("instantiationToken is NULL".into());
         };
-        if !C::accepts(&token) {
-            return refuse(format!("instantiationToken {token} does not match this binary's {}", C::guid()));
+        if !M::accepts(&token) {
+            return refuse(format!("instantiationToken {token} does not match this binary's {}", M::guid()));
         }
-        let instance = C::create(name, truth(loggingOn), make_sink(), interface, Standard::Fmi3);
+        let instance = Instance::<M>::new(name, truth(loggingOn), make_sink(), interface, Standard::Fmi3);
         crate::handle::into_pointer(instance)
     }));
     result.unwrap_or(std::ptr::null_mut())
@@ -379,9 +339,9 @@ fn interface_element(interface: Interface) -> &'static str {
 
 /// # Safety
 /// `c` must be NULL or a live instance; it is invalid after this call.
-pub unsafe fn free_instance<C: Component3>(c: fmi3Instance) {
+pub unsafe fn free_instance<M: Model>(c: fmi3Instance) {
     // SAFETY: forwarded contract.
-    unsafe { crate::handle::free::<C>(c) }
+    unsafe { crate::handle::free::<M>(c) }
 }
 
 // ---- life cycle --------------------------------------------------------------------------
@@ -390,7 +350,7 @@ pub unsafe fn free_instance<C: Component3>(c: fmi3Instance) {
 ///
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn enter_initialization_mode<C: Component3>(
+pub unsafe fn enter_initialization_mode<M: Model>(
     c: fmi3Instance,
     toleranceDefined: fmi3Boolean,
     tolerance: fmi3Float64,
@@ -400,21 +360,21 @@ pub unsafe fn enter_initialization_mode<C: Component3>(
 ) -> fmi3Status {
     // SAFETY: forwarded contract.
     let setup = unsafe {
-        call::<C>(c, Function::SetupExperiment, |inst| inst.setup_experiment(truth(toleranceDefined).then_some(tolerance), startTime, truth(stopTimeDefined).then_some(stopTime)))
+        call::<M>(c, Function::SetupExperiment, |inst| inst.setup_experiment(truth(toleranceDefined).then_some(tolerance), startTime, truth(stopTimeDefined).then_some(stopTime)))
     };
     if setup > Status::Warning as fmi3Status {
         return setup;
     }
     // SAFETY: forwarded contract.
-    let enter = unsafe { call::<C>(c, Function::EnterInitializationMode, |inst| ok(inst.enter_initialization_mode())) };
+    let enter = unsafe { call::<M>(c, Function::EnterInitializationMode, |inst| ok(inst.enter_initialization_mode())) };
     setup.max(enter)
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn exit_initialization_mode<C: Component3>(c: fmi3Instance) -> fmi3Status {
+pub unsafe fn exit_initialization_mode<M: Model>(c: fmi3Instance) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::ExitInitializationMode, |inst| inst.exit_initialization_mode()) }
+    unsafe { call::<M>(c, Function::ExitInitializationMode, |inst| inst.exit_initialization_mode()) }
 }
 
 /// FMI 3.0's event-mode functions are common to both interfaces; a co-simulation instance
@@ -423,31 +383,31 @@ pub unsafe fn exit_initialization_mode<C: Component3>(c: fmi3Instance) -> fmi3St
 ///
 /// # Safety
 /// `c` must be NULL or a live instance.
-unsafe fn no_event_mode_in_co_simulation<C: Component3>(c: fmi3Instance, name: &'static str) -> Option<fmi3Status> {
+unsafe fn no_event_mode_in_co_simulation<M: Model>(c: fmi3Instance, name: &'static str) -> Option<fmi3Status> {
     // SAFETY: forwarded contract.
-    let inst = unsafe { crate::handle::instance::<C>(c) }?;
-    (inst.interface() == Interface::CoSimulation).then(|| unsafe { not_offered::<C>(c, name, C::NO_EVENT_MODE) })
+    let inst = unsafe { crate::handle::instance::<M>(c) }?;
+    (inst.interface() == Interface::CoSimulation).then(|| unsafe { not_offered::<M>(c, name, M::NO_EVENT_MODE) })
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn enter_event_mode<C: Component3>(c: fmi3Instance) -> fmi3Status {
+pub unsafe fn enter_event_mode<M: Model>(c: fmi3Instance) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { no_event_mode_in_co_simulation::<C>(c, "fmi3EnterEventMode").unwrap_or_else(|| call::<C>(c, Function::EnterEventMode, |inst| ok(inst.enter_event_mode()))) }
+    unsafe { no_event_mode_in_co_simulation::<M>(c, "fmi3EnterEventMode").unwrap_or_else(|| call::<M>(c, Function::EnterEventMode, |inst| ok(inst.enter_event_mode()))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn terminate<C: Component3>(c: fmi3Instance) -> fmi3Status {
+pub unsafe fn terminate<M: Model>(c: fmi3Instance) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::Terminate, |inst| ok(inst.terminate())) }
+    unsafe { call::<M>(c, Function::Terminate, |inst| ok(inst.terminate())) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn reset<C: Component3>(c: fmi3Instance) -> fmi3Status {
+pub unsafe fn reset<M: Model>(c: fmi3Instance) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::Reset, |inst| ok(inst.reset())) }
+    unsafe { call::<M>(c, Function::Reset, |inst| ok(inst.reset())) }
 }
 
 // ---- getters and setters -----------------------------------------------------------------
@@ -481,45 +441,45 @@ fn get_float64_of<M: Model>(inst: &mut Instance<M>, vrs: &[u32], values: &mut [f
 ///
 /// # Safety
 /// `vr` NULL or `nvr` elements.
-unsafe fn typed<'a, C: Component3>(vr: *const fmi3ValueReference, nvr: size_t, nValues: size_t, access: Access3, call: &str) -> Result<&'a [u32], Failure> {
+unsafe fn typed<'a, M: Model>(vr: *const fmi3ValueReference, nvr: size_t, nValues: size_t, access: Access3, call: &str) -> Result<&'a [u32], Failure> {
     check_scalars(nvr, nValues)?;
     // SAFETY: forwarded contract.
     let vrs = unsafe { slice(vr, nvr, "valueReferences[]") }?;
-    C::check_types(vrs, Some(access), call)?;
+    check_types::<M>(vrs, Some(access), call)?;
     Ok(vrs)
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `vr` NULL or `nvr` elements; `values` NULL or
 /// `nValues` writable elements.
-pub unsafe fn get_float64<C: Component3>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *mut fmi3Float64, nValues: size_t) -> fmi3Status {
+pub unsafe fn get_float64<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *mut fmi3Float64, nValues: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call_fast::<C>(
+        call_fast::<M>(
             c,
             Function::GetReal,
             |inst| match (nvr == nValues, slice(vr, nvr, "valueReferences[]"), slice_mut(values, nvr, "values[]")) {
                 (true, Ok(vrs), Ok(values)) => inst.get_real_fast(vrs, values),
                 _ => None,
             },
-            |inst| ok(inst.get_float64(typed::<C>(vr, nvr, nValues, Access3::Float64, "fmi3GetFloat64")?, slice_mut(values, nvr, "values[]")?)),
+            |inst| ok(inst.get_float64(typed::<M>(vr, nvr, nValues, Access3::Float64, "fmi3GetFloat64")?, slice_mut(values, nvr, "values[]")?)),
         )
     }
 }
 
 /// # Safety
 /// As for [`get_float64`].
-pub unsafe fn get_int32<C: Component3>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *mut fmi3Int32, nValues: size_t) -> fmi3Status {
+pub unsafe fn get_int32<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *mut fmi3Int32, nValues: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::GetInteger, |inst| ok(inst.get_integer(typed::<C>(vr, nvr, nValues, Access3::Int32, "fmi3GetInt32")?, slice_mut(values, nvr, "values[]")?))) }
+    unsafe { call::<M>(c, Function::GetInteger, |inst| ok(inst.get_integer(typed::<M>(vr, nvr, nValues, Access3::Int32, "fmi3GetInt32")?, slice_mut(values, nvr, "values[]")?))) }
 }
 
 /// # Safety
 /// As for [`get_float64`].
-pub unsafe fn get_boolean<C: Component3>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *mut fmi3Boolean, nValues: size_t) -> fmi3Status {
+pub unsafe fn get_boolean<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *mut fmi3Boolean, nValues: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<C>(c, Function::GetBoolean, |inst| ok(inst.get_boolean(typed::<C>(vr, nvr, nValues, Access3::Boolean, "fmi3GetBoolean")?, slice_mut(values, nvr, "values[]")?)))
+        call::<M>(c, Function::GetBoolean, |inst| ok(inst.get_boolean(typed::<M>(vr, nvr, nValues, Access3::Boolean, "fmi3GetBoolean")?, slice_mut(values, nvr, "values[]")?)))
     }
 }
 
@@ -527,20 +487,20 @@ pub unsafe fn get_boolean<C: Component3>(c: fmi3Instance, vr: *const fmi3ValueRe
 ///
 /// # Safety
 /// As for [`get_float64`].
-pub unsafe fn get_int64<C: Component3>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *mut fmi3Int64, nValues: size_t) -> fmi3Status {
+pub unsafe fn get_int64<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *mut fmi3Int64, nValues: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::GetInt64, |inst| ok(inst.get_int64(typed::<C>(vr, nvr, nValues, Access3::Int64, "fmi3GetInt64")?, slice_mut(values, nvr, "values[]")?))) }
+    unsafe { call::<M>(c, Function::GetInt64, |inst| ok(inst.get_int64(typed::<M>(vr, nvr, nValues, Access3::Int64, "fmi3GetInt64")?, slice_mut(values, nvr, "values[]")?))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `vr` NULL or `nvr` elements; `values` NULL or
 /// `nValues` readable elements.
-pub unsafe fn set_float64<C: Component3>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *const fmi3Float64, nValues: size_t) -> fmi3Status {
+pub unsafe fn set_float64<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *const fmi3Float64, nValues: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<C>(c, Function::SetReal, |inst| {
-            let vrs = typed::<C>(vr, nvr, nValues, Access3::Float64, "fmi3SetFloat64")?;
-            C::refuse_extras(vrs)?;
+        call::<M>(c, Function::SetReal, |inst| {
+            let vrs = typed::<M>(vr, nvr, nValues, Access3::Float64, "fmi3SetFloat64")?;
+            refuse_extras::<M>(vrs)?;
             ok(inst.set_real(vrs, slice(values, nvr, "values[]")?))
         })
     }
@@ -548,20 +508,20 @@ pub unsafe fn set_float64<C: Component3>(c: fmi3Instance, vr: *const fmi3ValueRe
 
 /// # Safety
 /// As for [`set_float64`].
-pub unsafe fn set_int32<C: Component3>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *const fmi3Int32, nValues: size_t) -> fmi3Status {
+pub unsafe fn set_int32<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *const fmi3Int32, nValues: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::SetInteger, |inst| ok(inst.set_integer(typed::<C>(vr, nvr, nValues, Access3::Int32, "fmi3SetInt32")?, slice(values, nvr, "values[]")?))) }
+    unsafe { call::<M>(c, Function::SetInteger, |inst| ok(inst.set_integer(typed::<M>(vr, nvr, nValues, Access3::Int32, "fmi3SetInt32")?, slice(values, nvr, "values[]")?))) }
 }
 
 /// Any non-zero byte is true.
 ///
 /// # Safety
 /// As for [`set_float64`].
-pub unsafe fn set_boolean<C: Component3>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *const fmi3Boolean, nValues: size_t) -> fmi3Status {
+pub unsafe fn set_boolean<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *const fmi3Boolean, nValues: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<C>(c, Function::SetBoolean, |inst| {
-            let vrs = typed::<C>(vr, nvr, nValues, Access3::Boolean, "fmi3SetBoolean")?;
+        call::<M>(c, Function::SetBoolean, |inst| {
+            let vrs = typed::<M>(vr, nvr, nValues, Access3::Boolean, "fmi3SetBoolean")?;
             let values: Vec<bool> = slice(values, nvr, "values[]")?.iter().map(|&b| truth(b)).collect();
             ok(inst.set_boolean(vrs, &values))
         })
@@ -572,9 +532,9 @@ pub unsafe fn set_boolean<C: Component3>(c: fmi3Instance, vr: *const fmi3ValueRe
 ///
 /// # Safety
 /// As for [`set_float64`].
-pub unsafe fn set_int64<C: Component3>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *const fmi3Int64, nValues: size_t) -> fmi3Status {
+pub unsafe fn set_int64<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *const fmi3Int64, nValues: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::SetInt64, |inst| ok(inst.set_int64(typed::<C>(vr, nvr, nValues, Access3::Int64, "fmi3SetInt64")?, slice(values, nvr, "values[]")?))) }
+    unsafe { call::<M>(c, Function::SetInt64, |inst| ok(inst.set_int64(typed::<M>(vr, nvr, nValues, Access3::Int64, "fmi3SetInt64")?, slice(values, nvr, "values[]")?))) }
 }
 
 /// A getter of a type no model on the core has variables of (fmi3GetFloat32, …, String,
@@ -582,18 +542,18 @@ pub unsafe fn set_int64<C: Component3>(c: fmi3Instance, vr: *const fmi3ValueRefe
 ///
 /// # Safety
 /// `c` must be NULL or a live instance; `vr` NULL or `nvr` elements.
-pub unsafe fn get_absent<C: Component3>(c: fmi3Instance, name: &'static str, vr: *const fmi3ValueReference, nvr: size_t) -> fmi3Status {
+pub unsafe fn get_absent<M: Model>(c: fmi3Instance, name: &'static str, vr: *const fmi3ValueReference, nvr: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::GetOtherType(name), |_| ok(C::check_types(slice(vr, nvr, "valueReferences[]")?, None, name))) }
+    unsafe { call::<M>(c, Function::GetOtherType(name), |_| ok(check_types::<M>(slice(vr, nvr, "valueReferences[]")?, None, name))) }
 }
 
 /// The setter of such a type.
 ///
 /// # Safety
 /// As for [`get_absent`].
-pub unsafe fn set_absent<C: Component3>(c: fmi3Instance, name: &'static str, vr: *const fmi3ValueReference, nvr: size_t) -> fmi3Status {
+pub unsafe fn set_absent<M: Model>(c: fmi3Instance, name: &'static str, vr: *const fmi3ValueReference, nvr: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::SetOtherType(name), |_| ok(C::check_types(slice(vr, nvr, "valueReferences[]")?, None, name))) }
+    unsafe { call::<M>(c, Function::SetOtherType(name), |_| ok(check_types::<M>(slice(vr, nvr, "valueReferences[]")?, None, name))) }
 }
 
 /// A function of a feature the core does not offer: fmi3Error with the reason, in every
@@ -601,57 +561,57 @@ pub unsafe fn set_absent<C: Component3>(c: fmi3Instance, name: &'static str, vr:
 ///
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn not_offered<C: Component3>(c: fmi3Instance, name: &'static str, why: &'static str) -> fmi3Status {
+pub unsafe fn not_offered<M: Model>(c: fmi3Instance, name: &'static str, why: &'static str) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::NotOffered(name), |_| Err(Failure::new(Status::Error, format!("not offered by this FMU: {why}")))) }
+    unsafe { call::<M>(c, Function::NotOffered(name), |_| Err(Failure::new(Status::Error, format!("not offered by this FMU: {why}")))) }
 }
 
 // ---- FMU state ---------------------------------------------------------------------------
 
 /// # Safety
 /// `s` NULL or an FMU state of `M` not yet freed.
-unsafe fn saved<'a, C: Component>(s: fmi3FMUState) -> Result<&'a C::Saved, Failure> {
+unsafe fn saved<'a, M: Model>(s: fmi3FMUState) -> Result<&'a Core<M>, Failure> {
     // SAFETY: forwarded contract.
-    unsafe { state_box::<C::Saved>(s, C::STATE_MAGIC) }.map(|b| &b.snapshot).ok_or_else(foreign_state)
+    unsafe { state_box::<Core<M>>(s, M::STATE_MAGIC) }.map(|b| &b.snapshot).ok_or_else(foreign_state)
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `state` NULL or writable, `*state` NULL or ours.
-pub unsafe fn get_fmu_state<C: Component3>(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
+pub unsafe fn get_fmu_state<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<C>(c, Function::GetFMUstate, |inst| {
+        call::<M>(c, Function::GetFMUstate, |inst| {
             if state.is_null() {
                 return Err(null_argument("FMUState"));
             }
-            store(state, inst.snapshot(), C::STATE_MAGIC)
+            store(state, inst.snapshot(), M::STATE_MAGIC)
         })
     }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `state` NULL or ours.
-pub unsafe fn set_fmu_state<C: Component3>(c: fmi3Instance, state: fmi3FMUState) -> fmi3Status {
+pub unsafe fn set_fmu_state<M: Model>(c: fmi3Instance, state: fmi3FMUState) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::SetFMUstate, |inst| ok(inst.restore(saved::<C>(state)?))) }
+    unsafe { call::<M>(c, Function::SetFMUstate, |inst| ok(inst.restore(saved::<M>(state)?))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `state` NULL or writable, `*state` NULL or ours.
-pub unsafe fn free_fmu_state<C: Component3>(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
+pub unsafe fn free_fmu_state<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::FreeFMUstate, |_| free_state::<C::Saved>(state, C::STATE_MAGIC)) }
+    unsafe { call::<M>(c, Function::FreeFMUstate, |_| free_state::<Core<M>>(state, M::STATE_MAGIC)) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `state` NULL or ours; `size` NULL or writable.
-pub unsafe fn serialized_fmu_state_size<C: Component3>(c: fmi3Instance, state: fmi3FMUState, size: *mut size_t) -> fmi3Status {
+pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi3Instance, state: fmi3FMUState, size: *mut size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<C>(c, Function::SerializedFMUstateSize, |_| {
-            let s = saved::<C>(state)?;
+        call::<M>(c, Function::SerializedFMUstateSize, |_| {
+            let s = saved::<M>(state)?;
             out_pointers(&[(size as *const c_void, "size")])?;
-            *size = C::serialize(s).len();
+            *size = Instance::<M>::serialize(s).len();
             Ok(Status::Ok)
         })
     }
@@ -660,11 +620,11 @@ pub unsafe fn serialized_fmu_state_size<C: Component3>(c: fmi3Instance, state: f
 /// # Safety
 /// `c` must be NULL or a live instance; `state` NULL or ours; `bytes` NULL or `size`
 /// writable bytes.
-pub unsafe fn serialize_fmu_state<C: Component3>(c: fmi3Instance, state: fmi3FMUState, bytes: *mut fmi3Byte, size: size_t) -> fmi3Status {
+pub unsafe fn serialize_fmu_state<M: Model>(c: fmi3Instance, state: fmi3FMUState, bytes: *mut fmi3Byte, size: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<C>(c, Function::SerializeFMUstate, |inst| {
-            let b = C::serialize(saved::<C>(state)?);
+        call::<M>(c, Function::SerializeFMUstate, |inst| {
+            let b = Instance::<M>::serialize(saved::<M>(state)?);
             if size != b.len() {
                 return Err(Failure::new(
                     Status::Error,
@@ -680,15 +640,15 @@ pub unsafe fn serialize_fmu_state<C: Component3>(c: fmi3Instance, state: fmi3FMU
 /// # Safety
 /// `c` must be NULL or a live instance; `bytes` NULL or `size` readable bytes; `state`
 /// NULL or writable, `*state` NULL or ours.
-pub unsafe fn deserialize_fmu_state<C: Component3>(c: fmi3Instance, bytes: *const fmi3Byte, size: size_t, state: *mut fmi3FMUState) -> fmi3Status {
+pub unsafe fn deserialize_fmu_state<M: Model>(c: fmi3Instance, bytes: *const fmi3Byte, size: size_t, state: *mut fmi3FMUState) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<C>(c, Function::DeSerializeFMUstate, |_| {
+        call::<M>(c, Function::DeSerializeFMUstate, |_| {
             if state.is_null() {
                 return Err(null_argument("FMUState"));
             }
-            let s = C::deserialize(slice(bytes, size, "serializedState")?)?;
-            store(state, s, C::STATE_MAGIC)
+            let s = Instance::<M>::deserialize(slice(bytes, size, "serializedState")?)?;
+            store(state, s, M::STATE_MAGIC)
         })
     }
 }
@@ -701,7 +661,7 @@ pub unsafe fn deserialize_fmu_state<C: Component3>(c: fmi3Instance, bytes: *cons
 ///
 /// # Safety
 /// `c` must be NULL or a live instance; the four out-arguments NULL or writable.
-pub unsafe fn do_step<C: Component3>(
+pub unsafe fn do_step<M: Model>(
     c: fmi3Instance,
     tc: fmi3Float64,
     h: fmi3Float64,
@@ -718,7 +678,7 @@ pub unsafe fn do_step<C: Component3>(
     ];
     // SAFETY: the pointers are checked for NULL before they are written; writable per the
     // contract.
-    let report = |inst: &C| unsafe {
+    let report = |inst: &Instance<M>| unsafe {
         *eventHandlingNeeded = 0;
         *terminateSimulation = 0;
         *earlyReturn = 0;
@@ -726,7 +686,7 @@ pub unsafe fn do_step<C: Component3>(
     };
     // SAFETY: forwarded contract.
     unsafe {
-        call_fast::<C>(
+        call_fast::<M>(
             c,
             Function::DoStep,
             |inst| {
@@ -749,7 +709,7 @@ pub unsafe fn do_step<C: Component3>(
 
 /// # Safety
 /// `c` must be NULL or a live instance; the six out-arguments NULL or writable.
-pub unsafe fn update_discrete_states<C: Component3>(
+pub unsafe fn update_discrete_states<M: Model>(
     c: fmi3Instance,
     discreteStatesNeedUpdate: *mut fmi3Boolean,
     terminateSimulation: *mut fmi3Boolean,
@@ -759,12 +719,12 @@ pub unsafe fn update_discrete_states<C: Component3>(
     nextEventTime: *mut fmi3Float64,
 ) -> fmi3Status {
     // SAFETY: forwarded contract.
-    if let Some(refused) = unsafe { no_event_mode_in_co_simulation::<C>(c, "fmi3UpdateDiscreteStates") } {
+    if let Some(refused) = unsafe { no_event_mode_in_co_simulation::<M>(c, "fmi3UpdateDiscreteStates") } {
         return refused;
     }
     // SAFETY: forwarded contract; the pointers are checked for NULL before they are written.
     unsafe {
-        call::<C>(c, Function::NewDiscreteStates, |inst| {
+        call::<M>(c, Function::NewDiscreteStates, |inst| {
             out_pointers(&[
                 (discreteStatesNeedUpdate as *const c_void, "discreteStatesNeedUpdate"),
                 (terminateSimulation as *const c_void, "terminateSimulation"),
@@ -789,26 +749,26 @@ pub unsafe fn update_discrete_states<C: Component3>(
 ///
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn evaluate_discrete_states<C: Component3>(c: fmi3Instance) -> fmi3Status {
+pub unsafe fn evaluate_discrete_states<M: Model>(c: fmi3Instance) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        no_event_mode_in_co_simulation::<C>(c, "fmi3EvaluateDiscreteStates").unwrap_or_else(|| not_offered::<C>(c, "fmi3EvaluateDiscreteStates", C::NO_EVALUATE_DISCRETE_STATES))
+        no_event_mode_in_co_simulation::<M>(c, "fmi3EvaluateDiscreteStates").unwrap_or_else(|| not_offered::<M>(c, "fmi3EvaluateDiscreteStates", M::NO_EVALUATE_DISCRETE_STATES))
     }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn enter_continuous_time_mode<C: Component3>(c: fmi3Instance) -> fmi3Status {
+pub unsafe fn enter_continuous_time_mode<M: Model>(c: fmi3Instance) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::EnterContinuousTimeMode, |inst| ok(inst.enter_continuous_time_mode())) }
+    unsafe { call::<M>(c, Function::EnterContinuousTimeMode, |inst| ok(inst.enter_continuous_time_mode())) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; the two flags NULL or writable.
-pub unsafe fn completed_integrator_step<C: Component3>(c: fmi3Instance, enterEventMode: *mut fmi3Boolean, terminateSimulation: *mut fmi3Boolean) -> fmi3Status {
+pub unsafe fn completed_integrator_step<M: Model>(c: fmi3Instance, enterEventMode: *mut fmi3Boolean, terminateSimulation: *mut fmi3Boolean) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<C>(c, Function::CompletedIntegratorStep, |_| {
+        call::<M>(c, Function::CompletedIntegratorStep, |_| {
             out_pointers(&[(enterEventMode as *const c_void, "enterEventMode"), (terminateSimulation as *const c_void, "terminateSimulation")])?;
             // nothing happens at a completed step (needsCompletedIntegratorStep = false)
             *enterEventMode = 0;
@@ -820,54 +780,54 @@ pub unsafe fn completed_integrator_step<C: Component3>(c: fmi3Instance, enterEve
 
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn set_time<C: Component3>(c: fmi3Instance, time: fmi3Float64) -> fmi3Status {
+pub unsafe fn set_time<M: Model>(c: fmi3Instance, time: fmi3Float64) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::SetTime, |inst| ok(inst.set_time(time))) }
+    unsafe { call::<M>(c, Function::SetTime, |inst| ok(inst.set_time(time))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `x` NULL or `n` elements.
-pub unsafe fn set_continuous_states<C: Component3>(c: fmi3Instance, x: *const fmi3Float64, n: size_t) -> fmi3Status {
+pub unsafe fn set_continuous_states<M: Model>(c: fmi3Instance, x: *const fmi3Float64, n: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::SetContinuousStates, |inst| ok(inst.set_continuous_states(slice(x, n, "continuousStates[]")?))) }
+    unsafe { call::<M>(c, Function::SetContinuousStates, |inst| ok(inst.set_continuous_states(slice(x, n, "continuousStates[]")?))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `dx` NULL or `n` writable elements.
-pub unsafe fn get_continuous_state_derivatives<C: Component3>(c: fmi3Instance, dx: *mut fmi3Float64, n: size_t) -> fmi3Status {
+pub unsafe fn get_continuous_state_derivatives<M: Model>(c: fmi3Instance, dx: *mut fmi3Float64, n: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::GetDerivatives, |inst| ok(inst.get_derivatives(slice_mut(dx, n, "derivatives[]")?))) }
+    unsafe { call::<M>(c, Function::GetDerivatives, |inst| ok(inst.get_derivatives(slice_mut(dx, n, "derivatives[]")?))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `z` NULL or `n` writable elements.
-pub unsafe fn get_event_indicators<C: Component3>(c: fmi3Instance, z: *mut fmi3Float64, n: size_t) -> fmi3Status {
+pub unsafe fn get_event_indicators<M: Model>(c: fmi3Instance, z: *mut fmi3Float64, n: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::GetEventIndicators, |inst| ok(inst.get_event_indicators(slice_mut(z, n, "eventIndicators[]")?))) }
+    unsafe { call::<M>(c, Function::GetEventIndicators, |inst| ok(inst.get_event_indicators(slice_mut(z, n, "eventIndicators[]")?))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `x` NULL or `n` writable elements.
-pub unsafe fn get_continuous_states<C: Component3>(c: fmi3Instance, x: *mut fmi3Float64, n: size_t) -> fmi3Status {
+pub unsafe fn get_continuous_states<M: Model>(c: fmi3Instance, x: *mut fmi3Float64, n: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::GetContinuousStates, |inst| ok(inst.get_continuous_states(slice_mut(x, n, "continuousStates[]")?))) }
+    unsafe { call::<M>(c, Function::GetContinuousStates, |inst| ok(inst.get_continuous_states(slice_mut(x, n, "continuousStates[]")?))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `x` NULL or `n` writable elements.
-pub unsafe fn get_nominals_of_continuous_states<C: Component3>(c: fmi3Instance, x: *mut fmi3Float64, n: size_t) -> fmi3Status {
+pub unsafe fn get_nominals_of_continuous_states<M: Model>(c: fmi3Instance, x: *mut fmi3Float64, n: size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { call::<C>(c, Function::GetNominalsOfContinuousStates, |inst| ok(inst.get_nominals(slice_mut(x, n, "nominals[]")?))) }
+    unsafe { call::<M>(c, Function::GetNominalsOfContinuousStates, |inst| ok(inst.get_nominals(slice_mut(x, n, "nominals[]")?))) }
 }
 
 /// # Safety
 /// `c` must be NULL or a live instance; `n` NULL or writable.
-pub unsafe fn get_number_of_event_indicators<C: Component3>(c: fmi3Instance, n: *mut size_t) -> fmi3Status {
+pub unsafe fn get_number_of_event_indicators<M: Model>(c: fmi3Instance, n: *mut size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<C>(c, Function::GetNumberOfEventIndicators, |_| {
+        call::<M>(c, Function::GetNumberOfEventIndicators, |_| {
             out_pointers(&[(n as *const c_void, "nEventIndicators")])?;
-            *n = C::NZ;
+            *n = M::NZ;
             Ok(Status::Ok)
         })
     }
@@ -875,37 +835,32 @@ pub unsafe fn get_number_of_event_indicators<C: Component3>(c: fmi3Instance, n: 
 
 /// # Safety
 /// `c` must be NULL or a live instance; `n` NULL or writable.
-pub unsafe fn get_number_of_continuous_states<C: Component3>(c: fmi3Instance, n: *mut size_t) -> fmi3Status {
+pub unsafe fn get_number_of_continuous_states<M: Model>(c: fmi3Instance, n: *mut size_t) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        call::<C>(c, Function::GetNumberOfContinuousStates, |_| {
+        call::<M>(c, Function::GetNumberOfContinuousStates, |_| {
             out_pointers(&[(n as *const c_void, "nContinuousStates")])?;
-            *n = C::NX;
+            *n = M::NX;
             Ok(Status::Ok)
         })
     }
 }
 
 /// Export the 75 functions of FMI 3.0's `fmi3Functions.h` for a [`Model`] under their C
-/// names, each a one-line forward to this module's generic function: `export_fmi3!(M)`, or
-/// `export_fmi3!(component T)` for a [`Component3`] of the model's own.
+/// names, each a one-line forward to this module's generic function: `export_fmi3!(M)`.
 /// Every function is exported whatever the model offers (importers resolve them all); an
 /// interface the model does not offer is refused at instantiation. Invoke it once, in the
 /// crate that builds the model's shared library, beside `export_fmi2!` if the FMU offers
 /// both versions.
 #[macro_export]
 macro_rules! export_fmi3 {
-    (component $component:ty) => {
-        type Fmi3Component = $component;
-        $crate::export_fmi3_functions!();
-    };
     ($model:ty) => {
-        type Fmi3Component = $crate::instance::Instance<$model>;
+        type Fmi3Model = $model;
         $crate::export_fmi3_functions!();
     };
 }
 
-/// The 75 functions of [`export_fmi3!`], for the component it named.
+/// The 75 functions of [`export_fmi3!`], for the model it named.
 #[doc(hidden)]
 #[macro_export]
 macro_rules! export_fmi3_functions {
@@ -915,7 +870,7 @@ macro_rules! export_fmi3_functions {
             use $crate::fmi3 as abi;
             use $crate::fmi3::*;
             use $crate::libc::{c_char, size_t};
-            type C = super::Fmi3Component;
+            type M = super::Fmi3Model;
             use $crate::state_machine::Interface;
 
             #[no_mangle]
@@ -924,7 +879,7 @@ macro_rules! export_fmi3_functions {
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetDebugLogging(c: fmi3Instance, on: fmi3Boolean, n: size_t, categories: *const fmi3String) -> fmi3Status {
-                unsafe { abi::set_debug_logging::<C>(c, on, n, categories) }
+                unsafe { abi::set_debug_logging::<M>(c, on, n, categories) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3InstantiateModelExchange(
@@ -936,7 +891,7 @@ macro_rules! export_fmi3_functions {
                 environment: fmi3InstanceEnvironment,
                 log: Option<fmi3LogMessageCallback>,
             ) -> fmi3Instance {
-                unsafe { abi::instantiate::<C>("fmi3InstantiateModelExchange", name, token, logging_on, (environment, log), Interface::ModelExchange, None) }
+                unsafe { abi::instantiate::<M>("fmi3InstantiateModelExchange", name, token, logging_on, (environment, log), Interface::ModelExchange, None) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
@@ -954,7 +909,7 @@ macro_rules! export_fmi3_functions {
                 _intermediate_update: Option<fmi3IntermediateUpdateCallback>,
             ) -> fmi3Instance {
                 let refusal = truth(event_mode_used).then(|| "eventModeUsed = true is refused: this FMU has no event mode in co-simulation (hasEventMode = false)".to_string());
-                unsafe { abi::instantiate::<C>("fmi3InstantiateCoSimulation", name, token, logging_on, (environment, log), Interface::CoSimulation, refusal) }
+                unsafe { abi::instantiate::<M>("fmi3InstantiateCoSimulation", name, token, logging_on, (environment, log), Interface::CoSimulation, refusal) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
@@ -970,63 +925,63 @@ macro_rules! export_fmi3_functions {
                 _unlock: Option<fmi3UnlockPreemptionCallback>,
             ) -> fmi3Instance {
                 let refusal = Some("scheduled execution is not offered by this FMU (no ScheduledExecution element)".to_string());
-                unsafe { abi::instantiate::<C>("fmi3InstantiateScheduledExecution", name, token, logging_on, (environment, log), Interface::CoSimulation, refusal) }
+                unsafe { abi::instantiate::<M>("fmi3InstantiateScheduledExecution", name, token, logging_on, (environment, log), Interface::CoSimulation, refusal) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3FreeInstance(c: fmi3Instance) {
-                unsafe { abi::free_instance::<C>(c) }
+                unsafe { abi::free_instance::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3EnterInitializationMode(c: fmi3Instance, tol_defined: fmi3Boolean, tol: fmi3Float64, start: fmi3Float64, stop_defined: fmi3Boolean, stop: fmi3Float64) -> fmi3Status {
-                unsafe { abi::enter_initialization_mode::<C>(c, tol_defined, tol, start, stop_defined, stop) }
+                unsafe { abi::enter_initialization_mode::<M>(c, tol_defined, tol, start, stop_defined, stop) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3ExitInitializationMode(c: fmi3Instance) -> fmi3Status {
-                unsafe { abi::exit_initialization_mode::<C>(c) }
+                unsafe { abi::exit_initialization_mode::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3EnterEventMode(c: fmi3Instance) -> fmi3Status {
-                unsafe { abi::enter_event_mode::<C>(c) }
+                unsafe { abi::enter_event_mode::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3Terminate(c: fmi3Instance) -> fmi3Status {
-                unsafe { abi::terminate::<C>(c) }
+                unsafe { abi::terminate::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3Reset(c: fmi3Instance) -> fmi3Status {
-                unsafe { abi::reset::<C>(c) }
+                unsafe { abi::reset::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetFloat64(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, v: *mut fmi3Float64, nv: size_t) -> fmi3Status {
-                unsafe { abi::get_float64::<C>(c, vr, nvr, v, nv) }
+                unsafe { abi::get_float64::<M>(c, vr, nvr, v, nv) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetInt32(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, v: *mut fmi3Int32, nv: size_t) -> fmi3Status {
-                unsafe { abi::get_int32::<C>(c, vr, nvr, v, nv) }
+                unsafe { abi::get_int32::<M>(c, vr, nvr, v, nv) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetBoolean(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, v: *mut fmi3Boolean, nv: size_t) -> fmi3Status {
-                unsafe { abi::get_boolean::<C>(c, vr, nvr, v, nv) }
+                unsafe { abi::get_boolean::<M>(c, vr, nvr, v, nv) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetInt64(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, v: *mut fmi3Int64, nv: size_t) -> fmi3Status {
-                unsafe { abi::get_int64::<C>(c, vr, nvr, v, nv) }
+                unsafe { abi::get_int64::<M>(c, vr, nvr, v, nv) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetInt64(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, v: *const fmi3Int64, nv: size_t) -> fmi3Status {
-                unsafe { abi::set_int64::<C>(c, vr, nvr, v, nv) }
+                unsafe { abi::set_int64::<M>(c, vr, nvr, v, nv) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetFloat64(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, v: *const fmi3Float64, nv: size_t) -> fmi3Status {
-                unsafe { abi::set_float64::<C>(c, vr, nvr, v, nv) }
+                unsafe { abi::set_float64::<M>(c, vr, nvr, v, nv) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetInt32(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, v: *const fmi3Int32, nv: size_t) -> fmi3Status {
-                unsafe { abi::set_int32::<C>(c, vr, nvr, v, nv) }
+                unsafe { abi::set_int32::<M>(c, vr, nvr, v, nv) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetBoolean(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, v: *const fmi3Boolean, nv: size_t) -> fmi3Status {
-                unsafe { abi::set_boolean::<C>(c, vr, nvr, v, nv) }
+                unsafe { abi::set_boolean::<M>(c, vr, nvr, v, nv) }
             }
             $crate::export_fmi3_absent!(
                 fmi3GetFloat32 fmi3SetFloat32 fmi3Float32,
@@ -1040,11 +995,11 @@ macro_rules! export_fmi3_functions {
             );
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetBinary(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, _sizes: *mut size_t, _v: *mut fmi3Binary, _nv: size_t) -> fmi3Status {
-                unsafe { abi::get_absent::<C>(c, "fmi3GetBinary", vr, nvr) }
+                unsafe { abi::get_absent::<M>(c, "fmi3GetBinary", vr, nvr) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetBinary(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, _sizes: *const size_t, _v: *const fmi3Binary, _nv: size_t) -> fmi3Status {
-                unsafe { abi::set_absent::<C>(c, "fmi3SetBinary", vr, nvr) }
+                unsafe { abi::set_absent::<M>(c, "fmi3SetBinary", vr, nvr) }
             }
             $crate::export_fmi3_not_offered!(
                 fmi3GetClock(vr: *const fmi3ValueReference, nvr: size_t, values: *mut fmi3Clock) "it has no clocks";
@@ -1069,27 +1024,27 @@ macro_rules! export_fmi3_functions {
             );
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetFMUState(c: fmi3Instance, s: *mut fmi3FMUState) -> fmi3Status {
-                unsafe { abi::get_fmu_state::<C>(c, s) }
+                unsafe { abi::get_fmu_state::<M>(c, s) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetFMUState(c: fmi3Instance, s: fmi3FMUState) -> fmi3Status {
-                unsafe { abi::set_fmu_state::<C>(c, s) }
+                unsafe { abi::set_fmu_state::<M>(c, s) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3FreeFMUState(c: fmi3Instance, s: *mut fmi3FMUState) -> fmi3Status {
-                unsafe { abi::free_fmu_state::<C>(c, s) }
+                unsafe { abi::free_fmu_state::<M>(c, s) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SerializedFMUStateSize(c: fmi3Instance, s: fmi3FMUState, size: *mut size_t) -> fmi3Status {
-                unsafe { abi::serialized_fmu_state_size::<C>(c, s, size) }
+                unsafe { abi::serialized_fmu_state_size::<M>(c, s, size) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SerializeFMUState(c: fmi3Instance, s: fmi3FMUState, bytes: *mut fmi3Byte, size: size_t) -> fmi3Status {
-                unsafe { abi::serialize_fmu_state::<C>(c, s, bytes, size) }
+                unsafe { abi::serialize_fmu_state::<M>(c, s, bytes, size) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3DeserializeFMUState(c: fmi3Instance, bytes: *const fmi3Byte, size: size_t, s: *mut fmi3FMUState) -> fmi3Status {
-                unsafe { abi::deserialize_fmu_state::<C>(c, bytes, size, s) }
+                unsafe { abi::deserialize_fmu_state::<M>(c, bytes, size, s) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3DoStep(
@@ -1102,7 +1057,7 @@ macro_rules! export_fmi3_functions {
                 early_return: *mut fmi3Boolean,
                 last_successful_time: *mut fmi3Float64,
             ) -> fmi3Status {
-                unsafe { abi::do_step::<C>(c, tc, h, event_handling_needed, terminate, early_return, last_successful_time) }
+                unsafe { abi::do_step::<M>(c, tc, h, event_handling_needed, terminate, early_return, last_successful_time) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
@@ -1114,51 +1069,51 @@ macro_rules! export_fmi3_functions {
                 next_defined: *mut fmi3Boolean,
                 next: *mut fmi3Float64,
             ) -> fmi3Status {
-                unsafe { abi::update_discrete_states::<C>(c, need_update, terminate, nominals_changed, values_changed, next_defined, next) }
+                unsafe { abi::update_discrete_states::<M>(c, need_update, terminate, nominals_changed, values_changed, next_defined, next) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(c: fmi3Instance) -> fmi3Status {
-                unsafe { abi::evaluate_discrete_states::<C>(c) }
+                unsafe { abi::evaluate_discrete_states::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(c: fmi3Instance) -> fmi3Status {
-                unsafe { abi::enter_continuous_time_mode::<C>(c) }
+                unsafe { abi::enter_continuous_time_mode::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3CompletedIntegratorStep(c: fmi3Instance, _no_set_prior: fmi3Boolean, enter_event_mode: *mut fmi3Boolean, terminate: *mut fmi3Boolean) -> fmi3Status {
-                unsafe { abi::completed_integrator_step::<C>(c, enter_event_mode, terminate) }
+                unsafe { abi::completed_integrator_step::<M>(c, enter_event_mode, terminate) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetTime(c: fmi3Instance, time: fmi3Float64) -> fmi3Status {
-                unsafe { abi::set_time::<C>(c, time) }
+                unsafe { abi::set_time::<M>(c, time) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetContinuousStates(c: fmi3Instance, x: *const fmi3Float64, n: size_t) -> fmi3Status {
-                unsafe { abi::set_continuous_states::<C>(c, x, n) }
+                unsafe { abi::set_continuous_states::<M>(c, x, n) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(c: fmi3Instance, dx: *mut fmi3Float64, n: size_t) -> fmi3Status {
-                unsafe { abi::get_continuous_state_derivatives::<C>(c, dx, n) }
+                unsafe { abi::get_continuous_state_derivatives::<M>(c, dx, n) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetEventIndicators(c: fmi3Instance, z: *mut fmi3Float64, n: size_t) -> fmi3Status {
-                unsafe { abi::get_event_indicators::<C>(c, z, n) }
+                unsafe { abi::get_event_indicators::<M>(c, z, n) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetContinuousStates(c: fmi3Instance, x: *mut fmi3Float64, n: size_t) -> fmi3Status {
-                unsafe { abi::get_continuous_states::<C>(c, x, n) }
+                unsafe { abi::get_continuous_states::<M>(c, x, n) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(c: fmi3Instance, x: *mut fmi3Float64, n: size_t) -> fmi3Status {
-                unsafe { abi::get_nominals_of_continuous_states::<C>(c, x, n) }
+                unsafe { abi::get_nominals_of_continuous_states::<M>(c, x, n) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(c: fmi3Instance, n: *mut size_t) -> fmi3Status {
-                unsafe { abi::get_number_of_event_indicators::<C>(c, n) }
+                unsafe { abi::get_number_of_event_indicators::<M>(c, n) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(c: fmi3Instance, n: *mut size_t) -> fmi3Status {
-                unsafe { abi::get_number_of_continuous_states::<C>(c, n) }
+                unsafe { abi::get_number_of_continuous_states::<M>(c, n) }
             }
         }
         pub use fmi3_exports::*;
@@ -1173,11 +1128,11 @@ macro_rules! export_fmi3_absent {
         $(
             #[no_mangle]
             pub unsafe extern "C" fn $get(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, _v: *mut $ty, _nv: size_t) -> fmi3Status {
-                unsafe { abi::get_absent::<C>(c, stringify!($get), vr, nvr) }
+                unsafe { abi::get_absent::<M>(c, stringify!($get), vr, nvr) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn $set(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, _v: *const $ty, _nv: size_t) -> fmi3Status {
-                unsafe { abi::set_absent::<C>(c, stringify!($set), vr, nvr) }
+                unsafe { abi::set_absent::<M>(c, stringify!($set), vr, nvr) }
             }
         )*
     };
@@ -1192,7 +1147,7 @@ macro_rules! export_fmi3_not_offered {
             #[no_mangle]
             pub unsafe extern "C" fn $name(c: fmi3Instance $(, $arg: $ty)*) -> fmi3Status {
                 $(let _ = $arg;)*
-                unsafe { abi::not_offered::<C>(c, stringify!($name), $why) }
+                unsafe { abi::not_offered::<M>(c, stringify!($name), $why) }
             }
         )*
     };

@@ -6,21 +6,22 @@
 #![allow(unsafe_code)]
 
 use crate::c_api::guarded;
-use crate::component::Component;
+use crate::instance::Instance;
+use crate::model::Model;
 use crate::state_machine::Function;
 use crate::status::{Failure, Status};
 use libc::{c_int, c_void};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 /// What an instance pointer points to.
-pub struct Handle<C: Component> {
+pub struct Handle<M: Model> {
     magic: u64,
-    instance: C,
+    instance: Instance<M>,
 }
 
 /// The pointer the importer receives for a new instance.
-pub fn into_pointer<C: Component>(instance: C) -> *mut c_void {
-    Box::into_raw(Box::new(Handle { magic: C::INSTANCE_MAGIC, instance })) as *mut c_void
+pub fn into_pointer<M: Model>(instance: Instance<M>) -> *mut c_void {
+    Box::into_raw(Box::new(Handle { magic: M::INSTANCE_MAGIC, instance })) as *mut c_void
 }
 
 /// The instance behind an instance pointer, or None for NULL or a live pointer of another
@@ -28,28 +29,27 @@ pub fn into_pointer<C: Component>(instance: C) -> *mut c_void {
 /// one is undefined behaviour, which FMI leaves to the importer.
 ///
 /// # Safety
-/// `c` must be NULL or a pointer returned by [`into_pointer`] for `C` and not yet freed.
-pub unsafe fn instance<'a, C: Component>(c: *mut c_void) -> Option<&'a mut C> {
+/// `c` must be NULL or a pointer returned by [`into_pointer`] for `M` and not yet freed.
+pub unsafe fn instance<'a, M: Model>(c: *mut c_void) -> Option<&'a mut Instance<M>> {
     if c.is_null() {
         return None;
     }
-    // SAFETY: per the contract, c points to a live Handle<C>.
-    let h = unsafe { &mut *(c as *mut Handle<C>) };
-    (h.magic == C::INSTANCE_MAGIC).then_some(&mut h.instance)
+    // SAFETY: per the contract, c points to a live Handle<M>.
+    let h = unsafe { &mut *(c as *mut Handle<M>) };
+    (h.magic == M::INSTANCE_MAGIC).then_some(&mut h.instance)
 }
 
-/// Free the instance behind `c` (NULL and pointers of another kind are ignored); `function`
-/// names the C function for [`Component::entered`].
+/// Free the instance behind `c` (NULL and pointers of another kind are ignored).
 ///
 /// # Safety
 /// As for [`instance`]; `c` is invalid after this call.
-pub unsafe fn free<C: Component>(c: *mut c_void) {
+pub unsafe fn free<M: Model>(c: *mut c_void) {
     // SAFETY: forwarded contract.
-    if unsafe { instance::<C>(c) }.is_none() {
+    if unsafe { instance::<M>(c) }.is_none() {
         return;
     }
-    // SAFETY: c is a live Handle<C> made by Box::into_raw in `into_pointer`.
-    let mut h = unsafe { Box::from_raw(c as *mut Handle<C>) };
+    // SAFETY: c is a live Handle<M> made by Box::into_raw in `into_pointer`.
+    let mut h = unsafe { Box::from_raw(c as *mut Handle<M>) };
     h.magic = 0;
     // a panic while dropping is caught; the memory is released either way by the unwinding
     let _ = catch_unwind(AssertUnwindSafe(move || drop(h)));
@@ -61,7 +61,7 @@ pub unsafe fn free<C: Component>(c: *mut c_void) {
 /// # Safety
 /// As for [`instance`].
 #[inline]
-pub unsafe fn call<C: Component>(c: *mut c_void, f: Function, body: impl FnOnce(&mut C) -> Result<Status, Failure>) -> c_int {
+pub unsafe fn call<M: Model>(c: *mut c_void, f: Function, body: impl FnOnce(&mut Instance<M>) -> Result<Status, Failure>) -> c_int {
     // SAFETY: forwarded contract.
     unsafe { call_fast(c, f, |_| None, body) }
 }
@@ -72,9 +72,14 @@ pub unsafe fn call<C: Component>(c: *mut c_void, f: Function, body: impl FnOnce(
 /// # Safety
 /// As for [`instance`].
 #[inline]
-pub unsafe fn call_fast<C: Component>(c: *mut c_void, f: Function, fast: impl FnOnce(&mut C) -> Option<Status>, body: impl FnOnce(&mut C) -> Result<Status, Failure>) -> c_int {
+pub unsafe fn call_fast<M: Model>(
+    c: *mut c_void,
+    f: Function,
+    fast: impl FnOnce(&mut Instance<M>) -> Option<Status>,
+    body: impl FnOnce(&mut Instance<M>) -> Result<Status, Failure>,
+) -> c_int {
     // SAFETY: forwarded contract.
-    let Some(inst) = (unsafe { instance::<C>(c) }) else {
+    let Some(inst) = (unsafe { instance::<M>(c) }) else {
         return Status::Error as c_int;
     };
     guarded(
@@ -82,7 +87,7 @@ pub unsafe fn call_fast<C: Component>(c: *mut c_void, f: Function, fast: impl Fn
         |inst| inst.fname(f),
         |inst| match fast(inst) {
             Some(status) => Ok(status),
-            None => crate::status::run(inst, f, body),
+            None => inst.run(f, body),
         },
         |inst, text| inst.poison(text),
     )

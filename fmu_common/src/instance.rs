@@ -1,13 +1,13 @@
-//! One FMU instance of any [`Model`], in safe Rust: the FMI semantics of every call (its
-//! [`Component`] impl) — the checks of every argument and value, the statuses, logging, and
-//! FMU states with their serialization; the ABIs (`crate::fmi2`, `crate::fmi3`) convert
-//! pointers and run these methods under the state machine ([`crate::status::run`]).
+//! One FMU instance of any [`Model`], in safe Rust: the FMI semantics of every call — the
+//! checks of every argument and value, the statuses, logging, and FMU states with their
+//! serialization. The ABIs (`crate::fmi2`, `crate::fmi3`) convert pointers and run these
+//! methods under the state machine ([`Instance::run`]) and the panic guard
+//! (`crate::handle`); they know nothing else of the instance.
 
-use crate::component::{Component, SavedState};
 use crate::model::{BaseType, Causality, Fault, Model, Var};
-use crate::persist::Format;
+use crate::persist::{self, Format};
 use crate::state_machine::{Function, Interface, Standard, State};
-use crate::status::{error, error_with, EventInfo, Failure, LogSink, Machine, Shell, Status};
+use crate::status::{error, error_with, step_status, EventInfo, Failure, LogSink, Shell, Status, StatusKind};
 use crate::text::G;
 
 /// Relative tolerance on the communication point (s per s of time).
@@ -103,24 +103,19 @@ impl<M: Model> Core<M> {
     }
 }
 
-impl<M: Model> SavedState for Core<M> {
+/// What an FMU state is to the core: everything of an instance but its [`Shell`], written in
+/// the core's frame ([`persist::seal`]: magic, format version, length, GUID, checksum) and
+/// checked before it is restored, whether it comes from fmi2GetFMUstate or from bytes.
+impl<M: Model> Core<M> {
     /// The serialized form's identity.
-    fn format() -> Format {
+    pub fn format() -> Format {
         Format { name: M::NAME, magic: M::FORMAT_MAGIC, version: M::FORMAT_VERSION, guid: M::guid() }
-    }
-
-    fn interface(&self) -> Interface {
-        self.interface
-    }
-
-    fn time(&self) -> f64 {
-        self.time
     }
 
     /// A state an instance can be in: the states in which fmi2GetFMUstate is allowed, times
     /// in order, every parameter and input finite and in its range, and the model's own
     /// invariants.
-    fn check(&self) -> Result<(), String> {
+    pub fn check(&self) -> Result<(), String> {
         if !M::interfaces().contains(&self.interface) {
             return Err(format!("it is of the {} interface, which {} does not offer", self.interface.name(), M::NAME));
         }
@@ -207,21 +202,6 @@ pub struct Instance<M: Model> {
     pub core: Core<M>,
 }
 
-impl<M: Model> Machine for Instance<M> {
-    fn state(&self) -> State {
-        self.core.state
-    }
-    fn set_state(&mut self, state: State) {
-        self.core.state = state;
-    }
-    fn interface(&self) -> Interface {
-        self.core.interface
-    }
-    fn shell(&self) -> &Shell {
-        &self.shell
-    }
-}
-
 /// A model's error in words for an ABI.
 fn fault<E: Fault>(e: E, standard: Standard) -> Failure {
     Failure::new(e.status(), e.describe(standard))
@@ -306,33 +286,11 @@ impl<M: Model> Instance<M> {
     }
 }
 
-impl<M: Model> Component for Instance<M> {
-    const NAME: &'static str = M::NAME;
-    const INSTANCE_MAGIC: u64 = M::INSTANCE_MAGIC;
-    const STATE_MAGIC: u64 = M::STATE_MAGIC;
-    type Saved = Core<M>;
-
-    fn interfaces() -> &'static [Interface] {
-        M::interfaces()
-    }
-
-    fn guid() -> &'static str {
-        M::guid()
-    }
-
-    fn accepts(token: &str) -> bool {
-        M::accepts(token)
-    }
-
-    fn create(name: String, logging_on: bool, sink: Option<LogSink>, interface: Interface, standard: Standard) -> Self {
-        Instance::new(name, logging_on, sink, interface, standard)
-    }
-
-    fn shell_mut(&mut self) -> &mut Shell {
-        &mut self.shell
-    }
-
-    fn last_successful_time(&self) -> f64 {
+/// The calls, one method each: what the C ABIs run inside the state machine's check for the
+/// function (a refusal is a [`Failure`] whose text the ABI logs prefixed with the function's
+/// name).
+impl<M: Model> Instance<M> {
+    pub fn last_successful_time(&self) -> f64 {
         self.core.last_successful_time
     }
 
@@ -340,7 +298,7 @@ impl<M: Model> Component for Instance<M> {
 
     /// A tolerance outside the model's [`TOLERANCE_RANGE`](Model::TOLERANCE_RANGE) is
     /// clamped into it, with fmi2Warning.
-    fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<Status, Failure> {
+    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<Status, Failure> {
         experiment_rules(tolerance, start, stop)?;
         let mut status = Status::Ok;
         let mut tolerance = tolerance;
@@ -359,7 +317,7 @@ impl<M: Model> Component for Instance<M> {
         Ok(status)
     }
 
-    fn enter_initialization_mode(&mut self) -> Result<(), Failure> {
+    pub fn enter_initialization_mode(&mut self) -> Result<(), Failure> {
         self.core.state = State::InitializationMode;
         self.core.model.enter_initialization();
         Ok(())
@@ -367,7 +325,7 @@ impl<M: Model> Component for Instance<M> {
 
     /// The model checks its parameters together and starts; fmi2Warning with its
     /// plausibility warnings, if any.
-    fn exit_initialization_mode(&mut self) -> Result<Status, Failure> {
+    pub fn exit_initialization_mode(&mut self) -> Result<Status, Failure> {
         let standard = self.shell.standard();
         let c = &mut self.core;
         let done = c.model.initialize(c.start_time, c.tolerance).map_err(|e| fault(e, standard))?;
@@ -379,7 +337,7 @@ impl<M: Model> Component for Instance<M> {
         Ok(if done.warnings.is_empty() { Status::Ok } else { Status::Warning })
     }
 
-    fn reset(&mut self) -> Result<(), Failure> {
+    pub fn reset(&mut self) -> Result<(), Failure> {
         self.core = Core::fresh(self.core.interface);
         self.log(Status::Ok, "reset to the instantiated state with default values");
         Ok(())
@@ -387,7 +345,7 @@ impl<M: Model> Component for Instance<M> {
 
     // ---- values ----------------------------------------------------------------------
 
-    fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
+    pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
         self.check_readable(vrs, BaseType::Real, Function::GetReal)?;
         let c = &mut self.core;
         c.model.get_real(c.time, vrs, values).map_err(|e| fault(e, self.shell.standard()))?;
@@ -396,21 +354,21 @@ impl<M: Model> Component for Instance<M> {
 
     /// The model's shortcut ([`Model::get_real_fast`]), in a state that allows the call.
     #[inline(always)]
-    fn get_real_fast(&mut self, vrs: &[u32], values: &mut [f64]) -> Option<Status> {
+    pub fn get_real_fast(&mut self, vrs: &[u32], values: &mut [f64]) -> Option<Status> {
         if !Function::GetReal.allows_in(self.core.state, self.shell.standard()) {
             return None;
         }
         self.core.model.get_real_fast(vrs, values).then_some(Status::Ok)
     }
 
-    fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Failure> {
+    pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Failure> {
         self.check_readable(vrs, BaseType::Integer, Function::GetInteger)?;
         let c = &mut self.core;
         c.model.get_integer(c.time, vrs, values).map_err(|e| fault(e, self.shell.standard()))
     }
 
     /// A block at a time, without allocating.
-    fn get_boolean<B: From<bool>>(&mut self, vrs: &[u32], values: &mut [B]) -> Result<(), Failure> {
+    pub fn get_boolean<B: From<bool>>(&mut self, vrs: &[u32], values: &mut [B]) -> Result<(), Failure> {
         let mut block = [false; 32];
         for (vrs, values) in vrs.chunks(block.len()).zip(values.chunks_mut(block.len())) {
             self.booleans(vrs, &mut block[..vrs.len()])?;
@@ -422,7 +380,7 @@ impl<M: Model> Component for Instance<M> {
     }
 
     /// Strings: the FMU has none.
-    fn no_strings(&self, vrs: &[u32]) -> Result<(), Failure> {
+    pub fn no_strings(&self, vrs: &[u32]) -> Result<(), Failure> {
         match vrs.first() {
             None => Ok(()),
             Some(&vr) => Err(match M::variable(vr) {
@@ -432,14 +390,14 @@ impl<M: Model> Component for Instance<M> {
         }
     }
 
-    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Failure> {
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Failure> {
         self.check_settable(vrs, values, BaseType::Real, Function::SetReal)?;
         let c = &mut self.core;
         c.model.set_real(c.time, vrs, values);
         Ok(())
     }
 
-    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Failure> {
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Failure> {
         let reals: Vec<f64> = values.iter().map(|&x| x as f64).collect();
         self.check_settable(vrs, &reals, BaseType::Integer, Function::SetInteger)?;
         self.core.model.set_integer(vrs, values);
@@ -447,7 +405,7 @@ impl<M: Model> Component for Instance<M> {
     }
 
     /// Booleans as FMI passes them: 0 is false, anything else true.
-    fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), Failure> {
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), Failure> {
         self.check_settable(vrs, &vec![0.0; values.len()], BaseType::Boolean, Function::SetBoolean)?;
         self.core.model.set_boolean(vrs, values);
         Ok(())
@@ -457,7 +415,7 @@ impl<M: Model> Component for Instance<M> {
     /// inputs](Model::INTERPOLATES_INPUTS): every reference a Real input, every order >= 1
     /// and every value finite (unless the model checks values at use), all checked before
     /// any is passed on; a derivative the model does not use is ignored with fmi2Warning.
-    fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Result<Status, Failure> {
+    pub fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Result<Status, Failure> {
         if !M::INTERPOLATES_INPUTS {
             return Err(error("input derivatives are not used (canInterpolateInputs = false)"));
         }
@@ -486,7 +444,7 @@ impl<M: Model> Component for Instance<M> {
 
     // ---- stepping --------------------------------------------------------------------
 
-    fn do_step(&mut self, tc: f64, h: f64) -> Result<(), Failure> {
+    pub fn do_step(&mut self, tc: f64, h: f64) -> Result<(), Failure> {
         let (t_end, length) = self.step_end(tc, h)?;
         let c = &mut self.core;
         match c.model.step(c.time, t_end, length) {
@@ -510,7 +468,7 @@ impl<M: Model> Component for Instance<M> {
     /// The model's shortcut ([`Model::step_fast`]) for a step that passes every rule of
     /// [`step_end`] from Step Complete.
     #[inline(always)]
-    fn do_step_fast(&mut self, tc: f64, h: f64) -> Option<Status> {
+    pub fn do_step_fast(&mut self, tc: f64, h: f64) -> Option<Status> {
         if self.core.state != State::StepComplete {
             return None;
         }
@@ -529,7 +487,7 @@ impl<M: Model> Component for Instance<M> {
     /// fmi2NewDiscreteStates: one update settles the model (no further iteration needed).
     /// The model's note of what happened is logged; its warning makes the call's status
     /// fmi2Warning.
-    fn new_discrete_states(&mut self) -> Result<(EventInfo, Status), Failure> {
+    pub fn new_discrete_states(&mut self) -> Result<(EventInfo, Status), Failure> {
         let c = &mut self.core;
         let u = c.model.update_discrete_states(c.time).map_err(|e| fault(e, self.shell.standard()))?;
         if let Some(t) = u.next_event_time.filter(|t| !t.is_finite()) {
@@ -554,7 +512,7 @@ impl<M: Model> Component for Instance<M> {
         Ok((info, status))
     }
 
-    fn set_time(&mut self, t: f64) -> Result<(), Failure> {
+    pub fn set_time(&mut self, t: f64) -> Result<(), Failure> {
         if !t.is_finite() {
             return Err(error_with(|| format!("time = {} is refused: it must be a finite number", G(t))));
         }
@@ -563,7 +521,7 @@ impl<M: Model> Component for Instance<M> {
     }
 
     /// A non-finite state is a solver in trouble: fmi2Discard, and the states stay as they were.
-    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), Failure> {
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), Failure> {
         check_count(x.len(), M::NX, "nx")?;
         if let Some(k) = x.iter().position(|v| !v.is_finite()) {
             return Err(Failure::new(Status::Discard, format!("{} = {} is not a finite number; the continuous states are unchanged", M::state_name(k), G(x[k]))));
@@ -572,13 +530,13 @@ impl<M: Model> Component for Instance<M> {
         Ok(())
     }
 
-    fn get_continuous_states(&mut self, x: &mut [f64]) -> Result<(), Failure> {
+    pub fn get_continuous_states(&mut self, x: &mut [f64]) -> Result<(), Failure> {
         check_count(x.len(), M::NX, "nx")?;
         self.core.model.continuous_states(x).map_err(|e| fault(e, self.shell.standard()))
     }
 
     /// Derivatives; one that is not finite is fmi2Discard (the importer reduces its step).
-    fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<(), Failure> {
+    pub fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<(), Failure> {
         check_count(dx.len(), M::NX, "nx")?;
         let c = &mut self.core;
         c.model.derivatives(c.time, dx).map_err(|e| fault(e, self.shell.standard()))?;
@@ -592,7 +550,7 @@ impl<M: Model> Component for Instance<M> {
     }
 
     /// Event indicators; one that is not finite is fmi2Discard.
-    fn get_event_indicators(&mut self, z: &mut [f64]) -> Result<(), Failure> {
+    pub fn get_event_indicators(&mut self, z: &mut [f64]) -> Result<(), Failure> {
         check_count(z.len(), M::NZ, "ni")?;
         let c = &mut self.core;
         c.model.event_indicators(c.time, z).map_err(|e| fault(e, self.shell.standard()))?;
@@ -602,7 +560,7 @@ impl<M: Model> Component for Instance<M> {
         }
     }
 
-    fn get_nominals(&self, x: &mut [f64]) -> Result<(), Failure> {
+    pub fn get_nominals(&self, x: &mut [f64]) -> Result<(), Failure> {
         check_count(x.len(), M::NX, "nx")?;
         self.core.model.nominals(x);
         Ok(())
@@ -610,10 +568,132 @@ impl<M: Model> Component for Instance<M> {
 
     // ---- FMU state -------------------------------------------------------------------
 
-    fn saved(&self) -> &Core<M> {
-        &self.core
+    // ---- what every instance shares: its state, the log, the status inquiries, FMU states
+
+    #[inline]
+    pub fn state(&self) -> State {
+        self.core.state
     }
-    fn saved_mut(&mut self) -> &mut Core<M> {
-        &mut self.core
+    #[inline]
+    pub fn set_state(&mut self, state: State) {
+        self.core.state = state;
+    }
+    #[inline]
+    pub fn interface(&self) -> Interface {
+        self.core.interface
+    }
+    /// The C ABI the instance was created through (names the functions in messages).
+    #[inline]
+    pub fn standard(&self) -> Standard {
+        self.shell.standard()
+    }
+    /// Send a message if its category is enabled.
+    pub fn log(&self, status: Status, message: &str) {
+        self.shell.log(status, message)
+    }
+    /// A function's name in this instance's C ABI, for messages.
+    pub fn fname(&self, f: Function) -> &'static str {
+        f.c_name_in(self.standard())
+    }
+    /// Mark the instance fatal (after a caught panic).
+    pub fn poison(&mut self, what: &str) {
+        self.set_state(State::Fatal);
+        self.log(Status::Fatal, what);
+    }
+
+    /// Run one FMI call: check the interface and the state machine, run the body, log a
+    /// failure and move to the state the standard prescribes (Error after fmi2Error, Fatal
+    /// after fmi2Fatal).
+    #[inline]
+    pub fn run<T>(&mut self, f: Function, body: impl FnOnce(&mut Self) -> Result<T, Failure>) -> Result<T, Status> {
+        let refuse = |m: &mut Self, msg: String| {
+            m.log(Status::Error, &msg);
+            if m.state() != State::Fatal {
+                m.set_state(State::Error);
+            }
+            Err(Status::Error)
+        };
+        if let Some(i) = f.interface().filter(|&i| i != self.interface()) {
+            let msg = format!("{}: a {} function, called on a {} instance", f.c_name_in(self.standard()), i.name(), self.interface().name());
+            return refuse(self, msg);
+        }
+        if !f.allows_in(self.state(), self.standard()) {
+            let msg = format!("{}: illegal call in state {:?}", f.c_name_in(self.standard()), self.state());
+            return refuse(self, msg);
+        }
+        match body(self) {
+            Ok(v) => Ok(v),
+            Err(fail) => {
+                self.log(fail.status, &format!("{}: {}", f.c_name_in(self.standard()), fail.message));
+                match fail.status {
+                    Status::Error => self.set_state(State::Error),
+                    Status::Fatal => self.set_state(State::Fatal),
+                    _ => {}
+                }
+                Err(fail.status)
+            }
+        }
+    }
+
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), Failure> {
+        self.shell.set_debug_logging(on, categories)
+    }
+    pub fn terminate(&mut self) -> Result<(), Failure> {
+        self.set_state(State::Terminated);
+        Ok(())
+    }
+
+    // FMI 2.0 §2.1.3 (co-simulation status inquiries): a kind the FMU cannot provide is
+    // answered with fmi2Discard, and the instance stays usable.
+
+    pub fn get_status(&self, kind: StatusKind) -> Result<Status, Failure> {
+        step_status::status(kind, self.state())
+    }
+    pub fn get_real_status(&self, kind: StatusKind) -> Result<f64, Failure> {
+        step_status::real(kind, self.last_successful_time())
+    }
+    pub fn get_integer_status(&self, kind: StatusKind) -> Result<i32, Failure> {
+        step_status::none(kind)
+    }
+    pub fn get_boolean_status(&self, kind: StatusKind) -> Result<bool, Failure> {
+        step_status::boolean(kind)
+    }
+    pub fn get_string_status(&self, kind: StatusKind) -> Result<(), Failure> {
+        step_status::none(kind)
+    }
+
+    pub fn enter_event_mode(&mut self) -> Result<(), Failure> {
+        self.set_state(State::EventMode);
+        Ok(())
+    }
+    pub fn enter_continuous_time_mode(&mut self) -> Result<(), Failure> {
+        self.set_state(State::ContinuousTimeMode);
+        Ok(())
+    }
+
+    /// The instance's FMU state as it stands.
+    pub fn snapshot(&self) -> Core<M> {
+        self.core.clone()
+    }
+    /// Restore an FMU state after checking it (an instance of the same interface saved it,
+    /// and it passes [`Core::check`]); a refused one leaves the instance as it was.
+    pub fn restore(&mut self, s: &Core<M>) -> Result<(), Failure> {
+        if s.interface != self.interface() {
+            return Err(error(format!("FMU state refused: it was saved by a {} instance, and this one is {}", s.interface.name(), self.interface().name())));
+        }
+        s.check().map_err(|e| error(format!("FMU state refused: {e}")))?;
+        self.core = s.clone();
+        self.log(Status::Ok, &format!("FMU state restored at t = {} s", G(s.time)));
+        Ok(())
+    }
+    pub fn serialize(s: &Core<M>) -> Vec<u8> {
+        persist::seal(&Core::<M>::format(), s)
+    }
+    /// The state in `bytes`, checked as a restored state is.
+    pub fn deserialize(bytes: &[u8]) -> Result<Core<M>, Failure> {
+        let refused = |e: String| error(format!("serialized FMU state refused: {e}"));
+        let s: Core<M> = persist::unseal(&Core::<M>::format(), bytes).map_err(|e| refused(e.0))?;
+        s.check().map_err(refused)?;
+        Ok(s)
     }
 }

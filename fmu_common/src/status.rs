@@ -1,7 +1,7 @@
 //! FMI 2.0 statuses, failures with their messages, the log categories and the one place
 //! where a call is checked against the state machine ([`run`]).
 
-use crate::state_machine::{Function, Interface, Standard, State};
+use crate::state_machine::Standard;
 
 /// fmi2Status
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -200,55 +200,6 @@ impl Shell {
     /// fmi2SetDebugLogging ([`Categories::set`]).
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), Failure> {
         self.categories.set(on, categories)
-    }
-}
-
-/// What [`run`] needs of an instance: its state, its interface and its [`Shell`].
-pub trait Machine {
-    fn state(&self) -> State;
-    fn set_state(&mut self, state: State);
-    fn interface(&self) -> Interface;
-    fn shell(&self) -> &Shell;
-    /// Send a message if its category is enabled.
-    fn log(&self, status: Status, message: &str) {
-        self.shell().log(status, message)
-    }
-    /// The C ABI the instance was created through (names the functions in messages).
-    fn standard(&self) -> Standard {
-        self.shell().standard()
-    }
-}
-
-/// Run one FMI call: check the interface and the state machine, run the body, log a failure
-/// and move to the state the standard prescribes (Error after fmi2Error, Fatal after
-/// fmi2Fatal).
-pub fn run<M: Machine, T>(m: &mut M, f: Function, body: impl FnOnce(&mut M) -> Result<T, Failure>) -> Result<T, Status> {
-    let refuse = |m: &mut M, msg: String| {
-        m.log(Status::Error, &msg);
-        if m.state() != State::Fatal {
-            m.set_state(State::Error);
-        }
-        Err(Status::Error)
-    };
-    if let Some(i) = f.interface().filter(|&i| i != m.interface()) {
-        let msg = format!("{}: a {} function, called on a {} instance", f.c_name_in(m.standard()), i.name(), m.interface().name());
-        return refuse(m, msg);
-    }
-    if !f.allows_in(m.state(), m.standard()) {
-        let msg = format!("{}: illegal call in state {:?}", f.c_name_in(m.standard()), m.state());
-        return refuse(m, msg);
-    }
-    match body(m) {
-        Ok(v) => Ok(v),
-        Err(fail) => {
-            m.log(fail.status, &format!("{}: {}", f.c_name_in(m.standard()), fail.message));
-            match fail.status {
-                Status::Error => m.set_state(State::Error),
-                Status::Fatal => m.set_state(State::Fatal),
-                _ => {}
-            }
-            Err(fail.status)
-        }
     }
 }
 
