@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="TrackedHull" instantiationToken="{0c1d3df2-1fc4-0ec5-b3a5-5bef4aaae46a}" description="The rigid hull of a tracked vehicle in bounce and pitch, carried by TrackedStation FMUs (coupling = hullDriven) through their affine load outputs: the stations&apos; inertia enters the hull&apos;s equations exactly, without iteration" generationTool="TrackedStation build_fmu 0.2.0" version="0.2.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="TrackedHull" instantiationToken="{2189653e-e8a6-b57d-9330-a2f0bfeb9e6e}" description="The rigid hull of a tracked vehicle in bounce and pitch, carried by TrackedStation FMUs (coupling = hullDriven) through their affine load outputs: the stations&apos; inertia enters the hull&apos;s equations exactly, without iteration" generationTool="TrackedStation build_fmu 0.2.0" version="0.2.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="TrackedHull" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -14,15 +14,15 @@
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
     </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
       <DisplayUnit name="deg" factor="57.29577951308232"/>
     </Unit>
     <Unit name="rad/s">
       <BaseUnit rad="1" s="-1"/>
-    </Unit>
-    <Unit name="rad/s2">
-      <BaseUnit rad="1" s="-2"/>
     </Unit>
     <Unit name="kg.m2">
       <BaseUnit kg="1" m="2"/>
@@ -39,8 +39,8 @@
     <Unit name="J">
       <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
-    <Unit name="s">
-      <BaseUnit s="1"/>
+    <Unit name="rad/s2">
+      <BaseUnit rad="1" s="-2"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>

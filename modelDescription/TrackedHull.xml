@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TrackedHull" guid="{0c1d3df2-1fc4-0ec5-b3a5-5bef4aaae46a}" description="The rigid hull of a tracked vehicle in bounce and pitch, carried by TrackedStation FMUs (coupling = hullDriven) through their affine load outputs: the stations&apos; inertia enters the hull&apos;s equations exactly, without iteration" generationTool="TrackedStation build_fmu 0.2.0" version="0.2.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TrackedHull" guid="{2189653e-e8a6-b57d-9330-a2f0bfeb9e6e}" description="The rigid hull of a tracked vehicle in bounce and pitch, carried by TrackedStation FMUs (coupling = hullDriven) through their affine load outputs: the stations&apos; inertia enters the hull&apos;s equations exactly, without iteration" generationTool="TrackedStation build_fmu 0.2.0" version="0.2.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TrackedHull" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -21,9 +21,6 @@
     <Unit name="rad/s">
       <BaseUnit rad="1" s="-1"/>
     </Unit>
-    <Unit name="rad/s2">
-      <BaseUnit rad="1" s="-2"/>
-    </Unit>
     <Unit name="kg.m2">
       <BaseUnit kg="1" m="2"/>
     </Unit>
@@ -38,6 +35,9 @@
     </Unit>
     <Unit name="J">
       <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit rad="1" s="-2"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>

@@ -1,6 +1,7 @@
 //! Writing model descriptions with quick-xml: elements from attribute lists, the parts
-//! every FMU of the workspace declares alike (units, log categories), and a whole FMI 2.0
-//! description from what a model lists of itself ([`Fmi2Description`]).
+//! every FMU of the workspace declares alike (the unit catalogue, log categories), and whole
+//! FMI 2.0 and FMI 3.0 descriptions from what a model lists of itself ([`Fmi2Description`],
+//! [`Fmi3Description`]).
 
 use crate::state_machine::Standard;
 use crate::status::LOG_CATEGORIES;
@@ -9,6 +10,51 @@ use quick_xml::Writer;
 
 /// A unit: name, base-unit exponents, optional display unit (name, factor).
 pub type Unit = (&'static str, &'static [(&'static str, &'static str)], Option<(&'static str, &'static str)>);
+
+/// Every unit a model of the workspace may use, with its SI base-unit exponents and display
+/// unit. A description's `UnitDefinitions` are the units its variables name, in this order
+/// ([`units_of`]); a unit not listed here is a bug the description writers stop at.
+pub const UNITS: &[Unit] = &[
+    ("kg", &[("kg", "1")], None),
+    ("m", &[("m", "1")], None),
+    ("m/s", &[("m", "1"), ("s", "-1")], None),
+    ("m/s2", &[("m", "1"), ("s", "-2")], None),
+    ("m3", &[("m", "3")], None),
+    ("s", &[("s", "1")], None),
+    ("Hz", &[("s", "-1")], None),
+    ("rad", &[("rad", "1")], Some(("deg", "57.29577951308232"))),
+    ("rad/s", &[("rad", "1"), ("s", "-1")], None),
+    ("kg.m2", &[("kg", "1"), ("m", "2")], None),
+    ("kg.m", &[("kg", "1"), ("m", "1")], None),
+    ("N", &[("kg", "1"), ("m", "1"), ("s", "-2")], None),
+    ("N/m", &[("kg", "1"), ("s", "-2")], None),
+    ("N.s/m", &[("kg", "1"), ("s", "-1")], None),
+    ("N.m", &[("kg", "1"), ("m", "2"), ("s", "-2")], None),
+    ("N.m/rad", &[("kg", "1"), ("m", "2"), ("s", "-2"), ("rad", "-1")], None),
+    ("N.m.s/rad", &[("kg", "1"), ("m", "2"), ("s", "-1"), ("rad", "-1")], None),
+    ("Pa", &[("kg", "1"), ("m", "-1"), ("s", "-2")], Some(("bar", "1e-05"))),
+    ("J", &[("kg", "1"), ("m", "2"), ("s", "-2")], None),
+    ("W", &[("kg", "1"), ("m", "2"), ("s", "-3")], None),
+    ("rad/s2", &[("rad", "1"), ("s", "-2")], None),
+    ("m2/s3", &[("m", "2"), ("s", "-3")], None),
+    ("m2/s4", &[("m", "2"), ("s", "-4")], None),
+    ("m4/s7", &[("m", "4"), ("s", "-7")], None),
+    ("m4/s8", &[("m", "4"), ("s", "-8")], None),
+    // s^-1.75 has no integer base-unit exponents in FMI 2.0: declared without BaseUnit
+    ("m/s1.75", &[], None),
+];
+
+/// The units of the catalogue that `used` names, in the catalogue's order.
+///
+/// # Panics
+/// When a name is not in [`UNITS`] (a model's table names a unit nobody defined).
+pub fn units_of<'a>(used: impl IntoIterator<Item = &'a str>) -> Vec<Unit> {
+    let used: Vec<&str> = used.into_iter().collect();
+    if let Some(unknown) = used.iter().find(|u| !UNITS.iter().any(|(name, _, _)| name == *u)) {
+        panic!("unit {unknown} is not in fmu_common::xml::UNITS");
+    }
+    UNITS.iter().filter(|(name, _, _)| used.contains(name)).copied().collect()
+}
 
 fn start<'a>(name: &'a str, attrs: &[(&'a str, &'a str)]) -> BytesStart<'a> {
     let mut e = BytesStart::new(name);
@@ -91,9 +137,9 @@ pub struct Fmi2Description<'a> {
     pub root: Vec<(&'static str, String)>,
     /// `ModelExchange` and/or `CoSimulation`, each with its attributes
     pub interfaces: Vec<(&'static str, Vec<(&'static str, &'static str)>)>,
-    pub units: &'a [Unit],
     pub enumerations: &'a [Enumeration<'a>],
     pub default_experiment: Vec<(&'static str, &'static str)>,
+    /// (the `UnitDefinitions` are the units these name, [`units_of`])
     pub variables: Vec<ScalarVariable>,
     pub outputs: Vec<Unknown>,
     /// None: no `Derivatives` element
@@ -131,7 +177,7 @@ impl Fmi2Description<'_> {
         for (tag, attrs) in &self.interfaces {
             element(&mut w, tag, attrs);
         }
-        units(&mut w, self.units);
+        units(&mut w, &units_of(self.variables.iter().flat_map(|v| v.values.iter()).filter(|(k, _)| *k == "unit").map(|(_, u)| u.as_str())));
         if !self.enumerations.is_empty() {
             open(&mut w, "TypeDefinitions", &[]);
             for (name, items) in self.enumerations {
@@ -251,9 +297,9 @@ pub struct Fmi3Description<'a> {
     pub root: Vec<(&'static str, String)>,
     /// `ModelExchange` and/or `CoSimulation`, each with its attributes
     pub interfaces: Vec<(&'static str, Vec<(&'static str, &'static str)>)>,
-    pub units: &'a [Unit],
     pub enumerations: &'a [Enumeration<'a>],
     pub default_experiment: Vec<(&'static str, &'static str)>,
+    /// (the `UnitDefinitions` are the units these name, [`units_of`])
     pub variables: Vec<Variable3>,
     pub outputs: Vec<Unknown3>,
     pub derivatives: Vec<Unknown3>,
@@ -273,7 +319,7 @@ impl Fmi3Description<'_> {
         for (tag, attrs) in &self.interfaces {
             element(&mut w, tag, attrs);
         }
-        units(&mut w, self.units);
+        units(&mut w, &units_of(self.variables.iter().flat_map(|v| v.attributes.iter()).filter(|(k, _)| *k == "unit").map(|(_, u)| u.as_str())));
         if !self.enumerations.is_empty() {
             open(&mut w, "TypeDefinitions", &[]);
             for (name, items) in self.enumerations {

@@ -3,25 +3,10 @@
 //! and is FMI 3.0's instantiation token (both describe the same binary and variables).
 
 use crate::variables::{self, default_hull, Role, Variable};
-use fmu_common::xml::{Fmi2Description, Fmi3Description, GuidCell, ScalarVariable, Unit, Unknown, Unknown3, Variable3};
+use fmu_common::xml::{Fmi2Description, Fmi3Description, GuidCell, ScalarVariable, Unknown, Unknown3, Variable3};
 
 pub const MODEL_NAME: &str = "TrackedHull";
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");
-
-const UNITS: &[Unit] = &[
-    ("kg", &[("kg", "1")], None),
-    ("m", &[("m", "1")], None),
-    ("m/s", &[("m", "1"), ("s", "-1")], None),
-    ("m/s2", &[("m", "1"), ("s", "-2")], None),
-    ("rad", &[("rad", "1")], Some(("deg", "57.29577951308232"))),
-    ("rad/s", &[("rad", "1"), ("s", "-1")], None),
-    ("rad/s2", &[("rad", "1"), ("s", "-2")], None),
-    ("kg.m2", &[("kg", "1"), ("m", "2")], None),
-    ("kg.m", &[("kg", "1"), ("m", "1")], None),
-    ("N", &[("kg", "1"), ("m", "1"), ("s", "-2")], None),
-    ("N.m", &[("kg", "1"), ("m", "2"), ("s", "-2")], None),
-    ("J", &[("kg", "1"), ("m", "2"), ("s", "-2")], None),
-];
 
 /// Start value of a parameter or input, as text: the description's and the documentation
 /// page's.
@@ -61,7 +46,6 @@ fn document(guid: Option<&str>) -> String {
     Fmi2Description {
         root,
         interfaces: vec![("CoSimulation", co_simulation)],
-        units: UNITS,
         enumerations: &[],
         default_experiment: vec![("startTime", "0"), ("stopTime", "4"), ("stepSize", "0.001")],
         variables,
@@ -118,8 +102,6 @@ fn variable3(v: &Variable) -> Variable3 {
 /// value references, `time` above them; the dependencies as value references.
 pub fn model_description_fmi3() -> String {
     let rows: Vec<Variable> = variables::all().filter_map(variables::variable).collect();
-    let mut units: Vec<Unit> = UNITS.to_vec();
-    units.push(("s", &[("s", "1")], None));
     let mut variables = vec![fmu_common::xml::time_variable(variables::TIME_VR)];
     variables.extend(rows.iter().map(variable3));
     let inputs: Vec<String> = rows.iter().filter(|r| r.role.causality() == "input").map(|r| r.vr.to_string()).collect();
@@ -135,7 +117,6 @@ pub fn model_description_fmi3() -> String {
             ("variableNamingConvention", "structured".to_string()),
         ],
         interfaces: vec![("CoSimulation", fmu_common::xml::fmi3_co_simulation(MODEL_NAME))],
-        units: &units,
         enumerations: &[],
         default_experiment: vec![("startTime", "0"), ("stopTime", "4"), ("stepSize", "0.001")],
         variables,

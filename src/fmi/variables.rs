@@ -531,38 +531,6 @@ const ROWS: &[Variable] = &[
 /// Items of an enumeration type: (name, value, description).
 pub type EnumItems = &'static [(&'static str, i32, &'static str)];
 
-/// The units the variables use, with their SI base-unit exponents and display units (both
-/// versions' UnitDefinitions).
-pub const UNITS: &[fmu_common::xml::Unit] = &[
-    ("kg", &[("kg", "1")], None),
-    ("m", &[("m", "1")], None),
-    ("m/s", &[("m", "1"), ("s", "-1")], None),
-    ("m/s2", &[("m", "1"), ("s", "-2")], None),
-    ("m3", &[("m", "3")], None),
-    ("s", &[("s", "1")], None),
-    ("Hz", &[("s", "-1")], None),
-    ("rad", &[("rad", "1")], Some(("deg", "57.29577951308232"))),
-    ("rad/s", &[("rad", "1"), ("s", "-1")], None),
-    ("kg.m2", &[("kg", "1"), ("m", "2")], None),
-    ("kg.m", &[("kg", "1"), ("m", "1")], None),
-    ("N", &[("kg", "1"), ("m", "1"), ("s", "-2")], None),
-    ("N/m", &[("kg", "1"), ("s", "-2")], None),
-    ("N.s/m", &[("kg", "1"), ("s", "-1")], None),
-    ("N.m", &[("kg", "1"), ("m", "2"), ("s", "-2")], None),
-    ("N.m/rad", &[("kg", "1"), ("m", "2"), ("s", "-2"), ("rad", "-1")], None),
-    ("N.m.s/rad", &[("kg", "1"), ("m", "2"), ("s", "-1"), ("rad", "-1")], None),
-    ("Pa", &[("kg", "1"), ("m", "-1"), ("s", "-2")], Some(("bar", "1e-05"))),
-    ("J", &[("kg", "1"), ("m", "2"), ("s", "-2")], None),
-    ("W", &[("kg", "1"), ("m", "2"), ("s", "-3")], None),
-    ("rad/s2", &[("rad", "1"), ("s", "-2")], None),
-    ("m2/s3", &[("m", "2"), ("s", "-3")], None),
-    ("m2/s4", &[("m", "2"), ("s", "-4")], None),
-    ("m4/s7", &[("m", "4"), ("s", "-7")], None),
-    ("m4/s8", &[("m", "4"), ("s", "-8")], None),
-    // s^-1.75 has no integer base-unit exponents in FMI 2.0: declared without BaseUnit
-    ("m/s1.75", &[], None),
-];
-
 /// The enumeration types (docs/variables.md).
 pub static ENUMERATIONS: &[(&str, EnumItems)] = &[
     ("Model", &[("trailingArm", 1, "2-DOF model on the real trailing-arm kinematics"), ("equivalentVertical", 2, "2-DOF quarter vehicle with the equivalent vertical spring")]),

@@ -5,7 +5,6 @@
 
 use crate::fmi::structure;
 use crate::fmi::variables::{BaseType, Kind, Variable, ENUMERATIONS, VARIABLES};
-#[cfg(test)]
 use crate::physics::continuous::NZ;
 
 pub const MODEL_NAME: &str = "TrackedStation";
@@ -13,10 +12,6 @@ pub const FMI_VERSION: &str = "2.0";
 /// The FMU's version: modelDescription.xml's `version`, the documentation's and the packager's.
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 
-/// numberOfEventIndicators, as text (checked against `continuous::NZ` by a test).
-const NZ_TEXT: &str = "8";
-
-use crate::fmi::variables::UNITS;
 use fmu_common::xml::{Fmi2Description, GuidCell, ScalarVariable, Unknown};
 
 pub use fmu_common::status::LOG_CATEGORIES;
@@ -86,7 +81,7 @@ fn document(guid: Option<&str>, flavour: Flavour) -> String {
         ("generationTool", concat!("TrackedStation build_fmu ", env!("CARGO_PKG_VERSION")).to_string()),
         ("version", VERSION.to_string()),
         ("variableNamingConvention", "structured".to_string()),
-        ("numberOfEventIndicators", NZ_TEXT.to_string()),
+        ("numberOfEventIndicators", NZ.to_string()),
     ];
     let model_exchange = vec![
         ("modelIdentifier", MODEL_NAME),
@@ -106,7 +101,6 @@ fn document(guid: Option<&str>, flavour: Flavour) -> String {
     Fmi2Description {
         root,
         interfaces: vec![("ModelExchange", model_exchange), ("CoSimulation", co_simulation)],
-        units: UNITS,
         enumerations: if flavour == Flavour::Standard { ENUMERATIONS } else { &[] },
         default_experiment: vec![("startTime", "0"), ("stopTime", "10"), ("tolerance", "1e-06"), ("stepSize", "0.001")],
         variables: VARIABLES.iter().enumerate().map(|(vr, v)| scalar_variable(vr, v, flavour)).collect(),
@@ -192,14 +186,4 @@ pub fn variables_markdown() -> String {
         }
     }
     s
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_number_of_event_indicators_is_the_models() {
-        assert_eq!(NZ_TEXT, NZ.to_string());
-    }
 }

@@ -10,15 +10,11 @@
 
 use crate::fmi::fmi2::model_description::{guid, MODEL_NAME, VERSION};
 use crate::fmi::structure;
-use crate::fmi::variables::{Kind, Variable, ENUMERATIONS, UNITS, VARIABLES};
+use crate::fmi::variables::{Kind, Variable, ENUMERATIONS, VARIABLES};
 use crate::physics::continuous::{INDICATORS, NZ};
-use fmu_common::xml::{self, close, element, open};
-use quick_xml::events::{BytesDecl, Event};
-use quick_xml::Writer;
+use fmu_common::xml::{self, Fmi3Description, Unknown3, Variable3};
 
 use super::Type3;
-
-pub const FMI_VERSION: &str = "3.0";
 
 /// The value reference of the independent variable `time`.
 pub const TIME_VR: u32 = 1000;
@@ -61,145 +57,71 @@ impl Extra {
     }
 }
 
-fn write_variable(w: &mut Writer<Vec<u8>>, vr: usize, v: &Variable) {
-    let vr_text = vr.to_string();
-    let ty = Type3::of(v);
-    let mut a: Vec<(&str, &str)> =
-        vec![("name", v.name), ("valueReference", &vr_text), ("description", v.description), ("causality", v.causality()), ("variability", v.variability())];
-    if let Some(i) = v.initial() {
-        a.push(("initial", i));
-    }
+/// A variable of the table as FMI 3.0 declares it.
+fn variable(v: &Variable) -> Variable3 {
+    let mut a: Vec<(&'static str, String)> = vec![
+        ("name", v.name.into()),
+        ("valueReference", v.vr.to_string()),
+        ("description", v.description.into()),
+        ("causality", v.causality().into()),
+        ("variability", v.variability().into()),
+    ];
+    a.extend(v.initial().map(|i| ("initial", i.to_string())));
     if let Kind::EnumParameter { declared_type, .. } = v.kind {
-        a.push(("declaredType", declared_type));
+        a.push(("declaredType", declared_type.into()));
     }
     // (an enumeration has no bounds of its own: its range is its type's items)
-    let values = v.value_attributes(None);
-    a.extend(values.iter().map(|(k, v)| (*k, v.as_str())));
-    let derivative_of = match v.kind {
-        Kind::RealDerivative(k) => Some(structure::state_vr(k).to_string()),
-        _ => None,
-    };
-    if let Some(d) = &derivative_of {
-        a.push(("derivative", d));
+    a.extend(v.value_attributes(None));
+    if let Kind::RealDerivative(k) = v.kind {
+        a.push(("derivative", structure::state_vr(k).to_string()));
     }
-    element(w, ty.name(), &a);
+    Variable3 { tag: Type3::of(v).name(), attributes: a }
+}
+
+/// The event indicator `k`'s local variable.
+fn indicator(k: usize) -> Variable3 {
+    let attributes = [
+        ("name", INDICATOR_NAMES[k].to_string()),
+        ("valueReference", (INDICATOR_VR + k as u32).to_string()),
+        ("description", format!("event indicator: {} while > 0", INDICATORS[k])),
+        ("causality", "local".into()),
+        ("variability", "continuous".into()),
+        ("initial", "calculated".into()),
+    ];
+    Variable3 { tag: "Float64", attributes: attributes.into() }
+}
+
+/// An unknown with the dependencies the model structure gives it.
+fn unknown(vr: u32, deps: &[usize]) -> Unknown3 {
+    let (d, k) = structure::dependency_lists(deps, 0);
+    Unknown3 { vr, dependencies: Some(d), kinds: Some(k) }
 }
 
 fn document() -> String {
-    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))).expect("in-memory write");
-    let token = guid();
-    open(
-        &mut w,
-        "fmiModelDescription",
-        &[
-            ("fmiVersion", FMI_VERSION),
-            ("modelName", MODEL_NAME),
-            ("instantiationToken", token),
-            ("description", "Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas suspension (after Banerjee, Balamurugan and Krishnakumar, J. Terramechanics 53, 2014)"),
-            ("generationTool", concat!("TrackedStation build_fmu ", env!("CARGO_PKG_VERSION"))),
-            ("version", VERSION),
-            ("variableNamingConvention", "structured"),
+    let description = Fmi3Description {
+        root: vec![
+            ("modelName", MODEL_NAME.into()),
+            ("description", "Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas suspension (after Banerjee, Balamurugan and Krishnakumar, J. Terramechanics 53, 2014)".into()),
+            ("generationTool", concat!("TrackedStation build_fmu ", env!("CARGO_PKG_VERSION")).into()),
+            ("version", VERSION.into()),
+            ("variableNamingConvention", "structured".into()),
         ],
-    );
-    element(
-        &mut w,
-        "ModelExchange",
-        &[
-            ("modelIdentifier", MODEL_NAME),
-            ("needsExecutionTool", "false"),
-            ("canBeInstantiatedOnlyOncePerProcess", "false"),
-            ("canGetAndSetFMUState", "true"),
-            ("canSerializeFMUState", "true"),
-            ("providesDirectionalDerivatives", "false"),
-            ("providesAdjointDerivatives", "false"),
-            ("providesPerElementDependencies", "false"),
-            ("needsCompletedIntegratorStep", "false"),
-            ("providesEvaluateDiscreteStates", "false"),
-        ],
-    );
-    element(
-        &mut w,
-        "CoSimulation",
-        &[
-            ("modelIdentifier", MODEL_NAME),
-            ("needsExecutionTool", "false"),
-            ("canBeInstantiatedOnlyOncePerProcess", "false"),
-            ("canGetAndSetFMUState", "true"),
-            ("canSerializeFMUState", "true"),
-            ("providesDirectionalDerivatives", "false"),
-            ("providesAdjointDerivatives", "false"),
-            ("providesPerElementDependencies", "false"),
-            ("canHandleVariableCommunicationStepSize", "true"),
-            ("maxOutputDerivativeOrder", "0"),
-            ("providesIntermediateUpdate", "false"),
-            ("mightReturnEarlyFromDoStep", "false"),
-            ("canReturnEarlyAfterIntermediateUpdate", "false"),
-            ("hasEventMode", "false"),
-            ("providesEvaluateDiscreteStates", "false"),
-        ],
-    );
-    xml::units(&mut w, UNITS);
-    open(&mut w, "TypeDefinitions", &[]);
-    for (name, items) in ENUMERATIONS {
-        open(&mut w, "EnumerationType", &[("name", name)]);
-        for (item, value, description) in items.iter() {
-            let v = value.to_string();
-            element(&mut w, "Item", &[("name", item), ("value", &v), ("description", description)]);
-        }
-        close(&mut w, "EnumerationType");
-    }
-    close(&mut w, "TypeDefinitions");
-    xml::log_categories(&mut w, fmu_common::state_machine::Standard::Fmi3);
-    element(&mut w, "DefaultExperiment", &[("startTime", "0"), ("stopTime", "10"), ("tolerance", "1e-06"), ("stepSize", "0.001")]);
-    open(&mut w, "ModelVariables", &[]);
-    let time_vr = TIME_VR.to_string();
-    element(
-        &mut w,
-        "Float64",
-        &[("name", "time"), ("valueReference", &time_vr), ("description", "simulation time"), ("causality", "independent"), ("variability", "continuous"), ("unit", "s")],
-    );
-    for v in VARIABLES {
-        write_variable(&mut w, v.vr as usize, v);
-    }
-    for (k, name) in INDICATOR_NAMES.iter().enumerate() {
-        let vr = (INDICATOR_VR + k as u32).to_string();
-        let description = format!("event indicator: {} while > 0", INDICATORS[k]);
-        element(
-            &mut w,
-            "Float64",
-            &[("name", name), ("valueReference", &vr), ("description", &description), ("causality", "local"), ("variability", "continuous"), ("initial", "calculated")],
-        );
-    }
-    close(&mut w, "ModelVariables");
-    open(&mut w, "ModelStructure", &[]);
-    for v in VARIABLES {
-        if v.causality() == "output" {
-            let vr_text = v.vr.to_string();
-            let (deps, kinds) = structure::dependency_lists(&structure::output_dependencies(v), 0);
-            element(&mut w, "Output", &[("valueReference", &vr_text), ("dependencies", &deps), ("dependenciesKind", &kinds)]);
-        }
-    }
-    for v in VARIABLES {
-        if let Kind::RealDerivative(i) = v.kind {
-            let vr_text = v.vr.to_string();
-            let (deps, kinds) = structure::dependency_lists(&structure::derivative_dependencies(i), 0);
-            element(&mut w, "ContinuousStateDerivative", &[("valueReference", &vr_text), ("dependencies", &deps), ("dependenciesKind", &kinds)]);
-        }
-    }
-    for vr in structure::initial_unknowns() {
-        let vr_text = vr.to_string();
-        element(&mut w, "InitialUnknown", &[("valueReference", &vr_text)]);
-    }
-    for k in 0..NZ {
-        let vr = (INDICATOR_VR + k as u32).to_string();
-        element(&mut w, "EventIndicator", &[("valueReference", &vr)]);
-    }
-    close(&mut w, "ModelStructure");
-    close(&mut w, "fmiModelDescription");
-    let mut text = String::from_utf8(w.into_inner()).expect("XML is UTF-8");
-    text.push('\n');
-    text
+        interfaces: vec![("ModelExchange", xml::fmi3_model_exchange(MODEL_NAME)), ("CoSimulation", xml::fmi3_co_simulation(MODEL_NAME))],
+        enumerations: ENUMERATIONS,
+        default_experiment: vec![("startTime", "0"), ("stopTime", "10"), ("tolerance", "1e-06"), ("stepSize", "0.001")],
+        variables: std::iter::once(xml::time_variable(TIME_VR)).chain(VARIABLES.iter().map(variable)).chain((0..NZ).map(indicator)).collect(),
+        outputs: VARIABLES.iter().filter(|v| v.causality() == "output").map(|v| unknown(v.vr, &structure::output_dependencies(v))).collect(),
+        derivatives: VARIABLES
+            .iter()
+            .filter_map(|v| match v.kind {
+                Kind::RealDerivative(i) => Some(unknown(v.vr, &structure::derivative_dependencies(i))),
+                _ => None,
+            })
+            .collect(),
+        initial_unknowns: structure::initial_unknowns().map(|vr| Unknown3::of(vr as u32)).collect(),
+        event_indicators: (0..NZ).map(|k| Unknown3::of(INDICATOR_VR + k as u32)).collect(),
+    };
+    description.write(guid())
 }
 
 /// The full FMI 3.0 `modelDescription.xml` (generated on each call).
