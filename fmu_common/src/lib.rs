@@ -12,6 +12,7 @@
 #![deny(unsafe_op_in_unsafe_fn)]
 
 pub mod c_api;
+pub mod description;
 pub mod fmi2;
 pub mod fmi3;
 pub mod handle;

@@ -79,6 +79,114 @@ pub struct Var {
     pub range: Option<(f64, f64)>,
 }
 
+/// Where a variable's value lives: its getter, and its setter where it can be set.
+pub enum Access<M> {
+    Real(fn(&M) -> f64, Option<fn(&mut M, f64)>),
+    Integer(fn(&M) -> i32, Option<fn(&mut M, i32)>),
+    Boolean(fn(&M) -> bool, Option<fn(&mut M, bool)>),
+}
+
+/// One variable of a model, declared once.
+pub struct Row<M> {
+    pub vr: u32,
+    pub name: &'static str,
+    pub causality: Causality,
+    pub unit: Option<&'static str>,
+    /// the rule of a parameter or input, (min, max) inclusive (the description's min and max)
+    pub range: Option<(f64, f64)>,
+    pub description: &'static str,
+    pub access: Access<M>,
+    /// for a state derivative: the value reference of its state
+    pub derivative_of: Option<u32>,
+}
+
+impl<M> Row<M> {
+    pub const fn parameter(vr: u32, name: &'static str, unit: &'static str, range: (f64, f64), description: &'static str, get: fn(&M) -> f64, set: fn(&mut M, f64)) -> Self {
+        Row { vr, name, causality: Causality::Parameter, unit: Some(unit), range: Some(range), description, access: Access::Real(get, Some(set)), derivative_of: None }
+    }
+    pub const fn input(vr: u32, name: &'static str, unit: &'static str, description: &'static str, get: fn(&M) -> f64, set: fn(&mut M, f64)) -> Self {
+        Row { vr, name, causality: Causality::Input, unit: Some(unit), range: None, description, access: Access::Real(get, Some(set)), derivative_of: None }
+    }
+    pub const fn output(vr: u32, name: &'static str, unit: &'static str, description: &'static str, get: fn(&M) -> f64) -> Self {
+        Row { vr, name, causality: Causality::Output, unit: Some(unit), range: None, description, access: Access::Real(get, None), derivative_of: None }
+    }
+    /// The derivative of the state at value reference `of`.
+    pub const fn derivative(vr: u32, name: &'static str, unit: &'static str, description: &'static str, of: u32, get: fn(&M) -> f64) -> Self {
+        Row { vr, name, causality: Causality::Local, unit: Some(unit), range: None, description, access: Access::Real(get, None), derivative_of: Some(of) }
+    }
+
+    pub fn base(&self) -> BaseType {
+        match self.access {
+            Access::Real(..) => BaseType::Real,
+            Access::Integer(..) => BaseType::Integer,
+            Access::Boolean(..) => BaseType::Boolean,
+        }
+    }
+
+    pub fn var(&self) -> Var {
+        Var { base: self.base(), causality: self.causality, range: self.range }
+    }
+
+    /// FMI's causality, variability and initial of the row.
+    pub(crate) fn roles(&self) -> (&'static str, &'static str, Option<&'static str>) {
+        let discrete = matches!(self.access, Access::Boolean(..));
+        match self.causality {
+            Causality::Parameter => ("parameter", "fixed", Some("exact")),
+            Causality::CalculatedParameter => ("calculatedParameter", "fixed", Some("calculated")),
+            Causality::Input => ("input", if discrete { "discrete" } else { "continuous" }, None),
+            Causality::Output => ("output", if discrete { "discrete" } else { "continuous" }, Some("calculated")),
+            Causality::Local => ("local", if discrete { "discrete" } else { "continuous" }, Some("calculated")),
+        }
+    }
+
+    /// The start value as text: a parameter's or input's, read from the model's defaults.
+    pub(crate) fn start(&self, defaults: &M) -> Option<String> {
+        if !matches!(self.causality, Causality::Parameter | Causality::Input) {
+            return None;
+        }
+        Some(match self.access {
+            Access::Real(get, _) => format!("{:?}", get(defaults)),
+            Access::Integer(get, _) => get(defaults).to_string(),
+            Access::Boolean(get, _) => get(defaults).to_string(),
+        })
+    }
+
+    /// unit, min, max and start, in the order both standards write them.
+    pub(crate) fn values(&self, defaults: &M) -> Vec<(&'static str, String)> {
+        let mut a: Vec<(&'static str, String)> = self.unit.map(|u| ("unit", u.to_string())).into_iter().collect();
+        if let Some((lo, hi)) = self.range {
+            let bound = |x: f64| if self.base() == BaseType::Integer { (x as i64).to_string() } else { format!("{x:?}") };
+            a.extend([("min", bound(lo)), ("max", bound(hi))]);
+        }
+        a.extend(self.start(defaults).map(|s| ("start", s)));
+        a
+    }
+}
+
+/// The row of a value reference.
+pub fn row<M>(table: &'static [Row<M>], vr: u32) -> Option<&'static Row<M>> {
+    table.iter().find(|r| r.vr == vr)
+}
+
+/// Values read through the rows' getters; every reference is a row of the type read
+/// (the instance checked it before).
+pub fn table_get<M: Model, T>(model: &M, vrs: &[u32], values: &mut [T], read: impl Fn(&Access<M>, &M) -> Option<T>) {
+    for (&vr, out) in vrs.iter().zip(values.iter_mut()) {
+        if let Some(v) = row(M::TABLE, vr).and_then(|r| read(&r.access, model)) {
+            *out = v;
+        }
+    }
+}
+
+/// Values written through the rows' setters (the instance checked each reference may be set).
+pub fn table_set<M: Model, T: Copy>(model: &mut M, vrs: &[u32], values: &[T], write: impl Fn(&Access<M>, &mut M, T)) {
+    for (&vr, &v) in vrs.iter().zip(values) {
+        if let Some(r) = row(M::TABLE, vr) {
+            write(&r.access, model, v);
+        }
+    }
+}
+
 /// A model's error, typed; the instance words it for the C ABI the instance was created
 /// through, so that its text names that ABI's functions.
 pub trait Fault {
@@ -86,6 +194,28 @@ pub trait Fault {
     /// otherwise (a shorter step), fmi2Error for a refusal.
     fn status(&self) -> Status;
     fn describe(&self, standard: Standard) -> String;
+}
+
+/// The error of a model whose messages name no FMI function: a status and its text.
+pub struct Message {
+    pub status: Status,
+    pub text: String,
+}
+
+impl Message {
+    /// fmi2Discard: what the model cannot complete, which the importer may retry otherwise.
+    pub fn discard(text: String) -> Self {
+        Message { status: Status::Discard, text }
+    }
+}
+
+impl Fault for Message {
+    fn status(&self) -> Status {
+        self.status
+    }
+    fn describe(&self, _: Standard) -> String {
+        self.text.clone()
+    }
 }
 
 /// A step the model could not complete: why, and the time up to which it did (its state
@@ -117,27 +247,50 @@ pub struct EventUpdate {
     pub warning: Option<String>,
 }
 
+/// FNV-1a of a model's name and a tag byte: the default magic numbers of its pointers.
+pub const fn name_hash(name: &str, tag: u8) -> u64 {
+    let (bytes, mut h, mut i) = (name.as_bytes(), 0xcbf2_9ce4_8422_2325u64, 0);
+    while i <= bytes.len() {
+        h = (h ^ if i < bytes.len() { bytes[i] } else { tag } as u64).wrapping_mul(0x0100_0000_01b3);
+        i += 1;
+    }
+    h
+}
+
+/// A name's first eight bytes, padded with `_`: the default magic of a serialized state.
+pub const fn name_bytes(name: &str) -> [u8; 8] {
+    let (bytes, mut out, mut i) = (name.as_bytes(), [b'_'; 8], 0);
+    while i < 8 && i < bytes.len() {
+        out[i] = bytes[i];
+        i += 1;
+    }
+    out
+}
+
 /// A model behind the FMI core. The model is the part of an FMU state that is not FMI's
 /// (`Clone` for fmi2GetFMUstate, [`Persist`] for its serialization).
 pub trait Model: Clone + Persist + Send + 'static {
     /// The model's name (the model description's modelName), in messages.
     const NAME: &'static str;
-    /// Tags a live instance pointer, so that a pointer of another kind is recognised.
-    const INSTANCE_MAGIC: u64;
+    /// Tags a live instance pointer, so that a pointer of another kind is recognised (by
+    /// default a hash of the name).
+    const INSTANCE_MAGIC: u64 = name_hash(Self::NAME, b'I');
     /// Tags a live FMU-state pointer.
-    const STATE_MAGIC: u64;
-    /// The first bytes of a serialized state.
-    const FORMAT_MAGIC: &'static [u8; 8];
+    const STATE_MAGIC: u64 = name_hash(Self::NAME, b'S');
+    /// The first bytes of a serialized state (by default the name's first eight, padded).
+    const FORMAT_MAGIC: &'static [u8; 8] = &name_bytes(Self::NAME);
     /// The serialized state's format version: bytes of another version are refused, both
     /// versions named.
-    const FORMAT_VERSION: u32;
+    const FORMAT_VERSION: u32 = 1;
 
     type Error: Fault;
 
     /// The GUID of the model description (FMI 2.0's fmuGUID).
     fn guid() -> &'static str;
-    /// The interfaces the FMU offers.
-    fn interfaces() -> &'static [Interface];
+    /// The interfaces the FMU offers (by default both).
+    fn interfaces() -> &'static [Interface] {
+        &[Interface::ModelExchange, Interface::CoSimulation]
+    }
     /// A model with its default parameters and inputs.
     fn new() -> Self;
     /// A model for an instance of `interface` (the instantiation's fmuType): [`new`](Model::new)
@@ -151,27 +304,61 @@ pub trait Model: Clone + Persist + Send + 'static {
         token == Self::guid()
     }
 
+    /// The variables, each declared once ([`Row`]): a model that lists them here has the
+    /// lookups, getters and setters below and both model descriptions
+    /// (`crate::description`) from them. A model with a table of its own overrides those.
+    const TABLE: &'static [Row<Self>] = &[];
+
     /// The variable of a value reference, or None.
-    fn variable(vr: u32) -> Option<Var>;
+    fn variable(vr: u32) -> Option<Var> {
+        row(Self::TABLE, vr).map(Row::var)
+    }
     /// A variable's name (the cold path of messages).
-    fn name(vr: u32) -> String;
+    fn name(vr: u32) -> String {
+        row(Self::TABLE, vr).map(|r| r.name.to_string()).unwrap_or_default()
+    }
     /// Every value reference, in table order.
-    fn value_references() -> impl Iterator<Item = u32>;
+    fn value_references() -> impl Iterator<Item = u32> {
+        Self::TABLE.iter().map(|r| r.vr)
+    }
 
     /// Values at time `t`. Every reference is of the type asked for (checked).
-    fn get_real(&mut self, t: f64, vrs: &[u32], values: &mut [f64]) -> Result<(), Self::Error>;
+    fn get_real(&mut self, _t: f64, vrs: &[u32], values: &mut [f64]) -> Result<(), Self::Error> {
+        table_get(self, vrs, values, |a, m| if let Access::Real(get, _) = a { Some(get(m)) } else { None });
+        Ok(())
+    }
     /// Values set at time `t`. Every reference is a Real the instance's state lets be set,
     /// every value finite and in its range (checked, unless the model [checks values at
     /// use](Model::VALUES_CHECKED_AT_USE)).
-    fn set_real(&mut self, t: f64, vrs: &[u32], values: &[f64]);
-    fn get_integer(&mut self, _t: f64, _vrs: &[u32], _values: &mut [i32]) -> Result<(), Self::Error> {
+    fn set_real(&mut self, _t: f64, vrs: &[u32], values: &[f64]) {
+        table_set(self, vrs, values, |a, m, v| {
+            if let Access::Real(_, Some(set)) = a {
+                set(m, v)
+            }
+        });
+    }
+    fn get_integer(&mut self, _t: f64, vrs: &[u32], values: &mut [i32]) -> Result<(), Self::Error> {
+        table_get(self, vrs, values, |a, m| if let Access::Integer(get, _) = a { Some(get(m)) } else { None });
         Ok(())
     }
-    fn set_integer(&mut self, _vrs: &[u32], _values: &[i32]) {}
-    fn get_boolean(&mut self, _t: f64, _vrs: &[u32], _values: &mut [bool]) -> Result<(), Self::Error> {
+    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) {
+        table_set(self, vrs, values, |a, m, v| {
+            if let Access::Integer(_, Some(set)) = a {
+                set(m, v)
+            }
+        });
+    }
+    fn get_boolean(&mut self, _t: f64, vrs: &[u32], values: &mut [bool]) -> Result<(), Self::Error> {
+        table_get(self, vrs, values, |a, m| if let Access::Boolean(get, _) = a { Some(get(m)) } else { None });
         Ok(())
     }
-    fn set_boolean(&mut self, _vrs: &[u32], _values: &[bool]) {}
+    fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) {
+        table_set(self, vrs, values, |a, m, v| {
+            if let Access::Boolean(_, Some(set)) = a {
+                set(m, v)
+            }
+        });
+    }
 
     /// Whether the model checks its parameters and inputs when it uses them rather than when
     /// they are set: a setter then stores any value of the right type (the importer may set

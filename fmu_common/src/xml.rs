@@ -240,6 +240,22 @@ impl Default for GuidCell {
     }
 }
 
+/// The FMI 2.0 `ModelExchange` element's attributes of every FMU on the core: no
+/// completed-integrator-step call needed, FMU states get, set and serialized, no directional
+/// derivatives.
+pub fn model_exchange(model_identifier: &'static str) -> Vec<(&'static str, &'static str)> {
+    vec![
+        ("modelIdentifier", model_identifier),
+        ("needsExecutionTool", "false"),
+        ("completedIntegratorStepNotNeeded", "true"),
+        ("canBeInstantiatedOnlyOncePerProcess", "false"),
+        ("canNotUseMemoryManagementFunctions", "true"),
+        ("canGetAndSetFMUstate", "true"),
+        ("canSerializeFMUstate", "true"),
+        ("providesDirectionalDerivative", "false"),
+    ]
+}
+
 /// The `CoSimulation` element's attributes of every FMU on the core: variable steps, FMU
 /// states get, set and serialized, no asynchronous steps, output derivatives or directional
 /// derivatives; whether it interpolates inputs is the model's.

@@ -83,16 +83,7 @@ fn document(guid: Option<&str>, flavour: Flavour) -> String {
         ("variableNamingConvention", "structured".to_string()),
         ("numberOfEventIndicators", NZ.to_string()),
     ];
-    let model_exchange = vec![
-        ("modelIdentifier", MODEL_NAME),
-        ("needsExecutionTool", "false"),
-        ("completedIntegratorStepNotNeeded", "true"),
-        ("canBeInstantiatedOnlyOncePerProcess", "false"),
-        ("canNotUseMemoryManagementFunctions", "true"),
-        ("canGetAndSetFMUstate", "true"),
-        ("canSerializeFMUstate", "true"),
-        ("providesDirectionalDerivative", "false"),
-    ];
+    let model_exchange = fmu_common::xml::model_exchange(MODEL_NAME);
     let co_simulation = fmu_common::xml::co_simulation(MODEL_NAME, true);
     let unknown = |k: usize, deps: Vec<usize>| {
         let (d, kinds) = structure::dependency_lists(&deps, 1);
