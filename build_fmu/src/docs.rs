@@ -40,8 +40,7 @@ fn table(title: &str, causality: &str) -> String {
             (true, Some(text)) => text.parse::<f64>().map(|x| shown(x, v.unit, v.display_unit)).unwrap_or(text),
             (_, s) => s.unwrap_or_default(),
         };
-        let range = tracked_station::physics::params::range_of(v.name);
-        let (lo, hi) = (v.min.or(range.map(|r| r.0)), v.max.or(range.map(|r| r.1)));
+        let (lo, hi) = (v.min, v.max);
         let range = match (lo, hi) {
             (Some(a), Some(b)) if real => format!("{} … {}", shown(a, v.unit, v.display_unit), shown(b, v.unit, v.display_unit)),
             (Some(a), Some(b)) => format!("{a} … {b}"),

@@ -4,8 +4,8 @@
 //! `Params::default()` and `Inputs::default()` through the same accessors.
 
 use crate::physics::continuous::STATES;
+use crate::physics::params::{ParamKind, Parameter, Params, PARAMETERS};
 use crate::physics::station::{self, Config, Inputs, Needs, Outputs};
-use crate::physics::Params;
 
 /// How a variable is read and written.
 #[derive(Clone, Copy)]
@@ -138,10 +138,9 @@ impl Variable {
             a.push(("displayUnit", d.to_string()));
         }
         let bound = |x: f64| if self.base_type() == BaseType::Integer { format!("{}", x as i64) } else { format!("{x:?}") };
-        let range = crate::physics::params::range_of(self.name);
         let (min, max) = match bounds {
             Some((lo, hi)) => (Some(lo.to_string()), Some(hi.to_string())),
-            None => (self.min.or(range.map(|r| r.0)).map(bound), self.max.or(range.map(|r| r.1)).map(bound)),
+            None => (self.min.map(bound), self.max.map(bound)),
         };
         a.extend(min.map(|m| ("min", m)));
         a.extend(max.map(|m| ("max", m)));
@@ -167,63 +166,6 @@ impl Variable {
 /// Shortest text that reads back to the same f64.
 pub fn real_text(v: f64) -> String {
     format!("{v:?}")
-}
-
-macro_rules! real_param {
-    ($vr:literal, $name:literal, $field:ident, $unit:expr, $display:expr, $desc:literal) => {
-        real_param!($vr, $name, $field, $unit, $display, $desc, None, None)
-    };
-    ($vr:literal, $name:literal, $field:ident, $unit:expr, $display:expr, $desc:literal, $min:expr, $max:expr) => {
-        Variable {
-            vr: $vr,
-            name: $name,
-            kind: Kind::RealParameter { get: |p| p.$field, set: |p, v| p.$field = v },
-            unit: $unit,
-            display_unit: $display,
-            description: $desc,
-            depends_on: &[],
-            min: $min,
-            max: $max,
-            needs: Needs::NONE,
-            state: None,
-        }
-    };
-}
-
-macro_rules! enum_param {
-    ($vr:literal, $name:literal, $field:ident, $ty:literal, $desc:literal) => {
-        Variable {
-            vr: $vr,
-            name: $name,
-            kind: Kind::EnumParameter { get: |p| p.$field, set: |p, v| p.$field = v, declared_type: $ty },
-            unit: None,
-            display_unit: None,
-            description: $desc,
-            depends_on: &[],
-            min: None,
-            max: None,
-            needs: Needs::NONE,
-            state: None,
-        }
-    };
-}
-
-macro_rules! int_param {
-    ($vr:literal, $name:literal, $field:ident, $desc:literal, $min:expr, $max:expr) => {
-        Variable {
-            vr: $vr,
-            name: $name,
-            kind: Kind::IntegerParameter { get: |p| p.$field, set: |p, v| p.$field = v },
-            unit: None,
-            display_unit: None,
-            description: $desc,
-            depends_on: &[],
-            min: $min,
-            max: $max,
-            needs: Needs::NONE,
-            state: None,
-        }
-    };
 }
 
 macro_rules! input {
@@ -346,63 +288,52 @@ const ROAD: &[&str] = &["road.zIn", "road.dzIn"];
 const HULL_ROAD: &[&str] = &["road.zIn", "road.dzIn", "hull.zIn", "hull.vIn", "hull.aIn"];
 const CONTACT: &[&str] = &["road.zIn", "road.dzIn", "hull.zIn", "hull.vIn"];
 
-/// Every variable (docs/variables.md), in value-reference order.
-pub static VARIABLES: &[Variable] = ROWS;
+/// Every variable (docs/variables.md), in value-reference order: the parameters' rows
+/// (from `physics::params::PARAMETERS`, where each is declared) and the others', each
+/// placed at its value reference.
+pub static VARIABLES: &[Variable] = &ALL;
 
-/// Each row's value reference is its own and stays with its variable: the committed model
-/// descriptions' references are a ledger (`tests/value-references.txt`) that a test holds
-/// them to. A new variable takes the next free reference, at the end of the table.
-const _: () = {
-    let mut i = 0;
-    while i < ROWS.len() {
-        assert!(ROWS[i].vr as usize == i, "the rows of VARIABLES stand in the order of their value references, without gaps");
-        i += 1;
+const N: usize = PARAMETERS.len() + OTHERS.len();
+static ALL: [Variable; N] = by_value_reference();
+
+/// Each row at its value reference. Value references are declared with their variables and
+/// stay with them: the committed model descriptions' references are a ledger
+/// (`tests/value-references.txt`) that a test holds them to; a new variable takes the next
+/// free reference. Two rows with one reference, or a reference left without a row, do not
+/// compile.
+const fn by_value_reference() -> [Variable; N] {
+    let mut all = [OTHERS[0]; N];
+    let mut placed = [false; N];
+    let mut k = 0;
+    while k < N {
+        let row = if k < PARAMETERS.len() { parameter_row(&PARAMETERS[k]) } else { OTHERS[k - PARAMETERS.len()] };
+        let vr = row.vr as usize;
+        assert!(vr < N && !placed[vr], "two variables declare one value reference, or one lies beyond the table");
+        placed[vr] = true;
+        all[vr] = row;
+        k += 1;
     }
-};
+    all
+}
 
-const ROWS: &[Variable] = &[
-    real_param!(0, "hull.mass", hull_mass, Some("kg"), None, "sprung-mass share of this station"),
-    real_param!(1, "wheel.mass", wheel_mass, Some("kg"), None, "road wheel with hub (point mass at the wheel centre)"),
-    real_param!(2, "wheel.radius", wheel_radius, Some("m"), None, "road-wheel radius R"),
-    real_param!(3, "arm.mass", arm_mass, Some("kg"), None, "road-arm mass"),
-    real_param!(4, "arm.length", arm_length, Some("m"), None, "pivot to wheel centre, L"),
-    real_param!(5, "arm.cgDistance", arm_cg_distance, Some("m"), None, "pivot to arm centre of mass, Lc"),
-    real_param!(6, "arm.inertia", arm_inertia, Some("kg.m2"), None, "arm moment of inertia about its centre of mass"),
-    real_param!(7, "arm.bumpStopAngle", bump_stop_angle, Some("rad"), DEG, "arm angle below which the bump stop acts"),
-    real_param!(8, "arm.reboundStopAngle", rebound_stop_angle, Some("rad"), DEG, "arm angle above which the rebound stop acts; also the HSU charging position"),
-    real_param!(9, "stop.stiffness", stop_stiffness, Some("N.m/rad"), None, "rubber stop stiffness on the arm angle"),
-    real_param!(10, "stop.damping", stop_damping, Some("N.m.s/rad"), None, "rubber stop damping on the arm angle"),
-    real_param!(11, "hsu.crankRadius", crank_radius, Some("m"), None, "pivot to crank point B, r"),
-    real_param!(12, "hsu.crankAngle", crank_angle, Some("rad"), DEG, "angle of the crank PB from the arm, gamma"),
-    real_param!(13, "hsu.mountX", mount_x, Some("m"), None, "HSU cylinder mount A, x from the pivot (forward)"),
-    real_param!(14, "hsu.mountZ", mount_z, Some("m"), None, "HSU cylinder mount A, z from the pivot (up)"),
-    real_param!(15, "hsu.pistonDiameter", piston_diameter, Some("m"), None, "piston diameter D"),
-    real_param!(16, "hsu.chargePressure", charge_pressure, Some("Pa"), BAR, "absolute gas charging pressure at full rebound"),
-    real_param!(17, "hsu.chargeVolume", charge_volume, Some("m3"), None, "gas volume at full rebound"),
-    real_param!(18, "hsu.polytropicIndex", polytropic_index, None, None, "polytropic index n of the gas", Some(1.0), Some(2.0)),
-    real_param!(19, "hsu.atmosphericPressure", atmospheric_pressure, Some("Pa"), BAR, "atmospheric pressure acting on the piston's rod side"),
-    real_param!(20, "hsu.dampingBump", damping_bump, Some("N.s/m"), None, "equivalent viscous damping along the strut while it shortens"),
-    real_param!(21, "hsu.dampingRebound", damping_rebound, Some("N.s/m"), None, "equivalent viscous damping along the strut while it lengthens"),
-    real_param!(22, "track.stiffness", track_stiffness, Some("N/m"), None, "radial stiffness of road-wheel rubber and track pad"),
-    real_param!(23, "track.damping", track_damping, Some("N.s/m"), None, "damping of road-wheel rubber and track pad"),
-    real_param!(24, "g", g, Some("m/s2"), None, "gravitational acceleration"),
-    enum_param!(25, "model", model, "Model", "equations of motion: trailing arm or equivalent vertical spring"),
-    enum_param!(26, "coupling", coupling, "Coupling", "hull as a free mass, or hull motion given as input"),
-    enum_param!(27, "road.profile", road_profile, "RoadProfile", "road excitation under the wheel"),
-    real_param!(28, "road.speed", road_speed, Some("m/s"), None, "vehicle speed"),
-    real_param!(29, "road.start", road_start, Some("m"), None, "distance to the start of the profile"),
-    real_param!(30, "road.offset", road_offset, Some("m"), None, "station position ahead of the vehicle reference point"),
-    real_param!(31, "road.amplitude", road_amplitude, Some("m"), None, "sine road amplitude"),
-    real_param!(32, "road.wavelength", road_wavelength, Some("m"), None, "sine road wavelength"),
-    real_param!(33, "road.bumpHeight", road_bump_height, Some("m"), None, "height of the (1 - cos) bump"),
-    real_param!(34, "road.bumpLength", road_bump_length, Some("m"), None, "length of the (1 - cos) bump"),
-    int_param!(35, "road.isoClass", road_iso_class, "ISO 8608 road class of the random road, 1 to 8 = A to H", Some(1.0), Some(8.0)),
-    int_param!(36, "road.seed", road_seed, "seed of the random road's phases (SplitMix64)", None, None),
-    real_param!(37, "init.hullOffset", init_hull_offset, Some("m"), None, "initial hull displacement from equilibrium (the station moves with it)"),
-    real_param!(38, "init.hullVelocity", init_hull_velocity, Some("m/s"), None, "initial hull velocity (the station moves with it)"),
-    enum_param!(39, "solver.method", solver_method, "SolverMethod", "integration method"),
-    real_param!(40, "solver.relTol", solver_rel_tol, None, None, "relative tolerance of the adaptive solver when the importer sets none"),
-    real_param!(41, "solver.fixedStep", solver_fixed_step, Some("s"), None, "step of the fixed-step RK4 solver"),
+/// A parameter's row: its accessors and the bounds its description declares (its own, else
+/// the range `validate` holds it to).
+const fn parameter_row(p: &Parameter) -> Variable {
+    let kind = match p.kind {
+        ParamKind::Real { get, set } => Kind::RealParameter { get, set },
+        ParamKind::Integer { get, set } => Kind::IntegerParameter { get, set },
+        ParamKind::Enum { get, set, type_name } => Kind::EnumParameter { get, set, declared_type: type_name },
+        ParamKind::Boolean { get, set } => Kind::BooleanParameter { get, set },
+    };
+    let (min, max) = match (p.limits, p.range) {
+        (Some((lo, hi)), _) | (None, Some((lo, hi, _))) => (Some(lo), Some(hi)),
+        (None, None) => (None, None),
+    };
+    Variable { vr: p.vr, name: p.name, kind, unit: p.unit, display_unit: p.display_unit, description: p.description, depends_on: &[], min, max, needs: Needs::NONE, state: None }
+}
+
+/// Every variable but the parameters (those are `physics::params::PARAMETERS`).
+const OTHERS: &[Variable] = &[
     input!(42, "road.zIn", road.z, "m", "road height under the wheel when road.profile = input"),
     input!(43, "road.dzIn", road.dz, "m/s", "rate of road.zIn (used by the contact damping)"),
     input!(44, "hull.zIn", hull.z, "m", "hull vertical displacement at the pivot when coupling = hullDriven"),
@@ -477,26 +408,36 @@ const ROWS: &[Variable] = &[
     state!(101, 19),
     state!(102, 20),
     state!(103, 21),
-    output!(104, "hull.force0", hull_force0, Some("N"), None, CONTACT, "hull.force at zero pivot acceleration: hull.force = hull.force0 + hull.forceSlope * hull.aIn (no direct feedthrough)"),
+    output!(
+        104,
+        "hull.force0",
+        hull_force0,
+        Some("N"),
+        None,
+        CONTACT,
+        "hull.force at zero pivot acceleration: hull.force = hull.force0 + hull.forceSlope * hull.aIn (no direct feedthrough)"
+    ),
     output!(105, "hull.forceX0", hull_force_x0, Some("N"), None, CONTACT, "hull.forceX at zero pivot acceleration"),
     output!(106, "hull.moment0", hull_moment0, Some("N.m"), None, CONTACT, "hull.moment at zero pivot acceleration"),
-    output!(107, "hull.forceSlope", hull_force_slope, Some("kg"), None, &[], "derivative of hull.force with respect to the pivot's vertical acceleration (the arm and wheel inertia the hull feels)"),
+    output!(
+        107,
+        "hull.forceSlope",
+        hull_force_slope,
+        Some("kg"),
+        None,
+        &[],
+        "derivative of hull.force with respect to the pivot's vertical acceleration (the arm and wheel inertia the hull feels)"
+    ),
     output!(108, "hull.forceXSlope", hull_force_x_slope, Some("kg"), None, &[], "derivative of hull.forceX with respect to the pivot's vertical acceleration"),
-    output!(109, "hull.momentSlope", hull_moment_slope, Some("kg.m"), None, &[], "derivative of hull.moment with respect to the pivot's vertical acceleration (0: the moment is the strut's and the stop's)"),
-    real_param!(110, "road.rmsElevation", road_rms_elevation, Some("m"), None, "random road: RMS elevation of its wavelengths up to 60 ft (18.288 m); > 0 rescales the ISO 8608 spectrum to it and road.isoClass is ignored; 0 keeps the class"),
-    Variable {
-        vr: 111,
-        name: "wheel.envelope",
-        kind: Kind::BooleanParameter { get: |p| p.wheel_envelope, set: |p, v| p.wheel_envelope = v },
-        unit: None,
-        display_unit: None,
-        description: "the contact follows the geometric envelope of the road wheel (a disc of radius wheel.radius) over the profile rather than the point under its centre; halfRound always uses it",
-        depends_on: &[],
-        min: None,
-        max: None,
-        needs: Needs::NONE,
-        state: None,
-    },
+    output!(
+        109,
+        "hull.momentSlope",
+        hull_moment_slope,
+        Some("kg.m"),
+        None,
+        &[],
+        "derivative of hull.moment with respect to the pivot's vertical acceleration (0: the moment is the strut's and the stop's)"
+    ),
     derivative!(112, 0, "der(state.hull.z)"),
     derivative!(113, 1, "der(state.hull.v)"),
     derivative!(114, 2, "der(state.arm.angle)"),
@@ -519,13 +460,6 @@ const ROWS: &[Variable] = &[
     derivative!(131, 19, "der(state.ride.aw2Integral)"),
     derivative!(132, 20, "der(state.ride.aw4Integral)"),
     derivative!(133, 21, "der(state.ride.ap2Integral)"),
-    int_param!(134,
-        "coupling.order",
-        coupling_order,
-        "coupling = hullDriven: the pivot's acceleration over a communication step; 1 holds hull.aIn (first order in the step), 2 extends it linearly, along the input derivative the importer gives where it gives one, otherwise through its values at the last two communication points (second order)",
-        Some(1.0),
-        Some(2.0)
-    ),
 ];
 
 /// Items of an enumeration type: (name, value, description).

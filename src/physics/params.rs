@@ -41,111 +41,136 @@ pub enum SolverMethod {
     FixedStep = 2,
 }
 
-/// Raw parameter values in SI units (angles in rad, pressures in Pa).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Params {
-    pub hull_mass: f64,
-    pub wheel_mass: f64,
-    pub wheel_radius: f64,
-    pub arm_mass: f64,
-    pub arm_length: f64,
-    pub arm_cg_distance: f64,
-    pub arm_inertia: f64,
-    pub bump_stop_angle: f64,
-    pub rebound_stop_angle: f64,
-    pub stop_stiffness: f64,
-    pub stop_damping: f64,
-    pub crank_radius: f64,
-    pub crank_angle: f64,
-    pub mount_x: f64,
-    pub mount_z: f64,
-    pub piston_diameter: f64,
-    pub charge_pressure: f64,
-    pub charge_volume: f64,
-    pub polytropic_index: f64,
-    pub atmospheric_pressure: f64,
-    pub damping_bump: f64,
-    pub damping_rebound: f64,
-    pub track_stiffness: f64,
-    pub track_damping: f64,
-    pub g: f64,
-    pub model: i32,
-    pub coupling: i32,
-    pub road_profile: i32,
-    pub road_speed: f64,
-    pub road_start: f64,
-    pub road_offset: f64,
-    pub road_amplitude: f64,
-    pub road_wavelength: f64,
-    pub road_bump_height: f64,
-    pub road_bump_length: f64,
-    pub road_iso_class: i32,
-    pub road_seed: i32,
-    /// RMS elevation of the random road's wavelengths up to 60 ft (m); 0: the class sets it
-    pub road_rms_elevation: f64,
-    /// the contact follows the wheel's geometric envelope of the profile
-    pub wheel_envelope: bool,
-    pub init_hull_offset: f64,
-    pub init_hull_velocity: f64,
-    pub solver_method: i32,
-    pub solver_rel_tol: f64,
-    pub solver_fixed_step: f64,
-    /// hullDriven: the pivot's acceleration over a communication step, held (1) or
-    /// extrapolated linearly (2)
-    pub coupling_order: i32,
+/// How a parameter's value is held in [`Params`]: its type, getter and setter.
+#[derive(Clone, Copy)]
+pub enum ParamKind {
+    Real {
+        get: fn(&Params) -> f64,
+        set: fn(&mut Params, f64),
+    },
+    Integer {
+        get: fn(&Params) -> i32,
+        set: fn(&mut Params, i32),
+    },
+    /// an enumeration, held as its raw integer, with its type's name (docs/variables.md)
+    Enum {
+        get: fn(&Params) -> i32,
+        set: fn(&mut Params, i32),
+        type_name: &'static str,
+    },
+    Boolean {
+        get: fn(&Params) -> bool,
+        set: fn(&mut Params, bool),
+    },
 }
 
-impl Default for Params {
-    /// The defaults (docs/variables.md).
-    fn default() -> Self {
-        Params {
-            hull_mass: 3700.0,
-            wheel_mass: 180.0,
-            wheel_radius: 0.35,
-            arm_mass: 90.0,
-            arm_length: 0.5,
-            arm_cg_distance: 0.25,
-            arm_inertia: 2.0,
-            bump_stop_angle: (-10.0f64).to_radians(),
-            rebound_stop_angle: 50.0f64.to_radians(),
-            stop_stiffness: 5e6,
-            stop_damping: 2e4,
-            crank_radius: 0.15,
-            crank_angle: -std::f64::consts::FRAC_PI_2,
-            mount_x: 0.55,
-            mount_z: 0.13,
-            piston_diameter: 0.09,
-            charge_pressure: 110e5,
-            charge_volume: 1.2e-3,
-            polytropic_index: 1.4,
-            atmospheric_pressure: 101325.0,
-            damping_bump: 1.5e5,
-            damping_rebound: 1.5e5,
-            track_stiffness: 2e6,
-            track_damping: 2e3,
-            g: 9.80665,
-            model: Model::TrailingArm as i32,
-            coupling: Coupling::FreeHull as i32,
-            road_profile: RoadProfile::Bump as i32,
-            road_speed: 5.0,
-            road_start: 2.0,
-            road_offset: 0.0,
-            road_amplitude: 0.05,
-            road_wavelength: 5.0,
-            road_bump_height: 0.1,
-            road_bump_length: 1.0,
-            road_iso_class: 4,
-            road_seed: 1,
-            road_rms_elevation: 0.0,
-            wheel_envelope: false,
-            init_hull_offset: 0.0,
-            init_hull_velocity: 0.0,
-            solver_method: SolverMethod::Adaptive as i32,
-            coupling_order: 2,
-            solver_rel_tol: 1e-6,
-            solver_fixed_step: 1e-4,
+/// One parameter, declared once: its value reference and variable name, the field that
+/// holds it and its default, its unit (and the unit importers show), the range
+/// [`Params::validate`] holds a real to (with the unit its messages name), other bounds
+/// the model description declares, and its description. The FMI layer's variable table,
+/// both model descriptions, the FMU state and docs/variables.md follow from this list.
+#[derive(Clone, Copy)]
+pub struct Parameter {
+    pub vr: u32,
+    pub name: &'static str,
+    pub unit: Option<&'static str>,
+    pub display_unit: Option<&'static str>,
+    /// (min, max, the unit as messages name it): refused outside it by `validate`
+    pub range: Option<(f64, f64, &'static str)>,
+    /// bounds the description declares where another rule of `validate` holds the value
+    pub limits: Option<(f64, f64)>,
+    pub description: &'static str,
+    pub kind: ParamKind,
+}
+
+/// `Params`, its `Default`, its FMU-state persistence and [`PARAMETERS`] from one list.
+macro_rules! parameters {
+    ($( ($vr:literal, $name:literal, $field:ident, $kind:ident $(($ty:literal))?, $default:expr, $unit:expr, $display:expr, $range:expr, $limits:expr, $desc:literal) ),* $(,)?) => {
+        /// Raw parameter values in SI units (angles in rad, pressures in Pa), in the order of
+        /// [`PARAMETERS`], which is also their order in an FMU state.
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct Params {
+            $( pub $field: parameters!(@type $kind), )*
         }
-    }
+
+        impl Default for Params {
+            /// The defaults (docs/variables.md).
+            fn default() -> Self {
+                Params { $( $field: $default, )* }
+            }
+        }
+
+        // FMU states: every parameter, in the struct's order.
+        fmu_common::persist_fields!(Params { $($field),* });
+
+        /// Every parameter (docs/variables.md), in the order of `Params`' fields.
+        pub const PARAMETERS: &[Parameter] = &[
+            $( Parameter { vr: $vr, name: $name, unit: $unit, display_unit: $display, range: $range, limits: $limits, description: $desc, kind: parameters!(@kind $kind $(($ty))?, $field) }, )*
+        ];
+    };
+    (@type Real) => { f64 };
+    (@type Integer) => { i32 };
+    (@type Enum) => { i32 };
+    (@type Boolean) => { bool };
+    (@kind Real, $f:ident) => { ParamKind::Real { get: |p| p.$f, set: |p, v| p.$f = v } };
+    (@kind Integer, $f:ident) => { ParamKind::Integer { get: |p| p.$f, set: |p, v| p.$f = v } };
+    (@kind Enum($ty:literal), $f:ident) => { ParamKind::Enum { get: |p| p.$f, set: |p, v| p.$f = v, type_name: $ty } };
+    (@kind Boolean, $f:ident) => { ParamKind::Boolean { get: |p| p.$f, set: |p, v| p.$f = v } };
+}
+
+// (vr, name, field, type, default, unit, display unit, range (min, max, unit in messages),
+// description bounds, description). The ranges are the physical signs and orders of
+// docs/model.md §13 widened to bounds that keep every quantity the model computes a finite
+// number in double precision: a hundred times beyond any tracked vehicle in both directions
+// (a 1 mm to 10 m arm, 1 kg to 1000 t of hull), so that only a mistaken or corrupted value
+// is refused. The solver's two settings are held to their ranges only where their solver
+// runs (`validate`). The model descriptions declare the ranges as the variables' min and max.
+parameters! {
+    (0, "hull.mass", hull_mass, Real, 3700.0, Some("kg"), None, Some((1.0, 1e6, "kg")), None, "sprung-mass share of this station"),
+    (1, "wheel.mass", wheel_mass, Real, 180.0, Some("kg"), None, Some((0.1, 1e5, "kg")), None, "road wheel with hub (point mass at the wheel centre)"),
+    (2, "wheel.radius", wheel_radius, Real, 0.35, Some("m"), None, Some((1e-3, 10.0, "m")), None, "road-wheel radius R"),
+    (3, "arm.mass", arm_mass, Real, 90.0, Some("kg"), None, Some((0.1, 1e5, "kg")), None, "road-arm mass"),
+    (4, "arm.length", arm_length, Real, 0.5, Some("m"), None, Some((1e-3, 10.0, "m")), None, "pivot to wheel centre, L"),
+    (5, "arm.cgDistance", arm_cg_distance, Real, 0.25, Some("m"), None, Some((1e-3, 10.0, "m")), None, "pivot to arm centre of mass, Lc"),
+    (6, "arm.inertia", arm_inertia, Real, 2.0, Some("kg.m2"), None, Some((1e-4, 1e5, "kg·m²")), None, "arm moment of inertia about its centre of mass"),
+    (7, "arm.bumpStopAngle", bump_stop_angle, Real, (-10.0f64).to_radians(), Some("rad"), Some("deg"), Some((-std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2, "rad (−90°…90°: the arm trails its pivot)")), None, "arm angle below which the bump stop acts"),
+    (8, "arm.reboundStopAngle", rebound_stop_angle, Real, 50.0f64.to_radians(), Some("rad"), Some("deg"), Some((-std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2, "rad (−90°…90°: the arm trails its pivot)")), None, "arm angle above which the rebound stop acts; also the HSU charging position"),
+    (9, "stop.stiffness", stop_stiffness, Real, 5e6, Some("N.m/rad"), None, Some((1.0, 1e12, "N·m/rad")), None, "rubber stop stiffness on the arm angle"),
+    (10, "stop.damping", stop_damping, Real, 2e4, Some("N.m.s/rad"), None, Some((0.0, 1e9, "N·m·s/rad")), None, "rubber stop damping on the arm angle"),
+    (11, "hsu.crankRadius", crank_radius, Real, 0.15, Some("m"), None, Some((1e-3, 10.0, "m")), None, "pivot to crank point B, r"),
+    (12, "hsu.crankAngle", crank_angle, Real, -std::f64::consts::FRAC_PI_2, Some("rad"), Some("deg"), Some((-std::f64::consts::TAU, std::f64::consts::TAU, "rad (−360°…360°)")), None, "angle of the crank PB from the arm, gamma"),
+    (13, "hsu.mountX", mount_x, Real, 0.55, Some("m"), None, Some((-10.0, 10.0, "m")), None, "HSU cylinder mount A, x from the pivot (forward)"),
+    (14, "hsu.mountZ", mount_z, Real, 0.13, Some("m"), None, Some((-10.0, 10.0, "m")), None, "HSU cylinder mount A, z from the pivot (up)"),
+    (15, "hsu.pistonDiameter", piston_diameter, Real, 0.09, Some("m"), None, Some((1e-3, 1.0, "m")), None, "piston diameter D"),
+    (16, "hsu.chargePressure", charge_pressure, Real, 110e5, Some("Pa"), Some("bar"), Some((1e3, 1e10, "Pa")), None, "absolute gas charging pressure at full rebound"),
+    (17, "hsu.chargeVolume", charge_volume, Real, 1.2e-3, Some("m3"), None, Some((1e-7, 1.0, "m³")), None, "gas volume at full rebound"),
+    (18, "hsu.polytropicIndex", polytropic_index, Real, 1.4, None, None, None, Some((1.0, 2.0)), "polytropic index n of the gas"),
+    (19, "hsu.atmosphericPressure", atmospheric_pressure, Real, 101325.0, Some("Pa"), Some("bar"), Some((1e3, 1e6, "Pa")), None, "atmospheric pressure acting on the piston's rod side"),
+    (20, "hsu.dampingBump", damping_bump, Real, 1.5e5, Some("N.s/m"), None, Some((0.0, 1e9, "N·s/m")), None, "equivalent viscous damping along the strut while it shortens"),
+    (21, "hsu.dampingRebound", damping_rebound, Real, 1.5e5, Some("N.s/m"), None, Some((0.0, 1e9, "N·s/m")), None, "equivalent viscous damping along the strut while it lengthens"),
+    (22, "track.stiffness", track_stiffness, Real, 2e6, Some("N/m"), None, Some((1.0, 1e12, "N/m")), None, "radial stiffness of road-wheel rubber and track pad"),
+    (23, "track.damping", track_damping, Real, 2e3, Some("N.s/m"), None, Some((0.0, 1e9, "N·s/m")), None, "damping of road-wheel rubber and track pad"),
+    (24, "g", g, Real, 9.80665, Some("m/s2"), None, Some((0.1, 100.0, "m/s²")), None, "gravitational acceleration"),
+    (25, "model", model, Enum("Model"), Model::TrailingArm as i32, None, None, None, None, "equations of motion: trailing arm or equivalent vertical spring"),
+    (26, "coupling", coupling, Enum("Coupling"), Coupling::FreeHull as i32, None, None, None, None, "hull as a free mass, or hull motion given as input"),
+    (27, "road.profile", road_profile, Enum("RoadProfile"), RoadProfile::Bump as i32, None, None, None, None, "road excitation under the wheel"),
+    (28, "road.speed", road_speed, Real, 5.0, Some("m/s"), None, Some((0.0, 200.0, "m/s")), None, "vehicle speed"),
+    (29, "road.start", road_start, Real, 2.0, Some("m"), None, Some((-1e7, 1e7, "m")), None, "distance to the start of the profile"),
+    (30, "road.offset", road_offset, Real, 0.0, Some("m"), None, Some((-1e7, 1e7, "m")), None, "station position ahead of the vehicle reference point"),
+    (31, "road.amplitude", road_amplitude, Real, 0.05, Some("m"), None, Some((-10.0, 10.0, "m")), None, "sine road amplitude"),
+    (32, "road.wavelength", road_wavelength, Real, 5.0, Some("m"), None, Some((1e-3, 1e6, "m")), None, "sine road wavelength"),
+    (33, "road.bumpHeight", road_bump_height, Real, 0.1, Some("m"), None, Some((-10.0, 10.0, "m")), None, "height of the (1 - cos) bump"),
+    (34, "road.bumpLength", road_bump_length, Real, 1.0, Some("m"), None, Some((1e-3, 1e6, "m")), None, "length of the (1 - cos) bump"),
+    (35, "road.isoClass", road_iso_class, Integer, 4, None, None, None, Some((1.0, 8.0)), "ISO 8608 road class of the random road, 1 to 8 = A to H"),
+    (36, "road.seed", road_seed, Integer, 1, None, None, None, None, "seed of the random road's phases (SplitMix64)"),
+    (110, "road.rmsElevation", road_rms_elevation, Real, 0.0, Some("m"), None, Some((0.0, 10.0, "m")), None, "random road: RMS elevation of its wavelengths up to 60 ft (18.288 m); > 0 rescales the ISO 8608 spectrum to it and road.isoClass is ignored; 0 keeps the class"),
+    (111, "wheel.envelope", wheel_envelope, Boolean, false, None, None, None, None, "the contact follows the geometric envelope of the road wheel (a disc of radius wheel.radius) over the profile rather than the point under its centre; halfRound always uses it"),
+    (37, "init.hullOffset", init_hull_offset, Real, 0.0, Some("m"), None, Some((-10.0, 10.0, "m")), None, "initial hull displacement from equilibrium (the station moves with it)"),
+    (38, "init.hullVelocity", init_hull_velocity, Real, 0.0, Some("m/s"), None, Some((-100.0, 100.0, "m/s")), None, "initial hull velocity (the station moves with it)"),
+    (39, "solver.method", solver_method, Enum("SolverMethod"), SolverMethod::Adaptive as i32, None, None, None, None, "integration method"),
+    (40, "solver.relTol", solver_rel_tol, Real, 1e-6, None, None, Some((REL_TOL_RANGE.0, REL_TOL_RANGE.1, "")), None, "relative tolerance of the adaptive solver when the importer sets none"),
+    (41, "solver.fixedStep", solver_fixed_step, Real, 1e-4, Some("s"), None, Some((MIN_FIXED_STEP, 10.0, "s")), None, "step of the fixed-step RK4 solver"),
+    (134, "coupling.order", coupling_order, Integer, 2, None, None, None, Some((1.0, 2.0)), "coupling = hullDriven: the pivot's acceleration over a communication step; 1 holds hull.aIn (first order in the step), 2 extends it linearly, along the input derivative the importer gives where it gives one, otherwise through its values at the last two communication points (second order)"),
 }
 
 /// A refused parameter: which variable, its value, and the rule it breaks.
@@ -233,57 +258,6 @@ pub const MIN_FIXED_STEP: f64 = 1e-7;
 /// by more than 0.1 % and, far enough below, time stops advancing.
 pub const MIN_STEP_ULPS: f64 = 1024.0;
 
-/// The range each real parameter must lie in: physical signs and orders (docs/model.md §13) first,
-/// then bounds that keep every quantity the model computes a finite number in double
-/// precision. They are wide: a hundred times beyond any tracked vehicle in both directions
-/// (a 1 mm to 10 m arm, 1 kg to 1000 t of hull), so that only a mistaken or corrupted value
-/// is refused. Units as the variable table's (SI). The solver's two settings are held to
-/// their ranges only where their solver runs (`validate`). modelDescription.xml declares
-/// these ranges as the variables' min and max.
-pub const RANGES: [(&str, f64, f64, &str); 36] = [
-    ("hull.mass", 1.0, 1e6, "kg"),
-    ("wheel.mass", 0.1, 1e5, "kg"),
-    ("wheel.radius", 1e-3, 10.0, "m"),
-    ("arm.mass", 0.1, 1e5, "kg"),
-    ("arm.length", 1e-3, 10.0, "m"),
-    ("arm.cgDistance", 1e-3, 10.0, "m"),
-    ("arm.inertia", 1e-4, 1e5, "kg·m²"),
-    ("arm.bumpStopAngle", -std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2, "rad (−90°…90°: the arm trails its pivot)"),
-    ("arm.reboundStopAngle", -std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2, "rad (−90°…90°: the arm trails its pivot)"),
-    ("stop.stiffness", 1.0, 1e12, "N·m/rad"),
-    ("stop.damping", 0.0, 1e9, "N·m·s/rad"),
-    ("hsu.crankRadius", 1e-3, 10.0, "m"),
-    ("hsu.crankAngle", -std::f64::consts::TAU, std::f64::consts::TAU, "rad (−360°…360°)"),
-    ("hsu.mountX", -10.0, 10.0, "m"),
-    ("hsu.mountZ", -10.0, 10.0, "m"),
-    ("hsu.pistonDiameter", 1e-3, 1.0, "m"),
-    ("hsu.chargePressure", 1e3, 1e10, "Pa"),
-    ("hsu.chargeVolume", 1e-7, 1.0, "m³"),
-    ("hsu.atmosphericPressure", 1e3, 1e6, "Pa"),
-    ("hsu.dampingBump", 0.0, 1e9, "N·s/m"),
-    ("hsu.dampingRebound", 0.0, 1e9, "N·s/m"),
-    ("track.stiffness", 1.0, 1e12, "N/m"),
-    ("track.damping", 0.0, 1e9, "N·s/m"),
-    ("g", 0.1, 100.0, "m/s²"),
-    ("road.speed", 0.0, 200.0, "m/s"),
-    ("road.start", -1e7, 1e7, "m"),
-    ("road.offset", -1e7, 1e7, "m"),
-    ("road.amplitude", -10.0, 10.0, "m"),
-    ("road.wavelength", 1e-3, 1e6, "m"),
-    ("road.bumpHeight", -10.0, 10.0, "m"),
-    ("road.bumpLength", 1e-3, 1e6, "m"),
-    ("road.rmsElevation", 0.0, 10.0, "m"),
-    ("init.hullOffset", -10.0, 10.0, "m"),
-    ("init.hullVelocity", -100.0, 100.0, "m/s"),
-    ("solver.relTol", REL_TOL_RANGE.0, REL_TOL_RANGE.1, ""),
-    ("solver.fixedStep", MIN_FIXED_STEP, 10.0, "s"),
-];
-
-/// The range of a real parameter (`RANGES`), if it has one.
-pub fn range_of(name: &str) -> Option<(f64, f64)> {
-    RANGES.iter().find(|r| r.0 == name).map(|r| (r.1, r.2))
-}
-
 /// The spacing of doubles at t (one unit in the last place).
 pub fn ulp(t: f64) -> f64 {
     let a = t.abs().max(f64::MIN_POSITIVE);
@@ -318,47 +292,12 @@ pub struct Modes {
 }
 
 impl Params {
-    /// Every real parameter with its variable name, for the finiteness check.
-    fn reals(&self) -> [(&'static str, f64); 37] {
-        [
-            ("hull.mass", self.hull_mass),
-            ("wheel.mass", self.wheel_mass),
-            ("wheel.radius", self.wheel_radius),
-            ("arm.mass", self.arm_mass),
-            ("arm.length", self.arm_length),
-            ("arm.cgDistance", self.arm_cg_distance),
-            ("arm.inertia", self.arm_inertia),
-            ("arm.bumpStopAngle", self.bump_stop_angle),
-            ("arm.reboundStopAngle", self.rebound_stop_angle),
-            ("stop.stiffness", self.stop_stiffness),
-            ("stop.damping", self.stop_damping),
-            ("hsu.crankRadius", self.crank_radius),
-            ("hsu.crankAngle", self.crank_angle),
-            ("hsu.mountX", self.mount_x),
-            ("hsu.mountZ", self.mount_z),
-            ("hsu.pistonDiameter", self.piston_diameter),
-            ("hsu.chargePressure", self.charge_pressure),
-            ("hsu.chargeVolume", self.charge_volume),
-            ("hsu.polytropicIndex", self.polytropic_index),
-            ("hsu.atmosphericPressure", self.atmospheric_pressure),
-            ("hsu.dampingBump", self.damping_bump),
-            ("hsu.dampingRebound", self.damping_rebound),
-            ("track.stiffness", self.track_stiffness),
-            ("track.damping", self.track_damping),
-            ("g", self.g),
-            ("road.speed", self.road_speed),
-            ("road.start", self.road_start),
-            ("road.offset", self.road_offset),
-            ("road.amplitude", self.road_amplitude),
-            ("road.wavelength", self.road_wavelength),
-            ("road.bumpHeight", self.road_bump_height),
-            ("road.bumpLength", self.road_bump_length),
-            ("road.rmsElevation", self.road_rms_elevation),
-            ("init.hullOffset", self.init_hull_offset),
-            ("init.hullVelocity", self.init_hull_velocity),
-            ("solver.relTol", self.solver_rel_tol),
-            ("solver.fixedStep", self.solver_fixed_step),
-        ]
+    /// Every real parameter with its variable name and its range, in declaration order.
+    fn reals(&self) -> impl Iterator<Item = (&'static str, f64, Option<(f64, f64, &'static str)>)> + '_ {
+        PARAMETERS.iter().filter_map(move |p| match p.kind {
+            ParamKind::Real { get, .. } => Some((p.name, get(self), p.range)),
+            _ => None,
+        })
     }
 
     /// The rules of docs/model.md §13 that concern single values and their order, all of them: every
@@ -368,8 +307,8 @@ impl Params {
     pub fn validate(&self) -> Result<Modes, Refusal> {
         let mut errors = vec![];
         let mut bad = |e: ParamError| errors.push(e);
-        let finite = |name: &str| self.reals().iter().any(|(n, v)| *n == name && v.is_finite());
-        for (name, v) in self.reals() {
+        let finite = |name: &str| self.reals().any(|(n, v, _)| n == name && v.is_finite());
+        for (name, v, _) in self.reals() {
             if !v.is_finite() {
                 bad(refuse(name, v, "must be a finite number"));
             }
@@ -421,8 +360,8 @@ impl Params {
             bad(refuse("arm.bumpStopAngle", self.bump_stop_angle, format!("must be < arm.reboundStopAngle = {} rad", G(self.rebound_stop_angle))));
         }
         // the ranges, for the values no sharper rule above has refused already
-        for (name, v) in self.reals() {
-            let Some(&(_, lo, hi, unit)) = RANGES.iter().find(|r| r.0 == name) else { continue };
+        for (name, v, range) in self.reals() {
+            let Some((lo, hi, unit)) = range else { continue };
             if v.is_finite() && !errors.iter().any(|e| e.name == name) && !(lo..=hi).contains(&v) && !name.starts_with("solver.") {
                 errors.push(refuse(name, v, format!("must lie in [{}, {}] {unit}, the range this model is built for", G(lo), G(hi))));
             }
@@ -499,52 +438,3 @@ impl Params {
         }
     }
 }
-
-// FMU states: every parameter, in the struct's order (read builds the struct from this list).
-fmu_common::persist_fields!(Params {
-    hull_mass,
-    wheel_mass,
-    wheel_radius,
-    arm_mass,
-    arm_length,
-    arm_cg_distance,
-    arm_inertia,
-    bump_stop_angle,
-    rebound_stop_angle,
-    stop_stiffness,
-    stop_damping,
-    crank_radius,
-    crank_angle,
-    mount_x,
-    mount_z,
-    piston_diameter,
-    charge_pressure,
-    charge_volume,
-    polytropic_index,
-    atmospheric_pressure,
-    damping_bump,
-    damping_rebound,
-    track_stiffness,
-    track_damping,
-    g,
-    model,
-    coupling,
-    road_profile,
-    road_speed,
-    road_start,
-    road_offset,
-    road_amplitude,
-    road_wavelength,
-    road_bump_height,
-    road_bump_length,
-    road_iso_class,
-    road_seed,
-    road_rms_elevation,
-    wheel_envelope,
-    init_hull_offset,
-    init_hull_velocity,
-    solver_method,
-    solver_rel_tol,
-    solver_fixed_step,
-    coupling_order,
-});

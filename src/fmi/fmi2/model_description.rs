@@ -166,8 +166,7 @@ pub fn variables_markdown() -> String {
                 (Some(u), None) => u.to_string(),
                 _ => String::new(),
             };
-            let range = crate::physics::params::range_of(v.name);
-            let (lo, hi) = (v.min.or(range.map(|r| r.0)), v.max.or(range.map(|r| r.1)));
+            let (lo, hi) = (v.min, v.max);
             let range = match (lo, hi) {
                 (Some(a), Some(b)) => format!("[{}, {}]", crate::physics::num::G(a), crate::physics::num::G(b)),
                 _ => String::new(),
