@@ -220,7 +220,7 @@ impl Model for TrackedHull {
             "input" => Causality::Input,
             _ => Causality::Parameter,
         };
-        Some(Var { base: if role.is_integer() { BaseType::Integer } else { BaseType::Real }, causality, range: variables::range_of(role) })
+        Some(Var { base: if role.is_integer() { BaseType::Integer } else { BaseType::Real }, causality, range: variables::range_of(vr) })
     }
 
     #[cold]

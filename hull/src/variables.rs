@@ -3,9 +3,10 @@
 //! the start values all go through [`variable`]; no table is held in memory (names are made
 //! on demand, so the library owns no heap memory between calls).
 //!
-//! Value references: 0–4 the hull's Real parameters, 5 `stationCount`, 6–14 the hull's
-//! outputs, 15 `coupling.order`, 16–18 the accelerations of the last step's start, and from 100 on 20 per station k = 1…16: its pivot position (two parameters),
-//! its six load inputs and its three pivot-motion outputs.
+//! Value references, each declared with its variable: 0–4 the hull's Real parameters, 5
+//! `stationCount`, 6–14 the hull's outputs, 15 `coupling.order`, 16–18 the accelerations of
+//! the last step's start, and from 100 on 20 per station k = 1…16: its pivot position (two
+//! parameters), its six load inputs and its three pivot-motion outputs.
 
 use crate::body::{Hull, Loads, Motion, MAX_STATIONS};
 
@@ -65,18 +66,96 @@ impl Role {
     }
 }
 
-/// The six load inputs of a station, in `Loads`' order, with their units and the station
-/// output each connects to.
-pub const LOAD_NAMES: [(&str, &str, &str); 6] = [
-    ("force0", "N", "hull.force0"),
-    ("forceX0", "N", "hull.forceX0"),
-    ("moment0", "N.m", "hull.moment0"),
-    ("forceSlope", "kg", "hull.forceSlope"),
-    ("forceXSlope", "kg", "hull.forceXSlope"),
-    ("momentSlope", "kg.m", "hull.momentSlope"),
+/// One variable, declared once: its value reference (for a station's, its offset in the
+/// station's block), name (after `station{n}.` for a station's), what it designates, unit,
+/// the rule a parameter obeys (min, max, inclusive) and description (`{n}`: the station's
+/// number).
+struct Row {
+    vr: u32,
+    name: &'static str,
+    role: fn(usize) -> Role,
+    unit: Option<&'static str>,
+    range: Option<(f64, f64)>,
+    description: &'static str,
+}
+
+const fn own(vr: u32, name: &'static str, role: fn(usize) -> Role, unit: Option<&'static str>, range: Option<(f64, f64)>, description: &'static str) -> Row {
+    Row { vr, name, role, unit, range, description }
+}
+
+const POSITION: Option<(f64, f64)> = Some((-50.0, 50.0));
+const M: Option<&str> = Some("m");
+const M_S2: Option<&str> = Some("m/s2");
+
+/// The hull's own variables, value references 0–18, in order.
+const OWN: [Row; 19] = [
+    own(0, "hull.mass", |_| Role::Mass, Some("kg"), Some((1.0, 1e7)), "sprung mass the stations carry (the hull)"),
+    own(1, "hull.pitchInertia", |_| Role::PitchInertia, Some("kg.m2"), Some((1.0, 1e9)), "pitch moment of inertia about the lateral axis through the CG"),
+    own(2, "hull.cgX", |_| Role::CgX, M, POSITION, "CG position in the datum frame, forward +"),
+    own(3, "hull.cgZ", |_| Role::CgZ, M, POSITION, "CG height in the datum frame, up +"),
+    own(4, "driver.x", |_| Role::DriverX, M, POSITION, "the driver's seat in the datum frame, forward +, where driver.a is reported"),
+    own(5, "stationCount", |_| Role::StationCount, None, Some((1.0, MAX_STATIONS as f64)), "stations carried: station1 … stationN are used, the others ignored"),
+    own(6, "hull.z", |_| Role::Output(HullOutput::Z), M, None, "bounce of the CG from its start position, up +"),
+    own(7, "hull.v", |_| Role::Output(HullOutput::V), Some("m/s"), None, "bounce velocity of the CG"),
+    own(8, "hull.a", |_| Role::Output(HullOutput::A), M_S2, None, "bounce acceleration of the CG, from the stations' loads of the instant"),
+    own(9, "hull.pitch", |_| Role::Output(HullOutput::Pitch), Some("rad"), None, "pitch angle, nose up +"),
+    own(10, "hull.pitchRate", |_| Role::Output(HullOutput::PitchRate), Some("rad/s"), None, "pitch rate"),
+    own(11, "hull.pitchAcc", |_| Role::Output(HullOutput::PitchAcc), Some("rad/s2"), None, "pitch acceleration, from the stations' loads of the instant"),
+    own(12, "driver.a", |_| Role::Output(HullOutput::DriverA), M_S2, None, "vertical acceleration at driver.x (hull.a + (driver.x - hull.cgX) * hull.pitchAcc)"),
+    own(13, "energy.mechanical", |_| Role::Output(HullOutput::EnergyMechanical), Some("J"), None, "the hull's kinetic and gravity energy, 0 at rest in the start position"),
+    own(14, "energy.stationWork", |_| Role::Output(HullOutput::EnergyStationWork), Some("J"), None, "work of the stations' loads on the hull since the start; equals energy.mechanical's change"),
+    own(
+        15,
+        "coupling.order",
+        |_| Role::CouplingOrder,
+        None,
+        Some((1.0, 2.0)),
+        "the stations' loads over a step: 1 holds them (first order in the step), 2 extends them linearly through their values at the last two communication points (second order)",
+    ),
+    own(16, "hull.aStepStart", |_| Role::Output(HullOutput::AStepStart), M_S2, None, "hull.a at the start of the last step, from the stations' loads set then (exact, one communication step late; before the first step: hull.a)"),
+    own(17, "hull.pitchAccStepStart", |_| Role::Output(HullOutput::PitchAccStepStart), Some("rad/s2"), None, "hull.pitchAcc at the start of the last step (exact, one communication step late)"),
+    own(
+        18,
+        "driver.aStepStart",
+        |_| Role::Output(HullOutput::DriverAStepStart),
+        M_S2,
+        None,
+        "driver.a at the start of the last step (exact, one communication step late: for ride metrics, which a delay does not change, in engines that read the outputs right after a step)",
+    ),
 ];
 
-const MOTION_NAMES: [(&str, &str, &str); 3] = [("zOut", "m", "hull.zIn"), ("vOut", "m/s", "hull.vIn"), ("aOut", "m/s2", "hull.aIn")];
+/// Each station's variables, at `STATION_BASE + STATION_STRIDE·k + offset` for station k.
+const PER_STATION: [Row; 11] = [
+    own(0, "pivotX", Role::PivotX, M, POSITION, "station {n}'s arm pivot in the datum frame, forward +"),
+    own(1, "pivotZ", Role::PivotZ, M, POSITION, "station {n}'s arm pivot in the datum frame, up +"),
+    own(2, "force0", |k| Role::Load(k, 0), Some("N"), None, "station {n}'s hull.force0 (connect from its output hull.force0)"),
+    own(3, "forceX0", |k| Role::Load(k, 1), Some("N"), None, "station {n}'s hull.forceX0 (connect from its output hull.forceX0)"),
+    own(4, "moment0", |k| Role::Load(k, 2), Some("N.m"), None, "station {n}'s hull.moment0 (connect from its output hull.moment0)"),
+    own(5, "forceSlope", |k| Role::Load(k, 3), Some("kg"), None, "station {n}'s hull.forceSlope (connect from its output hull.forceSlope)"),
+    own(6, "forceXSlope", |k| Role::Load(k, 4), Some("kg"), None, "station {n}'s hull.forceXSlope (connect from its output hull.forceXSlope)"),
+    own(7, "momentSlope", |k| Role::Load(k, 5), Some("kg.m"), None, "station {n}'s hull.momentSlope (connect from its output hull.momentSlope)"),
+    own(8, "zOut", |k| Role::PivotMotion(k, 0), M, None, "vertical displacement of station {n}'s pivot (connect to its input hull.zIn)"),
+    own(9, "vOut", |k| Role::PivotMotion(k, 1), Some("m/s"), None, "vertical velocity of station {n}'s pivot (connect to its input hull.vIn)"),
+    own(10, "aOut", |k| Role::PivotMotion(k, 2), M_S2, None, "vertical acceleration of station {n}'s pivot (connect to its input hull.aIn)"),
+];
+
+// each row stands at its own value reference (offset), so a row inserted among the others
+// does not renumber them silently: it does not compile
+const _: () = {
+    let mut i = 0;
+    while i < OWN.len() {
+        assert!(OWN[i].vr as usize == i);
+        i += 1;
+    }
+    let mut j = 0;
+    while j < PER_STATION.len() {
+        assert!(PER_STATION[j].vr as usize == j && PER_STATION[j].vr < STATION_STRIDE);
+        j += 1;
+    }
+};
+
+/// The six load inputs of a station, in `Loads`' order: their names and units.
+pub const LOAD_NAMES: [(&str, &str); 6] = [("force0", "N"), ("forceX0", "N"), ("moment0", "N.m"), ("forceSlope", "kg"), ("forceXSlope", "kg"), ("momentSlope", "kg.m")];
 
 const STATION_BASE: u32 = 100;
 const STATION_STRIDE: u32 = 20;
@@ -84,30 +163,6 @@ const STATION_STRIDE: u32 = 20;
 /// FMI 3.0's `time`, above every other value reference (the event indicators would follow
 /// it; the hull has none).
 pub const TIME_VR: u32 = 411;
-
-const HULL_OUTPUTS: [(HullOutput, &str, &str, &str); 9] = [
-    (HullOutput::Z, "hull.z", "m", "bounce of the CG from its start position, up +"),
-    (HullOutput::V, "hull.v", "m/s", "bounce velocity of the CG"),
-    (HullOutput::A, "hull.a", "m/s2", "bounce acceleration of the CG, from the stations' loads of the instant"),
-    (HullOutput::Pitch, "hull.pitch", "rad", "pitch angle, nose up +"),
-    (HullOutput::PitchRate, "hull.pitchRate", "rad/s", "pitch rate"),
-    (HullOutput::PitchAcc, "hull.pitchAcc", "rad/s2", "pitch acceleration, from the stations' loads of the instant"),
-    (HullOutput::DriverA, "driver.a", "m/s2", "vertical acceleration at driver.x (hull.a + (driver.x - hull.cgX) * hull.pitchAcc)"),
-    (HullOutput::EnergyMechanical, "energy.mechanical", "J", "the hull's kinetic and gravity energy, 0 at rest in the start position"),
-    (HullOutput::EnergyStationWork, "energy.stationWork", "J", "work of the stations' loads on the hull since the start; equals energy.mechanical's change"),
-];
-
-/// The accelerations at the last step's start (value references 16–18).
-const STEP_START_OUTPUTS: [(HullOutput, &str, &str, &str); 3] = [
-    (HullOutput::AStepStart, "hull.aStepStart", "m/s2", "hull.a at the start of the last step, from the stations' loads set then (exact, one communication step late; before the first step: hull.a)"),
-    (HullOutput::PitchAccStepStart, "hull.pitchAccStepStart", "rad/s2", "hull.pitchAcc at the start of the last step (exact, one communication step late)"),
-    (
-        HullOutput::DriverAStepStart,
-        "driver.aStepStart",
-        "m/s2",
-        "driver.a at the start of the last step (exact, one communication step late: for ride metrics, which a delay does not change, in engines that read the outputs right after a step)",
-    ),
-];
 
 /// One row: the name, role, unit and description.
 #[derive(Clone, Debug, PartialEq)]
@@ -119,6 +174,16 @@ pub struct Variable {
     pub description: String,
     /// the rule a parameter obeys: (min, max) inclusive
     pub range: Option<(f64, f64)>,
+}
+
+/// A value reference's declaration and its station, if it is a station's.
+fn declared(vr: u32) -> Option<(&'static Row, Option<usize>)> {
+    if let Some(r) = OWN.get(vr as usize) {
+        return Some((r, None));
+    }
+    let k = vr.checked_sub(STATION_BASE)? / STATION_STRIDE;
+    let r = PER_STATION.get(((vr - STATION_BASE) % STATION_STRIDE) as usize)?;
+    ((k as usize) < MAX_STATIONS).then_some((r, Some(k as usize)))
 }
 
 /// The default vehicle: 2 × 7 stations 0.78 m apart, pivots 0.6 m below the CG, the datum
@@ -148,94 +213,27 @@ pub fn default_hull() -> Hull {
 /// What a value reference designates, without building its row (the get/set path: no
 /// allocation).
 pub fn role_of(vr: u32) -> Option<Role> {
-    match vr {
-        0 => Some(Role::Mass),
-        1 => Some(Role::PitchInertia),
-        2 => Some(Role::CgX),
-        3 => Some(Role::CgZ),
-        4 => Some(Role::DriverX),
-        5 => Some(Role::StationCount),
-        6..=14 => Some(Role::Output(HULL_OUTPUTS[(vr - 6) as usize].0)),
-        15 => Some(Role::CouplingOrder),
-        16..=18 => Some(Role::Output(STEP_START_OUTPUTS[(vr - 16) as usize].0)),
-        _ if vr >= STATION_BASE && vr < STATION_BASE + STATION_STRIDE * MAX_STATIONS as u32 => {
-            let k = ((vr - STATION_BASE) / STATION_STRIDE) as usize;
-            match (vr - STATION_BASE) % STATION_STRIDE {
-                0 => Some(Role::PivotX(k)),
-                1 => Some(Role::PivotZ(k)),
-                j @ 2..=7 => Some(Role::Load(k, (j - 2) as usize)),
-                j @ 8..=10 => Some(Role::PivotMotion(k, (j - 8) as usize)),
-                _ => None,
-            }
-        }
-        _ => None,
-    }
+    declared(vr).map(|(r, k)| (r.role)(k.unwrap_or(0)))
 }
 
 /// The rule a parameter obeys: (min, max), inclusive.
-pub fn range_of(role: Role) -> Option<(f64, f64)> {
-    match role {
-        Role::Mass => Some((1.0, 1e7)),
-        Role::PitchInertia => Some((1.0, 1e9)),
-        Role::CgX | Role::CgZ | Role::DriverX | Role::PivotX(_) | Role::PivotZ(_) => Some((-50.0, 50.0)),
-        Role::StationCount => Some((1.0, MAX_STATIONS as f64)),
-        Role::CouplingOrder => Some((1.0, 2.0)),
-        _ => None,
-    }
+pub fn range_of(vr: u32) -> Option<(f64, f64)> {
+    declared(vr).and_then(|(r, _)| r.range)
 }
 
 /// The row of a value reference, or None.
 pub fn variable(vr: u32) -> Option<Variable> {
-    let row = |role: Role, name: &str, unit: Option<&'static str>, description: &str| {
-        Some(Variable { vr, name: name.to_string(), role, unit, description: description.to_string(), range: range_of(role) })
+    let (r, k) = declared(vr)?;
+    let (name, description) = match k {
+        None => (r.name.to_string(), r.description.to_string()),
+        Some(k) => (format!("station{}.{}", k + 1, r.name), r.description.replace("{n}", &(k + 1).to_string())),
     };
-    match vr {
-        0 => row(Role::Mass, "hull.mass", Some("kg"), "sprung mass the stations carry (the hull)"),
-        1 => row(Role::PitchInertia, "hull.pitchInertia", Some("kg.m2"), "pitch moment of inertia about the lateral axis through the CG"),
-        2 => row(Role::CgX, "hull.cgX", Some("m"), "CG position in the datum frame, forward +"),
-        3 => row(Role::CgZ, "hull.cgZ", Some("m"), "CG height in the datum frame, up +"),
-        4 => row(Role::DriverX, "driver.x", Some("m"), "the driver's seat in the datum frame, forward +, where driver.a is reported"),
-        5 => row(Role::StationCount, "stationCount", None, "stations carried: station1 … stationN are used, the others ignored"),
-        6..=14 => {
-            let (out, name, unit, description) = HULL_OUTPUTS[(vr - 6) as usize];
-            row(Role::Output(out), name, Some(unit), description)
-        }
-        15 => row(
-            Role::CouplingOrder,
-            "coupling.order",
-            None,
-            "the stations' loads over a step: 1 holds them (first order in the step), 2 extends them linearly through their values at the last two communication points (second order)",
-        ),
-        16..=18 => {
-            let (out, name, unit, description) = STEP_START_OUTPUTS[(vr - 16) as usize];
-            row(Role::Output(out), name, Some(unit), description)
-        }
-        _ if vr >= STATION_BASE && vr < STATION_BASE + STATION_STRIDE * MAX_STATIONS as u32 => {
-            let k = ((vr - STATION_BASE) / STATION_STRIDE) as usize;
-            let j = (vr - STATION_BASE) % STATION_STRIDE;
-            let n = k + 1;
-            match j {
-                0 => row(Role::PivotX(k), &format!("station{n}.pivotX"), Some("m"), &format!("station {n}'s arm pivot in the datum frame, forward +")),
-                1 => row(Role::PivotZ(k), &format!("station{n}.pivotZ"), Some("m"), &format!("station {n}'s arm pivot in the datum frame, up +")),
-                2..=7 => {
-                    let (name, unit, from) = LOAD_NAMES[(j - 2) as usize];
-                    row(Role::Load(k, (j - 2) as usize), &format!("station{n}.{name}"), Some(unit), &format!("station {n}'s {from} (connect from its output {from})"))
-                }
-                8..=10 => {
-                    let (name, unit, to) = MOTION_NAMES[(j - 8) as usize];
-                    let what = ["vertical displacement", "vertical velocity", "vertical acceleration"][(j - 8) as usize];
-                    row(Role::PivotMotion(k, (j - 8) as usize), &format!("station{n}.{name}"), Some(unit), &format!("{what} of station {n}'s pivot (connect to its input {to})"))
-                }
-                _ => None,
-            }
-        }
-        _ => None,
-    }
+    Some(Variable { vr, name, role: (r.role)(k.unwrap_or(0)), unit: r.unit, description, range: r.range })
 }
 
 /// Every value reference, in table order.
 pub fn all() -> impl Iterator<Item = u32> {
-    (0..19).chain((0..MAX_STATIONS as u32).flat_map(|k| (0..11).map(move |j| STATION_BASE + k * STATION_STRIDE + j)))
+    OWN.iter().map(|r| r.vr).chain((0..MAX_STATIONS as u32).flat_map(|k| PER_STATION.iter().map(move |r| STATION_BASE + k * STATION_STRIDE + r.vr)))
 }
 
 /// The value reference of a name (tests and tools; linear in the table).
