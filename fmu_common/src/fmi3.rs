@@ -6,9 +6,8 @@
 //! Each function null-checks its pointers, turns them into slices and strings, runs the call
 //! under the state machine inside the panic guard ([`crate::handle::call`]) on the same
 //! instance as FMI 2.0, created with [`Standard::Fmi3`] so that every message names FMI
-//! 3.0's functions and types. [`Component3`] is what FMI 3.0 asks of an instance beyond
-//! [`Component`]: its typing of the variables. For the core's generic [`Instance`] of any
-//! [`Model`] it is here:
+//! 3.0's functions and types. What FMI 3.0 asks of the [`Instance`] beyond FMI 2.0's calls
+//! is here:
 //! - its typing of the model's variables: Float64 for Real, Int32 for Integer, Boolean; a
 //!   getter or setter of a type the model has none of says so, naming the variable;
 //! - the variables FMI 3.0 makes explicit, with value references just above the model's

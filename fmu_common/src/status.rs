@@ -1,5 +1,6 @@
-//! FMI 2.0 statuses, failures with their messages, the log categories and the one place
-//! where a call is checked against the state machine ([`run`]).
+//! FMI 2.0 statuses, failures with their messages, the log categories, and the status
+//! inquiries of co-simulation (a call is checked against the state machine in
+//! `crate::instance::Instance::run`).
 
 use crate::state_machine::Standard;
 

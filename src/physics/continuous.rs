@@ -510,8 +510,8 @@ fmu_common::persist_fields!(ContinuousState { t, x, branches, events });
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::physics::params::Params;
     use crate::physics::station::Inputs;
-    use crate::physics::Params;
 
     fn station(p: &Params) -> Station {
         Station::new(p, Inputs::default(), 0.0, None).expect("valid")
