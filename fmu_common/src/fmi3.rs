@@ -28,7 +28,7 @@
 use crate::c_api::{foreign_state, free_state, null_argument, ok, slice, slice_mut, state_box, store};
 use crate::handle::{call, call_fast};
 use crate::instance::{Core, Instance};
-use crate::model::{BaseType, Model};
+use crate::model::{BaseType, Model, Var};
 use crate::state_machine::{Function, Interface, Standard, State};
 use crate::status::{error_with, Failure, LogSink, Status};
 use libc::{c_char, c_int, c_void, size_t};
@@ -133,6 +133,11 @@ pub fn time_vr<M: Model>() -> u32 {
     M::TIME_VR3.unwrap_or_else(|| M::value_references().max().map_or(0, |v| v + 1))
 }
 
+/// Why co-simulation has no event mode, for the refusal of its functions.
+const NO_EVENT_MODE: &str = "co-simulation's event mode (hasEventMode = false): a step always ends at its communication point";
+/// Why fmi3EvaluateDiscreteStates is not offered.
+const NO_EVALUATE_DISCRETE_STATES: &str = "the evaluation of discrete states (providesEvaluateDiscreteStates = false)";
+
 /// What a value reference that is not one of the model's names.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Extra {
@@ -173,10 +178,10 @@ fn type_name(a: Access3) -> (&'static str, &'static str) {
 }
 
 /// The accessor family of a model's variable in FMI 3.0: enumerations are Int64.
-fn access_of<M: Model>(vr: u32, base: BaseType) -> Access3 {
-    match base {
+fn access_of(v: &Var) -> Access3 {
+    match v.base {
         BaseType::Real => Access3::Float64,
-        BaseType::Integer if M::is_enumeration(vr) => Access3::Int64,
+        BaseType::Integer if v.enumeration => Access3::Int64,
         BaseType::Integer => Access3::Int32,
         BaseType::Boolean => Access3::Boolean,
     }
@@ -187,7 +192,7 @@ fn access_of<M: Model>(vr: u32, base: BaseType) -> Access3 {
 fn check_types<M: Model>(vrs: &[u32], want: Option<Access3>, call: &str) -> Result<(), Failure> {
     for &vr in vrs {
         let (extra, have) = match M::variable(vr) {
-            Some(v) => (None, access_of::<M>(vr, v.base)),
+            Some(v) => (None, access_of(&v)),
             None => match Extra::of::<M>(vr) {
                 Some(e) => (Some(e), Access3::Float64),
                 None => return Err(error_with(|| format!("value reference {vr} is not a variable of {}", M::NAME))),
@@ -385,7 +390,7 @@ pub unsafe fn exit_initialization_mode<M: Model>(c: fmi3Instance) -> fmi3Status 
 unsafe fn no_event_mode_in_co_simulation<M: Model>(c: fmi3Instance, name: &'static str) -> Option<fmi3Status> {
     // SAFETY: forwarded contract.
     let inst = unsafe { crate::handle::instance::<M>(c) }?;
-    (inst.interface() == Interface::CoSimulation).then(|| unsafe { not_offered::<M>(c, name, M::NO_EVENT_MODE) })
+    (inst.interface() == Interface::CoSimulation).then(|| unsafe { not_offered::<M>(c, name, NO_EVENT_MODE) })
 }
 
 /// # Safety
@@ -751,7 +756,7 @@ pub unsafe fn update_discrete_states<M: Model>(
 pub unsafe fn evaluate_discrete_states<M: Model>(c: fmi3Instance) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        no_event_mode_in_co_simulation::<M>(c, "fmi3EvaluateDiscreteStates").unwrap_or_else(|| not_offered::<M>(c, "fmi3EvaluateDiscreteStates", M::NO_EVALUATE_DISCRETE_STATES))
+        no_event_mode_in_co_simulation::<M>(c, "fmi3EvaluateDiscreteStates").unwrap_or_else(|| not_offered::<M>(c, "fmi3EvaluateDiscreteStates", NO_EVALUATE_DISCRETE_STATES))
     }
 }
 

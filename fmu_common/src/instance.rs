@@ -4,7 +4,7 @@
 //! methods under the state machine ([`Instance::run`]) and the panic guard
 //! (`crate::handle`); they know nothing else of the instance.
 
-use crate::model::{BaseType, Causality, Fault, Model, Var};
+use crate::model::{BaseType, Causality, Context, Fault, Model, Var};
 use crate::persist::{self, Format};
 use crate::state_machine::{Function, Interface, Standard, State};
 use crate::status::{error, error_with, step_status, EventInfo, Failure, LogSink, Shell, Status, StatusKind};
@@ -98,8 +98,14 @@ pub struct Core<M> {
 }
 
 impl<M: Model> Core<M> {
+    /// What the model is told of the instance (`Model`'s calls take it).
+    #[inline]
+    pub fn context(&self) -> Context {
+        Context { interface: self.interface, state: self.state, time: self.time, start_time: self.start_time, stop_time: self.stop_time, tolerance: self.tolerance }
+    }
+
     pub fn fresh(interface: Interface) -> Self {
-        Core { state: State::Instantiated, interface, time: 0.0, start_time: 0.0, stop_time: None, tolerance: None, last_successful_time: 0.0, model: M::new_for(interface) }
+        Core { state: State::Instantiated, interface, time: 0.0, start_time: 0.0, stop_time: None, tolerance: None, last_successful_time: 0.0, model: M::new() }
     }
 }
 
@@ -150,7 +156,7 @@ impl<M: Model> Core<M> {
             }
         }
         if M::VALUES_CHECKED_AT_USE {
-            return self.model.check(self.state, self.time);
+            return self.model.check(&self.context());
         }
         let mut model = self.model.clone();
         for vr in M::value_references() {
@@ -161,12 +167,12 @@ impl<M: Model> Core<M> {
             let x = match v.base {
                 BaseType::Real => {
                     let mut x = [0.0];
-                    model.get_real(self.time, &[vr], &mut x).map_err(|e| e.describe(Standard::Fmi2))?;
+                    model.get_real(&self.context(), &[vr], &mut x).map_err(|e| e.describe(Standard::Fmi2))?;
                     x[0]
                 }
                 BaseType::Integer => {
                     let mut x = [0];
-                    model.get_integer(self.time, &[vr], &mut x).map_err(|e| e.describe(Standard::Fmi2))?;
+                    model.get_integer(&self.context(), &[vr], &mut x).map_err(|e| e.describe(Standard::Fmi2))?;
                     x[0] as f64
                 }
                 BaseType::Boolean => continue,
@@ -175,7 +181,7 @@ impl<M: Model> Core<M> {
                 return Err(format!("it holds {} = {}, and {rule}", M::name(vr), G(x)));
             }
         }
-        self.model.check(self.state, self.time)
+        self.model.check(&self.context())
     }
 }
 
@@ -266,7 +272,8 @@ impl<M: Model> Instance<M> {
     fn booleans(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<(), Failure> {
         self.check_readable(vrs, BaseType::Boolean, Function::GetBoolean)?;
         let c = &mut self.core;
-        c.model.get_boolean(c.time, vrs, values).map_err(|e| fault(e, self.shell.standard()))
+        let ctx = c.context();
+        c.model.get_boolean(&ctx, vrs, values).map_err(|e| fault(e, self.shell.standard()))
     }
 
     // ---- stepping --------------------------------------------------------------------
@@ -313,7 +320,6 @@ impl<M: Model> Instance<M> {
         }
         let c = &mut self.core;
         (c.tolerance, c.start_time, c.time, c.last_successful_time, c.stop_time) = (tolerance, start, start, start, stop);
-        c.model.experiment(start, stop, tolerance);
         Ok(status)
     }
 
@@ -328,7 +334,7 @@ impl<M: Model> Instance<M> {
     pub fn exit_initialization_mode(&mut self) -> Result<Status, Failure> {
         let standard = self.shell.standard();
         let c = &mut self.core;
-        let done = c.model.initialize(c.start_time, c.tolerance).map_err(|e| fault(e, standard))?;
+        let done = c.model.initialize(&c.context()).map_err(|e| fault(e, standard))?;
         c.state = if c.interface == Interface::ModelExchange { State::EventMode } else { State::StepComplete };
         self.log(Status::Ok, &done.summary);
         for w in &done.warnings {
@@ -348,7 +354,8 @@ impl<M: Model> Instance<M> {
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
         self.check_readable(vrs, BaseType::Real, Function::GetReal)?;
         let c = &mut self.core;
-        c.model.get_real(c.time, vrs, values).map_err(|e| fault(e, self.shell.standard()))?;
+        let ctx = c.context();
+        c.model.get_real(&ctx, vrs, values).map_err(|e| fault(e, self.shell.standard()))?;
         self.check_finite(vrs, values)
     }
 
@@ -364,7 +371,8 @@ impl<M: Model> Instance<M> {
     pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Failure> {
         self.check_readable(vrs, BaseType::Integer, Function::GetInteger)?;
         let c = &mut self.core;
-        c.model.get_integer(c.time, vrs, values).map_err(|e| fault(e, self.shell.standard()))
+        let ctx = c.context();
+        c.model.get_integer(&ctx, vrs, values).map_err(|e| fault(e, self.shell.standard()))
     }
 
     /// A block at a time, without allocating.
@@ -393,21 +401,23 @@ impl<M: Model> Instance<M> {
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Failure> {
         self.check_settable(vrs, values, BaseType::Real, Function::SetReal)?;
         let c = &mut self.core;
-        c.model.set_real(c.time, vrs, values);
+        c.model.set_real(&c.context(), vrs, values);
         Ok(())
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Failure> {
         let reals: Vec<f64> = values.iter().map(|&x| x as f64).collect();
         self.check_settable(vrs, &reals, BaseType::Integer, Function::SetInteger)?;
-        self.core.model.set_integer(vrs, values);
+        let ctx = self.core.context();
+        self.core.model.set_integer(&ctx, vrs, values);
         Ok(())
     }
 
     /// Booleans as FMI passes them: 0 is false, anything else true.
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), Failure> {
         self.check_settable(vrs, &vec![0.0; values.len()], BaseType::Boolean, Function::SetBoolean)?;
-        self.core.model.set_boolean(vrs, values);
+        let ctx = self.core.context();
+        self.core.model.set_boolean(&ctx, vrs, values);
         Ok(())
     }
 
@@ -433,7 +443,8 @@ impl<M: Model> Instance<M> {
         }
         let mut status = Status::Ok;
         for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
-            if !self.core.model.set_input_derivative(self.core.time, vr, order, x) {
+            let ctx = self.core.context();
+            if !self.core.model.set_input_derivative(&ctx, vr, order, x) {
                 let call = self.fname(Function::SetRealInputDerivatives);
                 self.log(Status::Warning, &format!("{call}: the order-{order} derivative of {} is not used by the model and is ignored", M::name(vr)));
                 status = Status::Warning;
@@ -489,7 +500,8 @@ impl<M: Model> Instance<M> {
     /// fmi2Warning.
     pub fn new_discrete_states(&mut self) -> Result<(EventInfo, Status), Failure> {
         let c = &mut self.core;
-        let u = c.model.update_discrete_states(c.time).map_err(|e| fault(e, self.shell.standard()))?;
+        let ctx = c.context();
+        let u = c.model.update_discrete_states(&ctx).map_err(|e| fault(e, self.shell.standard()))?;
         if let Some(t) = u.next_event_time.filter(|t| !t.is_finite()) {
             return Err(error_with(|| format!("the model's next time event {} is not a finite time", G(t))));
         }
@@ -532,14 +544,16 @@ impl<M: Model> Instance<M> {
 
     pub fn get_continuous_states(&mut self, x: &mut [f64]) -> Result<(), Failure> {
         check_count(x.len(), M::NX, "nx")?;
-        self.core.model.continuous_states(x).map_err(|e| fault(e, self.shell.standard()))
+        let ctx = self.core.context();
+        self.core.model.continuous_states(&ctx, x).map_err(|e| fault(e, self.shell.standard()))
     }
 
     /// Derivatives; one that is not finite is fmi2Discard (the importer reduces its step).
     pub fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<(), Failure> {
         check_count(dx.len(), M::NX, "nx")?;
         let c = &mut self.core;
-        c.model.derivatives(c.time, dx).map_err(|e| fault(e, self.shell.standard()))?;
+        let ctx = c.context();
+        c.model.derivatives(&ctx, dx).map_err(|e| fault(e, self.shell.standard()))?;
         match dx.iter().position(|d| !d.is_finite()) {
             None => Ok(()),
             Some(k) => Err(Failure::new(
@@ -553,7 +567,8 @@ impl<M: Model> Instance<M> {
     pub fn get_event_indicators(&mut self, z: &mut [f64]) -> Result<(), Failure> {
         check_count(z.len(), M::NZ, "ni")?;
         let c = &mut self.core;
-        c.model.event_indicators(c.time, z).map_err(|e| fault(e, self.shell.standard()))?;
+        let ctx = c.context();
+        c.model.event_indicators(&ctx, z).map_err(|e| fault(e, self.shell.standard()))?;
         match z.iter().position(|d| !d.is_finite()) {
             None => Ok(()),
             Some(k) => Err(Failure::new(Status::Discard, format!("at t = {} s event indicator {k} is {}: the state is outside the model's domain", G(c.time), G(z[k])))),

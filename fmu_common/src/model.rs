@@ -77,6 +77,8 @@ pub struct Var {
     /// the rule of a parameter or input, (min, max) inclusive: refused outside it at every
     /// set and in every restored state; the model description declares it as min and max
     pub range: Option<(f64, f64)>,
+    /// an Integer that is an enumeration (FMI 3.0 reads and writes it as Int64)
+    pub enumeration: bool,
 }
 
 /// Where a variable's value lives: its getter, and its setter where it can be set.
@@ -124,7 +126,7 @@ impl<M> Row<M> {
     }
 
     pub fn var(&self) -> Var {
-        Var { base: self.base(), causality: self.causality, range: self.range }
+        Var { base: self.base(), causality: self.causality, range: self.range, enumeration: false }
     }
 
     /// FMI's causality, variability and initial of the row.
@@ -267,6 +269,27 @@ pub const fn name_bytes(name: &str) -> [u8; 8] {
     out
 }
 
+/// What the core knows of the instance, handed to the model with every call that may need
+/// it, so that the model keeps no copy: the interface it was instantiated for, the state of
+/// the state machine, the instance's time, and the experiment's settings (the tolerance
+/// clamped into [`Model::TOLERANCE_RANGE`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Context {
+    pub interface: Interface,
+    pub state: State,
+    pub time: f64,
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    pub tolerance: Option<f64>,
+}
+
+impl Context {
+    /// Whether initialisation has ended (the model was started by [`Model::initialize`]).
+    pub fn initialized(&self) -> bool {
+        !matches!(self.state, State::Instantiated | State::InitializationMode)
+    }
+}
+
 /// A model behind the FMI core. The model is the part of an FMU state that is not FMI's
 /// (`Clone` for fmi2GetFMUstate, [`Persist`] for its serialization).
 pub trait Model: Clone + Persist + Send + 'static {
@@ -293,11 +316,6 @@ pub trait Model: Clone + Persist + Send + 'static {
     }
     /// A model with its default parameters and inputs.
     fn new() -> Self;
-    /// A model for an instance of `interface` (the instantiation's fmuType): [`new`](Model::new)
-    /// unless the model depends on it.
-    fn new_for(_interface: Interface) -> Self {
-        Self::new()
-    }
     /// Whether an importer's GUID or instantiation token names this binary's model
     /// description (one binary may serve more than one description).
     fn accepts(token: &str) -> bool {
@@ -322,37 +340,37 @@ pub trait Model: Clone + Persist + Send + 'static {
         Self::TABLE.iter().map(|r| r.vr)
     }
 
-    /// Values at time `t`. Every reference is of the type asked for (checked).
-    fn get_real(&mut self, _t: f64, vrs: &[u32], values: &mut [f64]) -> Result<(), Self::Error> {
+    /// Values at the context's time. Every reference is of the type asked for (checked).
+    fn get_real(&mut self, _ctx: &Context, vrs: &[u32], values: &mut [f64]) -> Result<(), Self::Error> {
         table_get(self, vrs, values, |a, m| if let Access::Real(get, _) = a { Some(get(m)) } else { None });
         Ok(())
     }
-    /// Values set at time `t`. Every reference is a Real the instance's state lets be set,
+    /// Values set at the context's time. Every reference is a Real the instance's state lets be set,
     /// every value finite and in its range (checked, unless the model [checks values at
     /// use](Model::VALUES_CHECKED_AT_USE)).
-    fn set_real(&mut self, _t: f64, vrs: &[u32], values: &[f64]) {
+    fn set_real(&mut self, _ctx: &Context, vrs: &[u32], values: &[f64]) {
         table_set(self, vrs, values, |a, m, v| {
             if let Access::Real(_, Some(set)) = a {
                 set(m, v)
             }
         });
     }
-    fn get_integer(&mut self, _t: f64, vrs: &[u32], values: &mut [i32]) -> Result<(), Self::Error> {
+    fn get_integer(&mut self, _ctx: &Context, vrs: &[u32], values: &mut [i32]) -> Result<(), Self::Error> {
         table_get(self, vrs, values, |a, m| if let Access::Integer(get, _) = a { Some(get(m)) } else { None });
         Ok(())
     }
-    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) {
+    fn set_integer(&mut self, _ctx: &Context, vrs: &[u32], values: &[i32]) {
         table_set(self, vrs, values, |a, m, v| {
             if let Access::Integer(_, Some(set)) = a {
                 set(m, v)
             }
         });
     }
-    fn get_boolean(&mut self, _t: f64, vrs: &[u32], values: &mut [bool]) -> Result<(), Self::Error> {
+    fn get_boolean(&mut self, _ctx: &Context, vrs: &[u32], values: &mut [bool]) -> Result<(), Self::Error> {
         table_get(self, vrs, values, |a, m| if let Access::Boolean(get, _) = a { Some(get(m)) } else { None });
         Ok(())
     }
-    fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) {
+    fn set_boolean(&mut self, _ctx: &Context, vrs: &[u32], values: &[bool]) {
         table_set(self, vrs, values, |a, m, v| {
             if let Access::Boolean(_, Some(set)) = a {
                 set(m, v)
@@ -378,23 +396,20 @@ pub trait Model: Clone + Persist + Send + 'static {
     /// Whether the model follows derivatives of its Real inputs over a step (the model
     /// description's canInterpolateInputs); fmi2SetRealInputDerivatives is refused otherwise.
     const INTERPOLATES_INPUTS: bool = false;
-    /// The order-`order` derivative of the input `vr`, given at time `t` for the coming step
+    /// The order-`order` derivative of the input `vr`, given at the context's time for the coming step
     /// (a Real input, an order >= 1 and a finite value: checked). True when the model uses
     /// it, false when it does not (the instance then warns that it is ignored).
-    fn set_input_derivative(&mut self, _t: f64, _vr: u32, _order: i32, _value: f64) -> bool {
+    fn set_input_derivative(&mut self, _ctx: &Context, _vr: u32, _order: i32, _value: f64) -> bool {
         false
     }
 
-    /// The experiment's settings (fmi2SetupExperiment, FMI 3.0's
-    /// fmi3EnterInitializationMode), the tolerance clamped into
-    /// [`TOLERANCE_RANGE`](Model::TOLERANCE_RANGE): for a model that uses them before it is
-    /// initialised.
-    fn experiment(&mut self, _start: f64, _stop: Option<f64>, _tolerance: Option<f64>) {}
-    /// fmi2EnterInitializationMode.
+    /// fmi2EnterInitializationMode (FMI 3.0's fmi3EnterInitializationMode): the experiment's
+    /// settings are now in the context; a model that built anything from earlier ones drops it.
     fn enter_initialization(&mut self) {}
 
-    /// fmi2ExitInitializationMode: check the parameters together and start at `t`.
-    fn initialize(&mut self, t: f64, tolerance: Option<f64>) -> Result<Initialized, Self::Error>;
+    /// fmi2ExitInitializationMode: check the parameters together and start at the context's
+    /// start time.
+    fn initialize(&mut self, ctx: &Context) -> Result<Initialized, Self::Error>;
 
     /// Advance from `from` to `to`; `h` is the length to integrate, `to − from` computed
     /// without rounding when the importer's communication point is the model's time. On an
@@ -417,8 +432,8 @@ pub trait Model: Clone + Persist + Send + 'static {
     }
 
     /// The invariants of a restored state that its values' ranges do not cover, given the
-    /// instance state and time it holds; the reason otherwise.
-    fn check(&self, _state: State, _time: f64) -> Result<(), String> {
+    /// instance's context it holds; the reason otherwise.
+    fn check(&self, _ctx: &Context) -> Result<(), String> {
         Ok(())
     }
 
@@ -427,10 +442,6 @@ pub trait Model: Clone + Persist + Send + 'static {
 
     // ---- FMI 3.0's typing --------------------------------------------------------------
 
-    /// Whether an Integer variable is an enumeration (FMI 3.0 reads and writes it as Int64).
-    fn is_enumeration(_vr: u32) -> bool {
-        false
-    }
     /// The value reference of FMI 3.0's `time`; the event indicators follow it. None: one
     /// above the model's largest value reference.
     const TIME_VR3: Option<u32> = None;
@@ -439,11 +450,6 @@ pub trait Model: Clone + Persist + Send + 'static {
     fn indicator_name(k: usize) -> String {
         format!("eventIndicator{k}")
     }
-    /// Why FMI 3.0 co-simulation has no event mode, for the refusal of its functions.
-    const NO_EVENT_MODE: &'static str = "co-simulation's event mode (hasEventMode = false): a step always ends at its communication point";
-    /// Why fmi3EvaluateDiscreteStates is not offered.
-    const NO_EVALUATE_DISCRETE_STATES: &'static str = "the evaluation of discrete states (providesEvaluateDiscreteStates = false)";
-
     /// The number of continuous states.
     const NX: usize = 0;
     /// The number of event indicators.
@@ -454,23 +460,23 @@ pub trait Model: Clone + Persist + Send + 'static {
         format!("continuous state {k}")
     }
     /// The continuous states, `NX` of them (checked).
-    fn continuous_states(&mut self, _x: &mut [f64]) -> Result<(), Self::Error> {
+    fn continuous_states(&mut self, _ctx: &Context, _x: &mut [f64]) -> Result<(), Self::Error> {
         Ok(())
     }
     /// Every value finite (checked).
     fn set_continuous_states(&mut self, _x: &[f64]) {}
     /// The derivatives at `t` and the current states and inputs.
-    fn derivatives(&mut self, _t: f64, _dx: &mut [f64]) -> Result<(), Self::Error> {
+    fn derivatives(&mut self, _ctx: &Context, _dx: &mut [f64]) -> Result<(), Self::Error> {
         Ok(())
     }
-    fn event_indicators(&mut self, _t: f64, _z: &mut [f64]) -> Result<(), Self::Error> {
+    fn event_indicators(&mut self, _ctx: &Context, _z: &mut [f64]) -> Result<(), Self::Error> {
         Ok(())
     }
     fn nominals(&self, x: &mut [f64]) {
         x.fill(1.0);
     }
     /// The event update at `t`: move to the new discrete state, report what changed.
-    fn update_discrete_states(&mut self, _t: f64) -> Result<EventUpdate, Self::Error> {
+    fn update_discrete_states(&mut self, _ctx: &Context) -> Result<EventUpdate, Self::Error> {
         Ok(EventUpdate::default())
     }
 }

@@ -8,7 +8,7 @@
 #![allow(non_snake_case)]
 
 use fmu_common::c_api::fmi2FMUstate;
-use fmu_common::model::{BaseType, Causality, EventUpdate, Fault, Initialized, Model, StepFailure, Var};
+use fmu_common::model::{BaseType, Causality, Context, EventUpdate, Fault, Initialized, Model, StepFailure, Var};
 use fmu_common::state_machine::{Interface, Standard};
 use fmu_common::status::Status;
 use fmu_common::text::G;
@@ -88,7 +88,7 @@ impl Model for Ramp {
     }
     fn variable(vr: u32) -> Option<Var> {
         let causality = [Causality::Parameter, Causality::Input, Causality::Output].get(vr as usize)?;
-        Some(Var { base: BaseType::Real, causality: *causality, range: (vr == X0).then_some((-10.0, 10.0)) })
+        Some(Var { base: BaseType::Real, causality: *causality, range: (vr == X0).then_some((-10.0, 10.0)), enumeration: false })
     }
     fn name(vr: u32) -> String {
         ["x0", "u", "x"].get(vr as usize).map_or_else(String::new, |n| n.to_string())
@@ -96,13 +96,14 @@ impl Model for Ramp {
     fn value_references() -> impl Iterator<Item = u32> {
         0..3
     }
-    fn get_real(&mut self, _t: f64, vrs: &[u32], values: &mut [f64]) -> Result<(), RampError> {
+    fn get_real(&mut self, _: &Context, vrs: &[u32], values: &mut [f64]) -> Result<(), RampError> {
         for (&vr, v) in vrs.iter().zip(values) {
             *v = [self.x0, self.u, self.x][vr as usize];
         }
         Ok(())
     }
-    fn set_real(&mut self, t: f64, vrs: &[u32], values: &[f64]) {
+    fn set_real(&mut self, ctx: &Context, vrs: &[u32], values: &[f64]) {
+        let t = ctx.time;
         for (&vr, &v) in vrs.iter().zip(values) {
             if vr == X0 {
                 self.x0 = v;
@@ -116,7 +117,8 @@ impl Model for Ramp {
             }
         }
     }
-    fn set_input_derivative(&mut self, t: f64, vr: u32, order: i32, value: f64) -> bool {
+    fn set_input_derivative(&mut self, ctx: &Context, vr: u32, order: i32, value: f64) -> bool {
+        let t = ctx.time;
         if vr != U || order != 1 {
             return false;
         }
@@ -124,7 +126,7 @@ impl Model for Ramp {
         self.since = t;
         true
     }
-    fn initialize(&mut self, _t: f64, _tolerance: Option<f64>) -> Result<Initialized, RampError> {
+    fn initialize(&mut self, _: &Context) -> Result<Initialized, RampError> {
         if !(-10.0..=10.0).contains(&self.x0) {
             return Err(RampError::Refused(format!("x0 = {} is refused: it must lie in [-10, 10]", G(self.x0))));
         }
@@ -146,22 +148,24 @@ impl Model for Ramp {
     fn state_name(_k: usize) -> String {
         "x".into()
     }
-    fn continuous_states(&mut self, x: &mut [f64]) -> Result<(), Self::Error> {
+    fn continuous_states(&mut self, _: &Context, x: &mut [f64]) -> Result<(), Self::Error> {
         x[0] = self.x;
         Ok(())
     }
     fn set_continuous_states(&mut self, x: &[f64]) {
         self.x = x[0];
     }
-    fn derivatives(&mut self, t: f64, dx: &mut [f64]) -> Result<(), RampError> {
+    fn derivatives(&mut self, ctx: &Context, dx: &mut [f64]) -> Result<(), RampError> {
+        let t = ctx.time;
         dx[0] = self.input(t);
         Ok(())
     }
-    fn event_indicators(&mut self, _t: f64, z: &mut [f64]) -> Result<(), RampError> {
+    fn event_indicators(&mut self, _: &Context, z: &mut [f64]) -> Result<(), RampError> {
         z[0] = self.x - 1.0;
         Ok(())
     }
-    fn update_discrete_states(&mut self, t: f64) -> Result<EventUpdate, RampError> {
+    fn update_discrete_states(&mut self, ctx: &Context) -> Result<EventUpdate, RampError> {
+        let t = ctx.time;
         if self.x < 1.0 {
             return Ok(EventUpdate::default());
         }

@@ -9,9 +9,9 @@
 
 use fmu_common::c_api::fmi2FMUstate;
 use fmu_common::fmi3::fmi3Instance;
-use fmu_common::model::{BaseType, Causality, Fault, Initialized, Model, StepFailure, Var};
+use fmu_common::model::{BaseType, Causality, Context, Fault, Initialized, Model, StepFailure, Var};
 use fmu_common::persist::{Persist, Reader, Refused, Writer};
-use fmu_common::state_machine::{Interface, Standard, State};
+use fmu_common::state_machine::{Interface, Standard};
 use fmu_common::status::Status;
 use std::ffi::{c_char, c_int, c_void, CString};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -108,7 +108,7 @@ impl Model for Brittle {
     }
     fn variable(vr: u32) -> Option<Var> {
         let causality = [Causality::Parameter, Causality::Input, Causality::Output].get(vr as usize)?;
-        Some(Var { base: BaseType::Real, causality: *causality, range: (vr == 0).then_some((0.0, 1e3)) })
+        Some(Var { base: BaseType::Real, causality: *causality, range: (vr == 0).then_some((0.0, 1e3)), enumeration: false })
     }
     fn name(vr: u32) -> String {
         ["k", "u", "y"].get(vr as usize).map_or_else(String::new, |n| n.to_string())
@@ -116,14 +116,14 @@ impl Model for Brittle {
     fn value_references() -> impl Iterator<Item = u32> {
         0..3
     }
-    fn get_real(&mut self, _t: f64, vrs: &[u32], values: &mut [f64]) -> Result<(), Never> {
+    fn get_real(&mut self, _: &Context, vrs: &[u32], values: &mut [f64]) -> Result<(), Never> {
         trip("get_real");
         for (&vr, v) in vrs.iter().zip(values) {
             *v = [self.k, self.u, self.x][vr as usize];
         }
         Ok(())
     }
-    fn set_real(&mut self, _t: f64, vrs: &[u32], values: &[f64]) {
+    fn set_real(&mut self, _: &Context, vrs: &[u32], values: &[f64]) {
         trip("set_real");
         for (&vr, &v) in vrs.iter().zip(values) {
             if vr == 0 {
@@ -133,7 +133,7 @@ impl Model for Brittle {
             }
         }
     }
-    fn initialize(&mut self, _t: f64, _tolerance: Option<f64>) -> Result<Initialized, Never> {
+    fn initialize(&mut self, _: &Context) -> Result<Initialized, Never> {
         trip("initialize");
         Ok(Initialized { summary: "initialised".into(), warnings: vec![] })
     }
@@ -143,11 +143,11 @@ impl Model for Brittle {
         self.x += h * (self.u - self.k * self.x);
         Ok(())
     }
-    fn check(&self, _state: State, _time: f64) -> Result<(), String> {
+    fn check(&self, _: &Context) -> Result<(), String> {
         trip("check");
         Ok(())
     }
-    fn continuous_states(&mut self, x: &mut [f64]) -> Result<(), Self::Error> {
+    fn continuous_states(&mut self, _: &Context, x: &mut [f64]) -> Result<(), Self::Error> {
         trip("continuous_states");
         x[0] = self.x;
         Ok(())
@@ -156,12 +156,12 @@ impl Model for Brittle {
         trip("set_continuous_states");
         self.x = x[0];
     }
-    fn derivatives(&mut self, _t: f64, dx: &mut [f64]) -> Result<(), Never> {
+    fn derivatives(&mut self, _: &Context, dx: &mut [f64]) -> Result<(), Never> {
         trip("derivatives");
         dx[0] = -self.k * self.x + self.u;
         Ok(())
     }
-    fn event_indicators(&mut self, _t: f64, z: &mut [f64]) -> Result<(), Never> {
+    fn event_indicators(&mut self, _: &Context, z: &mut [f64]) -> Result<(), Never> {
         trip("event_indicators");
         z[0] = self.x;
         Ok(())
@@ -170,7 +170,7 @@ impl Model for Brittle {
         trip("nominals");
         x.fill(1.0);
     }
-    fn update_discrete_states(&mut self, _t: f64) -> Result<fmu_common::model::EventUpdate, Never> {
+    fn update_discrete_states(&mut self, _: &Context) -> Result<fmu_common::model::EventUpdate, Never> {
         trip("update_discrete_states");
         Ok(Default::default())
     }

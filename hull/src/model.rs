@@ -7,8 +7,8 @@
 
 use crate::body::{advance, advance_linear, Hull, Loads, Motion, MAX_STATIONS};
 use crate::variables::{self, default_hull, HullOutput, Role};
-use fmu_common::model::{BaseType, Causality, Fault, Initialized, Model, StepFailure, Var};
-use fmu_common::state_machine::{Interface, Standard, State};
+use fmu_common::model::{BaseType, Causality, Context, Fault, Initialized, Model, StepFailure, Var};
+use fmu_common::state_machine::{Interface, Standard};
 use fmu_common::status::Status;
 use fmu_common::text::G;
 
@@ -220,7 +220,7 @@ impl Model for TrackedHull {
             "input" => Causality::Input,
             _ => Causality::Parameter,
         };
-        Some(Var { base: if role.is_integer() { BaseType::Integer } else { BaseType::Real }, causality, range: variables::range_of(vr) })
+        Some(Var { base: if role.is_integer() { BaseType::Integer } else { BaseType::Real }, causality, range: variables::range_of(vr), enumeration: false })
     }
 
     #[cold]
@@ -232,7 +232,8 @@ impl Model for TrackedHull {
         variables::all()
     }
 
-    fn get_real(&mut self, t: f64, vrs: &[u32], values: &mut [f64]) -> Result<(), HullError> {
+    fn get_real(&mut self, ctx: &Context, vrs: &[u32], values: &mut [f64]) -> Result<(), HullError> {
+        let t = ctx.time;
         let mut acc = None;
         for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
             let role = variables::role_of(vr).expect("checked by the instance");
@@ -262,7 +263,7 @@ impl Model for TrackedHull {
         Ok(())
     }
 
-    fn set_real(&mut self, _t: f64, vrs: &[u32], values: &[f64]) {
+    fn set_real(&mut self, _: &Context, vrs: &[u32], values: &[f64]) {
         for (&vr, &x) in vrs.iter().zip(values) {
             match variables::role_of(vr).expect("checked by the instance") {
                 Role::Load(k, j) => {
@@ -274,7 +275,7 @@ impl Model for TrackedHull {
         }
     }
 
-    fn get_integer(&mut self, _t: f64, vrs: &[u32], values: &mut [i32]) -> Result<(), HullError> {
+    fn get_integer(&mut self, _: &Context, vrs: &[u32], values: &mut [i32]) -> Result<(), HullError> {
         // the Integers are stationCount and coupling.order (checked by the instance)
         for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
             *value = match variables::role_of(vr) {
@@ -285,7 +286,7 @@ impl Model for TrackedHull {
         Ok(())
     }
 
-    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) {
+    fn set_integer(&mut self, _: &Context, vrs: &[u32], values: &[i32]) {
         for (&vr, &n) in vrs.iter().zip(values) {
             match variables::role_of(vr) {
                 Some(Role::CouplingOrder) => self.hull.coupling_order = n as usize,
@@ -296,7 +297,8 @@ impl Model for TrackedHull {
 
     /// The hull starts at rest in its datum position; the accelerations are checked once, so
     /// that a hull the stations cannot carry is refused here rather than at the first step.
-    fn initialize(&mut self, t: f64, _tolerance: Option<f64>) -> Result<Initialized, HullError> {
+    fn initialize(&mut self, ctx: &Context) -> Result<Initialized, HullError> {
+        let t = ctx.start_time;
         self.accelerations_with(t, &self.loads_now())?;
         let h = &self.hull;
         Ok(Initialized { summary: format!("initialised: {} stations, hull mass {} kg, pitch inertia {} kg.m2", h.station_count, G(h.mass), G(h.pitch_inertia)), warnings: vec![] })
@@ -360,7 +362,7 @@ impl Model for TrackedHull {
 
     /// Besides the ranges of the parameters and inputs (the instance checks those): a finite
     /// motion and work, finite loads of the past steps and positive step sizes.
-    fn check(&self, _state: State, _time: f64) -> Result<(), String> {
+    fn check(&self, _: &Context) -> Result<(), String> {
         let positive = |h: f64| h.is_finite() && h > 0.0;
         let finite_loads = |l: &[Loads; MAX_STATIONS]| l.iter().all(|l| (0..6).all(|j| variables::load_value(l, j).is_finite()));
         if !self.finite() || !self.step_start.is_none_or(|(a, b)| a.is_finite() && b.is_finite()) {

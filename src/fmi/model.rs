@@ -18,7 +18,7 @@ use crate::physics::params::{fixed_step_resolution, REL_TOL_RANGE};
 use crate::physics::station::{Breakdown, Inputs, Needs, Outputs, Station};
 use crate::physics::{Params, SolverMethod};
 
-use fmu_common::model::{self, Causality, EventUpdate, Fault, Initialized, Model, StepFailure, Var};
+use fmu_common::model::{self, Causality, Context, EventUpdate, Fault, Initialized, Model, StepFailure, Var};
 use fmu_common::state_machine::{Function, Interface, Standard, State};
 use fmu_common::status::Status;
 
@@ -96,35 +96,29 @@ fn inputs() -> &'static [Variable] {
 /// The station and what it carries between calls: the FMU state but for the core's own.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TrackedStation {
-    pub interface: Interface,
     pub params: Params,
     pub inputs: Inputs,
     /// inputs set since they were last handed to the station
     pub inputs_changed: bool,
     /// of these, `hull.zIn` and `hull.vIn`: an input not set is not re-applied (docs/model.md §9.3)
     pub pivot_set: [bool; 2],
-    pub start_time: f64,
-    pub stop_time: Option<f64>,
-    pub tolerance: Option<f64>,
-    /// fmi2ExitInitializationMode has built and started the station
-    pub initialized: bool,
     pub station: Option<Station>,
     /// Model Exchange: the importer's time and states, and the branches (after
     /// fmi2ExitInitializationMode)
     pub continuous: Option<ContinuousState>,
 }
 
-// FMU states: the interface first, then the parameters, the inputs, the times, the station
-// and model exchange's states.
-fmu_common::persist_fields!(TrackedStation { interface, params, inputs, inputs_changed, pivot_set, start_time, stop_time, tolerance, initialized, station, continuous });
+// FMU states: the parameters, the inputs, the station and model exchange's states (the
+// interface, the instance's state and its times are the core's).
+fmu_common::persist_fields!(TrackedStation { params, inputs, inputs_changed, pivot_set, station, continuous });
 
 impl TrackedStation {
     /// Build the station from the current parameters and inputs (validates, docs/model.md §13).
-    fn build(&self) -> Result<Station, StationError> {
-        let params = station_params(self.interface, &self.params);
-        let station = Station::new(&params, self.inputs, self.start_time, self.tolerance).map_err(|e| refused(e.to_string()))?;
-        if let Some(stop) = self.stop_time.filter(|_| params.solver_method == SolverMethod::FixedStep as i32) {
-            if let Some(e) = fixed_step_resolution(self.params.solver_fixed_step, stop.abs().max(self.start_time.abs())) {
+    fn build(&self, ctx: &Context) -> Result<Station, StationError> {
+        let params = station_params(ctx.interface, &self.params);
+        let station = Station::new(&params, self.inputs, ctx.start_time, ctx.tolerance).map_err(|e| refused(e.to_string()))?;
+        if let Some(stop) = ctx.stop_time.filter(|_| params.solver_method == SolverMethod::FixedStep as i32) {
+            if let Some(e) = fixed_step_resolution(self.params.solver_fixed_step, stop.abs().max(ctx.start_time.abs())) {
                 return Err(refused(e.to_string()));
             }
         }
@@ -134,13 +128,20 @@ impl TrackedStation {
     /// The station for reading calculated parameters and outputs; in Initialization Mode it
     /// is (re)built from the values set so far.
     #[inline]
-    fn station(&mut self) -> Result<&mut Station, StationError> {
+    fn station(&mut self, ctx: &Context) -> Result<&mut Station, StationError> {
         if self.station.is_none() {
-            self.station = Some(self.build()?);
+            self.station = Some(self.build(ctx)?);
             self.inputs_changed = false;
             self.pivot_set = [false; 2];
         }
-        let st = self.station.as_mut().expect("built above");
+        self.live()
+    }
+
+    /// The station as it is, with the inputs set since it last saw them (after
+    /// initialisation it always exists).
+    #[inline]
+    fn live(&mut self) -> Result<&mut Station, StationError> {
+        let st = self.station.as_mut().ok_or(StationError::NotInitialised)?;
         if self.inputs_changed {
             st.set_some_inputs(self.inputs, self.pivot_set);
             self.inputs_changed = false;
@@ -149,9 +150,9 @@ impl TrackedStation {
         Ok(st)
     }
 
-    fn inputs_set(&mut self) {
+    fn inputs_set(&mut self, ctx: &Context) {
         self.inputs_changed = true;
-        if !self.initialized {
+        if !ctx.initialized() {
             // the initial state depends on the inputs (docs/model.md §4): rebuild on the next read
             self.station = None;
         }
@@ -185,29 +186,29 @@ impl TrackedStation {
         Err(refused(format!("the derivative of road.zIn = {} is not a finite number: the model cannot be evaluated with it", G(i.road.derivative.unwrap_or(f64::NAN)))))
     }
 
-    fn outputs(&mut self, t: f64, needs: Needs) -> Result<Outputs, StationError> {
+    fn outputs(&mut self, ctx: &Context, needs: Needs) -> Result<Outputs, StationError> {
         if self.continuous.is_some() {
             self.check_me_inputs()?;
         }
-        if let Some((view, c)) = self.model_exchange(t) {
+        if let Some((view, c)) = self.model_exchange(ctx.time) {
             return Ok(view.outputs(c.t, &c.x, &c.branches, needs));
         }
-        Ok(self.station()?.outputs_for(needs))
+        Ok(self.station(ctx)?.outputs_for(needs))
     }
 
     /// The continuous states, their derivatives and the branches: Model Exchange's own, or
     /// those of the co-simulation station (and of the station in Initialization Mode).
-    fn states_and_derivatives(&mut self, t: f64) -> Result<([f64; NX], [f64; NX]), StationError> {
+    fn states_and_derivatives(&mut self, ctx: &Context) -> Result<([f64; NX], [f64; NX]), StationError> {
         let mut dx = [0.0; NX];
         if self.continuous.is_some() {
             self.check_me_inputs()?;
         }
-        if let Some((view, c)) = self.model_exchange(t) {
+        if let Some((view, c)) = self.model_exchange(ctx.time) {
             view.derivatives(c.t, &c.x, &c.branches, &mut dx).map_err(|e| breakdown(e, c.t))?;
             return Ok((c.x, dx));
         }
         let inputs = self.inputs;
-        let st = self.station()?;
+        let st = self.station(ctx)?;
         let view = Continuous { config: &st.config, inputs: &inputs, random: st.random.as_deref(), start_time: st.start_time };
         let x = Continuous::states_of(st);
         let t = st.time();
@@ -218,7 +219,8 @@ impl TrackedStation {
 
     /// fmi2GetReal when outputs computed from the state are asked for.
     #[inline(never)]
-    fn get_real_computed(&mut self, t: f64, vrs: &[u32], values: &mut [f64]) -> Result<(), StationError> {
+    fn get_real_computed(&mut self, ctx: &Context, vrs: &[u32], values: &mut [f64]) -> Result<(), StationError> {
+        let t = ctx.time;
         let mut outputs: Option<Outputs> = None;
         let mut states: Option<([f64; NX], [f64; NX])> = None;
         // compute only the output groups asked for in this call (none for state outputs)
@@ -228,17 +230,17 @@ impl TrackedStation {
             values[k] = match v.kind {
                 Kind::RealParameter { get, .. } => get(&self.params),
                 Kind::RealInput { get, .. } => get(&self.inputs),
-                Kind::RealCalculated(get) => get(&self.station()?.config),
-                Kind::RealOutput(_) if v.state.is_some() && self.continuous.is_none() => self.station()?.output_component(v.state.expect("checked")),
+                Kind::RealCalculated(get) => get(&self.station(ctx)?.config),
+                Kind::RealOutput(_) if v.state.is_some() && self.continuous.is_none() => self.station(ctx)?.output_component(v.state.expect("checked")),
                 Kind::RealOutput(get) => {
                     if outputs.is_none() {
-                        outputs = Some(self.outputs(t, needs())?);
+                        outputs = Some(self.outputs(ctx, needs())?);
                     }
                     get(outputs.as_ref().expect("set above"))
                 }
                 Kind::RealState(i) | Kind::RealDerivative(i) => {
                     if states.is_none() {
-                        states = Some(self.states_and_derivatives(t)?);
+                        states = Some(self.states_and_derivatives(ctx)?);
                     }
                     let (x, dx) = states.as_ref().expect("set above");
                     if matches!(v.kind, Kind::RealState(_)) {
@@ -266,10 +268,10 @@ impl TrackedStation {
     /// The event indicators of the co-simulation station's current state, on the branches
     /// that state is on (FMI 3.0 declares the indicators as variables), or in
     /// Initialization Mode those of the initial state on its own branches.
-    fn station_indicators(&mut self, z: &mut [f64; NZ]) -> Result<(), StationError> {
+    fn station_indicators(&mut self, ctx: &Context, z: &mut [f64; NZ]) -> Result<(), StationError> {
         let inputs = self.inputs;
-        let initialized = self.initialized;
-        let st = self.station()?;
+        let initialized = ctx.initialized();
+        let st = self.station(ctx)?;
         let view = Continuous { config: &st.config, inputs: &inputs, random: st.random.as_deref(), start_time: st.start_time };
         if initialized {
             let (x, t) = (Continuous::states_of(st), st.time());
@@ -294,9 +296,6 @@ impl Model for TrackedStation {
     const TOLERANCE_RANGE: Option<(f64, f64)> = Some(REL_TOL_RANGE);
     const INTERPOLATES_INPUTS: bool = true;
     const TIME_VR3: Option<u32> = Some(TIME_VR);
-    const NO_EVENT_MODE: &'static str = "co-simulation's event mode (hasEventMode = false): the station handles its contact and stops inside each step";
-    const NO_EVALUATE_DISCRETE_STATES: &'static str =
-        "the evaluation of discrete states (providesEvaluateDiscreteStates = false): the station has no discrete states that inputs change between events";
 
     type Error = StationError;
 
@@ -315,23 +314,7 @@ impl Model for TrackedStation {
     }
 
     fn new() -> Self {
-        Self::new_for(Interface::CoSimulation)
-    }
-
-    fn new_for(interface: Interface) -> Self {
-        TrackedStation {
-            interface,
-            params: Params::default(),
-            inputs: Inputs::default(),
-            inputs_changed: false,
-            pivot_set: [false; 2],
-            start_time: 0.0,
-            stop_time: None,
-            tolerance: None,
-            initialized: false,
-            station: None,
-            continuous: None,
-        }
+        TrackedStation { params: Params::default(), inputs: Inputs::default(), inputs_changed: false, pivot_set: [false; 2], station: None, continuous: None }
     }
 
     fn variable(vr: u32) -> Option<Var> {
@@ -349,7 +332,7 @@ impl Model for TrackedStation {
             Kind::RealState(_) | Kind::RealDerivative(_) => Causality::Local,
         };
         // the ranges are the station's rules, checked when the station is built
-        Some(Var { base, causality, range: None })
+        Some(Var { base, causality, range: None, enumeration: matches!(v.kind, Kind::EnumParameter { .. }) })
     }
 
     #[cold]
@@ -359,10 +342,6 @@ impl Model for TrackedStation {
 
     fn value_references() -> impl Iterator<Item = u32> {
         0..VARIABLES.len() as u32
-    }
-
-    fn is_enumeration(vr: u32) -> bool {
-        by_vr(vr).is_some_and(|v| matches!(v.kind, Kind::EnumParameter { .. }))
     }
 
     #[cold]
@@ -378,20 +357,20 @@ impl Model for TrackedStation {
     // ---- values ----------------------------------------------------------------------
 
     #[inline]
-    fn get_real(&mut self, t: f64, vrs: &[u32], values: &mut [f64]) -> Result<(), StationError> {
+    fn get_real(&mut self, ctx: &Context, vrs: &[u32], values: &mut [f64]) -> Result<(), StationError> {
         // fast path: parameters, inputs and the outputs that are integrator states
         for (k, &vr) in vrs.iter().enumerate() {
             let v = by_vr(vr).expect("checked by the instance");
             values[k] = match (v.kind, v.state) {
-                (Kind::RealOutput(_), Some(i)) if self.continuous.is_none() => match self.station()?.output_component(i) {
+                (Kind::RealOutput(_), Some(i)) if self.continuous.is_none() => match self.station(ctx)?.output_component(i) {
                     // the dense output of a state near the largest double can overflow
                     // between two finite steps: the general path refuses it
-                    x if !x.is_finite() => return self.get_real_computed(t, vrs, values),
+                    x if !x.is_finite() => return self.get_real_computed(ctx, vrs, values),
                     x => x,
                 },
                 (Kind::RealParameter { get, .. }, _) => get(&self.params),
                 (Kind::RealInput { get, .. }, _) => get(&self.inputs),
-                _ => return self.get_real_computed(t, vrs, values),
+                _ => return self.get_real_computed(ctx, vrs, values),
             };
         }
         Ok(())
@@ -433,7 +412,8 @@ impl Model for TrackedStation {
         true
     }
 
-    fn set_real(&mut self, t: f64, vrs: &[u32], values: &[f64]) {
+    fn set_real(&mut self, ctx: &Context, vrs: &[u32], values: &[f64]) {
+        let t = ctx.time;
         for (&vr, &x) in vrs.iter().zip(values) {
             let v = by_vr(vr).expect("checked by the instance");
             match v.kind {
@@ -462,14 +442,14 @@ impl Model for TrackedStation {
                     } else if v.name == "hull.vIn" {
                         self.pivot_set[1] = true;
                     }
-                    self.inputs_set();
+                    self.inputs_set(ctx);
                 }
                 _ => unreachable!("checked by the instance"),
             }
         }
     }
 
-    fn get_integer(&mut self, _t: f64, vrs: &[u32], values: &mut [i32]) -> Result<(), StationError> {
+    fn get_integer(&mut self, _: &Context, vrs: &[u32], values: &mut [i32]) -> Result<(), StationError> {
         for (value, &vr) in values.iter_mut().zip(vrs) {
             *value = match by_vr(vr).expect("checked by the instance").kind {
                 Kind::IntegerParameter { get, .. } | Kind::EnumParameter { get, .. } => get(&self.params),
@@ -479,7 +459,7 @@ impl Model for TrackedStation {
         Ok(())
     }
 
-    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) {
+    fn set_integer(&mut self, _: &Context, vrs: &[u32], values: &[i32]) {
         for (&vr, &x) in vrs.iter().zip(values) {
             if let Kind::IntegerParameter { set, .. } | Kind::EnumParameter { set, .. } = by_vr(vr).expect("checked by the instance").kind {
                 set(&mut self.params, x);
@@ -488,13 +468,13 @@ impl Model for TrackedStation {
         }
     }
 
-    fn get_boolean(&mut self, t: f64, vrs: &[u32], values: &mut [bool]) -> Result<(), StationError> {
+    fn get_boolean(&mut self, ctx: &Context, vrs: &[u32], values: &mut [bool]) -> Result<(), StationError> {
         let mut outputs: Option<Outputs> = None;
         for (value, &vr) in values.iter_mut().zip(vrs) {
             *value = match by_vr(vr).expect("checked by the instance").kind {
                 Kind::BooleanOutput(get) => {
                     if outputs.is_none() {
-                        outputs = Some(self.outputs(t, Needs::FORCES)?);
+                        outputs = Some(self.outputs(ctx, Needs::FORCES)?);
                     }
                     get(outputs.as_ref().expect("set above"))
                 }
@@ -505,7 +485,7 @@ impl Model for TrackedStation {
         Ok(())
     }
 
-    fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) {
+    fn set_boolean(&mut self, _: &Context, vrs: &[u32], values: &[bool]) {
         for (&vr, &x) in vrs.iter().zip(values) {
             if let Kind::BooleanParameter { set, .. } = by_vr(vr).expect("checked by the instance").kind {
                 set(&mut self.params, x);
@@ -515,7 +495,8 @@ impl Model for TrackedStation {
     }
 
     /// `road.zIn`'s first derivative, and `hull.aIn`'s with coupling.order = 2; none other.
-    fn set_input_derivative(&mut self, t: f64, vr: u32, order: i32, value: f64) -> bool {
+    fn set_input_derivative(&mut self, ctx: &Context, vr: u32, order: i32, value: f64) -> bool {
+        let t = ctx.time;
         let name = by_vr(vr).map_or("", |v| v.name);
         if name == "road.zIn" && order == 1 {
             let road = &mut self.inputs.road;
@@ -529,39 +510,34 @@ impl Model for TrackedStation {
         } else {
             return false;
         }
-        self.inputs_set();
+        self.inputs_set(ctx);
         true
     }
 
     // ---- life cycle ------------------------------------------------------------------
 
-    fn experiment(&mut self, start: f64, stop: Option<f64>, tolerance: Option<f64>) {
-        (self.start_time, self.stop_time, self.tolerance) = (start, stop, tolerance);
-    }
-
+    /// A station built before (to read a calculated parameter) used the settings of then.
     fn enter_initialization(&mut self) {
         self.station = None;
         self.continuous = None;
-        self.initialized = false;
     }
 
     /// Build and check the station (every refused parameter and input at once), with the
     /// plausibility warnings, if any (`Config::warnings`).
-    fn initialize(&mut self, t: f64, _tolerance: Option<f64>) -> Result<Initialized, StationError> {
-        let station = self.build()?;
+    fn initialize(&mut self, ctx: &Context) -> Result<Initialized, StationError> {
+        let station = self.build(ctx)?;
         let s = station.config.statics;
         let warnings = station.config.warnings();
-        if self.interface == Interface::ModelExchange {
+        if ctx.interface == Interface::ModelExchange {
             let view = Continuous { config: &station.config, inputs: &self.inputs, random: station.random.as_deref(), start_time: station.start_time };
             self.continuous = Some(view.start(&station).map_err(|e| breakdown(e, station.start_time))?);
         }
         self.station = Some(station);
         self.inputs_changed = false;
         self.pivot_set = [false; 2];
-        self.initialized = true;
         let summary = format!(
             "initialised at t = {} s: static arm angle {:.4}°, gas pressure {:.2} bar, wheel load {:.1} N",
-            G(t),
+            G(ctx.start_time),
             s.arm_angle.to_degrees(),
             s.gas_pressure / 1e5,
             s.wheel_load
@@ -600,7 +576,7 @@ impl Model for TrackedStation {
                 ))));
             }
         }
-        let station = self.station().map_err(fail)?;
+        let station = self.live().map_err(fail)?;
         station.advance(to).map_err(|f| StepFailure { error: StationError::Failed(Status::Discard, f.message), last_good_time: f.last_good_time })
     }
 
@@ -617,17 +593,15 @@ impl Model for TrackedStation {
     /// its own parameters (`Station::check_consistent`) at the instance's time. The
     /// serialized form's checksum guards against corrupted bytes; none of this detects a
     /// deliberately forged state that is self-consistent.
-    fn check(&self, state: State, time: f64) -> Result<(), String> {
+    fn check(&self, ctx: &Context) -> Result<(), String> {
+        let (state, time, initialized) = (ctx.state, ctx.time, ctx.initialized());
         if matches!(state, State::Fatal | State::StepInProgress | State::StepCanceled) {
             return Err(format!("it holds the state {state:?}, in which no FMU state can be saved"));
         }
-        if self.initialized == matches!(state, State::Instantiated | State::InitializationMode) {
-            return Err(format!("its station is {} in the state {state:?}", if self.initialized { "initialised" } else { "not initialised" }));
-        }
-        if self.initialized && self.station.is_none() {
+        if initialized && self.station.is_none() {
             return Err(format!("state {state:?} without an initialised station"));
         }
-        if self.continuous.is_some() != (self.interface == Interface::ModelExchange && self.initialized) {
+        if self.continuous.is_some() != (ctx.interface == Interface::ModelExchange && initialized) {
             return Err("its model-exchange states do not match its interface and state".into());
         }
         if let (Some(c), Some(st)) = (&self.continuous, &self.station) {
@@ -638,18 +612,15 @@ impl Model for TrackedStation {
             let mut dx = [0.0; NX];
             view.derivatives(time, &c.x, &c.branches, &mut dx).map_err(|_| "its continuous states are outside what the model can evaluate".to_string())?;
         }
-        if !self.start_time.is_finite() || self.stop_time.is_some_and(|t| !t.is_finite()) {
-            return Err("its times are not finite".into());
-        }
         let (lo, hi) = REL_TOL_RANGE;
-        if self.tolerance.is_some_and(|t| !(lo..=hi).contains(&t)) {
+        if ctx.tolerance.is_some_and(|t| !(lo..=hi).contains(&t)) {
             return Err("its tolerance lies outside the accepted range".into());
         }
         if let Some(st) = &self.station {
-            if st.config.params != station_params(self.interface, &self.params) {
+            if st.config.params != station_params(ctx.interface, &self.params) {
                 return Err("its station was built from other parameters than the state holds".into());
             }
-            st.check_consistent(self.tolerance)?;
+            st.check_consistent(ctx.tolerance)?;
             if state == State::StepComplete && st.time() != time {
                 return Err(format!("its station is at t = {} s and the instance at {} s", G(st.time()), G(time)));
             }
@@ -674,11 +645,11 @@ impl Model for TrackedStation {
 
     // ---- model exchange --------------------------------------------------------------
 
-    fn continuous_states(&mut self, x: &mut [f64]) -> Result<(), StationError> {
+    fn continuous_states(&mut self, ctx: &Context, x: &mut [f64]) -> Result<(), StationError> {
         if let Some(c) = &self.continuous {
             x.copy_from_slice(&c.x);
         } else {
-            x.copy_from_slice(&Continuous::states_of(self.station()?));
+            x.copy_from_slice(&Continuous::states_of(self.station(ctx)?));
         }
         Ok(())
     }
@@ -689,7 +660,8 @@ impl Model for TrackedStation {
         }
     }
 
-    fn derivatives(&mut self, t: f64, dx: &mut [f64]) -> Result<(), StationError> {
+    fn derivatives(&mut self, ctx: &Context, dx: &mut [f64]) -> Result<(), StationError> {
+        let t = ctx.time;
         self.check_me_inputs()?;
         let (view, c) = self.model_exchange(t).ok_or(StationError::NotInitialised)?;
         let out: &mut [f64; NX] = dx.try_into().expect("length checked");
@@ -700,7 +672,8 @@ impl Model for TrackedStation {
         }
     }
 
-    fn event_indicators(&mut self, t: f64, z: &mut [f64]) -> Result<(), StationError> {
+    fn event_indicators(&mut self, ctx: &Context, z: &mut [f64]) -> Result<(), StationError> {
+        let t = ctx.time;
         let out: &mut [f64; NZ] = z.try_into().expect("length checked");
         if self.continuous.is_some() {
             self.check_me_inputs()?;
@@ -712,7 +685,7 @@ impl Model for TrackedStation {
                 Some(k) => Err(outside_domain(t, &format!("event indicator {k}"), out[k])),
             };
         }
-        self.station_indicators(out)
+        self.station_indicators(ctx, out)
     }
 
     fn nominals(&self, x: &mut [f64]) {
@@ -722,7 +695,8 @@ impl Model for TrackedStation {
     /// Move every switch whose indicator crossed to its other branch (one pass settles them:
     /// `Continuous::update`), and report the next road feature; a warning with
     /// terminateSimulation when the unit has bottomed.
-    fn update_discrete_states(&mut self, t: f64) -> Result<EventUpdate, StationError> {
+    fn update_discrete_states(&mut self, ctx: &Context) -> Result<EventUpdate, StationError> {
+        let t = ctx.time;
         self.check_me_inputs()?;
         let (view, c) = self.model_exchange(t).ok_or(StationError::NotInitialised)?;
         let x = c.x;

@@ -12,5 +12,6 @@ pub const MAGIC: &[u8; 8] = b"TSFMUST\0";
 /// own parameters; an option is a flag and, when set, its value; 10: the hull input's
 /// derivative and the memory of its extrapolation, coupling.order; 11: the reach of the
 /// extrapolation; 12: the FMI core's instance state (interface, state, times) before the
-/// station's; 13: which of the pivot's inputs were set since the last hand-over).
-pub const VERSION: u32 = 13;
+/// station's; 13: which of the pivot's inputs were set since the last hand-over; 14: the
+/// interface, times and tolerance are the core's alone, the station no longer copies them).
+pub const VERSION: u32 = 14;
