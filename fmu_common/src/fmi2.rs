@@ -11,11 +11,11 @@
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
 use crate::c_api::{
-    fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2EventInfo, fmi2FMUstate, fmi2Integer, fmi2Real, fmi2Status, fmi2String, fmi2ValueReference, foreign_state,
-    free_state, null_argument, ok, sink, slice, slice_mut, state_box, store, Logger,
+    fmi2Boolean, fmi2CallbackFunctions, fmi2Component, fmi2EventInfo, fmi2Integer, fmi2Real, fmi2Status, fmi2String, fmi2ValueReference, null_argument, ok, sink, slice, slice_mut,
+    Logger,
 };
 use crate::handle::{call, call_fast};
-use crate::instance::{Core, Instance};
+use crate::instance::Instance;
 use crate::model::Model;
 use crate::state_machine::{Function, Interface, Standard};
 use crate::status::{Failure, Status, StatusKind};
@@ -89,13 +89,6 @@ pub unsafe fn instantiate<M: Model>(
 }
 
 /// # Safety
-/// `c` must be NULL or a live instance; it is invalid after this call.
-pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
-    // SAFETY: forwarded contract.
-    unsafe { crate::handle::free::<M>(c) }
-}
-
-/// # Safety
 /// `c` must be NULL or a live instance; `categories` NULL or `n` NULL or NUL-terminated
 /// strings.
 pub unsafe fn set_debug_logging<M: Model>(c: fmi2Component, loggingOn: fmi2Boolean, n: size_t, categories: *const fmi2String) -> fmi2Status {
@@ -141,20 +134,6 @@ pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Statu
 pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe { call::<M>(c, Function::ExitInitializationMode, |inst| inst.exit_initialization_mode()) }
-}
-
-/// # Safety
-/// `c` must be NULL or a live instance.
-pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
-    // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::Terminate, |inst| ok(inst.terminate())) }
-}
-
-/// # Safety
-/// `c` must be NULL or a live instance.
-pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
-    // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::Reset, |inst| ok(inst.reset())) }
 }
 
 // ---- getters and setters -----------------------------------------------------------------
@@ -241,93 +220,6 @@ pub unsafe fn set_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReferen
 }
 
 // ---- FMU state ---------------------------------------------------------------------------
-
-/// # Safety
-/// `s` NULL or an FMU state of `M` not yet freed.
-unsafe fn saved<'a, M: Model>(s: fmi2FMUstate) -> Result<&'a Core<M>, Failure> {
-    // SAFETY: forwarded contract.
-    unsafe { state_box::<Core<M>>(s, M::STATE_MAGIC) }.map(|b| &b.snapshot).ok_or_else(foreign_state)
-}
-
-/// # Safety
-/// `c` must be NULL or a live instance; `state` NULL or writable, `*state` NULL or ours.
-pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    // SAFETY: forwarded contract.
-    unsafe {
-        call::<M>(c, Function::GetFMUstate, |inst| {
-            if state.is_null() {
-                return Err(null_argument("the FMU-state pointer"));
-            }
-            store(state, inst.snapshot(), M::STATE_MAGIC)
-        })
-    }
-}
-
-/// # Safety
-/// `c` must be NULL or a live instance; `state` NULL or ours.
-pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::SetFMUstate, |inst| ok(inst.restore(saved::<M>(state)?))) }
-}
-
-/// # Safety
-/// `c` must be NULL or a live instance; `state` NULL or writable, `*state` NULL or ours.
-pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::FreeFMUstate, |_| free_state::<Core<M>>(state, M::STATE_MAGIC)) }
-}
-
-/// # Safety
-/// `c` must be NULL or a live instance; `state` NULL or ours; `size` NULL or writable.
-pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi2Component, state: fmi2FMUstate, size: *mut size_t) -> fmi2Status {
-    // SAFETY: forwarded contract.
-    unsafe {
-        call::<M>(c, Function::SerializedFMUstateSize, |_| {
-            let s = saved::<M>(state)?;
-            if size.is_null() {
-                return Err(null_argument("size"));
-            }
-            *size = Instance::<M>::serialize(s).len();
-            Ok(Status::Ok)
-        })
-    }
-}
-
-/// # Safety
-/// `c` must be NULL or a live instance; `state` NULL or ours; `bytes` NULL or `size`
-/// writable bytes.
-pub unsafe fn serialize_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: size_t) -> fmi2Status {
-    // SAFETY: forwarded contract.
-    unsafe {
-        call::<M>(c, Function::SerializeFMUstate, |inst| {
-            let b = Instance::<M>::serialize(saved::<M>(state)?);
-            if size != b.len() {
-                return Err(Failure::new(
-                    Status::Error,
-                    format!("size = {size} bytes, but the serialized state takes {} ({})", b.len(), inst.fname(Function::SerializedFMUstateSize)),
-                ));
-            }
-            slice_mut(bytes as *mut u8, size, "serializedState")?.copy_from_slice(&b);
-            Ok(Status::Ok)
-        })
-    }
-}
-
-/// # Safety
-/// `c` must be NULL or a live instance; `bytes` NULL or `size` readable bytes; `state`
-/// NULL or writable, `*state` NULL or ours.
-pub unsafe fn deserialize_fmu_state<M: Model>(c: fmi2Component, bytes: *const fmi2Byte, size: size_t, state: *mut fmi2FMUstate) -> fmi2Status {
-    // SAFETY: forwarded contract.
-    unsafe {
-        call::<M>(c, Function::DeSerializeFMUstate, |_| {
-            if state.is_null() {
-                return Err(null_argument("the FMU-state pointer"));
-            }
-            let s = Instance::<M>::deserialize(slice(bytes as *const u8, size, "serializedState")?)?;
-            store(state, s, M::STATE_MAGIC)
-        })
-    }
-}
 
 /// # Safety
 /// `c` must be NULL or a live instance.
@@ -423,13 +315,6 @@ pub unsafe fn get_string_status<M: Model>(c: fmi2Component, s: c_int) -> fmi2Sta
 // ---- model exchange ----------------------------------------------------------------------
 
 /// # Safety
-/// `c` must be NULL or a live instance.
-pub unsafe fn enter_event_mode<M: Model>(c: fmi2Component) -> fmi2Status {
-    // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::EnterEventMode, |inst| ok(inst.enter_event_mode())) }
-}
-
-/// # Safety
 /// `c` must be NULL or a live instance; `info` NULL or writable.
 pub unsafe fn new_discrete_states<M: Model>(c: fmi2Component, info: *mut fmi2EventInfo) -> fmi2Status {
     // SAFETY: forwarded contract.
@@ -453,13 +338,6 @@ pub unsafe fn new_discrete_states<M: Model>(c: fmi2Component, info: *mut fmi2Eve
 }
 
 /// # Safety
-/// `c` must be NULL or a live instance.
-pub unsafe fn enter_continuous_time_mode<M: Model>(c: fmi2Component) -> fmi2Status {
-    // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::EnterContinuousTimeMode, |inst| ok(inst.enter_continuous_time_mode())) }
-}
-
-/// # Safety
 /// `c` must be NULL or a live instance; the two flags NULL or writable.
 pub unsafe fn completed_integrator_step<M: Model>(c: fmi2Component, enter_event_mode: *mut fmi2Boolean, terminate: *mut fmi2Boolean) -> fmi2Status {
     // SAFETY: forwarded contract.
@@ -474,48 +352,6 @@ pub unsafe fn completed_integrator_step<M: Model>(c: fmi2Component, enter_event_
             Ok(Status::Ok)
         })
     }
-}
-
-/// # Safety
-/// `c` must be NULL or a live instance.
-pub unsafe fn set_time<M: Model>(c: fmi2Component, time: fmi2Real) -> fmi2Status {
-    // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::SetTime, |inst| ok(inst.set_time(time))) }
-}
-
-/// # Safety
-/// `c` must be NULL or a live instance; `x` NULL or `nx` elements.
-pub unsafe fn set_continuous_states<M: Model>(c: fmi2Component, x: *const fmi2Real, nx: size_t) -> fmi2Status {
-    // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::SetContinuousStates, |inst| ok(inst.set_continuous_states(slice(x, nx, "x[]")?))) }
-}
-
-/// # Safety
-/// `c` must be NULL or a live instance; `dx` NULL or `nx` writable elements.
-pub unsafe fn get_derivatives<M: Model>(c: fmi2Component, dx: *mut fmi2Real, nx: size_t) -> fmi2Status {
-    // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::GetDerivatives, |inst| ok(inst.get_derivatives(slice_mut(dx, nx, "derivatives[]")?))) }
-}
-
-/// # Safety
-/// `c` must be NULL or a live instance; `z` NULL or `ni` writable elements.
-pub unsafe fn get_event_indicators<M: Model>(c: fmi2Component, z: *mut fmi2Real, ni: size_t) -> fmi2Status {
-    // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::GetEventIndicators, |inst| ok(inst.get_event_indicators(slice_mut(z, ni, "eventIndicators[]")?))) }
-}
-
-/// # Safety
-/// `c` must be NULL or a live instance; `x` NULL or `nx` writable elements.
-pub unsafe fn get_continuous_states<M: Model>(c: fmi2Component, x: *mut fmi2Real, nx: size_t) -> fmi2Status {
-    // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::GetContinuousStates, |inst| ok(inst.get_continuous_states(slice_mut(x, nx, "x[]")?))) }
-}
-
-/// # Safety
-/// `c` must be NULL or a live instance; `x` NULL or `nx` writable elements.
-pub unsafe fn get_nominals_of_continuous_states<M: Model>(c: fmi2Component, x: *mut fmi2Real, nx: size_t) -> fmi2Status {
-    // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::GetNominalsOfContinuousStates, |inst| ok(inst.get_nominals(slice_mut(x, nx, "x_nominal[]")?))) }
 }
 
 /// Export the FMI 2.0 functions for a [`Model`](crate::model::Model) under their C names,
@@ -546,6 +382,7 @@ macro_rules! export_fmi2_co_simulation {
             use $crate::c_api::{fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2Integer, fmi2Real, fmi2Status, fmi2String, fmi2ValueReference};
             use $crate::fmi2 as abi;
             use $crate::libc::{c_char, c_int, size_t};
+            use $crate::shared;
             type M = super::Fmi2Model;
 
             #[no_mangle]
@@ -570,7 +407,7 @@ macro_rules! export_fmi2_co_simulation {
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-                unsafe { abi::free_instance::<M>(c) }
+                unsafe { shared::free_instance::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, on: fmi2Boolean, n: size_t, categories: *const fmi2String) -> fmi2Status {
@@ -597,11 +434,11 @@ macro_rules! export_fmi2_co_simulation {
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-                unsafe { abi::terminate::<M>(c) }
+                unsafe { shared::terminate::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-                unsafe { abi::reset::<M>(c) }
+                unsafe { shared::reset::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: size_t, v: *mut fmi2Real) -> fmi2Status {
@@ -637,27 +474,27 @@ macro_rules! export_fmi2_co_simulation {
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
-                unsafe { abi::get_fmu_state::<M>(c, s) }
+                unsafe { shared::get_fmu_state::<M>(c, s, "the FMU-state pointer") }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
-                unsafe { abi::set_fmu_state::<M>(c, s) }
+                unsafe { shared::set_fmu_state::<M>(c, s) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
-                unsafe { abi::free_fmu_state::<M>(c, s) }
+                unsafe { shared::free_fmu_state::<M>(c, s) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, s: fmi2FMUstate, size: *mut size_t) -> fmi2Status {
-                unsafe { abi::serialized_fmu_state_size::<M>(c, s, size) }
+                unsafe { shared::serialized_fmu_state_size::<M>(c, s, size) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, s: fmi2FMUstate, bytes: *mut fmi2Byte, size: size_t) -> fmi2Status {
-                unsafe { abi::serialize_fmu_state::<M>(c, s, bytes, size) }
+                unsafe { shared::serialize_fmu_state::<M>(c, s, bytes as *mut u8, size) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, bytes: *const fmi2Byte, size: size_t, s: *mut fmi2FMUstate) -> fmi2Status {
-                unsafe { abi::deserialize_fmu_state::<M>(c, bytes, size, s) }
+                unsafe { shared::deserialize_fmu_state::<M>(c, bytes as *const u8, size, s, "the FMU-state pointer") }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
@@ -734,11 +571,12 @@ macro_rules! export_fmi2_model_exchange {
             use $crate::c_api::{fmi2Boolean, fmi2Component, fmi2Real, fmi2Status};
             use $crate::fmi2 as abi;
             use $crate::libc::size_t;
+            use $crate::shared;
             type M = super::Fmi2Model;
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
-                unsafe { abi::enter_event_mode::<M>(c) }
+                unsafe { shared::enter_event_mode::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, info: *mut $crate::c_api::fmi2EventInfo) -> fmi2Status {
@@ -746,7 +584,7 @@ macro_rules! export_fmi2_model_exchange {
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
-                unsafe { abi::enter_continuous_time_mode::<M>(c) }
+                unsafe { shared::enter_continuous_time_mode::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
@@ -759,27 +597,27 @@ macro_rules! export_fmi2_model_exchange {
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
-                unsafe { abi::set_time::<M>(c, time) }
+                unsafe { shared::set_time::<M>(c, time) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetContinuousStates(c: fmi2Component, x: *const fmi2Real, nx: size_t) -> fmi2Status {
-                unsafe { abi::set_continuous_states::<M>(c, x, nx) }
+                unsafe { shared::set_continuous_states::<M>(c, x, nx, "x[]") }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, dx: *mut fmi2Real, nx: size_t) -> fmi2Status {
-                unsafe { abi::get_derivatives::<M>(c, dx, nx) }
+                unsafe { shared::get_derivatives::<M>(c, dx, nx) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetEventIndicators(c: fmi2Component, z: *mut fmi2Real, ni: size_t) -> fmi2Status {
-                unsafe { abi::get_event_indicators::<M>(c, z, ni) }
+                unsafe { shared::get_event_indicators::<M>(c, z, ni) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetContinuousStates(c: fmi2Component, x: *mut fmi2Real, nx: size_t) -> fmi2Status {
-                unsafe { abi::get_continuous_states::<M>(c, x, nx) }
+                unsafe { shared::get_continuous_states::<M>(c, x, nx, "x[]") }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(c: fmi2Component, x: *mut fmi2Real, nx: size_t) -> fmi2Status {
-                unsafe { abi::get_nominals_of_continuous_states::<M>(c, x, nx) }
+                unsafe { shared::get_nominals_of_continuous_states::<M>(c, x, nx, "x_nominal[]") }
             }
         }
         pub use fmi2_model_exchange_exports::*;

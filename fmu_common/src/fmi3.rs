@@ -25,9 +25,9 @@
 #![allow(unsafe_code)]
 #![allow(non_snake_case, non_camel_case_types, clippy::missing_safety_doc)]
 
-use crate::c_api::{foreign_state, free_state, null_argument, ok, slice, slice_mut, state_box, store};
+use crate::c_api::{null_argument, ok, slice, slice_mut};
 use crate::handle::{call, call_fast};
-use crate::instance::{Core, Instance};
+use crate::instance::Instance;
 use crate::model::{BaseType, Model, Var};
 use crate::state_machine::{Function, Interface, Standard, State};
 use crate::status::{error_with, Failure, LogSink, Status};
@@ -341,13 +341,6 @@ fn interface_element(interface: Interface) -> &'static str {
     }
 }
 
-/// # Safety
-/// `c` must be NULL or a live instance; it is invalid after this call.
-pub unsafe fn free_instance<M: Model>(c: fmi3Instance) {
-    // SAFETY: forwarded contract.
-    unsafe { crate::handle::free::<M>(c) }
-}
-
 // ---- life cycle --------------------------------------------------------------------------
 
 /// FMI 2.0's setup of the experiment and entering initialisation, in one call.
@@ -391,27 +384,6 @@ unsafe fn no_event_mode_in_co_simulation<M: Model>(c: fmi3Instance, name: &'stat
     // SAFETY: forwarded contract.
     let inst = unsafe { crate::handle::instance::<M>(c) }?;
     (inst.interface() == Interface::CoSimulation).then(|| unsafe { not_offered::<M>(c, name, NO_EVENT_MODE) })
-}
-
-/// # Safety
-/// `c` must be NULL or a live instance.
-pub unsafe fn enter_event_mode<M: Model>(c: fmi3Instance) -> fmi3Status {
-    // SAFETY: forwarded contract.
-    unsafe { no_event_mode_in_co_simulation::<M>(c, "fmi3EnterEventMode").unwrap_or_else(|| call::<M>(c, Function::EnterEventMode, |inst| ok(inst.enter_event_mode()))) }
-}
-
-/// # Safety
-/// `c` must be NULL or a live instance.
-pub unsafe fn terminate<M: Model>(c: fmi3Instance) -> fmi3Status {
-    // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::Terminate, |inst| ok(inst.terminate())) }
-}
-
-/// # Safety
-/// `c` must be NULL or a live instance.
-pub unsafe fn reset<M: Model>(c: fmi3Instance) -> fmi3Status {
-    // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::Reset, |inst| ok(inst.reset())) }
 }
 
 // ---- getters and setters -----------------------------------------------------------------
@@ -572,91 +544,6 @@ pub unsafe fn not_offered<M: Model>(c: fmi3Instance, name: &'static str, why: &'
 
 // ---- FMU state ---------------------------------------------------------------------------
 
-/// # Safety
-/// `s` NULL or an FMU state of `M` not yet freed.
-unsafe fn saved<'a, M: Model>(s: fmi3FMUState) -> Result<&'a Core<M>, Failure> {
-    // SAFETY: forwarded contract.
-    unsafe { state_box::<Core<M>>(s, M::STATE_MAGIC) }.map(|b| &b.snapshot).ok_or_else(foreign_state)
-}
-
-/// # Safety
-/// `c` must be NULL or a live instance; `state` NULL or writable, `*state` NULL or ours.
-pub unsafe fn get_fmu_state<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
-    // SAFETY: forwarded contract.
-    unsafe {
-        call::<M>(c, Function::GetFMUstate, |inst| {
-            if state.is_null() {
-                return Err(null_argument("FMUState"));
-            }
-            store(state, inst.snapshot(), M::STATE_MAGIC)
-        })
-    }
-}
-
-/// # Safety
-/// `c` must be NULL or a live instance; `state` NULL or ours.
-pub unsafe fn set_fmu_state<M: Model>(c: fmi3Instance, state: fmi3FMUState) -> fmi3Status {
-    // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::SetFMUstate, |inst| ok(inst.restore(saved::<M>(state)?))) }
-}
-
-/// # Safety
-/// `c` must be NULL or a live instance; `state` NULL or writable, `*state` NULL or ours.
-pub unsafe fn free_fmu_state<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
-    // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::FreeFMUstate, |_| free_state::<Core<M>>(state, M::STATE_MAGIC)) }
-}
-
-/// # Safety
-/// `c` must be NULL or a live instance; `state` NULL or ours; `size` NULL or writable.
-pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi3Instance, state: fmi3FMUState, size: *mut size_t) -> fmi3Status {
-    // SAFETY: forwarded contract.
-    unsafe {
-        call::<M>(c, Function::SerializedFMUstateSize, |_| {
-            let s = saved::<M>(state)?;
-            out_pointers(&[(size as *const c_void, "size")])?;
-            *size = Instance::<M>::serialize(s).len();
-            Ok(Status::Ok)
-        })
-    }
-}
-
-/// # Safety
-/// `c` must be NULL or a live instance; `state` NULL or ours; `bytes` NULL or `size`
-/// writable bytes.
-pub unsafe fn serialize_fmu_state<M: Model>(c: fmi3Instance, state: fmi3FMUState, bytes: *mut fmi3Byte, size: size_t) -> fmi3Status {
-    // SAFETY: forwarded contract.
-    unsafe {
-        call::<M>(c, Function::SerializeFMUstate, |inst| {
-            let b = Instance::<M>::serialize(saved::<M>(state)?);
-            if size != b.len() {
-                return Err(Failure::new(
-                    Status::Error,
-                    format!("size = {size} bytes, but the serialized state takes {} ({})", b.len(), inst.fname(Function::SerializedFMUstateSize)),
-                ));
-            }
-            slice_mut(bytes, size, "serializedState")?.copy_from_slice(&b);
-            Ok(Status::Ok)
-        })
-    }
-}
-
-/// # Safety
-/// `c` must be NULL or a live instance; `bytes` NULL or `size` readable bytes; `state`
-/// NULL or writable, `*state` NULL or ours.
-pub unsafe fn deserialize_fmu_state<M: Model>(c: fmi3Instance, bytes: *const fmi3Byte, size: size_t, state: *mut fmi3FMUState) -> fmi3Status {
-    // SAFETY: forwarded contract.
-    unsafe {
-        call::<M>(c, Function::DeSerializeFMUstate, |_| {
-            if state.is_null() {
-                return Err(null_argument("FMUState"));
-            }
-            let s = Instance::<M>::deserialize(slice(bytes, size, "serializedState")?)?;
-            store(state, s, M::STATE_MAGIC)
-        })
-    }
-}
-
 // ---- co-simulation -----------------------------------------------------------------------
 
 /// Steps always end at the communication point: `earlyReturn` and `eventHandlingNeeded` are
@@ -761,13 +648,6 @@ pub unsafe fn evaluate_discrete_states<M: Model>(c: fmi3Instance) -> fmi3Status 
 }
 
 /// # Safety
-/// `c` must be NULL or a live instance.
-pub unsafe fn enter_continuous_time_mode<M: Model>(c: fmi3Instance) -> fmi3Status {
-    // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::EnterContinuousTimeMode, |inst| ok(inst.enter_continuous_time_mode())) }
-}
-
-/// # Safety
 /// `c` must be NULL or a live instance; the two flags NULL or writable.
 pub unsafe fn completed_integrator_step<M: Model>(c: fmi3Instance, enterEventMode: *mut fmi3Boolean, terminateSimulation: *mut fmi3Boolean) -> fmi3Status {
     // SAFETY: forwarded contract.
@@ -780,48 +660,6 @@ pub unsafe fn completed_integrator_step<M: Model>(c: fmi3Instance, enterEventMod
             Ok(Status::Ok)
         })
     }
-}
-
-/// # Safety
-/// `c` must be NULL or a live instance.
-pub unsafe fn set_time<M: Model>(c: fmi3Instance, time: fmi3Float64) -> fmi3Status {
-    // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::SetTime, |inst| ok(inst.set_time(time))) }
-}
-
-/// # Safety
-/// `c` must be NULL or a live instance; `x` NULL or `n` elements.
-pub unsafe fn set_continuous_states<M: Model>(c: fmi3Instance, x: *const fmi3Float64, n: size_t) -> fmi3Status {
-    // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::SetContinuousStates, |inst| ok(inst.set_continuous_states(slice(x, n, "continuousStates[]")?))) }
-}
-
-/// # Safety
-/// `c` must be NULL or a live instance; `dx` NULL or `n` writable elements.
-pub unsafe fn get_continuous_state_derivatives<M: Model>(c: fmi3Instance, dx: *mut fmi3Float64, n: size_t) -> fmi3Status {
-    // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::GetDerivatives, |inst| ok(inst.get_derivatives(slice_mut(dx, n, "derivatives[]")?))) }
-}
-
-/// # Safety
-/// `c` must be NULL or a live instance; `z` NULL or `n` writable elements.
-pub unsafe fn get_event_indicators<M: Model>(c: fmi3Instance, z: *mut fmi3Float64, n: size_t) -> fmi3Status {
-    // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::GetEventIndicators, |inst| ok(inst.get_event_indicators(slice_mut(z, n, "eventIndicators[]")?))) }
-}
-
-/// # Safety
-/// `c` must be NULL or a live instance; `x` NULL or `n` writable elements.
-pub unsafe fn get_continuous_states<M: Model>(c: fmi3Instance, x: *mut fmi3Float64, n: size_t) -> fmi3Status {
-    // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::GetContinuousStates, |inst| ok(inst.get_continuous_states(slice_mut(x, n, "continuousStates[]")?))) }
-}
-
-/// # Safety
-/// `c` must be NULL or a live instance; `x` NULL or `n` writable elements.
-pub unsafe fn get_nominals_of_continuous_states<M: Model>(c: fmi3Instance, x: *mut fmi3Float64, n: size_t) -> fmi3Status {
-    // SAFETY: forwarded contract.
-    unsafe { call::<M>(c, Function::GetNominalsOfContinuousStates, |inst| ok(inst.get_nominals(slice_mut(x, n, "nominals[]")?))) }
 }
 
 /// # Safety
@@ -872,6 +710,7 @@ macro_rules! export_fmi3_functions {
         mod fmi3_exports {
             #![allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
             use $crate::fmi3 as abi;
+            use $crate::shared;
             use $crate::fmi3::*;
             use $crate::libc::{c_char, size_t};
             type M = super::Fmi3Model;
@@ -933,7 +772,7 @@ macro_rules! export_fmi3_functions {
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3FreeInstance(c: fmi3Instance) {
-                unsafe { abi::free_instance::<M>(c) }
+                unsafe { shared::free_instance::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3EnterInitializationMode(c: fmi3Instance, tol_defined: fmi3Boolean, tol: fmi3Float64, start: fmi3Float64, stop_defined: fmi3Boolean, stop: fmi3Float64) -> fmi3Status {
@@ -945,15 +784,15 @@ macro_rules! export_fmi3_functions {
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3EnterEventMode(c: fmi3Instance) -> fmi3Status {
-                unsafe { abi::enter_event_mode::<M>(c) }
+                unsafe { shared::enter_event_mode::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3Terminate(c: fmi3Instance) -> fmi3Status {
-                unsafe { abi::terminate::<M>(c) }
+                unsafe { shared::terminate::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3Reset(c: fmi3Instance) -> fmi3Status {
-                unsafe { abi::reset::<M>(c) }
+                unsafe { shared::reset::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetFloat64(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, v: *mut fmi3Float64, nv: size_t) -> fmi3Status {
@@ -1028,27 +867,27 @@ macro_rules! export_fmi3_functions {
             );
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetFMUState(c: fmi3Instance, s: *mut fmi3FMUState) -> fmi3Status {
-                unsafe { abi::get_fmu_state::<M>(c, s) }
+                unsafe { shared::get_fmu_state::<M>(c, s, "FMUState") }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetFMUState(c: fmi3Instance, s: fmi3FMUState) -> fmi3Status {
-                unsafe { abi::set_fmu_state::<M>(c, s) }
+                unsafe { shared::set_fmu_state::<M>(c, s) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3FreeFMUState(c: fmi3Instance, s: *mut fmi3FMUState) -> fmi3Status {
-                unsafe { abi::free_fmu_state::<M>(c, s) }
+                unsafe { shared::free_fmu_state::<M>(c, s) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SerializedFMUStateSize(c: fmi3Instance, s: fmi3FMUState, size: *mut size_t) -> fmi3Status {
-                unsafe { abi::serialized_fmu_state_size::<M>(c, s, size) }
+                unsafe { shared::serialized_fmu_state_size::<M>(c, s, size) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SerializeFMUState(c: fmi3Instance, s: fmi3FMUState, bytes: *mut fmi3Byte, size: size_t) -> fmi3Status {
-                unsafe { abi::serialize_fmu_state::<M>(c, s, bytes, size) }
+                unsafe { shared::serialize_fmu_state::<M>(c, s, bytes, size) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3DeserializeFMUState(c: fmi3Instance, bytes: *const fmi3Byte, size: size_t, s: *mut fmi3FMUState) -> fmi3Status {
-                unsafe { abi::deserialize_fmu_state::<M>(c, bytes, size, s) }
+                unsafe { shared::deserialize_fmu_state::<M>(c, bytes, size, s, "FMUState") }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3DoStep(
@@ -1081,7 +920,7 @@ macro_rules! export_fmi3_functions {
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(c: fmi3Instance) -> fmi3Status {
-                unsafe { abi::enter_continuous_time_mode::<M>(c) }
+                unsafe { shared::enter_continuous_time_mode::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3CompletedIntegratorStep(c: fmi3Instance, _no_set_prior: fmi3Boolean, enter_event_mode: *mut fmi3Boolean, terminate: *mut fmi3Boolean) -> fmi3Status {
@@ -1089,27 +928,27 @@ macro_rules! export_fmi3_functions {
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetTime(c: fmi3Instance, time: fmi3Float64) -> fmi3Status {
-                unsafe { abi::set_time::<M>(c, time) }
+                unsafe { shared::set_time::<M>(c, time) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetContinuousStates(c: fmi3Instance, x: *const fmi3Float64, n: size_t) -> fmi3Status {
-                unsafe { abi::set_continuous_states::<M>(c, x, n) }
+                unsafe { shared::set_continuous_states::<M>(c, x, n, "continuousStates[]") }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(c: fmi3Instance, dx: *mut fmi3Float64, n: size_t) -> fmi3Status {
-                unsafe { abi::get_continuous_state_derivatives::<M>(c, dx, n) }
+                unsafe { shared::get_derivatives::<M>(c, dx, n) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetEventIndicators(c: fmi3Instance, z: *mut fmi3Float64, n: size_t) -> fmi3Status {
-                unsafe { abi::get_event_indicators::<M>(c, z, n) }
+                unsafe { shared::get_event_indicators::<M>(c, z, n) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetContinuousStates(c: fmi3Instance, x: *mut fmi3Float64, n: size_t) -> fmi3Status {
-                unsafe { abi::get_continuous_states::<M>(c, x, n) }
+                unsafe { shared::get_continuous_states::<M>(c, x, n, "continuousStates[]") }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(c: fmi3Instance, x: *mut fmi3Float64, n: size_t) -> fmi3Status {
-                unsafe { abi::get_nominals_of_continuous_states::<M>(c, x, n) }
+                unsafe { shared::get_nominals_of_continuous_states::<M>(c, x, n, "nominals[]") }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(c: fmi3Instance, n: *mut size_t) -> fmi3Status {

@@ -19,6 +19,7 @@ pub mod handle;
 pub mod instance;
 pub mod model;
 pub mod persist;
+pub mod shared;
 pub mod state_machine;
 pub mod status;
 pub mod text;
