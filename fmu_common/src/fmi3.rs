@@ -386,6 +386,13 @@ unsafe fn no_event_mode_in_co_simulation<M: Model>(c: fmi3Instance, name: &'stat
     (inst.interface() == Interface::CoSimulation).then(|| unsafe { not_offered::<M>(c, name, NO_EVENT_MODE) })
 }
 
+/// # Safety
+/// `c` must be NULL or a live instance.
+pub unsafe fn enter_event_mode<M: Model>(c: fmi3Instance) -> fmi3Status {
+    // SAFETY: forwarded contract.
+    unsafe { no_event_mode_in_co_simulation::<M>(c, "fmi3EnterEventMode").unwrap_or_else(|| call::<M>(c, Function::EnterEventMode, |inst| ok(inst.enter_event_mode()))) }
+}
+
 // ---- getters and setters -----------------------------------------------------------------
 
 /// fmi3GetFloat64 of references that may include the extra variables.
@@ -784,7 +791,7 @@ macro_rules! export_fmi3_functions {
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3EnterEventMode(c: fmi3Instance) -> fmi3Status {
-                unsafe { shared::enter_event_mode::<M>(c) }
+                unsafe { abi::enter_event_mode::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3Terminate(c: fmi3Instance) -> fmi3Status {
