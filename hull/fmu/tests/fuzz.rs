@@ -77,7 +77,7 @@ fn one_input_from_the_environment() {
 /// rounding.
 #[test]
 fn random_subsets_of_the_loads_mean_only_themselves() {
-    use fmi_testkit::Fmu;
+    use fmi_testkit::{Fmu, Importer};
     let seed = std::env::var("FUZZ_SEED").ok().and_then(|s| s.parse().ok()).unwrap_or(20261213u64);
     let iterations = std::env::var("FUZZ_ITERATIONS").ok().and_then(|s| s.parse().ok()).unwrap_or(3000u64) / 10;
     let api = fmi2_api!(tracked_hull_fmu);
