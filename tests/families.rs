@@ -1,26 +1,11 @@
 //! The test families every FMU of the workspace runs (fmi_testkit), on the station's FMI 2.0
 //! and FMI 3.0 functions.
 
-use fmi_testkit::{fmi2_api, fmi3_api, Fixture};
-use tracked_station::fmi::fmi2::model_description::guid;
-use tracked_station::fmi::variables::{vr_of, VARIABLES};
+mod common;
 
-fn vr(name: &str) -> u32 {
-    vr_of(name).unwrap_or_else(|| panic!("no variable {name}"))
-}
-
-fn fixture() -> Fixture {
-    Fixture {
-        guid: guid().to_string(),
-        // arm.length, in [0.001, 10] m
-        parameter: (vr("arm.length"), 0.45, 20.0),
-        input: vr("road.zIn"),
-        outputs: ["hull.z", "hull.v", "arm.angle", "arm.angularVelocity", "energy.dissipated"].map(vr).to_vec(),
-        parameters: vec![(vr("init.hullOffset"), 0.02)],
-        step: 1e-3,
-        drive: |_| vec![],
-    }
-}
+use common::fixture;
+use fmi_testkit::{fmi2_api, fmi3_api};
+use tracked_station::fmi::variables::VARIABLES;
 
 #[test]
 fn every_function_in_every_state() {

@@ -188,3 +188,18 @@ impl Worst for f64 {
         }
     }
 }
+
+/// The station as the test kit's families and fuzzers see it: a parameter with its range,
+/// an input, a few state outputs, and a step.
+pub fn fixture() -> fmi_testkit::Fixture {
+    fmi_testkit::Fixture {
+        guid: guid().to_string(),
+        // arm.length, in [0.001, 10] m
+        parameter: (vr("arm.length"), 0.45, 20.0),
+        input: vr("road.zIn"),
+        outputs: ["hull.z", "hull.v", "arm.angle", "arm.angularVelocity", "energy.dissipated"].map(vr).to_vec(),
+        parameters: vec![(vr("init.hullOffset"), 0.02)],
+        step: 1e-3,
+        drive: |_| vec![],
+    }
+}

@@ -3,16 +3,18 @@
 //! corpus (`tests/fuzz_corpus.rs`), and the coverage-guided cargo-fuzz targets (`fuzz/`),
 //! which feed it the fuzzer's bytes.
 //!
-//! `execution` instantiates an FMU and makes 1–60 FMI calls chosen by the source: any
-//! function, in any state, with valid, invalid, NULL and extreme arguments (unknown value
-//! references, NaN and infinite values, negative, tiny or huge steps, corrupted serialized
-//! states). `deserialize` feeds arbitrary bytes (optionally resealed with a valid length and
-//! checksum, so that they reach the payload checks) to fmi2DeSerializeFMUstate, then
-//! fmi2SetFMUstate and a few steps. Invariants (a violation is a finding):
+//! `execution` runs the test kit's call-sequence fuzzer on the station
+//! (`fmi_testkit::fuzz::calls`: 1–60 FMI calls chosen by the source, any function in any
+//! state, with valid, invalid, NULL and extreme arguments; unknown value references, NaN and
+//! infinite values, negative, tiny or huge steps, corrupted serialized states; its
+//! invariants are the kit's, with the station's `energy.dissipated` and `ride.vdv` never
+//! decreasing between two successful steps). `deserialize` feeds arbitrary bytes
+//! (optionally resealed with a valid length and checksum, so that they reach the payload
+//! checks) to fmi2DeSerializeFMUstate, then fmi2SetFMUstate and a few steps. Invariants (a
+//! violation is a finding):
 //! - the process survives (a crash fails the run);
 //! - every status is fmi2OK…fmi2Error: fmi2Fatal would mean a caught panic, i.e. a bug;
 //! - every output read with fmi2OK is finite;
-//! - energy.dissipated and ride.vdv never decrease between two successful steps;
 //! - fmi2FreeInstance always works.
 
 // each driver uses part of the harness
@@ -23,15 +25,6 @@ use tracked_station::fmi::fmi2::ffi::*;
 use tracked_station::fmi::variables::{vr_of, VARIABLES};
 
 pub use fmi_testkit::fuzz::{Rng, Tally};
-
-/// A value reference of the table, or one outside it.
-fn vr(rng: &mut Rng) -> u32 {
-    if rng.below(12) == 0 {
-        rng.pick(&[VARIABLES.len() as u32, u32::MAX, 100_000])
-    } else {
-        rng.below(VARIABLES.len() as u64) as u32
-    }
-}
 
 /// Value references of the inputs (road.zIn, road.dzIn, hull.zIn, hull.vIn, hull.aIn).
 pub const INPUTS: [u32; 5] = [42, 43, 44, 45, 46];
@@ -58,196 +51,29 @@ fn monotone() -> [u32; 2] {
     [vr_of("energy.dissipated").expect("variable"), vr_of("ride.vdv").expect("variable")]
 }
 
+/// One execution of the test kit's call-sequence fuzzer (`fmi_testkit::fuzz::calls`) on the
+/// station: every variable of the table with a typical value, the inputs set three times in
+/// four, the parameters and inputs reading back what was set (the station checks them when
+/// it uses them), `energy.dissipated` and `ride.vdv` never decreasing over consecutive
+/// steps, input derivatives given.
 pub fn execution(rng: &mut Rng, tally: &mut Tally) {
-    let f = Fmu::new();
-    let mut t = 0.0;
-    let mut states: Vec<fmi2FMUstate> = vec![];
-    let mut blob: Vec<fmi2Byte> = vec![];
-    let n = 1 + rng.below(60);
-    let mut last_step_ok = false;
-    let mut doses: Option<[f64; 2]> = None;
-    // half of the executions start initialised, so that the sequences reach stepping
-    if rng.below(2) == 0 {
-        f.setup(None, 0.0, None);
-        unsafe {
-            fmi2EnterInitializationMode(f.c);
-            fmi2ExitInitializationMode(f.c);
-        }
+    fmi_testkit::fuzz::calls(&fmi_testkit::fmi2_api!(tracked_station::fmi::fmi2::ffi), &fixture(), &space(), rng, tally);
+}
+
+/// The station's variables as the kit's fuzzer sets and reads them.
+pub fn space() -> fmi_testkit::fuzz::Space {
+    use tracked_station::fmi::variables::{BaseType, Kind};
+    let of = |want: fn(&tracked_station::fmi::variables::Variable) -> bool| VARIABLES.iter().filter(|v| want(v)).map(|v| v.vr).collect::<Vec<u32>>();
+    fmi_testkit::fuzz::Space {
+        reals: VARIABLES.iter().filter(|v| v.base_type() == BaseType::Real).map(|v| (v.vr, typical(v.vr))).collect(),
+        integers: of(|v| v.base_type() == BaseType::Integer).into_iter().map(|vr| (vr, vec![0, 1, 2, 3, 4, 8, 9, -1, i32::MAX])).collect(),
+        end: VARIABLES.len() as u32,
+        inputs: INPUTS.to_vec(),
+        booleans: of(|v| v.base_type() == BaseType::Boolean),
+        read_back: of(|v| matches!(v.kind, Kind::RealParameter { .. } | Kind::RealInput { .. })),
+        non_decreasing: monotone().to_vec(),
+        input_derivatives: true,
     }
-    for _ in 0..n {
-        if rng.exhausted() {
-            break;
-        }
-        tally.calls += 1;
-        let op = rng.below(22);
-        let status = unsafe {
-            match op {
-                0 | 1 => {
-                    // mostly inputs: a parameter set after initialisation ends the sequence
-                    let vr = if rng.below(4) == 0 { vr(rng) } else { rng.pick(&INPUTS) };
-                    let v = rng.real(typical(vr));
-                    fmi2SetReal(f.c, &vr, 1, &v)
-                }
-                2 => {
-                    let vr = vr(rng);
-                    let v = rng.pick(&[0, 1, 2, 3, 4, 8, 9, -1, i32::MAX]);
-                    fmi2SetInteger(f.c, &vr, 1, &v)
-                }
-                3 => {
-                    let k = 1 + rng.below(8) as usize;
-                    let vrs: Vec<u32> = (0..k).map(|_| vr(rng)).collect();
-                    let mut out = vec![0.0; k];
-                    let s = if rng.below(20) == 0 { fmi2GetReal(f.c, std::ptr::null(), k, out.as_mut_ptr()) } else { fmi2GetReal(f.c, vrs.as_ptr(), k, out.as_mut_ptr()) };
-                    if s == OK && last_step_ok {
-                        for (vr, x) in vrs.iter().zip(&out) {
-                            if matches!(VARIABLES[*vr as usize].causality(), "output") && !x.is_finite() {
-                                tally.findings.push(format!("{} = {x} after a successful step", VARIABLES[*vr as usize].name));
-                            }
-                        }
-                    }
-                    s
-                }
-                4 => {
-                    let vr = vr(rng);
-                    let mut v = 0;
-                    fmi2GetInteger(f.c, &vr, 1, &mut v)
-                }
-                5 => {
-                    let vr = vr(rng);
-                    let mut v = 0;
-                    fmi2GetBoolean(f.c, &vr, 1, &mut v)
-                }
-                6 => {
-                    let tol = if rng.below(3) == 0 { rng.pick(&[1.0, 0.5, 1e-13, 1e-20, 1e3]) } else { rng.real(1e-6) };
-                    let stop = rng.real(5.0);
-                    fmi2SetupExperiment(f.c, rng.below(2) as i32, tol, 0.0, rng.below(2) as i32, stop)
-                }
-                7 => fmi2EnterInitializationMode(f.c),
-                8 | 9 => fmi2ExitInitializationMode(f.c),
-                10..=13 => {
-                    let h = rng.pick(&[1e-3, 1e-2, 0.1, 1.0, 1e-6, 0.0, -1e-3, f64::NAN, 3.7, 25.0, 1e-17, 1e7, 1e12]);
-                    let tc = if rng.below(15) == 0 { t + 1.0 } else { t };
-                    let s = fmi2DoStep(f.c, tc, h, 0);
-                    if s == OK {
-                        t = tc + h;
-                        tally.steps_ok += 1;
-                        let vrs = monotone();
-                        let mut now = [0.0; 2];
-                        if fmi2GetReal(f.c, vrs.as_ptr(), 2, now.as_mut_ptr()) == OK {
-                            if let Some(before) = doses.filter(|_| last_step_ok) {
-                                for k in 0..2 {
-                                    if now[k] < before[k] {
-                                        tally.findings.push(format!("{} fell from {} to {} in a step to t = {t}", VARIABLES[vrs[k] as usize].name, before[k], now[k]));
-                                    }
-                                }
-                            }
-                            doses = Some(now);
-                        }
-                    }
-                    if s == DISCARD {
-                        tally.discards += 1;
-                    }
-                    last_step_ok = s == OK;
-                    s
-                }
-                14 => fmi2Terminate(f.c),
-                15 => {
-                    t = 0.0;
-                    last_step_ok = false;
-                    fmi2Reset(f.c)
-                }
-                16 => {
-                    let mut s: fmi2FMUstate = std::ptr::null_mut();
-                    let r = fmi2GetFMUstate(f.c, &mut s);
-                    if !s.is_null() {
-                        states.push(s);
-                    }
-                    r
-                }
-                17 => match states.last() {
-                    Some(&s) => {
-                        last_step_ok = false;
-                        let r = fmi2SetFMUstate(f.c, s);
-                        let mut now = 0.0;
-                        if fmi2GetRealStatus(f.c, 2, &mut now) == OK {
-                            t = now;
-                        }
-                        r
-                    }
-                    None => fmi2SetFMUstate(f.c, std::ptr::null_mut()),
-                },
-                18 => match states.last() {
-                    Some(&s) => {
-                        let mut size = 0usize;
-                        let r = fmi2SerializedFMUstateSize(f.c, s, &mut size);
-                        if r == OK {
-                            blob = vec![0; size];
-                            fmi2SerializeFMUstate(f.c, s, blob.as_mut_ptr(), size)
-                        } else {
-                            r
-                        }
-                    }
-                    None => fmi2SerializedFMUstateSize(f.c, std::ptr::null_mut(), std::ptr::null_mut()),
-                },
-                19 => {
-                    let mut b = blob.clone();
-                    if !b.is_empty() && rng.below(2) == 0 {
-                        let i = rng.below(b.len() as u64) as usize;
-                        b[i] ^= 1 << rng.below(8);
-                    }
-                    if !b.is_empty() && rng.below(4) == 0 {
-                        b.truncate(rng.below(b.len() as u64) as usize);
-                    }
-                    let mut s: fmi2FMUstate = std::ptr::null_mut();
-                    let r = fmi2DeSerializeFMUstate(f.c, b.as_ptr(), b.len(), &mut s);
-                    if !s.is_null() {
-                        states.push(s);
-                    }
-                    r
-                }
-                20 => {
-                    let vr = vr(rng);
-                    let order = rng.pick(&[1, 2, 0, -1]);
-                    let v = rng.real(0.1);
-                    fmi2SetRealInputDerivatives(f.c, &vr, 1, &order, &v)
-                }
-                _ => {
-                    let mut v = 0.0;
-                    fmi2GetRealStatus(f.c, rng.pick(&[0, 1, 2, 3, 7]), &mut v)
-                }
-            }
-        };
-        if status == ERROR {
-            tally.errors += 1;
-        }
-        // the doses are compared across consecutive successful steps only (a restored
-        // state or a reset legitimately goes back)
-        if status != OK || !matches!(op, 3 | 10..=13) {
-            doses = None;
-        }
-        if !(OK..=ERROR).contains(&status) {
-            tally.findings.push(format!("operation {op} returned status {status}: {}", f.last_message()));
-        }
-        // after an error, usually recover (reset and initialise again) to explore further
-        if status == ERROR && rng.below(4) != 0 {
-            unsafe {
-                if fmi2Reset(f.c) != OK {
-                    tally.findings.push(format!("fmi2Reset refused after operation {op}: {}", f.last_message()));
-                }
-                if rng.below(2) == 0 {
-                    f.setup(None, 0.0, None);
-                    fmi2EnterInitializationMode(f.c);
-                    fmi2ExitInitializationMode(f.c);
-                }
-            }
-            t = 0.0;
-            last_step_ok = false;
-        }
-    }
-    for mut s in states {
-        unsafe { fmi2FreeFMUstate(f.c, &mut s) };
-    }
-    tally.executions += 1;
 }
 
 /// Arbitrary bytes as a serialized FMU state: refused with fmi2Error, or accepted, restored

@@ -52,5 +52,5 @@ pub fn space() -> Space {
             (v.vr, typical)
         })
         .collect();
-    Space { reals, integers: vec![(vr("stationCount"), vec![1, 2, 7, 14, 16, 0, 17])], end: all().max().expect("variables") + 1 }
+    Space { reals, integers: vec![(vr("stationCount"), vec![1, 2, 7, 14, 16, 0, 17])], end: all().max().expect("variables") + 1, ..Space::default() }
 }
