@@ -180,6 +180,8 @@ impl TrackedHull {
 
 impl Model for TrackedHull {
     const TIME_VR3: Option<u32> = Some(variables::TIME_VR);
+    const INTERPOLATES_INPUTS: bool = variables::INTERPOLATES_INPUTS;
+    const NZ: usize = variables::NZ;
     const NAME: &'static str = "TrackedHull";
     const INSTANCE_MAGIC: u64 = 0x5472_6b48_756c_6c49; // "TrkHullI"
     const STATE_MAGIC: u64 = 0x5472_6b48_756c_6c53; // "TrkHullS"

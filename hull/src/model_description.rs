@@ -32,9 +32,9 @@ fn document(guid: Option<&str>) -> String {
         ("generationTool", concat!("TrackedStation build_fmu ", env!("CARGO_PKG_VERSION")).to_string()),
         ("version", VERSION.to_string()),
         ("variableNamingConvention", "structured".to_string()),
-        ("numberOfEventIndicators", "0".to_string()),
+        ("numberOfEventIndicators", variables::NZ.to_string()),
     ];
-    let co_simulation = fmu_common::xml::co_simulation(MODEL_NAME, false);
+    let co_simulation = fmu_common::xml::co_simulation(MODEL_NAME, variables::INTERPOLATES_INPUTS);
     let variables = rows.iter().map(scalar_variable).collect();
     // ModelStructure: the accelerations depend on every input of the instant; the
     // positions and velocities on none (they are the hull's state)

@@ -160,6 +160,12 @@ pub const LOAD_NAMES: [(&str, &str); 6] = [("force0", "N"), ("forceX0", "N"), ("
 const STATION_BASE: u32 = 100;
 const STATION_STRIDE: u32 = 20;
 
+/// The hull takes no input derivatives (it extrapolates its loads itself) and has no event
+/// indicators: `Model::INTERPOLATES_INPUTS` and `Model::NZ`, and the description's
+/// canInterpolateInputs and numberOfEventIndicators.
+pub const INTERPOLATES_INPUTS: bool = false;
+pub const NZ: usize = 0;
+
 /// FMI 3.0's `time`, above every other value reference (the event indicators would follow
 /// it; the hull has none).
 pub const TIME_VR: u32 = 411;

@@ -294,7 +294,7 @@ impl Model for TrackedStation {
     const NZ: usize = NZ;
     const VALUES_CHECKED_AT_USE: bool = true;
     const TOLERANCE_RANGE: Option<(f64, f64)> = Some(REL_TOL_RANGE);
-    const INTERPOLATES_INPUTS: bool = true;
+    const INTERPOLATES_INPUTS: bool = super::variables::INTERPOLATES_INPUTS;
     const TIME_VR3: Option<u32> = Some(TIME_VR);
 
     type Error = StationError;

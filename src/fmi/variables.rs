@@ -462,6 +462,11 @@ const OTHERS: &[Variable] = &[
     derivative!(133, 21, "der(state.ride.ap2Integral)"),
 ];
 
+/// Whether the station follows derivatives of its inputs over a step (road.zIn's first,
+/// hull.aIn's with coupling.order = 2): `Model::INTERPOLATES_INPUTS` and the description's
+/// canInterpolateInputs.
+pub const INTERPOLATES_INPUTS: bool = true;
+
 /// Items of an enumeration type: (name, value, description).
 pub type EnumItems = &'static [(&'static str, i32, &'static str)];
 

@@ -84,7 +84,7 @@ fn document(guid: Option<&str>, flavour: Flavour) -> String {
         ("numberOfEventIndicators", NZ.to_string()),
     ];
     let model_exchange = fmu_common::xml::model_exchange(MODEL_NAME);
-    let co_simulation = fmu_common::xml::co_simulation(MODEL_NAME, true);
+    let co_simulation = fmu_common::xml::co_simulation(MODEL_NAME, crate::fmi::variables::INTERPOLATES_INPUTS);
     let unknown = |k: usize, deps: Vec<usize>| {
         let (d, kinds) = structure::dependency_lists(&deps, 1);
         Unknown { index: k + 1, dependencies: Some(d), kinds: Some(kinds) }
