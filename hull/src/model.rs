@@ -6,7 +6,7 @@
 //! states) is the core's.
 
 use crate::body::{advance, advance_linear, Hull, Loads, Motion, MAX_STATIONS};
-use crate::variables::{self, default_hull, HullOutput, Role};
+use crate::variables::{self, default_hull, Accelerations, Role};
 use fmu_common::model::{BaseType, Causality, Context, Fault, Initialized, Model, StepFailure, Var};
 use fmu_common::state_machine::{Interface, Standard};
 use fmu_common::status::Status;
@@ -241,7 +241,7 @@ impl Model for TrackedHull {
             let role = variables::role_of(vr).expect("checked by the instance");
             *value = match role {
                 Role::Load(k, j) => variables::load_value(&self.loads[k], j),
-                Role::Output(HullOutput::AStepStart | HullOutput::PitchAccStepStart | HullOutput::DriverAStepStart) => {
+                Role::Output(vr) if variables::output_of(vr).is_some_and(|(acc, _)| acc == Accelerations::StepStart) => {
                     let a = match self.step_start {
                         Some(a) => a,
                         None => self.accelerations_with(t, &self.loads)?,

@@ -10,23 +10,19 @@
 
 use crate::body::{Hull, Loads, Motion, MAX_STATIONS};
 
-/// A hull output, computed from the motion and the accelerations of the instant.
+/// Which accelerations an output is computed from: none (it is of the motion alone), those
+/// of the instant (it feeds the stations' loads through), or those of the last step's start,
+/// exact for the loads set then.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum HullOutput {
-    Z,
-    V,
-    A,
-    Pitch,
-    PitchRate,
-    PitchAcc,
-    DriverA,
-    EnergyMechanical,
-    EnergyStationWork,
-    /// the accelerations at the last step's start, exact for the loads set then
-    AStepStart,
-    PitchAccStepStart,
-    DriverAStepStart,
+pub enum Accelerations {
+    Unused,
+    Now,
+    StepStart,
 }
+
+/// An output's value from the hull, its motion, the accelerations (z̈, φ̈) it is computed
+/// from and the stations' work so far.
+pub type Value = fn(&Hull, &Motion, (f64, f64), f64) -> f64;
 
 /// What a value reference designates.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -38,7 +34,8 @@ pub enum Role {
     DriverX,
     StationCount,
     CouplingOrder,
-    Output(HullOutput),
+    /// one of the hull's outputs, by its value reference
+    Output(u32),
     PivotX(usize),
     PivotZ(usize),
     /// station index, and which of `LOAD_NAMES`
@@ -62,7 +59,11 @@ impl Role {
 
     /// Outputs that depend on the inputs of the instant (the accelerations do).
     pub fn feeds_through(self) -> bool {
-        matches!(self, Role::Output(HullOutput::A | HullOutput::PitchAcc | HullOutput::DriverA) | Role::PivotMotion(_, 2))
+        match self {
+            Role::Output(vr) => output_of(vr).is_some_and(|(acc, _)| acc == Accelerations::Now),
+            Role::PivotMotion(_, j) => j == 2,
+            _ => false,
+        }
     }
 }
 
@@ -73,14 +74,32 @@ impl Role {
 struct Row {
     vr: u32,
     name: &'static str,
-    role: fn(usize) -> Role,
+    is: Is,
     unit: Option<&'static str>,
     range: Option<(f64, f64)>,
     description: &'static str,
 }
 
+/// What a row designates: a parameter or a station's variable (its role for station k), or
+/// one of the hull's outputs with the accelerations it is computed from and its value.
+enum Is {
+    Role(fn(usize) -> Role),
+    Output(Accelerations, Value),
+}
+
 const fn own(vr: u32, name: &'static str, role: fn(usize) -> Role, unit: Option<&'static str>, range: Option<(f64, f64)>, description: &'static str) -> Row {
-    Row { vr, name, role, unit, range, description }
+    Row { vr, name, is: Is::Role(role), unit, range, description }
+}
+
+const fn out(vr: u32, name: &'static str, unit: &'static str, acc: Accelerations, value: Value, description: &'static str) -> Row {
+    Row { vr, name, is: Is::Output(acc, value), unit: Some(unit), range: None, description }
+}
+
+use Accelerations::{Now, StepStart, Unused};
+
+/// The vertical acceleration at the driver's seat.
+fn driver(h: &Hull, acc: (f64, f64)) -> f64 {
+    acc.0 + (h.driver_x - h.cg_x) * acc.1
 }
 
 const POSITION: Option<(f64, f64)> = Some((-50.0, 50.0));
@@ -95,15 +114,15 @@ const OWN: [Row; 19] = [
     own(3, "hull.cgZ", |_| Role::CgZ, M, POSITION, "CG height in the datum frame, up +"),
     own(4, "driver.x", |_| Role::DriverX, M, POSITION, "the driver's seat in the datum frame, forward +, where driver.a is reported"),
     own(5, "stationCount", |_| Role::StationCount, None, Some((1.0, MAX_STATIONS as f64)), "stations carried: station1 … stationN are used, the others ignored"),
-    own(6, "hull.z", |_| Role::Output(HullOutput::Z), M, None, "bounce of the CG from its start position, up +"),
-    own(7, "hull.v", |_| Role::Output(HullOutput::V), Some("m/s"), None, "bounce velocity of the CG"),
-    own(8, "hull.a", |_| Role::Output(HullOutput::A), M_S2, None, "bounce acceleration of the CG, from the stations' loads of the instant"),
-    own(9, "hull.pitch", |_| Role::Output(HullOutput::Pitch), Some("rad"), None, "pitch angle, nose up +"),
-    own(10, "hull.pitchRate", |_| Role::Output(HullOutput::PitchRate), Some("rad/s"), None, "pitch rate"),
-    own(11, "hull.pitchAcc", |_| Role::Output(HullOutput::PitchAcc), Some("rad/s2"), None, "pitch acceleration, from the stations' loads of the instant"),
-    own(12, "driver.a", |_| Role::Output(HullOutput::DriverA), M_S2, None, "vertical acceleration at driver.x (hull.a + (driver.x - hull.cgX) * hull.pitchAcc)"),
-    own(13, "energy.mechanical", |_| Role::Output(HullOutput::EnergyMechanical), Some("J"), None, "the hull's kinetic and gravity energy, 0 at rest in the start position"),
-    own(14, "energy.stationWork", |_| Role::Output(HullOutput::EnergyStationWork), Some("J"), None, "work of the stations' loads on the hull since the start; equals energy.mechanical's change"),
+    out(6, "hull.z", "m", Unused, |_, m, _, _| m.z, "bounce of the CG from its start position, up +"),
+    out(7, "hull.v", "m/s", Unused, |_, m, _, _| m.v, "bounce velocity of the CG"),
+    out(8, "hull.a", "m/s2", Now, |_, _, a, _| a.0, "bounce acceleration of the CG, from the stations' loads of the instant"),
+    out(9, "hull.pitch", "rad", Unused, |_, m, _, _| m.pitch, "pitch angle, nose up +"),
+    out(10, "hull.pitchRate", "rad/s", Unused, |_, m, _, _| m.pitch_rate, "pitch rate"),
+    out(11, "hull.pitchAcc", "rad/s2", Now, |_, _, a, _| a.1, "pitch acceleration, from the stations' loads of the instant"),
+    out(12, "driver.a", "m/s2", Now, |h, _, a, _| driver(h, a), "vertical acceleration at driver.x (hull.a + (driver.x - hull.cgX) * hull.pitchAcc)"),
+    out(13, "energy.mechanical", "J", Unused, |h, m, _, _| h.energy(m), "the hull's kinetic and gravity energy, 0 at rest in the start position"),
+    out(14, "energy.stationWork", "J", Unused, |_, _, _, work| work, "work of the stations' loads on the hull since the start; equals energy.mechanical's change"),
     own(
         15,
         "coupling.order",
@@ -112,14 +131,14 @@ const OWN: [Row; 19] = [
         Some((1.0, 2.0)),
         "the stations' loads over a step: 1 holds them (first order in the step), 2 extends them linearly through their values at the last two communication points (second order)",
     ),
-    own(16, "hull.aStepStart", |_| Role::Output(HullOutput::AStepStart), M_S2, None, "hull.a at the start of the last step, from the stations' loads set then (exact, one communication step late; before the first step: hull.a)"),
-    own(17, "hull.pitchAccStepStart", |_| Role::Output(HullOutput::PitchAccStepStart), Some("rad/s2"), None, "hull.pitchAcc at the start of the last step (exact, one communication step late)"),
-    own(
+    out(16, "hull.aStepStart", "m/s2", StepStart, |_, _, a, _| a.0, "hull.a at the start of the last step, from the stations' loads set then (exact, one communication step late; before the first step: hull.a)"),
+    out(17, "hull.pitchAccStepStart", "rad/s2", StepStart, |_, _, a, _| a.1, "hull.pitchAcc at the start of the last step (exact, one communication step late)"),
+    out(
         18,
         "driver.aStepStart",
-        |_| Role::Output(HullOutput::DriverAStepStart),
-        M_S2,
-        None,
+        "m/s2",
+        StepStart,
+        |h, _, a, _| driver(h, a),
         "driver.a at the start of the last step (exact, one communication step late: for ride metrics, which a delay does not change, in engines that read the outputs right after a step)",
     ),
 ];
@@ -219,7 +238,24 @@ pub fn default_hull() -> Hull {
 /// What a value reference designates, without building its row (the get/set path: no
 /// allocation).
 pub fn role_of(vr: u32) -> Option<Role> {
-    declared(vr).map(|(r, k)| (r.role)(k.unwrap_or(0)))
+    declared(vr).map(|(r, k)| r.role(k))
+}
+
+/// One of the hull's outputs: the accelerations it is computed from, and its value.
+pub fn output_of(vr: u32) -> Option<(Accelerations, Value)> {
+    match OWN.get(vr as usize)?.is {
+        Is::Output(acc, value) => Some((acc, value)),
+        Is::Role(_) => None,
+    }
+}
+
+impl Row {
+    fn role(&self, station: Option<usize>) -> Role {
+        match self.is {
+            Is::Role(role) => role(station.unwrap_or(0)),
+            Is::Output(..) => Role::Output(self.vr),
+        }
+    }
 }
 
 /// The rule a parameter obeys: (min, max), inclusive.
@@ -234,7 +270,7 @@ pub fn variable(vr: u32) -> Option<Variable> {
         None => (r.name.to_string(), r.description.to_string()),
         Some(k) => (format!("station{}.{}", k + 1, r.name), r.description.replace("{n}", &(k + 1).to_string())),
     };
-    Some(Variable { vr, name, role: (r.role)(k.unwrap_or(0)), unit: r.unit, description, range: r.range })
+    Some(Variable { vr, name, role: r.role(k), unit: r.unit, description, range: r.range })
 }
 
 /// Every value reference, in table order.
@@ -293,25 +329,11 @@ pub fn load_field(l: &mut Loads, j: usize) -> &mut f64 {
     }
 }
 
-/// An output's value from the motion and the accelerations (z̈, φ̈) of the instant, with the
-/// stations' work so far.
+/// An output's value from the motion and the accelerations (z̈, φ̈) it is computed from
+/// ([`Accelerations`]), with the stations' work so far.
 pub fn output(h: &Hull, m: &Motion, acc: (f64, f64), work: f64, role: Role) -> f64 {
     match role {
-        Role::Output(o) => match o {
-            HullOutput::Z => m.z,
-            HullOutput::V => m.v,
-            HullOutput::A => acc.0,
-            HullOutput::Pitch => m.pitch,
-            HullOutput::PitchRate => m.pitch_rate,
-            HullOutput::PitchAcc => acc.1,
-            HullOutput::DriverA => acc.0 + (h.driver_x - h.cg_x) * acc.1,
-            HullOutput::EnergyMechanical => h.energy(m),
-            HullOutput::EnergyStationWork => work,
-            // the caller passes the accelerations of the last step's start
-            HullOutput::AStepStart => acc.0,
-            HullOutput::PitchAccStepStart => acc.1,
-            HullOutput::DriverAStepStart => acc.0 + (h.driver_x - h.cg_x) * acc.1,
-        },
+        Role::Output(vr) => output_of(vr).map_or(f64::NAN, |(_, value)| value(h, m, acc, work)),
         Role::PivotMotion(k, j) => {
             let (z, v) = h.pivot(m, k);
             let (x, _) = h.arm(k);
