@@ -75,7 +75,7 @@ def test_the_light_hull_is_stable_to_5_ms_at_second_order(built, tmp_path):
     """The light hull (docs/vehicle.md) at order 2: bounded to 5 ms in libcosim. It rides at
     about 13 Hz on its stops and the track, and an explicit exchange of its loads diverges
     at 20 ms at either order (ωh ≈ 1.6)."""
-    light = V.Vehicle(hull_mass_per_station=40.0)
+    light = V.Vehicle(hull_mass=14 * 40.0, cg_x="balanced")
     path = sspgen.build(tmp_path / "light.ssp", light, "bump", True, 2)
     for h in (1e-3, 5e-3):
         outcome = engines.stability(engines.libcosim(path, h, 1.0))

@@ -23,7 +23,6 @@ HULL3 = ROOT / "dist" / "TrackedHull-fmi3.fmu"
 INTEGERS = ROOT / "dist" / "TrackedStation-integers.fmu"
 
 
-
 def test_the_hull_and_the_integer_station_validate_clean(built):
     for fmu in (HULL, INTEGERS):
         assert validate_fmu(str(fmu)) == [], fmu
@@ -160,7 +159,7 @@ def test_without_the_interface_a_light_hull_diverges_in_libcosim(built, tmp_path
     which libcosim's initial value iteration and then its once-per-step exchange amplify, and
     the run fails within a few steps; with the affine interface the hull's equations include
     that mass, there is no loop, and the run stays bounded."""
-    light = V.Vehicle(hull_mass_per_station=40.0)
+    light = V.Vehicle(hull_mass=14 * 40.0, cg_x="balanced")
     plain = engines.libcosim(sspgen.build(tmp_path / "p.ssp", light, "bump", False), 1e-3, 0.5)
     affine = engines.libcosim(sspgen.build(tmp_path / "a.ssp", light, "bump", True), 1e-3, 0.5)
     assert plain.failed or not np.isfinite(plain.z).all() or np.abs(plain.z).max() > 1.0

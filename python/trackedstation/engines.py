@@ -218,7 +218,7 @@ def main(argv=None):
         md += table(V.CASES[road][0], rows)
     # where stability ends: the default vehicle at long steps, and a hull lighter than the
     # stations' added mass
-    light = V.Vehicle(hull_mass_per_station=40.0)
+    light = V.Vehicle(hull_mass=14 * 40.0, cg_x="balanced")
     scan = {}
     cases = [("default vehicle, bump (4 s)", V.Vehicle(), 4.0, [5e-2, 1e-1, 2e-1]), ("560 kg hull, bump (1 s)", light, 1.0, [1e-3, 5e-3, 2e-2, 5e-2])]
     for label, veh, t_end, hs in cases:

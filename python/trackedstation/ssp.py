@@ -5,8 +5,9 @@ FMUs under resources/.
 
     trackedstation ssp [--road bump|random] [--no-interface] [--out out/TrackedVehicle.ssp]
 
-The description of the vehicle is `trackedstation.vehicle.Vehicle` and its road `CASES`; the
-pivots' x and the CG follow `vehicle.pivot_positions`, from one station's loads at rest.
+The vehicle is a `trackedstation.description.Vehicle` (the default tank, or `--vehicle FILE`)
+and its road one of `CASES`; the pivots' x from the CG, each station's share of the hull and
+its design follow `description.layout`, the vehicle at rest.
 
 Each station runs in `coupling = hullDriven`. With the affine interface (the default) the
 hull receives each station's loads at zero pivot acceleration and their slopes
@@ -31,7 +32,8 @@ from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
 from trackedstation import _checks, _fmus
-from trackedstation.vehicle import CASES, Vehicle, pivot_positions
+from trackedstation import description
+from trackedstation.vehicle import CASES, Vehicle
 
 SSP = pathlib.Path("out") / "TrackedVehicle.ssp"
 SCHEMA = pathlib.Path(__import__("fmpy").__file__).parent / "ssp" / "schema"
@@ -47,10 +49,12 @@ MOTION = [("zOut", "hull.zIn"), ("vOut", "hull.vIn"), ("aOut", "hull.aIn")]
 INTEGERS = {"coupling", "coupling.order", "road.profile", "road.isoClass", "road.seed", "model", "solver.method"}
 
 
-def station_parameters(vehicle: Vehicle, road: dict, speed: float, x: float, order: int = 2) -> dict:
-    """One station's parameters: hullDriven, the coupling's order, its share of the hull, the
-    road delayed by its position (road.offset = its pivot's x from the CG, as vehicle.py)."""
-    return {"coupling": 2, "coupling.order": order, "road.speed": speed, "road.offset": float(x), "hull.mass": vehicle.hull_mass_per_station, **road}
+def station_parameters(vehicle: Vehicle, road: dict, speed: float, x: float, order: int = 2, share: float | None = None, design: dict | None = None) -> dict:
+    """One station's parameters: its design, hullDriven, the coupling's order, its share of the
+    hull, the road delayed by its position (road.offset = its pivot's x from the CG, as
+    vehicle.py)."""
+    share = vehicle.hull_mass / (2 * vehicle.stations_per_side) if share is None else share
+    return {**(design or {}), "coupling": 2, "coupling.order": order, "road.speed": speed, "road.offset": float(x), "hull.mass": float(share), **road}
 
 
 def station_fmu() -> pathlib.Path:
@@ -63,7 +67,8 @@ def hull_fmu() -> pathlib.Path:
 
 
 def static_loads(vehicle: Vehicle, road: dict, speed: float, fmu=None):
-    """One station's (hull.force, hull.forceX, hull.moment) at rest, through fmpy."""
+    """One station of the default design at rest under its equal share of the hull:
+    (hull.force, hull.forceX, hull.moment), through fmpy."""
     fmu = fmu or station_fmu()
     md = read_model_description(str(fmu))
     vr = {v.name: v.valueReference for v in md.modelVariables}
@@ -82,11 +87,20 @@ def static_loads(vehicle: Vehicle, road: dict, speed: float, fmu=None):
 
 
 def hull_parameters(vehicle: Vehicle, x, order: int = 2) -> dict:
-    """The hull's parameters, its datum at the CG."""
-    p = {"stationCount": len(x), "coupling.order": order, "hull.mass": vehicle.mass, "hull.pitchInertia": vehicle.inertia, "hull.cgX": 0.0, "hull.cgZ": 0.0, "driver.x": vehicle.driver_x}
+    """The hull's parameters, its datum at the CG; driver.x at the driver's seat (or the
+    first)."""
+    p = {
+        "stationCount": len(x),
+        "coupling.order": order,
+        "hull.mass": vehicle.mass,
+        "hull.pitchInertia": vehicle.inertia,
+        "hull.cgX": 0.0,
+        "hull.cgZ": 0.0,
+        "driver.x": vehicle.driver_x,
+    }
     for k, xk in enumerate(x, start=1):
         p[f"station{k}.pivotX"] = float(xk)
-        p[f"station{k}.pivotZ"] = -vehicle.pivot_below_cg
+        p[f"station{k}.pivotZ"] = -vehicle.cg_height
     return p
 
 
@@ -106,7 +120,9 @@ def _component(system_elements, name, source, connectors, params):
     plist = ET.SubElement(pset, _q("ssv", "Parameters"))
     for pname, value in params.items():
         p = ET.SubElement(plist, _q("ssv", "Parameter"), name=pname)
-        if pname in INTEGERS or pname == "stationCount":
+        if isinstance(value, bool):
+            ET.SubElement(p, _q("ssv", "Boolean"), value="true" if value else "false")
+        elif pname in INTEGERS or pname == "stationCount":
             ET.SubElement(p, _q("ssv", "Integer"), value=str(int(value)))
         else:
             ET.SubElement(p, _q("ssv", "Real"), value=repr(float(value)))
@@ -117,8 +133,8 @@ def system_structure(vehicle: Vehicle, road_name: str = "bump", interface: bool 
     pivots' accelerations and the stations' loads extrapolated linearly over a step) or 1
     (held)."""
     title, road, speed, t_end = CASES[road_name]
-    fz, fx, mom = static_loads(vehicle, road, speed)
-    x = pivot_positions(vehicle, fz, fx, mom)
+    rest = description.layout(vehicle)
+    x = rest.x
     for prefix, uri in NS.items():
         ET.register_namespace(prefix, uri)
     root = ET.Element(_q("ssd", "SystemStructureDescription"), version="1.0", name="TrackedVehicle")
@@ -139,7 +155,7 @@ def system_structure(vehicle: Vehicle, road_name: str = "bump", interface: bool 
             station,
             "resources/TrackedStation-integers.fmu",
             [(n, "output") for n in outs] + [(i, "input") for _, i in MOTION],
-            station_parameters(vehicle, road, speed, xk, order),
+            station_parameters(vehicle, road, speed, xk, order, rest.shares[k - 1], rest.designs[k - 1]),
         )
         for n in used:
             connections.append((station, "hull." + n if interface else PLAIN[n], "hull", f"{prefix}.{n}"))
@@ -167,9 +183,7 @@ def build(out=SSP, vehicle: Vehicle | None = None, road: str = "bump", interface
     """Write the vehicle on `road` (a name of `CASES`) as an SSP at `out`; its path. With
     `interface` the hull takes the stations' affine loads, else their plain loads; `order` is
     the coupling's (`system_structure`)."""
-    vehicle = vehicle or Vehicle()
-    if not isinstance(vehicle, Vehicle):
-        raise TypeError(f"vehicle = {vehicle!r}: must be a trackedstation.vehicle.Vehicle")
+    vehicle = description.resolve(vehicle)
     if road not in CASES:
         raise ValueError(f"unknown road {road!r}: one of {', '.join(sorted(CASES))}")
     interface = _checks.boolean("interface", interface)
@@ -192,7 +206,9 @@ def build(out=SSP, vehicle: Vehicle | None = None, road: str = "bump", interface
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--road", choices=sorted(CASES), default="bump", help="the road the stations run on (trackedstation.vehicle.CASES)")
     parser.add_argument("--no-interface", action="store_true", help="connect the stations' plain loads instead of the affine interface (the classic explicit coupling)")
-    parser.add_argument("--order", type=int, choices=(1, 2), default=2, help="coupling.order of the hull and the stations: 2 extrapolates their inputs linearly over a step, 1 holds them")
+    parser.add_argument(
+        "--order", type=int, choices=(1, 2), default=2, help="coupling.order of the hull and the stations: 2 extrapolates their inputs linearly over a step, 1 holds them"
+    )
     parser.add_argument("--out", default=str(SSP), help="the SSP file to write")
 
 

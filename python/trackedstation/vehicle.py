@@ -28,7 +28,6 @@ from __future__ import annotations
 
 import argparse
 import sys
-import dataclasses
 import pathlib
 import shutil
 
@@ -37,48 +36,9 @@ from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
 from trackedstation import _checks, _fmus
+from trackedstation.description import Seat, Vehicle, layout, resolve  # noqa: F401 (Seat and Vehicle are this module's API too)
 
 G = 9.80665
-
-
-@dataclasses.dataclass
-class Vehicle:
-    """A tracked vehicle in the vertical plane. Defaults: a 7-station main battle tank with
-    road-wheel pivots about 0.78 m apart, each station carrying 3 700 kg of hull on one track
-    side (51.8 t of hull on 14 stations)."""
-
-    stations_per_side: int = 7
-    pitch_m: float = 0.78  # pivot spacing (m)
-    pivot_below_cg: float = 0.6  # z_i = −0.6 m
-    hull_mass_per_station: float = 3700.0
-    pitch_inertia: float | None = None  # kg·m²; default from a box of the hull's length
-    driver_x: float = 2.6  # driver's seat forward of the CG (m)
-    lock_pitch: bool = False
-
-    def positions(self) -> np.ndarray:
-        n = self.stations_per_side
-        return (np.arange(n)[::-1] - (n - 1) / 2) * self.pitch_m  # front first, centred on the CG
-
-    @property
-    def mass(self) -> float:
-        return 2 * self.stations_per_side * self.hull_mass_per_station
-
-    @property
-    def inertia(self) -> float:
-        if self.pitch_inertia is not None:
-            return self.pitch_inertia
-        length = self.stations_per_side * self.pitch_m + 1.5
-        return self.mass * (length**2 + 2.2**2) / 12
-
-
-def pivot_positions(vehicle: Vehicle, fz: float, fx: float, moment: float) -> np.ndarray:
-    """The 2·n pivots' x from the CG (left track, then right; front first). The CG sits where
-    the stations' static loads balance in pitch: each returns a nose-down moment (its wheel
-    load acts behind the pivot), so the CG lies behind the pivots' centroid by
-    −(M − z_P·F_x)/F_z of one station at rest (fz, fx, moment: its hull.force, hull.forceX,
-    hull.moment)."""
-    shift = -(moment + vehicle.pivot_below_cg * fx) / fz
-    return np.concatenate([vehicle.positions(), vehicle.positions()]) + shift
 
 
 class Master:
@@ -93,14 +53,12 @@ class Master:
         self.md = read_model_description(fmu_path)
         self.vr = {var.name: var.valueReference for var in self.md.modelVariables}
         self.dir = extract(fmu_path)
-        self.zp = -vehicle.pivot_below_cg
+        self.types = {var.name: var.type for var in self.md.modelVariables}
+        self.zp = -vehicle.cg_height
         self.stations = []
         self.road, self.speed, self.tolerance, self.uniform = road, speed, tolerance, uniform_road
-        probe = self.instance(0, 0.0)
-        fz, fx, mom = probe.getReal([self.vr[n] for n in self.OUT])
-        probe.terminate()
-        probe.freeInstance()
-        self.x = pivot_positions(vehicle, fz, fx, mom)
+        self.layout = layout(vehicle)
+        self.x = self.layout.x
         for k, xi in enumerate(self.x):
             self.stations.append(self.instance(k, xi))
         self.vin = [self.vr[n] for n in ("hull.zIn", "hull.vIn", "hull.aIn")]
@@ -119,12 +77,23 @@ class Master:
         fmu.instantiate()
         fmu.setupExperiment(tolerance=self.tolerance, startTime=0.0)
         offset = 0.0 if self.uniform else float(xi)  # uniform: the same road under every station
-        params = {"coupling": 2, "coupling.order": self.order, "road.speed": self.speed, "road.offset": offset, "hull.mass": self.v.hull_mass_per_station, **self.road}
+        params = {
+            **self.layout.designs[k],
+            "coupling": 2,
+            "coupling.order": self.order,
+            "road.speed": self.speed,
+            "road.offset": offset,
+            "hull.mass": float(self.layout.shares[k]),
+            **self.road,
+        }
         for name, value in params.items():
-            if isinstance(value, int) and not isinstance(value, bool) and name in ("coupling", "coupling.order", "road.profile", "road.isoClass", "road.seed", "model"):
-                fmu.setInteger([self.vr[name]], [value])
-            else:
+            kind = self.types[name]
+            if kind == "Real":
                 fmu.setReal([self.vr[name]], [float(value)])
+            elif kind == "Boolean":
+                fmu.setBoolean([self.vr[name]], [bool(value)])
+            else:
+                fmu.setInteger([self.vr[name]], [int(value)])
         fmu.enterInitializationMode()
         fmu.exitInitializationMode()
         return fmu
@@ -252,15 +221,16 @@ class Master:
 
 
 def simulate(vehicle, road, speed, t_end, h, record=("hull.z", "track.force"), tolerance=1e-6, uniform_road=False, progress=False, order=2):
-    """The vehicle on `road` (a dict of the stations' road.* parameters) at `speed` m/s for
-    `t_end` s in master steps of `h` s. One row per step: time t (s), pitch-free bounce z
-    (m), pitch phi (rad), their accelerations acc_z (m/s²) and acc_phi (rad/s²), the
-    driver's vertical acceleration driver_acc (m/s²), the stations' loads, the `record`ed
+    """The vehicle (a `Vehicle`, a description file's path or an example's name, see
+    `trackedstation.description`) on `road` (a dict of the stations' road.* parameters) at
+    `speed` m/s for `t_end` s in master steps of `h` s. One row per step: time t (s), bounce z
+    (m) and pitch phi (rad) of the CG, their accelerations acc_z (m/s²) and acc_phi (rad/s²),
+    the vertical acceleration at every seat, seats (name → m/s²), and at the driver's seat
+    (or the first), driver_acc, the stations' loads, the `record`ed
     station outputs, the energy balance (J) and the exchanged work (J). `progress`: a tqdm
     bar per 100 steps. `order`: the coupling's, 2 (accelerations extrapolated linearly over
     a step) or 1 (held)."""
-    if not isinstance(vehicle, Vehicle):
-        raise TypeError(f"vehicle = {vehicle!r}: must be a trackedstation.vehicle.Vehicle")
+    vehicle = resolve(vehicle)
     if not isinstance(road, dict):
         raise TypeError(f"road = {road!r}: must be a dict of the stations' road.* parameters")
     speed = _checks.real("speed", speed, unit="m/s", positive=True)
@@ -286,6 +256,7 @@ def simulate(vehicle, road, speed, t_end, h, record=("hull.z", "track.force"), t
         acc, loads = m.step(h if multiple or k < n - 1 else t_end - m.t)
         z, zd, phi, phid = m.q
         st = m.station_values(list(record))
+        seats = {name: acc[0] + seat.x * acc[1] for name, seat in vehicle.seats.items()}
         driver_acc = acc[0] + vehicle.driver_x * acc[1]
         rows.append(
             {
@@ -296,6 +267,7 @@ def simulate(vehicle, road, speed, t_end, h, record=("hull.z", "track.force"), t
                 "acc_z": acc[0],
                 "acc_phi": acc[1],
                 "driver_acc": driver_acc,
+                "seats": seats,
                 "loads": loads,
                 "stations": st,
                 "energy": m.energy() - e0,
