@@ -1,7 +1,7 @@
 """The full vehicle in DNV's libcosim, from the SSP file: 14 TrackedStation FMUs under a
 TrackedHull FMU, connected once per step by libcosim's fixed-step algorithm.
 
-    trackedstation cosim [--road bump|random] [--h 0.005] [--order 2] [--out out/vehicle]
+    trackedstation cosim [--vehicle FILE] [--road bump|random] [--h 0.005] [--order 2] [--out out/vehicle]
 
 builds `TrackedVehicle_<road>.ssp` (`trackedstation.ssp`), runs it and writes
 `cosim_<road>.csv` (time, bounce and pitch at the CG, the driver's vertical acceleration)
@@ -21,6 +21,7 @@ from trackedstation import vehicle as V
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
+    V.add_vehicle_argument(parser)
     parser.add_argument("--road", choices=sorted(V.CASES), default="bump", help="the road (trackedstation.vehicle.CASES)")
     parser.add_argument("--h", type=_checks.seconds, default=5e-3, help="libcosim's step in s (docs/vehicle.md gives the error against it)")
     parser.add_argument("--order", type=int, choices=(1, 2), default=2, help="coupling.order of the hull and the stations: 2 extrapolates their inputs linearly over a step, 1 holds them")
@@ -33,7 +34,8 @@ def command(args: argparse.Namespace) -> None:
     engines.check_libcosim_step(args.h, t_end)
     out = _checks.out_folder("--out", args.out)
     out.mkdir(parents=True, exist_ok=True)
-    path = sspgen.build(out / f"TrackedVehicle_{args.road}.ssp", road=args.road, order=args.order)
+    vehicle = args.vehicle or V.Vehicle()
+    path = sspgen.build(out / f"TrackedVehicle_{args.road}.ssp", vehicle, road=args.road, order=args.order)
     run = engines.libcosim(path, args.h, t_end)
     if run.failed:
         raise SystemExit(run.failed)
@@ -55,7 +57,8 @@ def command(args: argparse.Namespace) -> None:
     ax[2].set_xlabel("time (s)")
     for a in ax:
         a.grid(alpha=0.3)
-    fig.suptitle(f"TrackedVehicle.ssp in libcosim: 14 TrackedStation + 1 TrackedHull FMUs\n{title}, {args.h * 1e3:g} ms steps", fontsize=10)
+    n = 2 * vehicle.stations_per_side
+    fig.suptitle(f"{vehicle.name} in libcosim, from its SSP: {n} TrackedStation + 1 TrackedHull FMUs\n{title}, {args.h * 1e3:g} ms steps", fontsize=10)
     fig.tight_layout()
     png = out / f"cosim_{args.road}.png"
     fig.savefig(png, dpi=110)

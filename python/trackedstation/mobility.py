@@ -1,9 +1,11 @@
 """NRMM mobility limits: the 6-watt ride-limited speed against the terrain's RMS elevation,
-and the 2.5 g shock-limited speed against the height of a half-round obstacle, for the
-14-station vehicle of `trackedstation.vehicle` and for one station on its own.
+and the 2.5 g shock-limited speed against the height of a half-round obstacle, for a
+vehicle (the default tank, or `--vehicle FILE`, at its driver's seat or `--seat NAME`) in the
+fmpy master of `trackedstation.vehicle`, and for one of its stations on its own.
 
-    trackedstation mobility [--quick] [--sensitivity] [--workers 2] [--docs]
-                            [--scheduler ADDRESS] [--fmu PATH] [--out out/mobility]
+    trackedstation mobility [--vehicle FILE] [--seat NAME] [--quick] [--sensitivity]
+                            [--workers 2] [--docs] [--scheduler ADDRESS] [--fmu PATH]
+                            [--out out/mobility]
 
 Method (docs/mobility.md):
 - ride: the vehicle drives an ISO 8608 random road whose 60-ft RMS elevation is set
@@ -18,8 +20,9 @@ Method (docs/mobility.md):
 - each limit speed is found by a bracketed root search on speed: the criterion on a grid of
   speeds in [SPEED_MIN, SPEED_MAX], then Brent's method in the first bracket where it crosses
   its limit, to `SPEED_TOL`. A limit outside the searched range is reported as such.
-- the driver's seat is `trackedstation.vehicle.Vehicle`'s: 2.6 m ahead of the CG, on the hull (bounce + pitch).
-  For one station, the station's hull (its sprung mass) carries the driver.
+- the seat is the vehicle's driver's (the default tank's: 2.6 m ahead of the CG), on the hull
+  (bounce + pitch), or `--seat`. For one station, the station's hull (its sprung mass, the
+  vehicle's share, with the design all its stations share) carries the seat.
 
 The runs spread over Dask (a local cluster of `--workers` processes, or `--scheduler`): one
 task per limit, with a progress bar over the tasks. The workers import `trackedstation`: an
@@ -75,11 +78,10 @@ LOWPASS_ORDER = 4
 
 
 def absorbed_power_tf():
-    """docs/model.md §7's absorbed-power filter on acceleration in ft/s²: H(s) = 14.5 s (s + 44) /
-    ((s + 63)(s² + 24 s + 750)), as (numerator, denominator)."""
-    num = np.polymul([14.5, 0.0], [1.0, 44.0])
-    den = np.polymul([1.0, 63.0], [1.0, 24.0, 750.0])
-    return num, den
+    """docs/model.md §7's absorbed-power filter on acceleration in ft/s² (`ride.absorbed_power_tf`)."""
+    from trackedstation.ride import absorbed_power_tf
+
+    return absorbed_power_tf()
 
 
 def absorbed_power(acc, dt, skip=0.0):
@@ -184,40 +186,75 @@ def station_run(params, duration, h, fmu_path=None, outputs=("hull.a",)):
         shutil.rmtree(unzipdir, ignore_errors=True)
 
 
-def driver_acceleration(kind, road, speed, duration, fmu_path=None, vehicle_step=VEHICLE_STEP):
-    """The vertical acceleration at the driver's seat (m/s²) and its sample interval (the
-    vehicle's at `vehicle_step`)."""
-    if kind == "station":
-        rows = station_run({**road, "road.speed": speed}, duration, STATION_STEP, fmu_path)
-        return rows[:, 0], STATION_STEP
+def vehicle_of(task) -> "object":
+    """The task's vehicle (the default tank when the task names none)."""
+    from trackedstation.description import Seat, Vehicle
+
+    d = task.get("vehicle")
+    if d is None:
+        return Vehicle()
+    return Vehicle(**{**d, "station_x": tuple(d["station_x"]), "seats": {k: Seat(**s) for k, s in d["seats"].items()}})
+
+
+def vehicle_entry(vehicle) -> dict | None:
+    """A vehicle as a task holds it (JSON, so that it enters the task's key), None for the
+    default tank."""
+    import dataclasses
+
+    from trackedstation.description import Vehicle
+
+    if vehicle is None or dataclasses.replace(vehicle, source=Vehicle().source) == Vehicle():
+        return None
+    d = dataclasses.asdict(vehicle)
+    d["station_x"] = list(d["station_x"])
+    d.pop("source")
+    return d
+
+
+def driver_acceleration(kind, road, speed, duration, fmu_path=None, vehicle_step=VEHICLE_STEP, vehicle=None, seat=None):
+    """The vertical acceleration at a seat (m/s²; the driver's, or `seat`) and its sample
+    interval (the vehicle's at `vehicle_step`). `vehicle`: a Vehicle (default: the default
+    tank); for one station, its share of the hull and its stations' common design."""
     from trackedstation import vehicle as veh
 
-    v = veh.Vehicle()
+    v = vehicle if vehicle is not None else veh.Vehicle()
+    if kind == "station":
+        base = {} if vehicle is None else {**v.parameters, "hull.mass": v.hull_mass / (2 * v.stations_per_side)}
+        rows = station_run({**base, **road, "road.speed": speed}, duration, STATION_STEP, fmu_path)
+        return rows[:, 0], STATION_STEP
+    x = v.seat(seat)[1].x
     m = veh.Master(v, road, speed, fmu_path=fmu_path)
     try:
         acc = []
         for _ in range(int(round(duration / vehicle_step))):
             a, _ = m.step(vehicle_step)
-            acc.append(a[0] + v.driver_x * a[1])
+            acc.append(a[0] + x * a[1])
     finally:
         m.close()
     return np.array(acc), vehicle_step
 
 
-def ride_power(kind, rms, speed, design, fmu_path=None, seed=RIDE_SEEDS[0]):
-    """Absorbed power (W) at the driver at this speed: the mean over `RIDE_MEASURED` m of
+def ride_power(kind, rms, speed, design, fmu_path=None, seed=RIDE_SEEDS[0], vehicle=None, seat=None):
+    """Absorbed power (W) at the seat at this speed: the mean over `RIDE_MEASURED` m of
     road after `RIDE_RUN_IN` m from rest, on the random road of this seed."""
     road = {"road.profile": 3, "road.rmsElevation": rms, "road.seed": seed, "road.start": 0.0, **design}
-    acc, dt = driver_acceleration(kind, road, speed, (RIDE_RUN_IN + RIDE_MEASURED) / speed, fmu_path)
+    acc, dt = driver_acceleration(kind, road, speed, (RIDE_RUN_IN + RIDE_MEASURED) / speed, fmu_path, vehicle=vehicle, seat=seat)
     return absorbed_power(acc, dt, skip=RIDE_RUN_IN / speed)
 
 
-def shock_g(kind, height, speed, design, fmu_path=None):
-    """Peak low-passed vertical acceleration at the driver (g) crossing the half-round."""
-    start = 4.0  # m: every road wheel is behind the obstacle at the start (the front pivot is 2.3 m ahead of the CG)
-    length = start + 2.0 * height + (6.0 if kind == "vehicle" else 0.0) + 4.0
+def shock_g(kind, height, speed, design, fmu_path=None, vehicle=None, seat=None):
+    """Peak low-passed vertical acceleration at the seat (g) crossing the half-round."""
+    from trackedstation.description import Vehicle
+
+    v = vehicle if vehicle is not None else Vehicle()
+    x = np.array(v.station_x, dtype=float) - (0.0 if v.cg_x == "balanced" else float(v.cg_x))
+    # m: every road wheel behind the obstacle at the start, at least 1 m behind it (the
+    # default tank's front pivot is 2.8 m ahead of the CG), and the run long enough for the
+    # rear one to cross it
+    start = max(4.0, float(x.max()) + 1.0)
+    length = start + 2.0 * height + (max(6.0, float(x.max() - x.min()) + 1.0) if kind == "vehicle" else 0.0) + 4.0
     road = {"road.profile": 4, "road.bumpHeight": height, "road.start": start, **design}
-    acc, dt = driver_acceleration(kind, road, speed, length / speed, fmu_path, VEHICLE_SHOCK_STEP)
+    acc, dt = driver_acceleration(kind, road, speed, length / speed, fmu_path, VEHICLE_SHOCK_STEP, vehicle, seat)
     return peak(lowpass(acc, dt))[0] / G
 
 
@@ -225,11 +262,13 @@ def limit_task(task, fmu_path=None):
     """One limit: the root search of one criterion at one roughness or obstacle height."""
     t0 = time.perf_counter()
     kind, criterion, level, design = task["kind"], task["criterion"], task["level"], task["design"]
+    vehicle = vehicle_of(task) if "vehicle" in task else None
+    seat = task.get("seat")
     if criterion == "ride":
         seed = task.get("seed", RIDE_SEEDS[0])
-        result = find_limit(lambda v: ride_power(kind, level * INCH, v, design, fmu_path, seed), RIDE_LIMIT_W)
+        result = find_limit(lambda v: ride_power(kind, level * INCH, v, design, fmu_path, seed, vehicle, seat), RIDE_LIMIT_W)
     else:
-        result = find_limit(lambda v: shock_g(kind, level * INCH, v, design, fmu_path), SHOCK_LIMIT_G)
+        result = find_limit(lambda v: shock_g(kind, level * INCH, v, design, fmu_path, vehicle, seat), SHOCK_LIMIT_G)
     return {**task, **result, "wall_s": time.perf_counter() - t0}
 
 
@@ -263,14 +302,21 @@ def limit(kind: str = "station", criterion: str = "shock", level: float = 6.0, d
 # ---- the sweep ---------------------------------------------------------------------------
 
 
-def tasks_for(kinds, design=None, rms=RMS_INCHES, heights=OBSTACLE_INCHES, seeds=RIDE_SEEDS):
+def tasks_for(kinds, design=None, rms=RMS_INCHES, heights=OBSTACLE_INCHES, seeds=RIDE_SEEDS, vehicle=None, seat=None):
     """The limits to search: per kind, a ride limit per roughness and seed, a shock limit per
-    obstacle height."""
+    obstacle height. A `vehicle` other than the default tank, and a `seat` other than its
+    driver's, are part of each task (and of its key)."""
     design = design or {}
+    extra = {}
+    entry = vehicle_entry(vehicle)
+    if entry is not None:
+        extra["vehicle"] = entry
+    if seat is not None and seat != (vehicle.seat()[0] if vehicle is not None else "driver"):
+        extra["seat"] = seat
     out = []
     for kind in kinds:
-        out += [{"kind": kind, "criterion": "ride", "level": r, "design": design, "seed": s} for r in rms for s in seeds]
-        out += [{"kind": kind, "criterion": "shock", "level": h, "design": design} for h in heights]
+        out += [{"kind": kind, "criterion": "ride", "level": r, "design": design, "seed": s, **extra} for r in rms for s in seeds]
+        out += [{"kind": kind, "criterion": "shock", "level": h, "design": design, **extra} for h in heights]
     return out
 
 
@@ -370,7 +416,7 @@ def combine(results):
     return rows
 
 
-def write_outputs(results, out):
+def write_outputs(results, out, vehicle_label="14-station vehicle", seat="driver"):
     import csv
 
     import matplotlib
@@ -392,8 +438,8 @@ def write_outputs(results, out):
             w.writerow([r["kind"], r["criterion"], r["level"], speed, kmh(r["speed"]), kmh(r["low"]), kmh(r["high"]), " ".join(map(str, r["seeds"])), r["status"], r["runs"]])
     fig, axes = plt.subplots(1, 2, figsize=(11, 5.2))
     for ax, criterion, xlabel, title in [
-        (axes[0], "ride", "RMS elevation (in), wavelengths ≤ 60 ft", "Ride-limited speed: 6 W absorbed power at the driver"),
-        (axes[1], "shock", "half-round obstacle height (in)", "Shock-limited speed: 2.5 g peak at the driver (30 Hz low-pass)"),
+        (axes[0], "ride", "RMS elevation (in), wavelengths ≤ 60 ft", f"Ride-limited speed: 6 W absorbed power at the {seat}"),
+        (axes[1], "shock", "half-round obstacle height (in)", f"Shock-limited speed: 2.5 g peak at the {seat} (30 Hz low-pass)"),
     ]:
         for kind, style in [("vehicle", "o-"), ("station", "s--")]:
             rows = [r for r in results if r["kind"] == kind and r["criterion"] == criterion]
@@ -403,7 +449,7 @@ def write_outputs(results, out):
             x = [r["level"] for r in shown]
             y = np.array([r["speed"] * 3.6 for r in shown])
             spread = np.array([[r["speed"] - r["low"], r["high"] - r["speed"]] for r in shown]).T * 3.6 if shown else None
-            label = "14-station vehicle" if kind == "vehicle" else "one station"
+            label = f"{vehicle_label}" if kind == "vehicle" else "one station"
             if criterion == "ride" and shown:
                 ax.errorbar(x, y, yerr=spread, fmt=style, capsize=3, label=f"{label} (mean of {len(shown[0]['seeds'])} roads, range)")
             else:
@@ -438,6 +484,10 @@ SENSITIVITY = [
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
+    from trackedstation.vehicle import add_vehicle_argument
+
+    add_vehicle_argument(parser)
+    parser.add_argument("--seat", default=None, help="the seat whose acceleration the limits hold (default: the vehicle's driver, else its first seat)")
     parser.add_argument("--quick", action="store_true", help="one station only, at two roughnesses and two heights (a check, not the curves)")
     parser.add_argument("--sensitivity", action="store_true", help="also the station's limits at other charging pressures and dampings (a table, sensitivity.csv)")
     parser.add_argument("--workers", type=int, default=2, help="processes of the local Dask cluster")
@@ -452,21 +502,26 @@ def command(args: argparse.Namespace) -> None:
         raise SystemExit(f"--workers {args.workers}: at least 1")
     fmu_path = str(_checks.fmu_file("--fmu", args.fmu).resolve()) if args.fmu else _fmus.fmu("fmi2")
     _checks.out_folder("--out", args.out)
+    from trackedstation.description import Vehicle
+
+    vehicle = args.vehicle
+    seat_name = (vehicle or Vehicle()).seat(args.seat)[0]
+    label = f"{2 * (vehicle or Vehicle()).stations_per_side}-station vehicle" if vehicle is None else (vehicle or Vehicle()).name
     if args.quick:
-        tasks = tasks_for(["station"], rms=[1.0, 3.0], heights=[6.0, 10.0])
+        tasks = tasks_for(["station"], rms=[1.0, 3.0], heights=[6.0, 10.0], vehicle=vehicle, seat=seat_name)
     else:
-        tasks = tasks_for(["vehicle", "station"])
+        tasks = tasks_for(["vehicle", "station"], vehicle=vehicle, seat=seat_name)
     if args.sensitivity:
         for _, design in SENSITIVITY[1:]:
-            tasks += tasks_for(["station"], design)
+            tasks += tasks_for(["station"], design, vehicle=vehicle, seat=seat_name)
     # --quick and --sensitivity choose tasks, they change no task's result: every invocation
     # with the same FMU and method shares one store of finished limits
     out = pathlib.Path(args.out) / run_id(fmu_path, {})
     t0 = time.perf_counter()
     results = run(tasks, out, args.workers, args.scheduler, fmu_path)
     main_results = [r for r in results if not r["design"]]
-    write_outputs(main_results, out)
-    write_outputs(main_results, pathlib.Path(args.out))
+    write_outputs(main_results, out, label, seat_name.replace("_", " "))
+    write_outputs(main_results, pathlib.Path(args.out), label, seat_name.replace("_", " "))
     if args.docs:
         import shutil
 

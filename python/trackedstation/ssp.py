@@ -3,7 +3,7 @@
 TrackedStation components, their connections and every component's parameters) and the two
 FMUs under resources/.
 
-    trackedstation ssp [--road bump|random] [--no-interface] [--out out/TrackedVehicle.ssp]
+    trackedstation ssp [--vehicle FILE] [--road bump|random] [--no-interface] [--out out/TrackedVehicle.ssp]
 
 The vehicle is a `trackedstation.description.Vehicle` (the default tank, or `--vehicle FILE`)
 and its road one of `CASES`; the pivots' x from the CG, each station's share of the hull and
@@ -204,6 +204,9 @@ def build(out=SSP, vehicle: Vehicle | None = None, road: str = "bump", interface
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
+    from trackedstation.vehicle import add_vehicle_argument
+
+    add_vehicle_argument(parser)
     parser.add_argument("--road", choices=sorted(CASES), default="bump", help="the road the stations run on (trackedstation.vehicle.CASES)")
     parser.add_argument("--no-interface", action="store_true", help="connect the stations' plain loads instead of the affine interface (the classic explicit coupling)")
     parser.add_argument(
@@ -213,7 +216,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def command(args: argparse.Namespace) -> None:
-    print(build(args.out, road=args.road, interface=not args.no_interface, order=args.order))
+    print(build(args.out, args.vehicle, road=args.road, interface=not args.no_interface, order=args.order))
 
 
 def main(argv=None) -> int:

@@ -1,8 +1,8 @@
 """Design sweep: a grid of suspension designs and driving conditions, one TrackedStation run
 per point, on Dask.
 
-    trackedstation sweep [--grid full|small] [--workers 2] [--scheduler ADDRESS]
-                         [--out out/sweep] [--distance 200] [--fmu PATH]
+    trackedstation sweep [--vehicle FILE] [--grid full|small] [--workers 2]
+                         [--scheduler ADDRESS] [--out out/sweep] [--distance 200] [--fmu PATH]
 
 Each run drives one station (freeHull) over `--distance` metres of an ISO 8608 road and
 records ride.awRms, ride.vdv, ride.absorbedPower at the end, the peak wheel travel (bump and
@@ -14,6 +14,11 @@ every setting that changes its result (the distance, the communication step, the
 GUID), and `<out>/settings.json` records them: a resume into a folder made with other
 settings is refused. While no Dask worker is available, the sweep says so every 30 s. Heat maps of ride.awRms and
 absorbed power go to `<out>/heatmap_*.png`.
+
+With `--vehicle FILE` every run starts from that vehicle's station: its share of the hull
+and the design all its stations share (`[stations.parameters]`), the grid's values on top,
+its charges and dampings scaled to that station's (`centred`); without it, from the FMU's
+defaults (the default tank's station).
 
 By default a local cluster of `--workers` processes is started; `--scheduler ADDRESS` uses an
 existing Dask cluster instead, with nothing else to change.
@@ -53,12 +58,35 @@ COLUMNS = ["run_id", *FULL.keys(), "status", *METRICS, "message"]
 STEP = 0.005
 
 
-def settings_of(distance: float, fmu_path: str) -> dict:
+def settings_of(distance: float, fmu_path: str, base: dict | None = None) -> dict:
     """Everything besides the design that changes a run's result: the road's length, the
-    communication step, and the FMU itself (its GUID changes with its interface)."""
+    communication step, the FMU itself (its GUID changes with its interface) and the base
+    design of a vehicle's station, where there is one."""
     from fmpy import read_model_description
 
-    return {"distance": float(distance), "step": STEP, "fmu_guid": read_model_description(fmu_path).guid}
+    settings = {"distance": float(distance), "step": STEP, "fmu_guid": read_model_description(fmu_path).guid}
+    if base:
+        settings["base"] = dict(sorted(base.items()))
+    return settings
+
+
+def base_design(vehicle) -> dict:
+    """A vehicle's station as the sweep's start: its share of the hull and its stations'
+    common design, without the values the FMU has by default."""
+    from fmpy import read_model_description
+
+    if vehicle is None:
+        return {}
+    starts = {v.name: v.start for v in read_model_description(_fmus.fmu("fmi2")).modelVariables}
+    base = {**vehicle.parameters, "hull.mass": vehicle.hull_mass / (2 * vehicle.stations_per_side)}
+    return {k: v for k, v in base.items() if str(v) != str(starts.get(k)) and not (isinstance(v, float) and starts.get(k) is not None and _same(v, starts[k]))}
+
+
+def _same(value: float, start: str) -> bool:
+    try:
+        return float(start) == value
+    except ValueError:
+        return False
 
 
 def run_id(design: dict, settings: dict | None = None) -> str:
@@ -92,6 +120,14 @@ def simulate(design: dict, distance: float, fmu_path: str, settings: dict | None
     try:
         fmu.instantiate(callbacks=callbacks)
         fmu.setupExperiment(startTime=0.0)
+        types = {v.name: v.type for v in md.modelVariables}
+        for name, value in (settings or {}).get("base", {}).items():
+            if types[name] == "Real":
+                fmu.setReal([vr[name]], [float(value)])
+            elif types[name] == "Boolean":
+                fmu.setBoolean([vr[name]], [bool(value)])
+            else:
+                fmu.setInteger([vr[name]], [int(value)])
         fmu.setInteger([vr["road.profile"], vr["road.isoClass"]], [3, int(design["road.isoClass"])])
         for name in ("hsu.chargePressure", "hsu.dampingRebound", "road.speed"):
             fmu.setReal([vr[name]], [float(design[name])])
@@ -137,6 +173,23 @@ def simulate(design: dict, distance: float, fmu_path: str, settings: dict | None
     return row
 
 
+#: the default station's values the grids are centred on
+CENTRES = {"hsu.chargePressure": 110e5, "hsu.dampingRebound": 1.5e5}
+
+
+def centred(grid: dict, base: dict) -> dict:
+    """The grid moved onto a vehicle's station: a charge or a damping the base design sets
+    scales the grid's values by its ratio to the default station's (the default tank's grid
+    is unchanged)."""
+    out = {}
+    for key, values in grid.items():
+        if key in CENTRES and key in base:
+            out[key] = [v * float(base[key]) / CENTRES[key] for v in values]
+        else:
+            out[key] = list(values)
+    return out
+
+
 def designs(grid: dict, extra: list[dict] | None = None) -> list[dict]:
     keys = list(grid)
     out = [dict(zip(keys, values, strict=True)) for values in itertools.product(*(grid[k] for k in keys))]
@@ -160,6 +213,7 @@ def run_sweep(
     quiet: bool = False,
     fmu_path: str | None = None,
     wait_s: float = 30.0,
+    base: dict | None = None,
 ) -> dict:
     import cloudpickle
     from distributed import Client, LocalCluster, as_completed
@@ -171,7 +225,7 @@ def run_sweep(
         cloudpickle.register_pickle_by_value(sys.modules[__name__])
     out.mkdir(parents=True, exist_ok=True)
     results = out / "results.csv"
-    settings = settings_of(distance, fmu_path)
+    settings = settings_of(distance, fmu_path, base)
     recorded = out / "settings.json"
     if results.exists():
         before = json.loads(recorded.read_text()) if recorded.exists() else None
@@ -283,6 +337,9 @@ def heatmaps(out: pathlib.Path):
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
+    from trackedstation.vehicle import add_vehicle_argument
+
+    add_vehicle_argument(parser)
     parser.add_argument(
         "--grid", choices=["full", "small"], default="full", help="full: 81 designs (3 charge pressures × 3 rebound dampings × 3 speeds × 3 road classes); small: 4"
     )
@@ -304,7 +361,9 @@ def command(args: argparse.Namespace) -> None:
         raise SystemExit(f"--distance {args.distance}: must be > 0 m" + ("" if math.isfinite(args.distance) else " and finite"))
     fmu_path = str(_checks.fmu_file("--fmu", args.fmu).resolve()) if args.fmu else _fmus.fmu("fmi2")
     out = _checks.out_folder("--out", args.out)
-    stats = run_sweep(FULL if args.grid == "full" else SMALL, out, args.workers, args.scheduler, args.distance, fmu_path=fmu_path)
+    base = base_design(args.vehicle)
+    grid = centred(FULL if args.grid == "full" else SMALL, base)
+    stats = run_sweep(grid, out, args.workers, args.scheduler, args.distance, fmu_path=fmu_path, base=base)
     heatmaps(out)
     (out / "stats.json").write_text(json.dumps(stats, indent=2) + "\n")
     print(json.dumps(stats))

@@ -2,12 +2,15 @@
 TrackedStation instances in `coupling = hullDriven`, stepped by a master written with fmpy's
 low-level API.
 
-    trackedstation vehicle [--road bump|random|both] [--h 0.001] [--out out/vehicle | --docs]
+    trackedstation vehicle [--vehicle FILE] [--road bump|random|both] [--h 0.001]
+                           [--out out/vehicle | --docs]
 
-writes `vehicle.png` (bounce, pitch and the driver's vertical acceleration) and
-`vehicle_<road>.csv` (time, bounce, pitch, their accelerations, the driver's acceleration and
-every station's hull.z and track.force) to `--out`; `--docs` writes the figure of both roads to
-docs/figures/vehicle.png (a tracked file) instead.
+runs the vehicle of a description file (`trackedstation.description`; the default tank when
+none is given) and writes `vehicle.png` (bounce, pitch and every seat's vertical
+acceleration), `vehicle_<road>.csv` (time, bounce, pitch, their accelerations, the driver's
+acceleration, every seat's and every station's hull.z and track.force) and `ride_<road>.csv`
+(every seat's ISO 2631-1 weighted r.m.s., VDV and absorbed power) to `--out`; `--docs` writes
+the figure of both roads to docs/figures/vehicle.png (a tracked file) instead.
 
 Coupling scheme (docs/vehicle.md): at each communication point t_n the master knows the hull
 state (z, ż, φ, φ̇). Each station i at x_i (forward of the CG) and z_i (pivot below the CG)
@@ -286,7 +289,20 @@ CASES = {
 }
 
 
+def add_vehicle_argument(parser: argparse.ArgumentParser) -> None:
+    from trackedstation.description import EXAMPLES, argument
+
+    parser.add_argument(
+        "--vehicle",
+        type=_checks._arg(argument),
+        default=None,
+        metavar="FILE",
+        help=f"a vehicle description file (docs/vehicle.md), or one the package ships: {', '.join(EXAMPLES)} (default: the default tank)",
+    )
+
+
 def add_arguments(parser: argparse.ArgumentParser) -> None:
+    add_vehicle_argument(parser)
     parser.add_argument("--road", choices=["bump", "random", "both"], default="bump", help="the 0.1 m bump at 8 m/s, the class D road at 10 m/s, or both side by side")
     parser.add_argument("--h", type=_checks.seconds, default=1e-3, help="the master's communication step in s (docs/vehicle.md gives the error against it)")
     parser.add_argument("--out", default="out/vehicle", help="folder for the figure and the CSV")
@@ -295,7 +311,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def command(args: argparse.Namespace) -> None:
     roads = ["bump", "random"] if args.docs or args.road == "both" else [args.road]
-    figure(_fmus.docs_folder() / "figures" if args.docs else pathlib.Path(args.out), args.h, roads, csv=not args.docs)
+    figure(_fmus.docs_folder() / "figures" if args.docs else pathlib.Path(args.out), args.h, roads, csv=not args.docs, vehicle=args.vehicle)
 
 
 def main(argv=None) -> int:
@@ -307,45 +323,66 @@ def main(argv=None) -> int:
 
 def write_csv(path: pathlib.Path, rows, record):
     header = ["t", "z", "phi", "acc_z", "acc_phi", "driver_acc"]
+    seats = list(rows[0]["seats"])
     n = len(rows[0]["stations"])
+    header += [f"seat.{name}.a" for name in seats]
     header += [f"station{k}.{name}" for k in range(n) for name in record]
     with path.open("w") as fh:
         fh.write(",".join(header) + "\n")
         for r in rows:
-            values = [r["t"], r["z"], r["phi"], r["acc_z"], r["acc_phi"], r["driver_acc"], *np.asarray(r["stations"]).ravel()]
+            values = [r["t"], r["z"], r["phi"], r["acc_z"], r["acc_phi"], r["driver_acc"], *(r["seats"][s] for s in seats), *np.asarray(r["stations"]).ravel()]
             fh.write(",".join(repr(float(v)) for v in values) + "\n")
 
 
-def figure(out: pathlib.Path, h: float, roads=("bump", "random"), csv=True):
+def seat_metrics(rows, h: float) -> dict:
+    """Every seat's ride metrics over the run (`trackedstation.ride.metrics`)."""
+    from trackedstation import ride
+
+    return {name: ride.metrics([r["seats"][name] for r in rows], h) for name in rows[0]["seats"]}
+
+
+def write_ride(path: pathlib.Path, metrics: dict):
+    with path.open("w") as fh:
+        fh.write("seat,aw_rms_m_s2,vdv_m_s1.75,absorbed_power_W\n")
+        for name, m in metrics.items():
+            fh.write(f"{name},{m['aw_rms']:.6g},{m['vdv']:.6g},{m['absorbed_power']:.6g}\n")
+
+
+def figure(out: pathlib.Path, h: float, roads=("bump", "random"), csv=True, vehicle=None):
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    veh = Vehicle()
+    veh = resolve(vehicle)
     record = ("hull.z", "track.force")
     fig, axes = plt.subplots(3, len(roads), figsize=(6 * len(roads), 8), sharex="col", squeeze=False)
     out.mkdir(parents=True, exist_ok=True)
     for col, name in enumerate(roads):
         title, road, speed, t_end = CASES[name]
         rows = simulate(veh, road, speed, t_end, h, record=record, progress=True)
+        metrics = seat_metrics(rows, h)
         if csv:
             write_csv(out / f"vehicle_{name}.csv", rows, record)
-            print(f"wrote {out / f'vehicle_{name}.csv'}")
+            write_ride(out / f"ride_{name}.csv", metrics)
+            print(f"wrote {out / f'vehicle_{name}.csv'} and {out / f'ride_{name}.csv'}")
+        for seat, m in metrics.items():
+            print(f"  {name}, {seat}: aw {m['aw_rms']:.3f} m/s², VDV {m['vdv']:.3f} m/s^1.75, absorbed power {m['absorbed_power']:.3f} W")
         t = np.array([r["t"] for r in rows])
         axes[0, col].plot(t, 1e3 * np.array([r["z"] for r in rows]))
         axes[1, col].plot(t, np.degrees([r["phi"] for r in rows]), color="C1")
-        axes[2, col].plot(t, [r["driver_acc"] for r in rows], color="C3")
+        for j, seat in enumerate(veh.seats):
+            axes[2, col].plot(t, [r["seats"][seat] for r in rows], color=f"C{3 + j}", lw=1.0, label=f"{seat} (x = {veh.seats[seat].x:g} m): aw {metrics[seat]['aw_rms']:.2f} m/s²")
+        axes[2, col].legend(fontsize=7, loc="lower right")
         axes[0, col].set_title(title)
         axes[2, col].set_xlabel("time (s)")
     axes[0, 0].set_ylabel("bounce at CG (mm)")
     axes[1, 0].set_ylabel("pitch, nose up + (deg)")
-    axes[2, 0].set_ylabel("driver vertical acc. (m/s²)")
+    axes[2, 0].set_ylabel("seats' vertical acc. (m/s²)")
     for a in axes.flat:
         a.grid(alpha=0.3)
-    fig.suptitle(
-        f"Full vehicle: 2 × 7 TrackedStation FMUs (hullDriven) under a bounce–pitch hull\nfmpy master, {h * 1e3:g} ms steps; driver {veh.driver_x} m ahead of the CG", fontsize=10
-    )
+    n = veh.stations_per_side
+    fig.suptitle(f"{veh.name}: 2 × {n} TrackedStation FMUs (hullDriven) under a bounce–pitch hull\nfmpy master, {h * 1e3:g} ms steps; aw: ISO 2631-1 weighted r.m.s. over the run", fontsize=10)
     fig.tight_layout()
     fig.savefig(out / "vehicle.png", dpi=110)
     print(f"wrote {out / 'vehicle.png'}")
