@@ -194,5 +194,6 @@ def test_the_wheel_builds_and_carries_the_release_fmus(fmu_path, tmp_path):
         assert any(n.startswith("trackedstation/_native") and n.endswith(".so") for n in names), names
         for fmu in ts.KINDS.values():
             assert z.read(f"trackedstation/fmus/{fmu}") == (release / fmu).read_bytes(), fmu
+        assert {"trackedstation/vehicles/default.toml", "trackedstation/vehicles/ifv.toml"} <= set(names), "the example vehicles"
         assert "trackedstation/cli.py" in names and not any(n.startswith(("tests/", "mbd/")) for n in names)
     shutil.rmtree(ROOT / "build", ignore_errors=True)

@@ -215,7 +215,7 @@ def from_dict(data: dict, source: str = "<dict>") -> Vehicle:
     name = data.get("name", pathlib.Path(source).stem)
     if not isinstance(name, str):
         errors.append(("name", f"= {name!r}: must be a text"))
-    if errors:
+    if any(not isinstance(data.get(key), dict) for key in ("hull", "tracks", "stations", "seats")):
         raise DescriptionError(_message(source, errors))
     hull, tracks, stations, seats = data["hull"], data["tracks"], data["stations"], data["seats"]
     h = _table(hull, "hull", _HULL, errors)
@@ -485,14 +485,16 @@ def _probe(design: dict, share: float):
 def layout(v: Vehicle) -> Layout:
     """Where the stations sit from the CG and what each carries, for the vehicle at rest.
 
-    Each station's static loads on the hull are F_z,i at its pivot and a pitch moment
-    F_z,i·r_i about it (M_i − z_P·F_x,i: its wheel load acts behind the pivot), r_i from a
-    probe of its design at its share. With cg_x = "balanced" every station carries M/n and
-    the CG is where they balance, x_cg = Σ F_z,i (X_i + r_i) / Σ F_z,i. With a given CG the
-    shares are the least change from M/n that balances the hull about it (the minimum-norm
-    solution of Σ m_i = M, Σ m_i (X_i + r_i − x_cg) = 0, r_i refreshed twice), and equal
-    where that change is below rounding. Raises DescriptionError for a station that cannot
-    stand."""
+    Each station's static loads on the hull are F_z,i = m_i·g at its pivot and a pitch
+    moment about it, M_i − z_P·F_x,i = −F_z,i·r_i: its load acts as if r_i behind the pivot
+    (its wheel trails the pivot), r_i from a probe of its design at its share m_i. The hull
+    balances in pitch where Σ m_i (X_i − r_i − x_cg) = 0. With cg_x = "balanced" every
+    station carries M/n and x_cg = Σ m_i (X_i − r_i) / M. With a given CG the shares are the
+    least change from M/n that balances the hull about it (the minimum-norm solution of
+    Σ m_i = M and the balance, repeated with r_i refreshed until the moment is below 1e-9 of
+    M·wheelbase: equal shares where the CG is already the balance point). Raises
+    DescriptionError for a station that cannot stand.
+    """
     n = len(v.station_x)
     X = np.array(list(v.station_x) * 2, dtype=float)
     designs = [v.design(k) for k in range(2 * n)]
@@ -518,7 +520,7 @@ def layout(v: Vehicle) -> Layout:
         cg = float((shares * (X - r)).sum() / shares.sum())
         return Layout(X - cg, shares, designs)
     cg = float(v.cg_x)
-    for _ in range(3):
+    for _ in range(20):
         u = X - r - cg  # where each station's load acts, from the CG
         imbalance = float((shares * u).sum())
         if abs(imbalance) <= 1e-9 * v.hull_mass * (X.max() - X.min()):
