@@ -3,8 +3,11 @@
 coupling, which solves the inertial coupling at each communication point), closed forms,
 and the SSP 1.0 schemas that fmpy ships."""
 
+import io
 import pathlib
+import re
 import subprocess
+import tempfile
 import zipfile
 
 import numpy as np
@@ -164,3 +167,102 @@ def test_without_the_interface_a_light_hull_diverges_in_libcosim(built, tmp_path
     affine = engines.libcosim(sspgen.build(tmp_path / "a.ssp", light, "bump", True), 1e-3, 0.5)
     assert plain.failed or not np.isfinite(plain.z).all() or np.abs(plain.z).max() > 1.0
     assert not affine.failed and np.isfinite(affine.z).all() and np.abs(affine.z).max() < 0.2
+
+
+def _initialisation_loops(path):
+    """The components of the SSP whose variables lie on a cycle of the initialisation graph an
+    importer builds from the connections and each FMU's InitialUnknowns (an unknown without
+    `dependencies` depends on every input, as the standard says): an algebraic loop it would
+    have to solve at initialisation."""
+    from fmpy.ssp.ssd import read_ssd
+
+    ssd = read_ssd(str(path))
+    with zipfile.ZipFile(path) as z, tempfile.TemporaryDirectory() as tmp:
+        z.extractall(tmp)
+        structure = {}
+        for c in ssd.system.elements:
+            if c.source not in structure:
+                md = read_model_description(str(pathlib.Path(tmp) / c.source))
+                inputs = [v.name for v in md.modelVariables if v.causality == "input"]
+                structure[c.source] = {
+                    u.variable.name: inputs if u.dependencies is None else [d.name for d in u.dependencies if d.causality == "input"]
+                    for u in md.initialUnknowns
+                    if u.variable.causality == "output"
+                }
+    edges = {}
+    for c in ssd.system.elements:
+        for out, deps in structure[c.source].items():
+            for i in deps:
+                edges.setdefault((c.name, i), []).append((c.name, out))
+    for k in ssd.system.connections:
+        edges.setdefault((k.startElement, k.startConnector), []).append((k.endElement, k.endConnector))
+    # Tarjan's strongly connected components, iteratively
+    index, low, on, stack, loops, counter = {}, {}, set(), [], [], [0]
+    for root in list(edges):
+        if root in index:
+            continue
+        work = [(root, iter(edges.get(root, [])))]
+        index[root] = low[root] = counter[0]
+        counter[0] += 1
+        stack.append(root)
+        on.add(root)
+        while work:
+            node, it = work[-1]
+            nxt = next(it, None)
+            if nxt is not None:
+                if nxt not in index:
+                    index[nxt] = low[nxt] = counter[0]
+                    counter[0] += 1
+                    stack.append(nxt)
+                    on.add(nxt)
+                    work.append((nxt, iter(edges.get(nxt, []))))
+                elif nxt in on:
+                    low[node] = min(low[node], index[nxt])
+                continue
+            work.pop()
+            if work:
+                low[work[-1][0]] = min(low[work[-1][0]], low[node])
+            if low[node] == index[node]:
+                component = []
+                while True:
+                    w = stack.pop()
+                    on.discard(w)
+                    component.append(w)
+                    if w == node:
+                        break
+                if len(component) > 1:
+                    loops.append(component)
+    return sorted({name for loop in loops for name, _ in loop})
+
+
+def test_the_ssp_has_no_algebraic_loop_at_initialisation(built, tmp_path):
+    """An importer that orders initialisation by the FMUs' InitialUnknowns (OMSimulator does)
+    finds no loop in the vehicle with the affine interface: the stations' loads at zero
+    pivot acceleration and their slopes depend on the pivots' position and velocity, which
+    the hull reports from its state, and not on its acceleration. With the plain loads the
+    loop through the hull's acceleration is real, and every component is on it; so is it
+    where the dependencies are not declared (as an importer must then assume)."""
+    affine = sspgen.build(tmp_path / "a.ssp")
+    assert _initialisation_loops(affine) == []
+    plain = _initialisation_loops(sspgen.build(tmp_path / "p.ssp", interface=False))
+    assert len(plain) == 15 and "hull" in plain
+    undeclared = tmp_path / "undeclared.ssp"
+    with zipfile.ZipFile(affine) as src, zipfile.ZipFile(undeclared, "w") as dst:
+        for item in src.namelist():
+            data = src.read(item)
+            if item.endswith(".fmu"):
+                inner = io.BytesIO()
+                with zipfile.ZipFile(io.BytesIO(data)) as f, zipfile.ZipFile(inner, "w") as g:
+                    for n in f.namelist():
+                        content = f.read(n)
+                        if n == "modelDescription.xml":
+                            content = _without_initial_dependencies(content)
+                        g.writestr(n, content)
+                data = inner.getvalue()
+            dst.writestr(item, data)
+    assert len(_initialisation_loops(undeclared)) == 15
+
+
+def _without_initial_dependencies(xml: bytes) -> bytes:
+    head, sep, tail = xml.partition(b"<InitialUnknowns>")
+    return head + sep + re.sub(rb' dependencies="[^"]*"', b"", tail)

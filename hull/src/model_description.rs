@@ -43,6 +43,7 @@ fn document(guid: Option<&str>) -> String {
     let all_inputs = inputs.join(" ");
     let kinds = vec!["dependent"; inputs.len()].join(" ");
     let outputs: Vec<&Variable> = rows.iter().filter(|r| r.role.causality() == "output").collect();
+    let initial = |v: &Variable| initial_dependencies(&rows, v, |r| index(r));
     Fmi2Description {
         root,
         interfaces: vec![("CoSimulation", co_simulation)],
@@ -57,9 +58,28 @@ fn document(guid: Option<&str>) -> String {
             })
             .collect(),
         derivatives: None,
-        initial_unknowns: outputs.iter().map(|v| Unknown { index: index(v), dependencies: None, kinds: None }).collect(),
+        initial_unknowns: outputs.iter().map(|v| Unknown { index: index(v), dependencies: Some(initial(v)), kinds: None }).collect(),
     }
     .write(guid)
+}
+
+/// What an output depends on at initialisation, as the references `reference` gives (FMI 2.0's
+/// indices, FMI 3.0's value references), ascending: every parameter (the hull's mass,
+/// inertia and geometry enter everything it reports), and the stations' loads for the
+/// outputs computed from the accelerations (`Role::initially_depends_on_inputs`). Its
+/// positions and velocities depend on no input: the hull starts at rest at its datum.
+fn initial_dependencies(rows: &[Variable], v: &Variable, reference: impl Fn(&Variable) -> usize) -> String {
+    let mut deps: Vec<usize> = rows
+        .iter()
+        .filter(|r| match r.role.causality() {
+            "parameter" => true,
+            "input" => v.role.initially_depends_on_inputs(),
+            _ => false,
+        })
+        .map(reference)
+        .collect();
+    deps.sort_unstable();
+    deps.iter().map(|d| d.to_string()).collect::<Vec<_>>().join(" ")
 }
 
 fn scalar_variable(v: &Variable) -> ScalarVariable {
@@ -108,6 +128,7 @@ pub fn model_description_fmi3() -> String {
     let all_inputs = inputs.join(" ");
     let kinds = vec!["dependent"; inputs.len()].join(" ");
     let outputs: Vec<&Variable> = rows.iter().filter(|r| r.role.causality() == "output").collect();
+    let initial = |v: &Variable| initial_dependencies(&rows, v, |r| r.vr as usize);
     Fmi3Description {
         root: vec![
             ("modelName", MODEL_NAME.to_string()),
@@ -128,7 +149,7 @@ pub fn model_description_fmi3() -> String {
             })
             .collect(),
         derivatives: vec![],
-        initial_unknowns: outputs.iter().map(|v| Unknown3::of(v.vr)).collect(),
+        initial_unknowns: outputs.iter().map(|v| Unknown3 { vr: v.vr, dependencies: Some(initial(v)), kinds: None }).collect(),
         event_indicators: vec![],
     }
     .write(guid())

@@ -58,6 +58,17 @@ impl Role {
     }
 
     /// Outputs that depend on the inputs of the instant (the accelerations do).
+    /// Whether the output's value at initialisation may depend on the stations' loads: the
+    /// outputs computed from the accelerations (of the instant or of the step's start). The hull starts at rest at its datum, so its
+    /// positions and velocities depend on no input then.
+    pub fn initially_depends_on_inputs(self) -> bool {
+        match self {
+            Role::Output(vr) => output_of(vr).is_some_and(|(acc, _)| acc != Accelerations::Unused),
+            Role::PivotMotion(_, j) => j == 2,
+            _ => false,
+        }
+    }
+
     pub fn feeds_through(self) -> bool {
         match self {
             Role::Output(vr) => output_of(vr).is_some_and(|(acc, _)| acc == Accelerations::Now),

@@ -73,6 +73,35 @@ pub fn initial_unknowns() -> impl Iterator<Item = usize> {
     VARIABLES.iter().filter(|v| matches!(v.causality(), "output" | "calculatedParameter") || matches!(v.kind, Kind::RealState(_) | Kind::RealDerivative(_))).map(|v| v.vr as usize)
 }
 
+/// The inputs the initial state reads (docs/model.md §4): the road's height (an external
+/// profile's), and in hullDriven the hull's position and velocity. Not the hull's
+/// acceleration, so that a vehicle's loads at zero pivot acceleration and their slopes do
+/// not close a loop through the hull at initialisation.
+const INITIAL_STATE_INPUTS: [&str; 3] = ["road.zIn", "hull.zIn", "hull.vIn"];
+
+/// What initial unknown `vr` depends on in initialization mode, ascending: every parameter
+/// (the static equilibrium involves them all); the inputs the initial state reads, for
+/// everything but the calculated parameters (which follow from the parameters alone); and
+/// an output's or a derivative's own inputs of the instant (`output_dependencies`,
+/// `derivative_dependencies`).
+pub fn initial_dependencies(vr: usize) -> Vec<usize> {
+    let v = VARIABLES.iter().find(|v| v.vr as usize == vr).expect("an initial unknown of the table");
+    let mut deps: Vec<usize> = VARIABLES.iter().filter(|p| p.causality() == "parameter").map(|p| p.vr as usize).collect();
+    if v.causality() != "calculatedParameter" {
+        deps.extend(INITIAL_STATE_INPUTS.iter().map(|n| vr_named(n)));
+    }
+    let inputs = inputs();
+    let of_the_instant: Vec<usize> = match v.kind {
+        Kind::RealDerivative(i) => derivative_dependencies(i),
+        _ if v.causality() == "output" => output_dependencies(v),
+        _ => vec![],
+    };
+    deps.extend(of_the_instant.into_iter().filter(|d| inputs.contains(d)));
+    deps.sort_unstable();
+    deps.dedup();
+    deps
+}
+
 /// `dependencies` and `dependenciesKind` of one ModelStructure entry, each reference
 /// shifted by `offset` (1 for FMI 2.0's indices, 0 for FMI 3.0's value references).
 pub fn dependency_lists(deps: &[usize], offset: usize) -> (String, String) {

@@ -106,7 +106,9 @@ fn document(guid: Option<&str>, flavour: Flavour) -> String {
                 })
                 .collect(),
         ),
-        initial_unknowns: structure::initial_unknowns().map(|k| Unknown { index: k + 1, dependencies: None, kinds: None }).collect(),
+        initial_unknowns: structure::initial_unknowns()
+            .map(|k| Unknown { index: k + 1, dependencies: Some(structure::dependency_lists(&structure::initial_dependencies(k), 1).0), kinds: None })
+            .collect(),
     }
     .write(guid)
 }

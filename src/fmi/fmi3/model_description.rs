@@ -118,7 +118,9 @@ fn document() -> String {
                 _ => None,
             })
             .collect(),
-        initial_unknowns: structure::initial_unknowns().map(|vr| Unknown3::of(vr as u32)).collect(),
+        initial_unknowns: structure::initial_unknowns()
+            .map(|vr| Unknown3 { vr: vr as u32, dependencies: Some(structure::dependency_lists(&structure::initial_dependencies(vr), 0).0), kinds: None })
+            .collect(),
         event_indicators: (0..NZ).map(|k| Unknown3::of(INDICATOR_VR + k as u32)).collect(),
     };
     description.write(guid())
