@@ -60,7 +60,7 @@ def one(ssp: str, h: float, t_end: float, npz: str) -> None:
 
     log_output_level(CosimLogLevel.ERROR)
     ex = CosimExecution.from_ssp_file(ssp, step_size=int(round(h * 1e9)))
-    hull = {i.name.decode(): i.index for i in ex.slave_infos()}["hull"]
+    hull = {i.name.decode(): i.index for i in ex.slave_infos()}[S.HULL]
     n = int(round(t_end / h))
     obs = CosimObserver.create_time_series(buffer_size=n + 10)
     ex.add_observer(obs)

@@ -106,7 +106,7 @@ def test_the_ssp_validates_and_connects_every_station_both_ways(built, tmp_path)
 
     ssd = read_ssd(str(path))
     comps = {c.name: c for c in ssd.system.elements}
-    assert len(comps) == 15 and "hull" in comps
+    assert len(comps) == 15 and sspgen.HULL in comps
     variables = {
         "resources/TrackedStation-integers.fmu": {v.name: v.causality for v in read_model_description(str(INTEGERS)).modelVariables},
         "resources/TrackedHull.fmu": {v.name: v.causality for v in read_model_description(str(HULL)).modelVariables},
@@ -120,14 +120,14 @@ def test_the_ssp_validates_and_connects_every_station_both_ways(built, tmp_path)
     for k in range(1, 15):
         s = f"station{k:02d}"
         for n in sspgen.LOADS:
-            assert (s, f"hull.{n}", "hull", f"station{k}.{n}") in pairs
+            assert (s, f"hull.{n}", sspgen.HULL, f"station{k}.{n}") in pairs
         for out, inp in sspgen.MOTION:
-            assert ("hull", f"station{k}.{out}", s, inp) in pairs
+            assert (sspgen.HULL, f"station{k}.{out}", s, inp) in pairs
     # the parameters: hullDriven, the road delayed by each pivot's x, the hull's pivots
     params = {c.name: {p.name: p.value for ps in c.parameterBindings[0].parameterValues for p in ps.parameters} for c in comps.values()}
     assert all(int(params[f"station{k:02d}"]["coupling"]) == 2 for k in range(1, 15))
     for k in range(1, 15):
-        assert float(params[f"station{k:02d}"]["road.offset"]) == pytest.approx(float(params["hull"][f"station{k}.pivotX"]))
+        assert float(params[f"station{k:02d}"]["road.offset"]) == pytest.approx(float(params[sspgen.HULL][f"station{k}.pivotX"]))
 
 
 @pytest.fixture(scope="module")
@@ -245,7 +245,7 @@ def test_the_ssp_has_no_algebraic_loop_at_initialisation(built, tmp_path):
     affine = sspgen.build(tmp_path / "a.ssp")
     assert _initialisation_loops(affine) == []
     plain = _initialisation_loops(sspgen.build(tmp_path / "p.ssp", interface=False))
-    assert len(plain) == 15 and "hull" in plain
+    assert len(plain) == 15 and sspgen.HULL in plain
     undeclared = tmp_path / "undeclared.ssp"
     with zipfile.ZipFile(affine) as src, zipfile.ZipFile(undeclared, "w") as dst:
         for item in src.namelist():

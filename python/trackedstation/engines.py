@@ -99,7 +99,7 @@ def libcosim(ssp_path, h, t_end) -> Run:
     idx = {i.name.decode(): i.index for i in ex.slave_infos()}
     obs = CosimObserver.create_last_value()
     ex.add_observer(obs)
-    refs = {v.name.decode(): v.reference for v in ex.slave_variables(idx["hull"])}
+    refs = {v.name.decode(): v.reference for v in ex.slave_variables(idx[sspgen.HULL])}
     vrs = [refs[n] for n in ("hull.z", "hull.pitch", "driver.a", "driver.aStepStart")]
     out, failed = [], ""
     t0 = time.perf_counter()
@@ -107,7 +107,7 @@ def libcosim(ssp_path, h, t_end) -> Run:
         if not ex.step(1):
             failed = f"libcosim step failed at t = {n * h:g} s"
             break
-        out.append([(n + 1) * h, *obs.last_real_values(idx["hull"], vrs)])
+        out.append([(n + 1) * h, *obs.last_real_values(idx[sspgen.HULL], vrs)])
     wall = time.perf_counter() - t0
     o = np.array(out).reshape(-1, 5)
     return Run(o[:, 0], o[:, 1], o[:, 2], o[:, 3], wall, failed, acc_start=o[:, 4], t_start=o[:, 0] - h)

@@ -42,7 +42,15 @@ NS = {
     "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
     "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
     "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+    "oms": "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd",
 }
+#: the hull's component. Not "hull": OMSimulator takes a parameter whose name starts with
+#: its component's name and a dot as relative to it, so that in a component "hull" it would
+#: look up hull.pitchInertia as pitchInertia, which the FMU does not have.
+HULL = "body"
+#: the communication step the SSD proposes to engines that read one from it (OMSimulator's
+#: fixed-step master); every engine can be given another
+STEP = 5e-3
 LOADS = ["force0", "forceX0", "moment0", "forceSlope", "forceXSlope", "momentSlope"]
 PLAIN = {"force0": "hull.force", "forceX0": "hull.forceX", "moment0": "hull.moment"}
 MOTION = [("zOut", "hull.zIn"), ("vOut", "hull.vIn"), ("aOut", "hull.aIn")]
@@ -158,13 +166,18 @@ def system_structure(vehicle: Vehicle, road_name: str = "bump", interface: bool 
             station_parameters(vehicle, road, speed, xk, order, rest.shares[k - 1], rest.designs[k - 1]),
         )
         for n in used:
-            connections.append((station, "hull." + n if interface else PLAIN[n], "hull", f"{prefix}.{n}"))
+            connections.append((station, "hull." + n if interface else PLAIN[n], HULL, f"{prefix}.{n}"))
         for out, inp in MOTION:
-            connections.append(("hull", f"{prefix}.{out}", station, inp))
-    _component(elements, "hull", "resources/TrackedHull.fmu", hull_connectors, hull_parameters(vehicle, x, order))
+            connections.append((HULL, f"{prefix}.{out}", station, inp))
+    _component(elements, HULL, "resources/TrackedHull.fmu", hull_connectors, hull_parameters(vehicle, x, order))
     cons = ET.SubElement(system, _q("ssd", "Connections"))
     for a, ca, b, cb in connections:
         ET.SubElement(cons, _q("ssd", "Connection"), startElement=a, startConnector=ca, endElement=b, endConnector=cb)
+    # OMSimulator needs a master algorithm, which SSP 1.0 leaves to each engine: its vendor
+    # annotation, which other engines ignore
+    annotation = ET.SubElement(ET.SubElement(system, _q("ssd", "Annotations")), _q("ssc", "Annotation"), type="org.openmodelica")
+    info = ET.SubElement(ET.SubElement(annotation, _q("oms", "Annotations")), _q("oms", "SimulationInformation"))
+    ET.SubElement(info, _q("oms", "FixedStepMaster"), description="oms-ma", stepSize=repr(STEP), relativeTolerance="1e-06")
     ET.SubElement(root, _q("ssd", "DefaultExperiment"), startTime="0", stopTime=repr(float(t_end)))
     ET.indent(root)
     return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
