@@ -54,6 +54,8 @@ class Run:
     # libcosim: the hull's driver.aStepStart, exact and one step late, at its own time
     acc_start: np.ndarray | None = None
     t_start: np.ndarray | None = None
+    # OMSimulator: what it printed (its warnings and errors)
+    log: str = ""
 
 
 def master(vehicle, road, h, t_end=None, order=2) -> Run:
@@ -125,7 +127,75 @@ def fmpy_ssp(ssp_path, h, t_end) -> Run:
     t0 = time.perf_counter()
     r = simulate_ssp(str(ssp_path), stop_time=t_end - 0.5 * h, step_size=h, parameter_set=ParameterSet(parameters=params))
     wall = time.perf_counter() - t0
-    return Run(r["time"] + h, r["hull.hull.z"], r["hull.hull.pitch"], r["hull.driver.a"], wall)
+    hull = sspgen.HULL
+    return Run(r["time"] + h, r[f"{hull}.hull.z"], r[f"{hull}.hull.pitch"], r[f"{hull}.driver.a"], wall)
+
+
+def omsimulator_command() -> str | None:
+    """OMSimulator's command line: $OMSIMULATOR, the checkout's own build
+    (`bash scripts/build_omsimulator.sh`), or on the PATH; None where there is none."""
+    import os
+    import shutil
+
+    candidates = [os.environ.get("OMSIMULATOR")]
+    if _fmus.CHECKOUT is not None:
+        candidates.append(str(_fmus.CHECKOUT / ".omsimulator" / "install" / "bin" / "OMSimulator"))
+    candidates.append(shutil.which("OMSimulator"))
+    return next((c for c in candidates if c and pathlib.Path(c).is_file()), None)
+
+
+def omsimulator_pythonpath() -> str | None:
+    """Where OMSimulator's Python binding is: $OMSIMULATOR_PYTHONPATH, or beside its command
+    line's library (lib/<triplet>/OMSimulator)."""
+    import os
+
+    if os.environ.get("OMSIMULATOR_PYTHONPATH"):
+        return os.environ["OMSIMULATOR_PYTHONPATH"]
+    command = omsimulator_command()
+    if command is None:
+        return None
+    lib = pathlib.Path(command).resolve().parent.parent / "lib"
+    found = sorted(lib.glob("*/OMSimulator/__init__.py"))
+    return str(found[0].parent.parent) if found else None
+
+
+def omsimulator(ssp_path, t_end, tolerance=1e-6, workdir=None) -> Run:
+    """OpenModelica's OMSimulator on the SSP, through its command line, at the step the SSD
+    proposes in its vendor annotation (`ssp.build(step=...)`). The command line sets its own
+    stop time (1 s) and tolerance (1e-4) unless given, whatever the file says, so both are
+    passed: the SSD's stop time and the fmpy master's tolerance. Its result file has a row
+    before and after each step's events at the step's end: the last is taken."""
+    import csv
+    import subprocess
+    import tempfile
+
+    command = omsimulator_command()
+    if command is None:
+        raise _checks.MissingExtra("OMSimulator is not installed: bash scripts/build_omsimulator.sh builds it from its sources (or set OMSIMULATOR)")
+    ssp_path = pathlib.Path(ssp_path).resolve()
+    with tempfile.TemporaryDirectory(dir=workdir) as tmp:
+        result = pathlib.Path(tmp) / "result.csv"
+        t0 = time.perf_counter()
+        p = subprocess.run(
+            [command, str(ssp_path), f"--stopTime={t_end!r}", f"--tolerance={tolerance!r}", f"--resultFile={result}", f"--tempDir={tmp}"],
+            cwd=tmp,
+            capture_output=True,
+            text=True,
+            timeout=3600,
+        )
+        wall = time.perf_counter() - t0
+        log = p.stdout + p.stderr
+        if p.returncode != 0 or not result.exists():
+            return Run(np.zeros(0), np.zeros(0), np.zeros(0), np.zeros(0), wall, failed=f"OMSimulator exited with {p.returncode}: {log.strip()[-2000:]}", log=log)
+        with result.open() as fh:
+            reader = csv.reader(fh)
+            head = next(reader)
+            want = ["time", *(f"{sspgen.HULL}.{n}" for n in ("hull.z", "hull.pitch", "driver.a"))]
+            cols = [next(i for i, h in enumerate(head) if h == w or h.endswith("." + w)) for w in want]
+            rows = np.array([[float(row[c]) for c in cols] for row in reader])
+    t = rows[:, 0]
+    last = np.r_[t[1:] != t[:-1], True] & (t > 0)
+    return Run(t[last], rows[last, 1], rows[last, 2], rows[last, 3], wall, log=log)
 
 
 def errors(run: Run, ref: Run) -> dict:

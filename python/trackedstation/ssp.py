@@ -136,10 +136,11 @@ def _component(system_elements, name, source, connectors, params):
             ET.SubElement(p, _q("ssv", "Real"), value=repr(float(value)))
 
 
-def system_structure(vehicle: Vehicle, road_name: str = "bump", interface: bool = True, order: int = 2) -> str:
+def system_structure(vehicle: Vehicle, road_name: str = "bump", interface: bool = True, order: int = 2, step: float = STEP) -> str:
     """SystemStructure.ssd as text. `order`: the coupling.order of every component, 2 (the
     pivots' accelerations and the stations' loads extrapolated linearly over a step) or 1
-    (held)."""
+    (held). `step`: the communication step (s) the SSD proposes to engines that read it from
+    the file (OMSimulator)."""
     title, road, speed, t_end = CASES[road_name]
     rest = description.layout(vehicle)
     x = rest.x
@@ -177,8 +178,10 @@ def system_structure(vehicle: Vehicle, road_name: str = "bump", interface: bool 
     # annotation, which other engines ignore
     annotation = ET.SubElement(ET.SubElement(system, _q("ssd", "Annotations")), _q("ssc", "Annotation"), type="org.openmodelica")
     info = ET.SubElement(ET.SubElement(annotation, _q("oms", "Annotations")), _q("oms", "SimulationInformation"))
-    ET.SubElement(info, _q("oms", "FixedStepMaster"), description="oms-ma", stepSize=repr(STEP), relativeTolerance="1e-06")
-    ET.SubElement(root, _q("ssd", "DefaultExperiment"), startTime="0", stopTime=repr(float(t_end)))
+    ET.SubElement(info, _q("oms", "FixedStepMaster"), description="oms-ma", stepSize=repr(float(step)), relativeTolerance="1e-06")
+    experiment = ET.SubElement(root, _q("ssd", "DefaultExperiment"), startTime="0", stopTime=repr(float(t_end)))
+    # an empty vendor annotation: without one, OMSimulator warns that the file is deprecated
+    ET.SubElement(ET.SubElement(ET.SubElement(experiment, _q("ssd", "Annotations")), _q("ssc", "Annotation"), type="org.openmodelica"), _q("oms", "Annotations"))
     ET.indent(root)
     return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
 
@@ -192,10 +195,10 @@ def validate(ssd_text: str) -> list[str]:
     return [] if schema.validate(doc) else [str(e) for e in schema.error_log]
 
 
-def build(out=SSP, vehicle: Vehicle | None = None, road: str = "bump", interface: bool = True, order: int = 2) -> pathlib.Path:
+def build(out=SSP, vehicle: Vehicle | None = None, road: str = "bump", interface: bool = True, order: int = 2, step: float = STEP) -> pathlib.Path:
     """Write the vehicle on `road` (a name of `CASES`) as an SSP at `out`; its path. With
     `interface` the hull takes the stations' affine loads, else their plain loads; `order` is
-    the coupling's (`system_structure`)."""
+    the coupling's and `step` the communication step the file proposes (`system_structure`)."""
     vehicle = description.resolve(vehicle)
     if road not in CASES:
         raise ValueError(f"unknown road {road!r}: one of {', '.join(sorted(CASES))}")
@@ -204,7 +207,8 @@ def build(out=SSP, vehicle: Vehicle | None = None, road: str = "bump", interface
     out = pathlib.Path(out)
     _checks.out_folder("out", out, file=True)
     station, hull = station_fmu(), hull_fmu()
-    text = system_structure(vehicle, road, interface, order)
+    step = _checks.real("step", step, unit="s", positive=True)
+    text = system_structure(vehicle, road, interface, order, step)
     errors = validate(text)
     if errors:
         raise RuntimeError("SystemStructure.ssd does not validate:\n" + "\n".join(errors))
