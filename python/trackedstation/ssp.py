@@ -3,7 +3,8 @@
 TrackedStation components, their connections and every component's parameters) and the two
 FMUs under resources/.
 
-    trackedstation ssp [--vehicle FILE] [--road bump|random] [--no-interface] [--out out/TrackedVehicle.ssp]
+    trackedstation ssp [--vehicle FILE] [--road bump|random] [--no-interface] [--h 0.005]
+                       [--out out/TrackedVehicle.ssp]
 
 The vehicle is a `trackedstation.description.Vehicle` (the default tank, or `--vehicle FILE`)
 and its road one of `CASES`; the pivots' x from the CG, each station's share of the hull and
@@ -229,11 +230,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--order", type=int, choices=(1, 2), default=2, help="coupling.order of the hull and the stations: 2 extrapolates their inputs linearly over a step, 1 holds them"
     )
+    parser.add_argument("--h", type=_checks.seconds, default=STEP, help="the communication step the file proposes to engines that read one from it (OMSimulator)")
     parser.add_argument("--out", default=str(SSP), help="the SSP file to write")
 
 
 def command(args: argparse.Namespace) -> None:
-    print(build(args.out, args.vehicle, road=args.road, interface=not args.no_interface, order=args.order))
+    print(build(args.out, args.vehicle, road=args.road, interface=not args.no_interface, order=args.order, step=args.h))
 
 
 def main(argv=None) -> int:
