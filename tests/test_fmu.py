@@ -42,8 +42,9 @@ def test_every_required_variable_is_declared_with_its_causality(fmu_path):
     # and the hull loads as affine functions of the pivot acceleration (docs/vehicle.md)
     affine = ["hull.force0", "hull.forceX0", "hull.moment0", "hull.forceSlope", "hull.forceXSlope", "hull.momentSlope"]
     assert all(declared[n] == "output" for n in affine)
-    # and the order of the hullDriven coupling (docs/model.md §9.3)
-    extra = ["coupling.order"]
+    # and the order of the hullDriven coupling (docs/model.md §9.3), and the random road's two
+    # tracks (docs/model.md §12)
+    extra = ["coupling.order", "road.track", "road.trackSpacing"]
     assert all(declared[n] == "parameter" for n in extra)
     assert len(expected) > 80 and len(declared) - 2 * len(states) - len(affine) - len(extra) == len(expected), "the FMU declares exactly the variables of docs/variables.md"
     for name, causality in expected:

@@ -13,5 +13,6 @@ pub const MAGIC: &[u8; 8] = b"TSFMUST\0";
 /// derivative and the memory of its extrapolation, coupling.order; 11: the reach of the
 /// extrapolation; 12: the FMI core's instance state (interface, state, times) before the
 /// station's; 13: which of the pivot's inputs were set since the last hand-over; 14: the
-/// interface, times and tolerance are the core's alone, the station no longer copies them).
-pub const VERSION: u32 = 14;
+/// interface, times and tolerance are the core's alone, the station no longer copies them; 15:
+/// road.track and road.trackSpacing among the parameters).
+pub const VERSION: u32 = 15;

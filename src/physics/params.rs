@@ -171,6 +171,8 @@ parameters! {
     (40, "solver.relTol", solver_rel_tol, Real, 1e-6, None, None, Some((REL_TOL_RANGE.0, REL_TOL_RANGE.1, "")), None, "relative tolerance of the adaptive solver when the importer sets none"),
     (41, "solver.fixedStep", solver_fixed_step, Real, 1e-4, Some("s"), None, Some((MIN_FIXED_STEP, 10.0, "s")), None, "step of the fixed-step RK4 solver"),
     (134, "coupling.order", coupling_order, Integer, 2, None, None, None, Some((1.0, 2.0)), "coupling = hullDriven: the pivot's acceleration over a communication step; 1 holds hull.aIn (first order in the step), 2 extends it linearly, along the input derivative the importer gives where it gives one, otherwise through its values at the last two communication points (second order)"),
+    (135, "road.track", road_track, Integer, 1, None, None, None, Some((1.0, 2.0)), "random road on two tracks: 1 = the left track (the reference), 2 = the right track, road.trackSpacing to its right, whose profile is coherent with the left's as on an isotropic surface"),
+    (136, "road.trackSpacing", road_track_spacing, Real, 0.0, Some("m"), None, Some((0.0, 100.0, "m")), None, "random road on two tracks: the lateral distance between the tracks' centre lines; 0 puts both on one profile"),
 }
 
 /// A refused parameter: which variable, its value, and the rule it breaks.
@@ -387,6 +389,9 @@ impl Params {
         }
         if !(1..=2).contains(&self.coupling_order) {
             bad(refuse("coupling.order", self.coupling_order as f64, "must be 1 (hull.aIn held over a communication step) or 2 (extrapolated linearly)"));
+        }
+        if !(1..=2).contains(&self.road_track) {
+            bad(refuse("road.track", self.road_track as f64, "must be 1 (the left track) or 2 (the right track)"));
         }
         if !(1..=8).contains(&self.road_iso_class) {
             bad(refuse("road.isoClass", self.road_iso_class as f64, "must be 1…8 (ISO 8608 classes A…H)"));

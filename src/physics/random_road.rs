@@ -7,6 +7,19 @@
 //! two's-complement integer), mapped to [0, 1) as `(x >> 11)·2⁻⁵³`. Fade-in
 //! `w(s) = ½·(1 − cos(π·s/1 m))` for s < 1 m. Rate `ż_r = v·dz_r/ds`.
 //!
+//! Two tracks. The left track (`road.track = 1`) is the road above. The right one, B =
+//! `road.trackSpacing` to its right, is the same road seen as a homogeneous, isotropic
+//! surface (Dodds & Robson 1973; Kamash & Robson 1978): for the ISO 8608 slope w = 2 the
+//! coherence of two parallel tracks B apart is real and
+//!
+//! `γ(n) = 2π·n·B·K₁(2π·n·B)`,
+//!
+//! K₁ the modified Bessel function of the second kind (γ → 1 as n·B → 0, ≈ 0.5 at
+//! n·B = 0.2, negligible beyond n·B = 1). Each harmonic of the right track is
+//! `a_i·[γ(n_i)·e^{iφ_i} + √(1 − γ(n_i)²)·e^{iψ_i}]`, ψ_i the next 500 outputs of the same
+//! SplitMix64 stream: its spectrum is the left track's, and the two tracks' cross-spectrum
+//! is γ times it.
+//!
 //! Evaluation. A direct sum costs 500 cosines per call. The harmonics are equally spaced,
 //! `n_i = n_0 + i·Δn`, so at the nodes `s_j = j·h` with `h = 1/(M·Δn)` (M = 4096, h = 2.47 cm)
 //! `Σ_i a_i·e^{i(2π n_i s_j + φ_i)} = e^{i·2π n_0 s_j} · F[j mod M]`, where
@@ -117,12 +130,27 @@ impl RandomRoad {
     /// `road.rmsElevation` asks for when that is > 0.
     pub fn for_params(p: &Params) -> Self {
         let level = if p.road_rms_elevation > 0.0 { level_for_rms(p.road_rms_elevation) } else { class_psd(p.road_iso_class) };
-        Self::with_level(level, p.road_seed)
+        match p.road_track {
+            2 if p.road_track_spacing > 0.0 => Self::right_track(level, p.road_seed, p.road_track_spacing),
+            _ => Self::with_level(level, p.road_seed),
+        }
+    }
+
+    /// The right track of a road of level `g0` and phases `seed`, `spacing` (m) to the right
+    /// of the left one (`with_level`): its harmonics mixed with independent ones by the
+    /// isotropic coherence (module documentation).
+    pub fn right_track(g0: f64, seed: i32, spacing: f64) -> Self {
+        Self::with_harmonics(g0, seed, Some(spacing))
     }
 
     /// The road with spectrum level G_d(n0) = `g0` (m³).
-    #[allow(clippy::needless_range_loop)] // four arrays indexed by the harmonic in step
     pub fn with_level(g0: f64, seed: i32) -> Self {
+        Self::with_harmonics(g0, seed, None)
+    }
+
+    /// The left track, or with `right` the right track that far from it.
+    #[allow(clippy::needless_range_loop)] // four arrays indexed by the harmonic in step
+    fn with_harmonics(g0: f64, seed: i32, right: Option<f64>) -> Self {
         let dn = (N_MAX - N_MIN) / HARMONICS as f64;
         let mut state = seed as i64 as u64;
         let mut r = RandomRoad {
@@ -139,6 +167,18 @@ impl RandomRoad {
             r.amplitude[i] = (2.0 * g0 / (ratio * ratio) * dn).sqrt();
             r.wavenumber[i] = 2.0 * PI * n;
             r.phase[i] = 2.0 * PI * ((splitmix64(&mut state) >> 11) as f64 * (1.0 / (1u64 << 53) as f64));
+        }
+        if let Some(spacing) = right {
+            for i in 0..HARMONICS {
+                let own = 2.0 * PI * ((splitmix64(&mut state) >> 11) as f64 * (1.0 / (1u64 << 53) as f64));
+                let gamma = coherence(r.wavenumber[i] / (2.0 * PI), spacing);
+                let rest = (1.0 - gamma * gamma).max(0.0).sqrt();
+                let (s1, c1) = math::sin_cos(r.phase[i]);
+                let (s2, c2) = math::sin_cos(own);
+                let (re, im) = (gamma * c1 + rest * c2, gamma * s1 + rest * s2);
+                r.amplitude[i] *= (re * re + im * im).sqrt();
+                r.phase[i] = im.atan2(re);
+            }
         }
         // F[j] = Σ_i c_i e^{i 2π i j / M} with c_i = a_i e^{iφ_i}, and with factors (i k_i) and
         // (−k_i²) for the derivatives: inverse DFTs of the coefficients zero-padded to M points.
@@ -248,6 +288,36 @@ impl RandomRoad {
     }
 }
 
+/// The coherence of two parallel tracks `spacing` (m) apart on an isotropic surface with the
+/// ISO 8608 slope w = 2, at `n` cycles/m: `γ = x·K₁(x)`, `x = 2π·n·B` (module documentation).
+pub fn coherence(n: f64, spacing: f64) -> f64 {
+    let x = 2.0 * PI * n * spacing;
+    if x <= 0.0 {
+        1.0
+    } else {
+        x * bessel_k1(x)
+    }
+}
+
+/// The modified Bessel function of the second kind K₁(x), x > 0, by the polynomial
+/// approximations of Abramowitz & Stegun 9.8.3, 9.8.7 and 9.8.8 (relative error below 10⁻⁶).
+pub fn bessel_k1(x: f64) -> f64 {
+    if x <= 2.0 {
+        let t = x / 3.75;
+        let t2 = t * t;
+        // A&S 9.8.3: I₁(x)/x
+        let i1 = x * (0.5 + t2 * (0.878_905_94 + t2 * (0.514_988_69 + t2 * (0.150_849_34 + t2 * (0.026_587_33 + t2 * (0.003_015_32 + t2 * 0.000_324_11))))));
+        let y = x * x / 4.0;
+        // A&S 9.8.7: x·K₁(x) = x·ln(x/2)·I₁(x) + 1 + …
+        (x * (x / 2.0).ln() * i1 + 1.0 + y * (0.154_431_44 + y * (-0.672_785_79 + y * (-0.181_568_97 + y * (-0.019_194_02 + y * (-0.001_104_04 + y * -0.000_046_86)))))) / x
+    } else {
+        let y = 2.0 / x;
+        // A&S 9.8.8: √x·eˣ·K₁(x)
+        let p = 1.253_314_14 + y * (0.234_986_19 + y * (-0.036_556_20 + y * (0.015_042_68 + y * (-0.007_803_53 + y * (0.003_256_14 + y * -0.000_682_45)))));
+        p * (-x).exp() / x.sqrt()
+    }
+}
+
 /// Unnormalised inverse DFT in place, `x_j ← Σ_i x_i e^{+i2πij/n}` (radix-2, n a power of
 /// two), with `twiddles[k] = e^{i2πk/n}` for k < n/2.
 fn inverse_dft(re: &mut [f64], im: &mut [f64], twiddles: &[(f64, f64)]) {
@@ -299,6 +369,35 @@ fn fade(s: f64, z: f64, dz: f64) -> (f64, f64) {
 mod tests {
     use super::*;
     use crate::test_support::Worst;
+
+    /// K₁ against values of the function (Abramowitz & Stegun, Table 9.8, and mpmath to 10
+    /// digits): the approximations hold to 10⁻⁶ relative.
+    #[test]
+    fn bessel_k1_matches_tabulated_values() {
+        for (x, k1) in [(0.1, 9.853_844_780), (0.5, 1.656_441_120), (1.0, 0.601_907_230_2), (2.0, 0.139_865_881_8), (5.0, 0.004_044_613_445), (10.0, 1.864_877_345e-5)] {
+            let got = bessel_k1(x);
+            assert!(((got - k1) / k1).abs() < 1e-6, "K1({x}) = {got}, tabulated {k1}");
+        }
+        assert_eq!(coherence(0.3, 0.0), 1.0);
+        assert!((coherence(1e-9, 2.9) - 1.0).abs() < 1e-6);
+    }
+
+    /// The left track is the one-track road; with no spacing the right one is too; with a
+    /// spacing, the right track's harmonics keep the left's level on average and differ.
+    #[test]
+    fn the_left_track_is_the_road_and_the_right_one_follows_it_where_coherent() {
+        let left = RandomRoad::with_level(class_psd(4), 3);
+        let mut p = Params { road_iso_class: 4, road_seed: 3, road_track: 2, ..Params::default() };
+        assert_eq!(RandomRoad::for_params(&p), left, "no spacing: one profile");
+        p.road_track_spacing = 2.9;
+        let right = RandomRoad::for_params(&p);
+        assert_ne!(right, left);
+        let power = |r: &RandomRoad| r.amplitude.iter().map(|a| a * a).sum::<f64>();
+        let ratio = power(&right) / power(&left);
+        assert!((ratio - 1.0).abs() < 0.15, "the right track's power is the left's on average: ratio {ratio}");
+        // the longest wavelengths nearly follow the left track (γ = 0.66 at 0.05 cycles/m)
+        assert!((right.phase[0] - left.phase[0]).abs() < 1.0 || (right.phase[0] - left.phase[0]).abs() > 2.0 * PI - 1.0);
+    }
 
     #[test]
     fn splitmix64_reference_values() {
