@@ -58,3 +58,69 @@ def test_the_tracks_coherence_is_the_isotropic_surfaces(fmu_path):
         assert abs(estimate - expected) < 4 * sigma, (bands[k], estimate, expected, sigma)
     # and the closed form's shape itself: nearly one at long wavelengths, gone by nB = 1
     assert gamma[0] > 0.6 and gamma[n * SPACING > 1.0].max() < 0.01
+
+
+# ---- the vehicle in roll -------------------------------------------------------------------
+
+from trackedstation.vehicle import CASES, Vehicle, simulate, two_tracks  # noqa: E402
+
+
+@pytest.mark.parametrize("road", ["bump", "random"])
+def test_equal_tracks_with_roll_locked_are_the_pitch_plane_vehicle_bit_for_bit(fmu_path, road):
+    """The same road under both tracks, roll locked: the pitch-plane vehicle's every bit.
+    With roll free the vehicle is symmetric and does not roll (to rounding)."""
+    _, params, speed, _ = CASES[road]
+    plane = simulate(Vehicle(), params, speed, 0.8, 2e-3)
+    locked = simulate(Vehicle(), (params, params), speed, 0.8, 2e-3, lock_roll=True)
+    for a, b in zip(plane, locked, strict=True):
+        for key in ("z", "phi", "acc_z", "acc_phi", "driver_acc"):
+            assert a[key] == b[key], (key, a["t"])
+        assert np.array_equal(a["loads"], b["loads"]) and np.array_equal(a["stations"], b["stations"])
+    free = simulate(Vehicle(), (params, params), speed, 0.8, 2e-3, lock_roll=False)
+    assert max(abs(r["theta"]) for r in free) < 1e-12
+    assert max(abs(a["z"] - b["z"]) for a, b in zip(plane, free, strict=True)) < 1e-12
+
+
+def test_the_roll_mode_is_the_linearised_vehicles(fmu_path):
+    """A 5 mm bump under the left track only sets the hull rolling; after the last wheel has
+    passed it, the roll is a free damped oscillation. Its frequency and damping, fitted, are
+    the closed form's of the linearised vehicle: the roll equation
+    I_eff·λ² + Σ y_i²·k_s(λ) = 0 with every station's suspension (equiv.stiffness,
+    equiv.dampingBump: at the wheel) in series with the track (track.stiffness),
+    k_s(λ) = (k_eq + λ c_eq)·k_t / (k_eq + λ c_eq + k_t), and I_eff = I − Σ y_i²·hull.forceSlope
+    (the arms' and wheels' inertia the hull carries). The wheels' own mass is left out: their
+    mode lies near 10 Hz, ten times higher. Measured: 0.9764 Hz and ζ = 0.3360 fitted
+    against 0.9765 Hz and ζ = 0.3359."""
+    from scipy.optimize import curve_fit
+
+    v = Vehicle()
+    left = {"road.profile": 2, "road.start": 4.0, "road.bumpHeight": 0.005}
+    right = {"road.profile": 2, "road.start": 1e6}
+    rows = simulate(v, (left, right), 8.0, 5.0, 1e-3)
+    t = np.array([r["t"] for r in rows])
+    theta = np.array([r["theta"] for r in rows])
+    assert np.abs(theta).max() > 1e-4, "the bump under one track rolls the hull"
+    after = t > 1.2  # the rear wheel has left the 1 m bump at 0.86 s
+    model = lambda s, a, sigma, w, phase, c: a * np.exp(-sigma * s) * np.cos(w * s + phase) + c  # noqa: E731
+    (a, sigma, w, phase, c), _ = curve_fit(model, t[after] - 1.2, theta[after], p0=[theta[after].max(), 1.0, 6.0, 0.0, 0.0], maxfev=20000)
+    residual = np.abs(model(t[after] - 1.2, a, sigma, w, phase, c) - theta[after]).max() / np.abs(theta[after]).max()
+    assert residual < 1e-3, residual
+    with Station(params={"coupling": 2}) as s:
+        k_eq, c_eq, k_t, slope = s.get(["equiv.stiffness", "equiv.dampingBump", "track.stiffness", "hull.forceSlope"])
+    y = 0.5 * v.track_spacing
+    n = 2 * v.stations_per_side
+    inertia = v.roll_inertia - n * y * y * slope
+    roots = np.roots([inertia * c_eq, inertia * (k_eq + k_t), n * y * y * c_eq * k_t, n * y * y * k_eq * k_t])
+    (mode,) = [r for r in roots if r.imag > 1e-6]
+    assert w == pytest.approx(mode.imag, rel=5e-3), (w / 2 / np.pi, mode.imag / 2 / np.pi)
+    assert sigma == pytest.approx(-mode.real, rel=2e-2), (sigma, -mode.real)
+
+
+def test_the_energy_audit_closes_with_roll_on_two_random_tracks(fmu_path):
+    """Hull bounce, pitch and roll energy + the stations' mechanical energy + dissipated work −
+    the road's work − the stations' pitch moments' work, on the two coherent tracks of a
+    class D road: within 1e-5 of the energy exchanged, as in the pitch plane; and it rolls."""
+    _, params, speed, _ = CASES["random"]
+    rows = simulate(Vehicle(), two_tracks(params, Vehicle()), speed, 2.0, 1e-3)
+    assert max(abs(r["theta"]) for r in rows) > 1e-3
+    assert max(abs(r["energy"]) for r in rows) < 1e-5 * rows[-1]["exchanged"]
