@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="TrackedStation" instantiationToken="{d664b1e1-1362-0ee3-b67e-cd4cb14075e0}" description="Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas suspension (after Banerjee, Balamurugan and Krishnakumar, J. Terramechanics 53, 2014)" generationTool="TrackedStation build_fmu 0.2.0" version="0.2.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="TrackedStation" instantiationToken="{3add44b8-56b6-8129-8946-91ab339b7c70}" description="Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas suspension (after Banerjee, Balamurugan and Krishnakumar, J. Terramechanics 53, 2014)" generationTool="TrackedStation build_fmu 0.2.0" version="0.2.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="TrackedStation" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="TrackedStation" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -98,6 +98,7 @@
       <Item name="bump" value="2" description="(1 - cos) bump"/>
       <Item name="random" value="3" description="ISO 8608 random road"/>
       <Item name="halfRound" value="4" description="half-round obstacle of radius road.bumpHeight, met by the wheel&apos;s envelope"/>
+      <Item name="measured" value="5" description="a measured profile, the CSV file terrain/track&lt;road.track&gt;.csv among the FMU&apos;s resources (docs/model.md §12)"/>
     </EnumerationType>
     <EnumerationType name="SolverMethod">
       <Item name="adaptive" value="1" description="error-controlled Dormand-Prince 5(4)"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TrackedStation" guid="{b49eb4cb-a774-2671-0247-5da6a6c891b0}" description="Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas suspension; the variant whose enumeration parameters are declared as Integer, for engines that ignore FMI 2.0 enumerations" generationTool="TrackedStation build_fmu 0.2.0" version="0.2.0" variableNamingConvention="structured" numberOfEventIndicators="8">
+<fmiModelDescription fmiVersion="2.0" modelName="TrackedStation" guid="{7c07ee9c-2b5a-deb4-f42b-8506d2df57bd}" description="Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas suspension; the variant whose enumeration parameters are declared as Integer, for engines that ignore FMI 2.0 enumerations" generationTool="TrackedStation build_fmu 0.2.0" version="0.2.0" variableNamingConvention="structured" numberOfEventIndicators="8">
   <ModelExchange modelIdentifier="TrackedStation" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="TrackedStation" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -174,8 +174,8 @@
     <ScalarVariable name="coupling" valueReference="26" description="hull as a free mass, or hull motion given as input (1 = freeHull, 2 = hullDriven)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="road.profile" valueReference="27" description="road excitation under the wheel (0 = input, 1 = sine, 2 = bump, 3 = random, 4 = halfRound)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="4" start="2"/>
+    <ScalarVariable name="road.profile" valueReference="27" description="road excitation under the wheel (0 = input, 1 = sine, 2 = bump, 3 = random, 4 = halfRound, 5 = measured)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="5" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="road.speed" valueReference="28" description="vehicle speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.0" max="200.0" start="5.0"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TrackedStation" guid="{d664b1e1-1362-0ee3-b67e-cd4cb14075e0}" description="Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas suspension (after Banerjee, Balamurugan and Krishnakumar, J. Terramechanics 53, 2014)" generationTool="TrackedStation build_fmu 0.2.0" version="0.2.0" variableNamingConvention="structured" numberOfEventIndicators="8">
+<fmiModelDescription fmiVersion="2.0" modelName="TrackedStation" guid="{3add44b8-56b6-8129-8946-91ab339b7c70}" description="Ride dynamics of one road-wheel station of a tracked vehicle with a trailing-arm hydro-gas suspension (after Banerjee, Balamurugan and Krishnakumar, J. Terramechanics 53, 2014)" generationTool="TrackedStation build_fmu 0.2.0" version="0.2.0" variableNamingConvention="structured" numberOfEventIndicators="8">
   <ModelExchange modelIdentifier="TrackedStation" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="TrackedStation" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -103,6 +103,7 @@
         <Item name="bump" value="2" description="(1 - cos) bump"/>
         <Item name="random" value="3" description="ISO 8608 random road"/>
         <Item name="halfRound" value="4" description="half-round obstacle of radius road.bumpHeight, met by the wheel&apos;s envelope"/>
+        <Item name="measured" value="5" description="a measured profile, the CSV file terrain/track&lt;road.track&gt;.csv among the FMU&apos;s resources (docs/model.md §12)"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="SolverMethod">

@@ -478,7 +478,8 @@ fn road_profiles_are_the_spec_formulas() {
     let (v, start, offset, a, lambda, h, len) = (4.0, 3.0, 0.7, 0.04, 2.5, 0.12, 1.6);
     let road = |profile| Road { profile, speed: v, start, offset, amplitude: a, wavelength: lambda, bump_height: h, bump_length: len, wheel_radius: 0.35, envelope: false };
     let input = RoadInput::default();
-    let random = RandomRoad::new(5, 11);
+    let table = RandomRoad::new(5, 11);
+    let random = tracked_station::physics::terrain::Ground::Random(table.clone());
     let close = |x: f64, y: f64, what: &str, t: f64| assert!((x - y).abs() <= 1e-12 * y.abs().max(1e-3), "{what} at t = {t}: {x} vs {y}");
     for k in 0..4000 {
         let t = k as f64 * 1e-3;
@@ -487,7 +488,7 @@ fn road_profiles_are_the_spec_formulas() {
         let bump = if (0.0..=len).contains(&s) { (0.5 * h * (1.0 - (w_b * s).cos()), v * 0.5 * h * w_b * (w_b * s).sin()) } else { (0.0, 0.0) };
         let sine = if s >= 0.0 { (a * (w_s * s).sin(), v * a * w_s * (w_s * s).cos()) } else { (0.0, 0.0) };
         let rand = if s >= 0.0 {
-            let (z, dz) = random.exact(s);
+            let (z, dz) = table.exact(s);
             (z, v * dz)
         } else {
             (0.0, 0.0)

@@ -214,7 +214,9 @@ fn every_parameter_rule_is_refused_through_the_abi() {
         ("road.isoClass", 9, "1…8"),
         ("model", 3, "trailingArm"),
         ("coupling", 0, "freeHull"),
-        ("road.profile", 5, "halfRound (4)"),
+        ("road.profile", 6, "measured (5)"),
+        ("road.profile", 5, "among the FMU's resources"),
+        ("road.track", 3, "1 (the left track) or 2"),
         ("solver.method", 5, "fixedStep"),
     ];
     let check = |f: &Fmu, name: &str, shown: String, rule: &str, extra: &dyn Fn(&Fmu)| {

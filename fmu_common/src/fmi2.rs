@@ -38,6 +38,7 @@ pub unsafe fn instantiate<M: Model>(
     instanceName: fmi2String,
     fmuType: c_int,
     fmuGUID: fmi2String,
+    fmuResourceLocation: fmi2String,
     functions: *const fmi2CallbackFunctions,
     loggingOn: fmi2Boolean,
 ) -> fmi2Component {
@@ -82,7 +83,10 @@ pub unsafe fn instantiate<M: Model>(
         if !M::accepts(&given) {
             return refuse(format!("fmuGUID {given} does not match this binary's {}", M::guid()));
         }
-        let instance = Instance::<M>::new(name, loggingOn != 0, make_sink(), interface, Standard::Fmi2);
+        // SAFETY: NULL or NUL-terminated per the contract.
+        let location = (!fmuResourceLocation.is_null()).then(|| unsafe { CStr::from_ptr(fmuResourceLocation) }.to_string_lossy().into_owned());
+        let folder = location.as_deref().and_then(crate::shared::folder_of_uri);
+        let instance = Instance::<M>::new(name, loggingOn != 0, make_sink(), interface, Standard::Fmi2).with_resources(folder);
         crate::handle::into_pointer(instance) as fmi2Component
     }));
     result.unwrap_or(std::ptr::null_mut())
@@ -398,12 +402,12 @@ macro_rules! export_fmi2_co_simulation {
                 name: fmi2String,
                 fmu_type: c_int,
                 guid: fmi2String,
-                _resources: fmi2String,
+                resources: fmi2String,
                 functions: *const fmi2CallbackFunctions,
                 _visible: fmi2Boolean,
                 logging_on: fmi2Boolean,
             ) -> fmi2Component {
-                unsafe { abi::instantiate::<M>(name, fmu_type, guid, functions, logging_on) }
+                unsafe { abi::instantiate::<M>(name, fmu_type, guid, resources, functions, logging_on) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {

@@ -206,6 +206,8 @@ crate::persist_fields!([M: Model] Core<M> { interface, state, time, start_time, 
 pub struct Instance<M: Model> {
     pub shell: Shell,
     pub core: Core<M>,
+    /// the FMU's resources folder, given at instantiation (`Model::set_resources`)
+    resources: Option<std::path::PathBuf>,
 }
 
 /// A model's error in words for an ABI.
@@ -216,7 +218,14 @@ fn fault<E: Fault>(e: E, standard: Standard) -> Failure {
 impl<M: Model> Instance<M> {
     /// Logging as `Categories::new` sets it from the instantiation's loggingOn.
     pub fn new(name: String, logging_on: bool, sink: Option<LogSink>, interface: Interface, standard: Standard) -> Self {
-        Instance { shell: Shell::new(name, logging_on, sink, standard), core: Core::fresh(interface) }
+        Instance { shell: Shell::new(name, logging_on, sink, standard), core: Core::fresh(interface), resources: None }
+    }
+
+    /// The FMU's resources folder, given to the model now and after every reset or restore.
+    pub fn with_resources(mut self, folder: Option<std::path::PathBuf>) -> Self {
+        self.resources = folder;
+        self.core.model.set_resources(self.resources.as_deref());
+        self
     }
 
     // ---- values ----------------------------------------------------------------------
@@ -345,6 +354,7 @@ impl<M: Model> Instance<M> {
 
     pub fn reset(&mut self) -> Result<(), Failure> {
         self.core = Core::fresh(self.core.interface);
+        self.core.model.set_resources(self.resources.as_deref());
         self.log(Status::Ok, "reset to the instantiated state with default values");
         Ok(())
     }
@@ -698,6 +708,7 @@ impl<M: Model> Instance<M> {
         }
         s.check().map_err(|e| error(format!("FMU state refused: {e}")))?;
         self.core = s.clone();
+        self.core.model.set_resources(self.resources.as_deref());
         self.log(Status::Ok, &format!("FMU state restored at t = {} s", G(s.time)));
         Ok(())
     }

@@ -316,6 +316,11 @@ pub trait Model: Clone + Persist + Send + 'static {
     }
     /// A model with its default parameters and inputs.
     fn new() -> Self;
+    /// The FMU's `resources` folder on this machine, as the importer gave it at
+    /// instantiation (None where it gave none, or not a local one). The core gives it again
+    /// after fmi2Reset/fmi3Reset and a restored FMU state. Models that read no resources
+    /// ignore it.
+    fn set_resources(&mut self, _folder: Option<&std::path::Path>) {}
     /// Whether an importer's GUID or instantiation token names this binary's model
     /// description (one binary may serve more than one description).
     fn accepts(token: &str) -> bool {

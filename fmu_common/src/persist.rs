@@ -165,6 +165,24 @@ impl<T: Persist, const N: usize> Persist for [T; N] {
     }
 }
 
+/// A vector of reals: its length, then its values. A length the bytes left cannot hold is
+/// refused before anything is allocated.
+impl Persist for Vec<f64> {
+    fn write(&self, w: &mut Writer) {
+        self.len().write(w);
+        for v in self {
+            v.write(w);
+        }
+    }
+    fn read(r: &mut Reader<'_>) -> Result<Self, Refused> {
+        let n = usize::read(r)?;
+        if n.checked_mul(8).is_none_or(|bytes| bytes > r.bytes.len() - r.at) {
+            return Err(Refused::new(format!("the serialized state holds a list of {n} values, more than its bytes left")));
+        }
+        (0..n).map(|_| f64::read(r)).collect()
+    }
+}
+
 impl<A: Persist, B: Persist> Persist for (A, B) {
     fn write(&self, w: &mut Writer) {
         self.0.write(w);
@@ -198,6 +216,18 @@ macro_rules! persist_fields {
     ($ty:ty { $($field:ident),* $(,)? }) => {
         $crate::persist_fields!([] $ty { $($field),* });
     };
+}
+
+/// A field an FMU state does not carry: it belongs to the instance (the resources folder the
+/// core gives again after a restore), and reads back as its default.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct NotSaved<T: Clone + Default>(pub T);
+
+impl<T: Clone + Default> Persist for NotSaved<T> {
+    fn write(&self, _w: &mut Writer) {}
+    fn read(_r: &mut Reader<'_>) -> Result<Self, Refused> {
+        Ok(NotSaved(T::default()))
+    }
 }
 
 /// 64-bit FNV-1a.

@@ -183,3 +183,58 @@ pub unsafe fn get_nominals_of_continuous_states<M: Model>(c: Ptr, x: *mut f64, n
     // SAFETY: forwarded contract.
     unsafe { call::<M>(c, Function::GetNominalsOfContinuousStates, |inst| ok(inst.get_nominals(slice_mut(x, n, name)?))) }
 }
+
+/// The local folder an FMI 2.0 `fmuResourceLocation` names: a `file:` URI
+/// (`file:///abs/path`, `file:/abs/path` or `file://localhost/abs/path`, with %-escapes), or
+/// None for another scheme or a text that is no URI. On Windows `file:///C:/dir` is `C:/dir`.
+pub fn folder_of_uri(uri: &str) -> Option<std::path::PathBuf> {
+    let rest = uri.strip_prefix("file:")?;
+    let path = if let Some(after) = rest.strip_prefix("//") {
+        // an authority: empty or localhost
+        let slash = after.find('/')?;
+        let (host, path) = after.split_at(slash);
+        if !(host.is_empty() || host.eq_ignore_ascii_case("localhost")) {
+            return None;
+        }
+        path
+    } else {
+        rest
+    };
+    let mut bytes = Vec::with_capacity(path.len());
+    let raw = path.as_bytes();
+    let mut k = 0;
+    while k < raw.len() {
+        if raw[k] == b'%' && k + 2 < raw.len() {
+            let hex = std::str::from_utf8(&raw[k + 1..k + 3]).ok()?;
+            bytes.push(u8::from_str_radix(hex, 16).ok()?);
+            k += 3;
+        } else {
+            bytes.push(raw[k]);
+            k += 1;
+        }
+    }
+    let mut text = String::from_utf8(bytes).ok()?;
+    // a drive letter after the slash: /C:/dir is C:/dir
+    if text.len() >= 3 && text.as_bytes()[0] == b'/' && text.as_bytes()[2] == b':' && text.as_bytes()[1].is_ascii_alphabetic() {
+        text.remove(0);
+    }
+    (!text.is_empty()).then(|| std::path::PathBuf::from(text))
+}
+
+#[cfg(test)]
+mod uri_tests {
+    use super::folder_of_uri;
+    use std::path::PathBuf;
+
+    #[test]
+    fn file_uris_name_their_folders() {
+        assert_eq!(folder_of_uri("file:///tmp/fmu/resources"), Some(PathBuf::from("/tmp/fmu/resources")));
+        assert_eq!(folder_of_uri("file:/tmp/fmu/resources/"), Some(PathBuf::from("/tmp/fmu/resources/")));
+        assert_eq!(folder_of_uri("file://localhost/tmp/a%20b"), Some(PathBuf::from("/tmp/a b")));
+        assert_eq!(folder_of_uri("file:///C:/Users/x/resources"), Some(PathBuf::from("C:/Users/x/resources")));
+        assert_eq!(folder_of_uri("http://example.org/resources"), None);
+        assert_eq!(folder_of_uri("file://server/share"), None);
+        assert_eq!(folder_of_uri("file:///tmp/%zz"), None);
+        assert_eq!(folder_of_uri("file:///tmp/%2"), Some(PathBuf::from("/tmp/%2")));
+    }
+}

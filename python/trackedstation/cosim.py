@@ -2,8 +2,8 @@
 under a TrackedHull FMU, connected once per step by the engine's fixed-step master: DNV's
 libcosim (the default), or OpenModelica's OMSimulator.
 
-    trackedstation cosim [--vehicle FILE] [--road bump|random] [--h 0.005] [--order 2]
-                         [--engine libcosim|omsimulator] [--out out/vehicle]
+    trackedstation cosim [--vehicle FILE] [--road bump|random | --terrain CSV] [--h 0.005]
+                         [--order 2] [--engine libcosim|omsimulator] [--out out/vehicle]
 
 builds `TrackedVehicle_<road>.ssp` (`trackedstation.ssp`), runs it and writes
 `cosim_<road>.csv` (time, bounce and pitch at the CG, the driver's vertical acceleration)
@@ -27,12 +27,16 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--road", choices=sorted(V.CASES), default="bump", help="the road (trackedstation.vehicle.CASES)")
     parser.add_argument("--h", type=_checks.seconds, default=5e-3, help="the engine's communication step in s (docs/vehicle.md gives the error against it)")
     parser.add_argument("--order", type=int, choices=(1, 2), default=2, help="coupling.order of the hull and the stations: 2 extrapolates their inputs linearly over a step, 1 holds them")
+    V.add_terrain_arguments(parser)
     parser.add_argument("--engine", choices=("libcosim", "omsimulator"), default="libcosim", help="the engine: libcosim (libcosimpy), or OMSimulator's command line (bash scripts/build_omsimulator.sh)")
     parser.add_argument("--out", default="out/vehicle", help="folder for the SSP, the CSV and the figure")
 
 
 def command(args: argparse.Namespace) -> None:
-    title, _, _, t_end = V.CASES[args.road]
+    vehicle = args.vehicle or V.Vehicle()
+    terrain = V.terrain_of(args, vehicle)
+    road = terrain if terrain is not None else args.road
+    title, _, _, t_end = sspgen.case(vehicle, road, args.speed)
     if args.engine == "libcosim":
         _checks.require("libcosimpy", "trackedstation cosim")
         engines.check_libcosim_step(args.h, t_end)
@@ -40,13 +44,13 @@ def command(args: argparse.Namespace) -> None:
         raise _checks.MissingExtra("trackedstation cosim --engine omsimulator needs OMSimulator, which is not installed: bash scripts/build_omsimulator.sh builds it (or set OMSIMULATOR)")
     out = _checks.out_folder("--out", args.out)
     out.mkdir(parents=True, exist_ok=True)
-    vehicle = args.vehicle or V.Vehicle()
-    path = sspgen.build(out / f"TrackedVehicle_{args.road}.ssp", vehicle, road=args.road, order=args.order, step=args.h)
+    label = "terrain" if terrain is not None else args.road
+    path = sspgen.build(out / f"TrackedVehicle_{label}.ssp", vehicle, road=road, order=args.order, step=args.h, speed=args.speed)
     run = engines.libcosim(path, args.h, t_end) if args.engine == "libcosim" else engines.omsimulator(path, t_end)
     if run.failed:
         raise SystemExit(run.failed)
     name = "cosim" if args.engine == "libcosim" else "omsimulator"
-    csv = out / f"{name}_{args.road}.csv"
+    csv = out / f"{name}_{label}.csv"
     np.savetxt(csv, np.column_stack([run.t, run.z, run.pitch, run.acc]), delimiter=",", header="time,hull.z,hull.pitch,driver.a", comments="", fmt="%.10g")
     print(f"wrote {csv} ({len(run.t)} steps of {args.h * 1e3:g} ms in {run.wall:.2f} s: {t_end / run.wall:.1f}× real time)")
     import matplotlib
@@ -68,7 +72,7 @@ def command(args: argparse.Namespace) -> None:
     engine = "libcosim" if args.engine == "libcosim" else "OMSimulator"
     fig.suptitle(f"{vehicle.name} in {engine}, from its SSP: {n} TrackedStation + 1 TrackedHull FMUs\n{title}, {args.h * 1e3:g} ms steps", fontsize=10)
     fig.tight_layout()
-    png = out / f"{name}_{args.road}.png"
+    png = out / f"{name}_{label}.png"
     fig.savefig(png, dpi=110)
     print(f"wrote {png}")
 

@@ -185,8 +185,11 @@ def omsimulator(ssp_path, t_end, tolerance=1e-6, workdir=None) -> Run:
         )
         wall = time.perf_counter() - t0
         log = p.stdout + p.stderr
-        if p.returncode != 0 or not result.exists():
-            return Run(np.zeros(0), np.zeros(0), np.zeros(0), np.zeros(0), wall, failed=f"OMSimulator exited with {p.returncode}: {log.strip()[-2000:]}", log=log)
+        # OMSimulator exits with 0 after errors it only logs (a parameter it could not set): a
+        # run with any is a failed run
+        errors = [line for line in log.splitlines() if line.startswith("error:")]
+        if p.returncode != 0 or not result.exists() or errors:
+            return Run(np.zeros(0), np.zeros(0), np.zeros(0), np.zeros(0), wall, failed=f"OMSimulator exited with {p.returncode}: {chr(10).join(errors[:5]) or log.strip()[-2000:]}", log=log)
         with result.open() as fh:
             reader = csv.reader(fh)
             head = next(reader)

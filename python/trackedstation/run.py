@@ -1,6 +1,6 @@
 """One station's simulation from the command line, written as a CSV and a PNG.
 
-    trackedstation run [--road bump|sine|random|halfRound] [--set NAME=VALUE ...]
+    trackedstation run [--road bump|sine|random|halfRound | --terrain CSV] [--set NAME=VALUE ...]
                        [--t-end 10] [--h 0.001] [--out out] [--name default_experiment]
 
 Without options it is the FMU's default experiment (the model description's): 0 to 10 s,
@@ -29,6 +29,7 @@ def parameter(text: str) -> tuple[str, float]:
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--road", choices=sorted(ROADS), default="bump", help="the road profile; its other road.* parameters keep their start values unless --set")
+    parser.add_argument("--terrain", default=None, metavar="CSV", help="a measured profile instead of --road: a CSV of distance (m) and elevation (m), met at road.start (docs/vehicle.md, Measured terrain)")
     parser.add_argument("--set", type=parameter, action="append", default=[], metavar="NAME=VALUE", help="a parameter (docs/variables.md), repeatable")
     parser.add_argument("--t-end", type=_checks.seconds, default=None, help="end time in s (default: the default experiment's, 10 s)")
     parser.add_argument("--h", type=_checks.seconds, default=None, help="communication step in s (default: the default experiment's, 0.001 s)")
@@ -48,7 +49,16 @@ def command(args: argparse.Namespace) -> None:
     out = _checks.out_folder("--out", args.out)
     if args.fmu is not None:
         _checks.fmu_file("--fmu", args.fmu)
-    result = simulate(dict(args.set), road=args.road, t_end=args.t_end, h=args.h, fmu_path=args.fmu, progress=True)
+    road = args.road
+    if args.terrain is not None:
+        from trackedstation import _fmus
+        from trackedstation.terrain import Terrain
+
+        given = dict(args.set)
+        terrain = Terrain(args.terrain, start=given.get("road.start", 2.0), wheel_radius=given.get("wheel.radius", 0.35))
+        args.fmu = str(terrain.fmu(args.fmu or _fmus.fmu("fmi2")))
+        road = terrain.road(1)
+    result = simulate(dict(args.set), road=road, t_end=args.t_end, h=args.h, fmu_path=args.fmu, progress=True)
     out.mkdir(parents=True, exist_ok=True)
     csv = out / f"{args.name}.csv"
     names = ["time", *OUTPUTS]
@@ -66,7 +76,7 @@ def command(args: argparse.Namespace) -> None:
     if args.road == "bump" and not args.set and args.t_end is None and args.h is None:
         title = "TrackedStation default experiment: 0.1 m × 1 m bump at 5 m/s, 110 bar charge"
     else:
-        title = f"TrackedStation, {args.road} road" + (f": {settings}" if settings else "")
+        title = f"TrackedStation, {'measured terrain ' + args.terrain if args.terrain else args.road + ' road'}" + (f": {settings}" if settings else "")
     ax1.set_title(title)
     ax2.plot(t, result["hull.a"], lw=1.2, color="C3")
     ax2.set_ylabel("hull vertical acceleration (m/s²)")

@@ -3,8 +3,8 @@
 TrackedStation components, their connections and every component's parameters) and the two
 FMUs under resources/.
 
-    trackedstation ssp [--vehicle FILE] [--road bump|random] [--no-interface] [--h 0.005]
-                       [--out out/TrackedVehicle.ssp]
+    trackedstation ssp [--vehicle FILE] [--road bump|random | --terrain CSV] [--no-interface]
+                       [--h 0.005] [--out out/TrackedVehicle.ssp]
 
 The vehicle is a `trackedstation.description.Vehicle` (the default tank, or `--vehicle FILE`)
 and its road one of `CASES`; the pivots' x from the CG, each station's share of the hull and
@@ -55,7 +55,7 @@ STEP = 5e-3
 LOADS = ["force0", "forceX0", "moment0", "forceSlope", "forceXSlope", "momentSlope"]
 PLAIN = {"force0": "hull.force", "forceX0": "hull.forceX", "moment0": "hull.moment"}
 MOTION = [("zOut", "hull.zIn"), ("vOut", "hull.vIn"), ("aOut", "hull.aIn")]
-INTEGERS = {"coupling", "coupling.order", "road.profile", "road.isoClass", "road.seed", "model", "solver.method"}
+INTEGERS = {"coupling", "coupling.order", "road.profile", "road.isoClass", "road.seed", "road.track", "model", "solver.method"}
 
 
 def station_parameters(vehicle: Vehicle, road: dict, speed: float, x: float, order: int = 2, share: float | None = None, design: dict | None = None) -> dict:
@@ -137,12 +137,32 @@ def _component(system_elements, name, source, connectors, params):
             ET.SubElement(p, _q("ssv", "Real"), value=repr(float(value)))
 
 
-def system_structure(vehicle: Vehicle, road_name: str = "bump", interface: bool = True, order: int = 2, step: float = STEP) -> str:
-    """SystemStructure.ssd as text. `order`: the coupling.order of every component, 2 (the
-    pivots' accelerations and the stations' loads extrapolated linearly over a step) or 1
-    (held). `step`: the communication step (s) the SSD proposes to engines that read it from
-    the file (OMSimulator)."""
-    title, road, speed, t_end = CASES[road_name]
+def case(vehicle: Vehicle, road, speed: float | None = None):
+    """(title, road parameters, speed, stop time) of a road: a name of `CASES`, or a
+    measured `Terrain` (at `speed`, 8 m/s unless given, until the whole vehicle has crossed
+    it). The SSP's hull moves in bounce and pitch, so a terrain's tracks must share one
+    profile."""
+    from trackedstation.terrain import Terrain
+
+    if isinstance(road, Terrain):
+        if road.two_tracks:
+            raise ValueError(
+                f"terrain: {road.left} and {road.right} differ, and the SSP's hull (TrackedHull) moves in bounce and pitch only: give one profile for both tracks, or run the fmpy master (trackedstation vehicle --terrain), whose hull rolls"
+            )
+        speed = 8.0 if speed is None else _checks.real("speed", speed, unit="m/s", positive=True)
+        return f"measured terrain {road.left.name} at {speed:g} m/s", road.road(1), speed, road.duration(speed, vehicle)
+    if road not in CASES:
+        raise ValueError(f"unknown road {road!r}: one of {', '.join(sorted(CASES))}, or a trackedstation.terrain.Terrain")
+    return CASES[road]
+
+
+def system_structure(vehicle: Vehicle, road_name="bump", interface: bool = True, order: int = 2, step: float = STEP, speed: float | None = None) -> str:
+    """SystemStructure.ssd as text. `road_name`: a name of `CASES` or a `Terrain` (`case`).
+    `order`: the coupling.order of every component, 2 (the pivots' accelerations and the
+    stations' loads extrapolated linearly over a step) or 1 (held). `step`: the
+    communication step (s) the SSD proposes to engines that read it from the file
+    (OMSimulator)."""
+    title, road, speed, t_end = case(vehicle, road_name, speed)
     rest = description.layout(vehicle)
     x = rest.x
     for prefix, uri in NS.items():
@@ -196,20 +216,25 @@ def validate(ssd_text: str) -> list[str]:
     return [] if schema.validate(doc) else [str(e) for e in schema.error_log]
 
 
-def build(out=SSP, vehicle: Vehicle | None = None, road: str = "bump", interface: bool = True, order: int = 2, step: float = STEP) -> pathlib.Path:
-    """Write the vehicle on `road` (a name of `CASES`) as an SSP at `out`; its path. With
-    `interface` the hull takes the stations' affine loads, else their plain loads; `order` is
-    the coupling's and `step` the communication step the file proposes (`system_structure`)."""
+def build(out=SSP, vehicle: Vehicle | None = None, road="bump", interface: bool = True, order: int = 2, step: float = STEP, speed: float | None = None) -> pathlib.Path:
+    """Write the vehicle on `road` (a name of `CASES`, or a measured `Terrain` at `speed`)
+    as an SSP at `out`; its path. With `interface` the hull takes the stations' affine
+    loads, else their plain loads; `order` is the coupling's and `step` the communication
+    step the file proposes (`system_structure`). On a terrain, the stations' FMU carries the
+    profile among its resources."""
+    from trackedstation.terrain import Terrain
+
     vehicle = description.resolve(vehicle)
-    if road not in CASES:
-        raise ValueError(f"unknown road {road!r}: one of {', '.join(sorted(CASES))}")
+    case(vehicle, road, speed)  # the road checked before anything is written
     interface = _checks.boolean("interface", interface)
     order = _checks.integer("order", order, choices=(1, 2))
     out = pathlib.Path(out)
     _checks.out_folder("out", out, file=True)
     station, hull = station_fmu(), hull_fmu()
+    if isinstance(road, Terrain):
+        station = road.fmu(station)
     step = _checks.real("step", step, unit="s", positive=True)
-    text = system_structure(vehicle, road, interface, order, step)
+    text = system_structure(vehicle, road, interface, order, step, speed)
     errors = validate(text)
     if errors:
         raise RuntimeError("SystemStructure.ssd does not validate:\n" + "\n".join(errors))
@@ -230,12 +255,19 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--order", type=int, choices=(1, 2), default=2, help="coupling.order of the hull and the stations: 2 extrapolates their inputs linearly over a step, 1 holds them"
     )
+    from trackedstation.vehicle import add_terrain_arguments
+
+    add_terrain_arguments(parser)
     parser.add_argument("--h", type=_checks.seconds, default=STEP, help="the communication step the file proposes to engines that read one from it (OMSimulator)")
     parser.add_argument("--out", default=str(SSP), help="the SSP file to write")
 
 
 def command(args: argparse.Namespace) -> None:
-    print(build(args.out, args.vehicle, road=args.road, interface=not args.no_interface, order=args.order, step=args.h))
+    from trackedstation.vehicle import terrain_of
+
+    terrain = terrain_of(args, args.vehicle)
+    road = terrain if terrain is not None else args.road
+    print(build(args.out, args.vehicle, road=road, interface=not args.no_interface, order=args.order, step=args.h, speed=args.speed))
 
 
 def main(argv=None) -> int:

@@ -2,8 +2,8 @@
 TrackedStation instances in `coupling = hullDriven`, stepped by a master written with fmpy's
 low-level API.
 
-    trackedstation vehicle [--vehicle FILE] [--road bump|random|both] [--h 0.001]
-                           [--tracks two|one] [--out out/vehicle | --docs]
+    trackedstation vehicle [--vehicle FILE] [--road bump|random|both | --terrain CSV [CSV]]
+                           [--h 0.001] [--tracks two|one] [--out out/vehicle | --docs]
 
 runs the vehicle of a description file (`trackedstation.description`; the default tank when
 none is given) and writes `vehicle.png` (bounce, pitch, roll and every seat's vertical
@@ -56,6 +56,12 @@ class Master:
     def __init__(self, vehicle: Vehicle, road, speed: float, tolerance: float = 1e-6, fmu_path: str | None = None, uniform_road: bool = False, order: int = 2, lock_roll: bool | None = None):
         if order not in (1, 2):
             raise ValueError(f"order = {order!r}: the coupling is of order 1 (accelerations held over a step) or 2 (extrapolated linearly)")
+        from trackedstation.terrain import Terrain
+
+        if isinstance(road, Terrain):
+            # the measured profiles travel among the FMU's resources
+            fmu_path = str(road.fmu(fmu_path or _fmus.fmu("fmi2")))
+            road = road.roads()
         two = isinstance(road, (tuple, list))
         if two and (len(road) != 2 or not all(isinstance(r, dict) for r in road)):
             raise TypeError(f"road = {road!r}: one dict of road.* parameters for both tracks, or a pair (left, right)")
@@ -295,8 +301,8 @@ def simulate(vehicle, road, speed, t_end, h, record=("hull.z", "track.force"), t
     `trackedstation.description`) on `road` at `speed` m/s for `t_end` s in master steps of
     `h` s. `road`: a dict of the stations' road.* parameters, the same under both tracks, or a
     pair (left, right) of them, one per track (`two_tracks` makes the pair of a random
-    road). With one road the hull moves in bounce and pitch; with two it rolls too, unless
-    `lock_roll`.
+    road), or a measured `trackedstation.terrain.Terrain`. With one road the hull moves in
+    bounce and pitch; with two it rolls too, unless `lock_roll`.
 
     One row per step: time t (s), bounce z (m), pitch phi (rad) and roll theta (rad, the left
     side up) of the CG, their accelerations acc_z (m/s²), acc_phi and acc_theta (rad/s²), the
@@ -304,10 +310,12 @@ def simulate(vehicle, road, speed, t_end, h, record=("hull.z", "track.force"), t
     the first), driver_acc, the stations' loads, the `record`ed station outputs, the energy
     balance (J) and the exchanged work (J). `progress`: a tqdm bar per 100 steps. `order`:
     the coupling's, 2 (accelerations extrapolated linearly over a step) or 1 (held)."""
+    from trackedstation.terrain import Terrain
+
     vehicle = resolve(vehicle)
     pair = isinstance(road, (tuple, list)) and len(road) == 2 and all(isinstance(r, dict) for r in road)
-    if not (isinstance(road, dict) or pair):
-        raise TypeError(f"road = {road!r}: must be a dict of the stations' road.* parameters, or a pair (left, right) of them")
+    if not (isinstance(road, (dict, Terrain)) or pair):
+        raise TypeError(f"road = {road!r}: must be a dict of the stations' road.* parameters, a pair (left, right) of them, or a trackedstation.terrain.Terrain")
     if lock_roll is not None:
         lock_roll = _checks.boolean("lock_roll", lock_roll)
     speed = _checks.real("speed", speed, unit="m/s", positive=True)
@@ -404,13 +412,43 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         default="two",
         help="two: each track on its own line of the road (a random road's right track coherent with the left, docs/model.md §12) and the hull free to roll; one: one profile under both, the hull in bounce and pitch",
     )
+    add_terrain_arguments(parser)
     parser.add_argument("--out", default="out/vehicle", help="folder for the figure and the CSV")
     parser.add_argument("--docs", action="store_true", help="write the figure of both roads to docs/figures/vehicle.png (tracked, in a checkout) instead of --out")
 
 
+def add_terrain_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--terrain",
+        nargs="+",
+        metavar="CSV",
+        default=None,
+        help="a measured profile instead of --road: a CSV of distance (m) and elevation (m) for both tracks, or two, the left track's and the right's (docs/vehicle.md, Measured terrain)",
+    )
+    parser.add_argument("--speed", type=_checks.seconds, default=8.0, help="with --terrain: the speed in m/s")
+    parser.add_argument("--start", type=float, default=4.0, help="with --terrain: where the profile begins, in m ahead of the CG")
+
+
+def terrain_of(args: argparse.Namespace, vehicle):
+    """The command's measured terrain, checked against the wheels it carries, or None."""
+    if not args.terrain:
+        return None
+    from trackedstation.terrain import Terrain
+
+    if len(args.terrain) > 2:
+        raise ValueError(f"--terrain {' '.join(args.terrain)}: one profile for both tracks, or two (left, right)")
+    vehicle = resolve(vehicle)
+    radius = min(float(vehicle.design(k).get("wheel.radius", 0.35)) for k in range(2 * vehicle.stations_per_side))
+    return Terrain(*args.terrain, start=args.start, wheel_radius=radius)
+
+
 def command(args: argparse.Namespace) -> None:
-    roads = ["bump", "random"] if args.docs or args.road == "both" else [args.road]
-    figure(_fmus.docs_folder() / "figures" if args.docs else pathlib.Path(args.out), args.h, roads, csv=not args.docs, vehicle=args.vehicle, tracks=args.tracks)
+    terrain = terrain_of(args, args.vehicle)
+    if terrain is not None:
+        cases = {"terrain": (f"measured terrain {terrain.left.name}" + (f" / {terrain.right.name}" if terrain.two_tracks else "") + f" at {args.speed:g} m/s", terrain, args.speed, terrain.duration(args.speed, resolve(args.vehicle)))}
+    else:
+        cases = {name: CASES[name] for name in (["bump", "random"] if args.docs or args.road == "both" else [args.road])}
+    figure(_fmus.docs_folder() / "figures" if args.docs else pathlib.Path(args.out), args.h, cases, csv=not args.docs, vehicle=args.vehicle, tracks=args.tracks)
 
 
 def main(argv=None) -> int:
@@ -448,18 +486,24 @@ def write_ride(path: pathlib.Path, metrics: dict):
 
 
 def figure(out: pathlib.Path, h: float, roads=("bump", "random"), csv=True, vehicle=None, tracks="two"):
+    """The vehicle on each road: `roads` names of `CASES`, or a dict of name → (title, road,
+    speed, end time)."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     veh = resolve(vehicle)
+    cases = roads if isinstance(roads, dict) else {name: CASES[name] for name in roads}
+    roads = list(cases)
     record = ("hull.z", "track.force")
     fig, axes = plt.subplots(4, len(roads), figsize=(6 * len(roads), 10), sharex="col", squeeze=False)
     out.mkdir(parents=True, exist_ok=True)
     for col, name in enumerate(roads):
-        title, road, speed, t_end = CASES[name]
-        rows = simulate(veh, two_tracks(road, veh) if tracks == "two" else road, speed, t_end, h, record=record, progress=True)
+        title, road, speed, t_end = cases[name]
+        if isinstance(road, dict) and tracks == "two":
+            road = two_tracks(road, veh)
+        rows = simulate(veh, road, speed, t_end, h, record=record, progress=True)
         metrics = seat_metrics(rows, h)
         if csv:
             write_csv(out / f"vehicle_{name}.csv", rows, record)
@@ -474,7 +518,7 @@ def figure(out: pathlib.Path, h: float, roads=("bump", "random"), csv=True, vehi
         for j, seat in enumerate(veh.seats):
             axes[3, col].plot(t, [r["seats"][seat] for r in rows], color=f"C{3 + j}", lw=1.0, label=f"{seat} (x = {veh.seats[seat].x:g} m): aw {metrics[seat]['aw_rms']:.2f} m/s²")
         axes[3, col].legend(fontsize=7, loc="lower right")
-        axes[0, col].set_title(title + (", two tracks" if tracks == "two" and road.get("road.profile") == 3 else ""))
+        axes[0, col].set_title(title + (", two tracks" if isinstance(road, tuple) else ""))
         axes[3, col].set_xlabel("time (s)")
     axes[0, 0].set_ylabel("bounce at CG (mm)")
     axes[1, 0].set_ylabel("pitch, nose up + (deg)")

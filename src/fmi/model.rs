@@ -16,7 +16,10 @@ use crate::physics::continuous::{self, Continuous, ContinuousState, NX, NZ, STAT
 use crate::physics::num::G;
 use crate::physics::params::{fixed_step_resolution, REL_TOL_RANGE};
 use crate::physics::station::{Breakdown, Inputs, Needs, Outputs, Station};
-use crate::physics::{Params, SolverMethod};
+use crate::physics::terrain::Measured;
+use crate::physics::{Params, RoadProfile, SolverMethod};
+use fmu_common::persist::NotSaved;
+use std::path::PathBuf;
 
 use fmu_common::model::{self, Causality, Context, EventUpdate, Fault, Initialized, Model, StepFailure, Var};
 use fmu_common::state_machine::{Function, Interface, Standard, State};
@@ -106,23 +109,38 @@ pub struct TrackedStation {
     /// Model Exchange: the importer's time and states, and the branches (after
     /// fmi2ExitInitializationMode)
     pub continuous: Option<ContinuousState>,
+    /// the FMU's resources folder, where a measured road's profile is (docs/model.md §12)
+    pub resources: NotSaved<Option<PathBuf>>,
 }
 
 // FMU states: the parameters, the inputs, the station and model exchange's states (the
-// interface, the instance's state and its times are the core's).
-fmu_common::persist_fields!(TrackedStation { params, inputs, inputs_changed, pivot_set, station, continuous });
+// interface, the instance's state and its times are the core's; the resources folder is the
+// instance's, and a measured profile is saved with the station).
+fmu_common::persist_fields!(TrackedStation { params, inputs, inputs_changed, pivot_set, station, continuous, resources });
 
 impl TrackedStation {
     /// Build the station from the current parameters and inputs (validates, docs/model.md §13).
     fn build(&self, ctx: &Context) -> Result<Station, StationError> {
         let params = station_params(ctx.interface, &self.params);
-        let station = Station::new(&params, self.inputs, ctx.start_time, ctx.tolerance).map_err(|e| refused(e.to_string()))?;
+        let measured = if params.road_profile == RoadProfile::Measured as i32 { Some(self.measured(&params)?) } else { None };
+        let station = Station::on(&params, self.inputs, ctx.start_time, ctx.tolerance, measured).map_err(|e| refused(e.to_string()))?;
         if let Some(stop) = ctx.stop_time.filter(|_| params.solver_method == SolverMethod::FixedStep as i32) {
             if let Some(e) = fixed_step_resolution(self.params.solver_fixed_step, stop.abs().max(ctx.start_time.abs())) {
                 return Err(refused(e.to_string()));
             }
         }
         Ok(station)
+    }
+
+    /// The measured profile of `road.track`: `terrain/track<n>.csv` in the FMU's resources.
+    fn measured(&self, params: &Params) -> Result<Measured, StationError> {
+        let name = format!("terrain/track{}.csv", params.road_track);
+        let Some(folder) = self.resources.0.as_ref() else {
+            return Err(refused(format!("road.profile = 5 (measured) needs the profile {name} among the FMU's resources, and the importer gave no resources folder")));
+        };
+        let path = folder.join(&name);
+        let text = std::fs::read_to_string(&path).map_err(|e| refused(format!("road.profile = 5 (measured): the profile {} cannot be read: {e}", path.display())))?;
+        Measured::parse(&text, &path.display().to_string(), params.wheel_radius).map_err(|e| refused(format!("road.profile = 5 (measured): {e}")))
     }
 
     /// The station for reading calculated parameters and outputs; in Initialization Mode it
@@ -314,7 +332,11 @@ impl Model for TrackedStation {
     }
 
     fn new() -> Self {
-        TrackedStation { params: Params::default(), inputs: Inputs::default(), inputs_changed: false, pivot_set: [false; 2], station: None, continuous: None }
+        TrackedStation { params: Params::default(), inputs: Inputs::default(), inputs_changed: false, pivot_set: [false; 2], station: None, continuous: None, resources: NotSaved(None) }
+    }
+
+    fn set_resources(&mut self, folder: Option<&std::path::Path>) {
+        self.resources = NotSaved(folder.map(PathBuf::from));
     }
 
     fn variable(vr: u32) -> Option<Var> {

@@ -482,6 +482,7 @@ pub static ENUMERATIONS: &[(&str, EnumItems)] = &[
             ("bump", 2, "(1 - cos) bump"),
             ("random", 3, "ISO 8608 random road"),
             ("halfRound", 4, "half-round obstacle of radius road.bumpHeight, met by the wheel's envelope"),
+            ("measured", 5, "a measured profile, the CSV file terrain/track<road.track>.csv among the FMU's resources (docs/model.md §12)"),
         ],
     ),
     ("SolverMethod", &[("adaptive", 1, "error-controlled Dormand-Prince 5(4)"), ("fixedStep", 2, "classical RK4 at solver.fixedStep")]),

@@ -58,7 +58,7 @@
 use super::branch::{Branches, Clipped};
 use super::gas_spring::EXTENSION_VOLUME;
 use super::params::{Coupling, Model, RoadProfile};
-use super::random_road::RandomRoad;
+use super::terrain::Ground;
 use super::ride::{RideState, MODES};
 use super::station::{Breakdown, Config, Evaluation, Inputs, Instant, Needs, Outputs, Station, E_DISS, NS, Q, QD, W_EXT, Z, ZD};
 use nalgebra::Complex;
@@ -238,7 +238,7 @@ pub fn describe(before: &Branches, after: &Branches) -> Vec<String> {
 pub struct Continuous<'a> {
     pub config: &'a Config,
     pub inputs: &'a Inputs,
-    pub random: Option<&'a RandomRoad>,
+    pub random: Option<&'a Ground>,
     pub start_time: f64,
 }
 
@@ -488,7 +488,7 @@ impl<'a> Continuous<'a> {
         let road = &self.config.road;
         match road.profile {
             RoadProfile::Sine | RoadProfile::Bump | RoadProfile::HalfRound => Some(road.segment(t).1).filter(|tb| tb.is_finite()),
-            RoadProfile::Random | RoadProfile::Input => None,
+            RoadProfile::Random | RoadProfile::Measured | RoadProfile::Input => None,
         }
     }
 

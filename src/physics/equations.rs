@@ -24,7 +24,7 @@ use super::gas_spring::{GasMemo, GasSpring, GasState};
 use super::kinematics::{Geometry, Pose};
 use super::num::G;
 use super::params::{refuse, Coupling, Model, Modes, Params, Refusal, RoadProfile};
-use super::random_road::RandomRoad;
+use super::terrain::Ground;
 use super::ride::{RideFilters, RideState};
 use super::road::{Road, RoadInput};
 use super::statics::static_angle;
@@ -240,7 +240,7 @@ pub struct Instant<'a> {
     pub t: f64,
     pub start_time: f64,
     pub inputs: &'a Inputs,
-    pub random: Option<&'a RandomRoad>,
+    pub random: Option<&'a Ground>,
     pub branches: Option<&'a Branches>,
     /// the evaluation at this instant and state, when already made (with `branches` None)
     pub known: Option<&'a Evaluation>,
@@ -526,21 +526,21 @@ impl Config {
 
     /// All forces and accelerations at (t, y).
     #[inline]
-    pub fn evaluate(&self, t: f64, y: &[f64; NS], inputs: &Inputs, random: Option<&RandomRoad>) -> Result<Evaluation, Breakdown> {
+    pub fn evaluate(&self, t: f64, y: &[f64; NS], inputs: &Inputs, random: Option<&Ground>) -> Result<Evaluation, Breakdown> {
         self.evaluate_on(t, y, inputs, random, None)
     }
 
     /// As `evaluate`, with the switches of the force laws on the given branches rather than
     /// on those of the state (Model Exchange between events); None: those of the state.
     #[inline]
-    pub fn evaluate_on(&self, t: f64, y: &[f64; NS], inputs: &Inputs, random: Option<&RandomRoad>, branches: Option<&Branches>) -> Result<Evaluation, Breakdown> {
+    pub fn evaluate_on(&self, t: f64, y: &[f64; NS], inputs: &Inputs, random: Option<&Ground>, branches: Option<&Branches>) -> Result<Evaluation, Breakdown> {
         self.evaluate_in(t, y, inputs, random, branches, &GasMemo::default())
     }
 
     /// `evaluate_on`, with the gas pressure at the last grid volume remembered in `memo`
     /// (`gas_spring`): the same result, with less work when the volume stays near.
     #[inline]
-    pub fn evaluate_in(&self, t: f64, y: &[f64; NS], inputs: &Inputs, random: Option<&RandomRoad>, branches: Option<&Branches>, memo: &GasMemo) -> Result<Evaluation, Breakdown> {
+    pub fn evaluate_in(&self, t: f64, y: &[f64; NS], inputs: &Inputs, random: Option<&Ground>, branches: Option<&Branches>, memo: &GasMemo) -> Result<Evaluation, Breakdown> {
         let (road_z, road_dz) = self.road.at(t, &inputs.road, random);
         let road = (road_z, road_dz, self.road.height_rate(&inputs.road, road_dz));
         match self.modes.model {

@@ -22,6 +22,7 @@ pub mod road;
 pub mod statics;
 pub mod station;
 pub mod stops;
+pub mod terrain;
 pub mod trailing_arm;
 pub mod wheel_load;
 

@@ -32,6 +32,7 @@ pub enum RoadProfile {
     Bump = 2,
     Random = 3,
     HalfRound = 4,
+    Measured = 5,
 }
 
 /// Integration method (docs/variables.md, `solver.method`).
@@ -418,8 +419,9 @@ impl Params {
             2 => Some(RoadProfile::Bump),
             3 => Some(RoadProfile::Random),
             4 => Some(RoadProfile::HalfRound),
+            5 => Some(RoadProfile::Measured),
             v => {
-                bad(refuse("road.profile", v as f64, "must be input (0), sine (1), bump (2), random (3) or halfRound (4)"));
+                bad(refuse("road.profile", v as f64, "must be input (0), sine (1), bump (2), random (3), halfRound (4) or measured (5)"));
                 None
             }
         };

@@ -26,7 +26,8 @@
 //! extended linearly with the derivative given by fmi2SetRealInputDerivatives when set.
 
 use super::params::RoadProfile;
-use super::random_road::{RandomRoad, FEATURE_LENGTH};
+use super::random_road::FEATURE_LENGTH;
+use super::terrain::Ground;
 use crate::math;
 use std::f64::consts::PI;
 
@@ -67,9 +68,9 @@ pub struct RoadInput {
 
 impl Road {
     /// Ground height and its rate at time t (m, m/s): the profile's, or its envelope's.
-    /// `random` is the tabulated random road, present when the profile is random.
+    /// `random` is the ground of the random or the measured profile, present for those.
     #[inline]
-    pub fn at(&self, t: f64, input: &RoadInput, random: Option<&RandomRoad>) -> (f64, f64) {
+    pub fn at(&self, t: f64, input: &RoadInput, random: Option<&Ground>) -> (f64, f64) {
         if self.profile == RoadProfile::Input {
             return match input.derivative {
                 Some(d) => (input.z + d * (t - input.since), d),
@@ -101,7 +102,7 @@ impl Road {
 
     /// The profile's height and slope dz/ds at distance s.
     #[inline]
-    pub fn profile_at(&self, s: f64, random: Option<&RandomRoad>) -> (f64, f64) {
+    pub fn profile_at(&self, s: f64, random: Option<&Ground>) -> (f64, f64) {
         if s < 0.0 {
             return (0.0, 0.0);
         }
@@ -120,7 +121,7 @@ impl Road {
                 let (sn, cs) = math::sin_cos(k * s);
                 (0.5 * self.bump_height * (1.0 - cs), 0.5 * self.bump_height * k * sn)
             }
-            RoadProfile::Random => random.map_or_else(|| (f64::NAN, f64::NAN), |r| r.at(s)),
+            RoadProfile::Random | RoadProfile::Measured => random.map_or_else(|| (f64::NAN, f64::NAN), |r| r.at(s)),
             RoadProfile::HalfRound => {
                 let h = self.bump_height;
                 let d = s - h;
@@ -149,7 +150,7 @@ impl Road {
 
     /// The envelope of any profile, numerically: the best of the window's samples, then a
     /// golden-section search between its neighbours.
-    pub fn envelope_at(&self, s: f64, random: Option<&RandomRoad>) -> (f64, f64) {
+    pub fn envelope_at(&self, s: f64, random: Option<&Ground>) -> (f64, f64) {
         let r = self.wheel_radius;
         let f = |u: f64| {
             let d = u - s;
@@ -257,7 +258,7 @@ impl Road {
         let length = match self.profile {
             RoadProfile::Sine => self.wavelength / 4.0,
             RoadProfile::Bump => self.bump_length / 4.0,
-            RoadProfile::Random => FEATURE_LENGTH,
+            RoadProfile::Random | RoadProfile::Measured => FEATURE_LENGTH,
             RoadProfile::HalfRound => self.bump_height / 2.0,
             RoadProfile::Input => return f64::INFINITY,
         };

@@ -15,6 +15,7 @@ use super::gas_spring::GasMemo;
 use super::num::G;
 use super::params::{refuse, Coupling, Model, ParamError, Params, Refusal, RoadProfile, SolverMethod};
 use super::random_road::RandomRoad;
+use super::terrain::{Ground, Measured};
 use super::ride::{PhiCache, RideState, RideTrack};
 use crate::solver::{rk4_advance, Accepted, Dopri5, OdeSystem, SolverError};
 use std::cell::Cell;
@@ -66,7 +67,7 @@ fn lands_before(breakpoint: f64, t_end: f64) -> bool {
 struct System<'a> {
     config: &'a Config,
     inputs: &'a Inputs,
-    random: Option<&'a RandomRoad>,
+    random: Option<&'a Ground>,
     memo: &'a GasMemo,
     /// where the evaluation at the result of each step goes (the last stage of
     /// Dormand–Prince)
@@ -74,7 +75,7 @@ struct System<'a> {
 }
 
 impl<'a> System<'a> {
-    fn new(config: &'a Config, inputs: &'a Inputs, random: Option<&'a RandomRoad>, memo: &'a GasMemo, last: &'a EndEvaluation) -> Self {
+    fn new(config: &'a Config, inputs: &'a Inputs, random: Option<&'a Ground>, memo: &'a GasMemo, last: &'a EndEvaluation) -> Self {
         System { config, inputs, random, memo, last }
     }
 }
@@ -161,7 +162,7 @@ pub struct Station {
     evaluations: u64,
     /// the tabulated random road (profile random only)
     /// boxed: its 12 KB of harmonics would otherwise make every move of a station a 14 KB copy
-    pub(crate) random: Option<Box<RandomRoad>>,
+    pub(crate) random: Option<Box<Ground>>,
     /// the ride filters over the last step of the integrator
     ride: RideTrack,
     /// the ride filters' φ-functions of the last step length (a cache, not state)
@@ -212,7 +213,15 @@ impl Station {
     /// Build a station at its static equilibrium (docs/model.md §4) at `start_time`, with the road
     /// and hull inputs as given, and the relative tolerance of the adaptive solver.
     pub fn new(params: &Params, inputs: Inputs, start_time: f64, tolerance: Option<f64>) -> Result<Station, Refusal> {
+        Self::on(params, inputs, start_time, tolerance, None)
+    }
+
+    /// `new`, on a measured profile where `road.profile = measured` (docs/model.md §12).
+    pub fn on(params: &Params, inputs: Inputs, start_time: f64, tolerance: Option<f64>, measured: Option<Measured>) -> Result<Station, Refusal> {
         let mut refused = vec![];
+        if params.road_profile == RoadProfile::Measured as i32 && measured.is_none() {
+            refused.push(refuse("road.profile", params.road_profile as f64, "measured needs its profile, terrain/track<road.track>.csv among the FMU's resources, and there is none"));
+        }
         let named = [("road.zIn", inputs.road.z), ("road.dzIn", inputs.road.dz), ("hull.zIn", inputs.hull.z), ("hull.vIn", inputs.hull.v), ("hull.aIn", inputs.hull.a)];
         for (name, x) in named {
             if !x.is_finite() {
@@ -243,7 +252,11 @@ impl Station {
         }
         let h_max = config.road.segment(start_time).0;
         let mut y = [0.0; NS];
-        let random = (config.modes.road == RoadProfile::Random).then(|| Box::new(RandomRoad::for_params(params)));
+        let random = match config.modes.road {
+            RoadProfile::Random => Some(Box::new(Ground::Random(RandomRoad::for_params(params)))),
+            RoadProfile::Measured => measured.map(|m| Box::new(Ground::Measured(m))),
+            _ => None,
+        };
         let (zr0, _) = config.road.at(start_time, &inputs.road, random.as_deref());
         let p = &config.params;
         if config.modes.coupling == Coupling::HullDriven {
@@ -857,7 +870,18 @@ impl Persist for Station {
         self.solver.write(w);
         self.fixed_step.write(w);
         self.evaluations.write(w);
-        self.random.is_some().write(w);
+        // the ground: none, the random road (rebuilt from the parameters), or the measured
+        // profile's samples
+        match self.random.as_deref() {
+            None => 0u16.write(w),
+            Some(Ground::Random(_)) => 1u16.write(w),
+            Some(Ground::Measured(m)) => {
+                2u16.write(w);
+                let (s, z) = m.samples();
+                s.to_vec().write(w);
+                z.to_vec().write(w);
+            }
+        }
         self.ride.write(w);
         [self.audit0, self.dissipated].write(w);
         self.hull_before.write(w);
@@ -869,11 +893,15 @@ impl Persist for Station {
         let inputs = Inputs::read(r)?;
         let [start_time, time, t_int] = Persist::read(r)?;
         let (y, solver, fixed_step, evaluations) = (Persist::read(r)?, Persist::read(r)?, Persist::read(r)?, Persist::read(r)?);
-        let has_random = bool::read(r)?;
-        if has_random != (config.modes.road == RoadProfile::Random) {
-            return Err(Refused::new("its random-road table does not match road.profile"));
-        }
-        let random = has_random.then(|| Box::new(RandomRoad::for_params(&params)));
+        let random = match (u16::read(r)?, config.modes.road) {
+            (0, RoadProfile::Input | RoadProfile::Sine | RoadProfile::Bump | RoadProfile::HalfRound) => None,
+            (1, RoadProfile::Random) => Some(Box::new(Ground::Random(RandomRoad::for_params(&params)))),
+            (2, RoadProfile::Measured) => {
+                let (s, z): (Vec<f64>, Vec<f64>) = (Persist::read(r)?, Persist::read(r)?);
+                Some(Box::new(Ground::Measured(Measured::from_samples(s, z).ok_or_else(|| Refused::new("its measured profile is damaged"))?)))
+            }
+            _ => return Err(Refused::new("its road's ground does not match road.profile")),
+        };
         let ride = RideTrack::read(r)?;
         let [audit0, dissipated] = Persist::read(r)?;
         let hull_before = Persist::read(r)?;

@@ -76,6 +76,7 @@ pub unsafe fn instantiate<M: Model>(
     call_name: &str,
     instanceName: fmi3String,
     instantiationToken: fmi3String,
+    resourcePath: fmi3String,
     loggingOn: fmi3Boolean,
     (instanceEnvironment, logMessage): (fmi3InstanceEnvironment, Option<fmi3LogMessageCallback>),
     interface: Interface,
@@ -106,7 +107,9 @@ pub unsafe fn instantiate<M: Model>(
         if !M::accepts(&token) {
             return refuse(format!("instantiationToken {token} does not match this binary's {}", M::guid()));
         }
-        let instance = Instance::<M>::new(name, truth(loggingOn), make_sink(), interface, Standard::Fmi3);
+        // SAFETY: forwarded contract.
+        let folder = unsafe { text(resourcePath) }.filter(|p| !p.is_empty()).map(std::path::PathBuf::from);
+        let instance = Instance::<M>::new(name, truth(loggingOn), make_sink(), interface, Standard::Fmi3).with_resources(folder);
         crate::handle::into_pointer(instance)
     }));
     result.unwrap_or(std::ptr::null_mut())
