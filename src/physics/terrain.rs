@@ -19,6 +19,7 @@
 //! apart than half the wheel's radius: a coarser profile would leave the shape the wheel
 //! rolls over to the interpolation.
 
+use super::num::G;
 use super::random_road::RandomRoad;
 
 /// The ground a profile without a closed form is read from: the random road's table, or a
@@ -81,16 +82,20 @@ impl Measured {
                 return Err(format!("{source}, line {number}: {line:?} is not two numbers, distance (m) and elevation (m)"));
             };
             if !(x.is_finite() && y.is_finite()) {
-                return Err(format!("{source}, line {number}: distance {x} m, elevation {y} m: every value must be a finite number"));
+                return Err(format!("{source}, line {number}: distance {} m, elevation {} m: every value must be a finite number", G(x), G(y)));
             }
             if let Some(&before) = s.last() {
                 if !(x > before) {
-                    return Err(format!("{source}, line {number}: distance {x} m does not increase (the sample before is at {before} m): distances must increase strictly"));
+                    return Err(format!("{source}, line {number}: distance {} m does not increase (the sample before is at {} m): distances must increase strictly", G(x), G(before)));
                 }
                 if x - before > limit {
                     return Err(format!(
-                        "{source}, line {number}: samples {} m apart (from {before} m to {x} m): too coarse for the wheel; at most half its radius, {limit} m (wheel.radius = {wheel_radius} m)",
-                        x - before
+                        "{source}, line {number}: samples {} m apart (from {} m to {} m): too coarse for the wheel; at most half its radius, {} m (wheel.radius = {} m)",
+                        G(x - before),
+                        G(before),
+                        G(x),
+                        G(limit),
+                        G(wheel_radius)
                     ));
                 }
             }
