@@ -479,7 +479,7 @@ fn road_profiles_are_the_spec_formulas() {
     let road = |profile| Road { profile, speed: v, start, offset, amplitude: a, wavelength: lambda, bump_height: h, bump_length: len, wheel_radius: 0.35, envelope: false };
     let input = RoadInput::default();
     let table = RandomRoad::new(5, 11);
-    let random = tracked_station::physics::terrain::Ground::Random(table.clone());
+    let random = tracked_station::physics::terrain::Ground::Random(Box::new(table.clone()));
     let close = |x: f64, y: f64, what: &str, t: f64| assert!((x - y).abs() <= 1e-12 * y.abs().max(1e-3), "{what} at t = {t}: {x} vs {y}");
     for k in 0..4000 {
         let t = k as f64 * 1e-3;

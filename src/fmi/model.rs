@@ -332,7 +332,15 @@ impl Model for TrackedStation {
     }
 
     fn new() -> Self {
-        TrackedStation { params: Params::default(), inputs: Inputs::default(), inputs_changed: false, pivot_set: [false; 2], station: None, continuous: None, resources: NotSaved(None) }
+        TrackedStation {
+            params: Params::default(),
+            inputs: Inputs::default(),
+            inputs_changed: false,
+            pivot_set: [false; 2],
+            station: None,
+            continuous: None,
+            resources: NotSaved(None),
+        }
     }
 
     fn set_resources(&mut self, folder: Option<&std::path::Path>) {

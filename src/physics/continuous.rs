@@ -58,9 +58,9 @@
 use super::branch::{Branches, Clipped};
 use super::gas_spring::EXTENSION_VOLUME;
 use super::params::{Coupling, Model, RoadProfile};
-use super::terrain::Ground;
 use super::ride::{RideState, MODES};
 use super::station::{Breakdown, Config, Evaluation, Inputs, Instant, Needs, Outputs, Station, E_DISS, NS, Q, QD, W_EXT, Z, ZD};
+use super::terrain::Ground;
 use nalgebra::Complex;
 
 pub const X_Z: usize = 0;

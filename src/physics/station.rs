@@ -15,8 +15,8 @@ use super::gas_spring::GasMemo;
 use super::num::G;
 use super::params::{refuse, Coupling, Model, ParamError, Params, Refusal, RoadProfile, SolverMethod};
 use super::random_road::RandomRoad;
-use super::terrain::{Ground, Measured};
 use super::ride::{PhiCache, RideState, RideTrack};
+use super::terrain::{Ground, Measured};
 use crate::solver::{rk4_advance, Accepted, Dopri5, OdeSystem, SolverError};
 use std::cell::Cell;
 
@@ -220,7 +220,11 @@ impl Station {
     pub fn on(params: &Params, inputs: Inputs, start_time: f64, tolerance: Option<f64>, measured: Option<Measured>) -> Result<Station, Refusal> {
         let mut refused = vec![];
         if params.road_profile == RoadProfile::Measured as i32 && measured.is_none() {
-            refused.push(refuse("road.profile", params.road_profile as f64, "measured needs its profile, terrain/track<road.track>.csv among the FMU's resources, and there is none"));
+            refused.push(refuse(
+                "road.profile",
+                params.road_profile as f64,
+                "measured needs its profile, terrain/track<road.track>.csv among the FMU's resources, and there is none",
+            ));
         }
         let named = [("road.zIn", inputs.road.z), ("road.dzIn", inputs.road.dz), ("hull.zIn", inputs.hull.z), ("hull.vIn", inputs.hull.v), ("hull.aIn", inputs.hull.a)];
         for (name, x) in named {
@@ -253,7 +257,7 @@ impl Station {
         let h_max = config.road.segment(start_time).0;
         let mut y = [0.0; NS];
         let random = match config.modes.road {
-            RoadProfile::Random => Some(Box::new(Ground::Random(RandomRoad::for_params(params)))),
+            RoadProfile::Random => Some(Box::new(Ground::Random(Box::new(RandomRoad::for_params(params))))),
             RoadProfile::Measured => measured.map(|m| Box::new(Ground::Measured(m))),
             _ => None,
         };
@@ -895,7 +899,7 @@ impl Persist for Station {
         let (y, solver, fixed_step, evaluations) = (Persist::read(r)?, Persist::read(r)?, Persist::read(r)?, Persist::read(r)?);
         let random = match (u16::read(r)?, config.modes.road) {
             (0, RoadProfile::Input | RoadProfile::Sine | RoadProfile::Bump | RoadProfile::HalfRound) => None,
-            (1, RoadProfile::Random) => Some(Box::new(Ground::Random(RandomRoad::for_params(&params)))),
+            (1, RoadProfile::Random) => Some(Box::new(Ground::Random(Box::new(RandomRoad::for_params(&params))))),
             (2, RoadProfile::Measured) => {
                 let (s, z): (Vec<f64>, Vec<f64>) = (Persist::read(r)?, Persist::read(r)?);
                 Some(Box::new(Ground::Measured(Measured::from_samples(s, z).ok_or_else(|| Refused::new("its measured profile is damaged"))?)))

@@ -26,7 +26,7 @@ use super::random_road::RandomRoad;
 /// measured profile.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Ground {
-    Random(RandomRoad),
+    Random(Box<RandomRoad>),
     Measured(Measured),
 }
 
@@ -86,7 +86,11 @@ impl Measured {
             }
             if let Some(&before) = s.last() {
                 if !(x > before) {
-                    return Err(format!("{source}, line {number}: distance {} m does not increase (the sample before is at {} m): distances must increase strictly", G(x), G(before)));
+                    return Err(format!(
+                        "{source}, line {number}: distance {} m does not increase (the sample before is at {} m): distances must increase strictly",
+                        G(x),
+                        G(before)
+                    ));
                 }
                 if x - before > limit {
                     return Err(format!(
@@ -143,7 +147,8 @@ impl Measured {
         let h01 = -2.0 * t3 + 3.0 * t2;
         let h11 = t3 - t2;
         let z = h00 * self.z[k] + h10 * d * self.m[k] + h01 * self.z[k + 1] + h11 * d * self.m[k + 1];
-        let dz = ((6.0 * t2 - 6.0 * t) * self.z[k] + (3.0 * t2 - 4.0 * t + 1.0) * d * self.m[k] + (-6.0 * t2 + 6.0 * t) * self.z[k + 1] + (3.0 * t2 - 2.0 * t) * d * self.m[k + 1]) / d;
+        let dz =
+            ((6.0 * t2 - 6.0 * t) * self.z[k] + (3.0 * t2 - 4.0 * t + 1.0) * d * self.m[k] + (-6.0 * t2 + 6.0 * t) * self.z[k + 1] + (3.0 * t2 - 2.0 * t) * d * self.m[k + 1]) / d;
         (z, dz)
     }
 
@@ -212,7 +217,8 @@ mod tests {
     #[test]
     fn the_profile_passes_through_its_samples_and_follows_a_smooth_shape() {
         let bump = |s: f64| if (0.0..=1.0).contains(&s) { 0.05 * (1.0 - (2.0 * std::f64::consts::PI * s).cos()) } else { 0.0 };
-        let text: String = std::iter::once("distance,elevation\n".to_string()).chain((0..=60).map(|k| format!("{},{}\n", 10.0 + k as f64 * 0.05, 3.0 + bump(k as f64 * 0.05 - 0.5)))).collect();
+        let text: String =
+            std::iter::once("distance,elevation\n".to_string()).chain((0..=60).map(|k| format!("{},{}\n", 10.0 + k as f64 * 0.05, 3.0 + bump(k as f64 * 0.05 - 0.5)))).collect();
         let p = profile(&text).unwrap();
         assert_eq!(p.length(), 3.0);
         for k in 0..=60 {

@@ -46,7 +46,7 @@ macro_rules! export_fmi3_functions {
                 environment: fmi3InstanceEnvironment,
                 log: Option<fmi3LogMessageCallback>,
             ) -> fmi3Instance {
-                unsafe { abi::instantiate::<M>("fmi3InstantiateModelExchange", name, token, resources, logging_on, (environment, log), Interface::ModelExchange, None) }
+                unsafe { abi::instantiate::<M>("fmi3InstantiateModelExchange", (name, token, resources), logging_on, (environment, log), Interface::ModelExchange, None) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
@@ -64,7 +64,7 @@ macro_rules! export_fmi3_functions {
                 _intermediate_update: Option<fmi3IntermediateUpdateCallback>,
             ) -> fmi3Instance {
                 let refusal = truth(event_mode_used).then(|| "eventModeUsed = true is refused: this FMU has no event mode in co-simulation (hasEventMode = false)".to_string());
-                unsafe { abi::instantiate::<M>("fmi3InstantiateCoSimulation", name, token, resources, logging_on, (environment, log), Interface::CoSimulation, refusal) }
+                unsafe { abi::instantiate::<M>("fmi3InstantiateCoSimulation", (name, token, resources), logging_on, (environment, log), Interface::CoSimulation, refusal) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
@@ -80,7 +80,7 @@ macro_rules! export_fmi3_functions {
                 _unlock: Option<fmi3UnlockPreemptionCallback>,
             ) -> fmi3Instance {
                 let refusal = Some("scheduled execution is not offered by this FMU (no ScheduledExecution element)".to_string());
-                unsafe { abi::instantiate::<M>("fmi3InstantiateScheduledExecution", name, token, resources, logging_on, (environment, log), Interface::CoSimulation, refusal) }
+                unsafe { abi::instantiate::<M>("fmi3InstantiateScheduledExecution", (name, token, resources), logging_on, (environment, log), Interface::CoSimulation, refusal) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3FreeInstance(c: fmi3Instance) {

@@ -74,9 +74,7 @@ pub unsafe fn set_debug_logging<M: Model>(c: fmi3Instance, loggingOn: fmi3Boolea
 /// The strings must be NULL or NUL-terminated; `logMessage`, if set, has the FMI signature.
 pub unsafe fn instantiate<M: Model>(
     call_name: &str,
-    instanceName: fmi3String,
-    instantiationToken: fmi3String,
-    resourcePath: fmi3String,
+    (instanceName, instantiationToken, resourcePath): (fmi3String, fmi3String, fmi3String),
     loggingOn: fmi3Boolean,
     (instanceEnvironment, logMessage): (fmi3InstanceEnvironment, Option<fmi3LogMessageCallback>),
     interface: Interface,
