@@ -71,7 +71,7 @@ def test_the_model_description_declares_the_fmi2_variables_with_fmi3_types(fmus)
     units = {u.name: [d.name for d in u.displayUnits] for u in md3.unitDefinitions}
     assert units["rad"] == ["deg"] and units["Pa"] == ["bar"]
     types = {t.name: [(i.name, int(i.value)) for i in t.items] for t in md3.typeDefinitions}
-    assert types["RoadProfile"] == [("input", 0), ("sine", 1), ("bump", 2), ("random", 3), ("halfRound", 4)]
+    assert types["RoadProfile"] == [("input", 0), ("sine", 1), ("bump", 2), ("random", 3), ("halfRound", 4), ("measured", 5)]
     cs = md3.coSimulation
     assert cs.canHandleVariableCommunicationStepSize and cs.canGetAndSetFMUstate and cs.canSerializeFMUstate
     assert not cs.hasEventMode and not cs.providesIntermediateUpdate and not cs.canReturnEarlyAfterIntermediateUpdate

@@ -59,7 +59,7 @@ def test_every_required_variable_is_declared_with_its_causality(fmu_path):
     assert [d.name for d in units["rad"].displayUnits] == ["deg"]
     assert [d.name for d in units["Pa"].displayUnits] == ["bar"]
     types = {t.name: [(i.name, int(i.value)) for i in t.items] for t in md.typeDefinitions}
-    assert types["RoadProfile"] == [("input", 0), ("sine", 1), ("bump", 2), ("random", 3), ("halfRound", 4)]
+    assert types["RoadProfile"] == [("input", 0), ("sine", 1), ("bump", 2), ("random", 3), ("halfRound", 4), ("measured", 5)]
     assert types["Model"] == [("trailingArm", 1), ("equivalentVertical", 2)]
 
 

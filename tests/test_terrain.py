@@ -152,3 +152,19 @@ def test_the_ssp_carries_the_terrain_to_omsimulator(built, tmp_path):
     assert not run.failed, run.failed
     ref = engines.master(Vehicle(), "bump", 5e-3, t_end=2.0)
     assert np.abs(run.z - ref.z).max() < 1e-3 * np.abs(ref.z).max()
+
+
+def test_the_resources_folder_outlives_a_reset(fmu_path, tmp_path):
+    """The FMU keeps the resources folder the importer gave at instantiation: after
+    fmi2Reset the station finds its profile again."""
+    terrain = Terrain(_bump_file(tmp_path / "bump.csv"), start=2.0)
+    with Station(str(terrain.fmu(fmu_path, tmp_path)), params={"road.profile": 5, "road.start": 2.0}) as s:
+        first = s.run(["hull.z"], 1.5, 1e-3)
+        s.fmu.reset()
+        s.fmu.setupExperiment(startTime=0.0)
+        s.set({"road.profile": 5, "road.start": 2.0})
+        s.fmu.enterInitializationMode()
+        s.fmu.exitInitializationMode()
+        s.t = 0.0
+        again = s.run(["hull.z"], 1.5, 1e-3)
+    assert np.array_equal(first, again) and np.abs(first[:, 1]).max() > 0.02
