@@ -126,8 +126,8 @@ def test_the_vehicle_on_a_measured_bump_is_the_vehicle_on_the_bump(fmu_path, tmp
 
 def test_the_ssp_carries_the_terrain_to_libcosim(built, tmp_path):
     """The SSP's stations are the FMU with the profile among its resources: libcosim runs it
-    as shipped and gives the fmpy master's bounce on the same terrain at the same step within
-    the coupling's difference (measured 2e-5 of the peak against the bump's SSP)."""
+    as shipped and gives the bump's SSP's bounce (measured 2e-5 of the peak). On two
+    profiles the hull rolls as the fmpy master's does at the same step."""
     terrain = Terrain(_bump_file(tmp_path / "bump.csv"), start=4.0)
     path = sspgen.build(tmp_path / "t.ssp", road=terrain, speed=8.0)
     with zipfile.ZipFile(path) as z:
@@ -138,8 +138,13 @@ def test_the_ssp_carries_the_terrain_to_libcosim(built, tmp_path):
     bump = engines.libcosim(sspgen.build(tmp_path / "b.ssp"), 5e-3, 4.0)
     n = min(len(run.t), len(bump.t))
     assert not run.failed and np.abs(run.z[:n] - bump.z[:n]).max() < 1e-4 * np.abs(bump.z).max()
-    with pytest.raises(ValueError, match="moves in bounce and pitch only"):
-        sspgen.build(tmp_path / "two.ssp", road=Terrain(tmp_path / "bump.csv", _bump_file(tmp_path / "low.csv", height=0.05)))
+    # two profiles: each track's stations read their own, and the hull rolls as the master's
+    two = Terrain(tmp_path / "bump.csv", _bump_file(tmp_path / "low.csv", height=0.05), start=4.0)
+    t_end = round(sspgen.case(Vehicle(), two, 8.0)[3] / 5e-3) * 5e-3
+    run = engines.libcosim(sspgen.build(tmp_path / "two.ssp", road=two, speed=8.0), 5e-3, t_end)
+    rows = simulate(Vehicle(), two, 8.0, t_end, 5e-3)
+    roll = np.array([r["theta"] for r in rows])
+    assert np.abs(roll).max() > 1e-3 and np.abs(run.roll - roll).max() < 1e-3 * np.abs(roll).max()
 
 
 @pytest.mark.skipif(engines.omsimulator_command() is None, reason="OMSimulator is not installed here: bash scripts/build_omsimulator.sh builds it")

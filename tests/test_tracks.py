@@ -124,3 +124,26 @@ def test_the_energy_audit_closes_with_roll_on_two_random_tracks(fmu_path):
     rows = simulate(Vehicle(), two_tracks(params, Vehicle()), speed, 2.0, 1e-3)
     assert max(abs(r["theta"]) for r in rows) > 1e-3
     assert max(abs(r["energy"]) for r in rows) < 1e-5 * rows[-1]["exchanged"]
+
+
+@pytest.mark.parametrize("engine", ["libcosim", "omsimulator"])
+def test_the_ssp_rolls_as_the_master_does(built, tmp_path, engine):
+    """The vehicle's SSP on the two lines of a class D road: TrackedHull rolls (tracks.spacing
+    > 0, the first half of the stations on the left) and its bounce, pitch and roll are the
+    fmpy master's at the same 5 ms step within the couplings' difference. Measured against
+    the master's peaks: libcosim 1.6e-4, 1.0e-4 and 1.9e-4; OMSimulator 1.5e-5, 3.7e-5 and
+    1.1e-5."""
+    from trackedstation import engines
+    from trackedstation import ssp as sspgen
+
+    if engine == "omsimulator" and engines.omsimulator_command() is None:
+        pytest.skip("OMSimulator is not installed here: bash scripts/build_omsimulator.sh builds it")
+    _, params, speed, t_end = CASES["random"]
+    path = sspgen.build(tmp_path / "two.ssp", road="random", tracks="two")
+    run = engines.libcosim(path, 5e-3, t_end) if engine == "libcosim" else engines.omsimulator(path, t_end, workdir=tmp_path)
+    assert not run.failed, run.failed
+    rows = simulate(Vehicle(), two_tracks(params, Vehicle()), speed, t_end, 5e-3)
+    for name, key in (("z", "z"), ("pitch", "phi"), ("roll", "theta")):
+        ref = np.array([r[key] for r in rows])
+        assert np.abs(getattr(run, name) - ref).max() < 1e-3 * np.abs(ref).max(), name
+    assert np.abs(run.roll).max() > 5e-3

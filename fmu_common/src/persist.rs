@@ -193,6 +193,17 @@ impl<A: Persist, B: Persist> Persist for (A, B) {
     }
 }
 
+impl<A: Persist, B: Persist, C: Persist> Persist for (A, B, C) {
+    fn write(&self, w: &mut Writer) {
+        self.0.write(w);
+        self.1.write(w);
+        self.2.write(w);
+    }
+    fn read(r: &mut Reader<'_>) -> Result<Self, Refused> {
+        Ok((A::read(r)?, B::read(r)?, C::read(r)?))
+    }
+}
+
 /// `Persist` for a struct from one list of its fields, written and read in that order. The
 /// read builds the struct from the list, so a field missing from it does not compile: the
 /// list is complete, and it is the only one.

@@ -29,12 +29,31 @@
 //! reacting at the pivots). The solution is exact for the loads of the instant: no iteration
 //! and no algebraic loop. Without the slopes (D = 0) this is the classic explicit coupling,
 //! in which the stations' inertia acts on the hull with one step's delay.
+//!
+//! Roll. With the tracks `B` apart (`tracks.spacing` > 0) the hull also rolls, θ with the
+//! left side up, about the CG's longitudinal axis (roll inertia I, the CG on the hull's
+//! centre line). The first `tracks.leftStations` stations run on the left track at
+//! y_i = +B/2, the others on the right at −B/2; their pivots move with
+//! `z_Pi = z + x_i·φ + y_i·θ`, `a_i = z̈ + x_i·φ̈ + y_i·θ̈`, and the roll equation
+//! `I·θ̈ = Σ y_i·F_i` joins the two (the stations' own moments act about the lateral axis
+//! only):
+//!
+//! ```text
+//! [ m − Σ D_i       −Σ D_i·x_i         −Σ D_i·y_i       ] [z̈]   [ Σ F0_i − m·g ]
+//! [ −Σ T_i          J − Σ T_i·x_i      −Σ T_i·y_i       ] [φ̈] = [ Σ T0_i        ]
+//! [ −Σ y_i·D_i      −Σ y_i·D_i·x_i     I − Σ y_i²·D_i   ] [θ̈]   [ Σ y_i·F0_i    ]
+//! ```
+//!
+//! With `tracks.spacing` = 0 the hull is the pitch-plane one above, bit for bit.
 
 /// Standard gravity (m/s²), the stations' own.
 pub const G: f64 = 9.80665;
 
 /// The most stations one hull carries (the variable table declares this many).
 pub const MAX_STATIONS: usize = 16;
+
+/// The hull's accelerations (z̈, φ̈, θ̈): bounce, pitch and roll (0 without roll).
+pub type Acc = (f64, f64, f64);
 
 /// A station's loads on the hull: at zero pivot acceleration, and their slopes in it.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -72,6 +91,14 @@ pub struct Hull {
     pub pivots: [(f64, f64); MAX_STATIONS],
     /// where the driver's vertical acceleration is reported (datum x)
     pub driver_x: f64,
+    /// I (kg·m²): about the longitudinal axis through the CG
+    pub roll_inertia: f64,
+    /// B (m): between the tracks' centre lines; 0: no roll
+    pub track_spacing: f64,
+    /// the stations on the left track, station 1 on; the others are on the right
+    pub left_stations: usize,
+    /// the driver's seat to the left of the CG (m), for driver.a with roll
+    pub driver_y: f64,
 }
 
 /// Motion of the CG: bounce from the start position and pitch, with their rates.
@@ -81,6 +108,9 @@ pub struct Motion {
     pub v: f64,
     pub pitch: f64,
     pub pitch_rate: f64,
+    /// roll, the left side up, and its rate (0 without roll)
+    pub roll: f64,
+    pub roll_rate: f64,
 }
 
 /// The 2 × 2 system has no usable solution: its determinant, in words for the message, and
@@ -99,10 +129,27 @@ impl Hull {
         (x - self.cg_x, z - self.cg_z)
     }
 
-    /// (z̈, φ̈) from the stations' loads, solving the system of the module's doc comment
+    /// Whether the hull rolls: its tracks are apart.
+    pub fn rolls(&self) -> bool {
+        self.track_spacing > 0.0
+    }
+
+    /// y_i of station i from the CG: +B/2 on the left track, −B/2 on the right.
+    pub fn side(&self, i: usize) -> f64 {
+        if i < self.left_stations {
+            0.5 * self.track_spacing
+        } else {
+            -0.5 * self.track_spacing
+        }
+    }
+
+    /// (z̈, φ̈, θ̈) from the stations' loads, solving the system of the module's doc comment
     /// (Cramer's rule). Refused when the effective inertia is not positive definite, as when
     /// slopes that add more than the hull's own mass with the opposite sign are fed in.
-    pub fn accelerations(&self, loads: &[Loads]) -> Result<(f64, f64), Singular> {
+    pub fn accelerations(&self, loads: &[Loads]) -> Result<Acc, Singular> {
+        if self.rolls() {
+            return self.accelerations_with_roll(loads);
+        }
         let (mut a11, mut a12, mut a21, mut a22) = (self.mass, 0.0, 0.0, self.pitch_inertia);
         let (mut b1, mut b2) = (-self.mass * G, 0.0);
         for (i, l) in loads.iter().enumerate().take(self.station_count) {
@@ -125,18 +172,82 @@ impl Hull {
         if !(zdd.is_finite() && pdd.is_finite()) {
             return Err(Singular { determinant: det, inertia_usable: true });
         }
-        Ok((zdd, pdd))
+        Ok((zdd, pdd, 0.0))
     }
 
-    /// Station i's pivot: (z_P, ż_P) and, with the accelerations, z̈_P.
+    /// The 3 × 3 system of bounce, pitch and roll (Cramer's rule).
+    fn accelerations_with_roll(&self, loads: &[Loads]) -> Result<Acc, Singular> {
+        let mut a = [[self.mass, 0.0, 0.0], [0.0, self.pitch_inertia, 0.0], [0.0, 0.0, self.roll_inertia]];
+        let mut b = [-self.mass * G, 0.0, 0.0];
+        for (i, l) in loads.iter().enumerate().take(self.station_count) {
+            let (x, z) = self.arm(i);
+            let y = self.side(i);
+            let t = x * l.force_slope - z * l.force_x_slope + l.moment_slope;
+            let d = l.force_slope;
+            a[0][0] -= d;
+            a[0][1] -= d * x;
+            a[0][2] -= d * y;
+            a[1][0] -= t;
+            a[1][1] -= t * x;
+            a[1][2] -= t * y;
+            a[2][0] -= y * d;
+            a[2][1] -= y * d * x;
+            a[2][2] -= y * d * y;
+            b[0] += l.force0;
+            b[1] += x * l.force0 - z * l.force_x0 + l.moment0;
+            b[2] += y * l.force0;
+        }
+        let det3 = |m: &[[f64; 3]; 3]| {
+            m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+        };
+        let det = det3(&a);
+        let minor = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+        if !(a[0][0] > 0.0 && a[1][1] > 0.0 && a[2][2] > 0.0 && minor > 0.0 && det > 0.0 && det.is_finite()) {
+            return Err(Singular { determinant: det, inertia_usable: false });
+        }
+        let column = |k: usize| {
+            let mut m = a;
+            for (row, v) in m.iter_mut().zip(b) {
+                row[k] = v;
+            }
+            det3(&m) / det
+        };
+        let acc = (column(0), column(1), column(2));
+        if !(acc.0.is_finite() && acc.1.is_finite() && acc.2.is_finite()) {
+            return Err(Singular { determinant: det, inertia_usable: true });
+        }
+        Ok(acc)
+    }
+
+    /// Station i's pivot acceleration for the hull's accelerations.
+    pub fn pivot_acceleration(&self, acc: Acc, i: usize) -> f64 {
+        let (x, _) = self.arm(i);
+        if self.rolls() {
+            acc.0 + x * acc.1 + self.side(i) * acc.2
+        } else {
+            acc.0 + x * acc.1
+        }
+    }
+
+    /// Station i's pivot: (z_P, ż_P).
     pub fn pivot(&self, m: &Motion, i: usize) -> (f64, f64) {
         let (x, _) = self.arm(i);
-        (m.z + x * m.pitch, m.v + x * m.pitch_rate)
+        if self.rolls() {
+            let y = self.side(i);
+            (m.z + x * m.pitch + y * m.roll, m.v + x * m.pitch_rate + y * m.roll_rate)
+        } else {
+            (m.z + x * m.pitch, m.v + x * m.pitch_rate)
+        }
     }
 
     /// Mechanical energy: kinetic + gravity (J, zero at rest in the start position).
     pub fn energy(&self, m: &Motion) -> f64 {
-        0.5 * self.mass * m.v * m.v + 0.5 * self.pitch_inertia * m.pitch_rate * m.pitch_rate + self.mass * G * m.z
+        let e = 0.5 * self.mass * m.v * m.v + 0.5 * self.pitch_inertia * m.pitch_rate * m.pitch_rate + self.mass * G * m.z;
+        if self.rolls() {
+            e + 0.5 * self.roll_inertia * m.roll_rate * m.roll_rate
+        } else {
+            e
+        }
     }
 }
 
@@ -146,20 +257,29 @@ impl Hull {
 /// pivot's path over the step. Returns the work the stations' loads, held over the step, do
 /// on the hull: `Σ F_i·Δz_Pi + Σ (M_i − z_i·F_x,i)·Δφ`, which equals the change of
 /// [`Hull::energy`] exactly (for held accelerations the kinetic energy changes by m·z̈·Δz).
-pub fn advance(hull: &Hull, m: &mut Motion, acc: (f64, f64), loads: &[Loads], h: f64) -> f64 {
-    let (zdd, pdd) = acc;
+pub fn advance(hull: &Hull, m: &mut Motion, acc: Acc, loads: &[Loads], h: f64) -> f64 {
+    let (zdd, pdd, rdd) = acc;
     let dz = h * m.v + 0.5 * h * h * zdd;
     let dphi = h * m.pitch_rate + 0.5 * h * h * pdd;
+    let dtheta = h * m.roll_rate + 0.5 * h * h * rdd;
     let mut work = 0.0;
     for (i, l) in loads.iter().enumerate().take(hull.station_count) {
         let (x, z) = hull.arm(i);
-        let [f, fx, mom] = l.at(zdd + x * pdd);
-        work += f * (dz + x * dphi) + (mom - z * fx) * dphi;
+        let [f, fx, mom] = l.at(hull.pivot_acceleration(acc, i));
+        if hull.rolls() {
+            work += f * (dz + x * dphi + hull.side(i) * dtheta) + (mom - z * fx) * dphi;
+        } else {
+            work += f * (dz + x * dphi) + (mom - z * fx) * dphi;
+        }
     }
     m.z += dz;
     m.v += h * zdd;
     m.pitch += dphi;
     m.pitch_rate += h * pdd;
+    if hull.rolls() {
+        m.roll += dtheta;
+        m.roll_rate += h * rdd;
+    }
     work
 }
 
@@ -172,30 +292,32 @@ pub fn advance(hull: &Hull, m: &mut Motion, acc: (f64, f64), loads: &[Loads], h:
 /// acceleration linearly as well. Returns the loads' work on the hull,
 /// `∫ Σ F_i·ż_Pi + (M_i − z_i·F_x,i)·φ̇ dt`: its integrand is a cubic in time, so Simpson's
 /// rule gives it exactly, and it equals the change of [`Hull::energy`] (to rounding).
-pub fn advance_linear(hull: &Hull, m: &mut Motion, (acc0, loads0): ((f64, f64), &[Loads]), (acc1, loads1): ((f64, f64), &[Loads]), h: f64) -> f64 {
-    let (z0, p0) = acc0;
-    let (z1, p1) = acc1;
+pub fn advance_linear(hull: &Hull, m: &mut Motion, (acc0, loads0): (Acc, &[Loads]), (acc1, loads1): (Acc, &[Loads]), h: f64) -> f64 {
+    let (z0, p0, r0) = acc0;
+    let (z1, p1, r1) = acc1;
     // pivot loads at both ends: (F_i, M_i − z_i·F_x,i)
-    let ends = |loads: &[Loads], (zdd, pdd): (f64, f64), i: usize| {
-        let (x, z) = hull.arm(i);
-        let [f, fx, mom] = loads[i].at(zdd + x * pdd);
+    let ends = |loads: &[Loads], acc: Acc, i: usize| {
+        let (_, z) = hull.arm(i);
+        let [f, fx, mom] = loads[i].at(hull.pivot_acceleration(acc, i));
         (f, mom - z * fx)
     };
-    // (ż, φ̇) at the fraction s of the step
+    // (ż, φ̇, θ̇) at the fraction s of the step
     let rates = |s: f64| {
         let tau = s * h;
         let vz = m.v + tau * z0 + 0.5 * tau * s * (z1 - z0);
         let vp = m.pitch_rate + tau * p0 + 0.5 * tau * s * (p1 - p0);
-        (vz, vp)
+        let vr = m.roll_rate + tau * r0 + 0.5 * tau * s * (r1 - r0);
+        (vz, vp, vr)
     };
     let power = |s: f64| {
-        let (vz, vp) = rates(s);
+        let (vz, vp, vr) = rates(s);
         let mut p = 0.0;
         for i in 0..hull.station_count {
             let (fa, ma) = ends(loads0, acc0, i);
             let (fb, mb) = ends(loads1, acc1, i);
             let (x, _) = hull.arm(i);
-            p += (fa + s * (fb - fa)) * (vz + x * vp) + (ma + s * (mb - ma)) * vp;
+            let v = if hull.rolls() { vz + x * vp + hull.side(i) * vr } else { vz + x * vp };
+            p += (fa + s * (fb - fa)) * v + (ma + s * (mb - ma)) * vp;
         }
         p
     };
@@ -204,15 +326,19 @@ pub fn advance_linear(hull: &Hull, m: &mut Motion, (acc0, loads0): ((f64, f64), 
     m.v += 0.5 * h * (z0 + z1);
     m.pitch += h * m.pitch_rate + h * h * (p0 / 3.0 + p1 / 6.0);
     m.pitch_rate += 0.5 * h * (p0 + p1);
+    if hull.rolls() {
+        m.roll += h * m.roll_rate + h * h * (r0 / 3.0 + r1 / 6.0);
+        m.roll_rate += 0.5 * h * (r0 + r1);
+    }
     work
 }
 
 // ---- persistence (FMU states): each type's fields, in order ---------------------------------
 
 fmu_common::persist_fields!(Loads { force0, force_x0, moment0, force_slope, force_x_slope, moment_slope });
-fmu_common::persist_fields!(Motion { z, v, pitch, pitch_rate });
+fmu_common::persist_fields!(Motion { z, v, pitch, pitch_rate, roll, roll_rate });
 // the station count's range (1 to MAX_STATIONS) is the variable table's, checked on restore
-fmu_common::persist_fields!(Hull { mass, pitch_inertia, cg_x, cg_z, station_count, coupling_order, pivots, driver_x });
+fmu_common::persist_fields!(Hull { mass, pitch_inertia, cg_x, cg_z, station_count, coupling_order, pivots, driver_x, roll_inertia, track_spacing, left_stations, driver_y });
 
 #[cfg(test)]
 mod tests {
@@ -223,7 +349,20 @@ mod tests {
         for (i, p) in pivots.iter_mut().enumerate().take(n) {
             *p = (1.5 - i as f64, -0.6);
         }
-        Hull { mass: 1000.0, pitch_inertia: 800.0, cg_x: -0.2, cg_z: 0.1, station_count: n, coupling_order: 2, pivots, driver_x: 1.0 }
+        Hull {
+            mass: 1000.0,
+            pitch_inertia: 800.0,
+            cg_x: -0.2,
+            cg_z: 0.1,
+            station_count: n,
+            coupling_order: 2,
+            pivots,
+            driver_x: 1.0,
+            roll_inertia: 500.0,
+            track_spacing: 0.0,
+            left_stations: n,
+            driver_y: 0.0,
+        }
     }
 
     /// Free fall of a hull whose stations add mass m_a each (slope −m_a, no load):
@@ -234,7 +373,7 @@ mod tests {
         h.pivots[0] = (h.cg_x + 1.0, 0.0);
         h.pivots[1] = (h.cg_x - 1.0, 0.0);
         let l = Loads { force_slope: -150.0, ..Loads::default() };
-        let (zdd, pdd) = h.accelerations(&[l, l]).unwrap();
+        let (zdd, pdd, _) = h.accelerations(&[l, l]).unwrap();
         assert!((zdd + 1000.0 * G / 1300.0).abs() < 1e-12, "{zdd}");
         assert!(pdd.abs() < 1e-12);
     }
@@ -250,7 +389,7 @@ mod tests {
                 Loads { force0: 2500.0 + 100.0 * k, force_x0: 30.0 * k - 50.0, moment0: -400.0 + 20.0 * k, force_slope: -90.0 - k, force_x_slope: 5.0 - k, moment_slope: 0.5 * k }
             })
             .collect();
-        let (zdd, pdd) = h.accelerations(&loads).unwrap();
+        let (zdd, pdd, _) = h.accelerations(&loads).unwrap();
         let (mut fz, mut my) = (0.0, 0.0);
         for (i, l) in loads.iter().enumerate() {
             let (x, z) = h.arm(i);
@@ -271,7 +410,7 @@ mod tests {
             Loads { force0: 3000.0, force_x0: -20.0, moment0: -70.0, force_slope: -80.0, force_x_slope: -3.0, moment_slope: 0.0 },
             Loads { force0: 3500.0, force_x0: 0.0, moment0: 10.0, force_slope: -60.0, force_x_slope: 1.0, moment_slope: 0.0 },
         ];
-        let mut m = Motion { z: 0.01, v: -0.3, pitch: 0.002, pitch_rate: 0.05 };
+        let mut m = Motion { z: 0.01, v: -0.3, pitch: 0.002, pitch_rate: 0.05, ..Motion::default() };
         let e0 = h.energy(&m);
         let acc = h.accelerations(&loads).unwrap();
         let w = advance(&h, &mut m, acc, &loads, 0.01);
@@ -295,7 +434,7 @@ mod tests {
             l.moment0 -= 30.0;
             l.force_slope -= 5.0;
         }
-        let start = Motion { z: 0.01, v: -0.3, pitch: 0.002, pitch_rate: 0.05 };
+        let start = Motion { z: 0.01, v: -0.3, pitch: 0.002, pitch_rate: 0.05, ..Motion::default() };
         let mut m = start;
         let e0 = h.energy(&m);
         let (a0, a1) = (h.accelerations(&l0).unwrap(), h.accelerations(&l1).unwrap());
@@ -311,6 +450,89 @@ mod tests {
         let w_held = advance(&h, &mut held, a0, &l0, dt);
         let w_lin = advance_linear(&h, &mut lin, (a0, &l0), (a0, &l0), dt);
         assert!((held.z - lin.z).abs() < 1e-15 && (w_held - w_lin).abs() < 1e-9 * w_held.abs(), "{held:?} {lin:?} {w_held} {w_lin}");
+    }
+
+    fn rolling(n: usize) -> Hull {
+        Hull { track_spacing: 2.4, left_stations: n / 2, ..hull(n) }
+    }
+
+    fn uneven(n: usize) -> Vec<Loads> {
+        (0..n)
+            .map(|i| {
+                let k = i as f64;
+                Loads {
+                    force0: 2500.0 + 300.0 * k,
+                    force_x0: 30.0 * k - 50.0,
+                    moment0: -400.0 + 20.0 * k,
+                    force_slope: -90.0 - 7.0 * k,
+                    force_x_slope: 5.0 - k,
+                    moment_slope: 0.5 * k,
+                }
+            })
+            .collect()
+    }
+
+    /// With roll the solution satisfies the three equations of motion with the loads at the
+    /// solved pivot accelerations, z̈ + x φ̈ + y θ̈ (the equations as written).
+    #[test]
+    fn with_roll_the_solution_satisfies_the_equations_of_motion() {
+        let h = rolling(6);
+        let loads = uneven(6);
+        let acc = h.accelerations(&loads).unwrap();
+        assert!(acc.2.abs() > 1e-3, "uneven loads roll the hull: {acc:?}");
+        let (mut fz, mut my, mut mx) = (0.0, 0.0, 0.0);
+        for (i, l) in loads.iter().enumerate() {
+            let (x, z) = h.arm(i);
+            let [f, fx, m] = l.at(h.pivot_acceleration(acc, i));
+            fz += f;
+            my += x * f - z * fx + m;
+            mx += h.side(i) * f;
+        }
+        let scale = h.mass * G;
+        assert!((h.mass * acc.0 - (fz - h.mass * G)).abs() < 1e-9 * scale);
+        assert!((h.pitch_inertia * acc.1 - my).abs() < 1e-9 * scale);
+        assert!((h.roll_inertia * acc.2 - mx).abs() < 1e-9 * scale);
+    }
+
+    /// Equal loads on both tracks do not roll the hull, and its bounce and pitch are those of
+    /// the hull without roll (to rounding: another system, the same solution).
+    #[test]
+    fn equal_tracks_do_not_roll_the_hull() {
+        let flat = hull(6);
+        let h = Hull {
+            pivots: {
+                let mut p = flat.pivots;
+                for i in 3..6 {
+                    p[i] = p[i - 3];
+                }
+                p
+            },
+            ..rolling(6)
+        };
+        let plane = Hull { pivots: h.pivots, ..flat };
+        let mut loads = uneven(3);
+        loads.extend(uneven(3));
+        let (a, b) = (h.accelerations(&loads).unwrap(), plane.accelerations(&loads).unwrap());
+        assert!(a.2.abs() < 1e-12 && (a.0 - b.0).abs() < 1e-12 && (a.1 - b.1).abs() < 1e-12, "{a:?} {b:?}");
+        assert_eq!(b.2, 0.0);
+    }
+
+    /// With roll, over a held and over a linear step the hull's energy changes by the work of
+    /// the loads.
+    #[test]
+    fn with_roll_the_energy_changes_by_the_work_of_the_loads() {
+        let h = rolling(4);
+        let l0 = uneven(4);
+        let l1: Vec<Loads> = l0.iter().map(|l| Loads { force0: l.force0 * 1.1 - 100.0, ..*l }).collect();
+        let start = Motion { z: 0.01, v: -0.3, pitch: 0.002, pitch_rate: 0.05, roll: -0.01, roll_rate: 0.2 };
+        let (a0, a1) = (h.accelerations(&l0).unwrap(), h.accelerations(&l1).unwrap());
+        let mut m = start;
+        let w = advance(&h, &mut m, a0, &l0, 0.01);
+        assert!((h.energy(&m) - h.energy(&start) - w).abs() < 1e-12 * (h.mass * G * 0.01));
+        let mut m = start;
+        let w = advance_linear(&h, &mut m, (a0, &l0), (a1, &l1), 0.01);
+        assert!((h.energy(&m) - h.energy(&start) - w).abs() < 1e-11 * (h.mass * G * 0.01));
+        assert!(m.roll != start.roll);
     }
 
     #[test]

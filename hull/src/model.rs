@@ -5,7 +5,7 @@
 //! last two communication points ([`body::advance_linear`](crate::body::advance_linear), coupling.order = 2). Everything FMI (the state machine, the checks of every call, FMU
 //! states) is the core's.
 
-use crate::body::{advance, advance_linear, Hull, Loads, Motion, MAX_STATIONS};
+use crate::body::{advance, advance_linear, Acc, Hull, Loads, Motion, MAX_STATIONS};
 use crate::variables::{self, default_hull, Accelerations, Role};
 use fmu_common::model::{BaseType, Causality, Context, Fault, Initialized, Model, StepFailure, Var};
 use fmu_common::state_machine::{Interface, Standard};
@@ -124,7 +124,7 @@ pub struct TrackedHull {
     /// the last step's size
     pub last_step: Option<f64>,
     /// (z̈, φ̈) at the last step's start, from the loads then
-    pub step_start: Option<(f64, f64)>,
+    pub step_start: Option<Acc>,
 }
 
 impl TrackedHull {
@@ -151,7 +151,7 @@ impl TrackedHull {
     }
 
     /// (z̈, φ̈) at `t` from the given loads.
-    fn accelerations_with(&self, t: f64, loads: &[Loads]) -> Result<(f64, f64), HullError> {
+    fn accelerations_with(&self, t: f64, loads: &[Loads]) -> Result<Acc, HullError> {
         self.hull.accelerations(loads).map_err(|s| {
             if s.inertia_usable {
                 let n = self.hull.station_count;
@@ -188,8 +188,8 @@ impl Model for TrackedHull {
     const FORMAT_MAGIC: &'static [u8; 8] = b"TrkHull2";
     /// 2: the FMI core's frame (length, GUID, checksum) around the hull's own fields;
     /// 3: coupling.order, the accelerations of the last step's start; 4: each load's line
-    /// since it was last set
-    const FORMAT_VERSION: u32 = 4;
+    /// since it was last set; 5: the roll (its parameters, its motion and accelerations)
+    const FORMAT_VERSION: u32 = 5;
 
     type Error = HullError;
 
@@ -255,7 +255,7 @@ impl Model for TrackedHull {
                             None => *acc.insert(self.accelerations_with(t, &self.loads_now())?),
                         }
                     } else {
-                        (0.0, 0.0)
+                        (0.0, 0.0, 0.0)
                     };
                     variables::output(&self.hull, &self.motion, a, self.work, role)
                 }
@@ -278,10 +278,12 @@ impl Model for TrackedHull {
     }
 
     fn get_integer(&mut self, _: &Context, vrs: &[u32], values: &mut [i32]) -> Result<(), HullError> {
-        // the Integers are stationCount and coupling.order (checked by the instance)
+        // the Integers are stationCount, coupling.order and tracks.leftStations (checked by the
+        // instance)
         for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
             *value = match variables::role_of(vr) {
                 Some(Role::CouplingOrder) => self.hull.coupling_order as i32,
+                Some(Role::LeftStations) => self.hull.left_stations as i32,
                 _ => self.hull.station_count as i32,
             };
         }
@@ -292,6 +294,7 @@ impl Model for TrackedHull {
         for (&vr, &n) in vrs.iter().zip(values) {
             match variables::role_of(vr) {
                 Some(Role::CouplingOrder) => self.hull.coupling_order = n as usize,
+                Some(Role::LeftStations) => self.hull.left_stations = n as usize,
                 _ => self.hull.station_count = n as usize,
             }
         }
@@ -367,7 +370,7 @@ impl Model for TrackedHull {
     fn check(&self, _: &Context) -> Result<(), String> {
         let positive = |h: f64| h.is_finite() && h > 0.0;
         let finite_loads = |l: &[Loads; MAX_STATIONS]| l.iter().all(|l| (0..6).all(|j| variables::load_value(l, j).is_finite()));
-        if !self.finite() || !self.step_start.is_none_or(|(a, b)| a.is_finite() && b.is_finite()) {
+        if !self.finite() || !self.step_start.is_none_or(|(a, b, c)| a.is_finite() && b.is_finite() && c.is_finite()) {
             return Err("its hull motion, work or accelerations are not finite numbers".into());
         }
         let lines_ok = self.lines.iter().flatten().all(|l| l.before.is_finite() && l.fit.is_finite() && l.fit >= 0.0 && l.age.is_finite() && l.age >= 0.0);

@@ -15,13 +15,14 @@ pub fn start(v: &Variable) -> Option<String> {
     match v.role {
         Role::StationCount => Some(h.station_count.to_string()),
         Role::CouplingOrder => Some(h.coupling_order.to_string()),
+        Role::LeftStations => Some(h.left_stations.to_string()),
         Role::Load(..) => Some("0".into()),
         Role::Output(_) | Role::PivotMotion(..) => None,
         role => Some(format!("{:?}", variables::get_parameter(&h, role))),
     }
 }
 
-const DESCRIPTION: &str = "The rigid hull of a tracked vehicle in bounce and pitch, carried by TrackedStation FMUs (coupling = hullDriven) through their affine load outputs: the stations' inertia enters the hull's equations exactly, without iteration";
+const DESCRIPTION: &str = "The rigid hull of a tracked vehicle in bounce and pitch (and roll, with its tracks apart), carried by TrackedStation FMUs (coupling = hullDriven) through their affine load outputs: the stations' inertia enters the hull's equations exactly, without iteration";
 
 fn document(guid: Option<&str>) -> String {
     let rows: Vec<Variable> = variables::all().filter_map(variables::variable).collect();
@@ -69,12 +70,13 @@ fn document(guid: Option<&str>) -> String {
 /// outputs computed from the accelerations (`Role::initially_depends_on_inputs`). Its
 /// positions and velocities depend on no input: the hull starts at rest at its datum.
 fn initial_dependencies(rows: &[Variable], v: &Variable, reference: impl Fn(&Variable) -> usize) -> String {
+    let inputs = v.role.initially_depends_on_inputs();
     let mut deps: Vec<usize> = rows
         .iter()
-        .filter(|r| match r.role.causality() {
-            "parameter" => true,
-            "input" => v.role.initially_depends_on_inputs(),
-            _ => false,
+        .filter(|r| match r.role {
+            Role::Output(_) | Role::PivotMotion(..) => false,
+            Role::Load(..) => inputs,
+            _ => true,
         })
         .map(reference)
         .collect();

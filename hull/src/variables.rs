@@ -5,10 +5,11 @@
 //!
 //! Value references, each declared with its variable: 0–4 the hull's Real parameters, 5
 //! `stationCount`, 6–14 the hull's outputs, 15 `coupling.order`, 16–18 the accelerations of
-//! the last step's start, and from 100 on 20 per station k = 1…16: its pivot position (two
-//! parameters), its six load inputs and its three pivot-motion outputs.
+//! the last step's start, 19–22 the roll's parameters, 23–26 its outputs, and from 100 on 20
+//! per station k = 1…16: its pivot position (two parameters), its six load inputs and its
+//! three pivot-motion outputs.
 
-use crate::body::{Hull, Loads, Motion, MAX_STATIONS};
+use crate::body::{Acc, Hull, Loads, Motion, MAX_STATIONS};
 
 /// Which accelerations an output is computed from: none (it is of the motion alone), those
 /// of the instant (it feeds the stations' loads through), or those of the last step's start,
@@ -20,9 +21,9 @@ pub enum Accelerations {
     StepStart,
 }
 
-/// An output's value from the hull, its motion, the accelerations (z̈, φ̈) it is computed
+/// An output's value from the hull, its motion, the accelerations (z̈, φ̈, θ̈) it is computed
 /// from and the stations' work so far.
-pub type Value = fn(&Hull, &Motion, (f64, f64), f64) -> f64;
+pub type Value = fn(&Hull, &Motion, Acc, f64) -> f64;
 
 /// What a value reference designates.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -34,6 +35,10 @@ pub enum Role {
     DriverX,
     StationCount,
     CouplingOrder,
+    RollInertia,
+    TrackSpacing,
+    LeftStations,
+    DriverY,
     /// one of the hull's outputs, by its value reference
     Output(u32),
     PivotX(usize),
@@ -54,7 +59,7 @@ impl Role {
     }
 
     pub fn is_integer(self) -> bool {
-        matches!(self, Role::StationCount | Role::CouplingOrder)
+        matches!(self, Role::StationCount | Role::CouplingOrder | Role::LeftStations)
     }
 
     /// Outputs that depend on the inputs of the instant (the accelerations do).
@@ -109,16 +114,20 @@ const fn out(vr: u32, name: &'static str, unit: &'static str, acc: Accelerations
 use Accelerations::{Now, StepStart, Unused};
 
 /// The vertical acceleration at the driver's seat.
-fn driver(h: &Hull, acc: (f64, f64)) -> f64 {
-    acc.0 + (h.driver_x - h.cg_x) * acc.1
+fn driver(h: &Hull, acc: Acc) -> f64 {
+    if h.rolls() {
+        acc.0 + (h.driver_x - h.cg_x) * acc.1 + h.driver_y * acc.2
+    } else {
+        acc.0 + (h.driver_x - h.cg_x) * acc.1
+    }
 }
 
 const POSITION: Option<(f64, f64)> = Some((-50.0, 50.0));
 const M: Option<&str> = Some("m");
 const M_S2: Option<&str> = Some("m/s2");
 
-/// The hull's own variables, value references 0–18, in order.
-const OWN: [Row; 19] = [
+/// The hull's own variables, value references 0–26, in order.
+const OWN: [Row; 27] = [
     own(0, "hull.mass", |_| Role::Mass, Some("kg"), Some((1.0, 1e7)), "sprung mass the stations carry (the hull)"),
     own(1, "hull.pitchInertia", |_| Role::PitchInertia, Some("kg.m2"), Some((1.0, 1e9)), "pitch moment of inertia about the lateral axis through the CG"),
     own(2, "hull.cgX", |_| Role::CgX, M, POSITION, "CG position in the datum frame, forward +"),
@@ -152,6 +161,14 @@ const OWN: [Row; 19] = [
         |h, _, a, _| driver(h, a),
         "driver.a at the start of the last step (exact, one communication step late: for ride metrics, which a delay does not change, in engines that read the outputs right after a step)",
     ),
+    own(19, "hull.rollInertia", |_| Role::RollInertia, Some("kg.m2"), Some((1.0, 1e9)), "roll moment of inertia about the longitudinal axis through the CG"),
+    own(20, "tracks.spacing", |_| Role::TrackSpacing, M, Some((0.0, 20.0)), "between the tracks' centre lines; 0: the hull does not roll (bounce and pitch only)"),
+    own(21, "tracks.leftStations", |_| Role::LeftStations, None, Some((0.0, MAX_STATIONS as f64)), "stations on the left track, station1 on, at +tracks.spacing/2; the others on the right, at -tracks.spacing/2"),
+    own(22, "driver.y", |_| Role::DriverY, M, POSITION, "the driver's seat to the left of the CG, where driver.a is reported with roll"),
+    out(23, "hull.roll", "rad", Unused, |_, m, _, _| m.roll, "roll angle, the left side up +"),
+    out(24, "hull.rollRate", "rad/s", Unused, |_, m, _, _| m.roll_rate, "roll rate"),
+    out(25, "hull.rollAcc", "rad/s2", Now, |_, _, a, _| a.2, "roll acceleration, from the stations' loads of the instant"),
+    out(26, "hull.rollAccStepStart", "rad/s2", StepStart, |_, _, a, _| a.2, "hull.rollAcc at the start of the last step (exact, one communication step late)"),
 ];
 
 /// Each station's variables, at `STATION_BASE + STATION_STRIDE·k + offset` for station k.
@@ -243,6 +260,12 @@ pub fn default_hull() -> Hull {
         coupling_order: 2,
         pivots,
         driver_x: 2.6 - 0.474_108_740_274_502,
+        // a uniform box 3.7 m wide and 2.2 m high; the tracks 2.9 m apart when given, the
+        // first 7 stations on the left
+        roll_inertia: 79988.0,
+        track_spacing: 0.0,
+        left_stations: 7,
+        driver_y: 0.0,
     }
 }
 
@@ -304,6 +327,10 @@ pub fn get_parameter(h: &Hull, role: Role) -> f64 {
         Role::DriverX => h.driver_x,
         Role::StationCount => h.station_count as f64,
         Role::CouplingOrder => h.coupling_order as f64,
+        Role::RollInertia => h.roll_inertia,
+        Role::TrackSpacing => h.track_spacing,
+        Role::LeftStations => h.left_stations as f64,
+        Role::DriverY => h.driver_y,
         Role::PivotX(k) => h.pivots[k].0,
         Role::PivotZ(k) => h.pivots[k].1,
         _ => f64::NAN,
@@ -317,6 +344,9 @@ pub fn set_parameter(h: &mut Hull, role: Role, v: f64) {
         Role::CgX => h.cg_x = v,
         Role::CgZ => h.cg_z = v,
         Role::DriverX => h.driver_x = v,
+        Role::RollInertia => h.roll_inertia = v,
+        Role::TrackSpacing => h.track_spacing = v,
+        Role::DriverY => h.driver_y = v,
         Role::PivotX(k) => h.pivots[k].0 = v,
         Role::PivotZ(k) => h.pivots[k].1 = v,
         _ => {}
@@ -340,15 +370,14 @@ pub fn load_field(l: &mut Loads, j: usize) -> &mut f64 {
     }
 }
 
-/// An output's value from the motion and the accelerations (z̈, φ̈) it is computed from
+/// An output's value from the motion and the accelerations (z̈, φ̈, θ̈) it is computed from
 /// ([`Accelerations`]), with the stations' work so far.
-pub fn output(h: &Hull, m: &Motion, acc: (f64, f64), work: f64, role: Role) -> f64 {
+pub fn output(h: &Hull, m: &Motion, acc: Acc, work: f64, role: Role) -> f64 {
     match role {
         Role::Output(vr) => output_of(vr).map_or(f64::NAN, |(_, value)| value(h, m, acc, work)),
         Role::PivotMotion(k, j) => {
             let (z, v) = h.pivot(m, k);
-            let (x, _) = h.arm(k);
-            [z, v, acc.0 + x * acc.1][j]
+            [z, v, h.pivot_acceleration(acc, k)][j]
         }
         _ => f64::NAN,
     }
@@ -367,7 +396,7 @@ mod tests {
     #[test]
     fn names_and_references_are_unique_and_round_trip() {
         let rows: Vec<Variable> = all().map(|vr| variable(vr).expect("a row")).collect();
-        assert_eq!(rows.len(), 19 + 11 * MAX_STATIONS);
+        assert_eq!(rows.len(), 27 + 11 * MAX_STATIONS);
         let mut names: Vec<&str> = rows.iter().map(|r| r.name.as_str()).collect();
         names.sort();
         names.dedup();
@@ -377,6 +406,6 @@ mod tests {
             assert_eq!(role_of(r.vr), Some(r.role));
         }
         assert!((0..5000).filter(|&vr| role_of(vr).is_some()).count() == rows.len());
-        assert!(variable(19).is_none() && variable(111).is_none() && variable(100 + 20 * 16).is_none());
+        assert!(variable(27).is_none() && variable(111).is_none() && variable(100 + 20 * 16).is_none());
     }
 }

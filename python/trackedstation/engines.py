@@ -56,6 +56,8 @@ class Run:
     t_start: np.ndarray | None = None
     # OMSimulator: what it printed (its warnings and errors)
     log: str = ""
+    # the hull's roll (rad, the left side up), where the engine reports it
+    roll: np.ndarray | None = None
 
 
 def master(vehicle, road, h, t_end=None, order=2) -> Run:
@@ -102,7 +104,7 @@ def libcosim(ssp_path, h, t_end) -> Run:
     obs = CosimObserver.create_last_value()
     ex.add_observer(obs)
     refs = {v.name.decode(): v.reference for v in ex.slave_variables(idx[sspgen.HULL])}
-    vrs = [refs[n] for n in ("hull.z", "hull.pitch", "driver.a", "driver.aStepStart")]
+    vrs = [refs[n] for n in ("hull.z", "hull.pitch", "driver.a", "driver.aStepStart", "hull.roll")]
     out, failed = [], ""
     t0 = time.perf_counter()
     for n in range(int(round(t_end / h))):
@@ -111,8 +113,8 @@ def libcosim(ssp_path, h, t_end) -> Run:
             break
         out.append([(n + 1) * h, *obs.last_real_values(idx[sspgen.HULL], vrs)])
     wall = time.perf_counter() - t0
-    o = np.array(out).reshape(-1, 5)
-    return Run(o[:, 0], o[:, 1], o[:, 2], o[:, 3], wall, failed, acc_start=o[:, 4], t_start=o[:, 0] - h)
+    o = np.array(out).reshape(-1, 6)
+    return Run(o[:, 0], o[:, 1], o[:, 2], o[:, 3], wall, failed, acc_start=o[:, 4], t_start=o[:, 0] - h, roll=o[:, 5])
 
 
 def fmpy_ssp(ssp_path, h, t_end) -> Run:
@@ -193,12 +195,12 @@ def omsimulator(ssp_path, t_end, tolerance=1e-6, workdir=None) -> Run:
         with result.open() as fh:
             reader = csv.reader(fh)
             head = next(reader)
-            want = ["time", *(f"{sspgen.HULL}.{n}" for n in ("hull.z", "hull.pitch", "driver.a"))]
+            want = ["time", *(f"{sspgen.HULL}.{n}" for n in ("hull.z", "hull.pitch", "driver.a", "hull.roll"))]
             cols = [next(i for i, h in enumerate(head) if h == w or h.endswith("." + w)) for w in want]
             rows = np.array([[float(row[c]) for c in cols] for row in reader])
     t = rows[:, 0]
     last = np.r_[t[1:] != t[:-1], True] & (t > 0)
-    return Run(t[last], rows[last, 1], rows[last, 2], rows[last, 3], wall, log=log)
+    return Run(t[last], rows[last, 1], rows[last, 2], rows[last, 3], wall, log=log, roll=rows[last, 4])
 
 
 def errors(run: Run, ref: Run) -> dict:

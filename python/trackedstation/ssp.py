@@ -95,9 +95,10 @@ def static_loads(vehicle: Vehicle, road: dict, speed: float, fmu=None):
     return loads
 
 
-def hull_parameters(vehicle: Vehicle, x, order: int = 2) -> dict:
+def hull_parameters(vehicle: Vehicle, x, order: int = 2, roll: bool = False) -> dict:
     """The hull's parameters, its datum at the CG; driver.x at the driver's seat (or the
-    first)."""
+    first). With `roll` the tracks' spacing, the stations on the left track (the first half),
+    the roll inertia and the driver's y: the hull rolls."""
     p = {
         "stationCount": len(x),
         "coupling.order": order,
@@ -107,6 +108,8 @@ def hull_parameters(vehicle: Vehicle, x, order: int = 2) -> dict:
         "hull.cgZ": 0.0,
         "driver.x": vehicle.driver_x,
     }
+    if roll:
+        p |= {"hull.rollInertia": vehicle.roll_inertia, "tracks.spacing": vehicle.track_spacing, "tracks.leftStations": vehicle.stations_per_side, "driver.y": vehicle.seat()[1].y}
     for k, xk in enumerate(x, start=1):
         p[f"station{k}.pivotX"] = float(xk)
         p[f"station{k}.pivotZ"] = -vehicle.cg_height
@@ -131,38 +134,45 @@ def _component(system_elements, name, source, connectors, params):
         p = ET.SubElement(plist, _q("ssv", "Parameter"), name=pname)
         if isinstance(value, bool):
             ET.SubElement(p, _q("ssv", "Boolean"), value="true" if value else "false")
-        elif pname in INTEGERS or pname == "stationCount":
+        elif pname in INTEGERS or pname in ("stationCount", "tracks.leftStations"):
             ET.SubElement(p, _q("ssv", "Integer"), value=str(int(value)))
         else:
             ET.SubElement(p, _q("ssv", "Real"), value=repr(float(value)))
 
 
-def case(vehicle: Vehicle, road, speed: float | None = None):
-    """(title, road parameters, speed, stop time) of a road: a name of `CASES`, or a
-    measured `Terrain` (at `speed`, 8 m/s unless given, until the whole vehicle has crossed
-    it). The SSP's hull moves in bounce and pitch, so a terrain's tracks must share one
-    profile."""
+def case(vehicle: Vehicle, road, speed: float | None = None, tracks: str = "one"):
+    """(title, road, speed, stop time) of a road: a name of `CASES`, or a measured `Terrain`
+    (at `speed`, 8 m/s unless given, until the whole vehicle has crossed it). The road is one
+    dict of road parameters under both tracks, or a pair (left, right): a terrain's two
+    profiles, or with `tracks = "two"` a random road's two lines (`vehicle.two_tracks`)."""
     from trackedstation.terrain import Terrain
+    from trackedstation.vehicle import two_tracks
 
+    if tracks not in ("one", "two"):
+        raise ValueError(f"tracks = {tracks!r}: 'one' (one profile under both) or 'two' (each track its own)")
     if isinstance(road, Terrain):
-        if road.two_tracks:
-            raise ValueError(
-                f"terrain: {road.left} and {road.right} differ, and the SSP's hull (TrackedHull) moves in bounce and pitch only: give one profile for both tracks, or run the fmpy master (trackedstation vehicle --terrain), whose hull rolls"
-            )
         speed = 8.0 if speed is None else _checks.real("speed", speed, unit="m/s", positive=True)
-        return f"measured terrain {road.left.name} at {speed:g} m/s", road.road(1), speed, road.duration(speed, vehicle)
+        names = road.left.name + (f" / {road.right.name}" if road.two_tracks else "")
+        return f"measured terrain {names} at {speed:g} m/s", road.roads(), speed, road.duration(speed, vehicle)
     if road not in CASES:
         raise ValueError(f"unknown road {road!r}: one of {', '.join(sorted(CASES))}, or a trackedstation.terrain.Terrain")
-    return CASES[road]
+    title, params, speed, t_end = CASES[road]
+    if tracks == "two":
+        params = two_tracks(params, vehicle)
+        title += ", two tracks" if isinstance(params, tuple) else ""
+    return title, params, speed, t_end
 
 
-def system_structure(vehicle: Vehicle, road_name="bump", interface: bool = True, order: int = 2, step: float = STEP, speed: float | None = None) -> str:
+def system_structure(vehicle: Vehicle, road_name="bump", interface: bool = True, order: int = 2, step: float = STEP, speed: float | None = None, tracks: str = "one") -> str:
     """SystemStructure.ssd as text. `road_name`: a name of `CASES` or a `Terrain` (`case`).
     `order`: the coupling.order of every component, 2 (the pivots' accelerations and the
     stations' loads extrapolated linearly over a step) or 1 (held). `step`: the
     communication step (s) the SSD proposes to engines that read it from the file
     (OMSimulator)."""
-    title, road, speed, t_end = case(vehicle, road_name, speed)
+    title, road, speed, t_end = case(vehicle, road_name, speed, tracks)
+    # a road of its own under each track: the hull rolls
+    roll = isinstance(road, tuple)
+    n_side = vehicle.stations_per_side
     rest = description.layout(vehicle)
     x = rest.x
     for prefix, uri in NS.items():
@@ -171,7 +181,7 @@ def system_structure(vehicle: Vehicle, road_name="bump", interface: bool = True,
     system = ET.SubElement(root, _q("ssd", "System"), name="vehicle", description=f"{len(x)} TrackedStation FMUs under a TrackedHull FMU: {title}")
     elements = ET.SubElement(system, _q("ssd", "Elements"))
     connections = []
-    hull_connectors = [(n, "output") for n in ("hull.z", "hull.pitch", "hull.a", "hull.pitchAcc", "driver.a")]
+    hull_connectors = [(n, "output") for n in ("hull.z", "hull.pitch", "hull.a", "hull.pitchAcc", "driver.a", *(("hull.roll", "hull.rollAcc") if roll else ()))]
     for k, xk in enumerate(x, start=1):
         # the hull's inputs for station k are station{k}.*; the component is station{k:02d}
         # (fmpy's SSP reader matches parameters to components by name prefix, so that
@@ -185,13 +195,13 @@ def system_structure(vehicle: Vehicle, road_name="bump", interface: bool = True,
             station,
             "resources/TrackedStation-integers.fmu",
             [(n, "output") for n in outs] + [(i, "input") for _, i in MOTION],
-            station_parameters(vehicle, road, speed, xk, order, rest.shares[k - 1], rest.designs[k - 1]),
+            station_parameters(vehicle, (road[0] if k <= n_side else road[1]) if roll else road, speed, xk, order, rest.shares[k - 1], rest.designs[k - 1]),
         )
         for n in used:
             connections.append((station, "hull." + n if interface else PLAIN[n], HULL, f"{prefix}.{n}"))
         for out, inp in MOTION:
             connections.append((HULL, f"{prefix}.{out}", station, inp))
-    _component(elements, HULL, "resources/TrackedHull.fmu", hull_connectors, hull_parameters(vehicle, x, order))
+    _component(elements, HULL, "resources/TrackedHull.fmu", hull_connectors, hull_parameters(vehicle, x, order, roll))
     cons = ET.SubElement(system, _q("ssd", "Connections"))
     for a, ca, b, cb in connections:
         ET.SubElement(cons, _q("ssd", "Connection"), startElement=a, startConnector=ca, endElement=b, endConnector=cb)
@@ -216,16 +226,17 @@ def validate(ssd_text: str) -> list[str]:
     return [] if schema.validate(doc) else [str(e) for e in schema.error_log]
 
 
-def build(out=SSP, vehicle: Vehicle | None = None, road="bump", interface: bool = True, order: int = 2, step: float = STEP, speed: float | None = None) -> pathlib.Path:
+def build(out=SSP, vehicle: Vehicle | None = None, road="bump", interface: bool = True, order: int = 2, step: float = STEP, speed: float | None = None, tracks: str = "one") -> pathlib.Path:
     """Write the vehicle on `road` (a name of `CASES`, or a measured `Terrain` at `speed`)
     as an SSP at `out`; its path. With `interface` the hull takes the stations' affine
     loads, else their plain loads; `order` is the coupling's and `step` the communication
     step the file proposes (`system_structure`). On a terrain, the stations' FMU carries the
-    profile among its resources."""
+    profile among its resources. `tracks`: "two" puts a random road's two lines under the
+    tracks, and the hull rolls (as it does on a terrain of two profiles)."""
     from trackedstation.terrain import Terrain
 
     vehicle = description.resolve(vehicle)
-    case(vehicle, road, speed)  # the road checked before anything is written
+    case(vehicle, road, speed, tracks)  # the road checked before anything is written
     interface = _checks.boolean("interface", interface)
     order = _checks.integer("order", order, choices=(1, 2))
     out = pathlib.Path(out)
@@ -234,7 +245,7 @@ def build(out=SSP, vehicle: Vehicle | None = None, road="bump", interface: bool 
     if isinstance(road, Terrain):
         station = road.fmu(station)
     step = _checks.real("step", step, unit="s", positive=True)
-    text = system_structure(vehicle, road, interface, order, step, speed)
+    text = system_structure(vehicle, road, interface, order, step, speed, tracks)
     errors = validate(text)
     if errors:
         raise RuntimeError("SystemStructure.ssd does not validate:\n" + "\n".join(errors))
@@ -258,6 +269,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     from trackedstation.vehicle import add_terrain_arguments
 
     add_terrain_arguments(parser)
+    parser.add_argument("--tracks", choices=["one", "two"], default="two", help="two: a random road's two lines under the tracks (or a terrain's two profiles), and the hull rolls; one: one profile under both")
     parser.add_argument("--h", type=_checks.seconds, default=STEP, help="the communication step the file proposes to engines that read one from it (OMSimulator)")
     parser.add_argument("--out", default=str(SSP), help="the SSP file to write")
 
@@ -267,7 +279,7 @@ def command(args: argparse.Namespace) -> None:
 
     terrain = terrain_of(args, args.vehicle)
     road = terrain if terrain is not None else args.road
-    print(build(args.out, args.vehicle, road=road, interface=not args.no_interface, order=args.order, step=args.h, speed=args.speed))
+    print(build(args.out, args.vehicle, road=road, interface=not args.no_interface, order=args.order, step=args.h, speed=args.speed, tracks=args.tracks))
 
 
 def main(argv=None) -> int:

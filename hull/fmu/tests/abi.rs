@@ -388,7 +388,7 @@ fn a_restored_state_obeys_the_setters_rules() {
     older[8..12].copy_from_slice(&2u32.to_le_bytes());
     let (status, message) = deserialize(&other, &fmi_testkit::resealed(older));
     assert_eq!(status, ERROR);
-    assert!(message.contains("format version 2") && message.contains("reads version 4"), "{message}");
+    assert!(message.contains("format version 2") && message.contains("reads version 5"), "{message}");
 }
 
 // ---- motion against closed forms ----------------------------------------------------
