@@ -298,3 +298,31 @@ def test_the_loader_refuses_or_accepts_any_mutation_without_another_error(fmu_pa
     event("accepted")
     assert np.isfinite(rest.x).all() and (rest.shares > 0).all()
     assert rest.shares.sum() == pytest.approx(v.hull_mass, rel=1e-9)
+
+
+@pytest.mark.parametrize("example", ["default", "ifv"])
+def test_both_examples_run_in_every_command(built, tmp_path, example):
+    """Each example vehicle through the commands that take --vehicle, briefly: the fmpy
+    master (a CSV and its seats' ride table), libcosim from its SSP, the SSP alone, a
+    design sweep of its station, and a mobility limit of the whole vehicle."""
+    run = lambda *a: subprocess.run([sys.executable, "-m", "trackedstation", *a, "--vehicle", example], capture_output=True, text=True, timeout=900)  # noqa: E731
+    v = description.resolve(example)
+    r = run("vehicle", "--road", "bump", "--h", "0.005", "--out", str(tmp_path / "v"))
+    assert r.returncode == 0, r.stderr[-2000:]
+    seats = (tmp_path / "v" / "ride_bump.csv").read_text().splitlines()
+    assert [line.split(",")[0] for line in seats[1:]] == list(v.seats)
+    r = run("cosim", "--road", "random", "--out", str(tmp_path / "c"))
+    assert r.returncode == 0, r.stderr[-2000:]
+    rows = np.loadtxt(tmp_path / "c" / "cosim_random.csv", delimiter=",", skiprows=1)
+    assert np.isfinite(rows).all() and np.abs(rows[:, 3]).max() > 1e-3, "the hull rolls on two tracks"
+    r = run("ssp", "--out", str(tmp_path / "v.ssp"))
+    assert r.returncode == 0 and (tmp_path / "v.ssp").is_file(), r.stderr[-2000:]
+    r = run("sweep", "--grid", "small", "--distance", "20", "--workers", "1", "--out", str(tmp_path / "s"))
+    assert r.returncode == 0, r.stderr[-2000:]
+    results = (tmp_path / "s" / "results.csv").read_text().splitlines()
+    assert len(results) == 5 and all(",ok," in line for line in results[1:]), results
+    from trackedstation import mobility
+
+    task = mobility.tasks_for(["vehicle"], rms=[], heights=[10.0], vehicle=v if example != "default" else None)[0]
+    limit = mobility.limit_task(task)
+    assert limit["status"] in ("found", "above range") and limit["evaluations"], limit
