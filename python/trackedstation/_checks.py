@@ -113,6 +113,20 @@ def fmu_file(name: str, path, fmi_version: str = "2.0") -> pathlib.Path:
     return p
 
 
+def text_file(path, what: str, error=ValueError) -> str:
+    """The UTF-8 text of the file at `path`, or `error` naming the path: no such file, a
+    folder, or bytes that are not UTF-8. `what` names the kind of file in the messages."""
+    p = pathlib.Path(path)
+    try:
+        return p.read_bytes().decode("utf-8")
+    except FileNotFoundError:
+        raise error(f"{p}: no such {what}") from None
+    except IsADirectoryError:
+        raise error(f"{p}: a folder, not a {what}") from None
+    except UnicodeDecodeError as e:
+        raise error(f"{p}: not UTF-8 text ({e.reason} at byte {e.start})") from None
+
+
 def out_folder(name: str, path, file: bool = False) -> pathlib.Path:
     """A folder that exists or can be made, or with `file` a file whose folder can be
     (checked before the run, so that no result is lost)."""

@@ -33,7 +33,7 @@ import re
 
 import numpy as np
 
-from trackedstation import _fmus
+from trackedstation import _checks, _fmus
 
 try:
     import tomllib
@@ -153,14 +153,7 @@ def load(path) -> Vehicle:
     """The vehicle a TOML description file describes, checked (`DescriptionError` names the
     file, the key and the rule; the FMU's ranges and the vehicle at rest included)."""
     p = pathlib.Path(path)
-    try:
-        text = p.read_bytes().decode("utf-8")
-    except FileNotFoundError:
-        raise DescriptionError(f"{p}: no such vehicle description file") from None
-    except IsADirectoryError:
-        raise DescriptionError(f"{p}: a folder, not a vehicle description file") from None
-    except UnicodeDecodeError as e:
-        raise DescriptionError(f"{p}: not UTF-8 text ({e.reason} at byte {e.start})") from None
+    text = _checks.text_file(p, "vehicle description file", DescriptionError)
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:

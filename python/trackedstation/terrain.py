@@ -28,6 +28,8 @@ import zipfile
 
 import numpy as np
 
+from trackedstation import _checks
+
 #: the coarsest sampling, as a fraction of the wheel's radius (the FMU's own rule)
 MAX_SPACING_PER_RADIUS = 0.5
 #: road.profile = measured
@@ -42,14 +44,7 @@ def read(path, wheel_radius: float = 0.35) -> np.ndarray:
     """The samples of a profile file as an (n, 2) array of distance and elevation (m), as
     the file gives them; `TerrainError` names the file, the line and the rule."""
     p = pathlib.Path(path)
-    try:
-        text = p.read_bytes().decode("utf-8")
-    except FileNotFoundError:
-        raise TerrainError(f"{p}: no such profile file") from None
-    except IsADirectoryError:
-        raise TerrainError(f"{p}: a folder, not a profile file") from None
-    except UnicodeDecodeError as e:
-        raise TerrainError(f"{p}: not UTF-8 text ({e.reason} at byte {e.start})") from None
+    text = _checks.text_file(p, "profile file", TerrainError)
     limit = MAX_SPACING_PER_RADIUS * wheel_radius
     rows: list[tuple[float, float]] = []
     header = False
