@@ -18,8 +18,8 @@ import sys
 
 COMMANDS = {
     "run": ("trackedstation.run", "simulate one station; write a CSV and a PNG"),
-    "vehicle": ("trackedstation.vehicle", "the 14-station vehicle in the fmpy master; a figure and CSVs"),
-    "cosim": ("trackedstation.cosim", "the vehicle's SSP in libcosim; a CSV and a figure"),
+    "vehicle": ("trackedstation.vehicle", "a vehicle (the default tank, or --vehicle FILE) in the fmpy master; a figure and CSVs"),
+    "cosim": ("trackedstation.cosim", "the vehicle's SSP in libcosim or OMSimulator; a CSV and a figure"),
     "ssp": ("trackedstation.ssp", "write the vehicle as an SSP file"),
     "mobility": ("trackedstation.mobility", "NRMM ride- and shock-limited speeds on Dask; curves as CSV and PNG"),
     "sweep": ("trackedstation.sweep", "a grid of suspension designs on Dask; results.csv and heat maps"),
